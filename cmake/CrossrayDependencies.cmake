@@ -1,0 +1,18 @@
+# Every dependency comes from a Debian 12 package (tools/install-deps); nothing is downloaded.
+find_package(glm CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+# Debian installs OCIO's config file directly in /usr/share/cmake, outside the default search.
+find_package(OpenColorIO CONFIG REQUIRED HINTS /usr/share/cmake)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+if(CROSSRAY_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(CROSSRAY_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG REQUIRED)
+endif()

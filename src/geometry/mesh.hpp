@@ -1,0 +1,28 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "geometry/bounds.hpp"
+#include "math/types.hpp"
+
+namespace crossray {
+
+// An indexed triangle mesh in its own object space. Triangles are counter-clockwise seen
+// from the side the normal points to (C7). normals and uvs are per vertex and either empty
+// or the same size as positions.
+struct TriangleMesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+
+  std::size_t triangleCount() const { return triangles.size(); }
+  Bounds3 bounds() const {
+    Bounds3 b;
+    for (const Vec3& p : positions) b.extend(p);
+    return b;
+  }
+};
+
+}  // namespace crossray

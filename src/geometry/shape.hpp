@@ -1,0 +1,61 @@
+#pragma once
+// The analytic shape interface. Each shape lives in the book's object space (C13) and is
+// placed in the world by an instance transform. Intersection has two phases, as in pbrt:
+// intersect() is the cheap test run inside the accelerator (t, uv, part), surface() builds
+// the full record for the closest hit only.
+#include <memory>
+#include <string_view>
+
+#include "geometry/bounds.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/ray.hpp"
+
+namespace crossray {
+
+// Phase 1: the nearest hit of an object-space ray.
+struct ShapeHit {
+  double t = kInfinity;
+  Vec2 uv{0.0};  // the shape's parametrization, each in [0,1] (documented per shape)
+  int part = 0;  // which piece was hit (e.g. lateral surface or cap); shape-specific
+};
+
+// Phase 2: the surface at the hit, in object space.
+struct SurfaceGeometry {
+  Vec3 point{0.0};   // on the surface (re-projected by the shape where that is cheap)
+  Vec3 normal{0.0};  // unit, outward for closed shapes; (P1-P0)x(P2-P0) side for flat ones
+  Vec2 uv{0.0};
+  Vec3 dpdu{0.0};    // tangent along u, unit length (tangent frames for bump mapping)
+};
+
+class Shape {
+ public:
+  virtual ~Shape() = default;
+
+  virtual std::string_view typeName() const = 0;
+
+  // Nearest hit with tMin < t < tMax. Rays may start inside closed shapes (refraction) or
+  // on the surface (secondary rays: tMin excludes the origin's own hit).
+  virtual bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const = 0;
+
+  // Whether any hit exists in (tMin, tMax): the shadow-ray query.
+  virtual bool occluded(const Ray& ray, double tMin, double tMax) const {
+    ShapeHit hit;
+    return intersect(ray, tMin, tMax, hit);
+  }
+
+  virtual SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const = 0;
+
+  virtual Bounds3 bounds() const = 0;
+
+  // True if the shape encloses a volume (the tessellation is then watertight).
+  virtual bool isClosed() const = 0;
+
+  // Triangle mesh with analytic vertex normals and uvs. Level n >= 1: a full turn of any
+  // circle on the shape is cut into 4n segments, other parameters proportionally; flat
+  // shapes (box, rectangle, triangle) ignore the level beyond 1.
+  virtual TriangleMesh tessellate(int level) const = 0;
+};
+
+using ShapePtr = std::shared_ptr<const Shape>;
+
+}  // namespace crossray

@@ -1,0 +1,25 @@
+#pragma once
+#include "geometry/shape.hpp"
+
+namespace crossray {
+
+// x^2 + y^2 + z^2 = r^2 centred at the origin (6.65, C13). An ellipsoid is a sphere under a
+// non-uniform scale (F45). uv: u = azimuth / 2pi from +x (atan2), v = polar angle / pi from +z.
+class Sphere final : public Shape {
+ public:
+  explicit Sphere(double radius);  // throws InputError unless radius is finite and > 0
+
+  std::string_view typeName() const override { return "sphere"; }
+  bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
+  Bounds3 bounds() const override;
+  bool isClosed() const override { return true; }
+  TriangleMesh tessellate(int level) const override;
+
+  double radius() const { return radius_; }
+
+ private:
+  double radius_;
+};
+
+}  // namespace crossray

@@ -1,0 +1,29 @@
+# Every tests/<layer>/test_*.cpp is one GoogleTest executable linked against crossray_<layer>,
+# and each of its TESTs is one CTest test (discovered when ctest runs). Labels: the layer,
+# and "unit" for all of them (CI runs the "unit" label under the sanitizers).
+include(GoogleTest)
+
+# Tests that read fixtures from ../shared/data find it here; they fail with a clear message
+# when the folder is missing.
+get_filename_component(CROSSRAY_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+file(GLOB _layers LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(layer IN LISTS _layers)
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} OR NOT TARGET crossray_${layer})
+    continue()
+  endif()
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
+  foreach(source IN LISTS _tests)
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE crossray_${layer} GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+      CROSSRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      CROSSRAY_SHARED_DATA="${CROSSRAY_SHARED_DATA}"
+      CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name}
+      DISCOVERY_MODE PRE_TEST
+      PROPERTIES LABELS "unit;${layer}")
+  endforeach()
+endforeach()
