@@ -1,0 +1,94 @@
+#include "scene/camera.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "math/errors.hpp"
+
+namespace crossray {
+
+namespace {
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+Camera::Camera(const CameraDesc& desc, int width, int height)
+    : desc_(desc), width_(width), height_(height) {
+  if (width <= 0 || height <= 0) {
+    throw InputError("camera: image size must be positive, got " + std::to_string(width) + "x" +
+                     std::to_string(height));
+  }
+  if (!finite(desc.eye) || !finite(desc.lookAt) || !finite(desc.up)) {
+    throw InputError("camera: eye, look_at and up must be finite");
+  }
+  const Vec3 back = desc.eye - desc.lookAt;
+  if (!(glm::length(back) > 0.0)) throw InputError("camera: eye and look_at are the same point");
+  w_ = glm::normalize(back);
+  const Vec3 side = glm::cross(desc.up, w_);
+  if (!(glm::length(side) > 1e-9 * glm::length(desc.up))) {
+    throw InputError("camera: up is zero or parallel to the view direction");
+  }
+  u_ = glm::normalize(side);
+  v_ = glm::cross(w_, u_);
+  a_ = double(height) / double(width);
+  if (desc.projection == Projection::Perspective) {
+    if (!(desc.horizontalFov > 0.0 && desc.horizontalFov < kPi)) {
+      throw InputError("camera: field of view must be in (0, 180) degrees, got " +
+                       std::to_string(desc.horizontalFov * 180.0 / kPi));
+    }
+    e_ = 1.0 / std::tan(0.5 * desc.horizontalFov);  // (5.27)
+  } else if (!(desc.orthoHalfWidth > 0.0) || !std::isfinite(desc.orthoHalfWidth)) {
+    throw InputError("camera: orthographic width must be positive");
+  }
+  if (!(desc.nearPlane > 0.0 && desc.farPlane > desc.nearPlane) || !std::isfinite(desc.farPlane)) {
+    throw InputError("camera: need 0 < near < far, got near " + std::to_string(desc.nearPlane) +
+                     ", far " + std::to_string(desc.farPlane));
+  }
+}
+
+Ray Camera::generateRay(double x, double y) const {
+  const double xNdc = 2.0 * x / width_ - 1.0;
+  const double yNdc = 1.0 - 2.0 * y / height_;  // raster y runs down, NDC y up (C4)
+  if (desc_.projection == Projection::Perspective) {
+    const Vec3 d = xNdc * u_ + (a_ * yNdc) * v_ - e_ * w_;  // <x, a y, -e> (C5, 5.38)
+    return {desc_.eye, d};
+  }
+  const double h = desc_.orthoHalfWidth;
+  const Vec3 origin = desc_.eye + (xNdc * h) * u_ + (a_ * yNdc * h) * v_;
+  return {origin, -w_};
+}
+
+Mat4 Camera::viewMatrix() const {
+  // Rows of the rotation are the camera axes; then translate the eye to the origin.
+  Mat4 m(1.0);
+  for (int c = 0; c < 3; ++c) {
+    m[c][0] = u_[c];
+    m[c][1] = v_[c];
+    m[c][2] = w_[c];
+  }
+  m[3] = Vec4(-glm::dot(u_, desc_.eye), -glm::dot(v_, desc_.eye), -glm::dot(w_, desc_.eye), 1.0);
+  return m;
+}
+
+Mat4 Camera::projectionMatrix() const {
+  const double n = desc_.nearPlane, f = desc_.farPlane;
+  Mat4 p(0.0);  // column-major: p[col][row]
+  if (desc_.projection == Projection::Perspective) {
+    // (5.52) with r = -l = n/e and t = -b = a n/e, so 2n/(r-l) = e and 2n/(t-b) = e/a.
+    p[0][0] = e_;
+    p[1][1] = e_ / a_;
+    p[2][2] = -(f + n) / (f - n);
+    p[3][2] = -2.0 * n * f / (f - n);
+    p[2][3] = -1.0;
+  } else {
+    // (5.58) with r = -l = h, t = -b = a h.
+    const double h = desc_.orthoHalfWidth;
+    p[0][0] = 1.0 / h;
+    p[1][1] = 1.0 / (a_ * h);
+    p[2][2] = -2.0 / (f - n);
+    p[3][2] = -(f + n) / (f - n);
+    p[3][3] = 1.0;
+  }
+  return p;
+}
+
+}  // namespace crossray

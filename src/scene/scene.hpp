@@ -1,0 +1,127 @@
+#pragma once
+// The scene description: what a scene file (or a glTF file, later) says, resolved into plain
+// values. Both pipelines render from this; nothing here knows about Embree or OpenGL.
+// Units and conventions: right-handed world (C1), radians internally (files use degrees),
+// linear Rec.709 RGB colours (C10).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+#include "geometry/shape.hpp"
+#include "math/transform.hpp"
+#include "math/types.hpp"
+
+namespace crossray {
+
+using Color = Vec3;  // linear RGB
+
+// Where a value came from, for error messages ("scenes/a.yaml:12:7").
+struct SourceLocation {
+  std::string file;
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based
+  std::string str() const;
+};
+
+enum class Projection { Perspective, Orthographic };
+
+struct CameraDesc {
+  Projection projection = Projection::Perspective;
+  Vec3 eye{0.0, 0.0, 5.0};
+  Vec3 lookAt{0.0};
+  Vec3 up{0.0, 1.0, 0.0};
+  // Perspective: the book's primary parameter is the horizontal field of view (C5, 5.27).
+  // A file may give either; the loader converts a vertical one with the film's aspect.
+  double horizontalFov = 60.0 * kPi / 180.0;  // radians
+  // Orthographic: half the width of the view rectangle (x = +-halfWidth, y = +-a halfWidth).
+  double orthoHalfWidth = 1.0;
+  double nearPlane = 0.01;
+  double farPlane = 1000.0;
+};
+
+enum class PixelFilter { Box };  // stratified samples over the pixel square, equal weights
+
+struct FilmDesc {
+  int width = 640;
+  int height = 480;
+  int samplesPerPixel = 1;  // a perfect square gives an n x n stratified grid
+  PixelFilter filter = PixelFilter::Box;
+  std::uint64_t seed = 0;
+};
+
+enum class LightType { Directional, Point, Spot };
+
+struct LightDesc {
+  LightType type = LightType::Point;
+  std::string name;
+  Color color{1.0};          // C0
+  Vec3 position{0.0};        // point, spot
+  Vec3 direction{0.0, 0.0, -1.0};  // directional: direction the light travels; spot: axis R (F54)
+  double constantAttenuation = 1.0;   // kc (7.3)
+  double linearAttenuation = 0.0;     // kl
+  double quadraticAttenuation = 0.0;  // kq
+  double spotExponent = 1.0;          // p (7.4)
+};
+
+enum class BrdfModel { BlinnPhong, CookTorrance };
+
+struct MaterialDesc {
+  std::string name;
+  BrdfModel model = BrdfModel::BlinnPhong;
+  Color emission{0.0};  // E (7.22)
+  Color diffuse{0.8};   // D
+  // Blinn-Phong: the specular colour S (7.8). Cook-Torrance: the normal-incidence
+  // reflectance from which eta is derived per channel (7.70).
+  Color specular{0.0};
+  double shininess = 32.0;    // Blinn-Phong exponent m (7.8)
+  double roughnessX = 0.3;    // Beckmann RMS slope m, or m_x when anisotropic (7.71, 7.72)
+  double roughnessY = 0.3;    // m_y; equal to roughnessX for the isotropic distribution
+  double diffuseFraction = 0.5;  // k (7.53, 7.81), Cook-Torrance only
+  Color mirror{0.0};          // weight of the mirror ray (F51) in Whitted transport
+  Color transmission{0.0};    // weight of the refracted ray (F52)
+  double ior = 1.5;           // index of refraction of the interior; air outside = 1.0
+};
+
+// One placed object. Exactly one of shape / mesh is set. Instances of a named definition
+// share the same shape or mesh pointer with different transforms.
+struct ObjectDesc {
+  std::string name;
+  ShapePtr shape;
+  std::shared_ptr<const TriangleMesh> mesh;
+  Transform objectToWorld;
+  std::uint32_t material = 0;  // index into SceneDesc::materials
+  std::optional<int> tessellationLevel;  // raster path; default from RenderSettings
+  SourceLocation where;
+};
+
+enum class LambertNormalization {
+  Book,        // D (N.L): the book's standard shading equation (7.6, 7.28)
+  Normalized,  // D/pi (N.L): the energy-conserving variant, explicitly chosen
+};
+
+struct RenderSettings {
+  int maxDepth = 5;        // recursion depth of reflection/refraction; 0 = direct lighting only
+  bool shadows = true;
+  // Secondary-ray origins are offset along the geometric normal by
+  // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude (P22).
+  double rayEpsilon = 1e-7;
+  LambertNormalization lambert = LambertNormalization::Book;
+  Color background{0.0};
+  int tessellationLevel = 16;  // raster path default (level semantics: Shape::tessellate)
+};
+
+struct SceneDesc {
+  std::string sourceFile;
+  CameraDesc camera;
+  FilmDesc film;
+  RenderSettings settings;
+  Color ambient{0.0};  // A (7.6)
+  std::vector<LightDesc> lights;
+  std::vector<MaterialDesc> materials;
+  std::vector<ObjectDesc> objects;
+};
+
+}  // namespace crossray
