@@ -16,3 +16,21 @@ target_link_libraries(crossray_geometry PUBLIC crossray_math)
 
 crossray_library(crossray_scene scene)
 target_link_libraries(crossray_scene PUBLIC crossray_geometry PRIVATE yaml-cpp)
+
+# Version and git commit, recorded in every image's metadata.
+set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in ${_generated}/version.cpp @ONLY)
+add_custom_target(crossray_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${_generated}/git_commit.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${_generated}/git_commit.cpp
+  COMMENT "Recording the git commit")
+add_library(crossray_version STATIC ${_generated}/version.cpp ${_generated}/git_commit.cpp)
+add_dependencies(crossray_version crossray_git_commit)
+target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(crossray_version PUBLIC crossray_options)
+
+# The crossray command.
+file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(crossray ${_cli_sources})
+target_link_libraries(crossray PRIVATE crossray_scene crossray_version)

@@ -1,0 +1,95 @@
+// crossray: one scene file, two independent pipelines that check each other.
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "math/errors.hpp"
+#include "version.hpp"
+
+namespace {
+
+using namespace crossray::cli;
+
+struct Subcommand {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+};
+
+const Subcommand kSubcommands[] = {
+    {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
+};
+
+// Subcommands the architecture reserves; they arrive with their own issues.
+const char* const kPlanned[][2] = {
+    {"raster", "render a scene through OpenGL 4.5 on OSMesa (not in this version yet)"},
+    {"diff", "compare two images in linear HDR (not in this version yet)"},
+    {"check", "render through both pipelines and compare (not in this version yet)"},
+};
+
+void printHelp() {
+  std::cout << "usage: crossray <command> [options]\n"
+               "       crossray --help | --version\n\n"
+               "crossray renders one scene file through two independent pipelines.\n\n"
+               "commands:\n";
+  for (const Subcommand& c : kSubcommands) {
+    std::string name = c.name;
+    name.resize(10, ' ');
+    std::cout << "  " << name << c.summary << "\n";
+  }
+  for (const auto& p : kPlanned) {
+    std::string name = p[0];
+    name.resize(10, ' ');
+    std::cout << "  " << name << p[1] << "\n";
+  }
+  std::cout << "\nRun 'crossray <command> --help' for a command's options.\n"
+               "Exit codes: 0 success, 1 usage error, 2 bad input, 3 failure while rendering or "
+               "writing.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printHelp();
+    return kExitUsage;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    printHelp();
+    return kExitSuccess;
+  }
+  if (command == "--version") {
+    std::cout << "crossray " << crossray::kVersion << " (" << crossray::kGitCommit << ")\n";
+    return kExitSuccess;
+  }
+  for (const Subcommand& c : kSubcommands) {
+    if (command != c.name) continue;
+    try {
+      return c.run(argc - 2, argv + 2);
+    } catch (const UsageError& e) {
+      std::cerr << "crossray " << e.what() << "\nRun 'crossray " << command << " --help'.\n";
+      return kExitUsage;
+    } catch (const crossray::InputError& e) {
+      std::cerr << "crossray " << command << ": error: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      std::cerr << "crossray " << command << ": error: out of memory\n";
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      std::cerr << "crossray " << command << ": error: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  for (const auto& p : kPlanned) {
+    if (command == p[0]) {
+      std::cerr << "crossray: '" << command << "' is not available in this version yet\n";
+      return kExitUsage;
+    }
+  }
+  std::cerr << "crossray: unknown command '" << command << "'\nRun 'crossray --help'.\n";
+  return kExitUsage;
+}
