@@ -17,6 +17,9 @@ target_link_libraries(crossray_geometry PUBLIC crossray_math)
 crossray_library(crossray_scene scene)
 target_link_libraries(crossray_scene PUBLIC crossray_geometry PRIVATE yaml-cpp)
 
+crossray_library(crossray_trace trace)
+target_link_libraries(crossray_trace PUBLIC crossray_scene TBB::tbb)
+
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in ${_generated}/version.cpp @ONLY)

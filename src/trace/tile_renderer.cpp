@@ -1,0 +1,121 @@
+#include "trace/tile_renderer.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "trace/sampling.hpp"
+
+namespace crossray {
+
+namespace {
+
+bool isFinite(const SampleResult& r) {
+  return std::isfinite(r.radiance.x) && std::isfinite(r.radiance.y) && std::isfinite(r.radiance.z);
+}
+
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, std::size_t total) : enabled_(enabled && isatty(2)), total_(total) {}
+  void advance() {
+    if (!enabled_) return;
+    const std::size_t done = ++done_;
+    const int percent = int(100 * done / total_);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (percent == shown_ && done != total_) return;
+    shown_ = percent;
+    const int width = 40, filled = width * percent / 100;
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
+                 width - filled, "", percent);
+    if (done == total_) std::fprintf(stderr, "\r%*s\r", width + 8, "");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+  int shown_ = -1;
+};
+
+}  // namespace
+
+TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const SampleFunction& sample) {
+  const PixelWindow w = frame.window;
+  const int tile = std::max(1, settings.tileSize);
+  const int tilesX = (w.width() + tile - 1) / tile;
+  const int tilesY = (w.height() + tile - 1) / tile;
+  const std::size_t tileCount = std::size_t(tilesX) * std::size_t(tilesY);
+  const int spp = std::max(1, settings.samplesPerPixel);
+  const StrataGrid grid(spp);
+  ProgressBar progress(settings.progress, std::max<std::size_t>(tileCount, 1));
+  std::atomic<std::uint64_t> nonFinite{0}, empty{0};
+
+  const auto renderTile = [&](std::size_t t) {
+    const int tx = int(t % std::size_t(tilesX)), ty = int(t / std::size_t(tilesX));
+    const int x0 = w.x0 + tx * tile, y0 = w.y0 + ty * tile;
+    const int x1 = std::min(x0 + tile, w.x1), y1 = std::min(y0 + tile, w.y1);
+    std::uint64_t tileNonFinite = 0, tileEmpty = 0;
+    for (int py = y0; py < y1; ++py) {
+      for (int px = x0; px < x1; ++px) {
+        Vec3 sum(0.0), normalSum(0.0), albedoSum(0.0);
+        double alphaSum = 0.0;
+        int kept = 0;
+        float depth = std::numeric_limits<float>::infinity();
+        std::uint32_t id = 0;
+        for (int s = 0; s < spp; ++s) {
+          const Vec2 p = samplePosition(grid, spp, settings.seed, px, py, s);
+          const SampleResult r = sample(px, py, s, p.x, p.y);
+          if (s == 0) {  // depth and id are not averaged: they come from the first sample
+            depth = float(r.depth);
+            id = r.objectId;
+          }
+          if (!isFinite(r)) {  // dropped: the pixel is as it would be without this sample
+            ++tileNonFinite;
+            continue;
+          }
+          ++kept;
+          sum += r.radiance;
+          alphaSum += r.alpha;
+          normalSum += r.normal;
+          albedoSum += r.albedo;
+        }
+        const std::size_t i = frame.index(px, py);
+        if (kept == 0) {
+          ++tileEmpty;
+        } else {
+          const double inv = 1.0 / kept;
+          frame.rgba[i] = Vec4f(Vec3f(sum * inv), float(alphaSum * inv));
+          frame.normal[i] = Vec3f(normalSum * inv);
+          frame.albedo[i] = Vec3f(albedoSum * inv);
+        }
+        frame.depth[i] = depth;
+        frame.objectId[i] = id;
+      }
+    }
+    if (tileNonFinite) nonFinite += tileNonFinite;
+    if (tileEmpty) empty += tileEmpty;
+    progress.advance();
+  };
+
+  const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tileCount, 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t t = r.begin(); t != r.end(); ++t) renderTile(t);
+                      });
+  });
+  return {nonFinite.load(), empty.load()};
+}
+
+}  // namespace crossray

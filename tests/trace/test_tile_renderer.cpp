@@ -1,0 +1,106 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "trace/sampling.hpp"
+#include "trace/tile_renderer.hpp"
+
+namespace crossray {
+namespace {
+
+// A sample function whose value depends on the position and on the hash stream, so any
+// dependence of the result on scheduling would show up.
+SampleResult syntheticSample(int px, int py, int s, double x, double y) {
+  SampleResult r;
+  const double u = hashUniform(7, std::uint32_t(px), std::uint32_t(py), std::uint32_t(s), 5);
+  r.radiance = Vec3(std::sin(x * 0.37) * u, std::cos(y * 0.21), x * y * 1e-4 + u);
+  r.alpha = 1.0;
+  r.depth = x + y;
+  r.objectId = std::uint32_t(px + py);
+  return r;
+}
+
+FrameBuffer render(int threads, int tile, PixelWindow window, int spp = 4) {
+  FrameBuffer frame(97, 61, window);
+  TileSettings settings;
+  settings.samplesPerPixel = spp;
+  settings.seed = 42;
+  settings.threads = threads;
+  settings.tileSize = tile;
+  renderTiles(frame, settings, syntheticSample);
+  return frame;
+}
+
+bool bitIdentical(const std::vector<Vec4f>& a, const std::vector<Vec4f>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec4f)) == 0;
+}
+
+TEST(TileRenderer, BitIdenticalForAnyThreadCountAndTileSize) {
+  const PixelWindow full{0, 0, 97, 61};
+  const FrameBuffer reference = render(1, 32, full);
+  EXPECT_TRUE(bitIdentical(reference.rgba, render(2, 32, full).rgba));
+  EXPECT_TRUE(bitIdentical(reference.rgba, render(2, 7, full).rgba));
+  EXPECT_TRUE(bitIdentical(reference.rgba, render(1, 1000, full).rgba));
+}
+
+TEST(TileRenderer, CropEqualsTheSameRegionOfTheFullRender) {
+  const FrameBuffer full = render(2, 16, {0, 0, 97, 61});
+  const PixelWindow crop{13, 5, 71, 40};
+  const FrameBuffer part = render(2, 9, crop);
+  for (int y = crop.y0; y < crop.y1; ++y) {
+    for (int x = crop.x0; x < crop.x1; ++x) {
+      ASSERT_EQ(std::memcmp(&full.rgba[full.index(x, y)], &part.rgba[part.index(x, y)],
+                            sizeof(Vec4f)), 0)
+          << "pixel " << x << "," << y;
+      ASSERT_EQ(full.objectId[full.index(x, y)], part.objectId[part.index(x, y)]);
+    }
+  }
+}
+
+TEST(TileRenderer, OneSampleIsExactlyThePixelCentre) {
+  FrameBuffer frame(4, 3, {0, 0, 4, 3});
+  TileSettings settings;
+  renderTiles(frame, settings, [](int px, int py, int, double x, double y) {
+    SampleResult r;
+    r.radiance = Vec3(x - px, y - py, 0.0);
+    return r;
+  });
+  for (const Vec4f& p : frame.rgba) {
+    EXPECT_EQ(p.x, 0.5f);
+    EXPECT_EQ(p.y, 0.5f);
+  }
+}
+
+TEST(TileRenderer, StratifiedSamplesStayInTheirStrata) {
+  const StrataGrid grid(8);
+  EXPECT_EQ(grid.rows, 2);
+  EXPECT_EQ(grid.columns, 4);
+  for (int s = 0; s < 8; ++s) {
+    const Vec2 p = samplePosition(grid, 8, 3, 10, 20, s);
+    EXPECT_GE(p.x, 10 + (s % 4) / 4.0);
+    EXPECT_LT(p.x, 10 + (s % 4 + 1) / 4.0);
+    EXPECT_GE(p.y, 20 + (s / 4) / 2.0);
+    EXPECT_LT(p.y, 20 + (s / 4 + 1) / 2.0);
+  }
+}
+
+TEST(TileRenderer, NonFiniteSamplesAreDroppedAndCounted) {
+  FrameBuffer frame(2, 1, {0, 0, 2, 1});
+  TileSettings settings;
+  settings.samplesPerPixel = 4;
+  const TileStats stats = renderTiles(frame, settings, [](int px, int, int s, double, double) {
+    SampleResult r;
+    r.radiance = Vec3(1.0 + s);
+    if (px == 0 && s == 1) r.radiance.y = std::nan("");
+    if (px == 1 && s == 3) r.radiance.z = INFINITY;
+    return r;
+  });
+  EXPECT_EQ(stats.nonFiniteSamples, 2u);
+  // Pixel 0 keeps samples 0, 2, 3 (values 1, 3, 4): mean 8/3. Pixel 1 keeps 1, 2, 3.
+  EXPECT_FLOAT_EQ(frame.rgba[0].x, 8.0f / 3.0f);
+  EXPECT_FLOAT_EQ(frame.rgba[1].x, 2.0f);
+}
+
+}  // namespace
+}  // namespace crossray
