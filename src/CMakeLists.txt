@@ -14,5 +14,14 @@ target_link_libraries(crossray_math PUBLIC glm::glm)
 crossray_library(crossray_geometry geometry)
 target_link_libraries(crossray_geometry PUBLIC crossray_math)
 
+crossray_library(crossray_shading shading)
+target_link_libraries(crossray_shading PUBLIC crossray_geometry)
+# The shared BRDF's GLSL text for the raster path (shading/brdf_glsl_source.hpp).
+include(${PROJECT_SOURCE_DIR}/cmake/CrossrayEmbedText.cmake)
+crossray_embed_text(crossray_shading crossray
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/brdf_glsl_source.cpp
+  kBrdfGlslPrelude ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf_prelude.glsl
+  kBrdfGlslSource ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf.glsl)
+
 crossray_library(crossray_scene scene)
-target_link_libraries(crossray_scene PUBLIC crossray_geometry PRIVATE yaml-cpp)
+target_link_libraries(crossray_scene PUBLIC crossray_shading PRIVATE yaml-cpp)

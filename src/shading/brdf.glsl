@@ -1,0 +1,243 @@
+// crossray's shared BRDF and light-source terms (seed-spec F51-F59, F70-F76).
+//
+// This file is written ONCE, in the common subset of C++20 and GLSL 4.50 core. The ray tracer
+// includes it from shading/brdf.hpp (real = double, real3 = glm::dvec3, CROSSRAY_SHARED =
+// inline); the raster path compiles the same bytes, embedded by CMake, after brdf_prelude.glsl
+// (real = float, real3 = vec3, CROSSRAY_SHARED empty). Rules that keep both compilers happy:
+//   - no references, templates, out/inout parameters, swizzle writes or multi-letter swizzles;
+//   - every literal is a real written with a digit after the point (1.0, never 1 or 1.0f);
+//   - only functions GLSL has built in and GLM mirrors: max min clamp dot normalize sqrt exp pow;
+//   - structs are filled member by member (GLSL constructors and C++ aggregates differ);
+//   - every function is defined before it is used, nothing recursive, ASCII only;
+//   - no names that either language reserves (input, output, filter, sample, half, and, or, not).
+//
+// Vectors (C8): unit length; L from the surface point toward the light, V toward the viewer,
+// N the shading normal on the viewer's side, H = normalize(L + V) (7.9). Dot products are
+// named NoL = N.L, NoV, NoH, LoH (L.H = V.H by construction).
+//
+// CONVENTION: a term Fd_* / Fs_* and a per-light function *_PerLight return the radiance
+// reflected toward V per unit light colour, rho (N.L) in the notation of (7.50):
+//     K = E M + D T A + sum over lights i of  C_i * X_PerLight(...)        (7.28, 7.50)
+// so they INCLUDE the cosine N.L and EXCLUDE the light's attenuated colour C_i, which the
+// caller multiplies in (with Attenuation_Distance and Attenuation_Spot). D_*, G_* and F_* are
+// the bare microfacet factors. Colour arguments come already modulated by their maps:
+// diffuse = D T (7.10), specular = S times the gloss map (7.11), gloss = the gloss map
+// (7.81); the gloss map is not the geometric factor G (E6).
+//
+// Domains (the constructors of materials and lights enforce them, these functions cannot
+// throw): slopes m, m_x, m_y > 0; exponents m, p >= 0; indices eta > 0; attenuation
+// constants with kc + kl d + kq d^2 > 0 for d >= 0; diffuse fraction 0 <= k <= 1.
+
+const real kBrdfPi = 3.14159265358979323846;
+
+// Reflection and refraction (6.4) ---------------------------------------------------------
+
+// Mirror direction (6.90): R = 2 (N.L) N - L. For a traced ray with direction D, L = -D (F51).
+CROSSRAY_SHARED real3 Reflect_Mirror(real3 N, real3 L) {
+  return 2.0 * dot(N, L) * N - L;
+}
+
+struct Refraction {
+  real3 direction;               // T of (6.96), or the mirror direction (6.90) under TIR
+  bool totalInternalReflection;  // the radicand of (6.96) was negative
+};
+
+// Snell refraction (6.91-6.96): etaL sin(thetaL) = etaT sin(thetaT), etaL the index of the
+// medium the light leaves, etaT the one it enters (C9). Needs N.L >= 0: for a ray leaving an
+// object flip N and swap the indices first (E16). A negative radicand, possible only when
+// etaL > etaT, is total internal reflection, where the book reflects instead (6.90).
+CROSSRAY_SHARED Refraction Refract_Snell(real3 N, real3 L, real etaL, real etaT) {
+  real ratio = etaL / etaT;
+  real NoL = dot(N, L);
+  real radicand = 1.0 - ratio * ratio * (1.0 - NoL * NoL);
+  Refraction result;
+  result.totalInternalReflection = radicand < 0.0;
+  if (result.totalInternalReflection) {
+    result.direction = Reflect_Mirror(N, L);
+  } else {
+    result.direction = (ratio * NoL - sqrt(radicand)) * N - ratio * L;
+  }
+  return result;
+}
+
+// Fresnel (7.56-7.70) ----------------------------------------------------------------------
+
+// Unpolarized reflectance of a dielectric, the book's exact form (7.68) with
+// g = sqrt(eta^2 - 1 + (L.H)^2) (7.64); eta = eta2/eta1 is the relative index (7.61, C9) and
+// L.H = cos(theta1). Equals the mean of the tan/sin forms (7.56)-(7.58); 1 at grazing and
+// ((eta - 1)/(eta + 1))^2 at normal incidence (7.69). An imaginary g (eta < 1 beyond the
+// critical angle) is total internal reflection: F = 1 (E16); g = 0 is the same limit.
+CROSSRAY_SHARED real F_Dielectric(real LoH, real eta) {
+  real c = clamp(LoH, 0.0, 1.0);
+  real g2 = eta * eta - 1.0 + c * c;
+  if (g2 <= 0.0) return 1.0;
+  real g = sqrt(g2);
+  real a = (g - c) / (g + c);
+  real b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+  return 0.5 * a * a * (b * b + 1.0);
+}
+
+// (7.68) per colour channel, one relative index per R, G, B (F72).
+CROSSRAY_SHARED real3 F_Dielectric(real LoH, real3 eta) {
+  return real3(F_Dielectric(LoH, eta.x), F_Dielectric(LoH, eta.y), F_Dielectric(LoH, eta.z));
+}
+
+// S = 1 would make (7.70) divide by zero (F73); the clamp caps eta near 4e4, F(0) = 0.9999.
+const real kMaxNormalReflectance = 0.9999;
+
+// Relative index from the normal-incidence reflectance S, the specular colour, per channel
+// (7.70): eta = (1 + sqrt(S)) / (1 - sqrt(S)), the inverse of (7.69).
+CROSSRAY_SHARED real eta_FromSpecular(real S) {
+  real s = sqrt(clamp(S, 0.0, kMaxNormalReflectance));
+  return (1.0 + s) / (1.0 - s);
+}
+
+CROSSRAY_SHARED real3 eta_FromSpecular(real3 S) {
+  return real3(eta_FromSpecular(S.x), eta_FromSpecular(S.y), eta_FromSpecular(S.z));
+}
+
+// Microfacet distribution (7.71-7.74) ------------------------------------------------------
+
+// Isotropic Beckmann distribution with the BOOK's constant (7.71), m the RMS slope:
+// D = exp(((N.H)^2 - 1) / (m^2 (N.H)^2)) / (4 m^2 (N.H)^4). The book puts pi in the BRDF's
+// denominator (7.54), so this is pi/4 times the normalized Beckmann of pbrt; the complete
+// rho_s agrees with theirs, D alone does not (E5). Facets facing away have D = 0 (F74).
+CROSSRAY_SHARED real D_Beckmann(real NoH, real m) {
+  if (NoH <= 0.0) return 0.0;
+  real m2 = m * m;
+  real NoH2 = NoH * NoH;
+  return exp((NoH2 - 1.0) / (m2 * NoH2)) / (4.0 * m2 * NoH2 * NoH2);
+}
+
+// (T.P)^2 of (7.72), P = the unit projection of H onto the tangent plane (7.73), T the unit
+// tangent along which the slope is m_x. In tangent space this is H_x^2 / (H_x^2 + H_y^2)
+// (7.88-7.89). When H is parallel to N, P is undefined, but (7.72) multiplies its factor by
+// (N.H)^2 - 1 = 0, so any value is right: 0 (F74).
+CROSSRAY_SHARED real ToP2_FromHalfVector(real3 N, real3 T, real3 H) {
+  real3 P = H - dot(N, H) * N;
+  real P2 = dot(P, P);
+  if (P2 <= 0.0) return 0.0;
+  real ToP = dot(T, P);
+  return min(ToP * ToP / P2, 1.0);
+}
+
+// Anisotropic Beckmann distribution (7.72), book constant 1 / (4 m_x m_y (N.H)^4) (E5):
+// slope m_x along T, m_y along the bitangent; ToP2 from ToP2_FromHalfVector. m_x = m_y gives
+// (7.71). A mixture (7.74) is a weighted sum of these values.
+CROSSRAY_SHARED real D_BeckmannAnisotropic(real NoH, real ToP2, real mx, real my) {
+  if (NoH <= 0.0) return 0.0;
+  real NoH2 = NoH * NoH;
+  real slope2 = ToP2 / (mx * mx) + (1.0 - ToP2) / (my * my);
+  return exp(slope2 * (NoH2 - 1.0) / NoH2) / (4.0 * mx * my * NoH2 * NoH2);
+}
+
+// Geometric attenuation (7.75-7.80) --------------------------------------------------------
+
+// V-groove masking and shadowing: G = min(1, 2 (N.H)(N.V) / (L.H), 2 (N.H)(N.L) / (L.H))
+// (7.80), with V.H = L.H; saturated to [0, 1] as in the tangent-space form (7.87).
+CROSSRAY_SHARED real G_CookTorrance(real NoL, real NoV, real NoH, real LoH) {
+  if (LoH <= 0.0) return 0.0;
+  real masking = 2.0 * NoH * NoV / LoH;    // after reflection, toward V
+  real shadowing = 2.0 * NoH * NoL / LoH;  // before reflection, from L
+  return clamp(min(masking, shadowing), 0.0, 1.0);
+}
+
+// Diffuse and specular terms ---------------------------------------------------------------
+
+// Half vector (7.9). L = -V leaves it undefined: the zero vector, so every N.H term vanishes.
+CROSSRAY_SHARED real3 HalfVector(real3 L, real3 V) {
+  real3 sum = L + V;
+  real sum2 = dot(sum, sum);
+  return sum2 > 0.0 ? sum / sqrt(sum2) : real3(0.0);
+}
+
+// Lambert per unit diffuse colour: the book's max(N.L, 0) (7.6, 7.28), or, chosen explicitly
+// with normalized = true, the energy-conserving rho = D/pi, giving max(N.L, 0)/pi.
+CROSSRAY_SHARED real Fd_Lambert(real NoL, bool normalized) {
+  real cosine = max(NoL, 0.0);
+  return normalized ? cosine / kBrdfPi : cosine;
+}
+
+// Blinn's specular term max(N.H, 0)^m (N.L > 0) (7.8, 7.28 with the clamps of E4). The
+// boolean removes highlights where N.H > 0 but the light is behind the surface (Ex 7.3). It is
+// the product rho (N.L) of (7.50)-(7.51): the BRDF alone divides by N.L and blows up at
+// grazing light (E24). The early return also keeps pow off 0, undefined in GLSL for m = 0.
+CROSSRAY_SHARED real Fs_BlinnPhong(real NoL, real NoH, real m) {
+  if (NoL <= 0.0 || NoH <= 0.0) return 0.0;
+  return pow(NoH, m);
+}
+
+// Cook-Torrance specular term rho_s (N.L) = F D G / (pi (N.V)) (7.54, 7.82) for a
+// distribution value Dm (D_Beckmann or D_BeckmannAnisotropic, book constant) and Fresnel
+// values F (F_Dielectric per channel). Zero unless N.L > 0 and N.V > 0 (F76).
+CROSSRAY_SHARED real3 Fs_CookTorrance(real NoL, real NoV, real NoH, real LoH, real Dm, real3 F) {
+  if (NoL <= 0.0 || NoV <= 0.0) return real3(0.0);
+  return F * (Dm * G_CookTorrance(NoL, NoV, NoH, LoH) / (kBrdfPi * NoV));
+}
+
+// Per-light functions (the CONVENTION above) -----------------------------------------------
+
+// One light's bracket of the standard shading equation (7.28, F59), without C_i:
+// diffuse (N.L) + specular (N.H)^m (N.L > 0), both dot products clamped (E4).
+CROSSRAY_SHARED real3 BlinnPhong_PerLight(real3 N, real3 L, real3 V, real3 diffuse,
+                                          real3 specular, real m, bool normalizedLambert) {
+  real NoL = dot(N, L);
+  real NoH = dot(N, HalfVector(L, V));
+  return diffuse * Fd_Lambert(NoL, normalizedLambert) + specular * Fs_BlinnPhong(NoL, NoH, m);
+}
+
+// The energy split of (7.53) as (7.81) applies it: k diffuse Fd + (1 - k) gloss Fs.
+CROSSRAY_SHARED real3 CookTorrance_Split(real k, real3 diffuse, real Fd, real3 gloss, real3 Fs) {
+  return k * diffuse * Fd + (1.0 - k) * gloss * Fs;
+}
+
+// One light's Cook-Torrance radiance without C_i (7.81-7.82):
+// k diffuse (N.L) + (1 - k) gloss F D_m G / (pi (N.V)), Beckmann slope m, eta per channel
+// (7.70), the Lambert variant as in Fd_Lambert. The light is skipped, diffuse included, when
+// N.L <= 0 or N.V <= 0 (F76).
+CROSSRAY_SHARED real3 CookTorrance_PerLight(real3 N, real3 L, real3 V, real3 diffuse,
+                                            real3 gloss, real3 eta, real m, real k,
+                                            bool normalizedLambert) {
+  real NoL = dot(N, L);
+  real NoV = dot(N, V);
+  if (NoL <= 0.0 || NoV <= 0.0) return real3(0.0);
+  real3 H = normalize(L + V);  // |L + V| >= N.L + N.V > 0 here
+  real NoH = dot(N, H);
+  real LoH = dot(L, H);
+  real3 Fs = Fs_CookTorrance(NoL, NoV, NoH, LoH, D_Beckmann(NoH, m), F_Dielectric(LoH, eta));
+  return CookTorrance_Split(k, diffuse, Fd_Lambert(NoL, normalizedLambert), gloss, Fs);
+}
+
+// The same with the anisotropic distribution (7.72): T the unit tangent of slope mx, my along
+// the bitangent.
+CROSSRAY_SHARED real3 CookTorranceAnisotropic_PerLight(real3 N, real3 T, real3 L, real3 V,
+                                                       real3 diffuse, real3 gloss, real3 eta,
+                                                       real mx, real my, real k,
+                                                       bool normalizedLambert) {
+  real NoL = dot(N, L);
+  real NoV = dot(N, V);
+  if (NoL <= 0.0 || NoV <= 0.0) return real3(0.0);
+  real3 H = normalize(L + V);
+  real NoH = dot(N, H);
+  real LoH = dot(L, H);
+  real Dm = D_BeckmannAnisotropic(NoH, ToP2_FromHalfVector(N, T, H), mx, my);
+  real3 Fs = Fs_CookTorrance(NoL, NoV, NoH, LoH, Dm, F_Dielectric(LoH, eta));
+  return CookTorrance_Split(k, diffuse, Fd_Lambert(NoL, normalizedLambert), gloss, Fs);
+}
+
+// Light sources (7.3-7.5) ------------------------------------------------------------------
+
+// Distance attenuation of point and spot lights (7.3): C = C0 / (kc + kl d + kq d^2),
+// d = |P - Q|. Directional lights are not attenuated.
+CROSSRAY_SHARED real Attenuation_Distance(real d, real kc, real kl, real kq) {
+  return 1.0 / (kc + kl * d + kq * d * d);
+}
+
+// Spot falloff (7.4-7.5): max(-R.L, 0)^p, R the unit spot axis (the direction of emission),
+// L the unit vector from the surface point toward the light. No cone cutoff: the book has
+// none and the GL path sets GL_SPOT_CUTOFF = 90 (E23). Zero at and beyond 90 degrees from
+// the axis for every p >= 0 (pow(0, 0) is undefined in GLSL).
+CROSSRAY_SHARED real Attenuation_Spot(real3 R, real3 L, real p) {
+  real cosine = -dot(R, L);
+  return cosine > 0.0 ? pow(cosine, p) : 0.0;
+}

@@ -1,0 +1,32 @@
+#pragma once
+// C++ side of the shared BRDF: brdf.glsl evaluated in double precision with GLM, which mirrors
+// GLSL's built-ins. The functions and their convention (per-light terms include N.L and exclude
+// the light colour) are documented in brdf.glsl; the raster path embeds the same file
+// (shading/brdf_glsl_source.hpp).
+#include <glm/glm.hpp>
+
+namespace crossray::brdf {
+
+using real = double;
+using real3 = glm::dvec3;
+
+// brdf.glsl calls GLSL's built-ins unqualified; vector arguments would find them by ADL, scalar
+// ones need these.
+using glm::clamp;
+using glm::dot;
+using glm::exp;
+using glm::max;
+using glm::min;
+using glm::normalize;
+using glm::pow;
+using glm::sqrt;
+
+}  // namespace crossray::brdf
+
+// The file is included by many translation units, so its functions must be inline in C++;
+// GLSL has no such keyword (brdf_prelude.glsl defines the macro empty).
+#define CROSSRAY_SHARED inline
+namespace crossray::brdf {
+#include "shading/brdf.glsl"
+}  // namespace crossray::brdf
+#undef CROSSRAY_SHARED
