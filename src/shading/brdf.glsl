@@ -8,7 +8,9 @@
 //   - every literal is a real written with a digit after the point (1.0, never 1 or 1.0f);
 //   - only functions GLSL has built in and GLM mirrors: max min clamp dot normalize sqrt exp pow;
 //   - structs are filled member by member (GLSL constructors and C++ aggregates differ);
-//   - every function is defined before it is used, nothing recursive, ASCII only;
+//   - every function opens with CROSSRAY_SHARED (inline in C++, which includes the file in
+//     many translation units; empty in GLSL), is defined before it is used, never recurses;
+//   - overloads differ in parameter types only (GLSL allows no more); ASCII only;
 //   - no names that either language reserves (input, output, filter, sample, half, and, or, not).
 //
 // Vectors (C8): unit length; L from the surface point toward the light, V toward the viewer,
@@ -102,11 +104,14 @@ CROSSRAY_SHARED real3 eta_FromSpecular(real3 S) {
 // D = exp(((N.H)^2 - 1) / (m^2 (N.H)^2)) / (4 m^2 (N.H)^4). The book puts pi in the BRDF's
 // denominator (7.54), so this is pi/4 times the normalized Beckmann of pbrt; the complete
 // rho_s agrees with theirs, D alone does not (E5). Facets facing away have D = 0 (F74).
+// Near N.H = 0 the exponential underflows to 0 long before (N.H)^4 does, except when both do
+// and 0/0 would follow: hence the test of the exponential.
 CROSSRAY_SHARED real D_Beckmann(real NoH, real m) {
   if (NoH <= 0.0) return 0.0;
   real m2 = m * m;
   real NoH2 = NoH * NoH;
-  return exp((NoH2 - 1.0) / (m2 * NoH2)) / (4.0 * m2 * NoH2 * NoH2);
+  real e = exp((NoH2 - 1.0) / (m2 * NoH2));
+  return e > 0.0 ? e / (4.0 * m2 * NoH2 * NoH2) : 0.0;
 }
 
 // (T.P)^2 of (7.72), P = the unit projection of H onto the tangent plane (7.73), T the unit
@@ -128,7 +133,8 @@ CROSSRAY_SHARED real D_BeckmannAnisotropic(real NoH, real ToP2, real mx, real my
   if (NoH <= 0.0) return 0.0;
   real NoH2 = NoH * NoH;
   real slope2 = ToP2 / (mx * mx) + (1.0 - ToP2) / (my * my);
-  return exp(slope2 * (NoH2 - 1.0) / NoH2) / (4.0 * mx * my * NoH2 * NoH2);
+  real e = exp(slope2 * (NoH2 - 1.0) / NoH2);
+  return e > 0.0 ? e / (4.0 * mx * my * NoH2 * NoH2) : 0.0;  // as in D_Beckmann
 }
 
 // Geometric attenuation (7.75-7.80) --------------------------------------------------------

@@ -195,6 +195,13 @@ TEST(Beckmann, BackFacingFacetsHaveNoDensity) {
   EXPECT_EQ(brdf::D_BeckmannAnisotropic(-0.5, 0.3, 0.2, 0.4), 0.0);
 }
 
+TEST(Beckmann, GrazingHalfVectorUnderflowsToZeroNotNaN) {
+  // (N.H)^2 = 1e-340 underflows to 0 in double, as (N.H)^4 does in float for N.H < 1e-10.
+  EXPECT_EQ(brdf::D_Beckmann(1e-170, 0.3), 0.0);
+  EXPECT_EQ(brdf::D_BeckmannAnisotropic(1e-170, 0.5, 0.2, 0.4), 0.0);
+  EXPECT_EQ(brdf::D_Beckmann(1e-3, 0.3), 0.0);  // exp(-1.1e7) is 0 but (N.H)^4 is not
+}
+
 TEST(BeckmannAnisotropic, EqualSlopesGiveTheIsotropicDistribution) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
