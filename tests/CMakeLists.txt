@@ -24,6 +24,6 @@ foreach(layer IN LISTS _layers)
       CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}")
     gtest_discover_tests(${name}
       DISCOVERY_MODE PRE_TEST
-      PROPERTIES LABELS "unit;${layer}")
+      PROPERTIES LABELS "unit\\;${layer}")
   endforeach()
 endforeach()
