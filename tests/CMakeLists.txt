@@ -1,6 +1,6 @@
 # Every tests/<layer>/test_*.cpp is one GoogleTest executable linked against crossray_<layer>,
-# and each of its TESTs is one CTest test (discovered when ctest runs). Labels: the layer,
-# and "unit" for all of them (CI runs the "unit" label under the sanitizers).
+# and each of its TESTs is one CTest test named <layer>/<Suite>.<Test> (discovered when ctest
+# runs), labelled "unit" (CI runs the "unit" label again under the sanitizers).
 include(GoogleTest)
 
 # Tests that read fixtures from ../shared/data find it here; they fail with a clear message
@@ -22,8 +22,11 @@ foreach(layer IN LISTS _layers)
       CROSSRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CROSSRAY_SHARED_DATA="${CROSSRAY_SHARED_DATA}"
       CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    # One label only: CMake 3.25's gtest_discover_tests cannot pass a list of labels.
+    # The layer is the test-name prefix instead (ctest -R '^shading/').
     gtest_discover_tests(${name}
       DISCOVERY_MODE PRE_TEST
-      PROPERTIES LABELS "unit\\;${layer}")
+      TEST_PREFIX "${layer}/"
+      PROPERTIES LABELS unit)
   endforeach()
 endforeach()
