@@ -13,3 +13,6 @@ target_link_libraries(crossray_math PUBLIC glm::glm)
 
 crossray_library(crossray_geometry geometry)
 target_link_libraries(crossray_geometry PUBLIC crossray_math)
+
+crossray_library(crossray_accel accel)
+target_link_libraries(crossray_accel PUBLIC crossray_geometry TBB::tbb PRIVATE embree)

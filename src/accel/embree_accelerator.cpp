@@ -1,0 +1,529 @@
+// The only file that includes Embree (STYLE.md: a move to Embree 4 touches one file).
+#include "accel/embree_accelerator.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "math/errors.hpp"
+
+namespace crossray {
+namespace {
+
+// Embree ignores primitives with a float coordinate outside (-1.844e18, 1.844e18) or NaN
+// (rtcCommitScene documentation; FLT_LARGE and isvalid() in its sources).
+constexpr float kEmbreeLargestCoordinate = 1.844e18f;
+
+// World bounds of an analytic instance are padded by this fraction of their magnitude so that
+// Embree's float ray and float box tests cannot cull a hit the double-precision callback would
+// find. The float ray's line is off by ~6e-8 (2^-24) of |origin| + t|direction|; 1e-5 covers
+// origins up to ~100x the instance's own coordinate magnitude away.
+constexpr double kBoundsPadding = 1e-5;
+
+constexpr unsigned kInvalidId = RTC_INVALID_GEOMETRY_ID;
+
+float roundedDown(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
+float roundedUp(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+bool representable(double x) {
+  // Test the double first: converting a double beyond the float range is undefined.
+  return std::abs(x) < static_cast<double>(kEmbreeLargestCoordinate) &&
+         std::abs(static_cast<float>(x)) < kEmbreeLargestCoordinate;
+}
+
+bool representable(const Vec3& p) {
+  return representable(p.x) && representable(p.y) && representable(p.z);
+}
+
+bool representable(const Bounds3& b) {
+  return !b.empty() && representable(b.lower) && representable(b.upper);
+}
+
+Bounds3 padded(const Bounds3& b) {
+  const Vec3 magnitude = glm::max(glm::abs(b.lower), glm::abs(b.upper));
+  const double scale = std::max({magnitude.x, magnitude.y, magnitude.z,
+                                 b.upper.x - b.lower.x, b.upper.y - b.lower.y,
+                                 b.upper.z - b.lower.z});
+  const Vec3 pad(kBoundsPadding * scale);
+  return {b.lower - pad, b.upper + pad};
+}
+
+const char* errorName(RTCError code) {
+  switch (code) {
+    case RTC_ERROR_NONE: return "RTC_ERROR_NONE";
+    case RTC_ERROR_UNKNOWN: return "RTC_ERROR_UNKNOWN";
+    case RTC_ERROR_INVALID_ARGUMENT: return "RTC_ERROR_INVALID_ARGUMENT";
+    case RTC_ERROR_INVALID_OPERATION: return "RTC_ERROR_INVALID_OPERATION";
+    case RTC_ERROR_OUT_OF_MEMORY: return "RTC_ERROR_OUT_OF_MEMORY";
+    case RTC_ERROR_UNSUPPORTED_CPU: return "RTC_ERROR_UNSUPPORTED_CPU";
+    case RTC_ERROR_CANCELLED: return "RTC_ERROR_CANCELLED";
+  }
+  return "unknown RTCError";
+}
+
+// A mesh as Embree gets it: the triangles it can represent, and where each came from.
+struct PreparedMesh {
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> originalIndex;  // Embree primID -> mesh triangle; empty if identical
+  Bounds3 objectBounds;                      // of the kept triangles
+  std::size_t useCount = 0;
+  RTCScene subScene = nullptr;               // built only when the mesh is instanced
+
+  std::uint32_t originalTriangle(unsigned primID) const {
+    return originalIndex.empty() ? primID : originalIndex[primID];
+  }
+};
+
+enum class TopLevelKind : std::uint8_t { Shapes, Mesh };
+
+// What a geometry ID of the top-level scene stands for.
+struct TopLevelGeometry {
+  TopLevelKind kind = TopLevelKind::Shapes;
+  std::uint32_t meshInstanceIndex = 0;
+};
+
+}  // namespace
+
+struct EmbreeAccelerator::Impl {
+  SceneGeometry geometry;
+  EmbreeOptions options;
+  EmbreeBuildStats stats;
+
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<PreparedMesh> meshes;  // parallel to geometry.meshes
+  std::vector<TopLevelGeometry> topLevel;  // by geometry ID
+  unsigned shapesGeometryId = kInvalidId;
+  std::vector<std::uint32_t> shapeOfPrimitive;  // user primID -> index into geometry.shapes
+  std::vector<Bounds3> primitiveBounds;         // padded world bounds per user primID
+
+  std::mutex errorMutex;
+  std::string firstError;
+  std::atomic<std::int64_t> allocatedBytes{0};
+
+  Impl(SceneGeometry g, EmbreeOptions o) : geometry(std::move(g)), options(std::move(o)) {}
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    for (PreparedMesh& mesh : meshes) {
+      if (mesh.subScene) rtcReleaseScene(mesh.subScene);
+    }
+    if (device) rtcReleaseDevice(device);
+  }
+
+  void warn(const std::string& message) const {
+    if (options.warn) {
+      options.warn(message);
+    } else {
+      std::cerr << "crossray: warning: " << message << '\n';
+    }
+  }
+
+  // Errors are recorded by the callback and thrown here, between Embree calls: throwing from
+  // inside the callback would unwind through Embree's C API.
+  void throwIfEmbreeFailed(const char* during) {
+    std::lock_guard<std::mutex> lock(errorMutex);
+    if (!firstError.empty()) throw RenderError("Embree error " + std::string(during) + ": " + firstError);
+  }
+
+  void createDevice();
+  void prepareMeshes();
+  void buildShapes(RTCScene target, unsigned geometryId);
+  void buildMeshInstance(RTCScene target, unsigned geometryId, std::uint32_t instanceIndex);
+  RTCGeometry newTriangleGeometry(const PreparedMesh& prepared, const TriangleMesh& mesh);
+  void build();
+};
+
+namespace {
+
+void recordError(void* userPtr, RTCError code, const char* message) {
+  auto* impl = static_cast<EmbreeAccelerator::Impl*>(userPtr);
+  std::lock_guard<std::mutex> lock(impl->errorMutex);
+  if (impl->firstError.empty()) {
+    impl->firstError = std::string(errorName(code)) + ": " + (message ? message : "(no message)");
+  }
+}
+
+bool monitorMemory(void* userPtr, ssize_t bytes, bool /*post*/) {
+  auto* impl = static_cast<EmbreeAccelerator::Impl*>(userPtr);
+  const auto delta = static_cast<std::int64_t>(bytes);
+  const std::int64_t total = impl->allocatedBytes.fetch_add(delta) + delta;
+  if (delta > 0 && total > static_cast<std::int64_t>(impl->options.memoryLimitBytes)) {
+    impl->allocatedBytes.fetch_sub(delta);  // refused: Embree does not keep this allocation
+    return false;
+  }
+  return true;
+}
+
+// The context every query passes to Embree: the original double-precision ray and the nearest
+// analytic hit so far. Embree hands `embree` back to the callbacks, which cast it back.
+struct DoubleRayContext {
+  RTCIntersectContext embree;
+  const EmbreeAccelerator::Impl* impl;
+  const Ray* worldRay;
+  double tMin;
+  double tMax;
+  double shapeT;  // t of the nearest analytic hit so far (valid while it is Embree's nearest)
+  std::uint32_t shapeIndex;
+  ShapeHit shapeHit;
+};
+static_assert(std::is_standard_layout_v<DoubleRayContext>);
+static_assert(offsetof(DoubleRayContext, embree) == 0);
+
+DoubleRayContext* doubleRayContext(RTCIntersectContext* context) {
+  return reinterpret_cast<DoubleRayContext*>(context);
+}
+
+void shapeBounds(const RTCBoundsFunctionArguments* args) {
+  const auto* impl = static_cast<const EmbreeAccelerator::Impl*>(args->geometryUserPtr);
+  const Bounds3& b = impl->primitiveBounds[args->primID];
+  RTCBounds& out = *args->bounds_o;
+  out.lower_x = roundedDown(b.lower.x);
+  out.lower_y = roundedDown(b.lower.y);
+  out.lower_z = roundedDown(b.lower.z);
+  out.upper_x = roundedUp(b.upper.x);
+  out.upper_y = roundedUp(b.upper.y);
+  out.upper_z = roundedUp(b.upper.z);
+}
+
+// Queries go through rtcIntersect1 / rtcOccluded1 only, so callbacks see one ray (N == 1),
+// laid out as RTCRayHit / RTCRay.
+void shapeIntersect(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1 || args->valid[0] == 0) return;
+  DoubleRayContext& context = *doubleRayContext(args->context);
+  RTCRayHit& rayHit = *reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const std::uint32_t shapeIndex = context.impl->shapeOfPrimitive[args->primID];
+  const ShapeInstance& instance = context.impl->geometry.shapes[shapeIndex];
+  // Only nearer hits count: the nearest analytic hit is known in double, a triangle's in float.
+  const bool nearestIsShape =
+      rayHit.hit.geomID == args->geomID && rayHit.hit.instID[0] == kInvalidId;
+  const double tMax = nearestIsShape
+                          ? context.shapeT
+                          : std::min(context.tMax, static_cast<double>(rayHit.ray.tfar));
+  ShapeHit hit;
+  if (!instance.shape->intersect(toObjectSpace(instance.objectToWorld, *context.worldRay),
+                                 context.tMin, tMax, hit)) {
+    return;
+  }
+  context.shapeT = hit.t;
+  context.shapeIndex = shapeIndex;
+  context.shapeHit = hit;
+  // Rounded up so that Embree culls nothing nearer than the double-precision t.
+  rayHit.ray.tfar = roundedUp(hit.t);
+  rayHit.hit.u = 0.0f;
+  rayHit.hit.v = 0.0f;
+  rayHit.hit.Ng_x = 0.0f;
+  rayHit.hit.Ng_y = 0.0f;
+  rayHit.hit.Ng_z = 0.0f;
+  rayHit.hit.primID = args->primID;
+  rayHit.hit.geomID = args->geomID;
+  rayHit.hit.instID[0] = args->context->instID[0];
+}
+
+void shapeOccluded(const RTCOccludedFunctionNArguments* args) {
+  if (args->N != 1 || args->valid[0] == 0) return;
+  const DoubleRayContext& context = *doubleRayContext(args->context);
+  RTCRay& ray = *reinterpret_cast<RTCRay*>(args->ray);
+  const ShapeInstance& instance =
+      context.impl->geometry.shapes[context.impl->shapeOfPrimitive[args->primID]];
+  if (instance.shape->occluded(toObjectSpace(instance.objectToWorld, *context.worldRay),
+                               context.tMin, context.tMax)) {
+    ray.tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" marker
+  }
+}
+
+void initializeContext(DoubleRayContext& context, const EmbreeAccelerator::Impl* impl,
+                       const Ray& worldRay, double tMin, double tMax) {
+  rtcInitIntersectContext(&context.embree);
+  context.impl = impl;
+  context.worldRay = &worldRay;
+  context.tMin = tMin;
+  context.tMax = tMax;
+  context.shapeT = tMax;
+  context.shapeIndex = 0;
+  context.shapeHit = ShapeHit{};
+}
+
+// The float interval contains the double one, so Embree's culling never loses a hit; the
+// exact bounds are applied in double by the callbacks and to triangle hits afterwards.
+void initializeRay(RTCRay& ray, const Ray& worldRay, float tNear, double tMax) {
+  ray.org_x = static_cast<float>(worldRay.origin.x);
+  ray.org_y = static_cast<float>(worldRay.origin.y);
+  ray.org_z = static_cast<float>(worldRay.origin.z);
+  ray.dir_x = static_cast<float>(worldRay.direction.x);
+  ray.dir_y = static_cast<float>(worldRay.direction.y);
+  ray.dir_z = static_cast<float>(worldRay.direction.z);
+  ray.tnear = tNear;
+  ray.tfar = std::isinf(tMax) ? std::numeric_limits<float>::infinity() : roundedUp(tMax);
+  ray.time = 0.0f;
+  ray.mask = ~0u;
+  ray.id = 0;
+  ray.flags = 0;
+}
+
+}  // namespace
+
+void EmbreeAccelerator::Impl::createDevice() {
+  device = rtcNewDevice(options.deviceConfig.empty() ? nullptr : options.deviceConfig.c_str());
+  if (!device) {
+    throw RenderError("Embree error creating the device with config '" + options.deviceConfig +
+                      "': " + errorName(rtcGetDeviceError(nullptr)));
+  }
+  rtcSetDeviceErrorFunction(device, recordError, this);
+  if (options.memoryLimitBytes > 0) rtcSetDeviceMemoryMonitorFunction(device, monitorMemory, this);
+}
+
+void EmbreeAccelerator::Impl::prepareMeshes() {
+  meshes.resize(geometry.meshes.size());
+  for (const MeshInstance& instance : geometry.meshInstances) ++meshes[instance.meshIndex].useCount;
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    PreparedMesh& prepared = meshes[m];
+    if (prepared.useCount == 0) continue;
+    const TriangleMesh& mesh = *geometry.meshes[m];
+    std::vector<bool> vertexOk(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      vertexOk[v] = representable(mesh.positions[v]);
+    }
+    std::size_t dropped = 0;
+    std::size_t firstDropped = 0;
+    prepared.triangles.reserve(mesh.triangles.size());
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+      const auto& tri = mesh.triangles[k];
+      if (vertexOk[tri[0]] && vertexOk[tri[1]] && vertexOk[tri[2]]) {
+        prepared.triangles.push_back(tri);
+        for (std::uint32_t index : tri) prepared.objectBounds.extend(mesh.positions[index]);
+        if (dropped > 0) prepared.originalIndex.push_back(static_cast<std::uint32_t>(k));
+        continue;
+      }
+      if (dropped++ == 0) {
+        firstDropped = k;
+        // From here on primIDs and triangle indices differ: record the mapping so far.
+        prepared.originalIndex.resize(prepared.triangles.size());
+        for (std::size_t i = 0; i < prepared.originalIndex.size(); ++i) {
+          prepared.originalIndex[i] = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
+    stats.meshTriangles += prepared.triangles.size();
+    stats.droppedTriangles += dropped;
+    if (dropped > 0) {
+      warn("Embree: " + geometry.describeMesh(m) + ": dropped " + std::to_string(dropped) + " of " +
+           std::to_string(mesh.triangles.size()) +
+           " triangles with a non-finite vertex or a coordinate beyond +-1.844e18 (first: triangle " +
+           std::to_string(firstDropped) + ")");
+    }
+  }
+}
+
+RTCGeometry EmbreeAccelerator::Impl::newTriangleGeometry(const PreparedMesh& prepared,
+                                                         const TriangleMesh& mesh) {
+  RTCGeometry triangles = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      triangles, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+      mesh.positions.size()));
+  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      triangles, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t),
+      prepared.triangles.size()));
+  if (vertices && indices) {
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      // Vertices only dropped triangles use may be unrepresentable; Embree never reads them.
+      const Vec3& p = mesh.positions[v];
+      const bool ok = representable(p);
+      vertices[3 * v + 0] = ok ? static_cast<float>(p.x) : 0.0f;
+      vertices[3 * v + 1] = ok ? static_cast<float>(p.y) : 0.0f;
+      vertices[3 * v + 2] = ok ? static_cast<float>(p.z) : 0.0f;
+    }
+    for (std::size_t k = 0; k < prepared.triangles.size(); ++k) {
+      for (int c = 0; c < 3; ++c) indices[3 * k + c] = prepared.triangles[k][c];
+    }
+  }
+  rtcSetGeometryBuildQuality(triangles, RTC_BUILD_QUALITY_HIGH);
+  rtcCommitGeometry(triangles);
+  return triangles;
+}
+
+void EmbreeAccelerator::Impl::buildShapes(RTCScene target, unsigned geometryId) {
+  for (std::size_t i = 0; i < geometry.shapes.size(); ++i) {
+    const ShapeInstance& instance = geometry.shapes[i];
+    const Bounds3 world = padded(instance.shape->bounds().transformed(instance.objectToWorld));
+    if (!representable(world)) {
+      ++stats.droppedShapeInstances;
+      warn("Embree: shape instance " + std::to_string(i) + " (" +
+           std::string(instance.shape->typeName()) + ", object id " +
+           std::to_string(instance.objectId) +
+           ") dropped: its world bounds are not finite or exceed +-1.844e18");
+      continue;
+    }
+    shapeOfPrimitive.push_back(static_cast<std::uint32_t>(i));
+    primitiveBounds.push_back(world);
+  }
+  stats.shapeInstances = shapeOfPrimitive.size();
+  if (shapeOfPrimitive.empty()) return;
+
+  // One user geometry for all analytic instances, one generic set of callbacks for all shapes.
+  RTCGeometry user = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+  rtcSetGeometryUserPrimitiveCount(user, static_cast<unsigned>(shapeOfPrimitive.size()));
+  rtcSetGeometryUserData(user, this);
+  rtcSetGeometryBoundsFunction(user, shapeBounds, nullptr);
+  rtcSetGeometryIntersectFunction(user, shapeIntersect);
+  rtcSetGeometryOccludedFunction(user, shapeOccluded);
+  rtcSetGeometryBuildQuality(user, RTC_BUILD_QUALITY_HIGH);
+  rtcCommitGeometry(user);
+  rtcAttachGeometryByID(target, user, geometryId);
+  rtcReleaseGeometry(user);
+  shapesGeometryId = geometryId;
+  topLevel.push_back({TopLevelKind::Shapes, 0});
+}
+
+void EmbreeAccelerator::Impl::buildMeshInstance(RTCScene target, unsigned geometryId,
+                                                std::uint32_t instanceIndex) {
+  const MeshInstance& instance = geometry.meshInstances[instanceIndex];
+  PreparedMesh& prepared = meshes[instance.meshIndex];
+  const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
+  const bool direct = prepared.useCount == 1 && instance.objectToWorld.isIdentity();
+  if (direct) {
+    RTCGeometry triangles = newTriangleGeometry(prepared, mesh);
+    rtcAttachGeometryByID(target, triangles, geometryId);
+    rtcReleaseGeometry(triangles);
+    topLevel.push_back({TopLevelKind::Mesh, instanceIndex});
+    return;
+  }
+  if (!prepared.subScene) {
+    prepared.subScene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(prepared.subScene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry triangles = newTriangleGeometry(prepared, mesh);
+    rtcAttachGeometryByID(prepared.subScene, triangles, 0);
+    rtcReleaseGeometry(triangles);
+    rtcCommitScene(prepared.subScene);
+    ++stats.instancedMeshes;
+  }
+  // The instance transform as Embree wants it: float 3x4, column-major (columns of M, then T).
+  const Mat4& m = instance.objectToWorld.matrix();
+  float transform[12];
+  for (int column = 0; column < 4; ++column) {
+    for (int row = 0; row < 3; ++row) transform[3 * column + row] = static_cast<float>(m[column][row]);
+  }
+  RTCGeometry placed = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(placed, prepared.subScene);
+  rtcSetGeometryTransform(placed, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, transform);
+  rtcCommitGeometry(placed);
+  rtcAttachGeometryByID(target, placed, geometryId);
+  rtcReleaseGeometry(placed);
+  topLevel.push_back({TopLevelKind::Mesh, instanceIndex});
+}
+
+void EmbreeAccelerator::Impl::build() {
+  validateSceneGeometry(geometry);
+  createDevice();
+  prepareMeshes();
+  scene = rtcNewScene(device);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  buildShapes(scene, 0);
+  stats.meshInstances = geometry.meshInstances.size();
+  for (std::size_t i = 0; i < geometry.meshInstances.size(); ++i) {
+    const MeshInstance& instance = geometry.meshInstances[i];
+    const PreparedMesh& prepared = meshes[instance.meshIndex];
+    if (prepared.triangles.empty()) continue;  // nothing Embree could hit
+    const Bounds3 world = padded(prepared.objectBounds.transformed(instance.objectToWorld));
+    if (!representable(world)) {
+      ++stats.droppedMeshInstances;
+      warn("Embree: mesh instance " + std::to_string(i) + " (object id " +
+           std::to_string(instance.objectId) + ") of " + geometry.describeMesh(instance.meshIndex) +
+           " dropped: its world bounds exceed +-1.844e18");
+      continue;
+    }
+    buildMeshInstance(scene, static_cast<unsigned>(topLevel.size()), static_cast<std::uint32_t>(i));
+    throwIfEmbreeFailed("while building mesh instances");
+  }
+  throwIfEmbreeFailed("while building the scene");
+  rtcCommitScene(scene);
+  throwIfEmbreeFailed("while committing the scene");
+}
+
+EmbreeAccelerator::EmbreeAccelerator(SceneGeometry geometry, EmbreeOptions options)
+    : impl_(std::make_unique<Impl>(std::move(geometry), std::move(options))) {
+  impl_->build();
+}
+
+EmbreeAccelerator::~EmbreeAccelerator() = default;
+
+const SceneGeometry& EmbreeAccelerator::geometry() const { return impl_->geometry; }
+
+const EmbreeBuildStats& EmbreeAccelerator::stats() const { return impl_->stats; }
+
+bool EmbreeAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
+                                  SceneHit& hit) const {
+  float tNear = std::max(0.0f, roundedDown(tMin));
+  // A float triangle hit can land within an ulp outside (tMin, tMax); one at or below tMin
+  // must not hide a real hit behind it, so look again past it (a few times at most).
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    DoubleRayContext context;
+    initializeContext(context, impl_.get(), worldRay, tMin, tMax);
+    RTCRayHit rayHit;
+    initializeRay(rayHit.ray, worldRay, tNear, tMax);
+    rayHit.hit.geomID = kInvalidId;
+    rayHit.hit.primID = kInvalidId;
+    rayHit.hit.instID[0] = kInvalidId;
+    rtcIntersect1(impl_->scene, &context.embree, &rayHit);
+    if (rayHit.hit.geomID == kInvalidId) return false;
+
+    const bool instanced = rayHit.hit.instID[0] != kInvalidId;
+    const TopLevelGeometry& top = impl_->topLevel[instanced ? rayHit.hit.instID[0] : rayHit.hit.geomID];
+    if (top.kind == TopLevelKind::Shapes) {
+      hit = SceneHit{};
+      hit.t = context.shapeT;
+      hit.kind = HitKind::Shape;
+      hit.instanceIndex = context.shapeIndex;
+      hit.shapeHit = context.shapeHit;
+      return true;
+    }
+    const double t = static_cast<double>(rayHit.ray.tfar);
+    if (t >= tMax) return false;
+    if (t <= tMin) {
+      tNear = std::nextafter(rayHit.ray.tfar, std::numeric_limits<float>::infinity());
+      continue;
+    }
+    const MeshInstance& instance = impl_->geometry.meshInstances[top.meshInstanceIndex];
+    hit = SceneHit{};
+    hit.t = t;
+    hit.kind = HitKind::Mesh;
+    hit.instanceIndex = top.meshInstanceIndex;
+    hit.triangleIndex = impl_->meshes[instance.meshIndex].originalTriangle(rayHit.hit.primID);
+    hit.barycentric = Vec2(rayHit.hit.u, rayHit.hit.v);  // Embree's (u, v) = (w1, w2) of F42
+    return true;
+  }
+  return false;
+}
+
+bool EmbreeAccelerator::occluded(const Ray& worldRay, double tMin, double tMax) const {
+  // Triangle hits within a float ulp outside (tMin, tMax) may count: harmless for shadow rays,
+  // whose intervals stop well short of the surfaces at either end.
+  DoubleRayContext context;
+  initializeContext(context, impl_.get(), worldRay, tMin, tMax);
+  RTCRay ray;
+  initializeRay(ray, worldRay, std::max(0.0f, roundedDown(tMin)), tMax);
+  rtcOccluded1(impl_->scene, &context.embree, &ray);
+  return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+}  // namespace crossray

@@ -1,0 +1,120 @@
+#include "accel/scene_geometry.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "math/errors.hpp"
+
+namespace crossray {
+
+std::string SceneGeometry::describeMesh(std::size_t meshIndex) const {
+  std::string text = "mesh " + std::to_string(meshIndex);
+  if (meshIndex < meshNames.size() && !meshNames[meshIndex].empty()) {
+    text += " '" + meshNames[meshIndex] + "'";
+  }
+  return text;
+}
+
+void validateSceneGeometry(const SceneGeometry& geometry) {
+  for (std::size_t i = 0; i < geometry.shapes.size(); ++i) {
+    if (!geometry.shapes[i].shape) {
+      throw InputError("shape instance " + std::to_string(i) + " (object id " +
+                       std::to_string(geometry.shapes[i].objectId) + ") has no shape");
+    }
+  }
+  if (!geometry.meshNames.empty() && geometry.meshNames.size() != geometry.meshes.size()) {
+    throw InputError("scene has " + std::to_string(geometry.meshNames.size()) +
+                     " mesh names for " + std::to_string(geometry.meshes.size()) + " meshes");
+  }
+  for (std::size_t m = 0; m < geometry.meshes.size(); ++m) {
+    const TriangleMesh* mesh = geometry.meshes[m].get();
+    if (!mesh) throw InputError(geometry.describeMesh(m) + " is null");
+    const std::size_t vertices = mesh->positions.size();
+    if (!mesh->normals.empty() && mesh->normals.size() != vertices) {
+      throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->normals.size()) +
+                       " normals for " + std::to_string(vertices) + " vertices");
+    }
+    if (!mesh->uvs.empty() && mesh->uvs.size() != vertices) {
+      throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->uvs.size()) +
+                       " uvs for " + std::to_string(vertices) + " vertices");
+    }
+    for (std::size_t k = 0; k < mesh->triangles.size(); ++k) {
+      for (std::uint32_t index : mesh->triangles[k]) {
+        if (index >= vertices) {
+          throw InputError(geometry.describeMesh(m) + ": triangle " + std::to_string(k) +
+                           " uses vertex " + std::to_string(index) + " but the mesh has " +
+                           std::to_string(vertices) + " vertices");
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < geometry.meshInstances.size(); ++i) {
+    const MeshInstance& instance = geometry.meshInstances[i];
+    if (instance.meshIndex >= geometry.meshes.size()) {
+      throw InputError("mesh instance " + std::to_string(i) + " (object id " +
+                       std::to_string(instance.objectId) + ") uses mesh " +
+                       std::to_string(instance.meshIndex) + " but the scene has " +
+                       std::to_string(geometry.meshes.size()) + " meshes");
+    }
+  }
+}
+
+namespace {
+
+Vec3 normalizedOr(const Vec3& v, const Vec3& fallback) {
+  const double length = glm::length(v);
+  return (length > 0.0 && std::isfinite(length)) ? v / length : fallback;
+}
+
+SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, const SceneHit& hit) {
+  const ShapeInstance& instance = geometry.shapes[hit.instanceIndex];
+  const Transform& toWorld = instance.objectToWorld;
+  const SurfaceGeometry local =
+      instance.shape->surface(toObjectSpace(toWorld, worldRay), hit.shapeHit);
+  SurfaceRecord record;
+  record.point = toWorld.point(local.point);
+  record.geometricNormal = normalizedOr(toWorld.normal(local.normal), local.normal);  // F16
+  record.shadingNormal = record.geometricNormal;
+  record.uv = local.uv;
+  record.objectId = instance.objectId;
+  record.materialId = instance.materialId;
+  return record;
+}
+
+SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
+  const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
+  const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
+  const Transform& toWorld = instance.objectToWorld;
+  const auto& [i0, i1, i2] = mesh.triangles[hit.triangleIndex];
+  const double w1 = hit.barycentric.x;
+  const double w2 = hit.barycentric.y;
+  const double w0 = 1.0 - w1 - w2;
+
+  const Vec3& p0 = mesh.positions[i0];
+  const Vec3& p1 = mesh.positions[i1];
+  const Vec3& p2 = mesh.positions[i2];
+  SurfaceRecord record;
+  record.point = toWorld.point(w0 * p0 + w1 * p1 + w2 * p2);  // (6.61) on the triangle itself
+  const Vec3 objectNormal = glm::cross(p1 - p0, p2 - p0);     // (6.52)
+  record.geometricNormal = normalizedOr(toWorld.normal(objectNormal), Vec3(0.0, 0.0, 1.0));
+  record.shadingNormal = record.geometricNormal;
+  if (!mesh.normals.empty()) {
+    const Vec3 interpolated =
+        w0 * mesh.normals[i0] + w1 * mesh.normals[i1] + w2 * mesh.normals[i2];  // (6.61)
+    record.shadingNormal = normalizedOr(toWorld.normal(interpolated), record.geometricNormal);
+  }
+  record.uv = mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+  record.objectId = instance.objectId;
+  record.materialId = instance.materialId;
+  return record;
+}
+
+}  // namespace
+
+SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
+                                    const SceneHit& hit) {
+  return hit.kind == HitKind::Shape ? shapeSurface(geometry, worldRay, hit)
+                                    : meshSurface(geometry, hit);
+}
+
+}  // namespace crossray

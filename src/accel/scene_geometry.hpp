@@ -1,0 +1,96 @@
+#pragma once
+// What an accelerator is built from, what it returns, and how the closest hit becomes a
+// world-space surface record (the second of the two phases, STYLE.md).
+//
+// Conventions:
+// - Every instance carries an object-to-world Transform. Rays are taken to object space with
+//   inversePoint / inverseVector and are NOT renormalized, so t means the same thing in world
+//   and object space (C18) and a hit's t can be compared across instances.
+// - Triangles are counter-clockwise seen from the side their normal points to (C7).
+// - Mesh hits report barycentrics (w1, w2) of the book's F42 (6.60): the hit point is
+//   w0 P0 + w1 P1 + w2 P2 with w0 = 1 - w1 - w2. Embree's (u, v) are the same numbers.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+#include "geometry/ray.hpp"
+#include "geometry/shape.hpp"
+#include "math/transform.hpp"
+
+namespace crossray {
+
+// An analytic shape placed in the world.
+struct ShapeInstance {
+  ShapePtr shape;
+  Transform objectToWorld;
+  std::uint32_t objectId = 0;    // reported in the surface record (picking, AOVs)
+  std::uint32_t materialId = 0;  // index the shading layer resolves
+};
+
+// One placement of SceneGeometry::meshes[meshIndex]. A mesh may be placed many times.
+struct MeshInstance {
+  std::uint32_t meshIndex = 0;
+  Transform objectToWorld;
+  std::uint32_t objectId = 0;
+  std::uint32_t materialId = 0;
+};
+
+struct SceneGeometry {
+  std::vector<ShapeInstance> shapes;
+  std::vector<std::shared_ptr<const TriangleMesh>> meshes;
+  // Optional names for diagnostics: empty, or one per entry of `meshes`.
+  std::vector<std::string> meshNames;
+  std::vector<MeshInstance> meshInstances;
+
+  // "mesh 3 'teapot'" (or "mesh 3" without a name), for warnings and errors.
+  std::string describeMesh(std::size_t meshIndex) const;
+};
+
+// Throws InputError naming the offending entry if a shape or mesh pointer is null, a mesh
+// instance names a mesh that does not exist, a triangle indexes past its mesh's vertices,
+// normals/uvs are neither empty nor one per vertex, or meshNames has the wrong size.
+// Non-finite vertex positions are NOT rejected here: accelerators count and report them.
+void validateSceneGeometry(const SceneGeometry& geometry);
+
+enum class HitKind : std::uint8_t { Shape, Mesh };
+
+// Phase 1 result: the nearest hit, cheap to produce inside the accelerator.
+struct SceneHit {
+  double t = kInfinity;
+  HitKind kind = HitKind::Shape;
+  // Index into SceneGeometry::shapes (kind Shape) or SceneGeometry::meshInstances (kind Mesh).
+  std::uint32_t instanceIndex = 0;
+  ShapeHit shapeHit;                // kind Shape: the shape's own uv and part
+  std::uint32_t triangleIndex = 0;  // kind Mesh: index into the mesh's triangles
+  Vec2 barycentric{0.0};            // kind Mesh: (w1, w2) of F42, see the file comment
+};
+
+// Phase 2 result, world space.
+struct SurfaceRecord {
+  Vec3 point{0.0};  // on the surface (the shape's re-projected point, or the barycentric point)
+  // Unit. Shapes: the shape's normal (outward for closed shapes). Meshes: the side of
+  // (P1-P0)x(P2-P0) in object space. Carried to world space by the inverse transpose (F16),
+  // so it stays outward under mirroring transforms too.
+  Vec3 geometricNormal{0.0};
+  // Unit. Meshes with vertex normals: the interpolated normal (6.61) carried to world space
+  // by the inverse transpose; otherwise the geometric normal.
+  Vec3 shadingNormal{0.0};
+  Vec2 uv{0.0};  // shapes: the shape's uv; meshes: interpolated uvs, or (w1, w2) without them
+  std::uint32_t objectId = 0;
+  std::uint32_t materialId = 0;
+};
+
+// Completes the surface record of `hit`, which an accelerator built from `geometry` returned
+// for `worldRay`. Call it for the closest hit only.
+SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
+                                    const SceneHit& hit);
+
+// The ray in the instance's object space: not renormalized, so t is unchanged (C18).
+inline Ray toObjectSpace(const Transform& objectToWorld, const Ray& worldRay) {
+  return {objectToWorld.inversePoint(worldRay.origin),
+          objectToWorld.inverseVector(worldRay.direction)};
+}
+
+}  // namespace crossray
