@@ -27,8 +27,8 @@ struct EmbreeOptions {
 };
 
 // What the build put into Embree and what it left out. Embree silently ignores primitives
-// with NaN/Inf or |coordinate| > 1.844e18 (rtcCommitScene documentation); we count and drop
-// them ourselves instead, and warn naming the mesh or shape.
+// with a NaN/Inf coordinate or one of magnitude 1.844e18 or more (rtcCommitScene
+// documentation); we count and drop them ourselves instead, and warn naming the mesh or shape.
 struct EmbreeBuildStats {
   std::size_t shapeInstances = 0;         // analytic instances in the user geometry
   std::size_t droppedShapeInstances = 0;  // world bounds not representable
