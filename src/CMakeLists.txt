@@ -14,6 +14,9 @@ target_link_libraries(crossray_math PUBLIC glm::glm)
 crossray_library(crossray_geometry geometry)
 target_link_libraries(crossray_geometry PUBLIC crossray_math)
 
+crossray_library(crossray_accel accel)
+target_link_libraries(crossray_accel PUBLIC crossray_geometry TBB::tbb PRIVATE embree)
+
 crossray_library(crossray_shading shading)
 target_link_libraries(crossray_shading PUBLIC crossray_geometry)
 # The shared BRDF's GLSL text for the raster path (shading/brdf_glsl_source.hpp).
@@ -27,7 +30,7 @@ crossray_library(crossray_scene scene)
 target_link_libraries(crossray_scene PUBLIC crossray_shading PRIVATE yaml-cpp)
 
 crossray_library(crossray_trace trace)
-target_link_libraries(crossray_trace PUBLIC crossray_scene TBB::tbb)
+target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)
 
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
