@@ -78,6 +78,10 @@ struct SurfaceRecord {
   // by the inverse transpose; otherwise the geometric normal.
   Vec3 shadingNormal{0.0};
   Vec2 uv{0.0};  // shapes: the shape's uv; meshes: interpolated uvs, or (w1, w2) without them
+  // Unit, perpendicular to shadingNormal: the direction of increasing u (the x axis of the
+  // tangent frame, C12), which orients anisotropic highlights (7.72). Shapes: dpdu; meshes:
+  // the triangle's s direction (7.36), or its first edge without uvs.
+  Vec3 tangent{1.0, 0.0, 0.0};
   std::uint32_t objectId = 0;
   std::uint32_t materialId = 0;
 };

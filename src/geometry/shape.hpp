@@ -15,7 +15,9 @@ namespace crossray {
 // Phase 1: the nearest hit of an object-space ray.
 struct ShapeHit {
   double t = kInfinity;
-  Vec2 uv{0.0};  // the shape's parametrization, each in [0,1] (documented per shape)
+  // Optional: a shape may leave uv to surface() when it is costly (the sphere's atan2/acos);
+  // only SurfaceGeometry::uv is authoritative.
+  Vec2 uv{0.0};
   int part = 0;  // which piece was hit (e.g. lateral surface or cap); shape-specific
 };
 

@@ -1,0 +1,97 @@
+#include "trace/render.hpp"
+
+#include <chrono>
+#include <map>
+#include <string>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "accel/embree_accelerator.hpp"
+#include "math/errors.hpp"
+#include "scene/camera.hpp"
+#include "trace/tile_renderer.hpp"
+
+namespace crossray {
+
+SceneGeometry buildSceneGeometry(const SceneDesc& scene) {
+  SceneGeometry geometry;
+  std::map<const TriangleMesh*, std::uint32_t> meshIndex;  // instances share one mesh
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& object = scene.objects[i];
+    const auto id = static_cast<std::uint32_t>(i + 1);
+    if (object.shape) {
+      geometry.shapes.push_back({object.shape, object.objectToWorld, id, object.material});
+      continue;
+    }
+    auto [it, inserted] = meshIndex.try_emplace(
+        object.mesh.get(), static_cast<std::uint32_t>(geometry.meshes.size()));
+    if (inserted) {
+      geometry.meshes.push_back(object.mesh);
+      geometry.meshNames.push_back(object.name + " (" + object.where.str() + ")");
+    }
+    geometry.meshInstances.push_back({it->second, object.objectToWorld, id, object.material});
+  }
+  return geometry;
+}
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
+  const int width = scene.film.width, height = scene.film.height;
+  const PixelWindow window = options.crop.value_or(PixelWindow{0, 0, width, height});
+  if (window.x0 < 0 || window.y0 < 0 || window.x1 > width || window.y1 > height ||
+      window.x0 >= window.x1 || window.y0 >= window.y1) {
+    throw InputError("crop " + std::to_string(window.x0) + "," + std::to_string(window.y0) + "," +
+                     std::to_string(window.x1) + "," + std::to_string(window.y1) +
+                     " is empty or outside the " + std::to_string(width) + "x" +
+                     std::to_string(height) + " image");
+  }
+  const Camera camera(scene.camera, width, height);
+
+  const auto buildStart = std::chrono::steady_clock::now();
+  EmbreeOptions embreeOptions;
+  if (options.threads > 0) embreeOptions.deviceConfig = "threads=" + std::to_string(options.threads);
+  const EmbreeAccelerator accelerator(buildSceneGeometry(scene), embreeOptions);
+  const EmbreeBuildStats& stats = accelerator.stats();
+
+  TraceResult result{FrameBuffer(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
+                     stats.droppedTriangles + stats.droppedShapeInstances +
+                         stats.droppedMeshInstances};
+
+  const WhittedIntegrator integrator(scene, accelerator);
+  // Primary rays are clipped by the near and far planes exactly as the rasterizer's frustum
+  // clips: a perspective ray <x, a y, -e> reaches view depth z at t = z / e; an orthographic
+  // ray has unit length along -z.
+  const bool perspective = scene.camera.projection == Projection::Perspective;
+  const double depthScale = perspective ? camera.focalLength() : 1.0;
+  const double tMin = scene.camera.nearPlane / depthScale;
+  const double tMax = scene.camera.farPlane / depthScale;
+
+  tbb::enumerable_thread_specific<RayCounts> counts;
+  TileSettings tiles;
+  tiles.samplesPerPixel = scene.film.samplesPerPixel;
+  tiles.seed = scene.film.seed;
+  tiles.threads = options.threads;
+  tiles.tileSize = options.tileSize;
+  tiles.progress = options.progress;
+
+  const auto renderStart = std::chrono::steady_clock::now();
+  const TileStats tileStats =
+      renderTiles(result.frame, tiles, [&](int, int, int, double x, double y) {
+        return integrator.tracePrimary(camera.generateRay(x, y), tMin, tMax, depthScale,
+                                       counts.local());
+      });
+  result.renderSeconds = secondsSince(renderStart);
+  for (const RayCounts& c : counts) result.rays += c;
+  result.nonFiniteSamples = tileStats.nonFiniteSamples;
+  result.pixelsWithoutSamples = tileStats.pixelsWithoutSamples;
+  return result;
+}
+
+}  // namespace crossray

@@ -1,0 +1,38 @@
+#pragma once
+// crossray trace from a scene description to a frame buffer: builds the Embree scene, the
+// camera and the Whitted integrator, and renders the tiles.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "accel/scene_geometry.hpp"
+#include "scene/scene.hpp"
+#include "trace/framebuffer.hpp"
+#include "trace/whitted.hpp"
+
+namespace crossray {
+
+struct TraceOptions {
+  int threads = 0;       // 0 = all hardware threads
+  int tileSize = 32;
+  bool progress = false;
+  std::optional<PixelWindow> crop;  // full-image pixel window; the whole image when unset
+};
+
+struct TraceResult {
+  FrameBuffer frame;
+  RayCounts rays;
+  std::uint64_t nonFiniteSamples = 0;
+  std::uint64_t pixelsWithoutSamples = 0;
+  double buildSeconds = 0.0;
+  double renderSeconds = 0.0;
+  std::size_t droppedPrimitives = 0;  // NaN/huge geometry Embree would have ignored
+};
+
+// Object ids are 1 + the index in SceneDesc::objects (0 is the background).
+SceneGeometry buildSceneGeometry(const SceneDesc& scene);
+
+// Throws InputError for a crop outside the image, RenderError if the accelerator fails.
+TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options);
+
+}  // namespace crossray

@@ -1,0 +1,135 @@
+#include "trace/whitted.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shading/brdf.hpp"
+#include "trace/lights.hpp"
+
+namespace crossray {
+
+WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator)
+    : scene_(scene), accelerator_(accelerator) {}
+
+SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, double tMin, double tMax,
+                                             double depthScale, RayCounts& counts) const {
+  SampleResult result;
+  ++counts.primary;
+  SceneHit hit;
+  if (!accelerator_.intersect(ray, tMin, tMax, hit)) {
+    result.radiance = scene_.settings.background;
+    return result;
+  }
+  const SurfaceRecord surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
+  const MaterialDesc& material = scene_.materials[surface.materialId];
+  result.alpha = 1.0;
+  result.depth = hit.t * depthScale;
+  const Vec3 V = -glm::normalize(ray.direction);
+  result.normal = glm::dot(surface.shadingNormal, V) < 0.0 ? -surface.shadingNormal
+                                                            : surface.shadingNormal;
+  result.albedo = material.diffuse;
+  result.objectId = surface.objectId;
+  result.radiance = shadeHit(ray, surface, scene_.settings.maxDepth, counts);
+  return result;
+}
+
+Color WhittedIntegrator::radiance(const Ray& ray, int depth, RayCounts& counts) const {
+  SceneHit hit;
+  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) return scene_.settings.background;
+  return shadeHit(ray, completeSurfaceRecord(accelerator_.geometry(), ray, hit), depth, counts);
+}
+
+Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
+                                const Vec3& direction) const {
+  // The offset scales with the hit's magnitude: float-like rounding of P grows with |P| (P22).
+  const Vec3& p = surface.point;
+  const double magnitude = std::max({1.0, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return {p + (scene_.settings.rayEpsilon * magnitude) * side, direction};
+}
+
+Color WhittedIntegrator::directLight(const SurfaceRecord& surface, const Vec3& N, const Vec3& V,
+                                     const MaterialDesc& material, RayCounts& counts) const {
+  const bool normalized = scene_.settings.lambert == LambertNormalization::Normalized;
+  // The geometric normal on the viewer's side: shadow rays leave from that side.
+  const Vec3 Ng = glm::dot(surface.geometricNormal, V) < 0.0 ? -surface.geometricNormal
+                                                             : surface.geometricNormal;
+  Color sum(0.0);
+  for (const LightDesc& light : scene_.lights) {
+    const LightSample s = sampleLight(light, surface.point);
+    if (glm::dot(N, s.L) <= 0.0 || s.color == Color(0.0)) continue;  // (N.L > 0) of (7.28)
+    if (scene_.settings.shadows) {
+      ++counts.shadow;
+      const Ray shadow = spawnRay(surface, Ng, s.L);
+      if (accelerator_.occluded(shadow, 0.0, s.distance)) continue;
+    }
+    Color reflected;
+    if (material.model == BrdfModel::BlinnPhong) {
+      reflected = brdf::BlinnPhong_PerLight(N, s.L, V, material.diffuse, material.specular,
+                                            material.shininess, normalized);  // (7.28)
+    } else {
+      const Vec3 eta = brdf::eta_FromSpecular(material.specular);  // (7.70)
+      const Vec3 gloss(1.0);  // no gloss map yet
+      if (material.roughnessX == material.roughnessY) {
+        reflected = brdf::CookTorrance_PerLight(N, s.L, V, material.diffuse, gloss, eta,
+                                                material.roughnessX, material.diffuseFraction,
+                                                normalized);  // (7.81)
+      } else {
+        reflected = brdf::CookTorranceAnisotropic_PerLight(
+            N, surface.tangent, s.L, V, material.diffuse, gloss, eta, material.roughnessX,
+            material.roughnessY, material.diffuseFraction, normalized);  // (7.72), (7.81)
+      }
+    }
+    sum += s.color * reflected;
+  }
+  return sum;
+}
+
+Color WhittedIntegrator::shadeHit(const Ray& ray, const SurfaceRecord& surface, int depth,
+                                  RayCounts& counts) const {
+  const MaterialDesc& material = scene_.materials[surface.materialId];
+  const Vec3 V = -glm::normalize(ray.direction);
+  // Which side the ray arrived from, by the sign of N.V on the geometric normal: for closed
+  // shapes a negative sign means the ray is inside, leaving the medium.
+  const bool entering = glm::dot(surface.geometricNormal, V) >= 0.0;
+  const Vec3 Ng = entering ? surface.geometricNormal : -surface.geometricNormal;
+  // Shading normal on the viewer's side (two-sided surfaces, C8).
+  Vec3 N = surface.shadingNormal;
+  if (glm::dot(N, V) < 0.0) N = -N;
+
+  // (7.28): E M + D T A + sum of the lights. Emission and textures' maps are 1 until the
+  // texture issue brings them.
+  Color color = material.emission + material.diffuse * scene_.ambient;
+  color += directLight(surface, N, V, material, counts);
+
+  if (depth <= 0) return color;
+
+  if (material.mirror != Color(0.0)) {
+    ++counts.reflection;
+    const Ray reflected = spawnRay(surface, Ng, brdf::Reflect_Mirror(N, V));  // (6.90), L = -D
+    color += material.mirror * radiance(reflected, depth - 1, counts);
+  }
+
+  if (material.transmission != Color(0.0)) {
+    // Entering: from air (1.0) into the material; exiting: swap the indices and use the
+    // normal on the ray's side (E16).
+    const double etaL = entering ? 1.0 : material.ior;
+    const double etaT = entering ? material.ior : 1.0;
+    const brdf::Refraction refraction = brdf::Refract_Snell(N, V, etaL, etaT);  // (6.96)
+    ++counts.reflection;
+    const Ray reflected = spawnRay(surface, Ng, brdf::Reflect_Mirror(N, V));
+    const Color reflectedLight = radiance(reflected, depth - 1, counts);
+    if (refraction.totalInternalReflection) {
+      color += material.transmission * reflectedLight;
+    } else {
+      // Fresnel split (7.68) at the angle of incidence, relative index etaT / etaL (C9).
+      const double F = brdf::F_Dielectric(glm::dot(N, V), etaT / etaL);
+      ++counts.refraction;
+      const Ray refracted = spawnRay(surface, -Ng, refraction.direction);
+      const Color refractedLight = radiance(refracted, depth - 1, counts);
+      color += material.transmission * (F * reflectedLight + (1.0 - F) * refractedLight);
+    }
+  }
+  return color;
+}
+
+}  // namespace crossray
