@@ -1,7 +1,10 @@
-# Google Benchmark binaries: measurements, never pass/fail tests.
-file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-foreach(source IN LISTS _benches)
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE crossray_accel benchmark::benchmark)
-endforeach()
+# Measurements, never pass/fail tests.
+# bench_intersectors: Google Benchmark, ns per intersector call and Embree primary rays.
+add_executable(bench_intersectors bench_intersectors.cpp)
+target_link_libraries(bench_intersectors PRIVATE crossray_accel benchmark::benchmark)
+
+# bench_render: the renderer against a bare Embree loop casting the same rays, 1 and 2
+# threads, in one run. It calls Embree directly to measure Embree alone; the renderer itself
+# keeps every rtc* call in src/accel/embree_accelerator.cpp.
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE crossray_trace embree TBB::tbb)

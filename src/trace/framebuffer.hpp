@@ -14,6 +14,19 @@ struct PixelWindow {
   int height() const { return y1 - y0; }
 };
 
+// Rays traced, by kind.
+struct RayCounts {
+  std::uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0;
+  RayCounts& operator+=(const RayCounts& o) {
+    primary += o.primary;
+    shadow += o.shadow;
+    reflection += o.reflection;
+    refraction += o.refraction;
+    return *this;
+  }
+  std::uint64_t total() const { return primary + shadow + reflection + refraction; }
+};
+
 // Per-sample output of the integrator for the primary ray.
 struct SampleResult {
   Vec3 radiance{0.0};

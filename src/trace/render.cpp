@@ -4,8 +4,6 @@
 #include <map>
 #include <string>
 
-#include <tbb/enumerable_thread_specific.h>
-
 #include "accel/embree_accelerator.hpp"
 #include "math/errors.hpp"
 #include "scene/camera.hpp"
@@ -73,7 +71,6 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const double tMin = scene.camera.nearPlane / depthScale;
   const double tMax = scene.camera.farPlane / depthScale;
 
-  tbb::enumerable_thread_specific<RayCounts> counts;
   TileSettings tiles;
   tiles.samplesPerPixel = scene.film.samplesPerPixel;
   tiles.seed = scene.film.seed;
@@ -83,12 +80,11 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
 
   const auto renderStart = std::chrono::steady_clock::now();
   const TileStats tileStats =
-      renderTiles(result.frame, tiles, [&](int, int, int, double x, double y) {
-        return integrator.tracePrimary(camera.generateRay(x, y), tMin, tMax, depthScale,
-                                       counts.local());
+      renderTiles(result.frame, tiles, [&](int, int, int, double x, double y, RayCounts& rays) {
+        return integrator.tracePrimary(camera.generateRay(x, y), tMin, tMax, depthScale, rays);
       });
   result.renderSeconds = secondsSince(renderStart);
-  for (const RayCounts& c : counts) result.rays += c;
+  result.rays = tileStats.rays;
   result.nonFiniteSamples = tileStats.nonFiniteSamples;
   result.pixelsWithoutSamples = tileStats.pixelsWithoutSamples;
   return result;

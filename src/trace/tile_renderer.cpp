@@ -59,12 +59,15 @@ TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const Sa
   const StrataGrid grid(spp);
   ProgressBar progress(settings.progress, std::max<std::size_t>(tileCount, 1));
   std::atomic<std::uint64_t> nonFinite{0}, empty{0};
+  std::mutex raysMutex;
+  RayCounts rays;
 
   const auto renderTile = [&](std::size_t t) {
     const int tx = int(t % std::size_t(tilesX)), ty = int(t / std::size_t(tilesX));
     const int x0 = w.x0 + tx * tile, y0 = w.y0 + ty * tile;
     const int x1 = std::min(x0 + tile, w.x1), y1 = std::min(y0 + tile, w.y1);
     std::uint64_t tileNonFinite = 0, tileEmpty = 0;
+    RayCounts tileRays;
     for (int py = y0; py < y1; ++py) {
       for (int px = x0; px < x1; ++px) {
         Vec3 sum(0.0), normalSum(0.0), albedoSum(0.0);
@@ -74,7 +77,7 @@ TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const Sa
         std::uint32_t id = 0;
         for (int s = 0; s < spp; ++s) {
           const Vec2 p = samplePosition(grid, spp, settings.seed, px, py, s);
-          const SampleResult r = sample(px, py, s, p.x, p.y);
+          const SampleResult r = sample(px, py, s, p.x, p.y, tileRays);
           if (s == 0) {  // depth and id are not averaged: they come from the first sample
             depth = float(r.depth);
             id = r.objectId;
@@ -104,6 +107,10 @@ TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const Sa
     }
     if (tileNonFinite) nonFinite += tileNonFinite;
     if (tileEmpty) empty += tileEmpty;
+    {
+      std::lock_guard<std::mutex> lock(raysMutex);
+      rays += tileRays;
+    }
     progress.advance();
   };
 
@@ -115,7 +122,7 @@ TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const Sa
                         for (std::size_t t = r.begin(); t != r.end(); ++t) renderTile(t);
                       });
   });
-  return {nonFinite.load(), empty.load()};
+  return {nonFinite.load(), empty.load(), rays};
 }
 
 }  // namespace crossray

@@ -20,11 +20,13 @@ struct TileSettings {
 struct TileStats {
   std::uint64_t nonFiniteSamples = 0;  // dropped samples (NaN or Inf radiance)
   std::uint64_t pixelsWithoutSamples = 0;  // every sample was non-finite: written black
+  RayCounts rays;                      // summed over the tiles' counters
 };
 
-// Computes one sample at raster position (x, y) of pixel (px, py), sample index s.
+// Computes one sample at raster position (x, y) of pixel (px, py), sample index s, counting
+// its rays into the tile's own counters (no shared state on the hot path).
 using SampleFunction =
-    std::function<SampleResult(int px, int py, int s, double x, double y)>;
+    std::function<SampleResult(int px, int py, int s, double x, double y, RayCounts& rays)>;
 
 TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const SampleFunction& sample);
 

@@ -10,18 +10,6 @@
 
 namespace crossray {
 
-struct RayCounts {
-  std::uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0;
-  RayCounts& operator+=(const RayCounts& o) {
-    primary += o.primary;
-    shadow += o.shadow;
-    reflection += o.reflection;
-    refraction += o.refraction;
-    return *this;
-  }
-  std::uint64_t total() const { return primary + shadow + reflection + refraction; }
-};
-
 class WhittedIntegrator {
  public:
   // The scene and accelerator must outlive the integrator. Object ids in the AOV are

@@ -11,7 +11,7 @@ namespace {
 
 // A sample function whose value depends on the position and on the hash stream, so any
 // dependence of the result on scheduling would show up.
-SampleResult syntheticSample(int px, int py, int s, double x, double y) {
+SampleResult syntheticSample(int px, int py, int s, double x, double y, RayCounts&) {
   SampleResult r;
   const double u = hashUniform(7, std::uint32_t(px), std::uint32_t(py), std::uint32_t(s), 5);
   r.radiance = Vec3(std::sin(x * 0.37) * u, std::cos(y * 0.21), x * y * 1e-4 + u);
@@ -61,7 +61,7 @@ TEST(TileRenderer, CropEqualsTheSameRegionOfTheFullRender) {
 TEST(TileRenderer, OneSampleIsExactlyThePixelCentre) {
   FrameBuffer frame(4, 3, {0, 0, 4, 3});
   TileSettings settings;
-  renderTiles(frame, settings, [](int px, int py, int, double x, double y) {
+  renderTiles(frame, settings, [](int px, int py, int, double x, double y, RayCounts&) {
     SampleResult r;
     r.radiance = Vec3(x - px, y - py, 0.0);
     return r;
@@ -89,7 +89,7 @@ TEST(TileRenderer, NonFiniteSamplesAreDroppedAndCounted) {
   FrameBuffer frame(2, 1, {0, 0, 2, 1});
   TileSettings settings;
   settings.samplesPerPixel = 4;
-  const TileStats stats = renderTiles(frame, settings, [](int px, int, int s, double, double) {
+  const TileStats stats = renderTiles(frame, settings, [](int px, int, int s, double, double, RayCounts&) {
     SampleResult r;
     r.radiance = Vec3(1.0 + s);
     if (px == 0 && s == 1) r.radiance.y = std::nan("");
