@@ -81,7 +81,7 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const auto renderStart = std::chrono::steady_clock::now();
   const TileStats tileStats =
       renderTiles(result.frame, tiles, [&](int, int, int, double x, double y, RayCounts& rays) {
-        return integrator.tracePrimary(camera.generateRay(x, y), tMin, tMax, depthScale, rays);
+        return integrator.tracePrimary(camera.generateRay(x, y), tMin, tMax, rays);
       });
   result.renderSeconds = secondsSince(renderStart);
   result.rays = tileStats.rays;

@@ -12,7 +12,7 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
     : scene_(scene), accelerator_(accelerator) {}
 
 SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, double tMin, double tMax,
-                                             double depthScale, RayCounts& counts) const {
+                                             RayCounts& counts) const {
   SampleResult result;
   ++counts.primary;
   SceneHit hit;
@@ -23,7 +23,7 @@ SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, double tMin, double
   const SurfaceRecord surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
   const MaterialDesc& material = scene_.materials[surface.materialId];
   result.alpha = 1.0;
-  result.depth = hit.t * depthScale;
+  result.depth = hit.t * glm::length(ray.direction);
   const Vec3 V = -glm::normalize(ray.direction);
   result.normal = glm::dot(surface.shadingNormal, V) < 0.0 ? -surface.shadingNormal
                                                             : surface.shadingNormal;

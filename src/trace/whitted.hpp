@@ -17,9 +17,8 @@ class WhittedIntegrator {
   WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator);
 
   // Radiance and primary-hit AOVs along a camera ray, clipped to [tMin, tMax] as the
-  // rasterizer's near and far planes clip; `depthScale` turns t into view-space depth.
-  SampleResult tracePrimary(const Ray& ray, double tMin, double tMax, double depthScale,
-                            RayCounts& counts) const;
+  // rasterizer's near and far planes clip. The depth AOV is the distance from the eye.
+  SampleResult tracePrimary(const Ray& ray, double tMin, double tMax, RayCounts& counts) const;
 
  private:
   Color radiance(const Ray& ray, int depth, RayCounts& counts) const;
