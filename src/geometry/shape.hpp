@@ -15,7 +15,8 @@ namespace crossray {
 // Phase 1: the nearest hit of an object-space ray.
 struct ShapeHit {
   double t = kInfinity;
-  Vec2 uv{0.0};  // the shape's parametrization, each in [0,1] (documented per shape)
+  Vec2 uv{0.0};  // what surface() needs that the test gives for free (Triangle: barycentrics
+                 // w1, w2); 0 where uv costs trigonometry, which surface() does instead
   int part = 0;  // which piece was hit (e.g. lateral surface or cap); shape-specific
 };
 

@@ -25,16 +25,13 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   const double q = -(bh + std::copysign(std::sqrt(quarterD), bh));
   double t0 = c / q;
   double t1 = q / a;
-  if (q == 0.0) t0 = t1 = 0.0;  // ray through the centre from the centre itself
+  if (q == 0.0) t0 = t1 = 0.0;  // origin on the sphere moving tangentially: double root 0
   if (t0 > t1) std::swap(t0, t1);
   // Nearer root first (6.69); if it is behind tMin the origin is inside: take the far root.
   const double t = (t0 > tMin) ? t0 : t1;
   if (!(t > tMin) || !(t < tMax)) return false;
   hit.t = t;
-  const Vec3 p = ray.at(t);
-  double u = std::atan2(p.y, p.x) / (2.0 * kPi);
-  if (u < 0.0) u += 1.0;
-  hit.uv = Vec2(u, std::acos(std::clamp(p.z / radius_, -1.0, 1.0)) / kPi);
+  hit.uv = Vec2(0.0);  // computed by surface(): atan2 and acos cost 3x the test itself
   hit.part = 0;
   return true;
 }
@@ -44,7 +41,9 @@ SurfaceGeometry Sphere::surface(const Ray& ray, const ShapeHit& hit) const {
   const Vec3 p = ray.at(hit.t);
   g.normal = p / glm::length(p);  // N = P / r (6.87), normalized against rounding
   g.point = radius_ * g.normal;   // re-projected onto the sphere
-  g.uv = hit.uv;
+  double u = std::atan2(g.normal.y, g.normal.x) / (2.0 * kPi);
+  if (u < 0.0) u += 1.0;
+  g.uv = Vec2(u, std::acos(std::clamp(g.normal.z, -1.0, 1.0)) / kPi);
   const Vec3 azimuthal(-g.normal.y, g.normal.x, 0.0);
   const double len = glm::length(azimuthal);
   g.dpdu = len > 0.0 ? azimuthal / len : Vec3(0.0, 1.0, 0.0);  // poles: any tangent
