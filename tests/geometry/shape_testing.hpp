@@ -13,7 +13,7 @@
 #include "math/errors.hpp"
 #include "math/transform.hpp"
 
-namespace crossray::testing {
+namespace crossray::shapetest {
 
 // The object-space ray of an instance (C18): origin by the inverse point transform, direction
 // by the inverse vector transform and not renormalized, so t is the same in both spaces.
@@ -88,4 +88,4 @@ inline void expectWellFormed(const SurfaceGeometry& g) {
 
 inline Vec3 reflect(const Vec3& d, const Vec3& n) { return d - 2.0 * glm::dot(d, n) * n; }
 
-}  // namespace crossray::testing
+}  // namespace crossray::shapetest

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "geometry/shape_testing.hpp"
 #include "geometry/shapes/box.hpp"
@@ -8,8 +10,8 @@
 namespace crossray {
 namespace {
 
-using testing::expectInputErrorNaming;
-using testing::objectRay;
+using shapetest::expectInputErrorNaming;
+using shapetest::objectRay;
 
 // Box sizes with no two equal, so a swapped axis shows. All hand-computed t below are exact
 // in binary (small integers and halves), hence DOUBLE_EQ.
@@ -125,8 +127,30 @@ TEST(Box, RayFromInsideHitsTheExitPlane) {
   EXPECT_EQ(hit.part, 1);
 }
 
+TEST(Box, InsideOriginFindsTheExitWhenItsBackwardEntryIsAnEdge) {
+  // Lines through an edge: about 1 in 300 of these has both entering-plane points fail (6.64)
+  // by one rounding, so no entry is found although the origin is inside. The exit must still
+  // be found; the expected t is the slab method's min over the exit planes.
+  const Vec3 size(2, 3, 4);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int n = 0; n < 3000; ++n) {
+    const Vec3 S(0.1 + 1.8 * u(rng), 0.1 + 2.8 * u(rng), 0.1 + 3.8 * u(rng));
+    const Vec3 edgePoint(0.0, 0.0, 4.0 * u(rng));  // on the edge x = 0, y = 0
+    const Ray ray{S, (0.3 + u(rng)) * (S - edgePoint)};
+    double exit = kInfinity;
+    for (int a = 0; a < 3; ++a) {
+      if (ray.direction[a] > 0) exit = std::min(exit, (size[a] - S[a]) / ray.direction[a]);
+      if (ray.direction[a] < 0) exit = std::min(exit, -S[a] / ray.direction[a]);
+    }
+    ShapeHit hit;
+    ASSERT_TRUE(kBox.intersect(ray, 1e-9, kInfinity, hit)) << n;
+    EXPECT_DOUBLE_EQ(hit.t, exit) << n;
+  }
+}
+
 TEST(Box, RayStartingOnTheSurfaceDoesNotHitItself) {
-  const double tMin = 1e-9 * testing::diagonal(kBox);
+  const double tMin = 1e-9 * shapetest::diagonal(kBox);
   ShapeHit hit;
   // Leaving through the face it starts on: nothing else to hit.
   EXPECT_FALSE(kBox.intersect({Vec3(2, 1, 1), Vec3(1, 0, 0)}, tMin, kInfinity, hit));
@@ -135,11 +159,11 @@ TEST(Box, RayStartingOnTheSurfaceDoesNotHitItself) {
   EXPECT_DOUBLE_EQ(hit.t, 2.0);
   EXPECT_EQ(hit.part, 0);
   // Secondary rays from unprojected hit points (off the face by rounding, either side).
-  for (const testing::RandomHit& h : testing::randomHits(kBox, 2000, 11)) {
+  for (const shapetest::RandomHit& h : shapetest::randomHits(kBox, 2000, 11)) {
     const Vec3 p = h.ray.at(h.hit.t);
     const Vec3 n = kBox.surface(h.ray, h.hit).normal;
     ShapeHit second;
-    EXPECT_FALSE(kBox.intersect({p, testing::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+    EXPECT_FALSE(kBox.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
     ASSERT_TRUE(kBox.intersect({p, -n}, tMin, kInfinity, second));
     // Straight through to the opposite face: exactly the box's size along that axis, up to
     // the rounding of p (a few ulp of 4).
@@ -173,9 +197,9 @@ TEST(Box, NormalIsTheNormalizedGradientAtRandomHits) {
   // Implicit box (F50 pattern): f = max_a |2 p_a - r_a| / r_a - 1; on a face of axis a its
   // gradient is sgn(2 p_a - r_a) (2 / r_a) e_a. The face is the term that attains the max.
   const Vec3 r(2, 3, 4);
-  const auto hits = testing::randomHits(kBox, 2000, 3);
+  const auto hits = shapetest::randomHits(kBox, 2000, 3);
   ASSERT_GT(hits.size(), 500u);
-  for (const testing::RandomHit& h : hits) {
+  for (const shapetest::RandomHit& h : hits) {
     const Vec3 p = h.ray.at(h.hit.t);
     const Vec3 term = glm::abs(2.0 * p - r) / r;
     const int a = (term.x >= term.y && term.x >= term.z) ? 0 : (term.y >= term.z ? 1 : 2);
@@ -183,7 +207,7 @@ TEST(Box, NormalIsTheNormalizedGradientAtRandomHits) {
     gradient[a] = (2.0 * p[a] - r[a] > 0 ? 2.0 : -2.0) / r[a];
     const SurfaceGeometry g = kBox.surface(h.ray, h.hit);
     EXPECT_EQ(g.normal, glm::normalize(gradient));  // axis-aligned: exact
-    testing::expectWellFormed(g);
+    shapetest::expectWellFormed(g);
     EXPECT_LE(glm::length(g.point - p), 1e-14);  // re-projection moves it by rounding only
   }
 }
@@ -197,7 +221,7 @@ TEST(Box, BoundsAndClosure) {
 }
 
 TEST(Box, RejectsBadSizes) {
-  for (const double bad : testing::badLengths()) {
+  for (const double bad : shapetest::badLengths()) {
     expectInputErrorNaming([&] { Box(bad, 1, 1); }, "rx");
     expectInputErrorNaming([&] { Box(1, bad, 1); }, "ry");
     expectInputErrorNaming([&] { Box(1, 1, bad); }, "rz");

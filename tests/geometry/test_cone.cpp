@@ -9,8 +9,8 @@
 namespace crossray {
 namespace {
 
-using testing::expectInputErrorNaming;
-using testing::objectRay;
+using shapetest::expectInputErrorNaming;
+using shapetest::objectRay;
 
 // r = 1, h = 2, so k = r / h = 0.5 and the implicit function is
 // f = x^2 + y^2 - (1 - z/2)^2. The rays below make (F48)'s coefficients exact binary numbers.
@@ -30,7 +30,7 @@ TEST(Cone, HitsTheLateralSurfaceFromOutside) {
   EXPECT_NEAR(glm::length(g.normal - kNormalScale * Vec3(-1, 0, 0.5)), 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(g.uv.x, 0.5);  // azimuth pi
   EXPECT_DOUBLE_EQ(g.uv.y, 0.5);  // z / h
-  testing::expectWellFormed(g);
+  shapetest::expectWellFormed(g);
 }
 
 TEST(Cone, FarRootWhenNearRootIsOnTheUpperNappe) {
@@ -64,7 +64,7 @@ TEST(Cone, ApexHitHasPlusZNormalAndNoNaN) {
   EXPECT_EQ(g.normal, Vec3(0, 0, 1));
   EXPECT_EQ(g.point, Vec3(0, 0, 2));
   EXPECT_EQ(g.dpdu, Vec3(0, 1, 0));
-  testing::expectWellFormed(g);
+  shapetest::expectWellFormed(g);
 }
 
 TEST(Cone, Misses) {
@@ -117,7 +117,7 @@ TEST(Cone, RayFromInsideHitsTheLateralSurfaceOrTheCap) {
 }
 
 TEST(Cone, RayStartingOnTheSurfaceDoesNotHitItself) {
-  const double tMin = 1e-9 * testing::diagonal(kCone);
+  const double tMin = 1e-9 * shapetest::diagonal(kCone);
   ShapeHit hit;
   const Vec3 p(0.5, 0, 1);  // on the lateral surface
   const Vec3 n = kNormalScale * Vec3(1, 0, 0.5);
@@ -128,12 +128,12 @@ TEST(Cone, RayStartingOnTheSurfaceDoesNotHitItself) {
   EXPECT_NEAR(hit.t, 4.0 / 3.0, 1e-15);
   EXPECT_EQ(hit.part, Cone::kLateral);
   EXPECT_FALSE(kCone.intersect({Vec3(0.5, 0, 0), Vec3(0, 0, -1)}, tMin, kInfinity, hit));
-  for (const testing::RandomHit& h : testing::randomHits(kCone, 2000, 13)) {
+  for (const shapetest::RandomHit& h : shapetest::randomHits(kCone, 2000, 13)) {
     const Vec3 q = h.ray.at(h.hit.t);
     const Vec3 normal = kCone.surface(h.ray, h.hit).normal;
     ShapeHit second;
     EXPECT_FALSE(
-        kCone.intersect({q, testing::reflect(h.ray.direction, normal)}, tMin, kInfinity, second));
+        kCone.intersect({q, shapetest::reflect(h.ray.direction, normal)}, tMin, kInfinity, second));
     // Inward: some other point of the cone, not the start again (1e-6: random hits are not
     // that close to the rim, where the next hit could legitimately be near).
     ASSERT_TRUE(kCone.intersect({q, -normal}, tMin, kInfinity, second));
@@ -161,9 +161,9 @@ TEST(Cone, TransformedInstanceGivesTheWorldSpaceT) {
 TEST(Cone, NormalIsTheNormalizedGradientAtRandomHits) {
   // grad(x^2 + y^2 - (r/h)^2 (h - z)^2) = <2x, 2y, 2 (r/h)^2 (h - z)> (F48, F50); cap -z.
   const double k = 0.5;
-  const auto hits = testing::randomHits(kCone, 3000, 6);
+  const auto hits = shapetest::randomHits(kCone, 3000, 6);
   int perPart[2] = {0, 0};
-  for (const testing::RandomHit& h : hits) {
+  for (const shapetest::RandomHit& h : hits) {
     const Vec3 p = h.ray.at(h.hit.t);
     Vec3 gradient(0.0, 0.0, -1.0);
     if (h.hit.part == Cone::kLateral) gradient = Vec3(2 * p.x, 2 * p.y, 2 * k * k * (2.0 - p.z));
@@ -184,7 +184,7 @@ TEST(Cone, NormalIsTheNormalizedGradientAtRandomHits) {
                        k * k * (2.0 - g.point.z) * (2.0 - g.point.z);
       EXPECT_NEAR(f, 0.0, 1e-15);
     }
-    testing::expectWellFormed(g);
+    shapetest::expectWellFormed(g);
     ++perPart[h.hit.part];
   }
   EXPECT_GT(perPart[0], 300);
@@ -199,7 +199,7 @@ TEST(Cone, BoundsAndClosure) {
 }
 
 TEST(Cone, RejectsBadParameters) {
-  for (const double bad : testing::badLengths()) {
+  for (const double bad : shapetest::badLengths()) {
     expectInputErrorNaming([&] { Cone(bad, 1.0); }, "radius");
     expectInputErrorNaming([&] { Cone(1.0, bad, false); }, "height");
   }

@@ -9,8 +9,8 @@
 namespace crossray {
 namespace {
 
-using testing::expectInputErrorNaming;
-using testing::objectRay;
+using shapetest::expectInputErrorNaming;
+using shapetest::objectRay;
 
 // r = 1, h = 2. Hand-computed t below are exact binary numbers unless a tolerance says why.
 const Cylinder kCapped(1.0, 2.0);
@@ -29,7 +29,7 @@ TEST(Cylinder, HitsTheLateralSurfaceFromOutside) {
   EXPECT_EQ(g.normal.z, 0.0);
   EXPECT_NEAR(g.uv.x, std::atan2(0.6, -0.8) / (2 * kPi), 1e-15);
   EXPECT_DOUBLE_EQ(g.uv.y, 0.5);  // z / h
-  testing::expectWellFormed(g);
+  shapetest::expectWellFormed(g);
 }
 
 TEST(Cylinder, FarRootWhenNearRootOutsideHeight) {
@@ -110,7 +110,7 @@ TEST(Cylinder, CapsAreDisksAtZeroAndHeight) {
   EXPECT_EQ(g.normal, Vec3(0, 0, -1));
   EXPECT_DOUBLE_EQ(g.uv.x, 0.25);
   EXPECT_DOUBLE_EQ(g.uv.y, 0.5);
-  testing::expectWellFormed(g);
+  shapetest::expectWellFormed(g);
 }
 
 TEST(Cylinder, CapRimBelongsToTheCap) {
@@ -125,7 +125,7 @@ TEST(Cylinder, CapRimBelongsToTheCap) {
 }
 
 TEST(Cylinder, RayStartingOnTheSurfaceDoesNotHitItself) {
-  const double tMin = 1e-9 * testing::diagonal(kCapped);
+  const double tMin = 1e-9 * shapetest::diagonal(kCapped);
   ShapeHit hit;
   EXPECT_FALSE(kCapped.intersect({Vec3(1, 0, 1), Vec3(1, 0, 0)}, tMin, kInfinity, hit));
   ASSERT_TRUE(kCapped.intersect({Vec3(1, 0, 1), Vec3(-1, 0, 0)}, tMin, kInfinity, hit));
@@ -134,12 +134,12 @@ TEST(Cylinder, RayStartingOnTheSurfaceDoesNotHitItself) {
   ASSERT_TRUE(kCapped.intersect({Vec3(0.5, 0, 2), Vec3(0, 0, -1)}, tMin, kInfinity, hit));
   EXPECT_DOUBLE_EQ(hit.t, 2.0);
   EXPECT_EQ(hit.part, Cylinder::kBottomCap);
-  for (const testing::RandomHit& h : testing::randomHits(kCapped, 2000, 12)) {
+  for (const shapetest::RandomHit& h : shapetest::randomHits(kCapped, 2000, 12)) {
     const Vec3 p = h.ray.at(h.hit.t);
     const Vec3 n = kCapped.surface(h.ray, h.hit).normal;
     ShapeHit second;
     EXPECT_FALSE(
-        kCapped.intersect({p, testing::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+        kCapped.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
     ASSERT_TRUE(kCapped.intersect({p, -n}, tMin, kInfinity, second));
     // Across the diameter (2 r) or from cap to cap (h = 2): 2 either way. 1e-12: p is off
     // the surface by rounding only, and a lateral chord's length is first order in that.
@@ -229,9 +229,9 @@ TEST(Cylinder, EllipticalCylinderIsANonUniformScale) {
 TEST(Cylinder, NormalIsTheNormalizedGradientAtRandomHits) {
   // Lateral: grad(x^2 + y^2 - r^2) = <2x, 2y, 0> (F46, F50); caps: grad(z - h) = +z,
   // grad(-z) = -z.
-  const auto hits = testing::randomHits(kCapped, 3000, 4);
+  const auto hits = shapetest::randomHits(kCapped, 3000, 4);
   int perPart[3] = {0, 0, 0};
-  for (const testing::RandomHit& h : hits) {
+  for (const shapetest::RandomHit& h : hits) {
     const Vec3 p = h.ray.at(h.hit.t);
     Vec3 gradient(0.0, 0.0, h.hit.part == Cylinder::kTopCap ? 1.0 : -1.0);
     if (h.hit.part == Cylinder::kLateral) gradient = Vec3(2 * p.x, 2 * p.y, 0.0);
@@ -242,7 +242,7 @@ TEST(Cylinder, NormalIsTheNormalizedGradientAtRandomHits) {
     if (h.hit.part == Cylinder::kLateral) {  // re-projected onto x^2 + y^2 = r^2
       EXPECT_NEAR(g.point.x * g.point.x + g.point.y * g.point.y, 1.0, 1e-15);
     }
-    testing::expectWellFormed(g);
+    shapetest::expectWellFormed(g);
     ++perPart[h.hit.part];
   }
   EXPECT_GT(perPart[0], 300);
@@ -258,7 +258,7 @@ TEST(Cylinder, BoundsAndClosure) {
 }
 
 TEST(Cylinder, RejectsBadParameters) {
-  for (const double bad : testing::badLengths()) {
+  for (const double bad : shapetest::badLengths()) {
     expectInputErrorNaming([&] { Cylinder(bad, 1.0); }, "radius");
     expectInputErrorNaming([&] { Cylinder(1.0, bad, false); }, "height");
   }

@@ -8,8 +8,8 @@
 namespace crossray {
 namespace {
 
-using testing::expectInputErrorNaming;
-using testing::objectRay;
+using shapetest::expectInputErrorNaming;
+using shapetest::objectRay;
 
 const Disk kDisk(2.0);
 
@@ -24,7 +24,7 @@ TEST(Disk, HitFromAbove) {
   // (azimuth / 2pi, distance / r); 1e-16: atan2 and sqrt are correctly rounded or nearly.
   EXPECT_NEAR(g.uv.x, std::atan2(0.5, 1.0) / (2 * kPi), 1e-16);
   EXPECT_NEAR(g.uv.y, std::sqrt(1.25) / 2.0, 1e-16);
-  testing::expectWellFormed(g);
+  shapetest::expectWellFormed(g);
 }
 
 TEST(Disk, HitFromBelowKeepsThePlusZNormal) {
@@ -64,16 +64,16 @@ TEST(Disk, CentreHitHasAFiniteFrame) {
 }
 
 TEST(Disk, RayStartingOnTheSurfaceDoesNotHitItself) {
-  const double tMin = 1e-9 * testing::diagonal(kDisk);
+  const double tMin = 1e-9 * shapetest::diagonal(kDisk);
   ShapeHit hit;
   EXPECT_FALSE(kDisk.intersect({Vec3(0.5, 0, 0), Vec3(0, 0, 1)}, tMin, kInfinity, hit));
   EXPECT_FALSE(kDisk.intersect({Vec3(0.5, 0, 0), Vec3(1, 0, -1)}, tMin, kInfinity, hit));
-  for (const testing::RandomHit& h : testing::randomHits(kDisk, 2000, 14)) {
+  for (const shapetest::RandomHit& h : shapetest::randomHits(kDisk, 2000, 14)) {
     const Vec3 p = h.ray.at(h.hit.t);
     const Vec3 n = kDisk.surface(h.ray, h.hit).normal;
     ShapeHit second;
     EXPECT_FALSE(kDisk.intersect({p, h.ray.direction}, tMin, kInfinity, second));  // refracted
-    EXPECT_FALSE(kDisk.intersect({p, testing::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+    EXPECT_FALSE(kDisk.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
   }
 }
 
@@ -95,16 +95,16 @@ TEST(Disk, TransformedInstanceGivesTheWorldSpaceT) {
 }
 
 TEST(Disk, NormalIsTheGradientOfZAtRandomHits) {
-  const auto hits = testing::randomHits(kDisk, 2000, 7);
+  const auto hits = shapetest::randomHits(kDisk, 2000, 7);
   ASSERT_GT(hits.size(), 300u);
-  for (const testing::RandomHit& h : hits) {
+  for (const shapetest::RandomHit& h : hits) {
     const Vec3 p = h.ray.at(h.hit.t);
     const SurfaceGeometry g = kDisk.surface(h.ray, h.hit);
     EXPECT_EQ(g.normal, Vec3(0, 0, 1));  // grad z
     EXPECT_LE(p.x * p.x + p.y * p.y, 4.0);
     EXPECT_EQ(g.point.z, 0.0);
     EXPECT_LE(glm::length(g.point - p), 1e-14);
-    testing::expectWellFormed(g);
+    shapetest::expectWellFormed(g);
   }
 }
 
@@ -115,7 +115,7 @@ TEST(Disk, BoundsAndClosure) {
 }
 
 TEST(Disk, RejectsBadRadius) {
-  for (const double bad : testing::badLengths()) {
+  for (const double bad : shapetest::badLengths()) {
     expectInputErrorNaming([&] { Disk{bad}; }, "radius");
   }
 }

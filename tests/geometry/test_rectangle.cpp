@@ -8,8 +8,8 @@
 namespace crossray {
 namespace {
 
-using testing::expectInputErrorNaming;
-using testing::objectRay;
+using shapetest::expectInputErrorNaming;
+using shapetest::objectRay;
 
 const Rectangle kRect(4.0, 2.0);  // [-2, 2] x [-1, 1]
 
@@ -60,15 +60,15 @@ TEST(Rectangle, AsAGroundPlaneAFarGrazingRayHitsWhereExpected) {
 }
 
 TEST(Rectangle, RayStartingOnTheSurfaceDoesNotHitItself) {
-  const double tMin = 1e-9 * testing::diagonal(kRect);
+  const double tMin = 1e-9 * shapetest::diagonal(kRect);
   ShapeHit hit;
   EXPECT_FALSE(kRect.intersect({Vec3(0.5, 0, 0), Vec3(0, 0, 1)}, tMin, kInfinity, hit));
-  for (const testing::RandomHit& h : testing::randomHits(kRect, 2000, 15)) {
+  for (const shapetest::RandomHit& h : shapetest::randomHits(kRect, 2000, 15)) {
     const Vec3 p = h.ray.at(h.hit.t);
     const Vec3 n = kRect.surface(h.ray, h.hit).normal;
     ShapeHit second;
     EXPECT_FALSE(kRect.intersect({p, h.ray.direction}, tMin, kInfinity, second));
-    EXPECT_FALSE(kRect.intersect({p, testing::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+    EXPECT_FALSE(kRect.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
   }
 }
 
@@ -92,13 +92,13 @@ TEST(Rectangle, TransformedInstanceGivesTheWorldSpaceT) {
 }
 
 TEST(Rectangle, NormalIsTheGradientOfZAtRandomHits) {
-  const auto hits = testing::randomHits(kRect, 2000, 8);
+  const auto hits = shapetest::randomHits(kRect, 2000, 8);
   ASSERT_GT(hits.size(), 300u);
-  for (const testing::RandomHit& h : hits) {
+  for (const shapetest::RandomHit& h : hits) {
     const SurfaceGeometry g = kRect.surface(h.ray, h.hit);
     EXPECT_EQ(g.normal, Vec3(0, 0, 1));  // grad z
     EXPECT_LE(glm::length(g.point - h.ray.at(h.hit.t)), 1e-14);
-    testing::expectWellFormed(g);
+    shapetest::expectWellFormed(g);
   }
 }
 
@@ -110,7 +110,7 @@ TEST(Rectangle, BoundsAndClosure) {
 }
 
 TEST(Rectangle, RejectsBadSizes) {
-  for (const double bad : testing::badLengths()) {
+  for (const double bad : shapetest::badLengths()) {
     expectInputErrorNaming([&] { Rectangle(bad, 1.0); }, "width");
     expectInputErrorNaming([&] { Rectangle(1.0, bad); }, "height");
   }

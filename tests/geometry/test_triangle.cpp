@@ -10,8 +10,8 @@
 namespace crossray {
 namespace {
 
-using testing::expectInputErrorNaming;
-using testing::objectRay;
+using shapetest::expectInputErrorNaming;
+using shapetest::objectRay;
 
 // Legs 4 along x and 2 along y: N = (P1 - P0) x (P2 - P0) = (0, 0, 8) (6.52).
 const Triangle kRight(Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(0, 2, 0));
@@ -109,16 +109,16 @@ TEST(Triangle, ZeroAreaTriangleNeverHits) {
 }
 
 TEST(Triangle, RayStartingOnTheSurfaceDoesNotHitItself) {
-  const double tMin = 1e-9 * testing::diagonal(kRight);
+  const double tMin = 1e-9 * shapetest::diagonal(kRight);
   ShapeHit hit;
   EXPECT_FALSE(kRight.intersect({Vec3(1, 0.5, 0), Vec3(0, 0, 1)}, tMin, kInfinity, hit));
   EXPECT_FALSE(kRight.intersect({Vec3(1, 0.5, 0), Vec3(0.2, 0, -1)}, tMin, kInfinity, hit));
   const Triangle tilted(Vec3(1, -2, 0.5), Vec3(3, 1, 2), Vec3(-1, 2, 1));
-  for (const testing::RandomHit& h : testing::randomHits(tilted, 2000, 16)) {
+  for (const shapetest::RandomHit& h : shapetest::randomHits(tilted, 2000, 16)) {
     const Vec3 p = h.ray.at(h.hit.t);  // off the plane by rounding
     ShapeHit second;
     EXPECT_FALSE(tilted.intersect({p, h.ray.direction}, tMin, kInfinity, second));
-    EXPECT_FALSE(tilted.intersect({p, testing::reflect(h.ray.direction, tilted.normal())}, tMin,
+    EXPECT_FALSE(tilted.intersect({p, shapetest::reflect(h.ray.direction, tilted.normal())}, tMin,
                                   kInfinity, second));
   }
 }
@@ -164,15 +164,15 @@ TEST(Triangle, NormalIsTheGradientOfThePlaneAtRandomHits) {
   const Vec3 p0(1, -2, 0.5), p1(3, 1, 2), p2(-1, 2, 1);
   const Triangle tilted(p0, p1, p2);
   const Vec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-  const auto hits = testing::randomHits(tilted, 3000, 10);
+  const auto hits = shapetest::randomHits(tilted, 3000, 10);
   ASSERT_GT(hits.size(), 300u);
-  for (const testing::RandomHit& h : hits) {
+  for (const shapetest::RandomHit& h : hits) {
     const SurfaceGeometry g = tilted.surface(h.ray, h.hit);
     EXPECT_NEAR(glm::length(g.normal - n), 0.0, 1e-15);
     // (6.61) reproduces the ray's point: 1e-13 for coordinates of size 10 (randomHits origins).
     EXPECT_NEAR(glm::length(g.point - h.ray.at(h.hit.t)), 0.0, 1e-13);
     EXPECT_NEAR(glm::dot(g.point - p0, n), 0.0, 1e-14);
-    testing::expectWellFormed(g);
+    shapetest::expectWellFormed(g);
   }
 }
 
