@@ -163,7 +163,8 @@ TEST(Box, RayStartingOnTheSurfaceDoesNotHitItself) {
     const Vec3 p = h.ray.at(h.hit.t);
     const Vec3 n = kBox.surface(h.ray, h.hit).normal;
     ShapeHit second;
-    EXPECT_FALSE(kBox.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+    const Ray reflected{p, shapetest::reflect(h.ray.direction, n)};
+    EXPECT_FALSE(kBox.intersect(reflected, tMin, kInfinity, second));
     ASSERT_TRUE(kBox.intersect({p, -n}, tMin, kInfinity, second));
     // Straight through to the opposite face: exactly the box's size along that axis, up to
     // the rounding of p (a few ulp of 4).

@@ -175,9 +175,9 @@ TEST(Cone, NormalIsTheNormalizedGradientAtRandomHits) {
     // terms of order |S|^2, so f(p) is off by about eps |S|^2 and p by that over |grad f|,
     // which shrinks toward the apex (2 rho sqrt(1 + k^2)). 8 eps |S|^2 / |grad f| bounds it.
     const double eps = std::numeric_limits<double>::epsilon();
-    const double slack = h.hit.part == Cone::kLateral
-                             ? 8 * eps * glm::dot(h.ray.origin, h.ray.origin) / glm::length(gradient)
-                             : 1e-14;
+    const double origin2 = glm::dot(h.ray.origin, h.ray.origin);
+    const double slack =
+        h.hit.part == Cone::kLateral ? 8 * eps * origin2 / glm::length(gradient) : 1e-14;
     EXPECT_LE(glm::length(g.point - p), slack);
     if (h.hit.part == Cone::kLateral) {  // re-projected onto f = 0
       const double f = g.point.x * g.point.x + g.point.y * g.point.y -

@@ -87,7 +87,8 @@ TEST(Cylinder, TangentRayTouchesOnceAndAGrazingOneMisses) {
   // Hit at x = -sqrt(1 - (1 - 1e-9)^2). 1e-8: c = |S|^2 - r^2 ~ 1e12 carries an ulp of 1.2e-4,
   // which is 1.2e-10 in t = c / q.
   EXPECT_NEAR(hit.t, 1e6 - std::sqrt(2e-9 - 1e-18), 1e-8);
-  EXPECT_FALSE(kCapped.intersect({far + Vec3(0, 1 + 1e-9, 0), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));
+  EXPECT_FALSE(
+      kCapped.intersect({far + Vec3(0, 1 + 1e-9, 0), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));
 }
 
 TEST(Cylinder, CapsAreDisksAtZeroAndHeight) {

@@ -73,7 +73,8 @@ TEST(Disk, RayStartingOnTheSurfaceDoesNotHitItself) {
     const Vec3 n = kDisk.surface(h.ray, h.hit).normal;
     ShapeHit second;
     EXPECT_FALSE(kDisk.intersect({p, h.ray.direction}, tMin, kInfinity, second));  // refracted
-    EXPECT_FALSE(kDisk.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+    const Ray reflected{p, shapetest::reflect(h.ray.direction, n)};
+    EXPECT_FALSE(kDisk.intersect(reflected, tMin, kInfinity, second));
   }
 }
 

@@ -68,7 +68,8 @@ TEST(Rectangle, RayStartingOnTheSurfaceDoesNotHitItself) {
     const Vec3 n = kRect.surface(h.ray, h.hit).normal;
     ShapeHit second;
     EXPECT_FALSE(kRect.intersect({p, h.ray.direction}, tMin, kInfinity, second));
-    EXPECT_FALSE(kRect.intersect({p, shapetest::reflect(h.ray.direction, n)}, tMin, kInfinity, second));
+    const Ray reflected{p, shapetest::reflect(h.ray.direction, n)};
+    EXPECT_FALSE(kRect.intersect(reflected, tMin, kInfinity, second));
   }
 }
 

@@ -99,7 +99,9 @@ const std::vector<ShapeCase>& shapeCases() {
       {"Disk", make<Disk>(2.0), {disk(2, 0, 1)}},
       {"Rectangle", make<Rectangle>(4.0, 2.0),
        {{[](const Vec3& p) { return p.z; },
-         [](const Vec3& p, double tol) { return between(p.x, -2, 2, tol) && between(p.y, -1, 1, tol); }}}},
+         [](const Vec3& p, double tol) {
+           return between(p.x, -2, 2, tol) && between(p.y, -1, 1, tol);
+         }}}},
       {"Triangle", make<Triangle>(Vec3(1, -2, 0.5), Vec3(3, 1, 2), Vec3(-1, 2, 1)),
        {triangle(Vec3(1, -2, 0.5), Vec3(3, 1, 2), Vec3(-1, 2, 1))}},
   };

@@ -35,7 +35,9 @@ SurfaceGeometry Disk::surface(const Ray& ray, const ShapeHit& hit) const {
   return g;
 }
 
-Bounds3 Disk::bounds() const { return {Vec3(-radius_, -radius_, 0.0), Vec3(radius_, radius_, 0.0)}; }
+Bounds3 Disk::bounds() const {
+  return {Vec3(-radius_, -radius_, 0.0), Vec3(radius_, radius_, 0.0)};
+}
 
 TriangleMesh Disk::tessellate(int level) const {
   TriangleMesh mesh;

@@ -62,8 +62,9 @@ TriangleMesh Sphere::tessellate(int level) const {
     const double sinTheta = (j == 0 || j == nv) ? 0.0 : std::sin(theta);
     const double cosTheta = (j == 0) ? 1.0 : (j == nv ? -1.0 : std::cos(theta));
     // At the poles 0 * cos(phi) would be -0.0 in half the columns: not bit-identical.
-    const Vec3 n = sinTheta == 0.0 ? Vec3(0.0, 0.0, cosTheta)
-                                   : Vec3(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+    const Vec3 n = sinTheta == 0.0
+                       ? Vec3(0.0, 0.0, cosTheta)
+                       : Vec3(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
     return SurfaceSample{radius_ * n, n, Vec2(double(i) / nu, double(j) / nv)};
   });
   orientTriangles(mesh, 0);
