@@ -15,9 +15,8 @@ namespace crossray {
 // Phase 1: the nearest hit of an object-space ray.
 struct ShapeHit {
   double t = kInfinity;
-  // Optional: a shape may leave uv to surface() when it is costly (the sphere's atan2/acos);
-  // only SurfaceGeometry::uv is authoritative.
-  Vec2 uv{0.0};
+  Vec2 uv{0.0};  // what surface() needs that the test gives for free (Triangle: barycentrics
+                 // w1, w2); 0 where uv costs trigonometry, which surface() does instead
   int part = 0;  // which piece was hit (e.g. lateral surface or cap); shape-specific
 };
 

@@ -25,13 +25,14 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   const double q = -(bh + std::copysign(std::sqrt(quarterD), bh));
   double t0 = c / q;
   double t1 = q / a;
-  if (q == 0.0) t0 = t1 = 0.0;  // ray through the centre from the centre itself
+  if (q == 0.0) t0 = t1 = 0.0;  // origin on the sphere moving tangentially: double root 0
   if (t0 > t1) std::swap(t0, t1);
   // Nearer root first (6.69); if it is behind tMin the origin is inside: take the far root.
   const double t = (t0 > tMin) ? t0 : t1;
   if (!(t > tMin) || !(t < tMax)) return false;
   hit.t = t;
-  hit.part = 0;  // uv is left to surface(): atan2/acos would dominate the cost of a hit
+  hit.uv = Vec2(0.0);  // computed by surface(): atan2 and acos cost 3x the test itself
+  hit.part = 0;
   return true;
 }
 
@@ -60,7 +61,10 @@ TriangleMesh Sphere::tessellate(int level) const {
     const double theta = kPi * j / nv;             // polar angle from +z
     const double sinTheta = (j == 0 || j == nv) ? 0.0 : std::sin(theta);
     const double cosTheta = (j == 0) ? 1.0 : (j == nv ? -1.0 : std::cos(theta));
-    const Vec3 n(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+    // At the poles 0 * cos(phi) would be -0.0 in half the columns: not bit-identical.
+    const Vec3 n = sinTheta == 0.0
+                       ? Vec3(0.0, 0.0, cosTheta)
+                       : Vec3(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
     return SurfaceSample{radius_ * n, n, Vec2(double(i) / nu, double(j) / nv)};
   });
   orientTriangles(mesh, 0);
