@@ -16,7 +16,11 @@
 #include <vector>
 
 #include "accel/embree_accelerator.hpp"
+#include "geometry/shapes/box.hpp"
+#include "geometry/shapes/cone.hpp"
+#include "geometry/shapes/cylinder.hpp"
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
 namespace {
@@ -28,6 +32,11 @@ struct IntersectorCase {
 
 const IntersectorCase kIntersectors[] = {
     {"BM_Sphere", [] { return std::make_shared<Sphere>(1.0); }},
+    {"BM_Box", [] { return std::make_shared<Box>(1.0, 1.0, 1.0); }},
+    {"BM_Triangle",
+     [] { return std::make_shared<Triangle>(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(0, 1, 0)); }},
+    {"BM_CappedCylinder", [] { return std::make_shared<Cylinder>(1.0, 2.0, true); }},
+    {"BM_CappedCone", [] { return std::make_shared<Cone>(1.0, 2.0, true); }},
 };
 
 double uniform(std::mt19937_64& rng, double lo, double hi) {

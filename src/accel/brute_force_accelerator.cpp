@@ -2,41 +2,9 @@
 
 #include <utility>
 
+#include "geometry/triangle.hpp"
+
 namespace crossray {
-namespace {
-
-// Ray-triangle intersection of the book's F42 (6.52-6.60) in double precision, with the same
-// signature as intersectTriangle in geometry/triangle.hpp, which this oracle should call
-// instead once that header exists. Writes t and the barycentrics (w1, w2) on a hit.
-bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
-                       double tMin, double tMax, double& t, double& w1, double& w2) {
-  const Vec3 q1 = p1 - p0;  // (6.56)
-  const Vec3 q2 = p2 - p0;
-  const Vec3 normal = glm::cross(q1, q2);  // (6.52)
-  const double normalDotV = glm::dot(normal, ray.direction);
-  if (normalDotV == 0.0) return false;  // L.V = 0: parallel to the plane
-  // (6.53) with L = <N, -N.P0>: t = -(L.S)/(L.V) = N.(P0 - S) / N.V
-  const double tPlane = glm::dot(normal, p0 - ray.origin) / normalDotV;
-  if (!(tPlane > tMin) || !(tPlane < tMax)) return false;
-  const Vec3 r = ray.at(tPlane) - p0;
-  const double q1q1 = glm::dot(q1, q1);
-  const double q2q2 = glm::dot(q2, q2);
-  const double q1q2 = glm::dot(q1, q2);
-  const double determinant = q1q1 * q2q2 - q1q2 * q1q2;
-  if (!(determinant > 0.0)) return false;  // degenerate triangle
-  const double rq1 = glm::dot(r, q1);
-  const double rq2 = glm::dot(r, q2);
-  const double b1 = (q2q2 * rq1 - q1q2 * rq2) / determinant;  // (6.60)
-  const double b2 = (q1q1 * rq2 - q1q2 * rq1) / determinant;
-  // Written so that NaN fails: inside iff w1 >= 0, w2 >= 0, w1 + w2 <= 1.
-  if (!(b1 >= 0.0) || !(b2 >= 0.0) || !(b1 + b2 <= 1.0)) return false;
-  t = tPlane;
-  w1 = b1;
-  w2 = b2;
-  return true;
-}
-
-}  // namespace
 
 BruteForceAccelerator::BruteForceAccelerator(SceneGeometry geometry)
     : geometry_(std::move(geometry)) {

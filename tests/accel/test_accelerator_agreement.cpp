@@ -12,7 +12,13 @@
 #include "accel/brute_force_accelerator.hpp"
 #include "accel/embree_accelerator.hpp"
 #include "accel/accel_test_support.hpp"
+#include "geometry/shapes/box.hpp"
+#include "geometry/shapes/cone.hpp"
+#include "geometry/shapes/cylinder.hpp"
+#include "geometry/shapes/disk.hpp"
+#include "geometry/shapes/rectangle.hpp"
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
 namespace {
@@ -59,6 +65,15 @@ TriangleMesh tessellatedSphere() { return Sphere(1.0).tessellate(4); }  // 16 x 
 std::vector<SceneCase> sceneCases() {
   return {
       shapeCase("Sphere", unitSphere),
+      shapeCase("Box", [] { return std::make_shared<Box>(1.0, 0.7, 1.3); }),
+      shapeCase("CappedCylinder", [] { return std::make_shared<Cylinder>(0.8, 1.5, true); }),
+      shapeCase("OpenCylinder", [] { return std::make_shared<Cylinder>(0.8, 1.5, false); }),
+      shapeCase("CappedCone", [] { return std::make_shared<Cone>(0.9, 1.4, true); }),
+      shapeCase("Disk", [] { return std::make_shared<Disk>(1.1); }),
+      shapeCase("Rectangle", [] { return std::make_shared<Rectangle>(1.6, 0.9); }),
+      shapeCase("Triangle", [] {
+        return std::make_shared<Triangle>(Vec3(-1, -0.5, 0), Vec3(1, -0.4, 0.2), Vec3(0.1, 1, -0.3));
+      }),
       meshCase("TessellatedSphereAtIdentity", tessellatedSphere, 0),
       meshCase("TessellatedSpherePlacedOnce", tessellatedSphere, 1),
       meshCase("TessellatedSpherePlacedTwice", tessellatedSphere, 2),

@@ -38,7 +38,9 @@ TEST(SurfaceRecord, AxisAlignedEllipsoidNormalIsTheGradient) {
   EXPECT_EQ(record.shadingNormal, record.geometricNormal);
   EXPECT_EQ(record.objectId, 17u);
   EXPECT_EQ(record.materialId, 23u);
-  EXPECT_EQ(record.uv, hit.shapeHit.uv);
+  // uv is the shape's phase-2 parametrization (ShapeHit::uv may be left empty).
+  const Ray objectRay = toObjectSpace(geometry.shapes[0].objectToWorld, ray);
+  EXPECT_EQ(record.uv, geometry.shapes[0].shape->surface(objectRay, hit.shapeHit).uv);
 }
 
 TEST(SurfaceRecord, ShapeNormalsAreUnitAndPerpendicularUnderNonUniformScale) {
