@@ -64,6 +64,7 @@ struct LightDesc {
   double linearAttenuation = 0.0;     // kl
   double quadraticAttenuation = 0.0;  // kq
   double spotExponent = 1.0;          // p (7.4)
+  SourceLocation where;               // of its entry in the scene file
 };
 
 enum class BrdfModel { BlinnPhong, CookTorrance };
@@ -83,6 +84,7 @@ struct MaterialDesc {
   Color mirror{0.0};          // weight of the mirror ray (F51) in Whitted transport
   Color transmission{0.0};    // weight of the refracted ray (F52)
   double ior = 1.5;           // index of refraction of the interior; air outside = 1.0
+  SourceLocation where;       // of its name in the scene file; empty for the built-in default
 };
 
 // One placed object. Exactly one of shape / mesh is set. Instances of a named definition
@@ -95,6 +97,9 @@ struct ObjectDesc {
   std::uint32_t material = 0;  // index into SceneDesc::materials
   std::optional<int> tessellationLevel;  // raster path; default from RenderSettings
   SourceLocation where;
+  // The scene file's definition this object instances (`instance: name`), empty for an
+  // object with its own geometry. Instances of one definition share shape / mesh.
+  std::string definition;
 };
 
 enum class LambertNormalization {

@@ -1,0 +1,40 @@
+#pragma once
+// Triangle meshes from Wavefront OBJ and Stanford PLY files. The files are untrusted: sizes
+// are capped, every count in a header is checked against the bytes that follow before
+// anything is allocated, and every bad token or index is reported as an InputError
+// "file:line:column: message" (1-based), never a crash or a silent fix-up.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "geometry/mesh.hpp"
+
+namespace crossray {
+
+// Mesh files larger than this are rejected before they are read.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = 256ull << 20;  // 256 MiB
+
+// Reads a whole regular file of at most maxBytes. Throws InputError "path: message" when the
+// file is missing, not a regular file, unreadable or too large; `what` names it ("mesh file").
+std::string readFileLimited(const std::string& path, std::uintmax_t maxBytes,
+                            std::string_view what);
+
+// OBJ: v (x y z [w] or x y z r g b: the first three are used), vt (u [v [w]]), vn (x y z),
+// f with 3 or more corners v, v/vt, v//vn, v/vt/vn (1-based, negative = relative to the
+// vertices read so far), polygons fan-triangulated (0, i, i+1). o, g, s, usemtl, mtllib and
+// the point/line statements p, l are ignored; other statements are rejected. A corner with
+// texture or normal indices forces every corner to have them (the mesh has per-vertex
+// attributes or none). Normals are normalized; a zero normal is an error.
+TriangleMesh parseObj(std::string_view text, const std::string& name);
+
+// PLY 1.0, ascii or binary_little_endian. The vertex element needs x, y, z; nx, ny, nz and
+// u, v (or s, t, texture_u, texture_v) are used when present; the face element needs a list
+// property vertex_indices (or vertex_index) of polygons, fan-triangulated. Other elements
+// and properties are skipped. binary_big_endian is rejected.
+TriangleMesh parsePly(std::string_view bytes, const std::string& name);
+
+// Reads path (at most kMaxMeshFileBytes) and parses it by its extension, .obj or .ply
+// (case-insensitive).
+TriangleMesh readMeshFile(const std::string& path);
+
+}  // namespace crossray

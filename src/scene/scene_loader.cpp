@@ -1,0 +1,540 @@
+#include "scene/scene_loader.hpp"
+
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "math/errors.hpp"
+#include "scene/camera.hpp"
+#include "scene/mesh_io.hpp"
+#include "scene/shape_factory.hpp"
+#include "scene/transform_reader.hpp"
+#include "scene/yaml_value.hpp"
+
+namespace crossray {
+
+namespace {
+
+namespace fs = std::filesystem;
+using scene_detail::Fields;
+using scene_detail::FileContext;
+using scene_detail::Value;
+using scene_detail::fail;
+
+// A setting with where it was given; files loaded later override earlier ones key by key.
+template <class T>
+struct Setting {
+  T value{};
+  SourceLocation where;
+  bool set = false;
+
+  void assign(T v, const Value& from) {
+    value = std::move(v);
+    where = from.location();
+    set = true;
+  }
+  void clear() { set = false; }
+};
+
+struct CameraSettings {
+  Setting<Projection> projection;
+  Setting<Vec3> eye, lookAt, up;
+  Setting<double> horizontalFov, verticalFov;  // degrees; at most one is set
+  Setting<double> orthoWidth, nearPlane, farPlane;
+  SourceLocation section;
+};
+
+struct Reference {
+  std::string name;  // empty: not given
+  SourceLocation where;
+};
+
+struct PendingObject {
+  ObjectDesc desc;
+  Reference material;
+  Reference instance;
+};
+
+struct Definition {
+  scene_detail::Geometry geometry;
+  SourceLocation where;
+};
+
+std::string chain(const std::vector<std::string>& files, const std::string& last) {
+  std::string out;
+  for (const std::string& f : files) out += f + " -> ";
+  return out + last;
+}
+
+std::string canonicalKey(const std::string& path) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  if (!ec) return canonical.string();
+  return fs::absolute(path, ec).lexically_normal().string();
+}
+
+// Degrees in (0, 180), for both fields of view.
+double fieldOfView(const Value& v) {
+  const double degrees = v.number();
+  if (!(degrees > 0.0 && degrees < 180.0)) {
+    v.fail("must be in (0, 180) degrees, got " + v.node().Scalar());
+  }
+  return degrees;
+}
+
+class Loader {
+ public:
+  SceneDesc load(const std::string& path, const std::string& text) {
+    stack_.push_back(path);
+    stackKeys_.push_back(canonicalKey(path));
+    loaded_.insert(stackKeys_.back());
+    loadText(path, text, 0);
+    return finish(path);
+  }
+
+ private:
+  void loadText(const std::string& path, const std::string& text, int depth) {
+    totalBytes_ += text.size();
+    files_.push_back({path, fs::path(path).parent_path(), &budget_});
+    const FileContext& file = files_.back();
+    std::vector<YAML::Node> documents;
+    try {
+      documents = YAML::LoadAll(text);
+    } catch (const YAML::Exception& e) {
+      fail(scene_detail::locate(file, e.mark), "YAML syntax error: " + e.msg);
+    }
+    if (documents.size() > 1) {
+      fail(scene_detail::locate(file, documents[1].Mark()),
+           "a scene file holds one YAML document; this is a second one");
+    }
+    if (documents.empty() || documents[0].IsNull()) return;  // an empty scene
+    try {
+      sections(Value(documents[0], path, YAML::Mark(), file), depth);
+    } catch (const YAML::Exception& e) {
+      // Only the parser should throw these; if a node access ever does, it is still bad input.
+      fail(scene_detail::locate(file, e.mark), "YAML error: " + e.msg);
+    }
+  }
+
+  // Includes first, so that this file's own settings override theirs.
+  void sections(const Value& root, int depth) {
+    Fields f(root, "the scene file");
+    if (auto v = f.get("include")) includes(*v, depth);
+    if (auto v = f.get("camera")) camera(*v);
+    if (auto v = f.get("film")) film(*v);
+    if (auto v = f.get("render")) render(*v);
+    if (auto v = f.get("ambient")) ambient_.assign(v->color(), *v);
+    if (auto v = f.get("lights")) lights(*v);
+    if (auto v = f.get("materials")) materials(*v);
+    if (auto v = f.get("definitions")) definitions(*v);
+    if (auto v = f.get("objects")) objects(*v);
+    f.finish();
+  }
+
+  void includes(const Value& v, int depth) {
+    std::vector<Value> entries;
+    if (v.isScalar()) {
+      entries.push_back(v);
+    } else if (v.isSequence()) {
+      entries = v.elements();
+    } else {
+      v.fail("must be a file name or a list of file names, got " + v.describe());
+    }
+    for (const Value& entry : entries) {
+      fs::path target(entry.string());
+      if (target.is_relative()) target = entry.file().dir / target;
+      const std::string shown = target.lexically_normal().string();
+      const std::string key = canonicalKey(shown);
+      for (const std::string& open : stackKeys_) {
+        if (open == key) entry.fail("closes an include cycle: " + chain(stack_, shown));
+      }
+      if (loaded_.count(key)) continue;  // each file is loaded once (a diamond is fine)
+      if (depth + 1 > kMaxIncludeDepth) {
+        entry.fail("nests includes deeper than " + std::to_string(kMaxIncludeDepth) + ": " +
+                   chain(stack_, shown));
+      }
+      std::string text;
+      try {
+        text = readFileLimited(shown, kMaxSceneFileBytes, "scene file");
+      } catch (const InputError& e) {
+        entry.fail(std::string("cannot be included: ") + e.what());
+      }
+      if (totalBytes_ + text.size() > kMaxSceneTotalBytes) {
+        entry.fail("brings the scene's YAML to more than " + std::to_string(kMaxSceneTotalBytes) +
+                   " bytes; put big meshes in OBJ or PLY files");
+      }
+      loaded_.insert(key);
+      stack_.push_back(shown);
+      stackKeys_.push_back(key);
+      loadText(shown, text, depth + 1);
+      stack_.pop_back();
+      stackKeys_.pop_back();
+    }
+  }
+
+  void camera(const Value& v) {
+    Fields f(v, "camera");
+    camera_.section = f.location();
+    if (auto x = f.get("projection")) {
+      camera_.projection.assign(x->choice<Projection>({{"perspective", Projection::Perspective},
+                                                       {"orthographic", Projection::Orthographic}}),
+                                *x);
+    }
+    if (auto x = f.get("eye")) camera_.eye.assign(x->vec3(), *x);
+    if (auto x = f.get("look_at")) camera_.lookAt.assign(x->vec3(), *x);
+    if (auto x = f.get("up")) camera_.up.assign(x->vec3(), *x);
+    const auto horizontal = f.get("horizontal_fov");
+    const auto vertical = f.get("vertical_fov");
+    if (horizontal && vertical) {
+      fail(vertical->location(), "'vertical_fov' and 'horizontal_fov' are both given; the "
+                                 "camera takes one of them");
+    }
+    // Either one replaces whichever an earlier file gave.
+    if (horizontal) {
+      camera_.horizontalFov.assign(fieldOfView(*horizontal), *horizontal);
+      camera_.verticalFov.clear();
+    }
+    if (vertical) {
+      camera_.verticalFov.assign(fieldOfView(*vertical), *vertical);
+      camera_.horizontalFov.clear();
+    }
+    if (auto x = f.get("ortho_width")) camera_.orthoWidth.assign(x->positive(), *x);
+    if (auto x = f.get("near")) camera_.nearPlane.assign(x->positive(), *x);
+    if (auto x = f.get("far")) camera_.farPlane.assign(x->positive(), *x);
+    f.finish();
+  }
+
+  void film(const Value& v) {
+    Fields f(v, "film");
+    if (auto x = f.get("width")) width_.assign(int(x->integer(1, kMaxImageSide)), *x);
+    if (auto x = f.get("height")) height_.assign(int(x->integer(1, kMaxImageSide)), *x);
+    if (auto x = f.get("spp")) scene_.film.samplesPerPixel = int(x->integer(1, kMaxSamplesPerPixel));
+    if (auto x = f.get("filter")) scene_.film.filter = x->choice<PixelFilter>({{"box", PixelFilter::Box}});
+    if (auto x = f.get("seed")) scene_.film.seed = x->unsignedInteger();
+    f.finish();
+  }
+
+  void render(const Value& v) {
+    Fields f(v, "render");
+    RenderSettings& r = scene_.settings;
+    if (auto x = f.get("max_depth")) r.maxDepth = int(x->integer(0, kMaxRecursionDepth));
+    r.shadows = f.boolean("shadows", r.shadows);
+    if (auto x = f.get("ray_epsilon")) {
+      r.rayEpsilon = x->positive();
+      if (!(r.rayEpsilon < 1.0)) x->fail("must be less than 1, got " + x->node().Scalar());
+    }
+    if (auto x = f.get("lambert")) {
+      r.lambert = x->choice<LambertNormalization>(
+          {{"book", LambertNormalization::Book}, {"normalized", LambertNormalization::Normalized}});
+    }
+    r.background = f.color("background", r.background);
+    if (auto x = f.get("tessellation")) r.tessellationLevel = int(x->integer(1, kMaxTessellationLevel));
+    f.finish();
+  }
+
+  void lights(const Value& v) {
+    if (!v.isSequence()) v.fail("must be a list of lights, got " + v.describe());
+    for (const Value& item : v.elements()) {
+      Fields f(item, "light");
+      LightDesc light;
+      light.where = f.location();
+      const Value type = f.require("type");
+      light.type = type.choice<LightType>({{"directional", LightType::Directional},
+                                           {"point", LightType::Point},
+                                           {"spot", LightType::Spot}});
+      if (auto x = f.get("name")) light.name = x->string();
+      // The light's colour C0 (F54) is colour times intensity.
+      const Color color = f.color("color", Color(1.0));
+      light.color = color * f.nonNegative("intensity", 1.0);
+      const bool positioned = light.type != LightType::Directional;
+      const bool aimed = light.type != LightType::Point;
+      if (aimed) {
+        // Directional: the direction the light travels; spot: the beam axis R (C8).
+        light.direction = f.require("direction").direction();
+      }
+      if (positioned) {
+        light.position = f.require("position").vec3();
+        if (auto x = f.get("attenuation")) {
+          const Vec3 k = x->vec3();  // [kc, kl, kq] of (7.3)
+          if (!(k.x >= 0.0 && k.y >= 0.0 && k.z >= 0.0) || !(k.x + k.y + k.z > 0.0)) {
+            x->fail("must be [kc, kl, kq] with no negative entry and not all zero, got [" +
+                    scene_detail::formatNumber(k.x) + ", " + scene_detail::formatNumber(k.y) +
+                    ", " + scene_detail::formatNumber(k.z) + "]");
+          }
+          light.constantAttenuation = k.x;
+          light.linearAttenuation = k.y;
+          light.quadraticAttenuation = k.z;
+        }
+      }
+      if (light.type == LightType::Spot) light.spotExponent = f.nonNegative("spot_exponent", 1.0);
+      const std::string typeName = type.string();
+      f.finish([&](const std::string& key) -> std::string {
+        const bool needsPosition = key == "position" || key == "attenuation";
+        if (needsPosition || key == "direction" || key == "spot_exponent") {
+          return "does not apply to " + typeName + " lights";
+        }
+        return "";
+      });
+      scene_.lights.push_back(light);
+    }
+  }
+
+  void materials(const Value& v) {
+    if (!v.isMap()) v.fail("must be a map from material names to materials, got " + v.describe());
+    for (auto it = v.node().begin(); it != v.node().end(); ++it) {
+      const Value nameValue(it->first, "materials", v.node().Mark(), v.file());
+      const std::string name = nameValue.string();
+      const SourceLocation where = nameValue.location();
+      if (const auto previous = materialIndex_.find(name); previous != materialIndex_.end()) {
+        fail(where, "material '" + name + "' is defined twice (first at " +
+                        scene_.materials[previous->second].where.str() + ")");
+      }
+      Fields f(Value(it->second, name, it->first.Mark(), v.file()), "material '" + name + "'");
+      MaterialDesc m;
+      m.name = name;
+      m.where = where;
+      if (auto x = f.get("model")) {
+        m.model = x->choice<BrdfModel>(
+            {{"blinn_phong", BrdfModel::BlinnPhong}, {"cook_torrance", BrdfModel::CookTorrance}});
+      }
+      m.diffuse = f.color("diffuse", m.diffuse, 1.0);
+      m.specular = f.color("specular", m.specular, 1.0);
+      m.emission = f.color("emission", m.emission);
+      m.mirror = f.color("mirror", m.mirror, 1.0);
+      m.transmission = f.color("transmission", m.transmission, 1.0);
+      m.ior = f.positive("ior", m.ior);
+      const bool phong = m.model == BrdfModel::BlinnPhong;
+      if (phong) {
+        m.shininess = f.nonNegative("shininess", m.shininess);
+      } else {
+        if (auto x = f.get("roughness")) {
+          if (x->isSequence()) {
+            // Anisotropic Beckmann (7.72): [m_x, m_y].
+            if (x->node().size() != 2) x->fail("must be a number or [m_x, m_y], got " + x->describe());
+            const std::vector<Value> e = x->elements();
+            m.roughnessX = e[0].positive();
+            m.roughnessY = e[1].positive();
+          } else {
+            m.roughnessX = m.roughnessY = x->positive();  // isotropic (7.71)
+          }
+        }
+        if (auto x = f.get("diffuse_fraction")) m.diffuseFraction = x->inRange(0.0, 1.0);  // k (7.53)
+      }
+      f.finish([&](const std::string& key) -> std::string {
+        if (phong && (key == "roughness" || key == "diffuse_fraction")) {
+          return "applies only to model cook_torrance (this material is blinn_phong)";
+        }
+        if (!phong && key == "shininess") {
+          return "applies only to model blinn_phong (this material is cook_torrance)";
+        }
+        return "";
+      });
+      materialIndex_.emplace(name, scene_.materials.size());
+      scene_.materials.push_back(m);
+    }
+  }
+
+  void definitions(const Value& v) {
+    if (!v.isMap()) v.fail("must be a map from names to shapes, got " + v.describe());
+    for (auto it = v.node().begin(); it != v.node().end(); ++it) {
+      const Value nameValue(it->first, "definitions", v.node().Mark(), v.file());
+      const std::string name = nameValue.string();
+      const SourceLocation where = nameValue.location();
+      if (const auto previous = definitions_.find(name); previous != definitions_.end()) {
+        fail(where, "definition '" + name + "' is given twice (first at " +
+                        previous->second.where.str() + ")");
+      }
+      Fields f(Value(it->second, name, it->first.Mark(), v.file()), "definition '" + name + "'");
+      const Value shape = f.require("shape");
+      Definition d{scene_detail::makeGeometry(shape, f, meshes_), where};
+      const std::string shapeName = shape.string();
+      f.finish([&](const std::string& key) -> std::string {
+        if (key == "material" || key == "transform" || key == "tessellation" || key == "name") {
+          return "belongs on the objects that instance a definition, not on the definition";
+        }
+        return scene_detail::explainShapeKey(shapeName, key);
+      });
+      definitions_.emplace(name, d);
+    }
+  }
+
+  void objects(const Value& v) {
+    if (!v.isSequence()) v.fail("must be a list of objects, got " + v.describe());
+    for (const Value& item : v.elements()) {
+      Fields f(item, "object");
+      PendingObject o;
+      o.desc.where = f.location();
+      if (auto x = f.get("name")) o.desc.name = x->string();
+      const auto shape = f.get("shape");
+      const auto instance = f.get("instance");
+      if (shape && instance) {
+        fail(instance->location(), "an object has either 'shape' or 'instance', not both");
+      }
+      if (!shape && !instance) fail(f.location(), "object needs the key 'shape' or 'instance'");
+      std::string shapeName;
+      if (shape) {
+        shapeName = shape->string();
+        const scene_detail::Geometry g = scene_detail::makeGeometry(*shape, f, meshes_);
+        o.desc.shape = g.shape;
+        o.desc.mesh = g.mesh;
+      } else {
+        o.instance = {instance->string(), instance->location()};
+      }
+      if (auto x = f.get("material")) o.material = {x->string(), x->location()};
+      if (auto x = f.get("transform")) o.desc.objectToWorld = scene_detail::readTransform(*x);
+      if (auto x = f.get("tessellation")) {
+        o.desc.tessellationLevel = int(x->integer(1, kMaxTessellationLevel));
+      }
+      f.finish([&](const std::string& key) -> std::string {
+        if (shape) return scene_detail::explainShapeKey(shapeName, key);
+        if (!scene_detail::explainShapeKey("", key).empty()) {
+          return "cannot be used with 'instance': the definition '" + o.instance.name +
+                 "' gives the geometry";
+        }
+        return "";
+      });
+      pending_.push_back(std::move(o));
+    }
+  }
+
+  SceneDesc finish(const std::string& path) {
+    scene_.sourceFile = path;
+    if (ambient_.set) scene_.ambient = ambient_.value;
+    if (width_.set) scene_.film.width = width_.value;
+    if (height_.set) scene_.film.height = height_.value;
+    const long long pixels = static_cast<long long>(scene_.film.width) * scene_.film.height;
+    if (pixels > kMaxImagePixels) {
+      const SourceLocation where = height_.set ? height_.where : width_.where;
+      fail(where, "film 'width' x 'height' = " + std::to_string(scene_.film.width) + " x " +
+                      std::to_string(scene_.film.height) + " = " + std::to_string(pixels) +
+                      " pixels, more than the limit of " + std::to_string(kMaxImagePixels));
+    }
+    finishCamera();
+    resolveObjects();
+    return std::move(scene_);
+  }
+
+  void finishCamera() {
+    CameraDesc& c = scene_.camera;
+    const CameraSettings& s = camera_;
+    if (s.projection.set) c.projection = s.projection.value;
+    if (s.eye.set) c.eye = s.eye.value;
+    if (s.lookAt.set) c.lookAt = s.lookAt.value;
+    if (s.up.set) c.up = s.up.value;
+    if (s.nearPlane.set) c.nearPlane = s.nearPlane.value;
+    if (s.farPlane.set) c.farPlane = s.farPlane.value;
+    const char* fovKey = s.verticalFov.set ? "vertical_fov" : "horizontal_fov";
+    const Setting<double>& fov = s.verticalFov.set ? s.verticalFov : s.horizontalFov;
+    if (c.projection == Projection::Perspective) {
+      if (s.orthoWidth.set) {
+        fail(s.orthoWidth.where, "'ortho_width' applies only to orthographic cameras (the "
+                                 "projection is perspective)");
+      }
+      if (s.horizontalFov.set) c.horizontalFov = s.horizontalFov.value * kPi / 180.0;
+      if (s.verticalFov.set) {
+        // C5: beta = 2 atan(a / e) with e = 1 / tan(alpha / 2) (5.27) and a = height / width,
+        // so tan(beta / 2) = a tan(alpha / 2).
+        const double a = double(scene_.film.height) / double(scene_.film.width);
+        const double beta = s.verticalFov.value * kPi / 180.0;
+        c.horizontalFov = 2.0 * std::atan(std::tan(0.5 * beta) / a);
+      }
+    } else {
+      if (fov.set) {
+        fail(fov.where, std::string("'") + fovKey +
+                            "' applies only to perspective cameras (the projection is "
+                            "orthographic)");
+      }
+      if (s.orthoWidth.set) c.orthoHalfWidth = 0.5 * s.orthoWidth.value;
+    }
+    const SourceLocation cameraAt =
+        s.section.line > 0 ? s.section : SourceLocation{scene_.sourceFile, 0, 0};
+    if (c.eye == c.lookAt) {
+      fail(s.eye.set ? s.eye.where : (s.lookAt.set ? s.lookAt.where : cameraAt),
+           "camera 'eye' and 'look_at' are the same point, so there is no view direction");
+    }
+    const Vec3 w = glm::normalize(c.eye - c.lookAt);
+    if (!(glm::length(glm::cross(c.up, w)) > 1e-9 * glm::length(c.up))) {
+      fail(s.up.set ? s.up.where : cameraAt,
+           "camera 'up' is zero or parallel to the view direction from 'eye' to 'look_at'");
+    }
+    if (!(c.farPlane > c.nearPlane)) {
+      fail(s.farPlane.set ? s.farPlane.where : s.nearPlane.where,
+           "camera 'far' (" + scene_detail::formatNumber(c.farPlane) + ") must be greater than "
+           "'near' (" + scene_detail::formatNumber(c.nearPlane) + ")");
+    }
+    // The camera itself is the final judge of what the pipelines can use.
+    try {
+      Camera(c, scene_.film.width, scene_.film.height);
+    } catch (const InputError& e) {
+      fail(cameraAt, e.what());
+    }
+  }
+
+  void resolveObjects() {
+    std::vector<std::string> materialNames, definitionNames;
+    for (const MaterialDesc& m : scene_.materials) materialNames.push_back(m.name);
+    for (const auto& [name, d] : definitions_) definitionNames.push_back(name);
+    for (PendingObject& o : pending_) {
+      if (!o.instance.name.empty()) {
+        const auto it = definitions_.find(o.instance.name);
+        if (it == definitions_.end()) {
+          fail(o.instance.where, "unknown definition '" + o.instance.name + "'" +
+                                     scene_detail::didYouMean(o.instance.name, definitionNames));
+        }
+        o.desc.shape = it->second.geometry.shape;
+        o.desc.mesh = it->second.geometry.mesh;
+        o.desc.definition = o.instance.name;
+      }
+      const std::string material = o.material.name.empty() ? "default" : o.material.name;
+      auto it = materialIndex_.find(material);
+      if (it == materialIndex_.end()) {
+        if (!o.material.name.empty()) {
+          fail(o.material.where, "unknown material '" + material + "'" +
+                                     scene_detail::didYouMean(material, materialNames));
+        }
+        // Objects without a material use 'default': the file's, or else MaterialDesc's.
+        MaterialDesc fallback;
+        fallback.name = "default";
+        it = materialIndex_.emplace("default", scene_.materials.size()).first;
+        scene_.materials.push_back(fallback);
+      }
+      o.desc.material = static_cast<std::uint32_t>(it->second);
+      scene_.objects.push_back(std::move(o.desc));
+    }
+  }
+
+  scene_detail::LoadBudget budget_;
+  std::deque<FileContext> files_;  // Values point at these: a deque keeps them in place
+  std::vector<std::string> stack_, stackKeys_;  // the include chain, shown and canonical
+  std::set<std::string> loaded_;
+  std::uintmax_t totalBytes_ = 0;
+  scene_detail::MeshCache meshes_;
+
+  SceneDesc scene_;
+  CameraSettings camera_;
+  Setting<int> width_, height_;
+  Setting<Color> ambient_;
+  std::map<std::string, std::size_t> materialIndex_;
+  std::map<std::string, Definition> definitions_;
+  std::vector<PendingObject> pending_;
+};
+
+}  // namespace
+
+SceneDesc loadScene(const std::string& path) {
+  // No location exists yet: the message is "path: scene file not found" and the like.
+  const std::string text = readFileLimited(path, kMaxSceneFileBytes, "scene file");
+  return Loader().load(path, text);
+}
+
+SceneDesc loadSceneFromString(const std::string& text, const std::string& virtualName) {
+  if (text.size() > kMaxSceneFileBytes) {
+    throw InputError(virtualName + ": scene text is " + std::to_string(text.size()) +
+                     " bytes, more than the limit of " + std::to_string(kMaxSceneFileBytes));
+  }
+  return Loader().load(virtualName, text);
+}
+
+}  // namespace crossray

@@ -1,0 +1,45 @@
+#pragma once
+// Internal to crossray_scene: building geometry from the keys of an object or definition.
+// Adding a shape means one row in shapeKinds() and one case in makeGeometry().
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/mesh.hpp"
+#include "geometry/shape.hpp"
+#include "scene/yaml_value.hpp"
+
+namespace crossray::scene_detail {
+
+// Exactly one of the two is set.
+struct Geometry {
+  ShapePtr shape;
+  std::shared_ptr<const TriangleMesh> mesh;
+};
+
+// Mesh files by canonical path: every object that names the same file shares one mesh.
+class MeshCache {
+ public:
+  std::shared_ptr<const TriangleMesh> load(const Value& fileValue);
+
+ private:
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
+};
+
+struct ShapeKind {
+  std::string_view name;
+  std::vector<std::string_view> parameters;
+};
+const std::vector<ShapeKind>& shapeKinds();
+
+// Reads the parameters of the shape `type` names from `fields` (the caller finish()es them)
+// and constructs it; a constructor's InputError is rethrown at `type`'s location.
+Geometry makeGeometry(const Value& type, Fields& fields, MeshCache& meshes);
+
+// For Fields::finish on an object of shape `shape`: explains a key that is a parameter of
+// other shapes, or "" if no shape takes it.
+std::string explainShapeKey(std::string_view shape, const std::string& key);
+
+}  // namespace crossray::scene_detail

@@ -1,0 +1,4 @@
+include: [common.yaml]
+materials:
+  left_mat:
+    diffuse: 0.9
