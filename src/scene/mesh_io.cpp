@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "math/errors.hpp"
@@ -312,6 +313,17 @@ std::size_t sizeOf(PlyType t) {
 
 bool isInteger(PlyType t) { return t != PlyType::Float32 && t != PlyType::Float64; }
 
+std::pair<long long, long long> integerRange(PlyType t) {
+  switch (t) {
+    case PlyType::Int8: return {-128, 127};
+    case PlyType::UInt8: return {0, 255};
+    case PlyType::Int16: return {-32768, 32767};
+    case PlyType::UInt16: return {0, 65535};
+    case PlyType::Int32: return {-2147483648ll, 2147483647ll};
+    default: return {0, 4294967295ll};
+  }
+}
+
 struct PlyProperty {
   std::string name;
   PlyType type = PlyType::Float32;  // of the items, for a list
@@ -417,6 +429,10 @@ class PlyData {
     if (isInteger(t)) {
       const auto v = parseInteger(token);
       if (!v) fail(name_, line_, column_, "expected an integer, got " + inQuotes(token));
+      const auto [lo, hi] = integerRange(t);
+      if (*v < lo || *v > hi) {
+        fail(name_, line_, column_, inQuotes(token) + " is out of the range of its type");
+      }
       return double(*v);
     }
     const auto v = parseFiniteDouble(token);

@@ -97,6 +97,7 @@ class Loader {
  private:
   void loadText(const std::string& path, const std::string& text, int depth) {
     totalBytes_ += text.size();
+    budget_.limit = scene_detail::kBaseValueBudget + scene_detail::kValueBudgetPerByte * totalBytes_;
     files_.push_back({path, fs::path(path).parent_path(), &budget_});
     const FileContext& file = files_.back();
     std::vector<YAML::Node> documents;
@@ -134,6 +135,7 @@ class Loader {
   }
 
   void includes(const Value& v, int depth) {
+    if (v.isNull()) return;  // "include:" with nothing after it
     std::vector<Value> entries;
     if (v.isScalar()) {
       entries.push_back(v);
@@ -235,6 +237,7 @@ class Loader {
   }
 
   void lights(const Value& v) {
+    if (v.isNull()) return;
     if (!v.isSequence()) v.fail("must be a list of lights, got " + v.describe());
     for (const Value& item : v.elements()) {
       Fields f(item, "light");
@@ -282,6 +285,7 @@ class Loader {
   }
 
   void materials(const Value& v) {
+    if (v.isNull()) return;
     if (!v.isMap()) v.fail("must be a map from material names to materials, got " + v.describe());
     for (auto it = v.node().begin(); it != v.node().end(); ++it) {
       const Value nameValue(it->first, "materials", v.node().Mark(), v.file());
@@ -337,6 +341,7 @@ class Loader {
   }
 
   void definitions(const Value& v) {
+    if (v.isNull()) return;
     if (!v.isMap()) v.fail("must be a map from names to shapes, got " + v.describe());
     for (auto it = v.node().begin(); it != v.node().end(); ++it) {
       const Value nameValue(it->first, "definitions", v.node().Mark(), v.file());
@@ -361,6 +366,7 @@ class Loader {
   }
 
   void objects(const Value& v) {
+    if (v.isNull()) return;
     if (!v.isSequence()) v.fail("must be a list of objects, got " + v.describe());
     for (const Value& item : v.elements()) {
       Fields f(item, "object");
@@ -450,9 +456,12 @@ class Loader {
     }
     const SourceLocation cameraAt =
         s.section.line > 0 ? s.section : SourceLocation{scene_.sourceFile, 0, 0};
+    const SourceLocation eyeAt = s.eye.set ? s.eye.where : (s.lookAt.set ? s.lookAt.where : cameraAt);
     if (c.eye == c.lookAt) {
-      fail(s.eye.set ? s.eye.where : (s.lookAt.set ? s.lookAt.where : cameraAt),
-           "camera 'eye' and 'look_at' are the same point, so there is no view direction");
+      fail(eyeAt, "camera 'eye' and 'look_at' are the same point, so there is no view direction");
+    }
+    if (!std::isfinite(glm::length(c.eye - c.lookAt))) {
+      fail(eyeAt, "camera 'eye' and 'look_at' are too far apart to subtract in double precision");
     }
     const Vec3 w = glm::normalize(c.eye - c.lookAt);
     if (!(glm::length(glm::cross(c.up, w)) > 1e-9 * glm::length(c.up))) {

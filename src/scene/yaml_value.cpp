@@ -104,10 +104,11 @@ Value::Value(const Value& parent, const YAML::Node& item, int index)
 }
 
 void Value::spend() const {
-  if (file_->budget && ++file_->budget->values > kMaxValuesPerLoad) {
-    scene_detail::fail(location(), "the scene has more than " + std::to_string(kMaxValuesPerLoad) +
-                                       " values (aliases count once per use); put big meshes in "
-                                       "OBJ or PLY files");
+  if (file_->budget && ++file_->budget->values > file_->budget->limit) {
+    scene_detail::fail(location(), "the scene reads more than " +
+                                       std::to_string(file_->budget->limit) +
+                                       " values, too many for the size of its text (an alias "
+                                       "counts each time it is used)");
   }
 }
 

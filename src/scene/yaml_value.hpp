@@ -20,12 +20,16 @@
 namespace crossray::scene_detail {
 
 // Values read in one load, over all files. YAML aliases let a small file name one big node
-// many times; this bound keeps such a file from expanding into unbounded work and memory.
-// 2^23 is twice what the 16 MiB of YAML a load may read can spell out directly.
-inline constexpr std::uint64_t kMaxValuesPerLoad = std::uint64_t(1) << 23;
+// many times; bounding the values read by the size of the text keeps such a file from
+// expanding into unbounded work and memory. Plain YAML spells at most one value per two
+// bytes ("0,"), so the bound allows every value to be used eight times over, plus a base
+// for small files that reuse anchors a lot.
+inline constexpr std::uint64_t kBaseValueBudget = std::uint64_t(1) << 18;
+inline constexpr std::uint64_t kValueBudgetPerByte = 4;
 
 struct LoadBudget {
   std::uint64_t values = 0;
+  std::uint64_t limit = kBaseValueBudget;  // raised by kValueBudgetPerByte per byte loaded
 };
 
 // The file a value came from.

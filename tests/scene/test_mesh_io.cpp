@@ -177,6 +177,14 @@ TEST(PlyReader, ReportsTruncationAndBadData) {
                          "t.ply");
               }),
               "t.ply:13:7: ", "expected an integer, got 'zwei'");
+  expectError(errorOf([] {
+                parsePly("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nelement face 1\n"
+                         "property list uchar int vertex_indices\nend_header\n"
+                         "0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
+                         "t.ply");
+              }),
+              "t.ply:13:1: ", "'300' is out of the range of its type");
 }
 
 TEST(MeshFiles, RejectMissingNonRegularAndUnknownFiles) {

@@ -255,10 +255,15 @@ TEST(SceneLoader, DefaultsFillEverythingNotGiven) {
   EXPECT_TRUE(s.objects[0].objectToWorld.isIdentity());
 }
 
-TEST(SceneLoader, EmptyFileIsAnEmptyScene) {
-  const SceneDesc s = loadSceneFromString("# nothing yet\n", "empty.yaml");
+TEST(SceneLoader, EmptyFileAndEmptySectionsAreAnEmptyScene) {
+  SceneDesc s = loadSceneFromString("# nothing yet\n", "empty.yaml");
   EXPECT_TRUE(s.objects.empty());
   EXPECT_TRUE(s.materials.empty());
+  s = loadSceneFromString("include:\ncamera:\nlights:\nmaterials:\ndefinitions:\nobjects:\n",
+                          "sections.yaml");
+  EXPECT_TRUE(s.objects.empty());
+  EXPECT_TRUE(s.lights.empty());
+  EXPECT_EQ(s.camera.eye, CameraDesc().eye);
 }
 
 TEST(SceneLoader, FileMaterialNamedDefaultIsUsedForObjectsWithout) {
@@ -409,6 +414,8 @@ const Broken kBroken[] = {
      "'transform' must be a list of steps"},
     {"MisspelledStep", "objects:\n  - shape: sphere\n    transform:\n      - transalte: [1, 0, 0]\n",
      "4:9", "did you mean 'translate'?"},
+    {"EyeFarFromLookAt", "camera:\n  eye: [1e308, 0, 0]\n  look_at: [-1e308, 0, 0]\n", "2:8",
+     "camera 'eye' and 'look_at' are too far apart"},
     {"EyeEqualsLookAt", "camera:\n  eye: [1, 2, 3]\n  look_at: [1, 2, 3]\n", "2:8",
      "camera 'eye' and 'look_at' are the same point"},
     {"UpAlongViewDirection", "camera:\n  eye: [0, 5, 0]\n  look_at: [0, 0, 0]\n  up: [0, 1, 0]\n",
@@ -526,14 +533,21 @@ TEST(SceneLoader, MissingSceneFileNamesThePath) {
 }
 
 TEST(SceneLoader, AliasExpansionIsBounded) {
-  // 9000 numbers named 1000 times through an alias: 9 million values from a 70 KB file.
+  // 9000 numbers named 1000 times through an alias: 9 million values from 70 KB of text,
+  // where the budget is 2^18 + 4 per byte, about 540 thousand.
   std::string yaml = "definitions:\n  big:\n    shape: mesh\n    positions: &p [";
   for (int k = 0; k < 9000; ++k) yaml += k ? ", 0" : "0";
   yaml += "]\n    indices: [0, 1, 2]\nobjects:\n";
   for (int k = 0; k < 1000; ++k) yaml += "  - {shape: mesh, positions: *p, indices: [0, 1, 2]}\n";
   const std::string message = errorOf(yaml, "bomb.yaml");
+  const std::uint64_t limit = (1u << 18) + 4 * yaml.size();
   EXPECT_EQ(message.substr(0, 10), "bomb.yaml:") << message;
-  EXPECT_NE(message.find("more than 8388608 values"), std::string::npos) << message;
+  EXPECT_NE(message.find("reads more than " + std::to_string(limit) + " values"), std::string::npos)
+      << message;
+  // The same anchor used a few times is fine.
+  std::string fine = yaml.substr(0, yaml.find("objects:")) + "objects:\n";
+  for (int k = 0; k < 5; ++k) fine += "  - {shape: mesh, positions: *p, indices: [0, 1, 2]}\n";
+  EXPECT_EQ(loadSceneFromString(fine, "fine.yaml").objects.size(), 5u);
 }
 
 // Random damage to a valid scene must give InputError or a scene, never a crash or another
