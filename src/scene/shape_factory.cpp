@@ -10,29 +10,15 @@
 #include "math/errors.hpp"
 #include "scene/mesh_io.hpp"
 
-// The shapes below are written in parallel with this loader; until they are merged the
-// factory names them but reports that this build lacks them.
-#if __has_include("geometry/shapes/box.hpp")
 #include "geometry/shapes/box.hpp"
-#endif
-#if __has_include("geometry/shapes/cylinder.hpp")
 #include "geometry/shapes/cylinder.hpp"
-#endif
-#if __has_include("geometry/shapes/cone.hpp")
 #include "geometry/shapes/cone.hpp"
-#endif
 #if __has_include("geometry/shapes/torus.hpp")
 #include "geometry/shapes/torus.hpp"
 #endif
-#if __has_include("geometry/shapes/disk.hpp")
 #include "geometry/shapes/disk.hpp"
-#endif
-#if __has_include("geometry/shapes/rectangle.hpp")
 #include "geometry/shapes/rectangle.hpp"
-#endif
-#if __has_include("geometry/shapes/triangle.hpp")
 #include "geometry/shapes/triangle.hpp"
-#endif
 
 namespace crossray::scene_detail {
 
@@ -225,7 +211,6 @@ Geometry makeGeometry(const Value& type, Fields& f, MeshCache& meshes) {
       return {construct(type, [&] { return std::make_shared<Sphere>(radius); }), nullptr};
     }
     case ShapeType::Box: {
-#if __has_include("geometry/shapes/box.hpp")
       Vec3 size(1.0);
       if (const auto v = f.get("size")) {
         size = v->vec3();
@@ -237,31 +222,20 @@ Geometry makeGeometry(const Value& type, Fields& f, MeshCache& meshes) {
       // C13: the box spans [0, size.x] x [0, size.y] x [0, size.z].
       return {construct(type, [&] { return std::make_shared<Box>(size.x, size.y, size.z); }),
               nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Cylinder: {
-#if __has_include("geometry/shapes/cylinder.hpp")
       const double radius = f.positive("radius", 1.0);
       const double height = f.positive("height", 1.0);
       const bool capped = f.boolean("capped", true);
       return {construct(type, [&] { return std::make_shared<Cylinder>(radius, height, capped); }),
               nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Cone: {
-#if __has_include("geometry/shapes/cone.hpp")
       const double radius = f.positive("radius", 1.0);
       const double height = f.positive("height", 1.0);
       const bool capped = f.boolean("capped", true);
       return {construct(type, [&] { return std::make_shared<Cone>(radius, height, capped); }),
               nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Torus: {
 #if __has_include("geometry/shapes/torus.hpp")
@@ -273,32 +247,20 @@ Geometry makeGeometry(const Value& type, Fields& f, MeshCache& meshes) {
 #endif
     }
     case ShapeType::Disk: {
-#if __has_include("geometry/shapes/disk.hpp")
       const double radius = f.positive("radius", 1.0);
       return {construct(type, [&] { return std::make_shared<Disk>(radius); }), nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Rectangle: {
-#if __has_include("geometry/shapes/rectangle.hpp")
       const double width = f.positive("width", 1.0);
       const double height = f.positive("height", 1.0);
       return {construct(type, [&] { return std::make_shared<Rectangle>(width, height); }),
               nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Triangle: {
-#if __has_include("geometry/shapes/triangle.hpp")
       const Vec3 p0 = f.require("p0").vec3();
       const Vec3 p1 = f.require("p1").vec3();
       const Vec3 p2 = f.require("p2").vec3();
       return {construct(type, [&] { return std::make_shared<Triangle>(p0, p1, p2); }), nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Mesh:
       return {nullptr, mesh(f, meshes)};
