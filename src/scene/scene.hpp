@@ -36,6 +36,9 @@ struct CameraDesc {
   // Perspective: the book's primary parameter is the horizontal field of view (C5, 5.27).
   // A file may give either; the loader converts a vertical one with the film's aspect.
   double horizontalFov = 60.0 * kPi / 180.0;  // radians
+  // Set when the file gave the vertical field of view (radians): it is then the one kept
+  // fixed when the film's aspect changes (resizeFilm).
+  std::optional<double> verticalFov;
   // Orthographic: half the width of the view rectangle (x = +-halfWidth, y = +-a halfWidth).
   double orthoHalfWidth = 1.0;
   double nearPlane = 0.01;
@@ -128,5 +131,9 @@ struct SceneDesc {
   std::vector<MaterialDesc> materials;
   std::vector<ObjectDesc> objects;
 };
+
+// Changes the film size, keeping the field of view the file gave (horizontal, or vertical
+// with the horizontal one recomputed for the new aspect, C5).
+void resizeFilm(SceneDesc& scene, int width, int height);
 
 }  // namespace crossray

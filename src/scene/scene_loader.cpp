@@ -445,6 +445,7 @@ class Loader {
         const double a = double(scene_.film.height) / double(scene_.film.width);
         const double beta = s.verticalFov.value * kPi / 180.0;
         c.horizontalFov = 2.0 * std::atan(std::tan(0.5 * beta) / a);
+        c.verticalFov = beta;
       }
     } else {
       if (fov.set) {
