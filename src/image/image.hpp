@@ -1,0 +1,117 @@
+#pragma once
+// The float image both pipelines render into and `crossray diff` reads back: a set of named
+// channels of one width and height, grouped by name into layers the way OpenEXR groups them
+// ("N.X" is channel X of layer N). Row 0 is the top row (C4), x runs to the right.
+//
+// A render has an RGBA beauty layer plus optional AOV layers, with these channel names (the
+// conventions oiiotool, exrheader and Nuke read as layers):
+//   beauty  R G B A               linear Rec.709 radiance, alpha-premultiplied (EXR rule);
+//                                 A = 1 where a primary ray hit, 0 where it escaped
+//   depth   Z                     the primary ray's parameter t at the hit with the ray
+//                                 direction normalized, i.e. the distance from the eye in
+//                                 world units (not camera-space z, not NDC depth);
+//                                 +infinity where nothing was hit
+//   normal  N.X N.Y N.Z           world-space unit shading normal, 0 0 0 where nothing was hit
+//   albedo  albedo.R albedo.G albedo.B   diffuse reflectance, linear Rec.709, 0 on a miss
+//   objectId  id                  the hit object's index as an integer-valued float, 0 for
+//                                 a miss (objects count from 1). Float, not uint32: Nuke
+//                                 turns every channel into float anyway, oiiotool does its
+//                                 arithmetic in float, and a float holds every integer up
+//                                 to 2^24 exactly, far more objects than a scene has. "id"
+//                                 is OpenEXR's standard name for "a numerical identifier
+//                                 for the object represented by a sample".
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "math/types.hpp"
+
+namespace crossray {
+
+// Header attributes crossray writes are strings, ints or floats. Attributes of other types
+// read from a file (matrices, vectors, timecodes...) arrive as their text form.
+using AttributeValue = std::variant<std::string, int, float>;
+
+struct Attribute {
+  std::string name;
+  AttributeValue value;
+};
+
+enum class Aov { Depth, Normal, Albedo, ObjectId };
+
+// The channel names of a layer, in the order crossray writes them.
+std::span<const std::string_view> beautyChannelNames();
+std::span<const std::string_view> aovChannelNames(Aov aov);
+std::string_view aovName(Aov aov);  // "depth", "normal", "albedo", "objectId"
+
+// Object ids must stay below 2^24 to be exact in a float channel.
+inline constexpr std::uint32_t kMaxObjectId = (1u << 24) - 1;
+// Neither side may exceed this (it keeps width * height * channels far from overflow).
+inline constexpr int kMaxImageDimension = 65536;
+
+struct ImageChannel {
+  std::string name;           // the file's channel name, e.g. "R", "Z", "N.X"
+  std::vector<float> values;  // width * height values, row 0 first (the top row)
+};
+
+class Image {
+ public:
+  Image() = default;  // 0 x 0, no channels
+  // A render target: an RGBA beauty layer of zeros. Throws InputError unless both sides
+  // are in [1, kMaxImageDimension].
+  Image(int width, int height);
+  // An image without channels (for readers and tests that build their own channel set).
+  static Image withoutChannels(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const std::vector<ImageChannel>& channels() const { return channels_; }
+
+  // Adds a channel filled with `initial`. Throws InputError for an empty or duplicate name.
+  ImageChannel& addChannel(std::string name, float initial = 0.0f);
+  const ImageChannel* findChannel(std::string_view name) const;
+  ImageChannel* findChannel(std::string_view name);
+
+  // Adds an AOV layer (no-op if it is already there) filled with its miss value.
+  void addAov(Aov aov);
+  bool hasAov(Aov aov) const;
+  bool hasBeauty() const;
+
+  // Per-pixel access for the pipelines. The layer must exist (checked only by assert: these
+  // are hot-loop calls), x in [0, width), y in [0, height) with y = 0 the top row.
+  void setBeauty(int x, int y, const Vec4f& rgba);
+  Vec4f beauty(int x, int y) const;
+  void setDepth(int x, int y, float t);
+  float depth(int x, int y) const;
+  void setNormal(int x, int y, const Vec3f& n);
+  Vec3f normal(int x, int y) const;
+  void setAlbedo(int x, int y, const Vec3f& albedo);
+  Vec3f albedo(int x, int y) const;
+  // Throws InputError for an id above kMaxObjectId (it would not survive as a float).
+  void setObjectId(int x, int y, std::uint32_t id);
+  std::uint32_t objectId(int x, int y) const;
+
+  // Header attributes of an image read from a file, in the file's order (writers take
+  // their metadata separately, see image_io.hpp).
+  std::vector<Attribute> attributes;
+  const Attribute* findAttribute(std::string_view name) const;
+
+ private:
+  // Channel indices of the beauty layer (0) and the AOV layers (1 + Aov), -1 if absent.
+  static constexpr int kLayers = 5;
+  void indexLayers();
+  std::size_t pixel(int x, int y) const;
+  float& value(int layer, int component, int x, int y);
+  float value(int layer, int component, int x, int y) const;
+
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<ImageChannel> channels_;
+  int layerChannels_[kLayers][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1},
+                                    {-1, -1, -1, -1}, {-1, -1, -1, -1}};
+};
+
+}  // namespace crossray

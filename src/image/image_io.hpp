@@ -1,0 +1,65 @@
+#pragma once
+// Writing what the pipelines render and reading images back, through OpenImageIO (which
+// stays out of this header). The output format follows the file name's extension:
+//   .exr               every channel of the image, scene-linear, lossless
+//   .png .jpg .jpeg    the beauty through an OCIO display/view, 8 bits (display.hpp)
+// Writes are atomic: the file is written beside the target under a temporary name and
+// renamed over it only once complete, so a failed write leaves an existing file untouched.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace crossray {
+
+enum class ExrPrecision {
+  Float,  // 32-bit float everywhere, "zip" compression (zlib over 16 scanlines, lossless)
+  // 16-bit half for beauty, normal and albedo, "piz" compression (lossless wavelet + Huffman,
+  // the better ratio on the noisy halves renders produce). Z and id stay 32-bit float: half
+  // has an 11-bit significand, which holds integers exactly only up to 2048 (ids must be
+  // exact) and would quantize depth to 1/16 unit at t = 100.
+  Half,
+};
+
+struct WriteOptions {
+  ExrPrecision precision = ExrPrecision::Float;
+  // Written as header attributes named "crossray:<name>" (names: letters, digits, '_').
+  // The CLI records: version, gitCommit, commandLine, sceneFile, sceneSha256, resolution,
+  // samples, seed, pipeline, renderTime (seconds, float).
+  std::vector<Attribute> metadata;
+  // Display images only; empty = the OCIO config's default display / view.
+  std::string display;
+  std::string view;
+};
+
+// For the CLI to call before rendering: throws InputError unless the extension is one of
+// .exr .png .jpg .jpeg (any case), the path is not a folder, and its folder exists and is
+// writable.
+void validateOutputPath(const std::string& path);
+
+// Writes `image` to `path` (see the top of this file). Besides options.metadata every file
+// gets Software = "crossray <version>" and DateTime (local time, "YYYY:MM:DD HH:MM:SS"); EXR
+// files also get chromaticities (Rec.709 primaries, D65) and crossray:colorSpace =
+// "lin_rec709" (OIIO 2.4 keeps oiio:ColorSpace out of EXR headers), display files
+// oiio:ColorSpace = the view's OCIO colour space. Throws InputError for a bad path,
+// extension, display/view or metadata name, RenderError (with the path and OIIO's message)
+// if writing fails.
+void writeImage(const std::string& path, const Image& image, const WriteOptions& options = {});
+
+// Largest image readImage accepts: width * height * channels values, 2^28 (1 GiB as float:
+// 8192 x 8192 RGBA, or 4096 x 4096 with 16 channels), at most 1024 channels, each side at
+// most kMaxImageDimension. Checked on the size the header declares, before any pixel is
+// decoded, so a "bomb" header costs nothing.
+inline constexpr std::uint64_t kMaxReadValues = std::uint64_t{1} << 28;
+inline constexpr int kMaxReadChannels = 1024;
+
+// Reads subimage 0 / MIP level 0 of an OpenEXR, PNG, JPEG or Radiance HDR file (chosen by
+// its first bytes, not its name; see file_format.hpp for why no other format) as float:
+// every channel under the name OIIO reports, in OIIO's order (R G B A Z first, then the
+// rest layer by layer), and the header attributes. 8-bit files read as value / 255, colour
+// as stored (PNG alpha stays unassociated). Pixels are the data window's. Throws InputError
+// naming the file and OIIO's error for anything unreadable, deep, or over the budget.
+Image readImage(const std::string& path);
+
+}  // namespace crossray
