@@ -1,5 +1,6 @@
 #include "image/image_io.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -191,8 +192,8 @@ class TemporaryFile {
 
 fs::path temporaryPathFor(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
-  // Same folder (rename is atomic only within a file system) and same extension (OIIO
-  // picks the writer by it); the leading dot hides it from a casual ls.
+  // Same folder (rename is atomic only within a file system), same extension (the type
+  // stays recognizable if a crash leaves it behind), a leading dot to keep it out of ls.
   // (Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + std::string.)
   std::string name(".");
   name += target.stem().string();
@@ -201,27 +202,21 @@ fs::path temporaryPathFor(const fs::path& target) {
   return target.parent_path() / name;
 }
 
-// Flushes a finished file to the disk so the rename cannot expose a file whose data is
-// still only in the page cache (a crash would otherwise leave an empty target).
-bool syncFile(const fs::path& path, bool directory) {
-  const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-  if (fd < 0) return false;
-  const bool ok = ::fsync(fd) == 0;
-  ::close(fd);
-  return ok;
-}
-
-void writeAtomically(const std::string& path, const Encoded& encoded) {
-  const fs::path target(path);
-  TemporaryFile temporary(temporaryPathFor(target));
-  const std::string tmp = temporary.path().string();
+// Encodes the file in memory. Writing through OIIO straight to disk is not safe: OIIO 2.4's
+// PNG writer ignores failed writes (a full disk leaves a truncated file and no error), so
+// OIIO only encodes and the bytes go to disk below, where every call is checked.
+std::vector<unsigned char> encodeFile(const std::string& path, const Encoded& encoded) {
   auto failure = [&](const std::string& why) {
     return RenderError(path + ": cannot write the image: " + why);
   };
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
   try {
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(tmp);
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
     if (!out) throw failure(OIIO::geterror());
-    if (!out->open(tmp, encoded.spec)) throw failure(out->geterror());
+    if (!out->set_ioproxy(&memory) || !out->open(path, encoded.spec)) {
+      throw failure(out->geterror());
+    }
     if (!out->write_image(encoded.bufferType, encoded.data())) {
       const std::string why = out->geterror();
       out->close();
@@ -231,12 +226,57 @@ void writeAtomically(const std::string& path, const Encoded& encoded) {
   } catch (const std::bad_alloc&) {
     throw failure("out of memory");
   }
-  if (!syncFile(temporary.path(), false)) throw failure(std::strerror(errno));
+  return bytes;
+}
+
+// Writes all of `bytes` to an open file and flushes it to the disk, so the rename cannot
+// expose a file whose data is still only in the page cache. Closes fd; returns errno or 0.
+int writeAndClose(int fd, const std::vector<unsigned char>& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      return error;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    return error;
+  }
+  return ::close(fd) == 0 ? 0 : errno;
+}
+
+void syncFolder(const fs::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // best effort: the rename itself has happened
+  ::fsync(fd);
+  ::close(fd);
+}
+
+void writeAtomically(const std::string& path, const Encoded& encoded) {
+  const std::vector<unsigned char> bytes = encodeFile(path, encoded);
+  const fs::path target(path);
+  const fs::path tmp = temporaryPathFor(target);
+  auto failure = [&](const std::string& why) {
+    return RenderError(path + ": cannot write the image: " + why);
+  };
+  // O_EXCL: never write into (or later delete) a file someone else made under this name.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throw failure("creating " + tmp.string() + ": " + std::strerror(errno));
+  TemporaryFile temporary(tmp);
+  if (const int error = writeAndClose(fd, bytes); error != 0) {
+    throw failure("writing " + tmp.string() + ": " + std::strerror(error));
+  }
   std::error_code ec;
-  fs::rename(temporary.path(), target, ec);
-  if (ec) throw failure("renaming " + tmp + " over it: " + ec.message());
+  fs::rename(tmp, target, ec);
+  if (ec) throw failure("renaming " + tmp.string() + " over it: " + ec.message());
   temporary.commit();
-  syncFile(target.parent_path().empty() ? fs::path(".") : target.parent_path(), true);
+  syncFolder(target.parent_path().empty() ? fs::path(".") : target.parent_path());
 }
 
 AttributeValue attributeValue(const OIIO::ParamValue& p) {

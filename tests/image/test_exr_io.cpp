@@ -1,0 +1,237 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "image/image.hpp"
+#include "image/image_io.hpp"
+#include "math/errors.hpp"
+#include "output_dir.hpp"
+
+namespace crossray {
+namespace {
+
+// A render with every AOV, filled with fixed-seed values that use the whole float
+// significand (so a float round trip that lost bits would show).
+Image makeRender(int width, int height) {
+  Image image(width, height);
+  for (Aov aov : {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId}) image.addAov(aov);
+  std::mt19937_64 rng(20240611);
+  std::uniform_real_distribution<float> value(-4.0f, 4.0f);
+  for (ImageChannel& c : const_cast<std::vector<ImageChannel>&>(image.channels())) {
+    for (float& v : c.values) v = value(rng);
+  }
+  std::uniform_int_distribution<std::uint32_t> id(0, kMaxObjectId);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      image.setDepth(x, y, std::abs(image.depth(x, y)) * 1000.0f);
+      image.setObjectId(x, y, id(rng));
+    }
+  }
+  image.setDepth(0, 0, std::numeric_limits<float>::infinity());  // a miss
+  // Ids half would round: 2049 is the first integer half cannot hold, 2^24 - 1 the last
+  // one float can.
+  image.setObjectId(1, 0, 2049);
+  image.setObjectId(2, 0, kMaxObjectId);
+  image.setObjectId(3, 0, 0);
+  return image;
+}
+
+WriteOptions withPrecision(ExrPrecision precision) {
+  WriteOptions options;
+  options.precision = precision;
+  return options;
+}
+
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+const std::vector<std::string> kReadOrder = {"R", "G", "B", "A", "Z", "id", "N.X", "N.Y", "N.Z",
+                                             "albedo.R", "albedo.G", "albedo.B"};
+
+std::vector<std::string> names(const Image& image) {
+  std::vector<std::string> result;
+  for (const ImageChannel& c : image.channels()) result.push_back(c.name);
+  return result;
+}
+
+TEST(ExrIo, FloatRoundTripIsBitExact) {
+  const auto dir = test::freshOutputDir("ExrFloat");
+  const Image image = makeRender(17, 9);
+  const std::string path = (dir / "render.exr").string();
+  writeImage(path, image);
+  const Image back = readImage(path);
+  ASSERT_EQ(back.width(), 17);
+  ASSERT_EQ(back.height(), 9);
+  ASSERT_EQ(back.channels().size(), image.channels().size());
+  for (const ImageChannel& c : image.channels()) {
+    const ImageChannel* r = back.findChannel(c.name);
+    ASSERT_NE(r, nullptr) << c.name;
+    for (std::size_t i = 0; i < c.values.size(); ++i) {
+      ASSERT_TRUE(sameBits(c.values[i], r->values[i]))
+          << c.name << "[" << i << "]: " << c.values[i] << " came back as " << r->values[i];
+    }
+  }
+  EXPECT_EQ(back.objectId(2, 0), kMaxObjectId);
+}
+
+TEST(ExrIo, HalfRoundTripIsWithinHalfPrecisionAndKeepsZAndIdExact) {
+  const auto dir = test::freshOutputDir("ExrHalf");
+  const Image image = makeRender(17, 9);
+  const std::string path = (dir / "render.exr").string();
+  writeImage(path, image, withPrecision(ExrPrecision::Half));
+  const Image back = readImage(path);
+  for (const ImageChannel& c : image.channels()) {
+    const ImageChannel* r = back.findChannel(c.name);
+    ASSERT_NE(r, nullptr) << c.name;
+    const bool exact = c.name == "Z" || c.name == "id";
+    for (std::size_t i = 0; i < c.values.size(); ++i) {
+      const float v = c.values[i];
+      if (exact) {
+        ASSERT_TRUE(sameBits(v, r->values[i])) << c.name << "[" << i << "]";
+      } else {
+        // Half keeps 11 significant bits and rounds to nearest: relative error at most
+        // 2^-11 for normal halves (|v| >= 2^-14), absolute 2^-25 below that.
+        const float bound = std::max(std::abs(v) * 0x1p-11f, 0x1p-25f);
+        ASSERT_LE(std::abs(r->values[i] - v), bound) << c.name << "[" << i << "] = " << v;
+      }
+    }
+  }
+  EXPECT_EQ(back.objectId(1, 0), 2049u);
+  EXPECT_EQ(back.objectId(2, 0), kMaxObjectId);
+  EXPECT_TRUE(std::isinf(back.depth(0, 0)));
+  // Half is really used for the colour channels: some value must have moved.
+  const ImageChannel* red = back.findChannel("R");
+  bool rounded = false;
+  for (std::size_t i = 0; i < red->values.size(); ++i) {
+    rounded = rounded || red->values[i] != image.findChannel("R")->values[i];
+  }
+  EXPECT_TRUE(rounded);
+}
+
+TEST(ExrIo, ChannelNamesReadBackInOiioOrder) {
+  const auto dir = test::freshOutputDir("ExrNames");
+  for (ExrPrecision precision : {ExrPrecision::Float, ExrPrecision::Half}) {
+    const std::string path = (dir / "names.exr").string();
+    writeImage(path, makeRender(4, 4), withPrecision(precision));
+    // OpenEXR stores channels sorted by name; OIIO presents R G B A Z first, then the
+    // remaining base-layer channel, then the layers alphabetically.
+    EXPECT_EQ(names(readImage(path)), kReadOrder);
+  }
+  const std::string beautyOnly = (dir / "beauty.exr").string();
+  writeImage(beautyOnly, Image(2, 2));
+  EXPECT_EQ(names(readImage(beautyOnly)), (std::vector<std::string>{"R", "G", "B", "A"}));
+}
+
+TEST(ExrIo, MetadataIsWrittenWithItsTypes) {
+  const auto dir = test::freshOutputDir("ExrMetadata");
+  const std::string path = (dir / "meta.exr").string();
+  WriteOptions options;
+  options.metadata = {{"version", std::string("0.1.0")},
+                      {"gitCommit", std::string("0123abcd")},
+                      {"commandLine", std::string("crossray render scenes/a.yaml -o a.exr")},
+                      {"sceneFile", std::string("scenes/a.yaml")},
+                      {"sceneSha256", std::string(64, 'f')},
+                      {"resolution", std::string("17x9")},
+                      {"samples", 16},
+                      {"seed", 7},
+                      {"pipeline", std::string("trace")},
+                      {"renderTime", 1.25f}};
+  writeImage(path, makeRender(17, 9), options);
+  const Image back = readImage(path);
+
+  auto expectString = [&](const std::string& name, const std::string& value) {
+    const Attribute* a = back.findAttribute(name);
+    ASSERT_NE(a, nullptr) << name;
+    ASSERT_TRUE(std::holds_alternative<std::string>(a->value)) << name;
+    EXPECT_EQ(std::get<std::string>(a->value), value) << name;
+  };
+  expectString("crossray:version", "0.1.0");
+  expectString("crossray:gitCommit", "0123abcd");
+  expectString("crossray:commandLine", "crossray render scenes/a.yaml -o a.exr");
+  expectString("crossray:sceneFile", "scenes/a.yaml");
+  expectString("crossray:sceneSha256", std::string(64, 'f'));
+  expectString("crossray:resolution", "17x9");
+  expectString("crossray:pipeline", "trace");
+  expectString("crossray:colorSpace", "lin_rec709");
+  expectString("compression", "zip");
+
+  const Attribute* samples = back.findAttribute("crossray:samples");
+  ASSERT_NE(samples, nullptr);
+  ASSERT_TRUE(std::holds_alternative<int>(samples->value));
+  EXPECT_EQ(std::get<int>(samples->value), 16);
+  const Attribute* seed = back.findAttribute("crossray:seed");
+  ASSERT_NE(seed, nullptr);
+  EXPECT_EQ(std::get<int>(seed->value), 7);
+  const Attribute* time = back.findAttribute("crossray:renderTime");
+  ASSERT_NE(time, nullptr);
+  ASSERT_TRUE(std::holds_alternative<float>(time->value));
+  EXPECT_EQ(std::get<float>(time->value), 1.25f);
+
+  const Attribute* software = back.findAttribute("Software");
+  ASSERT_NE(software, nullptr);
+  EXPECT_TRUE(std::regex_match(std::get<std::string>(software->value),
+                               std::regex(R"(crossray \d+\.\d+\.\d+)")));
+  const Attribute* date = back.findAttribute("DateTime");
+  ASSERT_NE(date, nullptr);
+  EXPECT_TRUE(std::regex_match(std::get<std::string>(date->value),
+                               std::regex(R"(\d{4}:\d\d:\d\d \d\d:\d\d:\d\d)")));
+  // float[8] comes back as its text form: Rec.709 primaries and the D65 white point.
+  expectString("chromaticities", "0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329");
+}
+
+TEST(ExrIo, HalfFilesUsePizCompression) {
+  const auto dir = test::freshOutputDir("ExrPiz");
+  const std::string path = (dir / "half.exr").string();
+  writeImage(path, makeRender(8, 8), withPrecision(ExrPrecision::Half));
+  const Attribute* compression = readImage(path).findAttribute("compression");
+  ASSERT_NE(compression, nullptr);
+  EXPECT_EQ(std::get<std::string>(compression->value), "piz");
+}
+
+TEST(ExrIo, RejectsBadMetadataNamesBeforeWriting) {
+  const auto dir = test::freshOutputDir("ExrBadMetadata");
+  const std::string path = (dir / "bad.exr").string();
+  WriteOptions options;
+  options.metadata = {{"scene file", std::string("x")}};
+  EXPECT_THROW(writeImage(path, Image(2, 2), options), InputError);
+  options.metadata = {{"seed", 1}, {"seed", 2}};
+  EXPECT_THROW(writeImage(path, Image(2, 2), options), InputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(OutputPath, AcceptsKnownExtensionsInAnExistingFolder) {
+  const auto dir = test::freshOutputDir("OutputPathOk");
+  for (const char* name : {"a.exr", "b.EXR", "c.png", "d.jpg", "e.JPEG"}) {
+    EXPECT_NO_THROW(validateOutputPath((dir / name).string())) << name;
+  }
+}
+
+TEST(OutputPath, RejectsUnknownExtensionsMissingFoldersAndFolders) {
+  const auto dir = test::freshOutputDir("OutputPathBad");
+  auto message = [](const std::string& path) -> std::string {
+    try {
+      validateOutputPath(path);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_NE(message((dir / "a.tif").string()).find("unknown extension '.tif'"), std::string::npos);
+  EXPECT_NE(message((dir / "noextension").string()).find("no extension"), std::string::npos);
+  EXPECT_NE(message((dir / "missing" / "a.exr").string()).find("does not exist"),
+            std::string::npos);
+  std::filesystem::create_directory(dir / "folder.exr");
+  EXPECT_NE(message((dir / "folder.exr").string()).find("is a folder"), std::string::npos);
+  EXPECT_THROW(validateOutputPath(""), InputError);
+  // writeImage checks the same way, before anything is written.
+  EXPECT_THROW(writeImage((dir / "a.tif").string(), Image(1, 1)), InputError);
+}
+
+}  // namespace
+}  // namespace crossray
