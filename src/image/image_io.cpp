@@ -287,16 +287,16 @@ AttributeValue attributeValue(const OIIO::ParamValue& p) {
   return std::string(p.get_string());  // any other type as text
 }
 
-void checkBudget(const std::string& path, std::uint64_t width, std::uint64_t height,
-                 std::uint64_t channels) {
+void checkBudget(const std::string& path, const char* what, std::uint64_t width,
+                 std::uint64_t height, std::uint64_t channels) {
   if (width == 0 || height == 0 || channels == 0) {
-    throw InputError(path + ": image declares an empty size (" + std::to_string(width) + " x " +
+    throw InputError(path + ": " + what + " declares an empty size (" + std::to_string(width) + " x " +
                      std::to_string(height) + " x " + std::to_string(channels) + " channels)");
   }
   // Each factor is bounded first, so the product cannot overflow 64 bits.
   if (width > kMaxImageDimension || height > kMaxImageDimension ||
       channels > kMaxReadChannels || width * height * channels > kMaxReadValues) {
-    throw InputError(path + ": image declares " + std::to_string(width) + " x " +
+    throw InputError(path + ": " + what + " declares " + std::to_string(width) + " x " +
                      std::to_string(height) + " x " + std::to_string(channels) +
                      " channels, over the read budget of " + std::to_string(kMaxReadValues) +
                      " values (at most " + std::to_string(kMaxImageDimension) +
@@ -328,9 +328,17 @@ Image readWithOiio(const std::string& path, ImageFileFormat format) {
   if (!in->open(path, spec, config)) throw InputError(path + ": " + in->geterror());
   if (spec.deep) throw InputError(path + ": deep images are not supported");
   if (spec.depth > 1) throw InputError(path + ": volume images are not supported");
-  checkBudget(path, static_cast<std::uint64_t>(std::max(spec.width, 0)),
+  checkBudget(path, "image", static_cast<std::uint64_t>(std::max(spec.width, 0)),
               static_cast<std::uint64_t>(std::max(spec.height, 0)),
               static_cast<std::uint64_t>(std::max(spec.nchannels, 0)));
+  if (spec.tile_width > 0) {
+    // Readers allocate a whole tile at a time: a crafted 3604866 x 256 tile on a 64 x 64
+    // image costs seconds and gigabytes before the read fails.
+    checkBudget(path, "tile", static_cast<std::uint64_t>(std::max(spec.tile_width, 0)),
+                static_cast<std::uint64_t>(std::max(spec.tile_height, 0)) *
+                    static_cast<std::uint64_t>(std::max(spec.tile_depth, 1)),
+                static_cast<std::uint64_t>(spec.nchannels));
+  }
   const std::size_t channels = static_cast<std::size_t>(spec.nchannels);
   const std::size_t pixels =
       static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
@@ -393,7 +401,7 @@ Image readImage(const std::string& path) {
   const ImageFileFormat format = sniffFile(path);
   try {
     const DeclaredSize declared = precheckHeader(path, format);
-    if (declared.width != 0) checkBudget(path, declared.width, declared.height, declared.channels);
+    if (declared.width != 0) checkBudget(path, "image", declared.width, declared.height, declared.channels);
     return readWithOiio(path, format);
   } catch (const InputError&) {
     throw;

@@ -1,0 +1,209 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "image/file_format.hpp"
+#include "image/image.hpp"
+#include "image/image_io.hpp"
+#include "math/errors.hpp"
+#include "output_dir.hpp"
+
+// OpenEXR answers a few damaged headers (e.g. a 16777216-pixel-wide data window) by
+// attempting a huge allocation and throwing std::bad_alloc, which readImage turns into an
+// InputError. AddressSanitizer would abort on such a request instead of returning null.
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+
+namespace crossray {
+namespace fs = std::filesystem;
+namespace {
+
+const fs::path kShared(CROSSRAY_SHARED_DATA);
+
+std::string readError(const std::string& path) {
+  try {
+    readImage(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(read)";
+}
+
+struct CorpusResult {
+  int files = 0;
+  int read = 0;
+  int rejected = 0;
+  std::map<std::string, std::string> messages;  // file name -> InputError message
+};
+
+// Every file either reads or throws InputError whose message starts with its path; any
+// other exception fails the test, and a crash would end the test binary.
+CorpusResult runCorpus(const fs::path& folder) {
+  CorpusResult result;
+  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string path = entry.path().string();
+    ++result.files;
+    try {
+      const Image image = readImage(path);
+      EXPECT_GT(image.channels().size(), 0u) << path;
+      ++result.read;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+      result.messages[entry.path().filename().string()] = e.what();
+      ++result.rejected;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << path << ": not an InputError: " << e.what();
+    }
+  }
+  return result;
+}
+
+bool mentions(const std::map<std::string, std::string>& messages, const std::string& file,
+              const std::string& text) {
+  const auto it = messages.find(file);
+  return it != messages.end() && it->second.find(text) != std::string::npos;
+}
+
+TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
+  const fs::path folder = kShared / "corrupt-images" / "oiio";
+  ASSERT_TRUE(fs::is_directory(folder)) << "shared test data missing: " << folder;
+  const CorpusResult r = runCorpus(folder);
+  EXPECT_EQ(r.files, 100);  // 99 images, a license file and two scripts... counted below
+  EXPECT_EQ(r.read + r.rejected, r.files);
+  // The formats OIIO 2.4.7 crashes on are refused before any reader sees them.
+  EXPECT_TRUE(mentions(r.messages, "crash-cmyk-e12b.tif", "not an OpenEXR, PNG, JPEG"));
+  EXPECT_TRUE(mentions(r.messages, "crash-8a15.psd", "not an OpenEXR, PNG, JPEG"));
+  EXPECT_TRUE(mentions(r.messages, "broken01.sgi", "not an OpenEXR, PNG, JPEG"));
+  // JPEG: what would crash OIIO 2.4.7 inside ImageInput::open.
+  EXPECT_TRUE(mentions(r.messages, "corrupt-icc-4551.jpg", "corrupt ICC profile"));
+  EXPECT_TRUE(mentions(r.messages, "corrupt-icc-4552.jpg", "corrupt ICC profile"));
+  EXPECT_TRUE(mentions(r.messages, "bomb-progressive-65500x65500.jpg", "over the read budget"));
+  // Size bombs are refused from the declared size.
+  EXPECT_TRUE(mentions(r.messages, "bomb.png", "46340 x 46340"));
+  EXPECT_TRUE(mentions(r.messages, "bomb-40000.hdr", "over the read budget"));
+  EXPECT_TRUE(mentions(r.messages, "bomb.exr", "bomb.exr: "));
+  // Mildly corrupt files OIIO can decode still read.
+  EXPECT_EQ(r.messages.count("corrupt-exif.jpg"), 0u);
+  EXPECT_EQ(r.messages.count("bad.exr"), 0u);
+}
+
+TEST(ImageReader, DamagedOpenExrCorpusReadsOrIsRejected) {
+  const fs::path folder = kShared / "corrupt-images" / "openexr-damaged";
+  ASSERT_TRUE(fs::is_directory(folder)) << "shared test data missing: " << folder;
+  const CorpusResult r = runCorpus(folder);
+  EXPECT_EQ(r.files, 187);
+  EXPECT_EQ(r.read + r.rejected, r.files);
+  // The files have no .exr extension: they reach the OpenEXR reader by their magic number.
+  int deep = 0;
+  for (const auto& [file, message] : r.messages) {
+    deep += message.find("deep images are not supported") != std::string::npos;
+  }
+  EXPECT_GT(deep, 0);
+}
+
+TEST(ImageReader, ReadsForeignExrFilesWithTheirChannels) {
+  const fs::path file = kShared / "exr-test-images" / "TestImages" / "GrayRampsHorizontal.exr";
+  ASSERT_TRUE(fs::exists(file)) << "shared test data missing: " << file;
+  const Image image = readImage(file.string());
+  EXPECT_EQ(image.width(), 800);
+  EXPECT_EQ(image.height(), 800);
+  ASSERT_EQ(image.channels().size(), 1u);
+  EXPECT_EQ(image.channels()[0].name, "Y");
+  EXPECT_FALSE(image.hasBeauty());
+  const Image rings =
+      readImage((kShared / "exr-test-images" / "TestImages" / "BrightRingsNanInf.exr").string());
+  bool sawNan = false;
+  bool sawInf = false;
+  for (float v : rings.findChannel("R")->values) {
+    sawNan = sawNan || std::isnan(v);
+    sawInf = sawInf || std::isinf(v);
+  }
+  EXPECT_TRUE(sawNan && sawInf);  // values as stored, nothing filtered
+}
+
+TEST(ImageReader, MissingAndNonImageFilesAreInputErrorsNamingTheFile) {
+  const auto dir = test::freshOutputDir("ReaderBadFiles");
+  const std::string missing = (dir / "missing.exr").string();
+  EXPECT_EQ(readError(missing).rfind(missing + ": cannot open", 0), 0u) << readError(missing);
+  const std::string text = (dir / "notes.exr").string();
+  std::ofstream(text) << "not an image at all";
+  EXPECT_NE(readError(text).find("not an OpenEXR, PNG, JPEG or Radiance HDR file"),
+            std::string::npos);
+  const std::string empty = (dir / "empty.png").string();
+  std::ofstream(empty).flush();
+  EXPECT_NE(readError(empty).find(empty + ": "), std::string::npos);
+  EXPECT_NE(readError(dir.string()).find("is a folder"), std::string::npos);
+  // A truncated EXR: the header survives, the pixels do not.
+  const std::string whole = (dir / "whole.exr").string();
+  writeImage(whole, Image(64, 64));
+  const std::string cut = (dir / "cut.exr").string();
+  fs::copy_file(whole, cut);
+  fs::resize_file(cut, fs::file_size(whole) / 2);
+  EXPECT_EQ(readError(cut).rfind(cut + ": ", 0), 0u) << readError(cut);
+}
+
+TEST(ImageReader, BudgetIsCheckedOnTheDeclaredSize) {
+  const auto dir = test::freshOutputDir("ReaderBudget");
+  // A PNG header declaring 65536 x 8192 RGBA (2^31 values) followed by nothing: refused
+  // from the header alone (the data would be needed for anything else).
+  const std::string path = (dir / "huge.png").string();
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13,
+                               'I', 'H', 'D', 'R', 0, 1, 0, 0, 0, 0, 0x20, 0, 8, 6, 0, 0, 0};
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+  EXPECT_NE(readError(path).find("65536 x 8192 x 4 channels, over the read budget"),
+            std::string::npos)
+      << readError(path);
+}
+
+TEST(FileFormat, SniffsByMagicNumber) {
+  auto sniff = [](std::string_view bytes) {
+    return sniffImageFormat(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  };
+  EXPECT_EQ(sniff(std::string_view("\x76\x2f\x31\x01\x02\0\0\0", 8)), ImageFileFormat::OpenExr);
+  EXPECT_EQ(sniff("\x89PNG\r\n\x1a\n...."), ImageFileFormat::Png);
+  EXPECT_EQ(sniff("\xff\xd8\xff\xe0"), ImageFileFormat::Jpeg);
+  EXPECT_EQ(sniff("#?RADIANCE\n"), ImageFileFormat::Hdr);
+  EXPECT_EQ(sniff("II*\0"), ImageFileFormat::Unknown);  // TIFF
+  EXPECT_EQ(sniff("\x76\x2f"), ImageFileFormat::Unknown);  // too short
+}
+
+// A minimal ICC profile: 128-byte header, one tag of the given type and size.
+std::vector<std::uint8_t> iccProfile(const char* type, std::uint32_t tagSize,
+                                     std::uint32_t tagOffset = 144) {
+  std::vector<std::uint8_t> p(144 + 40, 0);
+  auto put32 = [&](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) p[at + i] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
+  };
+  put32(0, static_cast<std::uint32_t>(p.size()));
+  std::memcpy(p.data() + 36, "acsp", 4);
+  put32(128, 1);
+  std::memcpy(p.data() + 132, "cprt", 4);
+  put32(136, tagOffset);
+  put32(140, tagSize);
+  std::memcpy(p.data() + 144, type, 4);
+  return p;
+}
+
+TEST(FileFormat, IccValidatorCatchesWhatOverrunsOiio) {
+  EXPECT_EQ(iccProfileProblem(iccProfile("text", 40)), "");
+  // corrupt-icc-4552.jpg: a text tag of 3 bytes, which OIIO reads as 3 - 8 bytes.
+  EXPECT_NE(iccProfileProblem(iccProfile("text", 3)), "");
+  EXPECT_NE(iccProfileProblem(iccProfile("desc", 11)), "");
+  EXPECT_NE(iccProfileProblem(iccProfile("text", 41)), "");  // one byte past the end
+  // corrupt-icc-4551.jpg: an offset near 2^32, which wraps around in 32-bit arithmetic.
+  EXPECT_NE(iccProfileProblem(iccProfile("text", 2060, 4294967100u)), "");
+  std::vector<std::uint8_t> badMagic = iccProfile("text", 40);
+  badMagic[36] = 'x';
+  EXPECT_NE(iccProfileProblem(badMagic), "");
+  EXPECT_NE(iccProfileProblem(std::vector<std::uint8_t>(100, 0)), "");
+}
+
+}  // namespace
+}  // namespace crossray
