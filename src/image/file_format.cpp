@@ -100,6 +100,17 @@ DeclaredSize jpegSize(const std::string& path, std::ifstream& in) {
       }
       iccChunkCount = count;
       iccChunks[sequence].assign(segment.begin() + 14, segment.end());
+    } else if (marker == 0xED && startsWith(segment, "Photoshop 3.0")) {
+      // OIIO 2.4 finds IPTC data at fixed offsets ("Photoshop 3.0\0", "8BIM", resource
+      // 0x0404, 4 bytes, a 16-bit size, then the records) and trusts that size, reading
+      // past the segment when it is too large (corrupt-iptc-8011.jpg).
+      if (segment.size() < 26) fail(path, "JPEG Photoshop (IPTC) segment is truncated");
+      const bool iptc = std::memcmp(segment.data() + 14, "8BIM", 4) == 0 &&
+                        be16(segment.data() + 18) == 0x0404;
+      if (iptc && 26u + be16(segment.data() + 24) > segment.size()) {
+        fail(path, "JPEG IPTC block declares " + std::to_string(be16(segment.data() + 24)) +
+                       " bytes but its segment holds " + std::to_string(segment.size() - 26));
+      }
     } else if (marker == 0xDA) {
       break;  // entropy-coded data follows; every header segment has been seen
     }

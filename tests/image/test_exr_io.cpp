@@ -189,7 +189,8 @@ TEST(ExrIo, HalfFilesUsePizCompression) {
   const auto dir = test::freshOutputDir("ExrPiz");
   const std::string path = (dir / "half.exr").string();
   writeImage(path, makeRender(8, 8), withPrecision(ExrPrecision::Half));
-  const Attribute* compression = readImage(path).findAttribute("compression");
+  const Image back = readImage(path);
+  const Attribute* compression = back.findAttribute("compression");
   ASSERT_NE(compression, nullptr);
   EXPECT_EQ(std::get<std::string>(compression->value), "piz");
 }

@@ -75,7 +75,7 @@ TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
   const fs::path folder = kShared / "corrupt-images" / "oiio";
   ASSERT_TRUE(fs::is_directory(folder)) << "shared test data missing: " << folder;
   const CorpusResult r = runCorpus(folder);
-  EXPECT_EQ(r.files, 100);  // 99 images, a license file and two scripts... counted below
+  EXPECT_EQ(r.files, 100);  // every file: the images, two generator scripts, the license
   EXPECT_EQ(r.read + r.rejected, r.files);
   // The formats OIIO 2.4.7 crashes on are refused before any reader sees them.
   EXPECT_TRUE(mentions(r.messages, "crash-cmyk-e12b.tif", "not an OpenEXR, PNG, JPEG"));
@@ -85,6 +85,7 @@ TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
   EXPECT_TRUE(mentions(r.messages, "corrupt-icc-4551.jpg", "corrupt ICC profile"));
   EXPECT_TRUE(mentions(r.messages, "corrupt-icc-4552.jpg", "corrupt ICC profile"));
   EXPECT_TRUE(mentions(r.messages, "bomb-progressive-65500x65500.jpg", "over the read budget"));
+  EXPECT_TRUE(mentions(r.messages, "corrupt-iptc-8011.jpg", "IPTC block declares 335 bytes"));
   // Size bombs are refused from the declared size.
   EXPECT_TRUE(mentions(r.messages, "bomb.png", "46340 x 46340"));
   EXPECT_TRUE(mentions(r.messages, "bomb-40000.hdr", "over the read budget"));
