@@ -96,6 +96,10 @@ void checkMetadata(const std::vector<Attribute>& metadata) {
     if (!validMetadataName(name)) {
       throw InputError("metadata name '" + name + "' must be letters, digits and '_' only");
     }
+    if (name == "colorSpace" || name == "display" || name == "view") {
+      throw InputError("metadata name '" + name + "' is reserved (the writer sets crossray:" +
+                       name + ")");
+    }
     for (std::size_t k = 0; k < i; ++k) {
       if (metadata[k].name == name) throw InputError("metadata name '" + name + "' is repeated");
     }
@@ -290,8 +294,9 @@ AttributeValue attributeValue(const OIIO::ParamValue& p) {
 void checkBudget(const std::string& path, const char* what, std::uint64_t width,
                  std::uint64_t height, std::uint64_t channels) {
   if (width == 0 || height == 0 || channels == 0) {
-    throw InputError(path + ": " + what + " declares an empty size (" + std::to_string(width) + " x " +
-                     std::to_string(height) + " x " + std::to_string(channels) + " channels)");
+    throw InputError(path + ": " + what + " declares an empty size (" + std::to_string(width) +
+                     " x " + std::to_string(height) + " x " + std::to_string(channels) +
+                     " channels)");
   }
   // Each factor is bounded first, so the product cannot overflow 64 bits.
   if (width > kMaxImageDimension || height > kMaxImageDimension ||
@@ -370,8 +375,9 @@ void validateOutputPath(const std::string& path) {
   if (path.empty()) throw InputError("output path is empty");
   if (outputKind(path) == OutputKind::Unknown) {
     const std::string ext = fs::path(path).extension().string();
-    throw InputError("output file '" + path + "': " +
-                     (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") +
+    const std::string what =
+        ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'";
+    throw InputError("output file '" + path + "': " + what +
                      " (crossray writes .exr, .png, .jpg, .jpeg)");
   }
   std::error_code ec;
@@ -391,8 +397,9 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
   validateOutputPath(path);
   checkMetadata(options.metadata);
   const OutputKind kind = outputKind(path);
-  const Encoded encoded = kind == OutputKind::Exr ? encodeExr(image, options)
-                                                  : encodeDisplay(image, options, kind == OutputKind::Png);
+  const Encoded encoded = kind == OutputKind::Exr
+                              ? encodeExr(image, options)
+                              : encodeDisplay(image, options, kind == OutputKind::Png);
   writeAtomically(path, encoded);
 }
 
@@ -401,7 +408,9 @@ Image readImage(const std::string& path) {
   const ImageFileFormat format = sniffFile(path);
   try {
     const DeclaredSize declared = precheckHeader(path, format);
-    if (declared.width != 0) checkBudget(path, "image", declared.width, declared.height, declared.channels);
+    if (declared.width != 0) {
+      checkBudget(path, "image", declared.width, declared.height, declared.channels);
+    }
     return readWithOiio(path, format);
   } catch (const InputError&) {
     throw;

@@ -24,7 +24,8 @@ enum class ExrPrecision {
 
 struct WriteOptions {
   ExrPrecision precision = ExrPrecision::Float;
-  // Written as header attributes named "crossray:<name>" (names: letters, digits, '_').
+  // Written as header attributes named "crossray:<name>" (names: letters, digits, '_';
+  // colorSpace, display and view are the writer's own).
   // The CLI records: version, gitCommit, commandLine, sceneFile, sceneSha256, resolution,
   // samples, seed, pipeline, renderTime (seconds, float).
   std::vector<Attribute> metadata;
@@ -48,9 +49,10 @@ void validateOutputPath(const std::string& path);
 void writeImage(const std::string& path, const Image& image, const WriteOptions& options = {});
 
 // Largest image readImage accepts: width * height * channels values, 2^28 (1 GiB as float:
-// 8192 x 8192 RGBA, or 4096 x 4096 with 16 channels), at most 1024 channels, each side at
-// most kMaxImageDimension. Checked on the size the header declares, before any pixel is
-// decoded, so a "bomb" header costs nothing.
+// 8192 x 8192 RGBA, or 4096 x 4096 with 16 channels; reading peaks at twice that while the
+// pixels are split into channels), at most 1024 channels, each side at most
+// kMaxImageDimension; a tiled file's tile must fit the same budget. Checked on the size the
+// header declares, before any pixel is decoded, so a "bomb" header costs nothing.
 inline constexpr std::uint64_t kMaxReadValues = std::uint64_t{1} << 28;
 inline constexpr int kMaxReadChannels = 1024;
 

@@ -17,7 +17,8 @@ namespace {
 
 // The 8-bit code a read-back display channel holds (readImage gives code / 255).
 int code(const Image& image, const char* channel, int x) {
-  return static_cast<int>(std::lround(image.findChannel(channel)->values[static_cast<std::size_t>(x)] * 255.0f));
+  const float value = image.findChannel(channel)->values[static_cast<std::size_t>(x)];
+  return static_cast<int>(std::lround(value * 255.0f));
 }
 
 // IEC 61966-2-1: the sRGB encoding of a linear value in [0, 1].

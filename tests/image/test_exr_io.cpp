@@ -203,6 +203,8 @@ TEST(ExrIo, RejectsBadMetadataNamesBeforeWriting) {
   EXPECT_THROW(writeImage(path, Image(2, 2), options), InputError);
   options.metadata = {{"seed", 1}, {"seed", 2}};
   EXPECT_THROW(writeImage(path, Image(2, 2), options), InputError);
+  options.metadata = {{"colorSpace", std::string("ACEScg")}};  // the writer's own
+  EXPECT_THROW(writeImage(path, Image(2, 2), options), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 

@@ -165,7 +165,8 @@ TEST(ImageReader, BudgetIsCheckedOnTheDeclaredSize) {
 
 TEST(FileFormat, SniffsByMagicNumber) {
   auto sniff = [](std::string_view bytes) {
-    return sniffImageFormat(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+    return sniffImageFormat(
+        std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
   };
   EXPECT_EQ(sniff(std::string_view("\x76\x2f\x31\x01\x02\0\0\0", 8)), ImageFileFormat::OpenExr);
   EXPECT_EQ(sniff("\x89PNG\r\n\x1a\n...."), ImageFileFormat::Png);
