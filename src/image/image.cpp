@@ -65,6 +65,21 @@ Image Image::withoutChannels(int width, int height) {
   return image;
 }
 
+void Image::setFrame(int originX, int originY, int fullWidth, int fullHeight) {
+  checkDimension("full width", fullWidth);
+  checkDimension("full height", fullHeight);
+  for (int origin : {originX, originY}) {
+    if (origin < -kMaxImageDimension || origin > kMaxImageDimension) {
+      throw InputError("image origin must be within +-" + std::to_string(kMaxImageDimension) +
+                       ", got " + std::to_string(origin));
+    }
+  }
+  originX_ = originX;
+  originY_ = originY;
+  fullWidth_ = fullWidth;
+  fullHeight_ = fullHeight;
+}
+
 ImageChannel& Image::addChannel(std::string name, float initial) {
   if (name.empty()) throw InputError("image channel name must not be empty");
   if (findChannel(name) != nullptr) throw InputError("duplicate image channel '" + name + "'");

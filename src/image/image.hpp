@@ -8,9 +8,10 @@
 //   beauty  R G B A               linear Rec.709 radiance, alpha-premultiplied (EXR rule);
 //                                 A = 1 where a primary ray hit, 0 where it escaped
 //   depth   Z                     the primary ray's parameter t at the hit with the ray
-//                                 direction normalized, i.e. the distance from the eye in
-//                                 world units (not camera-space z, not NDC depth);
-//                                 +infinity where nothing was hit
+//                                 direction normalized, i.e. the distance from the eye (an
+//                                 orthographic camera: from the image plane) in world
+//                                 units; not camera-space z, not NDC depth; +infinity
+//                                 where nothing was hit
 //   normal  N.X N.Y N.Z           world-space unit shading normal, 0 0 0 where nothing was hit
 //   albedo  albedo.R albedo.G albedo.B   diffuse reflectance, linear Rec.709, 0 on a miss
 //   objectId  id                  the hit object's index as an integer-valued float, 0 for
@@ -68,6 +69,16 @@ class Image {
 
   int width() const { return width_; }
   int height() const { return height_; }
+
+  // Where these pixels lie in the full frame, as an EXR data window inside its display
+  // window: a crop render holds a window of the full image. By default the image is the
+  // whole frame (origin 0, 0, full size = width x height). Throws InputError unless the
+  // full size is in [1, kMaxImageDimension] and the origin within +-kMaxImageDimension.
+  void setFrame(int originX, int originY, int fullWidth, int fullHeight);
+  int originX() const { return originX_; }
+  int originY() const { return originY_; }
+  int fullWidth() const { return fullWidth_ > 0 ? fullWidth_ : width_; }
+  int fullHeight() const { return fullHeight_ > 0 ? fullHeight_ : height_; }
   const std::vector<ImageChannel>& channels() const { return channels_; }
 
   // Adds a channel filled with `initial`. Throws InputError for an empty or duplicate name.
@@ -109,6 +120,10 @@ class Image {
 
   int width_ = 0;
   int height_ = 0;
+  int originX_ = 0;
+  int originY_ = 0;
+  int fullWidth_ = 0;  // 0: the image's own size
+  int fullHeight_ = 0;
   std::vector<ImageChannel> channels_;
   int layerChannels_[kLayers][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1},
                                     {-1, -1, -1, -1}, {-1, -1, -1, -1}};

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cstdlib>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -125,6 +126,13 @@ Encoded encodeExr(const Image& image, const WriteOptions& options) {
   e.spec = OIIO::ImageSpec(image.width(), image.height(), count, OIIO::TypeFloat);
   e.bufferType = OIIO::TypeFloat;
   e.spec.channelnames.clear();
+  // Data window at the image's origin inside a display window of the full frame.
+  e.spec.x = image.originX();
+  e.spec.y = image.originY();
+  e.spec.full_x = 0;
+  e.spec.full_y = 0;
+  e.spec.full_width = image.fullWidth();
+  e.spec.full_height = image.fullHeight();
   const bool half = options.precision == ExrPrecision::Half;
   for (int c = 0; c < count; ++c) {
     const std::string& name = channels[static_cast<std::size_t>(c)].name;
@@ -344,6 +352,17 @@ Image readWithOiio(const std::string& path, ImageFileFormat format) {
                     static_cast<std::uint64_t>(std::max(spec.tile_depth, 1)),
                 static_cast<std::uint64_t>(spec.nchannels));
   }
+  // The data window relative to the display window's corner (OIIO reports both absolute).
+  const std::int64_t originX = std::int64_t{spec.x} - spec.full_x;
+  const std::int64_t originY = std::int64_t{spec.y} - spec.full_y;
+  if (spec.full_width < 1 || spec.full_height < 1 || spec.full_width > kMaxImageDimension ||
+      spec.full_height > kMaxImageDimension || std::abs(originX) > kMaxImageDimension ||
+      std::abs(originY) > kMaxImageDimension) {
+    throw InputError(path + ": display window " + std::to_string(spec.full_width) + " x " +
+                     std::to_string(spec.full_height) + " with the data at (" +
+                     std::to_string(originX) + ", " + std::to_string(originY) +
+                     ") is outside the supported range");
+  }
   const std::size_t channels = static_cast<std::size_t>(spec.nchannels);
   const std::size_t pixels =
       static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
@@ -354,6 +373,8 @@ Image readWithOiio(const std::string& path, ImageFileFormat format) {
   in->close();
 
   Image image = Image::withoutChannels(spec.width, spec.height);
+  image.setFrame(static_cast<int>(originX), static_cast<int>(originY), spec.full_width,
+                 spec.full_height);
   for (std::size_t c = 0; c < channels; ++c) {
     std::string name = c < spec.channelnames.size() ? spec.channelnames[c] : std::string();
     if (name.empty()) name = "channel" + std::to_string(c);

@@ -1,7 +1,8 @@
 #pragma once
 // Writing what the pipelines render and reading images back, through OpenImageIO (which
 // stays out of this header). The output format follows the file name's extension:
-//   .exr               every channel of the image, scene-linear, lossless
+//   .exr               every channel of the image, scene-linear, lossless; the image's frame
+//                      (Image::setFrame) becomes the data window inside the display window
 //   .png .jpg .jpeg    the beauty through an OCIO display/view, 8 bits (display.hpp)
 // Writes are atomic: the file is written beside the target under a temporary name and
 // renamed over it only once complete, so a failed write leaves an existing file untouched.
@@ -60,7 +61,8 @@ inline constexpr int kMaxReadChannels = 1024;
 // its first bytes, not its name; see file_format.hpp for why no other format) as float:
 // every channel under the name OIIO reports, in OIIO's order (R G B A Z first, then the
 // rest layer by layer), and the header attributes. 8-bit files read as value / 255, colour
-// as stored (PNG alpha stays unassociated). Pixels are the data window's. Throws InputError
+// as stored (PNG alpha stays unassociated). Pixels are the data window's, placed by the
+// image's frame (origin relative to the display window's corner). Throws InputError
 // naming the file and OIIO's error for anything unreadable, deep, or over the budget.
 Image readImage(const std::string& path);
 

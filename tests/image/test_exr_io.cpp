@@ -195,6 +195,28 @@ TEST(ExrIo, HalfFilesUsePizCompression) {
   EXPECT_EQ(std::get<std::string>(compression->value), "piz");
 }
 
+TEST(ExrIo, CropKeepsItsPlaceInTheFullFrame) {
+  const auto dir = test::freshOutputDir("ExrCrop");
+  Image crop = makeRender(8, 4);
+  crop.setFrame(10, 20, 64, 48);
+  const std::string path = (dir / "crop.exr").string();
+  writeImage(path, crop);
+  const Image back = readImage(path);
+  EXPECT_EQ(back.width(), 8);
+  EXPECT_EQ(back.height(), 4);
+  EXPECT_EQ(back.originX(), 10);
+  EXPECT_EQ(back.originY(), 20);
+  EXPECT_EQ(back.fullWidth(), 64);
+  EXPECT_EQ(back.fullHeight(), 48);
+  EXPECT_EQ(back.beauty(7, 3), crop.beauty(7, 3));
+  // A whole-frame image reads back as its own frame.
+  writeImage(path, makeRender(8, 4));
+  const Image whole = readImage(path);
+  EXPECT_EQ(whole.originX(), 0);
+  EXPECT_EQ(whole.fullWidth(), 8);
+  EXPECT_EQ(whole.fullHeight(), 4);
+}
+
 TEST(ExrIo, RejectsBadMetadataNamesBeforeWriting) {
   const auto dir = test::freshOutputDir("ExrBadMetadata");
   const std::string path = (dir / "bad.exr").string();

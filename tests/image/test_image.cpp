@@ -66,6 +66,19 @@ TEST(Image, ObjectIdsStayExactUpTo2To24) {
   EXPECT_THROW(image.objectId(0, 0), InputError);
 }
 
+TEST(Image, FrameDefaultsToTheWholeImage) {
+  Image image(4, 3);
+  EXPECT_EQ(image.originX(), 0);
+  EXPECT_EQ(image.originY(), 0);
+  EXPECT_EQ(image.fullWidth(), 4);
+  EXPECT_EQ(image.fullHeight(), 3);
+  image.setFrame(-2, 5, 100, 50);
+  EXPECT_EQ(image.originX(), -2);
+  EXPECT_EQ(image.fullHeight(), 50);
+  EXPECT_THROW(image.setFrame(0, 0, 0, 50), InputError);
+  EXPECT_THROW(image.setFrame(kMaxImageDimension + 1, 0, 10, 10), InputError);
+}
+
 TEST(Image, GenericChannelsFormLayersByName) {
   Image image = Image::withoutChannels(1, 1);
   EXPECT_FALSE(image.hasBeauty());
