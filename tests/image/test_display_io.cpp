@@ -69,9 +69,9 @@ TEST(Display, PngThroughTheSrgbViewGivesTheSrgbCodes) {
 }
 
 TEST(Display, EveryCodeMatchesTheSrgbFormula) {
-  // 4097 linear values across [0, 1]: each code is round(255 * srgb(v)), except where
-  // 255 * srgb(v) lies within 0.01 of a rounding boundary (OCIO computes in float with
-  // error below 1e-5 = 0.0026 codes; such values are skipped, a handful at most).
+  // 4097 linear values across [0, 1]: each code is round(255 * srgb(v)). Values where
+  // 255 * srgb(v) lies within 0.01 of a rounding boundary are skipped (77 of them): OCIO
+  // computes in float, with an error we measured below 1e-5 = 0.0026 codes.
   unsetenv("OCIO");
   std::vector<float> values;
   for (int i = 0; i <= 4096; ++i) values.push_back(static_cast<float>(i) / 4096.0f);
@@ -83,7 +83,7 @@ TEST(Display, EveryCodeMatchesTheSrgbFormula) {
     ASSERT_EQ(codes[3 * i], static_cast<int>(std::lround(exact))) << "linear " << values[i];
     ++checked;
   }
-  EXPECT_GT(checked, 4000);
+  EXPECT_EQ(checked, 4020);
 }
 
 TEST(Display, RawViewQuantizesTheLinearValues) {
