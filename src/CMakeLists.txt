@@ -45,7 +45,34 @@ add_dependencies(crossray_version crossray_git_commit)
 target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossray_version PUBLIC crossray_options)
 
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 (libopencv-dev, which OIIO does
+# not need for reading and writing files) among its include folders, and OpenColorIO's,
+# installed straight into /usr/share/cmake, computes its prefix wrongly and lists /include.
+# CMake refuses missing include folders: keep the ones that exist (the headers themselves
+# are in /usr/include).
+foreach(_target OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+  foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+    get_target_property(_dirs ${_target} ${_property})
+    if(_dirs)
+      set(_existing)
+      foreach(_dir IN LISTS _dirs)
+        if(EXISTS ${_dir})
+          list(APPEND _existing ${_dir})
+        endif()
+      endforeach()
+      set_target_properties(${_target} PROPERTIES ${_property} "${_existing}")
+    endif()
+  endforeach()
+endforeach()
+crossray_library(crossray_image image)
+target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+# The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
+# overrides it).
+crossray_embed_text(crossray_image crossray
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_ocio_config.cpp
+  kShippedOcioConfig ${PROJECT_SOURCE_DIR}/ocio/config.ocio)
+
 # The crossray command.
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
-target_link_libraries(crossray PRIVATE crossray_scene crossray_version)
+target_link_libraries(crossray PRIVATE crossray_trace crossray_image crossray_version)

@@ -1,0 +1,209 @@
+// crossray trace SCENE -o OUT.{exr,png,jpg}: the Whitted ray tracer.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "image/image.hpp"
+#include "image/image_io.hpp"
+#include "image/sha256.hpp"
+#include "math/errors.hpp"
+#include "scene/scene_loader.hpp"
+#include "trace/render.hpp"
+#include "version.hpp"
+
+namespace crossray::cli {
+
+namespace {
+
+constexpr int kMaxSide = 32768;  // the scene loader's limit too
+
+PixelWindow parseCrop(const std::string& text) {
+  PixelWindow w;
+  char comma[3] = {};
+  std::istringstream in(text);
+  in >> w.x0 >> comma[0] >> w.y0 >> comma[1] >> w.x1 >> comma[2] >> w.y1;
+  if (!in || !in.eof() || comma[0] != ',' || comma[1] != ',' || comma[2] != ',') {
+    throw UsageError("trace: --crop must be x0,y0,x1,y1 (pixels, x1 and y1 exclusive), got '" +
+                     text + "'");
+  }
+  return w;
+}
+
+// --aov takes a comma-separated list of depth, normal, albedo, id, or all / none.
+std::vector<Aov> parseAovs(const std::string& text) {
+  if (text == "all") return {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId};
+  if (text == "none") return {};
+  std::vector<Aov> aovs;
+  std::istringstream in(text);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name == "depth") aovs.push_back(Aov::Depth);
+    else if (name == "normal") aovs.push_back(Aov::Normal);
+    else if (name == "albedo") aovs.push_back(Aov::Albedo);
+    else if (name == "id") aovs.push_back(Aov::ObjectId);
+    else throw UsageError("trace: unknown AOV '" + name + "' (depth, normal, albedo, id, all, none)");
+  }
+  return aovs;
+}
+
+Image toImage(const FrameBuffer& frame, const std::vector<Aov>& aovs) {
+  const PixelWindow& w = frame.window;
+  Image image(w.width(), w.height());
+  image.setFrame(w.x0, w.y0, frame.fullWidth, frame.fullHeight);
+  for (Aov aov : aovs) image.addAov(aov);
+  for (int y = w.y0; y < w.y1; ++y) {
+    for (int x = w.x0; x < w.x1; ++x) {
+      const std::size_t i = frame.index(x, y);
+      const int ix = x - w.x0, iy = y - w.y0;
+      image.setBeauty(ix, iy, frame.rgba[i]);
+      if (image.hasAov(Aov::Depth)) image.setDepth(ix, iy, frame.depth[i]);
+      if (image.hasAov(Aov::Normal)) image.setNormal(ix, iy, frame.normal[i]);
+      if (image.hasAov(Aov::Albedo)) image.setAlbedo(ix, iy, frame.albedo[i]);
+      if (image.hasAov(Aov::ObjectId)) image.setObjectId(ix, iy, frame.objectId[i]);
+    }
+  }
+  return image;
+}
+
+std::string commandLine(int argc, char** argv) {
+  std::string line = "crossray trace";
+  for (int i = 0; i < argc; ++i) line += std::string(" ") + argv[i];
+  return line;
+}
+
+std::string millions(std::uint64_t n) {
+  char text[32];
+  if (n >= 10'000'000) std::snprintf(text, sizeof text, "%.1fM", double(n) * 1e-6);
+  else std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(n));
+  return text;
+}
+
+}  // namespace
+
+int runTrace(int argc, char** argv) {
+  Args args("trace", "crossray trace SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
+            "Renders a scene file with the Whitted ray tracer (analytic shapes, Embree meshes,\n"
+            "Blinn-Phong and Cook-Torrance, shadows, reflection, refraction). EXR output is\n"
+            "scene-linear Rec.709 with AOV layers; PNG/JPEG go through an OCIO display transform.",
+            {
+                {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
+                {"width", "N", "override the film width"},
+                {"height", "N", "override the film height"},
+                {"spp", "N", "override the samples per pixel"},
+                {"seed", "N", "override the sampling seed"},
+                {"max-depth", "N", "override the reflection/refraction depth (0 = direct light)"},
+                {"shadows", "on|off", "override the scene's shadow setting"},
+                {"threads", "N", "worker threads (default: all cores); the image does not change"},
+                {"tile-size", "N", "tile side in pixels (default 32); the image does not change"},
+                {"crop", "x0,y0,x1,y1", "render only these pixels (x1, y1 exclusive), exactly as "
+                                        "the full render would"},
+                {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
+                                "(default all)"},
+                {"half", "", "write EXR beauty, normal and albedo as half floats"},
+                {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
+                {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+                {"png-alpha", "", "keep the alpha channel in PNG output (default: opaque)"},
+                {"quiet", "", "no progress bar and no summary line"},
+            });
+  if (!args.parse(argc, argv)) return kExitSuccess;
+  if (args.positionals().size() != 1) {
+    throw UsageError("trace: expected exactly one scene file, got " +
+                     std::to_string(args.positionals().size()));
+  }
+  const auto output = args.value("output");
+  if (!output || output->empty()) throw UsageError("trace: -o OUTPUT is required");
+  const std::string scenePath = args.positionals()[0];
+  const bool quiet = args.has("quiet");
+
+  // Everything that can be checked before rendering is checked first: a bad output path
+  // must not cost a render, and no file is touched until the image is complete.
+  validateOutputPath(*output);
+  const auto width = args.intValue("width", 1, kMaxSide);
+  const auto height = args.intValue("height", 1, kMaxSide);
+  const auto spp = args.intValue("spp", 1, 65536);
+  const auto maxDepth = args.intValue("max-depth", 0, 64);
+  const auto threads = args.intValue("threads", 1, 1024);
+  const auto tileSize = args.intValue("tile-size", 1, 4096);
+  const auto seed = args.uint64Value("seed");
+  const std::vector<Aov> aovs = parseAovs(args.value("aov").value_or("all"));
+  std::optional<bool> shadows;
+  if (const auto s = args.value("shadows")) {
+    if (*s != "on" && *s != "off") throw UsageError("trace: --shadows must be on or off, got '" + *s + "'");
+    shadows = *s == "on";
+  }
+
+  SceneDesc scene = loadScene(scenePath);
+  if (width || height) {
+    const int w = width.value_or(scene.film.width), h = height.value_or(scene.film.height);
+    if (std::uint64_t(w) * std::uint64_t(h) > (std::uint64_t{1} << 28)) {
+      throw UsageError("trace: --width x --height is more than 2^28 pixels");
+    }
+    resizeFilm(scene, w, h);
+  }
+  if (spp) scene.film.samplesPerPixel = *spp;
+  if (seed) scene.film.seed = *seed;
+  if (maxDepth) scene.settings.maxDepth = *maxDepth;
+  if (shadows) scene.settings.shadows = *shadows;
+
+  TraceOptions options;
+  options.threads = threads.value_or(0);
+  options.tileSize = tileSize.value_or(32);
+  options.progress = !quiet && isatty(2);
+  if (const auto crop = args.value("crop")) options.crop = parseCrop(*crop);
+
+  const TraceResult result = traceScene(scene, options);
+
+  WriteOptions write;
+  write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;
+  write.display = args.value("display").value_or("");
+  write.view = args.value("view").value_or("");
+  write.displayAlpha = args.has("png-alpha");
+  const auto& film = scene.film;
+  write.metadata = {
+      {"version", std::string(kVersion)},
+      {"gitCommit", std::string(kGitCommit)},
+      {"commandLine", commandLine(argc, argv)},
+      {"sceneFile", scenePath},
+      {"sceneSha256", sha256File(scenePath)},
+      {"resolution", std::to_string(film.width) + "x" + std::to_string(film.height)},
+      {"samples", film.samplesPerPixel},
+      {"seed", std::to_string(film.seed)},
+      {"pipeline", std::string("trace")},
+      {"maxDepth", scene.settings.maxDepth},
+      {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
+      {"renderTime", float(result.renderSeconds)},
+      {"nonFiniteSamples", std::to_string(result.nonFiniteSamples)},
+  };
+  writeImage(*output, toImage(result.frame, aovs), write);
+
+  if (result.nonFiniteSamples > 0) {
+    std::cerr << "crossray trace: warning: " << result.nonFiniteSamples
+              << " samples were NaN or Inf and were left out of their pixels";
+    if (result.pixelsWithoutSamples > 0) {
+      std::cerr << " (" << result.pixelsWithoutSamples << " pixels had no finite sample: black)";
+    }
+    std::cerr << "\n";
+  }
+  if (!quiet) {
+    const RayCounts& r = result.rays;
+    const double seconds = result.renderSeconds > 0.0 ? result.renderSeconds : 1e-9;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "crossray trace: %s -> %s: %dx%d, %d spp, build %.2f s, render %.2f s, rays "
+                  "%s primary + %s shadow + %s reflection + %s refraction, %.2f Mrays/s\n",
+                  scenePath.c_str(), output->c_str(), result.frame.window.width(),
+                  result.frame.window.height(), film.samplesPerPixel, result.buildSeconds,
+                  result.renderSeconds, millions(r.primary).c_str(), millions(r.shadow).c_str(),
+                  millions(r.reflection).c_str(), millions(r.refraction).c_str(),
+                  double(r.total()) / seconds * 1e-6);
+    std::cerr << line;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace crossray::cli
