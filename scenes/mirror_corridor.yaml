@@ -1,10 +1,9 @@
 # Two parallel mirrors facing each other: the recursion depth limit (render.max_depth) is
-# visible as the number of nested reflections. An orthographic camera looks along them.
+# visible as the number of nested reflections, seen at an angle through the gap.
 camera:
-  projection: orthographic
-  eye: [0.2, 1.0, 8]
-  look_at: [0.2, 1.0, 0]
-  ortho_width: 3.2             # the full width of the view rectangle
+  eye: [0.9, 1.6, 6]
+  look_at: [-0.5, 0.8, 0]
+  horizontal_fov: 50
 
 film:
   width: 640

@@ -9,19 +9,31 @@ get_filename_component(CROSSRAY_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/dat
 
 file(GLOB _layers LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer IN LISTS _layers)
-  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} OR NOT TARGET crossray_${layer})
+  # tests/cli runs the crossray executable and reads what it writes back with the image layer.
+  if(layer STREQUAL "cli")
+    set(_link crossray_image crossray_scene)
+  elseif(TARGET crossray_${layer})
+    set(_link crossray_${layer})
+  else()
+    continue()
+  endif()
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer})
     continue()
   endif()
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   foreach(source IN LISTS _tests)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE crossray_${layer} GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE ${_link} GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
       CROSSRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CROSSRAY_SHARED_DATA="${CROSSRAY_SHARED_DATA}"
-      CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+      CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}"
+      CROSSRAY_EXECUTABLE="$<TARGET_FILE:crossray>")
+    if(layer STREQUAL "cli")
+      add_dependencies(${name} crossray)
+    endif()
     # One label only: CMake 3.25's gtest_discover_tests cannot pass a list of labels.
     # The layer is the test-name prefix instead (ctest -R '^shading/').
     gtest_discover_tests(${name}

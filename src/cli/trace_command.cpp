@@ -137,6 +137,9 @@ int runTrace(int argc, char** argv) {
     shadows = *s == "on";
   }
 
+  std::optional<PixelWindow> crop;
+  if (const auto text = args.value("crop")) crop = parseCrop(*text);
+
   SceneDesc scene = loadScene(scenePath);
   if (width || height) {
     const int w = width.value_or(scene.film.width), h = height.value_or(scene.film.height);
@@ -154,7 +157,7 @@ int runTrace(int argc, char** argv) {
   options.threads = threads.value_or(0);
   options.tileSize = tileSize.value_or(32);
   options.progress = !quiet && isatty(2);
-  if (const auto crop = args.value("crop")) options.crop = parseCrop(*crop);
+  options.crop = crop;
 
   const TraceResult result = traceScene(scene, options);
 
