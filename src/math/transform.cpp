@@ -71,8 +71,9 @@ Transform::Transform(const Mat4& m) : m_(m) {
   const double scale = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
   const double det = glm::determinant(linear);
   if (!(scale > 0.0) || std::abs(det) <= 1e-12 * scale) {
-    throw InputError("transform is singular (determinant " + std::to_string(det) +
-                     "): " + describe(m));
+    std::ostringstream d;
+    d << det;
+    throw InputError("transform is singular (determinant " + d.str() + "): " + describe(m));
   }
   // (4.27): inverse of [M T; 0 1] is [M^-1  -M^-1 T; 0 1].
   const Mat3 linv = glm::inverse(linear);

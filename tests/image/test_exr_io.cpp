@@ -1,16 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
 #include <random>
-#include <regex>
 #include <string>
 #include <vector>
 
 #include "image/image.hpp"
 #include "image/image_io.hpp"
+#include "version.hpp"
 #include "math/errors.hpp"
 #include "output_dir.hpp"
 
@@ -175,12 +177,18 @@ TEST(ExrIo, MetadataIsWrittenWithItsTypes) {
 
   const Attribute* software = back.findAttribute("Software");
   ASSERT_NE(software, nullptr);
-  EXPECT_TRUE(std::regex_match(std::get<std::string>(software->value),
-                               std::regex(R"(crossray \d+\.\d+\.\d+)")));
+  EXPECT_EQ(std::get<std::string>(software->value), std::string("crossray ") + kVersion);
   const Attribute* date = back.findAttribute("DateTime");
   ASSERT_NE(date, nullptr);
-  EXPECT_TRUE(std::regex_match(std::get<std::string>(date->value),
-                               std::regex(R"(\d{4}:\d\d:\d\d \d\d:\d\d:\d\d)")));
+  // "YYYY:MM:DD HH:MM:SS": digits everywhere but at the separators. (No std::regex: GCC 12
+  // warns falsely inside it under the sanitizer build.)
+  const std::string when = std::get<std::string>(date->value);
+  ASSERT_EQ(when.size(), 19u) << when;
+  for (std::size_t i = 0; i < when.size(); ++i) {
+    const char expected = (i == 4 || i == 7 || i == 13 || i == 16) ? ':' : (i == 10 ? ' ' : '0');
+    if (expected == '0') EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(when[i]))) << when;
+    else EXPECT_EQ(when[i], expected) << when;
+  }
   // float[8] comes back as its text form: Rec.709 primaries and the D65 white point.
   expectString("chromaticities", "0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329");
 }
