@@ -412,9 +412,9 @@ int solveMonicQuarticUnpolished(double b, double c, double d, double e, double r
     const double resolvent[4] = {1.0, -0.5 * p, -r, 0.125 * (4.0 * r * p - q * q)};
     double y = 0.0;
     monicCubic(resolvent[1], resolvent[2], resolvent[3], &y, true);
-    // The step is capped so that a double resolvent root (a quartic with a double root)
-    // cannot be polished onto a different resolvent root.
-    y = polish(resolvent, 3, y, 1, 1e-6 * rootBound(resolvent, 3));
+    // The step is capped at a millionth of the resolvent's scale, so that a double
+    // resolvent root (a quartic with a double root) cannot be polished onto another root.
+    y = polish(resolvent, 3, y, 1, 1e-6 * (std::abs(y) + std::abs(p) + std::sqrt(std::abs(r))));
     // x^4 + p x^2 + q x + r = (x^2 + u x + y - w)(x^2 - u x + y + w) with u^2 = 2y - p,
     // w^2 = y^2 - r and 2 u w = q: the two factors of (6.32), or of (6.33) when q < 0 (the
     // sign of w carries the case). Of u and w, the one whose radicand cancels less (relative
@@ -452,6 +452,68 @@ int solveQuartic(double a, double b, double c, double d, double e, double roots[
   }
   const int count = finishRoots(coefficients, 4, candidates, n, roots, kClosedFormResolution);
   return deflateIfDominant(coefficients, 4, roots, count);
+}
+
+bool smallestQuarticRootAbove(double b, double c, double d, double e, double low, double& root) {
+  const double coefficients[5] = {1.0, b, c, d, e};
+  double candidates[4];
+  const int n = solveMonicQuarticUnpolished(b, c, d, e, candidates);
+  sortAscending(candidates, n);
+  if (n == 0) return false;
+  const double scale = std::max(-candidates[0], candidates[n - 1]);
+  // A dominant root calls for deflation: take the full solver's path (rare for ray casting,
+  // whose roots all lie within a bounding volume).
+  const int largest = (-candidates[0] >= candidates[n - 1]) ? 0 : n - 1;
+  double second = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (i != largest) second = std::max(second, std::abs(candidates[i]));
+  }
+  if (n >= 2 && scale > 20.0 * second) {
+    double roots[4];
+    const int count = solveQuartic(1.0, b, c, d, e, roots);
+    for (int i = 0; i < count; ++i) {
+      if (roots[i] > low) {
+        root = roots[i];
+        return true;
+      }
+    }
+    return false;
+  }
+  // As finishRoots, in ascending order, stopping at the first root above `low`; candidates
+  // well below it are not polished.
+  const auto gap = [&](int i) {
+    return (i >= 0 && i + 1 < n) ? candidates[i + 1] - candidates[i] : kInf;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double g = gap(i);
+    const double radius =
+        (i + 1 < n) ? std::max(1e-4 * std::max(-candidates[i], candidates[i + 1]),
+                               kClosedFormResolution * scale)
+                    : 0.0;
+    const bool cluster = g <= radius && g <= 0.25 * gap(i - 1) && g <= 0.25 * gap(i + 1);
+    const double last = cluster ? candidates[i + 1] : candidates[i];
+    if (last < low - 1e-6 * scale) {  // far enough below that no polish can lift it above
+      if (cluster) ++i;
+      continue;
+    }
+    double found[2];
+    int m = 0;
+    if (cluster) {
+      m = resolveCluster(coefficients, 4, candidates[i], candidates[i + 1], radius + g,
+                         0.5 * std::min(gap(i - 1), gap(i + 1)), found);
+      ++i;
+    } else {
+      found[m++] = polish(coefficients, 4, candidates[i], kPolishSteps,
+                          0.5 * std::min(g, gap(i - 1)));
+    }
+    for (int k = 0; k < m; ++k) {
+      if (found[k] > low) {
+        root = found[k];
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 double polishRootNewton(const double* coefficients, int degree, double root, int iterations) {

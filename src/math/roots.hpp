@@ -36,6 +36,11 @@ int solveQuartic(double a, double b, double c, double d, double e, double roots[
 // (the torus) that polish only the root they use, on a better-conditioned function.
 int solveMonicQuarticUnpolished(double b, double c, double d, double e, double roots[4]);
 
+// The smallest real root above `low` of the monic quartic t^4 + b t^3 + c t^2 + d t + e,
+// judged and polished as solveQuartic's roots are, computing only as far as needed (the
+// first hit along a ray). Returns false if there is none.
+bool smallestQuarticRootAbove(double b, double c, double d, double e, double low, double& root);
+
 // Newton's method (6.35) on the polynomial with `degree + 1` coefficients, highest first.
 // Stops after `iterations` steps, or earlier when a step would not decrease |f| (at a
 // multiple root, or once rounding dominates), so polishing never makes a root worse.

@@ -474,5 +474,53 @@ TEST(SolveQuartic, RandomPolynomialsFromKnownRoots) {
   }
 }
 
+// smallestQuarticRootAbove (the torus's entry point) must give the first real root above
+// the bound, to the same accuracy as solveQuartic: checked on the same random families with
+// the bound placed below all roots, between two roots (at their midpoint) and above all.
+TEST(SmallestQuarticRootAbove, IsTheFirstRootAboveTheBound) {
+  int checked = 0, failures = 0;
+  for (Family family : {Family::Distinct, Family::Magnitudes, Family::DoubleRoot,
+                        Family::NearDouble, Family::ComplexPair, Family::NoRealRoot}) {
+    RandomPolynomial random(0xab0e0000u + static_cast<unsigned>(family));
+    for (int i = 0; i < 5000; ++i) {
+      const KnownRoots k = random.draw(family, 4);
+      if (!k.alternative.empty()) continue;  // an unresolvable pair: either answer is right
+      const double b = k.c[1] / k.c[0], c = k.c[2] / k.c[0], d = k.c[3] / k.c[0],
+                   e = k.c[4] / k.c[0];
+      const std::vector<double> monic{1.0, b, c, d, e};
+      std::vector<double> lows{-1e4};
+      for (std::size_t j = 0; j + 1 < k.roots.size(); ++j) {
+        lows.push_back(0.5 * (k.roots[j] + k.roots[j + 1]));
+      }
+      if (!k.roots.empty()) lows.push_back(k.roots.back() + 1.0);
+      for (double low : lows) {
+        ++checked;
+        double root = 0.0;
+        const bool found = smallestQuarticRootAbove(b, c, d, e, low, root);
+        const auto next = std::upper_bound(k.roots.begin(), k.roots.end(), low);
+        if (next == k.roots.end()) {
+          if (found && ++failures <= 5) ADD_FAILURE() << name(family) << ": found " << root;
+          continue;
+        }
+        // The rounded monic coefficients have their own error; the bound is as in
+        // errorRatio, for the monic polynomial.
+        const Conditioning q = conditioning(monic, *next);
+        const int multiplicity = k.multiplicity[next - k.roots.begin()];
+        const long double allowed =
+            multiplicity == 1 ? 8.0L * kEps * q.bound / std::fabs(q.d1)
+                              : std::sqrt(2.0L * 8.0L * kEps * q.bound / std::fabs(q.d2));
+        if (!found || !(std::fabs(root - static_cast<long double>(*next)) <= allowed)) {
+          if (++failures <= 5) {
+            ADD_FAILURE() << name(family) << ": low " << low << " expected " << *next
+                          << (found ? " got " + std::to_string(root) : " got none");
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(checked, 60000);
+}
+
 }  // namespace
 }  // namespace crossray
