@@ -2,16 +2,38 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "math/errors.hpp"
 
 namespace crossray {
 
-Quaternion Quaternion::fromAxisAngle(const Vec3& axis, double radians) {
+namespace {
+
+std::string describe(const Vec3& v) {
+  std::ostringstream out;
+  out << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  return out.str();
+}
+
+// Axis and angle of a rotation: finite, and the axis not zero (it is normalized).
+double validAxisLength(const Vec3& axis, double radians) {
   const double len = glm::length(axis);
-  if (!(len > 0.0) || !std::isfinite(len) || !std::isfinite(radians)) {
-    throw InputError("rotation axis must be a finite non-zero vector");
+  if (!(len > 0.0) || !std::isfinite(len)) {
+    throw InputError("rotation axis must be a finite non-zero vector, got " + describe(axis));
   }
+  if (!std::isfinite(radians)) {
+    std::ostringstream out;
+    out << "rotation angle must be finite, got " << radians;
+    throw InputError(out.str());
+  }
+  return len;
+}
+
+}  // namespace
+
+Quaternion Quaternion::fromAxisAngle(const Vec3& axis, double radians) {
+  const double len = validAxisLength(axis, radians);
   const Vec3 a = axis / len;
   const double s = std::sin(0.5 * radians);
   return {std::cos(0.5 * radians), a.x * s, a.y * s, a.z * s};
@@ -70,9 +92,10 @@ Transform::Transform(const Mat4& m) : m_(m) {
   // is the |sine| of the volume the columns span, independent of uniform scaling.
   const double scale = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]);
   const double det = glm::determinant(linear);
-  if (!(scale > 0.0) || std::abs(det) <= 1e-12 * scale) {
-    throw InputError("transform is singular (determinant " + std::to_string(det) +
-                     "): " + describe(m));
+  if (!(scale > 0.0) || !(std::abs(det) > 1e-12 * scale)) {
+    std::ostringstream out;  // %g-style: std::to_string would print 1e-20 as 0.000000
+    out << "transform is singular (determinant " << det << "): " << describe(m);
+    throw InputError(out.str());
   }
   // (4.27): inverse of [M T; 0 1] is [M^-1  -M^-1 T; 0 1].
   const Mat3 linv = glm::inverse(linear);
@@ -95,10 +118,7 @@ Transform Transform::scale(const Vec3& s) {
 }
 
 Transform Transform::rotate(const Vec3& axis, double radians) {
-  const double len = glm::length(axis);
-  if (!(len > 0.0) || !std::isfinite(len) || !std::isfinite(radians)) {
-    throw InputError("rotation axis must be a finite non-zero vector");
-  }
+  const double len = validAxisLength(axis, radians);
   const Vec3 a = axis / len;
   const double c = std::cos(radians), s = std::sin(radians), k = 1.0 - c;
   // (4.22), columns of the row-major matrix printed in the book.
@@ -111,7 +131,12 @@ Transform Transform::rotate(const Vec3& axis, double radians) {
 
 Transform Transform::rotate(const Quaternion& q) {
   const double n2 = q.norm2();
-  if (!(n2 > 0.0) || !std::isfinite(n2)) throw InputError("quaternion must be finite and non-zero");
+  if (!(n2 > 0.0) || !std::isfinite(n2)) {
+    std::ostringstream out;
+    out << "quaternion must be finite and non-zero, got (" << q.w << ", " << q.x << ", " << q.y
+        << ", " << q.z << ")";
+    throw InputError(out.str());
+  }
   const double n = std::sqrt(n2);
   const Quaternion u{q.w / n, q.x / n, q.y / n, q.z / n};
   return Transform(Mat4(u.toMatrix()));
