@@ -2,24 +2,30 @@
 // Real roots of polynomials (book §6.1, F36-F40, errata E13/E14, P22).
 // Every solver returns the number of real roots written to `roots`, in ascending order.
 //
-// Repeated roots: a root is reported once when its computed copies are numerically
-// indistinguishable, i.e. when the polynomial at their midpoint is within the rounding
-// bound of its own evaluation there (the copies of a double root scatter by about
-// sqrt(epsilon) of the root's scale, so an exact comparison would keep both). Distinct
-// roots closer than that are inseparable in double precision anyway and are reported once,
-// at the midpoint of the merged copies.
+// How the cubic and quartic get there: the book's closed forms propose candidates (a complex
+// pair proposes its real part as a possible double root, since rounding can push a real
+// double root off the axis); each candidate is polished by Newton (F39) on the original
+// polynomial; two candidates too close for the closed forms to separate are judged on the
+// original polynomial by its quadratic model around the extremum between them (one double
+// root if the extremum is zero within Horner's rounding bound, two roots if the model
+// crosses zero, none otherwise); and when one root dominates the others in magnitude it is
+// divided out (backward synthetic division) and the rest solved at the lower degree, which
+// the closed forms' shift by the roots' mean would otherwise lose.
 //
-// Degenerate leading coefficient: when a == 0, or when the leading term is negligible in the
-// scale-invariant sense that -b/a exceeds 1e8 times a bound on the roots of the remaining
-// lower-degree polynomial, the equation degrades to that lower degree; if a != 0 the one
-// huge root near -b/a is kept (estimated from the sum of the roots, then polished).
-// Non-finite coefficients give no roots.
+// Repeated roots are reported once: a double root, or two roots so close that the
+// polynomial between them is within its own rounding (at the midpoint, reported there).
+//
+// Degenerate leading coefficient: when a == 0, or when -b/a exceeds 1e5 times a bound on
+// the roots of the remaining lower-degree polynomial (a scale-invariant test), the equation
+// degrades to that degree; if a != 0 the one huge root near -b/a is kept (estimated from
+// the sum of the roots, then polished). Non-finite coefficients give no roots.
 
 namespace crossray {
 
 // a t^2 + b t + c = 0 (6.2-6.6), without catastrophic cancellation: the root of larger
 // magnitude comes from q = -(b + sgn(b) sqrt(D)) / 2, the other as c / q.
-// a == 0 degenerates to the linear equation (the formula stays accurate for tiny a).
+// a == 0 degenerates to the linear equation (the formula stays accurate for tiny a). The
+// discriminant is tested exactly: it carries only the rounding of b^2 - 4ac.
 int solveQuadratic(double a, double b, double c, double roots[2]);
 
 // a t^3 + b t^2 + c t + d = 0 (6.7-6.26), all three discriminant cases, with tolerances
@@ -31,9 +37,10 @@ int solveCubic(double a, double b, double c, double d, double roots[3]);
 // largest real root of the resolvent cubic (E13), each root polished by Newton (F39).
 int solveQuartic(double a, double b, double c, double d, double e, double roots[4]);
 
-// The same quartic method for a monic quartic t^4 + b t^3 + c t^2 + d t + e, without the
-// Newton polish and without merging: up to four roots in no particular order. For callers
-// (the torus) that polish only the root they use, on a better-conditioned function.
+// The closed form alone for a monic quartic t^4 + b t^3 + c t^2 + d t + e: up to four
+// unpolished candidates in no particular order, the roots of the two factors (6.32/6.33),
+// a factor with complex roots contributing its real part twice (see above). For callers that
+// judge candidates themselves, like smallestQuarticRootAbove.
 int solveMonicQuarticUnpolished(double b, double c, double d, double e, double roots[4]);
 
 // The smallest real root above `low` of the monic quartic t^4 + b t^3 + c t^2 + d t + e,

@@ -109,18 +109,21 @@ TEST(Torus, FromAboveOntoTheTopAndThroughTheHole) {
 // the tube while rho - r1 < sqrt(2 delta - delta^2), i.e. it enters at
 // rho = r1 + sqrt(2 delta - delta^2), t = 10 - sqrt(rho^2 - r1^2). The top circle is where
 // the torus's Gaussian curvature vanishes: the contact is of fourth order, so the quartic
-// has four clustered roots there, the hardest tangent case. delta > 0 above: a miss.
+// has four clustered roots there, the hardest tangent case. At z = r2 + delta: a miss.
 TEST(Torus, GrazingTheTopCircleOfZeroCurvature) {
   const Torus torus(3.0, 1.0);
-  for (double delta : {1e-2, 1e-4, 1e-6, 1e-8}) {
+  for (double delta : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-11}) {
     const double z = 1.0 - delta;
     const Ray ray{Vec3(3, -10, z), Vec3(0, 1, 0)};
     ShapeHit hit;
     ASSERT_TRUE(torus.intersect(ray, 1e-9, kInfinity, hit)) << delta;
-    const long double rho = 3.0L + std::sqrt(2.0L * delta - static_cast<long double>(delta) * delta);
-    const double t = static_cast<double>(10.0L - std::sqrt(rho * rho - 9.0L));
-    // dt/dz ~ (72 delta)^(-3/4) * 18: a rounding of 1e-16 in z moves t by ~1e-15 / delta^0.75.
-    EXPECT_NEAR(hit.t, t, 1e-13 / std::pow(delta, 0.75)) << delta;
+    const long double exact = 1.0L - z;  // the delta the double z really has
+    const long double rho = 3.0L + std::sqrt(2.0L * exact - exact * exact);
+    const long double y = std::sqrt(rho * rho - 9.0L);
+    // The signed distance grows along the ray at about y^3 / 18 there, so a root accurate
+    // to 64 eps (r1 + r2) in distance is accurate to that over y^3 / 18 in t.
+    const double tolerance = static_cast<double>(64 * kEps * 4 / (y * y * y / 18));
+    EXPECT_NEAR(hit.t, static_cast<double>(10.0L - y), tolerance) << delta;
     EXPECT_FALSE(torus.intersect({Vec3(3, -10, 1.0 + delta), Vec3(0, 1, 0)}, 1e-9, kInfinity, hit))
         << delta;
   }
@@ -216,7 +219,6 @@ struct TorusGeometry {
 struct Crossing {
   bool hit = false;
   LD s = 0;              // along the unit direction
-  bool touched = false;  // came within kContact of the surface without crossing there
   bool unresolved = false;
 };
 
@@ -250,8 +252,7 @@ class Oracle {
           out.s = bisect(S, D, s, ahead, outside);
           return out;
         }
-        out.touched = true;
-        s = ahead;  // a chord shorter than this is below any resolution we claim
+        s = ahead;  // a touch; a chord shorter than this is below any resolution we claim
         continue;
       }
       LD step = side;  // the ball of radius |sd| lies on our side
@@ -342,9 +343,10 @@ LD segmentMargin(const TorusGeometry& geo, LVec S, LVec D, LD s0, LD s1) {
 // |segmentMargin| <= kBand * (r1 + r2) = 1e-12 (r1 + r2). Rays that close are ambiguous in
 // double precision itself: the ray's origin and the shift to the bounding sphere carry
 // rounding of ~eps |S|, 2e-13 (r1 + r2) for origins 1000 radii away. (Probing with offsets
-// down to 1e-15, the solver's first disagreements appear at margins of 1.0-1.5e-13 (r1 + r2).) For hits, the solver's t must match the
-// oracle's first crossing, and the hit point must lie on the surface: its normalized
-// residual |f| / |grad f| of (6.78) in long double is bounded by kResidual (see below).
+// down to 1e-15, the solver's first disagreements appear at margins of 1.0-1.5e-13
+// (r1 + r2).) For hits, the solver's t must match the oracle's first crossing, and the hit
+// point must lie on the surface: its normalized residual |f| / |grad f| of (6.78) in long
+// double is bounded by kResidual (see below).
 
 constexpr double kBand = 1e-12;
 
@@ -387,7 +389,7 @@ class RayCheck {
     const LD sizeAndOrigin = scale + std::sqrt(dot(S, S));
     if (solverHit != crossing.hit) {
       const LD margin = segmentMargin(geo_, S, D, sStart, sStart + 4 * sizeAndOrigin);
-      if (std::fabs(margin) <= kBand * scale || crossing.touched) {
+      if (std::fabs(margin) <= kBand * scale) {
         ++stats_.ambiguous;
       } else {
         ++stats_.misclassified;
@@ -404,7 +406,7 @@ class RayCheck {
     const LD sSolver = static_cast<LD>(hit.t) * length;
     const double dt = static_cast<double>(std::fabs(sSolver - crossing.s) / scale);
     // 1e-6 (r1 + r2) is ten times below the shortest chord of a ray outside the band
-    // (2 sqrt(2 kBand r2) ~ 1e-5 r2 for kBand = 1e-11) and far above the error of a root
+    // (2 sqrt(2 kBand r2) ~ 3e-6 r2 for kBand = 1e-12) and far above the error of a root
     // (the worst, a near-tangent entry, is printed). A different crossing is excused only if
     // the ray before the later of the two crossings passes within the band of tangency:
     // then the earlier one is a touch that double precision cannot resolve.

@@ -119,9 +119,10 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
     constexpr double kInverseTwoPi = 0.5 / kPi;
     double uu = std::atan2(P.y, P.x) * kInverseTwoPi;
     double vv = std::atan2(P.z, rho - r1_) * kInverseTwoPi;
+    // Into [0, 1): a tiny negative angle plus one rounds to 1, which is the seam u = 0.
     if (uu < 0.0) uu += 1.0;
     if (vv < 0.0) vv += 1.0;
-    hit.uv = Vec2(std::min(uu, 1.0), std::min(vv, 1.0));
+    hit.uv = Vec2(uu < 1.0 ? uu : 0.0, vv < 1.0 ? vv : 0.0);
     hit.part = 0;
     return true;
   }
