@@ -20,6 +20,7 @@
 #include "geometry/shapes/cone.hpp"
 #include "geometry/shapes/cylinder.hpp"
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/torus.hpp"
 #include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
@@ -37,6 +38,7 @@ const IntersectorCase kIntersectors[] = {
      [] { return std::make_shared<Triangle>(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(0, 1, 0)); }},
     {"BM_CappedCylinder", [] { return std::make_shared<Cylinder>(1.0, 2.0, true); }},
     {"BM_CappedCone", [] { return std::make_shared<Cone>(1.0, 2.0, true); }},
+    {"BM_Torus", [] { return std::make_shared<Torus>(1.0, 0.3); }},
 };
 
 double uniform(std::mt19937_64& rng, double lo, double hi) {

@@ -13,9 +13,7 @@
 #include "geometry/shapes/box.hpp"
 #include "geometry/shapes/cylinder.hpp"
 #include "geometry/shapes/cone.hpp"
-#if __has_include("geometry/shapes/torus.hpp")
 #include "geometry/shapes/torus.hpp"
-#endif
 #include "geometry/shapes/disk.hpp"
 #include "geometry/shapes/rectangle.hpp"
 #include "geometry/shapes/triangle.hpp"
@@ -54,10 +52,6 @@ ShapePtr construct(const Value& type, const std::function<ShapePtr()>& make) {
   } catch (const InputError& e) {
     fail(type.location(), e.what());
   }
-}
-
-[[maybe_unused]] [[noreturn]] void notBuilt(const Value& type) {
-  type.fail("is a shape this build of crossray does not include yet");
 }
 
 // A list of n-tuples written either nested ([[x, y, z], ...]) or flat ([x, y, z, ...]).
@@ -238,13 +232,9 @@ Geometry makeGeometry(const Value& type, Fields& f, MeshCache& meshes) {
               nullptr};
     }
     case ShapeType::Torus: {
-#if __has_include("geometry/shapes/torus.hpp")
       const double major = f.positive("major_radius", 1.0);
       const double minor = f.positive("minor_radius", 0.25);
       return {construct(type, [&] { return std::make_shared<Torus>(major, minor); }), nullptr};
-#else
-      notBuilt(type);
-#endif
     }
     case ShapeType::Disk: {
       const double radius = f.positive("radius", 1.0);

@@ -18,6 +18,7 @@
 #include "geometry/shapes/disk.hpp"
 #include "geometry/shapes/rectangle.hpp"
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/torus.hpp"
 #include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
@@ -69,6 +70,7 @@ std::vector<SceneCase> sceneCases() {
       shapeCase("CappedCylinder", [] { return std::make_shared<Cylinder>(0.8, 1.5, true); }),
       shapeCase("OpenCylinder", [] { return std::make_shared<Cylinder>(0.8, 1.5, false); }),
       shapeCase("CappedCone", [] { return std::make_shared<Cone>(0.9, 1.4, true); }),
+      shapeCase("Torus", [] { return std::make_shared<Torus>(1.0, 0.3); }),
       shapeCase("Disk", [] { return std::make_shared<Disk>(1.1); }),
       shapeCase("Rectangle", [] { return std::make_shared<Rectangle>(1.6, 0.9); }),
       shapeCase("Triangle", [] {

@@ -132,7 +132,7 @@ TEST(Cli, EverySceneRendersWithAovsAndMetadata) {
     EXPECT_NE(image.findAttribute("crossray:commandLine"), nullptr);
     EXPECT_NE(image.findAttribute("crossray:renderTime"), nullptr);
   }
-  EXPECT_GE(scenes, 9);
+  EXPECT_GE(scenes, 9);  // the showcase and at least eight more
 }
 
 bool sameChannels(const Image& a, const Image& b) {

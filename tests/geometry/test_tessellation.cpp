@@ -19,6 +19,7 @@
 #include "geometry/shapes/disk.hpp"
 #include "geometry/shapes/rectangle.hpp"
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/torus.hpp"
 #include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
@@ -37,6 +38,7 @@ struct ShapeCase {
   std::string name;
   std::function<ShapePtr()> make;
   std::vector<Piece> pieces;
+  bool vWraps = false;  // v is an angle too (the torus's tube): compared modulo 1
 };
 
 bool between(double x, double lo, double hi, double tol) { return x >= lo - tol && x <= hi + tol; }
@@ -97,6 +99,13 @@ const std::vector<ShapeCase>& shapeCases() {
       {"Cone", make<Cone>(1.0, 2.0, true), {coneLateral(1, 2), disk(1, 0, -1)}},
       {"OpenCone", make<Cone>(2.0, 0.5, false), {coneLateral(2, 0.5)}},
       {"Disk", make<Disk>(2.0), {disk(2, 0, 1)}},
+      // (6.78) with r1 = 2, r2 = 0.5, scaled by 1/r1^2 so the residual bound stays relative.
+      {"Torus", make<Torus>(2.0, 0.5),
+       {{[](const Vec3& p) {
+         const double q = glm::dot(p, p) + 4.0 - 0.25;
+         return (q * q - 16.0 * (p.x * p.x + p.y * p.y)) / 4.0;
+       }}},
+       true},
       {"Rectangle", make<Rectangle>(4.0, 2.0),
        {{[](const Vec3& p) { return p.z; },
          [](const Vec3& p, double tol) {
@@ -127,12 +136,14 @@ class Tessellation : public ::testing::TestWithParam<std::tuple<ShapeCase, int>>
     const auto& [shapeCase, level] = GetParam();
     shape_ = shapeCase.make();
     pieces_ = shapeCase.pieces;
+    vWraps_ = shapeCase.vWraps;
     mesh_ = shape_->tessellate(level);
     const Bounds3 b = shape_->bounds();
     size_ = glm::length(b.upper - b.lower);
   }
   ShapePtr shape_;
   std::vector<Piece> pieces_;
+  bool vWraps_ = false;
   TriangleMesh mesh_;
   double size_ = 0.0;
 };
@@ -206,7 +217,8 @@ TEST_P(Tessellation, VertexNormalsAndUvsAreWhatSurfaceGivesThere) {
     ++compared;
     const double du = std::abs(g.uv.x - mesh_.uvs[v].x);
     EXPECT_LE(std::min(du, 1.0 - du), 1e-9) << "vertex " << v << " u";
-    EXPECT_NEAR(g.uv.y, mesh_.uvs[v].y, 1e-9) << "vertex " << v << " v";
+    const double dv = std::abs(g.uv.y - mesh_.uvs[v].y);
+    EXPECT_LE(vWraps_ ? std::min(dv, 1.0 - dv) : dv, 1e-9) << "vertex " << v << " v";
   }
   // At level 1 an open cone has vertices only on its rim and at its apex, all skippable.
   if (std::get<1>(GetParam()) >= 4) {

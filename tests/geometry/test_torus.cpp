@@ -100,8 +100,9 @@ TEST(Torus, FromAboveOntoTheTopAndThroughTheHole) {
   const Ray diagonal{Vec3(-10, -10, 0), Vec3(1, 1, 0) / std::sqrt(2.0)};
   ASSERT_TRUE(torus.intersect(diagonal, 1e-9, kInfinity, hit));
   EXPECT_NEAR(hit.t, 10 * std::sqrt(2.0) - 4.0, 1e-14 * 10);
-  EXPECT_NEAR(hit.uv.x, 0.625, 1e-12);  // atan2(-1, -1) = -3pi/4 -> u = 5/8
-  EXPECT_NEAR(hit.uv.y, 0.0, 1e-12);    // on the outer equator
+  const SurfaceGeometry diagonalHit = torus.surface(diagonal, hit);
+  EXPECT_NEAR(diagonalHit.uv.x, 0.625, 1e-12);  // atan2(-1, -1) = -3pi/4 -> u = 5/8
+  EXPECT_NEAR(diagonalHit.uv.y, 0.0, 1e-12);    // on the outer equator
 }
 
 // A ray parallel to the y axis at x = r1, z = r2 - delta passes just under the top circle.

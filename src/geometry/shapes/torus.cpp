@@ -106,8 +106,6 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
     const double step = g / (2.0 * (w * drho + P.z * D.z));
     if (std::abs(step) <= 1e-6 * outer) {
       u -= step;
-      P = O + u * D;
-      rho -= step * drho;  // to first order; the step is tiny
     }
     const double t = (s0 + u) * invLength;
     if (!(t > tMin)) {  // the polish moved it to tMin or below: the next root
@@ -116,13 +114,7 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
     }
     if (!(t < tMax)) return false;
     hit.t = t;
-    constexpr double kInverseTwoPi = 0.5 / kPi;
-    double uu = std::atan2(P.y, P.x) * kInverseTwoPi;
-    double vv = std::atan2(P.z, rho - r1_) * kInverseTwoPi;
-    // Into [0, 1): a tiny negative angle plus one rounds to 1, which is the seam u = 0.
-    if (uu < 0.0) uu += 1.0;
-    if (vv < 0.0) vv += 1.0;
-    hit.uv = Vec2(uu < 1.0 ? uu : 0.0, vv < 1.0 ? vv : 0.0);
+    hit.uv = Vec2(0.0);  // surface() computes uv: two atan2 are a fifth of a hit's cost
     hit.part = 0;
     return true;
   }
@@ -142,7 +134,13 @@ SurfaceGeometry Torus::surface(const Ray& ray, const ShapeHit& hit) const {
   const Vec3 centre = (r1_ / rho) * Vec3(p.x, p.y, 0.0);
   const Vec3 radial = p - centre;
   g.point = centre + (r2_ / glm::length(radial)) * radial;
-  g.uv = hit.uv;
+  constexpr double kInverseTwoPi = 0.5 / kPi;
+  double u = std::atan2(g.point.y, g.point.x) * kInverseTwoPi;
+  double v = std::atan2(g.point.z, glm::length(Vec2(g.point)) - r1_) * kInverseTwoPi;
+  // Into [0, 1): a tiny negative angle plus one rounds to 1, which is the seam u = 0.
+  if (u < 0.0) u += 1.0;
+  if (v < 0.0) v += 1.0;
+  g.uv = Vec2(u < 1.0 ? u : 0.0, v < 1.0 ? v : 0.0);
   g.dpdu = Vec3(-p.y / rho, p.x / rho, 0.0);
   return g;
 }
