@@ -24,6 +24,7 @@
 
 #include "geometry/shapes/sphere.hpp"
 #include "scene/camera.hpp"
+#include "accel/embree_accelerator.hpp"
 #include "trace/render.hpp"
 
 namespace {
@@ -74,6 +75,7 @@ struct BareEmbree {
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
       for (int c = 0; c < 3; ++c) indices[3 * i + std::size_t(c)] = mesh.triangles[i][std::size_t(c)];
     }
+    rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -104,6 +106,52 @@ Measurement runRenderer(const SceneDesc& scene, int threads, int repetitions) {
     if (result.renderSeconds < best.seconds) {
       best.seconds = result.renderSeconds;
       best.rays = result.rays.total();
+    }
+  }
+  return best;
+}
+
+// crossray's EmbreeAccelerator on the same rays as the bare loop, without shading: separates
+// the accelerator wrapper's cost from the integrator's.
+Measurement runAccelerator(const SceneDesc& scene, int threads, int repetitions) {
+  EmbreeOptions embreeOptions;
+  embreeOptions.deviceConfig = "threads=" + std::to_string(threads);
+  const EmbreeAccelerator accelerator(buildSceneGeometry(scene), embreeOptions);
+  const Camera camera(scene.camera, scene.film.width, scene.film.height);
+  const Vec3 L = -glm::normalize(scene.lights[0].direction);
+  const double tMin = scene.camera.nearPlane / camera.focalLength();
+  const double tMax = scene.camera.farPlane / camera.focalLength();
+  Measurement best;
+  for (int r = 0; r < repetitions; ++r) {
+    std::atomic<std::uint64_t> rays{0};
+    const double start = now();
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range2d<int>(0, scene.film.height, 32, 0, scene.film.width, 32),
+          [&](const tbb::blocked_range2d<int>& tile) {
+            std::uint64_t local = 0;
+            for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
+              for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
+                const Ray ray = camera.generateRay(x + 0.5, y + 0.5);
+                SceneHit hit;
+                ++local;
+                if (!accelerator.intersect(ray, tMin, tMax, hit)) continue;
+                const SurfaceRecord s = completeSurfaceRecord(accelerator.geometry(), ray, hit);
+                Vec3 Ng = s.geometricNormal;
+                if (glm::dot(Ng, ray.direction) > 0.0) Ng = -Ng;
+                if (glm::dot(Ng, L) <= 0.0) continue;
+                ++local;
+                accelerator.occluded({s.point + 1e-4 * Ng, L}, 0.0, kInfinity);
+              }
+            }
+            rays += local;
+          });
+    });
+    const double seconds = now() - start;
+    if (seconds < best.seconds) {
+      best.seconds = seconds;
+      best.rays = rays.load();
     }
   }
   return best;
@@ -186,10 +234,11 @@ int main(int argc, char** argv) {
   std::printf("bench_render: %dx%d, %zu triangles, primary + shadow rays, best of %d\n", width,
               height, mesh->triangleCount(), repetitions);
 
-  Measurement renderer[3], bare[3];
+  Measurement renderer[3], bare[3], wrapper[3];
   for (int threads : {1, 2}) {
     renderer[threads] = runRenderer(scene, threads, repetitions);
     bare[threads] = runBare(scene, *mesh, threads, repetitions);
+    wrapper[threads] = runAccelerator(scene, threads, repetitions);
     std::printf("  %d thread%s: renderer %7.2f Mrays/s (%llu rays, %.3f s)   bare Embree %7.2f "
                 "Mrays/s (%llu rays, %.3f s)   ratio %.3f\n",
                 threads, threads == 1 ? " " : "s", renderer[threads].mraysPerSecond(),
@@ -197,6 +246,10 @@ int main(int argc, char** argv) {
                 bare[threads].mraysPerSecond(), static_cast<unsigned long long>(bare[threads].rays),
                 bare[threads].seconds,
                 renderer[threads].mraysPerSecond() / bare[threads].mraysPerSecond());
+    std::printf("             accelerator alone (no shading) %7.2f Mrays/s (%llu rays)   ratio to bare %.3f\n",
+                wrapper[threads].mraysPerSecond(),
+                static_cast<unsigned long long>(wrapper[threads].rays),
+                wrapper[threads].mraysPerSecond() / bare[threads].mraysPerSecond());
   }
   std::printf("  speed-up 2 threads / 1 thread: renderer %.3fx, bare Embree %.3fx\n",
               renderer[2].mraysPerSecond() / renderer[1].mraysPerSecond(),

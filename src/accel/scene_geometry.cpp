@@ -66,15 +66,6 @@ Vec3 normalizedOr(const Vec3& v, const Vec3& fallback) {
   return (length > 0.0 && std::isfinite(length)) ? v / length : fallback;
 }
 
-// Gram-Schmidt of a tangent against the unit normal (7.38), with a fallback perpendicular
-// to N when the tangent is (nearly) parallel to it.
-Vec3 orthogonalTangent(const Vec3& tangent, const Vec3& N) {
-  const Vec3 t = tangent - glm::dot(N, tangent) * N;
-  const double length = glm::length(t);
-  if (length > 1e-9 * glm::length(tangent) && std::isfinite(length)) return t / length;
-  const Vec3 axis = std::abs(N.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
-  return glm::normalize(glm::cross(N, glm::cross(axis, N)));
-}
 
 SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, const SceneHit& hit) {
   const ShapeInstance& instance = geometry.shapes[hit.instanceIndex];
@@ -86,7 +77,7 @@ SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, c
   record.geometricNormal = normalizedOr(toWorld.normal(local.normal), local.normal);  // F16
   record.shadingNormal = record.geometricNormal;
   record.uv = local.uv;
-  record.tangent = orthogonalTangent(toWorld.vector(local.dpdu), record.shadingNormal);
+  record.tangent = toWorld.vector(local.dpdu);
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;
   return record;
@@ -122,13 +113,22 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
     const double det = d1.x * d2.y - d2.x * d1.y;
     if (det != 0.0) objectTangent = (d2.y * (p1 - p0) - d1.y * (p2 - p0)) / det;
   }
-  record.tangent = orthogonalTangent(toWorld.vector(objectTangent), record.shadingNormal);
+  record.tangent = toWorld.vector(objectTangent);
+  record.floatPrecision = true;
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;
   return record;
 }
 
 }  // namespace
+
+Vec3 tangentFrameX(const Vec3& tangent, const Vec3& N) {
+  const Vec3 t = tangent - glm::dot(N, tangent) * N;
+  const double length = glm::length(t);
+  if (length > 1e-9 * glm::length(tangent) && std::isfinite(length)) return t / length;
+  const Vec3 axis = std::abs(N.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
+  return glm::normalize(glm::cross(N, glm::cross(axis, N)));
+}
 
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit) {

@@ -41,10 +41,14 @@ Color WhittedIntegrator::radiance(const Ray& ray, int depth, RayCounts& counts) 
 
 Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
                                 const Vec3& direction) const {
-  // The offset scales with the hit's magnitude: float-like rounding of P grows with |P| (P22).
+  // The offset scales with the hit's magnitude: the rounding of P grows with |P| (P22).
+  // Mesh hits come from Embree's float arithmetic, so their offset is at least a few float
+  // ulps (2^-17 relative: 16 ulps of float's 2^-24 relative precision).
   const Vec3& p = surface.point;
   const double magnitude = std::max({1.0, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  return {p + (scene_.settings.rayEpsilon * magnitude) * side, direction};
+  const double epsilon = surface.floatPrecision ? std::max(scene_.settings.rayEpsilon, 0x1.0p-17)
+                                                : scene_.settings.rayEpsilon;
+  return {p + (epsilon * magnitude) * side, direction};
 }
 
 Color WhittedIntegrator::directLight(const SurfaceRecord& surface, const Vec3& N, const Vec3& V,
@@ -75,7 +79,7 @@ Color WhittedIntegrator::directLight(const SurfaceRecord& surface, const Vec3& N
                                                 normalized);  // (7.81)
       } else {
         reflected = brdf::CookTorranceAnisotropic_PerLight(
-            N, surface.tangent, s.L, V, material.diffuse, gloss, eta, material.roughnessX,
+            N, tangentFrameX(surface.tangent, N), s.L, V, material.diffuse, gloss, eta, material.roughnessX,
             material.roughnessY, material.diffuseFraction, normalized);  // (7.72), (7.81)
       }
     }
