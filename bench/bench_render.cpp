@@ -111,16 +111,11 @@ Measurement runRenderer(const SceneDesc& scene, int threads, int repetitions) {
   return best;
 }
 
-// crossray's EmbreeAccelerator on the same rays as the bare loop, without shading: separates
-// the accelerator wrapper's cost from the integrator's.
-Measurement runAccelerator(const SceneDesc& scene, int threads, int repetitions) {
-  EmbreeOptions embreeOptions;
-  embreeOptions.deviceConfig = "threads=" + std::to_string(threads);
-  const EmbreeAccelerator accelerator(buildSceneGeometry(scene), embreeOptions);
-  const Camera camera(scene.camera, scene.film.width, scene.film.height);
-  const Vec3 L = -glm::normalize(scene.lights[0].direction);
-  const double tMin = scene.camera.nearPlane / camera.focalLength();
-  const double tMax = scene.camera.farPlane / camera.focalLength();
+// Times `castPixel(x, y)` (which returns the rays it cast) over every pixel, tiled over TBB
+// like the renderer; best of `repetitions`.
+template <typename CastPixel>
+Measurement timeTiledRays(const SceneDesc& scene, int threads, int repetitions,
+                          const CastPixel& castPixel) {
   Measurement best;
   for (int r = 0; r < repetitions; ++r) {
     std::atomic<std::uint64_t> rays{0};
@@ -132,18 +127,7 @@ Measurement runAccelerator(const SceneDesc& scene, int threads, int repetitions)
           [&](const tbb::blocked_range2d<int>& tile) {
             std::uint64_t local = 0;
             for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-              for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
-                const Ray ray = camera.generateRay(x + 0.5, y + 0.5);
-                SceneHit hit;
-                ++local;
-                if (!accelerator.intersect(ray, tMin, tMax, hit)) continue;
-                const SurfaceRecord s = completeSurfaceRecord(accelerator.geometry(), ray, hit);
-                Vec3 Ng = s.geometricNormal;
-                if (glm::dot(Ng, ray.direction) > 0.0) Ng = -Ng;
-                if (glm::dot(Ng, L) <= 0.0) continue;
-                ++local;
-                accelerator.occluded({s.point + 1e-4 * Ng, L}, 0.0, kInfinity);
-              }
+              for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) local += castPixel(x, y);
             }
             rays += local;
           });
@@ -157,70 +141,70 @@ Measurement runAccelerator(const SceneDesc& scene, int threads, int repetitions)
   return best;
 }
 
+// crossray's EmbreeAccelerator on the same rays as the bare loop, without shading: separates
+// the accelerator wrapper's cost from the integrator's.
+Measurement runAccelerator(const SceneDesc& scene, int threads, int repetitions) {
+  EmbreeOptions embreeOptions;
+  embreeOptions.deviceConfig = "threads=" + std::to_string(threads);
+  const EmbreeAccelerator accelerator(buildSceneGeometry(scene), embreeOptions);
+  const Camera camera(scene.camera, scene.film.width, scene.film.height);
+  const Vec3 L = -glm::normalize(scene.lights[0].direction);
+  const double tMin = scene.camera.nearPlane / camera.focalLength();
+  const double tMax = scene.camera.farPlane / camera.focalLength();
+  return timeTiledRays(scene, threads, repetitions, [&](int x, int y) -> std::uint64_t {
+    const Ray ray = camera.generateRay(x + 0.5, y + 0.5);
+    SceneHit hit;
+    if (!accelerator.intersect(ray, tMin, tMax, hit)) return 1;
+    const SurfaceRecord s = completeSurfaceRecord(accelerator.geometry(), ray, hit);
+    Vec3 Ng = s.geometricNormal;
+    if (glm::dot(Ng, ray.direction) > 0.0) Ng = -Ng;
+    if (glm::dot(Ng, L) <= 0.0) return 1;
+    accelerator.occluded({s.point + 1e-4 * Ng, L}, 0.0, kInfinity);
+    return 2;
+  });
+}
+
 Measurement runBare(const SceneDesc& scene, const TriangleMesh& mesh, int threads, int repetitions) {
   const BareEmbree embree(mesh, threads);
   const Camera camera(scene.camera, scene.film.width, scene.film.height);
   const Vec3 L = -glm::normalize(scene.lights[0].direction);
   const double tMin = scene.camera.nearPlane / camera.focalLength();
   const double tMax = scene.camera.farPlane / camera.focalLength();
-  Measurement best;
-  for (int r = 0; r < repetitions; ++r) {
-    std::atomic<std::uint64_t> rays{0};
-    const double start = now();
-    tbb::task_arena arena(threads);
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range2d<int>(0, scene.film.height, 32, 0, scene.film.width, 32),
-          [&](const tbb::blocked_range2d<int>& tile) {
-            std::uint64_t local = 0;
-            RTCIntersectContext context;
-            for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-              for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
-                const Ray ray = camera.generateRay(x + 0.5, y + 0.5);
-                RTCRayHit hit{};
-                hit.ray.org_x = float(ray.origin.x);
-                hit.ray.org_y = float(ray.origin.y);
-                hit.ray.org_z = float(ray.origin.z);
-                hit.ray.dir_x = float(ray.direction.x);
-                hit.ray.dir_y = float(ray.direction.y);
-                hit.ray.dir_z = float(ray.direction.z);
-                hit.ray.tnear = float(tMin);
-                hit.ray.tfar = float(tMax);
-                hit.ray.mask = 0xffffffffu;
-                hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                rtcInitIntersectContext(&context);
-                rtcIntersect1(embree.scene, &context, &hit);
-                ++local;
-                if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-                Vec3 Ng(hit.hit.Ng_x, hit.hit.Ng_y, hit.hit.Ng_z);
-                if (glm::dot(Ng, ray.direction) > 0.0) Ng = -Ng;
-                if (glm::dot(Ng, L) <= 0.0) continue;  // the renderer casts no shadow ray here
-                const Vec3 p = ray.at(hit.ray.tfar) + 1e-4 * glm::normalize(Ng);
-                RTCRay shadow{};
-                shadow.org_x = float(p.x);
-                shadow.org_y = float(p.y);
-                shadow.org_z = float(p.z);
-                shadow.dir_x = float(L.x);
-                shadow.dir_y = float(L.y);
-                shadow.dir_z = float(L.z);
-                shadow.tnear = 0.0f;
-                shadow.tfar = 1e30f;
-                shadow.mask = 0xffffffffu;
-                rtcInitIntersectContext(&context);
-                rtcOccluded1(embree.scene, &context, &shadow);
-                ++local;
-              }
-            }
-            rays += local;
-          });
-    });
-    const double seconds = now() - start;
-    if (seconds < best.seconds) {
-      best.seconds = seconds;
-      best.rays = rays.load();
-    }
-  }
-  return best;
+  return timeTiledRays(scene, threads, repetitions, [&](int x, int y) -> std::uint64_t {
+    RTCIntersectContext context;
+    const Ray ray = camera.generateRay(x + 0.5, y + 0.5);
+    RTCRayHit hit{};
+    hit.ray.org_x = float(ray.origin.x);
+    hit.ray.org_y = float(ray.origin.y);
+    hit.ray.org_z = float(ray.origin.z);
+    hit.ray.dir_x = float(ray.direction.x);
+    hit.ray.dir_y = float(ray.direction.y);
+    hit.ray.dir_z = float(ray.direction.z);
+    hit.ray.tnear = float(tMin);
+    hit.ray.tfar = float(tMax);
+    hit.ray.mask = 0xffffffffu;
+    hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(embree.scene, &context, &hit);
+    if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 1;
+    Vec3 Ng(hit.hit.Ng_x, hit.hit.Ng_y, hit.hit.Ng_z);
+    if (glm::dot(Ng, ray.direction) > 0.0) Ng = -Ng;
+    if (glm::dot(Ng, L) <= 0.0) return 1;  // the renderer casts no shadow ray here
+    const Vec3 p = ray.at(hit.ray.tfar) + 1e-4 * glm::normalize(Ng);
+    RTCRay shadow{};
+    shadow.org_x = float(p.x);
+    shadow.org_y = float(p.y);
+    shadow.org_z = float(p.z);
+    shadow.dir_x = float(L.x);
+    shadow.dir_y = float(L.y);
+    shadow.dir_z = float(L.z);
+    shadow.tnear = 0.0f;
+    shadow.tfar = 1e30f;
+    shadow.mask = 0xffffffffu;
+    rtcInitIntersectContext(&context);
+    rtcOccluded1(embree.scene, &context, &shadow);
+    return 2;
+  });
 }
 
 }  // namespace
