@@ -95,15 +95,20 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
   const Vec3& p0 = mesh.positions[i0];
   const Vec3& p1 = mesh.positions[i1];
   const Vec3& p2 = mesh.positions[i2];
+  // A mesh placed once without a transform (the common case) skips the matrix products.
+  const bool identity = toWorld.isIdentity();
   SurfaceRecord record;
-  record.point = toWorld.point(w0 * p0 + w1 * p1 + w2 * p2);  // (6.61) on the triangle itself
-  const Vec3 objectNormal = glm::cross(p1 - p0, p2 - p0);     // (6.52)
-  record.geometricNormal = normalizedOr(toWorld.normal(objectNormal), Vec3(0.0, 0.0, 1.0));
+  const Vec3 objectPoint = w0 * p0 + w1 * p1 + w2 * p2;  // (6.61) on the triangle itself
+  record.point = identity ? objectPoint : toWorld.point(objectPoint);
+  const Vec3 objectNormal = glm::cross(p1 - p0, p2 - p0);  // (6.52)
+  record.geometricNormal =
+      normalizedOr(identity ? objectNormal : toWorld.normal(objectNormal), Vec3(0.0, 0.0, 1.0));
   record.shadingNormal = record.geometricNormal;
   if (!mesh.normals.empty()) {
     const Vec3 interpolated =
         w0 * mesh.normals[i0] + w1 * mesh.normals[i1] + w2 * mesh.normals[i2];  // (6.61)
-    record.shadingNormal = normalizedOr(toWorld.normal(interpolated), record.geometricNormal);
+    record.shadingNormal = normalizedOr(identity ? interpolated : toWorld.normal(interpolated),
+                                        record.geometricNormal);
   }
   record.uv = mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
   // The triangle's s direction (7.36) where it has uvs, else its first edge.
@@ -113,7 +118,7 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
     const double det = d1.x * d2.y - d2.x * d1.y;
     if (det != 0.0) objectTangent = (d2.y * (p1 - p0) - d1.y * (p2 - p0)) / det;
   }
-  record.tangent = toWorld.vector(objectTangent);
+  record.tangent = identity ? objectTangent : toWorld.vector(objectTangent);
   record.floatPrecision = true;
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;

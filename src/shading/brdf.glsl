@@ -188,8 +188,12 @@ CROSSRAY_SHARED real3 Fs_CookTorrance(real NoL, real NoV, real NoH, real LoH, re
 CROSSRAY_SHARED real3 BlinnPhong_PerLight(real3 N, real3 L, real3 V, real3 diffuse,
                                           real3 specular, real m, bool normalizedLambert) {
   real NoL = dot(N, L);
-  real NoH = dot(N, HalfVector(L, V));
-  return diffuse * Fd_Lambert(NoL, normalizedLambert) + specular * Fs_BlinnPhong(NoL, NoH, m);
+  real3 reflected = diffuse * Fd_Lambert(NoL, normalizedLambert);
+  // No specular colour, no lobe: skipping pow changes no value (S (N.H)^m = 0 for S = 0).
+  if (specular.x + specular.y + specular.z > 0.0) {
+    reflected = reflected + specular * Fs_BlinnPhong(NoL, dot(N, HalfVector(L, V)), m);
+  }
+  return reflected;
 }
 
 // The energy split of (7.53) as (7.81) applies it: k diffuse Fd + (1 - k) gloss Fs.

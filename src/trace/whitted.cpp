@@ -29,14 +29,15 @@ SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, double tMin, double
                                                             : surface.shadingNormal;
   result.albedo = material.diffuse;
   result.objectId = surface.objectId;
-  result.radiance = shadeHit(ray, surface, scene_.settings.maxDepth, counts);
+  result.radiance = shadeHit(V, surface, scene_.settings.maxDepth, counts);
   return result;
 }
 
 Color WhittedIntegrator::radiance(const Ray& ray, int depth, RayCounts& counts) const {
   SceneHit hit;
   if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) return scene_.settings.background;
-  return shadeHit(ray, completeSurfaceRecord(accelerator_.geometry(), ray, hit), depth, counts);
+  return shadeHit(-glm::normalize(ray.direction),
+                  completeSurfaceRecord(accelerator_.geometry(), ray, hit), depth, counts);
 }
 
 Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
@@ -88,10 +89,9 @@ Color WhittedIntegrator::directLight(const SurfaceRecord& surface, const Vec3& N
   return sum;
 }
 
-Color WhittedIntegrator::shadeHit(const Ray& ray, const SurfaceRecord& surface, int depth,
+Color WhittedIntegrator::shadeHit(const Vec3& V, const SurfaceRecord& surface, int depth,
                                   RayCounts& counts) const {
   const MaterialDesc& material = scene_.materials[surface.materialId];
-  const Vec3 V = -glm::normalize(ray.direction);
   // Which side the ray arrived from, by the sign of N.V on the geometric normal: for closed
   // shapes a negative sign means the ray is inside, leaving the medium.
   const bool entering = glm::dot(surface.geometricNormal, V) >= 0.0;

@@ -22,7 +22,8 @@ class WhittedIntegrator {
 
  private:
   Color radiance(const Ray& ray, int depth, RayCounts& counts) const;
-  Color shadeHit(const Ray& ray, const SurfaceRecord& surface, int depth, RayCounts& counts) const;
+  // V: unit, from the hit toward where the ray came from.
+  Color shadeHit(const Vec3& V, const SurfaceRecord& surface, int depth, RayCounts& counts) const;
   Color directLight(const SurfaceRecord& surface, const Vec3& N, const Vec3& V,
                     const MaterialDesc& material, RayCounts& counts) const;
   // A ray leaving the surface to the side of `side` (+N or -N), origin offset off the surface.
