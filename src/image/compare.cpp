@@ -1,0 +1,375 @@
+#include "image/compare.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "math/errors.hpp"
+
+namespace crossray {
+
+namespace {
+
+bool startsWith(const std::string& text, const std::string& prefix) {
+  return text.size() > prefix.size() && text.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Resolves --channels entries to channel names of A (exact names first, then layers).
+std::vector<std::string> selectChannels(const Image& a, const std::vector<std::string>& wanted,
+                                        std::string& error) {
+  std::vector<std::string> names;
+  auto add = [&](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
+  if (wanted.empty()) {
+    for (const ImageChannel& c : a.channels()) add(c.name);
+    return names;
+  }
+  for (const std::string& w : wanted) {
+    if (a.findChannel(w)) {
+      add(w);
+      continue;
+    }
+    bool layer = false;
+    for (const ImageChannel& c : a.channels()) {
+      if (startsWith(c.name, w + ".")) {
+        add(c.name);
+        layer = true;
+      }
+    }
+    if (!layer) {
+      error = "channel or layer '" + w + "' is not in image A";
+      return {};
+    }
+  }
+  return names;
+}
+
+bool finite(float v) { return std::isfinite(v); }
+
+// A value pair over a threshold by idiff's rule (both the absolute and the relative test).
+bool over(double d, double a, double b, double absolute, double relative) {
+  return d > absolute && d > relative * std::max(std::fabs(a), std::fabs(b));
+}
+
+void noteNonFinite(NonFinite& nf, int x, int y, const std::string& channel) {
+  if (nf.count++ == 0) {
+    nf.x = x;
+    nf.y = y;
+    nf.channel = channel;
+  }
+}
+
+struct Accumulator {
+  double sumAbs = 0.0, sumSq = 0.0;
+  ErrorStats stats;
+  void add(double d, int x, int y, const std::string& channel) {
+    ++stats.values;
+    sumAbs += d;
+    sumSq += d * d;
+    if (stats.values == 1 || d > stats.maxAbs) {  // strict: the first maximum stays
+      stats.maxAbs = d;
+      stats.maxX = x;
+      stats.maxY = y;
+      stats.maxChannel = channel;
+    }
+  }
+  ErrorStats finish() {
+    if (stats.values > 0) {
+      const double n = double(stats.values);
+      stats.meanAbs = sumAbs / n;
+      const double mse = sumSq / n;
+      stats.rms = std::sqrt(mse);
+      // Peak 1.0: PSNR = 10 log10(peak^2 / MSE).
+      stats.psnr = mse > 0.0 ? 10.0 * std::log10(1.0 / mse)
+                             : std::numeric_limits<double>::infinity();
+    }
+    return stats;
+  }
+};
+
+// Colour ramp black -> blue -> cyan -> green -> yellow -> red over t in [0, 1].
+Vec3f ramp(double t) {
+  static const std::array<Vec3f, 6> stops = {Vec3f(0, 0, 0), Vec3f(0, 0, 1), Vec3f(0, 1, 1),
+                                             Vec3f(0, 1, 0), Vec3f(1, 1, 0), Vec3f(1, 0, 0)};
+  t = std::clamp(t, 0.0, 1.0) * double(stops.size() - 1);
+  const std::size_t i = std::min(std::size_t(t), stops.size() - 2);
+  const float f = float(t - double(i));
+  return stops[i] * (1.0f - f) + stops[i + 1] * f;
+}
+
+// 3x5 glyphs, one row per 3 bits (top row first, high bit on the left).
+std::array<std::uint8_t, 5> glyph(char c) {
+  switch (c) {
+    case '0': return {7, 5, 5, 5, 7};
+    case '1': return {2, 6, 2, 2, 7};
+    case '2': return {7, 1, 7, 4, 7};
+    case '3': return {7, 1, 7, 1, 7};
+    case '4': return {5, 5, 7, 1, 1};
+    case '5': return {7, 4, 7, 1, 7};
+    case '6': return {7, 4, 7, 5, 7};
+    case '7': return {7, 1, 1, 1, 1};
+    case '8': return {7, 5, 7, 5, 7};
+    case '9': return {7, 5, 7, 1, 7};
+    case '.': return {0, 0, 0, 0, 2};
+    case '-': return {0, 0, 7, 0, 0};
+    case '+': return {0, 2, 7, 2, 0};
+    case 'e': return {0, 7, 7, 4, 7};
+    default: return {0, 0, 0, 0, 0};
+  }
+}
+
+constexpr int kFontScale = 2;  // each font pixel drawn as 2 x 2
+constexpr int kGlyphAdvance = 4 * kFontScale;
+
+void drawText(Image& image, int x0, int y0, const std::string& text) {
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const auto rows = glyph(text[k]);
+    for (int gy = 0; gy < 5; ++gy) {
+      for (int gx = 0; gx < 3; ++gx) {
+        if (!(rows[std::size_t(gy)] & (4 >> gx))) continue;
+        for (int s = 0; s < kFontScale * kFontScale; ++s) {
+          const int x = x0 + int(k) * kGlyphAdvance + gx * kFontScale + s % kFontScale;
+          const int y = y0 + gy * kFontScale + s / kFontScale;
+          if (x >= 0 && x < image.width() && y >= 0 && y < image.height()) {
+            image.setBeauty(x, y, Vec4f(1, 1, 1, 1));
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+CompareResult compareImages(const Image& a, const Image& b, const CompareOptions& options) {
+  CompareResult r;
+  r.status = CompareStatus::Mismatch;
+  if (a.width() != b.width() || a.height() != b.height() || a.originX() != b.originX() ||
+      a.originY() != b.originY()) {
+    r.mismatch = "data windows differ: A is " + std::to_string(a.width()) + "x" +
+                 std::to_string(a.height()) + " at (" + std::to_string(a.originX()) + ", " +
+                 std::to_string(a.originY()) + "), B is " + std::to_string(b.width()) + "x" +
+                 std::to_string(b.height()) + " at (" + std::to_string(b.originX()) + ", " +
+                 std::to_string(b.originY()) + ")";
+    return r;
+  }
+  r.channels = selectChannels(a, options.channels, r.mismatch);
+  if (!r.mismatch.empty()) return r;
+  if (r.channels.empty()) {
+    r.mismatch = "image A has no channels";
+    return r;
+  }
+  std::vector<const ImageChannel*> ca, cb;
+  for (const std::string& name : r.channels) {
+    const ImageChannel* bc = b.findChannel(name);
+    if (!bc) {
+      r.mismatch = "channel '" + name + "' of image A is missing in image B";
+      return r;
+    }
+    ca.push_back(a.findChannel(name));
+    cb.push_back(bc);
+  }
+  if (options.channels.empty()) {
+    for (const ImageChannel& c : b.channels()) {
+      if (!a.findChannel(c.name)) r.notes.push_back("channel '" + c.name + "' of B is not in A: not compared");
+    }
+  }
+  r.status = CompareStatus::Pass;
+
+  std::vector<Accumulator> acc(r.channels.size());
+  Accumulator all;
+  const int w = a.width(), h = a.height();
+  r.pixels = std::uint64_t(w) * std::uint64_t(h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      bool fails = false, warns = false;
+      for (std::size_t c = 0; c < r.channels.size(); ++c) {
+        const float va = ca[c]->values[i], vb = cb[c]->values[i];
+        if (!finite(va)) noteNonFinite(r.nonFiniteA, x, y, r.channels[c]);
+        if (!finite(vb)) noteNonFinite(r.nonFiniteB, x, y, r.channels[c]);
+        if (!finite(va) || !finite(vb)) {
+          fails = warns = true;  // as idiff's !(d <= threshold): NaN is over every threshold
+          continue;
+        }
+        const double d = std::fabs(double(va) - double(vb));
+        acc[c].add(d, x, y, r.channels[c]);
+        all.add(d, x, y, r.channels[c]);
+        fails = fails || over(d, va, vb, options.fail, options.failRelative);
+        warns = warns || over(d, va, vb, options.warn, options.warnRelative);
+      }
+      r.failPixels += fails ? 1 : 0;
+      r.warnPixels += warns ? 1 : 0;
+    }
+  }
+  for (std::size_t c = 0; c < acc.size(); ++c) {
+    acc[c].stats.channel = r.channels[c];
+    r.perChannel.push_back(acc[c].finish());
+  }
+  all.stats.channel = "overall";
+  r.overall = all.finish();
+  r.failPercent = 100.0 * double(r.failPixels) / double(r.pixels);
+  r.warnPercent = 100.0 * double(r.warnPixels) / double(r.pixels);
+
+  const bool failed = (r.failPixels > options.allowFailures && r.failPercent > options.failPercent) ||
+                      r.overall.maxAbs > options.hardFail || r.nonFiniteA.count > 0 ||
+                      r.nonFiniteB.count > 0;
+  const bool warned = r.warnPercent > options.warnPercent || r.overall.maxAbs > options.hardWarn;
+  r.status = failed ? CompareStatus::Failure : warned ? CompareStatus::Warning : CompareStatus::Pass;
+  return r;
+}
+
+Image differenceImage(const Image& a, const Image& b, const std::vector<std::string>& channels) {
+  Image d = Image::withoutChannels(a.width(), a.height());
+  d.setFrame(a.originX(), a.originY(), a.fullWidth(), a.fullHeight());
+  for (const std::string& name : channels) {
+    const ImageChannel* ca = a.findChannel(name);
+    const ImageChannel* cb = b.findChannel(name);
+    if (!ca || !cb || cb->values.size() != ca->values.size()) {
+      throw InputError("differenceImage: channel '" + name + "' is not in both images");
+    }
+    ImageChannel& out = d.addChannel(name);
+    for (std::size_t i = 0; i < out.values.size(); ++i) {
+      out.values[i] = std::fabs(ca->values[i] - cb->values[i]);
+    }
+  }
+  return d;
+}
+
+Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
+                   double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
+  const std::string top = formatNumber(scale, 3);
+  // The legend needs room for its labels whatever the image's width.
+  constexpr int kLegendHeight = 5 * kFontScale + 14;
+  const int labelWidth = int(top.size()) * kGlyphAdvance;
+  const int width = std::max(a.width(), 2 * labelWidth + 3 * kGlyphAdvance);
+  const int height = a.height() + kLegendHeight;
+  Image map(width, height);
+  const Image diff = differenceImage(a, b, channels);
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(a.width()) + std::size_t(x);
+      double m = 0.0;
+      bool bad = false;
+      for (const ImageChannel& c : diff.channels()) {
+        const float v = c.values[i];
+        if (!std::isfinite(v)) bad = true;
+        else m = std::max(m, double(v));
+      }
+      const Vec3f colour = bad ? Vec3f(1, 0, 1) : ramp(m / scale);
+      map.setBeauty(x, y, Vec4f(colour, 1.0f));
+    }
+  }
+  // Legend: a ramp bar across the width, "0" under its left end, the scale under its right.
+  const int barTop = a.height() + 2, barHeight = 8;
+  for (int y = a.height(); y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      Vec4f c(0, 0, 0, 1);
+      if (y >= barTop && y < barTop + barHeight) {
+        c = Vec4f(ramp(double(x) / double(std::max(1, width - 1))), 1.0f);
+      }
+      map.setBeauty(x, y, c);
+    }
+  }
+  const int textTop = barTop + barHeight + 2;
+  drawText(map, 1, textTop, "0");
+  drawText(map, width - labelWidth, textTop, top);
+  return map;
+}
+
+std::string formatNumber(double value, int digits) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
+}
+
+std::string jsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      default:
+        if (c < 0x20) {
+          char esc[8];
+          std::snprintf(esc, sizeof esc, "\\u%04x", unsigned(c));
+          out += esc;
+        } else {
+          out += ch;  // UTF-8 bytes pass through: JSON text is UTF-8
+        }
+    }
+  }
+  return out + "\"";
+}
+
+namespace {
+
+std::string jsonNumber(double v) { return std::isfinite(v) ? formatNumber(v, 9) : "null"; }
+
+std::string jsonStats(const ErrorStats& s) {
+  std::ostringstream o;
+  o << "{\"channel\": " << jsonString(s.channel) << ", \"values\": " << s.values
+    << ", \"meanAbsError\": " << jsonNumber(s.meanAbs) << ", \"rmsError\": " << jsonNumber(s.rms)
+    << ", \"maxAbsError\": " << jsonNumber(s.maxAbs) << ", \"maxX\": " << s.maxX
+    << ", \"maxY\": " << s.maxY << ", \"maxChannel\": " << jsonString(s.maxChannel)
+    << ", \"psnr\": " << jsonNumber(s.psnr) << "}";
+  return o.str();
+}
+
+std::string jsonNonFinite(const NonFinite& n) {
+  std::ostringstream o;
+  o << "{\"count\": " << n.count;
+  if (n.count > 0) {
+    o << ", \"x\": " << n.x << ", \"y\": " << n.y << ", \"channel\": " << jsonString(n.channel);
+  }
+  o << "}";
+  return o.str();
+}
+
+const char* statusName(CompareStatus s) {
+  switch (s) {
+    case CompareStatus::Pass: return "pass";
+    case CompareStatus::Warning: return "warning";
+    case CompareStatus::Failure: return "failure";
+    case CompareStatus::Mismatch: return "mismatch";
+  }
+  return "mismatch";
+}
+
+}  // namespace
+
+std::string compareJson(const CompareResult& r, const std::string& pathA, const std::string& pathB) {
+  std::ostringstream o;
+  o << "{\n  \"imageA\": " << jsonString(pathA) << ",\n  \"imageB\": " << jsonString(pathB)
+    << ",\n  \"status\": \"" << statusName(r.status) << "\",\n  \"exitCode\": " << int(r.status);
+  if (r.status == CompareStatus::Mismatch) {
+    o << ",\n  \"mismatch\": " << jsonString(r.mismatch) << "\n}\n";
+    return o.str();
+  }
+  o << ",\n  \"pixels\": " << r.pixels << ",\n  \"failPixels\": " << r.failPixels
+    << ",\n  \"failPercent\": " << jsonNumber(r.failPercent) << ",\n  \"warnPixels\": " << r.warnPixels
+    << ",\n  \"warnPercent\": " << jsonNumber(r.warnPercent)
+    << ",\n  \"nonFiniteA\": " << jsonNonFinite(r.nonFiniteA)
+    << ",\n  \"nonFiniteB\": " << jsonNonFinite(r.nonFiniteB) << ",\n  \"channels\": [";
+  for (std::size_t i = 0; i < r.perChannel.size(); ++i) {
+    o << (i ? ",\n    " : "\n    ") << jsonStats(r.perChannel[i]);
+  }
+  o << "\n  ],\n  \"overall\": " << jsonStats(r.overall) << ",\n  \"notes\": [";
+  for (std::size_t i = 0; i < r.notes.size(); ++i) o << (i ? ", " : "") << jsonString(r.notes[i]);
+  o << "]\n}\n";
+  return o.str();
+}
+
+}  // namespace crossray
