@@ -4,5 +4,7 @@
 namespace crossray::cli {
 
 int runTrace(int argc, char** argv);
+// Exit codes as OpenImageIO's idiff: 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file error.
+int runDiff(int argc, char** argv);
 
 }  // namespace crossray::cli

@@ -21,12 +21,12 @@ struct Subcommand {
 
 const Subcommand kSubcommands[] = {
     {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
+    {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
 };
 
 // Subcommands the architecture reserves; they arrive with their own issues.
 const char* const kPlanned[][2] = {
     {"raster", "render a scene through OpenGL 4.5 on OSMesa (not in this version yet)"},
-    {"diff", "compare two images in linear HDR (not in this version yet)"},
     {"check", "render through both pipelines and compare (not in this version yet)"},
 };
 
@@ -47,7 +47,9 @@ void printHelp() {
   }
   std::cout << "\nRun 'crossray <command> --help' for a command's options.\n"
                "Exit codes: 0 success, 1 usage error, 2 bad input, 3 failure while rendering or "
-               "writing.\n";
+               "writing\n"
+               "(diff uses idiff's codes instead: 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file "
+               "error).\n";
 }
 
 }  // namespace
