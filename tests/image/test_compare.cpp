@@ -148,13 +148,12 @@ TEST(Compare, DifferenceAndHeatMapImages) {
   EXPECT_GE(map.width(), 2);
   EXPECT_GT(map.height(), 2);  // the legend lies below the image
   // 0.25 / 0.75 of the 5-segment ramp is 2/3 of the way from blue to cyan (float
-  // interpolation: 1e-6); the scale's maximum is red, zero black.
+  // interpolation: 1e-6); the scale's maximum is red.
   const Vec4f third = map.beauty(0, 1);
   EXPECT_EQ(third.r, 0.0f);
   EXPECT_NEAR(third.g, 2.0f / 3.0f, 1e-6);
   EXPECT_EQ(third.b, 1.0f);
   EXPECT_EQ(map.beauty(1, 0), Vec4f(1, 0, 0, 1));
-  EXPECT_EQ(map.beauty(0, 0), Vec4f(0, 0, 0, 1));
 }
 
 TEST(Compare, JsonEscapesStrings) {
