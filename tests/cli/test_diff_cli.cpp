@@ -1,0 +1,293 @@
+// crossray diff as a script runs it: idiff's exit codes, messages with locations, JSON that
+// parses and agrees with the table, the difference and heat-map files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "image/image.hpp"
+#include "image/image_io.hpp"
+
+namespace crossray {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+fs::path outputDir(const std::string& name) {
+  const fs::path dir = fs::path(CROSSRAY_BINARY_DIR) / "test-output" / "diff-cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CommandResult crossray(const std::string& args, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string command = "cd '" + scratch.string() + "' && '" + CROSSRAY_EXECUTABLE +
+                              "' diff " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                              "' </dev/null";
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+// A 4x3 RGBA gradient (values multiples of 1/8: exact in float and in the EXR).
+Image gradient() {
+  Image image(4, 3);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) image.setBeauty(x, y, Vec4f(float(x) / 8, float(y) / 8, 0.5f, 1));
+  }
+  return image;
+}
+
+const std::string kTestImages = std::string(CROSSRAY_SHARED_DATA) + "/exr-test-images/TestImages/";
+
+// A minimal JSON reader (objects, arrays, strings, numbers, true/false/null) that flattens
+// every scalar into path -> text ("overall.maxAbsError", "channels.0.channel"); it fails the
+// test on anything that is not valid JSON.
+class Json {
+ public:
+  explicit Json(const std::string& text) : s_(text) {
+    value("");
+    skip();
+    ok_ = ok_ && i_ == s_.size();
+  }
+  bool ok() const { return ok_; }
+  std::map<std::string, std::string> values;
+
+ private:
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool eat(char c) {
+    skip();
+    if (i_ < s_.size() && s_[i_] == c) return ++i_, true;
+    return false;
+  }
+  std::string string() {
+    std::string out;
+    if (!eat('"')) return ok_ = false, out;
+    while (i_ < s_.size() && s_[i_] != '"') {
+      if (static_cast<unsigned char>(s_[i_]) < 0x20) return ok_ = false, out;
+      if (s_[i_] == '\\') {
+        ++i_;
+        if (i_ >= s_.size() || std::string("\"\\/bfnrtu").find(s_[i_]) == std::string::npos) {
+          return ok_ = false, out;
+        }
+        if (s_[i_] == 'u') i_ += 4;
+      }
+      out += s_[i_++];
+    }
+    if (i_ >= s_.size()) return ok_ = false, out;
+    ++i_;
+    return out;
+  }
+  void value(const std::string& path) {
+    skip();
+    if (!ok_ || i_ >= s_.size()) return void(ok_ = false);
+    const std::string prefix = path.empty() ? "" : path + ".";
+    if (eat('{')) {
+      if (eat('}')) return;
+      do {
+        skip();
+        const std::string key = string();
+        if (!eat(':')) return void(ok_ = false);
+        value(prefix + key);
+      } while (ok_ && eat(','));
+      if (!eat('}')) ok_ = false;
+    } else if (eat('[')) {
+      if (eat(']')) return;
+      int n = 0;
+      do value(prefix + std::to_string(n++));
+      while (ok_ && eat(','));
+      if (!eat(']')) ok_ = false;
+    } else if (s_[i_] == '"') {
+      values[path] = string();
+    } else {
+      const std::size_t start = i_;
+      while (i_ < s_.size() && std::string("+-.0123456789eEtruefalsn").find(s_[i_]) != std::string::npos) ++i_;
+      const std::string word = s_.substr(start, i_ - start);
+      char* end = nullptr;
+      if (word != "true" && word != "false" && word != "null") {
+        std::strtod(word.c_str(), &end);
+        if (word.empty() || end != word.c_str() + word.size()) ok_ = false;
+      }
+      values[path] = word;
+    }
+  }
+  std::string s_;
+  std::size_t i_ = 0;
+  bool ok_ = true;
+};
+
+TEST(DiffCli, IdenticalImagesPass) {
+  const fs::path dir = outputDir("Identical");
+  writeImage((dir / "a.exr").string(), gradient());
+  const CommandResult r = crossray("a.exr a.exr", dir);
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos);
+  EXPECT_EQ(crossray("'" + kTestImages + "SquaresSwirls.exr' '" + kTestImages +
+                         "SquaresSwirls.exr' --quiet", dir).exitCode, 0);
+}
+
+TEST(DiffCli, FailWarnAndHardFailThresholds) {
+  const fs::path dir = outputDir("Thresholds");
+  writeImage((dir / "a.exr").string(), gradient());
+  Image b = gradient();
+  b.setBeauty(2, 1, Vec4f(0.25f, 0.125f, 0.5f + 0.0625f, 1));  // B off by 1/16 at (2, 1)
+  writeImage((dir / "b.exr").string(), b);
+  CommandResult r = crossray("a.exr b.exr --fail 0.1 --warn 0.1", dir);  // under both
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  r = crossray("a.exr b.exr --fail 0.1 --warn 0.01", dir);  // between warn and fail
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_NE(r.out.find("WARNING"), std::string::npos);
+  r = crossray("a.exr b.exr --fail 0.01", dir);
+  EXPECT_EQ(r.exitCode, 2) << r.out;
+  EXPECT_NE(r.out.find("(2, 1)"), std::string::npos) << r.out;  // where the maximum is
+  EXPECT_NE(r.out.find("FAILURE"), std::string::npos);
+  // A one-pixel change tolerated by --failpercent is still a failure over --hardfail.
+  EXPECT_EQ(crossray("a.exr b.exr --failpercent 50 --warn 1", dir).exitCode, 0);
+  EXPECT_EQ(crossray("a.exr b.exr --failpercent 50 --warn 1 --hardfail 0.05", dir).exitCode, 2);
+  EXPECT_EQ(crossray("a.exr b.exr --allowfailures 1 --warn 1", dir).exitCode, 0);
+  // Only the G channel: unchanged.
+  EXPECT_EQ(crossray("a.exr b.exr --channels R,G", dir).exitCode, 0);
+  EXPECT_EQ(crossray("a.exr b.exr --fail nope", dir).exitCode, 1);  // usage error
+}
+
+TEST(DiffCli, NanAndInfFailWithTheirLocation) {
+  const fs::path dir = outputDir("NanInf");
+  writeImage((dir / "a.exr").string(), gradient());
+  Image b = gradient();
+  b.setBeauty(3, 2, Vec4f(std::numeric_limits<float>::quiet_NaN(), 0, 0.5f, 1));
+  b.setBeauty(1, 2, Vec4f(0.125f, 0.25f, std::numeric_limits<float>::infinity(), 1));
+  writeImage((dir / "b.exr").string(), b);
+  CommandResult r = crossray("a.exr b.exr --fail 1e30 --hardfail inf --failpercent 100", dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("2 NaN/Inf values in image B, the first at (1, 2) channel B"),
+            std::string::npos) << r.err;
+  r = crossray("'" + kTestImages + "BrightRings.exr' '" + kTestImages + "BrightRingsNanInf.exr'", dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("NaN/Inf values in image B, the first at ("), std::string::npos) << r.err;
+}
+
+TEST(DiffCli, SizeAndChannelMismatchesAreThree) {
+  const fs::path dir = outputDir("Mismatch");
+  writeImage((dir / "a.exr").string(), gradient());
+  writeImage((dir / "big.exr").string(), Image(5, 3));
+  Image withNormals = gradient();
+  withNormals.addAov(Aov::Normal);
+  writeImage((dir / "n.exr").string(), withNormals);
+  EXPECT_EQ(crossray("a.exr big.exr", dir).exitCode, 3);
+  const CommandResult r = crossray("n.exr a.exr", dir);
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_NE(r.err.find("'N.X'"), std::string::npos) << r.err;
+  EXPECT_EQ(crossray("n.exr n.exr --channels N", dir).exitCode, 0);
+  EXPECT_EQ(crossray("a.exr a.exr --channels Q", dir).exitCode, 3);
+}
+
+TEST(DiffCli, UnreadableFilesAreFour) {
+  const fs::path dir = outputDir("Unreadable");
+  writeImage((dir / "a.exr").string(), gradient());
+  std::ofstream(dir / "text.exr") << "not an image\n";
+  EXPECT_EQ(crossray("a.exr text.exr", dir).exitCode, 4);
+  EXPECT_EQ(crossray("a.exr missing.exr", dir).exitCode, 4);
+  const std::string damaged = std::string(CROSSRAY_SHARED_DATA) +
+      "/corrupt-images/openexr-damaged/Damaged/asan_heap-oob_4cb169_255_cc7ac9cde4b8634b31cb41c8fe89b92d_exr";
+  ASSERT_TRUE(fs::exists(damaged)) << damaged;
+  const CommandResult r = crossray("a.exr '" + damaged + "'", dir);
+  EXPECT_EQ(r.exitCode, 4) << r.err;
+  EXPECT_NE(r.err.find("file error"), std::string::npos) << r.err;
+}
+
+TEST(DiffCli, JsonParsesAndMatchesTheTable) {
+  const fs::path dir = outputDir("Json");
+  writeImage((dir / "a.exr").string(), gradient());
+  Image b = gradient();
+  b.setBeauty(2, 1, Vec4f(0.25f, 0.125f, 0.75f, 1));
+  writeImage((dir / "b \"q\".exr").string(), b);  // a name JSON must escape
+  const CommandResult j = crossray("a.exr 'b \"q\".exr' --json --fail 0.01", dir);
+  EXPECT_EQ(j.exitCode, 2);
+  const Json json(j.out);
+  ASSERT_TRUE(json.ok()) << j.out;
+  EXPECT_EQ(json.values.at("imageB"), "b \"q\".exr");
+  EXPECT_EQ(json.values.at("status"), "failure");
+  EXPECT_EQ(json.values.at("failPixels"), "1");
+  EXPECT_EQ(json.values.at("channels.2.channel"), "B");
+  EXPECT_EQ(std::stod(json.values.at("overall.maxAbsError")), 0.25);
+  EXPECT_EQ(json.values.at("overall.maxX"), "2");
+  EXPECT_EQ(json.values.at("overall.psnr").empty(), false);
+  // The table prints each channel's numbers with 6 digits; the JSON's agree with them.
+  const CommandResult t = crossray("a.exr 'b \"q\".exr' --fail 0.01", dir);
+  for (int c = 0; c < 4; ++c) {
+    const std::string p = "channels." + std::to_string(c) + ".";
+    std::istringstream lines(t.out);
+    std::string line;
+    bool found = false;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string name, mae, rms, maxAbs;
+      words >> name >> mae >> rms >> maxAbs;
+      if (name != json.values.at(p + "channel")) continue;
+      found = true;
+      EXPECT_NEAR(std::stod(mae), std::stod(json.values.at(p + "meanAbsError")), 1e-6);
+      EXPECT_NEAR(std::stod(rms), std::stod(json.values.at(p + "rmsError")), 1e-6);
+      EXPECT_NEAR(std::stod(maxAbs), std::stod(json.values.at(p + "maxAbsError")), 1e-6);
+    }
+    EXPECT_TRUE(found) << p << "\n" << t.out;
+  }
+}
+
+TEST(DiffCli, DifferenceExrAndHeatMapPng) {
+  const fs::path dir = outputDir("Outputs");
+  writeImage((dir / "a.exr").string(), gradient());
+  Image b = gradient();
+  b.setBeauty(2, 1, Vec4f(0.25f, 0.125f, 0.75f, 1));
+  writeImage((dir / "b.exr").string(), b);
+  EXPECT_EQ(crossray("a.exr b.exr --fail 1 --warn 1 -o diff.exr", dir).exitCode, 0);
+  const Image d = readImage((dir / "diff.exr").string());
+  ASSERT_NE(d.findChannel("B"), nullptr);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      const Vec4f v = d.beauty(x, y);
+      EXPECT_EQ(v, (x == 2 && y == 1) ? Vec4f(0, 0, 0.25f, 0) : Vec4f(0)) << x << "," << y;
+    }
+  }
+  EXPECT_EQ(crossray("a.exr b.exr --fail 1 --warn 1 -o heat.png", dir).exitCode, 0);
+  const Image heat = readImage((dir / "heat.png").string());
+  EXPECT_GE(heat.width(), 4);
+  EXPECT_GT(heat.height(), 3);  // the legend below
+  // An opaque PNG reads back as R, G, B (no beauty alpha); 8-bit values are exact at 0 and 1.
+  const auto rgb = [&](int x, int y) {
+    const std::size_t i = std::size_t(y) * std::size_t(heat.width()) + std::size_t(x);
+    return Vec3f(heat.findChannel("R")->values.at(i), heat.findChannel("G")->values.at(i),
+                 heat.findChannel("B")->values.at(i));
+  };
+  ASSERT_NE(heat.findChannel("B"), nullptr);
+  EXPECT_EQ(rgb(2, 1), Vec3f(1, 0, 0));  // the maximum difference is red
+  EXPECT_EQ(rgb(0, 0), Vec3f(0, 0, 0));  // no difference is black
+}
+
+}  // namespace
+}  // namespace crossray
