@@ -159,9 +159,18 @@ int runDiff(int argc, char** argv) {
       if (endsWith(*output, ".exr")) {
         writeImage(*output, differenceImage(a, b, r.channels));
       } else {
+        const Image map = heatMapImage(a, b, r.channels, r.overall.maxAbs);
         WriteOptions write;
         write.view = "Raw";  // the heat map's colours are display values already
-        writeImage(*output, heatMapImage(a, b, r.channels, r.overall.maxAbs), write);
+        try {
+          writeImage(*output, map, write);
+        } catch (const InputError&) {
+          // A $OCIO config without a Raw view: the default view still shows the map.
+          std::cerr << "crossray diff: note: the OCIO config has no 'Raw' view; the heat map "
+                       "goes through the default view\n";
+          write.view.clear();
+          writeImage(*output, map, write);
+        }
       }
     } catch (const std::exception& e) {
       std::cerr << "crossray diff: file error: writing " << *output << ": " << e.what() << "\n";
