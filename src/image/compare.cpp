@@ -49,6 +49,11 @@ std::vector<std::string> selectChannels(const Image& a, const std::vector<std::s
 
 bool finite(float v) { return std::isfinite(v); }
 
+// The same signed infinity in both images is agreement, not an error: crossray's Z layer
+// (like most renderers') is +inf where the primary ray escaped. NaN, or an infinity in one
+// image only, stays a hard failure.
+bool sameInfinity(float a, float b) { return std::isinf(a) && a == b; }
+
 // A value pair over a threshold by idiff's rule (both the absolute and the relative test).
 bool over(double d, double a, double b, double absolute, double relative) {
   return d > absolute && d > relative * std::max(std::fabs(a), std::fabs(b));
@@ -189,6 +194,11 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
       bool fails = false, warns = false;
       for (std::size_t c = 0; c < r.channels.size(); ++c) {
         const float va = ca[c]->values[i], vb = cb[c]->values[i];
+        if (sameInfinity(va, vb)) {
+          acc[c].add(0.0, x, y, r.channels[c]);
+          all.add(0.0, x, y, r.channels[c]);
+          continue;
+        }
         if (!finite(va)) noteNonFinite(r.nonFiniteA, x, y, r.channels[c]);
         if (!finite(vb)) noteNonFinite(r.nonFiniteB, x, y, r.channels[c]);
         if (!finite(va) || !finite(vb)) {
@@ -233,7 +243,9 @@ Image differenceImage(const Image& a, const Image& b, const std::vector<std::str
     }
     ImageChannel& out = d.addChannel(name);
     for (std::size_t i = 0; i < out.values.size(); ++i) {
-      out.values[i] = std::fabs(ca->values[i] - cb->values[i]);
+      out.values[i] = sameInfinity(ca->values[i], cb->values[i])
+                          ? 0.0f
+                          : std::fabs(ca->values[i] - cb->values[i]);
     }
   }
   return d;

@@ -164,3 +164,22 @@ TEST(Compare, JsonEscapesStrings) {
 
 }  // namespace
 }  // namespace crossray
+
+namespace crossray {
+namespace {
+
+TEST(CompareImages, TheSameInfinityInBothImagesIsAgreement) {
+  Image a = Image::withoutChannels(2, 1);
+  a.addChannel("Z", std::numeric_limits<float>::infinity());
+  Image b = a;
+  CompareOptions options;
+  EXPECT_EQ(compareImages(a, b, options).status, CompareStatus::Pass);
+  EXPECT_EQ(differenceImage(a, b, {"Z"}).channels()[0].values[0], 0.0f);
+  b.findChannel("Z")->values[1] = -std::numeric_limits<float>::infinity();  // opposite sign
+  EXPECT_EQ(compareImages(a, b, options).status, CompareStatus::Failure);
+  b.findChannel("Z")->values[1] = 5.0f;  // infinity in one image only
+  EXPECT_EQ(compareImages(a, b, options).status, CompareStatus::Failure);
+}
+
+}  // namespace
+}  // namespace crossray
