@@ -32,6 +32,11 @@ target_link_libraries(crossray_scene PUBLIC crossray_shading PRIVATE yaml-cpp)
 crossray_library(crossray_trace trace)
 target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)
 
+crossray_library(crossray_raster raster)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+target_link_libraries(crossray_raster PUBLIC crossray_scene PRIVATE PkgConfig::OSMesa)
+
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in ${_generated}/version.cpp @ONLY)
@@ -75,4 +80,4 @@ crossray_embed_text(crossray_image crossray
 # The crossray command.
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
-target_link_libraries(crossray PRIVATE crossray_trace crossray_image crossray_version)
+target_link_libraries(crossray PRIVATE crossray_trace crossray_raster crossray_image crossray_version)

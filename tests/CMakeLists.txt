@@ -12,6 +12,9 @@ foreach(layer IN LISTS _layers)
   # tests/cli runs the crossray executable and reads what it writes back with the image layer.
   if(layer STREQUAL "cli")
     set(_link crossray_image crossray_scene)
+  elseif(layer STREQUAL "raster")
+    # The raster tests compare with the ray tracer and read the EXRs back.
+    set(_link crossray_raster crossray_trace crossray_image)
   elseif(TARGET crossray_${layer})
     set(_link crossray_${layer})
   else()

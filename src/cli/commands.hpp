@@ -4,5 +4,6 @@
 namespace crossray::cli {
 
 int runTrace(int argc, char** argv);
+int runRaster(int argc, char** argv);
 
 }  // namespace crossray::cli

@@ -21,11 +21,11 @@ struct Subcommand {
 
 const Subcommand kSubcommands[] = {
     {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
+    {"raster", "render a scene's direct lighting through OpenGL 4.5 on OSMesa", runRaster},
 };
 
 // Subcommands the architecture reserves; they arrive with their own issues.
 const char* const kPlanned[][2] = {
-    {"raster", "render a scene through OpenGL 4.5 on OSMesa (not in this version yet)"},
     {"diff", "compare two images in linear HDR (not in this version yet)"},
     {"check", "render through both pipelines and compare (not in this version yet)"},
 };

@@ -8,13 +8,12 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_output.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
-#include "image/sha256.hpp"
 #include "math/errors.hpp"
 #include "scene/scene_loader.hpp"
 #include "trace/render.hpp"
-#include "version.hpp"
 
 namespace crossray::cli {
 
@@ -32,48 +31,6 @@ PixelWindow parseCrop(const std::string& text) {
                      text + "'");
   }
   return w;
-}
-
-// --aov takes a comma-separated list of depth, normal, albedo, id, or all / none.
-std::vector<Aov> parseAovs(const std::string& text) {
-  if (text == "all") return {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId};
-  if (text == "none") return {};
-  std::vector<Aov> aovs;
-  std::istringstream in(text);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    if (name == "depth") aovs.push_back(Aov::Depth);
-    else if (name == "normal") aovs.push_back(Aov::Normal);
-    else if (name == "albedo") aovs.push_back(Aov::Albedo);
-    else if (name == "id") aovs.push_back(Aov::ObjectId);
-    else throw UsageError("trace: unknown AOV '" + name + "' (depth, normal, albedo, id, all, none)");
-  }
-  return aovs;
-}
-
-Image toImage(const FrameBuffer& frame, const std::vector<Aov>& aovs) {
-  const PixelWindow& w = frame.window;
-  Image image(w.width(), w.height());
-  image.setFrame(w.x0, w.y0, frame.fullWidth, frame.fullHeight);
-  for (Aov aov : aovs) image.addAov(aov);
-  for (int y = w.y0; y < w.y1; ++y) {
-    for (int x = w.x0; x < w.x1; ++x) {
-      const std::size_t i = frame.index(x, y);
-      const int ix = x - w.x0, iy = y - w.y0;
-      image.setBeauty(ix, iy, frame.rgba[i]);
-      if (image.hasAov(Aov::Depth)) image.setDepth(ix, iy, frame.depth[i]);
-      if (image.hasAov(Aov::Normal)) image.setNormal(ix, iy, frame.normal[i]);
-      if (image.hasAov(Aov::Albedo)) image.setAlbedo(ix, iy, frame.albedo[i]);
-      if (image.hasAov(Aov::ObjectId)) image.setObjectId(ix, iy, frame.objectId[i]);
-    }
-  }
-  return image;
-}
-
-std::string commandLine(int argc, char** argv) {
-  std::string line = "crossray trace";
-  for (int i = 0; i < argc; ++i) line += std::string(" ") + argv[i];
-  return line;
 }
 
 std::string millions(std::uint64_t n) {
@@ -130,7 +87,7 @@ int runTrace(int argc, char** argv) {
   const auto threads = args.intValue("threads", 1, 1024);
   const auto tileSize = args.intValue("tile-size", 1, 4096);
   const auto seed = args.uint64Value("seed");
-  const std::vector<Aov> aovs = parseAovs(args.value("aov").value_or("all"));
+  const std::vector<Aov> aovs = parseAovs("trace", args.value("aov").value_or("all"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
     if (*s != "on" && *s != "off") throw UsageError("trace: --shadows must be on or off, got '" + *s + "'");
@@ -167,21 +124,13 @@ int runTrace(int argc, char** argv) {
   write.view = args.value("view").value_or("");
   write.displayAlpha = args.has("png-alpha");
   const auto& film = scene.film;
-  write.metadata = {
-      {"version", std::string(kVersion)},
-      {"gitCommit", std::string(kGitCommit)},
-      {"commandLine", commandLine(argc, argv)},
-      {"sceneFile", scenePath},
-      {"sceneSha256", sha256File(scenePath)},
-      {"resolution", std::to_string(film.width) + "x" + std::to_string(film.height)},
-      {"samples", film.samplesPerPixel},
-      {"seed", std::to_string(film.seed)},
-      {"pipeline", std::string("trace")},
+  write.metadata = commonMetadata("trace", argc, argv, scenePath, film);
+  write.metadata.insert(write.metadata.end(), {
       {"maxDepth", scene.settings.maxDepth},
       {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
       {"renderTime", float(result.renderSeconds)},
       {"nonFiniteSamples", std::to_string(result.nonFiniteSamples)},
-  };
+  });
   writeImage(*output, toImage(result.frame, aovs), write);
 
   if (result.nonFiniteSamples > 0) {

@@ -1,0 +1,118 @@
+// crossray raster SCENE -o OUT.{exr,png,jpg}: the OpenGL 4.5 (OSMesa) direct-lighting image.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_output.hpp"
+#include "image/image_io.hpp"
+#include "raster/raster_render.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace crossray::cli {
+
+namespace {
+
+constexpr int kMaxSide = 32768;  // the scene loader's; the GL driver's limit is checked later
+
+}  // namespace
+
+int runRaster(int argc, char** argv) {
+  Args args("raster", "crossray raster SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
+            "Renders a scene file through OpenGL 4.5 core on OSMesa (llvmpipe): tessellated\n"
+            "shapes, per-pixel shading with the ray tracer's BRDF source, shadow maps. The\n"
+            "image is the direct-lighting image (no reflection or refraction), to compare with\n"
+            "'crossray trace --max-depth 0'. See docs/pipelines.md.",
+            {
+                {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
+                {"width", "N", "override the film width"},
+                {"height", "N", "override the film height"},
+                {"spp", "N", "samples per pixel (default 1: exactly at pixel centres; more = "
+                             "multisampling with the driver's sample pattern)"},
+                {"threads", "N", "llvmpipe threads (LP_NUM_THREADS); the image does not change"},
+                {"tessellation", "N", "tessellation level of every analytic shape (overrides "
+                                      "the scene's render.tessellation and per-object levels)"},
+                {"shadows", "on|off", "override the scene's shadow setting"},
+                {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
+                {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
+                                "(default all)"},
+                {"half", "", "write EXR beauty, normal and albedo as half floats"},
+                {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
+                {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+                {"quiet", "", "no summary line"},
+            });
+  if (!args.parse(argc, argv)) return kExitSuccess;
+  if (args.positionals().size() != 1) {
+    throw UsageError("raster: expected exactly one scene file, got " +
+                     std::to_string(args.positionals().size()));
+  }
+  const auto output = args.value("output");
+  if (!output || output->empty()) throw UsageError("raster: -o OUTPUT is required");
+  const std::string scenePath = args.positionals()[0];
+
+  validateOutputPath(*output);
+  const auto width = args.intValue("width", 1, kMaxSide);
+  const auto height = args.intValue("height", 1, kMaxSide);
+  const auto spp = args.intValue("spp", 1, 256);
+  const auto threads = args.intValue("threads", 1, 1024);
+  const auto tessellation = args.intValue("tessellation", 1, 4096);
+  const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
+  const std::vector<Aov> aovs = parseAovs("raster", args.value("aov").value_or("all"));
+  std::optional<bool> shadows;
+  if (const auto s = args.value("shadows")) {
+    if (*s != "on" && *s != "off") throw UsageError("raster: --shadows must be on or off, got '" + *s + "'");
+    shadows = *s == "on";
+  }
+
+  SceneDesc scene = loadScene(scenePath);
+  if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
+  // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
+  scene.film.samplesPerPixel = spp.value_or(1);
+  if (shadows) scene.settings.shadows = *shadows;
+
+  RasterOptions options;
+  options.threads = threads.value_or(0);
+  options.tessellationLevel = tessellation;
+  options.shadowMapSize = shadowMapSize.value_or(2048);
+  const RasterResult result = rasterScene(scene, options);
+
+  std::uint64_t nonFinite = 0;
+  for (const Vec4f& c : result.frame.rgba) {
+    if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a)) ++nonFinite;
+  }
+
+  WriteOptions write;
+  write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;
+  write.display = args.value("display").value_or("");
+  write.view = args.value("view").value_or("");
+  write.metadata = commonMetadata("raster", argc, argv, scenePath, scene.film);
+  write.metadata.insert(write.metadata.end(), {
+      {"maxDepth", 0},
+      {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
+      {"renderTime", float(result.renderSeconds)},
+      {"nonFiniteSamples", std::to_string(nonFinite)},
+      {"tessellation", tessellation ? "override " + std::to_string(*tessellation)
+                                    : "default " + std::to_string(scene.settings.tessellationLevel) +
+                                          ", per-object levels from the scene"},
+      {"shadowMapSize", options.shadowMapSize},
+      {"msaaSamples", result.samples},
+      {"glRenderer", result.renderer},
+  });
+  writeImage(*output, toImage(result.frame, aovs), write);
+  if (nonFinite > 0) {
+    std::cerr << "crossray raster: warning: " << nonFinite << " pixels are NaN or Inf\n";
+  }
+  if (!args.has("quiet")) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "crossray raster: %s -> %s: %dx%d, %d samples, %zu triangles, render %.3f s (%s)\n",
+                  scenePath.c_str(), output->c_str(), result.frame.width, result.frame.height,
+                  result.samples, result.triangles, result.renderSeconds, result.renderer.c_str());
+    std::cerr << line;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace crossray::cli

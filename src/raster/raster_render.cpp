@@ -1,0 +1,561 @@
+#include "raster/raster_render.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <utility>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "math/errors.hpp"
+#include "raster/gl_context.hpp"
+#include "raster/raster_shaders.hpp"
+#include "scene/camera.hpp"
+#include "shading/brdf_glsl_source.hpp"
+
+namespace crossray {
+
+namespace {
+
+using raster_shaders::kMaxLights;
+
+std::string fragmentSource(const std::string& own) {
+  return std::string("#version 450 core\n") + kBrdfGlslPrelude + kBrdfGlslSource + own;
+}
+
+// Vertex layout: object-space position, normal, tangent (floats).
+struct GpuMesh {
+  GLuint vao = 0, vertexBuffer = 0, indexBuffer = 0;
+  GLsizei indexCount = 0;
+  Bounds3 bounds;
+};
+
+// Per-vertex tangents: the sum of the adjacent triangles' s directions (7.36) from the uvs,
+// or of their first edges without uvs (the ray tracer's per-triangle choice,
+// accel/scene_geometry.cpp); the shader orthogonalizes them with tangentFrameX.
+std::vector<float> vertexData(const TriangleMesh& mesh, std::vector<std::uint32_t>& indices) {
+  std::vector<float> data;
+  const bool smooth = !mesh.normals.empty();
+  std::vector<Vec3> tangents(mesh.positions.size(), Vec3(0.0));
+  std::vector<Vec3> faceTangents(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& [i0, i1, i2] = mesh.triangles[t];
+    const Vec3 e1 = mesh.positions[i1] - mesh.positions[i0];
+    const Vec3 e2 = mesh.positions[i2] - mesh.positions[i0];
+    Vec3 tangent = e1;
+    if (!mesh.uvs.empty()) {
+      const Vec2 d1 = mesh.uvs[i1] - mesh.uvs[i0], d2 = mesh.uvs[i2] - mesh.uvs[i0];
+      const double det = d1.x * d2.y - d2.x * d1.y;
+      if (det != 0.0) tangent = (d2.y * e1 - d1.y * e2) / det;  // (7.36)
+    }
+    const double length = glm::length(tangent);
+    faceTangents[t] = length > 0.0 && std::isfinite(length) ? tangent / length : Vec3(0.0);
+    for (std::uint32_t i : {i0, i1, i2}) tangents[i] += faceTangents[t];
+  }
+  auto push = [&](const Vec3& p, const Vec3& n, const Vec3& t) {
+    for (const Vec3& v : {p, n, t}) {
+      data.push_back(float(v.x));
+      data.push_back(float(v.y));
+      data.push_back(float(v.z));
+    }
+  };
+  if (smooth) {
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      push(mesh.positions[i], mesh.normals[i], tangents[i]);
+    }
+    for (const auto& tri : mesh.triangles) indices.insert(indices.end(), tri.begin(), tri.end());
+    return data;
+  }
+  // No vertex normals: the ray tracer shades with the face normal (6.52), so each triangle
+  // gets its own three vertices.
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& [i0, i1, i2] = mesh.triangles[t];
+    const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0],
+                              mesh.positions[i2] - mesh.positions[i0]);
+    for (std::uint32_t i : {i0, i1, i2}) {
+      push(mesh.positions[i], n, faceTangents[t]);
+      indices.push_back(std::uint32_t(indices.size()));
+    }
+  }
+  return data;
+}
+
+GpuMesh upload(const gl::Functions& gl, const TriangleMesh& mesh) {
+  GpuMesh g;
+  std::vector<std::uint32_t> indices;
+  const std::vector<float> data = vertexData(mesh, indices);
+  g.bounds = mesh.bounds();
+  g.indexCount = GLsizei(indices.size());
+  gl.GenVertexArrays(1, &g.vao);
+  gl.BindVertexArray(g.vao);
+  gl.GenBuffers(1, &g.vertexBuffer);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.vertexBuffer);
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  gl.GenBuffers(1, &g.indexBuffer);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indexBuffer);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                indices.data(), GL_STATIC_DRAW);
+  const GLsizei stride = 9 * sizeof(float);
+  for (GLuint a = 0; a < 3; ++a) {
+    gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<const void*>(std::uintptr_t(a * 3 * sizeof(float))));
+    gl.EnableVertexAttribArray(a);
+  }
+  gl.BindVertexArray(0);
+  return g;
+}
+
+Mat4f toFloat(const Mat4& m) { return Mat4f(m); }
+
+// Uniform setters by name on the current program (a missing name is -1, ignored by GL).
+struct Uniforms {
+  const gl::Functions& gl;
+  GLuint program;
+  GLint at(const std::string& name) const { return gl.GetUniformLocation(program, name.c_str()); }
+  void i(const std::string& n, int v) const { gl.Uniform1i(at(n), v); }
+  void f(const std::string& n, double v) const { gl.Uniform1f(at(n), float(v)); }
+  void v3(const std::string& n, const Vec3& v) const {
+    gl.Uniform3f(at(n), float(v.x), float(v.y), float(v.z));
+  }
+  void m4(const std::string& n, const Mat4& m) const {
+    const Mat4f f = toFloat(m);
+    gl.UniformMatrix4fv(at(n), 1, GL_FALSE, &f[0][0]);
+  }
+  void m3(const std::string& n, const Mat3& m) const {
+    const glm::mat3 f(m);
+    gl.UniformMatrix3fv(at(n), 1, GL_FALSE, &f[0][0]);
+  }
+};
+
+struct DrawItem {
+  const GpuMesh* mesh;
+  const ObjectDesc* object;
+  std::uint32_t id;
+};
+
+// The six cube faces in GL's order (+x, -x, +y, -y, +z, -z) with the up vectors that match
+// the cube-map face selection and (s, t) orientation of the GL specification (8.13).
+const std::array<std::pair<Vec3, Vec3>, 6> kCubeFaces = {{
+    {{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
+    {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}},
+}};
+
+void readLayer(const gl::Functions& gl, GLenum attachment, GLenum format, int components,
+               int width, int height, std::vector<float>& out) {
+  out.assign(std::size_t(width) * std::size_t(height) * std::size_t(components), 0.0f);
+  gl.ReadBuffer(attachment);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, width, height, format, GL_FLOAT, out.data());
+}
+
+}  // namespace
+
+int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
+                         const std::optional<int>& override) {
+  if (override) return *override;
+  return object.tessellationLevel.value_or(scene.settings.tessellationLevel);
+}
+
+RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
+  const int width = scene.film.width, height = scene.film.height;
+  if (options.tessellationLevel && (*options.tessellationLevel < 1 || *options.tessellationLevel > 4096)) {
+    throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
+                     " is outside [1, 4096]");
+  }
+  if (scene.lights.size() > std::size_t(kMaxLights)) {
+    throw InputError("the raster path shades at most " + std::to_string(kMaxLights) +
+                     " lights; the scene has " + std::to_string(scene.lights.size()));
+  }
+  const Camera camera(scene.camera, width, height);
+
+  GlContext context(options.threads);
+  const gl::Functions& gl = context.gl();
+  const GlLimits& limits = context.limits();
+  // OSMesa draws nothing, without an error, into buffers larger than its limits.
+  const int maxSide = limits.maxImageSide();
+  if (width > maxSide || height > maxSide) {
+    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " exceeds the OpenGL driver's limit of " + std::to_string(maxSide) +
+                     " pixels per side (GL_MAX_RENDERBUFFER_SIZE " +
+                     std::to_string(limits.maxRenderbufferSize) + ", GL_MAX_TEXTURE_SIZE " +
+                     std::to_string(limits.maxTextureSize) + ", GL_MAX_VIEWPORT_DIMS " +
+                     std::to_string(limits.maxViewportWidth) + "x" +
+                     std::to_string(limits.maxViewportHeight) + ")");
+  }
+  if (options.shadowMapSize < 1 || options.shadowMapSize > limits.maxTextureSize) {
+    throw InputError("shadow-map size " + std::to_string(options.shadowMapSize) +
+                     " is outside [1, " + std::to_string(limits.maxTextureSize) +
+                     "] (GL_MAX_TEXTURE_SIZE)");
+  }
+  const int requestedSamples = std::max(1, scene.film.samplesPerPixel);
+  if (requestedSamples > limits.maxSamples && requestedSamples > 1) {
+    throw InputError("samples per pixel " + std::to_string(requestedSamples) +
+                     " exceeds the driver's GL_MAX_SAMPLES " + std::to_string(limits.maxSamples));
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  RasterResult result;
+  result.renderer = context.renderer();
+
+  const std::string ownFragment =
+      options.fragmentShaderOverride.value_or(raster_shaders::kMainFragment);
+  const GLuint mainProgram =
+      context.buildProgram("raster_main", raster_shaders::kMainVertex, fragmentSource(ownFragment));
+  const GLuint shadowProgram = context.buildProgram("raster_shadow", raster_shaders::kShadowVertex,
+                                                    raster_shaders::kShadowFragment);
+
+  // Geometry: one upload per distinct shape (and level) or mesh; instances share it.
+  std::map<std::pair<const void*, int>, GpuMesh> meshes;
+  std::vector<DrawItem> items;
+  Bounds3 worldBounds;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& object = scene.objects[i];
+    const void* key = object.shape ? static_cast<const void*>(object.shape.get())
+                                   : static_cast<const void*>(object.mesh.get());
+    const int level = object.shape ? tessellationLevelFor(scene, object, options.tessellationLevel) : 0;
+    if (object.shape && level < 1) {
+      throw InputError("object '" + object.name + "' (" + object.where.str() +
+                       "): tessellation level " + std::to_string(level) + " is below 1");
+    }
+    auto [it, inserted] = meshes.try_emplace({key, level});
+    if (inserted) it->second = upload(gl, object.shape ? object.shape->tessellate(level) : *object.mesh);
+    items.push_back({&it->second, &object, std::uint32_t(i + 1)});
+    result.triangles += std::size_t(it->second.indexCount / 3);
+    const Bounds3& b = it->second.bounds;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 corner((c & 1) ? b.upper.x : b.lower.x, (c & 2) ? b.upper.y : b.lower.y,
+                        (c & 4) ? b.upper.z : b.lower.z);
+      worldBounds.extend(object.objectToWorld.point(corner));
+    }
+  }
+  context.check("geometry upload");
+
+  // Shadow maps (F84): directional lights in layers of a 2D array, point and spot lights in
+  // a cube-map array (a spot light has no cone cutoff, E23: it lights a hemisphere).
+  const bool shadows = scene.settings.shadows && !items.empty();
+  const int mapSize = options.shadowMapSize;
+  std::vector<int> shadowLayer(scene.lights.size(), -1);
+  std::vector<Mat4> lightMatrix(scene.lights.size(), Mat4(1.0));
+  std::vector<Vec2> lightNearFar(scene.lights.size(), Vec2(0.0));
+  int directionalCount = 0, cubeCount = 0;
+  if (shadows) {
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+      shadowLayer[l] = scene.lights[l].type == LightType::Directional ? directionalCount++ : cubeCount++;
+    }
+  }
+  GLuint shadowTextures[2] = {0, 0};
+  gl.GenTextures(2, shadowTextures);
+  auto setupDepthTexture = [&](GLenum target, GLuint texture, int layers, int size) {
+    gl.BindTexture(target, texture);
+    gl.TexImage3D(target, 0, GL_DEPTH_COMPONENT32F, size, size, layers, 0, GL_DEPTH_COMPONENT,
+                  GL_FLOAT, nullptr);
+    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // one exact comparison
+    gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // (F85)
+    gl.TexParameteri(target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  };
+  // Unused samplers still need complete textures of their type: 1x1 placeholders.
+  setupDepthTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0], std::max(directionalCount, 1),
+                    directionalCount > 0 ? mapSize : 1);
+  setupDepthTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1], 6 * std::max(cubeCount, 1),
+                    cubeCount > 0 ? mapSize : 1);
+  context.check("shadow-map allocation");
+
+  const Vec3 center = worldBounds.empty() ? Vec3(0.0) : 0.5 * (worldBounds.lower + worldBounds.upper);
+  const double radius =
+      worldBounds.empty() ? 1.0 : std::max(0.5 * glm::length(worldBounds.upper - worldBounds.lower), 1e-6);
+  if (directionalCount + cubeCount > 0) {
+    GLuint fbo = 0;
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum none = GL_NONE;
+    gl.DrawBuffers(1, &none);
+    gl.ReadBuffer(GL_NONE);
+    gl.UseProgram(shadowProgram);
+    const Uniforms u{gl, shadowProgram};
+    gl.Viewport(0, 0, mapSize, mapSize);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(1.0f, 1.0f);  // (F86)
+    auto renderLayer = [&](GLuint texture, int layer, const Mat4& lightProjection) {
+      gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture, 0, layer);
+      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw RenderError("shadow-map framebuffer is incomplete");
+      }
+      const float one = 1.0f;
+      gl.ClearBufferfv(GL_DEPTH, 0, &one);
+      for (const DrawItem& item : items) {
+        u.m4("uModelLightProjection", lightProjection * item.object->objectToWorld.matrix());
+        gl.BindVertexArray(item.mesh->vao);
+        gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+      }
+    };
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+      const LightDesc& light = scene.lights[l];
+      if (light.type == LightType::Directional) {
+        // Light frame with -z along the light's direction; a box around the whole scene.
+        const Vec3 dir = glm::normalize(light.direction);
+        const Vec3 up = std::abs(dir.y) < 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
+        const Mat4 view = glm::lookAt(center - 2.0 * radius * dir, center, up);
+        const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
+        const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
+        lightMatrix[l] = viewport * projection * view;  // (F85) (10.2)
+        renderLayer(shadowTextures[0], shadowLayer[l], projection * view);
+      } else {
+        const double farthest = glm::length(glm::abs(light.position - center)) + radius;
+        const double nearPlane = std::max(1e-4 * farthest, 1e-6);
+        const double farPlane = farthest * 1.01;
+        lightNearFar[l] = Vec2(nearPlane, farPlane);
+        const Mat4 projection = glm::perspective(0.5 * kPi, 1.0, nearPlane, farPlane);  // (5.52)
+        for (int face = 0; face < 6; ++face) {
+          const Mat4 view = glm::lookAt(light.position, light.position + kCubeFaces[std::size_t(face)].first,
+                                        kCubeFaces[std::size_t(face)].second);
+          renderLayer(shadowTextures[1], 6 * shadowLayer[l] + face, projection * view);
+        }
+      }
+    }
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    gl.DeleteFramebuffers(1, &fbo);
+    context.check("shadow-map pass");
+  }
+
+  // Main framebuffer: RGBA32F beauty and the AOVs as multiple render targets.
+  const GLenum formats[5] = {GL_RGBA32F, GL_R32F, GL_RGBA32F, GL_RGBA32F, GL_R32F};
+  const GLenum attachments[5] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                                 GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4};
+  GLuint renderbuffers[6] = {};
+  gl.GenRenderbuffers(6, renderbuffers);
+  GLuint fbo = 0;
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  for (int a = 0; a < 6; ++a) {
+    gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers[a]);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, a < 5 ? formats[a] : GL_DEPTH_COMPONENT32F, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, a < 5 ? attachments[a] : GL_DEPTH_ATTACHMENT,
+                               GL_RENDERBUFFER, renderbuffers[a]);
+  }
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError("main framebuffer is incomplete");
+  }
+  context.check("framebuffer setup");
+
+  gl.UseProgram(mainProgram);
+  const Uniforms u{gl, mainProgram};
+  u.i("uDirectionalShadows", 0);
+  u.i("uCubeShadows", 1);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0]);
+  gl.ActiveTexture(GL_TEXTURE1);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1]);
+  u.i("uLightCount", int(scene.lights.size()));
+  for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+    const LightDesc& light = scene.lights[l];
+    // Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
+    auto name = [l](const char* base) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%s[%zu]", base, l);
+      return std::string(text);
+    };
+    u.i(name("uLightType"), light.type == LightType::Directional ? 0 : light.type == LightType::Point ? 1 : 2);
+    u.v3(name("uLightPosition"), light.position);
+    u.v3(name("uLightDirection"), glm::normalize(light.direction));
+    u.v3(name("uLightColor"), light.color);
+    u.v3(name("uLightAttenuation"),
+         Vec3(light.constantAttenuation, light.linearAttenuation, light.quadraticAttenuation));
+    u.f(name("uLightSpotExponent"), light.spotExponent);
+    u.i(name("uLightShadowLayer"), shadowLayer[l]);
+    u.m4(name("uLightMatrix"), lightMatrix[l]);
+    gl.Uniform2f(u.at(name("uLightNearFar")), float(lightNearFar[l].x), float(lightNearFar[l].y));
+  }
+  u.v3("uEye", scene.camera.eye);
+  u.i("uOrthographic", scene.camera.projection == Projection::Orthographic ? 1 : 0);
+  u.v3("uCameraBack", camera.back());
+  u.v3("uAmbient", scene.ambient);
+  u.i("uNormalizedLambert", scene.settings.lambert == LambertNormalization::Normalized ? 1 : 0);
+  context.check("lighting uniforms");
+
+  const Mat4 viewProjection = camera.projectionMatrix() * camera.viewMatrix();
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer
+  gl.Viewport(0, 0, width, height);
+  auto drawScene = [&] {
+    for (const DrawItem& item : items) {
+      const MaterialDesc& m = scene.materials[item.object->material];
+      const Transform& toWorld = item.object->objectToWorld;
+      u.m4("uModel", toWorld.matrix());
+      u.m4("uModelViewProjection", viewProjection * toWorld.matrix());
+      u.m3("uNormalMatrix", glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
+      const bool cook = m.model == BrdfModel::CookTorrance;
+      u.i("uBrdf", !cook ? 0 : m.roughnessX == m.roughnessY ? 1 : 2);
+      u.v3("uEmission", m.emission);
+      u.v3("uDiffuse", m.diffuse);
+      u.v3("uSpecular", m.specular);
+      u.f("uShininess", m.shininess);
+      u.f("uRoughnessX", m.roughnessX);
+      u.f("uRoughnessY", m.roughnessY);
+      u.f("uDiffuseFraction", m.diffuseFraction);
+      u.f("uObjectId", double(item.id));  // exact in float up to 2^24
+      gl.BindVertexArray(item.mesh->vao);
+      gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+  };
+  auto clear = [&](int buffers) {
+    const Vec3& bg = scene.settings.background;
+    const float background[4] = {float(bg.x), float(bg.y), float(bg.z), 0.0f};
+    const float inf[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
+    const float zero[4] = {0, 0, 0, 0};
+    const float one = 1.0f;
+    gl.ClearBufferfv(GL_COLOR, 0, background);
+    if (buffers > 1) {
+      gl.ClearBufferfv(GL_COLOR, 1, inf);
+      for (GLint b = 2; b < 5; ++b) gl.ClearBufferfv(GL_COLOR, b, zero);
+    }
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+  };
+  gl.DrawBuffers(5, attachments);
+  clear(5);
+  drawScene();
+  context.check("main pass");
+
+  // Antialiasing: the beauty again into a multisampled buffer, resolved into attachment 0.
+  // The AOVs stay the single-sample, pixel-centre values.
+  if (requestedSamples > 1) {
+    GLuint msFbo = 0, msBuffers[2] = {};
+    gl.GenFramebuffers(1, &msFbo);
+    gl.GenRenderbuffers(2, msBuffers);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msFbo);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[0]);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, requestedSamples, GL_RGBA32F, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msBuffers[0]);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[1]);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, requestedSamples, GL_DEPTH_COMPONENT32F,
+                                      width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msBuffers[1]);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("multisampled framebuffer is incomplete");
+    }
+    GLint samples = 0;
+    gl.GetIntegerv(GL_SAMPLES, &samples);
+    result.samples = samples;
+    gl.DrawBuffers(1, attachments);
+    clear(1);
+    drawScene();
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.DrawBuffers(1, attachments);
+    gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.DeleteRenderbuffers(2, msBuffers);
+    gl.DeleteFramebuffers(1, &msFbo);
+    context.check("multisample pass");
+  }
+
+  // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top (C4).
+  RasterFrame& frame = result.frame;
+  frame.width = width;
+  frame.height = height;
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  frame.rgba.resize(pixels);
+  frame.depth.resize(pixels);
+  frame.normal.resize(pixels);
+  frame.albedo.resize(pixels);
+  frame.objectId.resize(pixels);
+  std::vector<float> rgba, depth, normal, albedo, id;
+  readLayer(gl, attachments[0], GL_RGBA, 4, width, height, rgba);
+  readLayer(gl, attachments[1], GL_RED, 1, width, height, depth);
+  readLayer(gl, attachments[2], GL_RGBA, 4, width, height, normal);
+  readLayer(gl, attachments[3], GL_RGBA, 4, width, height, albedo);
+  readLayer(gl, attachments[4], GL_RED, 1, width, height, id);
+  context.check("read back");
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t src = std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x);
+      const std::size_t dst = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      frame.rgba[dst] = Vec4f(rgba[4 * src], rgba[4 * src + 1], rgba[4 * src + 2], rgba[4 * src + 3]);
+      frame.depth[dst] = depth[src];
+      frame.normal[dst] = Vec3f(normal[4 * src], normal[4 * src + 1], normal[4 * src + 2]);
+      frame.albedo[dst] = Vec3f(albedo[4 * src], albedo[4 * src + 1], albedo[4 * src + 2]);
+      frame.objectId[dst] = std::uint32_t(std::lround(id[src]));
+    }
+  }
+
+  for (auto& [key, mesh] : meshes) {
+    gl.DeleteVertexArrays(1, &mesh.vao);
+    gl.DeleteBuffers(1, &mesh.vertexBuffer);
+    gl.DeleteBuffers(1, &mesh.indexBuffer);
+  }
+  gl.DeleteRenderbuffers(6, renderbuffers);
+  gl.DeleteFramebuffers(1, &fbo);
+  gl.DeleteTextures(2, shadowTextures);
+  gl.DeleteProgram(mainProgram);
+  gl.DeleteProgram(shadowProgram);
+  context.check("cleanup");
+  result.renderSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::vector<float> evaluateGlslProbe(const std::string& body, int paramsPerCase,
+                                     const std::vector<float>& params, int cases) {
+  if (paramsPerCase < 1 || cases < 1 || params.size() != std::size_t(paramsPerCase) * std::size_t(cases)) {
+    throw InputError("GLSL probe: params must hold paramsPerCase x cases values");
+  }
+  GlContext context;
+  const gl::Functions& gl = context.gl();
+  const std::string fragment = fragmentSource(
+      "uniform sampler2D uParams;\n"
+      "layout(location = 0) out vec4 oResult;\n"
+      "float param(int caseIndex, int i) { return texelFetch(uParams, ivec2(i, caseIndex), 0).r; }\n"
+      "void main() {\n"
+      "  int caseIndex = int(gl_FragCoord.x);\n"
+      "  vec4 result = vec4(0.0);\n" + body + "\n"
+      "  oResult = result;\n"
+      "}\n");
+  const GLuint program = context.buildProgram("brdf_probe", raster_shaders::kProbeVertex, fragment);
+  GLuint texture = 0, vao = 0, color = 0, fbo = 0;
+  gl.GenTextures(1, &texture);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, paramsPerCase, cases, 0, GL_RED, GL_FLOAT, params.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.GenRenderbuffers(1, &color);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, color);
+  gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, cases, 1);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  const GLenum attachment = GL_COLOR_ATTACHMENT0;
+  gl.DrawBuffers(1, &attachment);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError("probe framebuffer is incomplete");
+  }
+  gl.UseProgram(program);
+  gl.Uniform1i(gl.GetUniformLocation(program, "uParams"), 0);
+  gl.GenVertexArrays(1, &vao);
+  gl.BindVertexArray(vao);
+  gl.Viewport(0, 0, cases, 1);
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  context.check("probe pass");
+  std::vector<float> out;
+  readLayer(gl, attachment, GL_RGBA, 4, cases, 1, out);
+  context.check("probe read back");
+  gl.DeleteVertexArrays(1, &vao);
+  gl.DeleteRenderbuffers(1, &color);
+  gl.DeleteFramebuffers(1, &fbo);
+  gl.DeleteTextures(1, &texture);
+  gl.DeleteProgram(program);
+  return out;
+}
+
+}  // namespace crossray

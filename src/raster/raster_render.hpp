@@ -1,0 +1,55 @@
+#pragma once
+// crossray raster: the scene description drawn through OpenGL 4.5 core on OSMesa. The image
+// is the direct-lighting image (the ray tracer with maxDepth 0): per-pixel shading with the
+// shared BRDF (shading/brdf.glsl), shadow maps instead of shadow rays (docs/pipelines.md).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace crossray {
+
+struct RasterOptions {
+  int threads = 0;                       // LP_NUM_THREADS; 0 = llvmpipe's default
+  std::optional<int> tessellationLevel;  // overrides every object's level when set
+  int shadowMapSize = 2048;              // side of each shadow map (cube faces too)
+  // Test hook: replaces the main fragment shader's own code (after the shared BRDF), to
+  // check that a broken shader is reported.
+  std::optional<std::string> fragmentShaderOverride;
+};
+
+// Row 0 at the top (as the EXR), full image.
+struct RasterFrame {
+  int width = 0, height = 0;
+  std::vector<Vec4f> rgba;
+  std::vector<float> depth;       // distance from the eye (perspective) / image plane (ortho)
+  std::vector<Vec3f> normal;      // world shading normal, toward the viewer
+  std::vector<Vec3f> albedo;      // material diffuse colour
+  std::vector<std::uint32_t> objectId;  // 1 + object index, 0 = background
+};
+
+struct RasterResult {
+  RasterFrame frame;
+  int samples = 1;              // MSAA samples actually used (the driver may round up)
+  std::size_t triangles = 0;    // drawn per pass
+  double renderSeconds = 0.0;
+  std::string renderer;         // GL_RENDERER
+};
+
+// The level an object is tessellated at: the override, else the object's, else the scene's.
+int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
+                         const std::optional<int>& override);
+
+// Throws InputError for a size above the driver's limit, more lights than the shader holds,
+// a bad level or shadow-map size; RenderError for GL errors and shader failures.
+RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options);
+
+// For tests: evaluates `body` (GLSL statements after the shared BRDF, setting
+// `vec4 result` from `int caseIndex` and the float uniform array `params[paramsPerCase]`)
+// for `cases` cases into an RGBA32F framebuffer, one pixel each. Returns 4 floats per case.
+std::vector<float> evaluateGlslProbe(const std::string& body, int paramsPerCase,
+                                     const std::vector<float>& params, int cases);
+
+}  // namespace crossray

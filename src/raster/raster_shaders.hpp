@@ -1,0 +1,13 @@
+#pragma once
+// The raster path's own GLSL (everything else is the shared BRDF, shading/brdf.glsl).
+namespace crossray::raster_shaders {
+
+constexpr int kMaxLights = 16;  // the fragment shader's light arrays
+
+extern const char* const kMainVertex;
+extern const char* const kMainFragment;  // placed after kBrdfGlslPrelude + kBrdfGlslSource
+extern const char* const kShadowVertex;
+extern const char* const kShadowFragment;
+extern const char* const kProbeVertex;
+
+}  // namespace crossray::raster_shaders
