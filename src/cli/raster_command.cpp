@@ -57,7 +57,7 @@ int runRaster(int argc, char** argv) {
   const auto height = args.intValue("height", 1, kMaxSide);
   const auto spp = args.intValue("spp", 1, 256);
   const auto threads = args.intValue("threads", 1, 1024);
-  const auto tessellation = args.intValue("tessellation", 1, 4096);
+  const auto tessellation = args.intValue("tessellation", 1, 256);
   const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
   const std::vector<Aov> aovs = parseAovs("raster", args.value("aov").value_or("all"));
   std::optional<bool> shadows;

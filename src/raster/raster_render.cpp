@@ -162,9 +162,9 @@ int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
 
 RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   const int width = scene.film.width, height = scene.film.height;
-  if (options.tessellationLevel && (*options.tessellationLevel < 1 || *options.tessellationLevel > 4096)) {
+  if (options.tessellationLevel && (*options.tessellationLevel < 1 || *options.tessellationLevel > 256)) {
     throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
-                     " is outside [1, 4096]");
+                     " is outside [1, 256]");
   }
   if (scene.lights.size() > std::size_t(kMaxLights)) {
     throw InputError("the raster path shades at most " + std::to_string(kMaxLights) +

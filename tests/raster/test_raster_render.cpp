@@ -1,0 +1,255 @@
+// The raster path against closed forms and against the ray tracer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "math/errors.hpp"
+#include "raster/raster_render.hpp"
+#include "scene/scene_loader.hpp"
+#include "trace/render.hpp"
+
+namespace crossray {
+namespace {
+
+const std::string kHeader = R"(
+camera:
+  eye: [0, 0, 5]
+  look_at: [0, 0, 0]
+  up: [0, 1, 0]
+  horizontal_fov: 30
+film:
+  width: 65
+  height: 65
+  spp: 1
+)";
+
+std::size_t centre(const RasterFrame& f) {
+  return std::size_t(f.height / 2) * std::size_t(f.width) + std::size_t(f.width / 2);
+}
+
+TEST(RasterRender, DiffuseSphereCentrePixelIsDCNdotL) {
+  // Odd size: the centre pixel's centre is on the optical axis, which meets the sphere at
+  // (0, 0, 1) where N = +z. L = normalize(1, 0, 1), so N.L = 1/sqrt(2).
+  const SceneDesc scene = loadSceneFromString(kHeader + R"(
+lights:
+  - type: directional
+    direction: [-1, 0, -1]
+    color: [1, 0.8, 0.6]
+materials:
+  matte:
+    diffuse: [0.6, 0.5, 0.4]
+    specular: 0
+objects:
+  - shape: sphere
+    material: matte
+)", "diffuse_sphere.yaml");
+  RasterOptions options;
+  options.tessellationLevel = 64;
+  const RasterResult r = rasterScene(scene, options);
+  const std::size_t c = centre(r.frame);
+  ASSERT_EQ(r.frame.objectId[c], 1u);
+  const Vec3 L = glm::normalize(Vec3(1, 0, 1));
+  const Vec3 D(0.6, 0.5, 0.4), C(1, 0.8, 0.6);
+  // With the fragment's own (renormalized, P14) normal the shading is D C (N.L) to float
+  // precision: a few roundings of 6e-8 each, 1e-6 relative.
+  const Vec3 N(r.frame.normal[c]);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.frame.rgba[c][i], D[i] * C[i] * glm::dot(N, L), 1e-6 * D[i] * C[i]) << i;
+  }
+  // The interpolated normal differs from the sphere's by the tessellation's second-order
+  // error: level 64 cuts circles into 256 segments of delta = 0.0245 rad, and linear
+  // interpolation of unit normals errs by at most delta^2 / 8 = 7.5e-5 rad.
+  EXPECT_NEAR(N.z, 1.0, 1e-4);
+  EXPECT_LT(std::hypot(N.x, N.y), 1e-4);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.frame.rgba[c][i], D[i] * C[i] / std::sqrt(2.0), 1e-4 * D[i] * C[i]) << i;
+  }
+  EXPECT_NEAR(r.frame.depth[c], 4.0, 1e-4);  // distance eye -> (0, 0, 1), same bound
+  EXPECT_EQ(r.frame.rgba[c].a, 1.0f);
+  EXPECT_EQ(r.frame.objectId[0], 0u);  // corner: background
+  EXPECT_EQ(r.frame.rgba[0].a, 0.0f);
+  EXPECT_TRUE(std::isinf(r.frame.depth[0]));
+}
+
+// Small spheres at known positions: their pixel centroids (object id layer) in the raster
+// image and in the ray tracer's (maxDepth 0) image.
+TEST(RasterRender, CameraAgreesWithTheRayTracer) {
+  std::string text = R"(
+camera:
+  eye: [1, 2, 6]
+  look_at: [0, 0.3, 0]
+  up: [0, 1, 0]
+  horizontal_fov: 55
+film:
+  width: 160
+  height: 100
+  spp: 1
+render:
+  max_depth: 0
+lights:
+  - type: directional
+    direction: [0, -1, -1]
+objects:
+)";
+  const double positions[][3] = {{0, 0, 0}, {-2, 1, -1}, {1.5, -0.5, 1}, {2, 1.4, -2}, {-1.2, -0.8, 1.5}};
+  for (const auto& p : positions) {
+    text += "  - shape: sphere\n    radius: 0.12\n    transform:\n      - translate: [" +
+            std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + "]\n";
+  }
+  const SceneDesc scene = loadSceneFromString(text, "camera_spheres.yaml");
+  RasterOptions options;
+  options.tessellationLevel = 32;
+  const RasterResult raster = rasterScene(scene, options);
+  const TraceResult trace = traceScene(scene, TraceOptions{});
+  for (std::uint32_t id = 1; id <= 5; ++id) {
+    double rx = 0, ry = 0, rn = 0, tx = 0, ty = 0, tn = 0;
+    for (int y = 0; y < 100; ++y) {
+      for (int x = 0; x < 160; ++x) {
+        const std::size_t i = std::size_t(y) * 160 + std::size_t(x);
+        if (raster.frame.objectId[i] == id) rx += x, ry += y, rn += 1;
+        if (trace.frame.objectId[i] == id) tx += x, ty += y, tn += 1;
+      }
+    }
+    ASSERT_GT(tn, 10) << id;
+    ASSERT_GT(rn, 10) << id;
+    // Both sample at the same pixel centres; they differ only by pixels along the outline
+    // that the tessellated sphere (256 segments of a circle, inscribed: 3e-4 of the radius
+    // inside) misses. A whole outline pixel more or less moves a ~50-pixel centroid by
+    // ~0.02 px; 0.1 px leaves room for a few and still catches a half-pixel offset or flip.
+    EXPECT_NEAR(rx / rn, tx / tn, 0.1) << id;
+    EXPECT_NEAR(ry / rn, ty / tn, 0.1) << id;
+    EXPECT_NEAR(rn, tn, 0.1 * tn) << id;
+  }
+}
+
+// A sphere above a floor lit from straight above: the floor under it is in shadow (ambient
+// only), the floor beside it is lit, and switching shadows off lights it.
+void checkShadow(const std::string& light) {
+  SceneDesc scene = loadSceneFromString(R"(
+camera:
+  eye: [0, 6, 6]
+  look_at: [0, 0, 0]
+  up: [0, 1, 0]
+  horizontal_fov: 50
+film:
+  width: 81
+  height: 81
+ambient: 0.1
+lights:
+)" + light + R"(
+materials:
+  matte:
+    diffuse: 0.5
+    specular: 0
+objects:
+  - shape: rectangle
+    width: 10
+    height: 10
+    material: matte
+    transform:
+      - rotate: {axis: [1, 0, 0], angle: -90}
+  - shape: sphere
+    radius: 1
+    material: matte
+    transform:
+      - translate: [0, 2, 0]
+)", "shadow.yaml");
+  // The floor point (0, 0, 0) is the centre pixel (the camera looks at it); the sphere
+  // does not hide it (the line of sight passes sqrt(2) from the sphere's centre) but lies
+  // between it and the light: shadowed, ambient only, 0.5 x 0.1.
+  RasterResult on = rasterScene(scene, RasterOptions{});
+  scene.settings.shadows = false;
+  RasterResult off = rasterScene(scene, RasterOptions{});
+  const std::size_t c = centre(on.frame);
+  ASSERT_EQ(on.frame.objectId[c], 1u);
+  EXPECT_NEAR(on.frame.rgba[c].r, 0.05, 1e-6);
+  EXPECT_GT(off.frame.rgba[c].r, 0.2f);
+  // Every floor pixel lit with shadows on equals the same pixel with shadows off.
+  int lit = 0;
+  for (std::size_t i = 0; i < on.frame.rgba.size(); ++i) {
+    if (on.frame.objectId[i] != 1u || on.frame.rgba[i].r <= 0.06f) continue;
+    EXPECT_EQ(on.frame.rgba[i].r, off.frame.rgba[i].r) << i;
+    ++lit;
+  }
+  EXPECT_GT(lit, 1000);
+}
+
+TEST(RasterRender, DirectionalShadowMap) {
+  checkShadow("  - type: directional\n    direction: [0, -1, 0]\n");
+}
+
+TEST(RasterRender, PointLightCubeShadowMap) {
+  checkShadow("  - type: point\n    position: [0, 5, 0]\n");
+}
+
+TEST(RasterRender, SpotLightCubeShadowMap) {
+  checkShadow("  - type: spot\n    position: [0, 5, 0]\n    direction: [0, -1, 0]\n    spot_exponent: 2\n");
+}
+
+TEST(RasterRender, EveryShippedSceneRendersWithoutNaN) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(CROSSRAY_SOURCE_DIR) + "/scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SceneDesc scene = loadScene(entry.path().string());
+    resizeFilm(scene, 48, 36);
+    scene.film.samplesPerPixel = 1;
+    RasterOptions options;
+    options.shadowMapSize = 256;
+    const RasterResult r = rasterScene(scene, options);
+    int covered = 0;
+    for (std::size_t i = 0; i < r.frame.rgba.size(); ++i) {
+      for (int k = 0; k < 4; ++k) ASSERT_TRUE(std::isfinite(r.frame.rgba[i][k])) << entry.path();
+      if (r.frame.objectId[i] != 0) ++covered;
+    }
+    EXPECT_GT(covered, 0) << entry.path();
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 9);
+}
+
+TEST(RasterRender, MultisamplingAveragesTheEdges) {
+  SceneDesc scene = loadSceneFromString(kHeader + R"(
+lights:
+  - type: directional
+    direction: [0, 0, -1]
+objects:
+  - shape: sphere
+)", "msaa.yaml");
+  scene.film.samplesPerPixel = 4;
+  const RasterResult r = rasterScene(scene, RasterOptions{});
+  EXPECT_GE(r.samples, 4);
+  int partial = 0;  // outline pixels covered by some samples only
+  for (const Vec4f& c : r.frame.rgba) partial += c.a > 0.01f && c.a < 0.99f;
+  EXPECT_GT(partial, 20);
+}
+
+TEST(RasterRender, RefusesASizeAboveTheDriverLimit) {
+  SceneDesc scene = loadSceneFromString(kHeader + "objects:\n  - shape: sphere\n", "big.yaml");
+  resizeFilm(scene, 20000, 8);
+  try {
+    rasterScene(scene, RasterOptions{});
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("20000x8 exceeds the OpenGL driver's limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("GL_MAX_RENDERBUFFER_SIZE"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RasterRender, BrokenShaderIsARenderErrorWithItsNameAndLog) {
+  const SceneDesc scene = loadSceneFromString(kHeader + "objects:\n  - shape: sphere\n", "s.yaml");
+  RasterOptions options;
+  options.fragmentShaderOverride = "void main() { undeclaredThing = 1.0; }\n";
+  try {
+    rasterScene(scene, options);
+    FAIL() << "no RenderError";
+  } catch (const RenderError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("shader 'raster_main.frag' failed to compile"), std::string::npos) << m;
+    EXPECT_NE(m.find("undeclaredThing"), std::string::npos) << m;  // the compiler's log
+  }
+}
+
+}  // namespace
+}  // namespace crossray
