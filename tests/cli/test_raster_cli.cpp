@@ -1,0 +1,146 @@
+// crossray raster as a user runs it: exit codes, messages, the EXR's layers and metadata.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "image/image.hpp"
+#include "image/image_io.hpp"
+#include "image/sha256.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace crossray {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+fs::path outputDir(const std::string& name) {
+  const fs::path dir = fs::path(CROSSRAY_BINARY_DIR) / "test-output" / "raster-cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `crossray ARGS` in the source folder (scene paths are relative to it).
+CommandResult crossray(const std::string& args, const fs::path& scratch) {
+  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+  const std::string command = "cd '" + std::string(CROSSRAY_SOURCE_DIR) + "' && '" +
+                              CROSSRAY_EXECUTABLE + "' " + args + " >'" + out.string() + "' 2>'" +
+                              err.string() + "' </dev/null";
+  const int status = std::system(command.c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+std::string stringAttribute(const Image& image, const std::string& name) {
+  const Attribute* a = image.findAttribute(name);
+  if (!a) return "<missing " + name + ">";
+  if (const auto* s = std::get_if<std::string>(&a->value)) return *s;
+  return "<not a string>";
+}
+
+TEST(RasterCli, Help) {
+  const fs::path dir = outputDir("Help");
+  CommandResult r = crossray("--help", dir);
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("raster    render a scene's direct lighting"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("not in this version yet)\n  diff"), std::string::npos);
+  r = crossray("raster --help", dir);
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* option : {"--tessellation", "--shadow-map-size", "--shadows", "--threads", "--spp"}) {
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(RasterCli, EverySceneRendersWithAovsAndMetadata) {
+  const fs::path dir = outputDir("EveryScene");
+  int scenes = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(CROSSRAY_SOURCE_DIR) / "scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++scenes;
+    const std::string name = entry.path().stem().string();
+    const fs::path exr = dir / (name + ".exr");
+    const CommandResult r = crossray("raster scenes/" + name + ".yaml -o '" + exr.string() +
+                                         "' --width 48 --height 30 --shadow-map-size 256 --quiet",
+                                     dir);
+    ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.err, "") << name;  // no warnings: in particular no NaN pixels
+    const Image image = readImage(exr.string());
+    EXPECT_EQ(image.width(), 48);
+    EXPECT_EQ(image.height(), 30);
+    for (const char* channel : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R",
+                                "albedo.G", "albedo.B", "id"}) {
+      EXPECT_NE(image.findChannel(channel), nullptr) << name << " lacks " << channel;
+    }
+    for (const char* channel : {"R", "G", "B", "A"}) {
+      for (float v : image.findChannel(channel)->values) ASSERT_TRUE(std::isfinite(v)) << name;
+    }
+    EXPECT_EQ(stringAttribute(image, "crossray:pipeline"), "raster") << name;
+    EXPECT_EQ(stringAttribute(image, "crossray:resolution"), "48x30") << name;
+    EXPECT_EQ(stringAttribute(image, "crossray:sceneFile"), "scenes/" + name + ".yaml");
+    EXPECT_EQ(stringAttribute(image, "crossray:sceneSha256"),
+              sha256File((fs::path(CROSSRAY_SOURCE_DIR) / "scenes" / (name + ".yaml")).string()));
+    const int level = loadScene(entry.path().string()).settings.tessellationLevel;
+    EXPECT_EQ(stringAttribute(image, "crossray:tessellation"),
+              "default " + std::to_string(level) + ", per-object levels from the scene") << name;
+    EXPECT_NE(image.findAttribute("crossray:shadowMapSize"), nullptr);
+    EXPECT_NE(image.findAttribute("crossray:renderTime"), nullptr);
+    EXPECT_EQ(stringAttribute(image, "crossray:shadows"), "on") << name;
+  }
+  EXPECT_GE(scenes, 9);
+}
+
+TEST(RasterCli, TessellationOverrideIsRecorded) {
+  const fs::path dir = outputDir("Tessellation");
+  const fs::path exr = dir / "t.exr";
+  const CommandResult r = crossray("raster scenes/three_spheres.yaml -o '" + exr.string() +
+                                       "' --width 32 --height 24 --tessellation 5 --shadows off --quiet",
+                                   dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Image image = readImage(exr.string());
+  EXPECT_EQ(stringAttribute(image, "crossray:tessellation"), "override 5");
+  EXPECT_EQ(stringAttribute(image, "crossray:shadows"), "off");
+}
+
+TEST(RasterCli, SizeAboveTheDriverLimitIsExit2) {
+  const fs::path dir = outputDir("TooBig");
+  const fs::path exr = dir / "big.exr";
+  const CommandResult r = crossray(
+      "raster scenes/three_spheres.yaml -o '" + exr.string() + "' --width 20000 --height 4", dir);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("exceeds the OpenGL driver's limit"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(exr));
+}
+
+TEST(RasterCli, BadOptionsAreUsageErrors) {
+  const fs::path dir = outputDir("Usage");
+  const std::string out = " -o '" + (dir / "x.exr").string() + "'";
+  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml" + out + " --shadows maybe", dir).exitCode, 1);
+  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml" + out + " --tessellation 0", dir).exitCode, 1);
+  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml", dir).exitCode, 1);  // no -o
+  EXPECT_EQ(crossray("raster scenes/missing.yaml" + out, dir).exitCode, 2);
+}
+
+}  // namespace
+}  // namespace crossray
