@@ -1,7 +1,9 @@
 // The raster path against closed forms and against the ray tracer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -122,6 +124,71 @@ objects:
     EXPECT_NEAR(ry / rn, ty / tn, 0.1) << id;
     EXPECT_NEAR(rn, tn, 0.1 * tn) << id;
   }
+}
+
+// The direct-lighting images of both pipelines agree pixel by pixel away from silhouettes:
+// every light type, both BRDFs (the anisotropic one too), ambient and emission.
+TEST(RasterRender, DirectLightingAgreesWithTheRayTracer) {
+  SceneDesc scene = loadSceneFromString(R"(
+camera:
+  eye: [0, 1, 6]
+  look_at: [0, 0, 0]
+  up: [0, 1, 0]
+  horizontal_fov: 45
+film:
+  width: 120
+  height: 80
+  spp: 1
+render:
+  max_depth: 0
+  shadows: false
+ambient: 0.05
+lights:
+  - {type: point, position: [3, 4, 4], color: [1, 0.9, 0.8], attenuation: [1, 0, 0.01]}
+  - {type: spot, position: [-3, 3, 3], direction: [1, -1, -1], spot_exponent: 4, color: 0.7}
+  - {type: directional, direction: [1, -1, -1], color: 0.3}
+materials:
+  plastic: {diffuse: [0.7, 0.2, 0.1], specular: 0.4, shininess: 30, emission: 0.02}
+  metal: {model: cook_torrance, diffuse: [0.2, 0.3, 0.6], specular: [0.6, 0.5, 0.3], roughness: 0.25, diffuse_fraction: 0.3}
+  brushed: {model: cook_torrance, diffuse: 0.3, specular: 0.5, roughness: [0.15, 0.5], diffuse_fraction: 0.2}
+objects:
+  - {shape: sphere, material: plastic, transform: [{translate: [-2.2, 0, 0]}]}
+  - {shape: sphere, material: metal}
+  - {shape: sphere, material: brushed, transform: [{translate: [2.2, 0, 0]}]}
+)", "agreement.yaml");
+  RasterOptions options;
+  options.tessellationLevel = 64;
+  const RasterResult raster = rasterScene(scene, options);
+  const TraceResult trace = traceScene(scene, TraceOptions{});
+  const int w = 120, h = 80;
+  int compared = 0;
+  double worst = 0.0;
+  for (int y = 1; y < h - 1; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      const std::size_t i = std::size_t(y) * w + std::size_t(x);
+      const std::uint32_t id = trace.frame.objectId[i];
+      bool interior = id != 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::size_t j = std::size_t(y + dy) * w + std::size_t(x + dx);
+          interior = interior && trace.frame.objectId[j] == id && raster.frame.objectId[j] == id;
+        }
+      if (!interior) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double t = trace.frame.rgba[i][k], r = raster.frame.rgba[i][k];
+        // The raster's normal and point are the tessellation's: at level 64 the normal errs
+        // by up to 7.5e-5 rad and the point by 7.5e-5 radii; the sharpest lobe here
+        // (roughness 0.15) amplifies a normal error by ~2 / m^2 ~ 90: ~1e-2 relative, plus
+        // the float evaluation (1e-5). 2e-2 relative to the pixel, or 2e-3 absolute.
+        const double diff = std::abs(t - r) / (2e-2 * std::max(t, 0.1));
+        worst = std::max(worst, diff);
+        EXPECT_LE(diff, 1.0) << "pixel " << x << "," << y << " channel " << k << ": trace " << t << " raster " << r;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1500);
+  std::printf("compared %d pixels, largest difference / tolerance %.3f\n", compared, worst);
 }
 
 // A sphere above a floor lit from straight above: the floor under it is in shadow (ambient
