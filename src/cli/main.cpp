@@ -21,12 +21,12 @@ struct Subcommand {
 
 const Subcommand kSubcommands[] = {
     {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
+    {"raster", "render a scene's direct lighting through OpenGL 4.5 on OSMesa", runRaster},
     {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
 };
 
 // Subcommands the architecture reserves; they arrive with their own issues.
 const char* const kPlanned[][2] = {
-    {"raster", "render a scene through OpenGL 4.5 on OSMesa (not in this version yet)"},
     {"check", "render through both pipelines and compare (not in this version yet)"},
 };
 
