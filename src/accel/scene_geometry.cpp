@@ -127,14 +127,6 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
 
 }  // namespace
 
-Vec3 tangentFrameX(const Vec3& tangent, const Vec3& N) {
-  const Vec3 t = tangent - glm::dot(N, tangent) * N;
-  const double length = glm::length(t);
-  if (length > 1e-9 * glm::length(tangent) && std::isfinite(length)) return t / length;
-  const Vec3 axis = std::abs(N.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
-  return glm::normalize(glm::cross(N, glm::cross(axis, N)));
-}
-
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit) {
   return hit.kind == HitKind::Shape ? shapeSurface(geometry, worldRay, hit)

@@ -81,17 +81,14 @@ struct SurfaceRecord {
   // The direction of increasing u in world space (the x axis of the tangent frame, C12),
   // which orients anisotropic highlights (7.72). Shapes: dpdu; meshes: the triangle's s
   // direction (7.36), or its first edge without uvs. Neither unit nor orthogonal to the
-  // normal: only anisotropic shading needs it, so it orthogonalizes it (tangentFrameX).
+  // normal: only anisotropic shading needs it, so it orthogonalizes it (brdf.glsl's
+  // TangentFrameX).
   Vec3 tangent{1.0, 0.0, 0.0};
   // Intersected by Embree in float (a triangle mesh) rather than in double (a shape).
   bool floatPrecision = false;
   std::uint32_t objectId = 0;
   std::uint32_t materialId = 0;
 };
-
-// Gram-Schmidt of a tangent against the unit normal N (7.38), normalized; a vector
-// perpendicular to N when the tangent is (nearly) parallel to it.
-Vec3 tangentFrameX(const Vec3& tangent, const Vec3& N);
 
 // Completes the surface record of `hit`, which an accelerator built from `geometry` returned
 // for `worldRay`. Call it for the closest hit only.

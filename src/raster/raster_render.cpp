@@ -36,7 +36,7 @@ struct GpuMesh {
 
 // Per-vertex tangents: the sum of the adjacent triangles' s directions (7.36) from the uvs,
 // or of their first edges without uvs (the ray tracer's per-triangle choice,
-// accel/scene_geometry.cpp); the shader orthogonalizes them with tangentFrameX.
+// accel/scene_geometry.cpp); the shader orthogonalizes them with the shared TangentFrameX.
 std::vector<float> vertexData(const TriangleMesh& mesh, std::vector<std::uint32_t>& indices) {
   std::vector<float> data;
   const bool smooth = !mesh.normals.empty();
@@ -363,7 +363,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       std::snprintf(text, sizeof text, "%s[%zu]", base, l);
       return std::string(text);
     };
-    u.i(name("uLightType"), light.type == LightType::Directional ? 0 : light.type == LightType::Point ? 1 : 2);
+    u.i(name("uLightType"), lightTypeIndex(light.type));
     u.v3(name("uLightPosition"), light.position);
     u.v3(name("uLightDirection"), glm::normalize(light.direction));
     u.v3(name("uLightColor"), light.color);
@@ -393,8 +393,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       u.m4("uModel", toWorld.matrix());
       u.m4("uModelViewProjection", viewProjection * toWorld.matrix());
       u.m3("uNormalMatrix", glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
-      const bool cook = m.model == BrdfModel::CookTorrance;
-      u.i("uBrdf", !cook ? 0 : m.roughnessX == m.roughnessY ? 1 : 2);
+      u.i("uBrdf", materialModelIndex(m));
       u.v3("uEmission", m.emission);
       u.v3("uDiffuse", m.diffuse);
       u.v3("uSpecular", m.specular);

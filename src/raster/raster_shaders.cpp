@@ -60,16 +60,6 @@ layout(location = 2) out vec4 oNormal;
 layout(location = 3) out vec4 oAlbedo;
 layout(location = 4) out float oId;
 
-// The ray tracer's tangentFrameX (accel/scene_geometry.cpp): the tangent made orthogonal to
-// N, or a fixed axis when it is (nearly) parallel to N. The threshold is float's.
-vec3 tangentFrameX(vec3 tangent, vec3 N) {
-  vec3 t = tangent - dot(N, tangent) * N;
-  float len = length(t);
-  if (len > 1e-5 * length(tangent)) return t / len;
-  vec3 axis = abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
-  return normalize(cross(N, cross(axis, N)));
-}
-
 // 1 where the light reaches P, 0 in shadow (F85: shadowed iff p > stored depth).
 float shadowVisibility(int i, vec3 P) {
   int layer = uLightShadowLayer[i];
@@ -94,37 +84,19 @@ void main() {
   if (dot(N, V) < 0.0) N = -N;  // two-sided, as the ray tracer (C8)
   vec3 color = uEmission + uDiffuse * uAmbient;  // (7.28)
   for (int i = 0; i < uLightCount; ++i) {
-    vec3 L;
-    vec3 C = uLightColor[i];
-    if (uLightType[i] == 0) {
-      L = -uLightDirection[i];
-    } else {
-      vec3 toLight = uLightPosition[i] - P;
-      float d = length(toLight);
-      L = toLight / d;
-      vec3 k = uLightAttenuation[i];
-      float factor = Attenuation_Distance(d, k.x, k.y, k.z);  // (7.3)
-      if (uLightType[i] == 2) factor *= Attenuation_Spot(uLightDirection[i], L, uLightSpotExponent[i]);
-      C *= factor;
-    }
+    // Light_At and Material_PerLight come from the shared source (shading/brdf.glsl), as in
+    // the ray tracer's WhittedIntegrator::directLight.
+    LightSample s = Light_At(uLightType[i], uLightPosition[i], uLightDirection[i],
+                             uLightAttenuation[i], uLightSpotExponent[i], P);
+    vec3 L = s.L;
+    vec3 C = s.factor * uLightColor[i];
     if (dot(N, L) <= 0.0 || C == vec3(0.0)) continue;  // (N.L > 0) of (7.28)
     if (shadowVisibility(i, P) <= 0.0) continue;
-    vec3 reflected;
-    if (uBrdf == 0) {
-      reflected = BlinnPhong_PerLight(N, L, V, uDiffuse, uSpecular, uShininess, uNormalizedLambert);
-    } else {
-      vec3 eta = eta_FromSpecular(uSpecular);  // (7.70)
-      vec3 gloss = vec3(1.0);
-      if (uBrdf == 1) {
-        reflected = CookTorrance_PerLight(N, L, V, uDiffuse, gloss, eta, uRoughnessX,
-                                          uDiffuseFraction, uNormalizedLambert);
-      } else {
-        reflected = CookTorranceAnisotropic_PerLight(N, tangentFrameX(vTangent, N), L, V,
-                                                     uDiffuse, gloss, eta, uRoughnessX,
-                                                     uRoughnessY, uDiffuseFraction,
-                                                     uNormalizedLambert);
-      }
-    }
+    // float: a tangent shorter than 1e-5 of its length after Gram-Schmidt is parallel to N.
+    vec3 T = uBrdf == 2 ? TangentFrameX(vTangent, N, 1e-5) : vTangent;
+    vec3 reflected = Material_PerLight(uBrdf, N, T, L, V, uDiffuse, uSpecular, uShininess,
+                                       uRoughnessX, uRoughnessY, uDiffuseFraction,
+                                       uNormalizedLambert);
     color += C * reflected;
   }
   oColor = vec4(color, 1.0);

@@ -132,6 +132,16 @@ struct SceneDesc {
   std::vector<ObjectDesc> objects;
 };
 
+// The numbering the shared shading source (shading/brdf.glsl) uses, for both pipelines:
+// Light_At's light type and Material_PerLight's model.
+inline int lightTypeIndex(LightType type) {
+  return type == LightType::Directional ? 0 : (type == LightType::Point ? 1 : 2);
+}
+inline int materialModelIndex(const MaterialDesc& m) {
+  if (m.model == BrdfModel::BlinnPhong) return 0;
+  return m.roughnessX == m.roughnessY ? 1 : 2;  // isotropic (7.71) or anisotropic (7.72)
+}
+
 // Changes the film size, keeping the field of view the file gave (horizontal, or vertical
 // with the horizontal one recomputed for the new aspect, C5).
 void resizeFilm(SceneDesc& scene, int width, int height);

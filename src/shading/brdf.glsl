@@ -251,3 +251,65 @@ CROSSRAY_SHARED real Attenuation_Spot(real3 R, real3 L, real p) {
   real cosine = -dot(R, L);
   return cosine > 0.0 ? pow(cosine, p) : 0.0;
 }
+
+// Where a light reaches a surface point P (F54). type: 0 directional, 1 point, 2 spot
+// (LightType's order). position: point and spot; direction: unit, the direction a
+// directional light travels or a spot's axis R; attenuation: (kc, kl, kq).
+// L is unit, from P toward the light (C8); distance < 0 means infinitely far (directional);
+// factor is the attenuation (7.3) times the spot falloff (7.4), 1 for directional lights.
+struct LightSample {
+  real3 L;
+  real distance;
+  real factor;
+};
+
+CROSSRAY_SHARED LightSample Light_At(int type, real3 position, real3 direction,
+                                     real3 attenuation, real spotExponent, real3 P) {
+  LightSample s;
+  if (type == 0) {
+    s.L = -direction;
+    s.distance = -1.0;
+    s.factor = 1.0;
+    return s;
+  }
+  real3 toLight = position - P;
+  s.distance = length(toLight);
+  s.L = toLight / s.distance;
+  s.factor = Attenuation_Distance(s.distance, attenuation.x, attenuation.y, attenuation.z);
+  if (type == 2) s.factor = s.factor * Attenuation_Spot(direction, s.L, spotExponent);
+  return s;
+}
+
+// Materials ---------------------------------------------------------------------------------
+
+// The x axis of the tangent frame (C12): the tangent made orthogonal to the unit normal N by
+// Gram-Schmidt (7.38) and normalized; a fixed axis made orthogonal to N when the tangent is
+// (nearly) parallel to it. `threshold` is the relative length below which that happens
+// (the precision of the caller's arithmetic).
+CROSSRAY_SHARED real3 TangentFrameX(real3 tangent, real3 N, real threshold) {
+  real3 t = tangent - dot(N, tangent) * N;
+  real len = length(t);
+  if (len > threshold * length(tangent)) return t / len;
+  real3 axis = abs(N.x) < 0.9 ? real3(1.0, 0.0, 0.0) : real3(0.0, 1.0, 0.0);
+  return normalize(cross(N, cross(axis, N)));
+}
+
+// The per-light term of a material (the CONVENTION at the top of this file): model 0
+// Blinn-Phong (7.28), 1 Cook-Torrance with the isotropic Beckmann distribution (7.71, 7.81),
+// 2 Cook-Torrance with the anisotropic one (7.72), m_x along the unit tangent T. For
+// Cook-Torrance, specular is the normal-incidence reflectance giving eta per channel (7.70);
+// no gloss map yet (1).
+CROSSRAY_SHARED real3 Material_PerLight(int model, real3 N, real3 T, real3 L, real3 V,
+                                        real3 diffuse, real3 specular, real shininess,
+                                        real mx, real my, real k, bool normalizedLambert) {
+  if (model == 0) {
+    return BlinnPhong_PerLight(N, L, V, diffuse, specular, shininess, normalizedLambert);
+  }
+  real3 eta = eta_FromSpecular(specular);
+  real3 gloss = real3(1.0);
+  if (model == 1) {
+    return CookTorrance_PerLight(N, L, V, diffuse, gloss, eta, mx, k, normalizedLambert);
+  }
+  return CookTorranceAnisotropic_PerLight(N, T, L, V, diffuse, gloss, eta, mx, my, k,
+                                          normalizedLambert);
+}

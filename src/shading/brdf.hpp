@@ -12,7 +12,10 @@ using real3 = glm::dvec3;
 
 // brdf.glsl calls GLSL's built-ins unqualified; vector arguments would find them by ADL, scalar
 // ones need these.
+using glm::abs;
 using glm::clamp;
+using glm::cross;
+using glm::length;
 using glm::dot;
 using glm::exp;
 using glm::max;

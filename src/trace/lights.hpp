@@ -12,4 +12,5 @@ struct LightSample {
 
 LightSample sampleLight(const LightDesc& light, const Vec3& point);
 
+
 }  // namespace crossray

@@ -67,23 +67,13 @@ Color WhittedIntegrator::directLight(const SurfaceRecord& surface, const Vec3& N
       const Ray shadow = spawnRay(surface, Ng, s.L);
       if (accelerator_.occluded(shadow, 0.0, s.distance)) continue;
     }
-    Color reflected;
-    if (material.model == BrdfModel::BlinnPhong) {
-      reflected = brdf::BlinnPhong_PerLight(N, s.L, V, material.diffuse, material.specular,
-                                            material.shininess, normalized);  // (7.28)
-    } else {
-      const Vec3 eta = brdf::eta_FromSpecular(material.specular);  // (7.70)
-      const Vec3 gloss(1.0);  // no gloss map yet
-      if (material.roughnessX == material.roughnessY) {
-        reflected = brdf::CookTorrance_PerLight(N, s.L, V, material.diffuse, gloss, eta,
-                                                material.roughnessX, material.diffuseFraction,
-                                                normalized);  // (7.81)
-      } else {
-        reflected = brdf::CookTorranceAnisotropic_PerLight(
-            N, tangentFrameX(surface.tangent, N), s.L, V, material.diffuse, gloss, eta, material.roughnessX,
-            material.roughnessY, material.diffuseFraction, normalized);  // (7.72), (7.81)
-      }
-    }
+    // The material's term from the shared source (7.28, 7.81); the tangent frame only
+    // matters to the anisotropic distribution (7.72).
+    const int model = materialModelIndex(material);
+    const Vec3 T = model == 2 ? brdf::TangentFrameX(surface.tangent, N, 1e-9) : surface.tangent;
+    const Color reflected = brdf::Material_PerLight(
+        model, N, T, s.L, V, material.diffuse, material.specular, material.shininess,
+        material.roughnessX, material.roughnessY, material.diffuseFraction, normalized);
     sum += s.color * reflected;
   }
   return sum;
