@@ -41,6 +41,9 @@ struct ShapeCase {
   bool vWraps = false;  // v is an angle too (the torus's tube): compared modulo 1
 };
 
+// Short parameter text in test listings (CTest puts it into the discovered test names).
+void PrintTo(const ShapeCase& c, std::ostream* os) { *os << c.name; }
+
 bool between(double x, double lo, double hi, double tol) { return x >= lo - tol && x <= hi + tol; }
 double radial2(const Vec3& p) { return p.x * p.x + p.y * p.y; }
 

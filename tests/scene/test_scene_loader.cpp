@@ -343,6 +343,9 @@ struct Broken {
   const char* says;      // must appear in the message (the key and what is wrong)
 };
 
+// Short parameter text in test listings (CTest puts it into the discovered test names).
+void PrintTo(const Broken& b, std::ostream* os) { *os << b.name; }
+
 class BrokenScene : public testing::TestWithParam<Broken> {};
 
 TEST_P(BrokenScene, IsRejectedAtTheOffendingKey) {
