@@ -45,3 +45,6 @@ foreach(layer IN LISTS _layers)
       PROPERTIES LABELS unit)
   endforeach()
 endforeach()
+
+# The EXR regression suite against reference/ (label "regression"; docs/references.md).
+add_subdirectory(regression)

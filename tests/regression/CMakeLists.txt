@@ -1,0 +1,29 @@
+# The EXR regression suite (docs/references.md): for every scene and pipeline one test
+# regression/<scene>/<pipeline> that renders at the reference settings and compares with
+# reference/<scene>-<pipeline>.exr (or a tagged alternate) through tools/regression-test.
+# Label "regression" (not "unit"): CI runs these in the Release pass only, not under the
+# sanitizers. A failing test leaves render.exr, diff.exr and diff.png in
+# <build>/regression/<scene>/<pipeline>/ and prints their paths.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+file(GLOB _scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.yaml)
+foreach(scene_file IN LISTS _scenes)
+  get_filename_component(scene ${scene_file} NAME_WE)
+  foreach(pipeline trace raster)
+    add_test(NAME regression/${scene}/${pipeline}
+      COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/regression-test
+        --crossray $<TARGET_FILE:crossray> --scene ${scene} --pipeline ${pipeline}
+        --out-dir ${PROJECT_BINARY_DIR}/regression/${scene}/${pipeline})
+    set_tests_properties(regression/${scene}/${pipeline} PROPERTIES LABELS regression)
+  endforeach()
+endforeach()
+
+# The tools themselves: tools/refs leaves an existing reference alone without --update, and
+# tools/regression-test fails with its artefacts on a wrong reference and accepts a tagged
+# alternate. Each works in its own scratch folder under the build tree.
+foreach(script refs_untouched regression_tool)
+  add_test(NAME regression/tools/${script}
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py
+      $<TARGET_FILE:crossray> ${PROJECT_BINARY_DIR}/test-output/regression/${script})
+  set_tests_properties(regression/tools/${script} PROPERTIES LABELS regression)
+endforeach()

@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""tools/refs never overwrites an existing reference without --update.
+
+  test_refs_untouched.py CROSSRAY SCRATCH_DIR
+
+1. A sentinel file (not even an image) at a reference's path survives `tools/refs`
+   byte for byte and with its modification time, and the run says it was left untouched.
+2. A missing reference next to it is written (so the run did render) and is a half-float EXR
+   that passes the regression comparison.
+3. With --update the sentinel is replaced and the run prints what changed (the old file is
+   unreadable, so the diff reports a file error).
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+crossray, scratch = sys.argv[1], sys.argv[2]
+shutil.rmtree(scratch, ignore_errors=True)
+os.makedirs(scratch)
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+
+
+def refs(*extra):
+    r = subprocess.run([sys.executable, os.path.join(root, "tools", "refs"), "--crossray", crossray,
+                        "--reference-dir", scratch, "--scene", "spot_lights", *extra],
+                       capture_output=True, text=True)
+    print(f"$ tools/refs {' '.join(extra)} -> exit {r.returncode}\n{r.stdout}{r.stderr}", end="")
+    return r
+
+
+sentinel = os.path.join(scratch, "spot_lights-trace.exr")
+content = b"sentinel: an existing reference that must survive\n"
+with open(sentinel, "wb") as f:
+    f.write(content)
+os.utime(sentinel, (1_000_000_000, 1_000_000_000))  # a fixed, old time to compare with
+
+r = refs()
+check(r.returncode == 0, f"tools/refs exited {r.returncode}, expected 0")
+with open(sentinel, "rb") as f:
+    check(f.read() == content, "the existing reference was overwritten without --update")
+check(os.stat(sentinel).st_mtime == 1_000_000_000, "the existing reference's mtime changed")
+check("spot_lights-trace.exr: exists, left untouched" in r.stdout,
+      "the run did not say the existing reference was left untouched")
+raster = os.path.join(scratch, "spot_lights-raster.exr")
+check(os.path.exists(raster), "the missing raster reference was not written")
+with open(raster, "rb") as f:
+    check(f.read(4) == b"\x76\x2f\x31\x01", "the raster reference is not an OpenEXR file")
+check(not [n for n in os.listdir(scratch) if n.startswith(".")], "a temporary file was left behind")
+
+# The written reference matches a fresh render: the settings of tools/refs and of the
+# regression test are the same.
+t = subprocess.run([sys.executable, os.path.join(root, "tools", "regression-test"), "--crossray",
+                    crossray, "--scene", "spot_lights", "--pipeline", "raster", "--out-dir",
+                    os.path.join(scratch, "check"), "--reference-dir", scratch],
+                   capture_output=True, text=True)
+print(t.stdout, end="")
+check(t.returncode == 0, "a fresh render does not match the reference tools/refs wrote")
+
+r = refs("--update", "--pipeline", "trace")
+check(r.returncode == 0, f"tools/refs --update exited {r.returncode}, expected 0")
+with open(sentinel, "rb") as f:
+    check(f.read(4) == b"\x76\x2f\x31\x01", "--update did not replace the old reference")
+check("spot_lights-trace.exr: updated, old reference unreadable" in r.stdout,
+      "--update did not report the comparison with the old reference")
+
+sys.exit(1 if failures else 0)
