@@ -9,6 +9,7 @@
    that passes the regression comparison.
 3. With --update the sentinel is replaced and the run prints what changed (the old file is
    unreadable, so the diff reports a file error).
+4. A second --update, whose render has the same pixels, keeps the file.
 """
 import os
 import shutil
@@ -70,5 +71,13 @@ with open(sentinel, "rb") as f:
     check(f.read(4) == b"\x76\x2f\x31\x01", "--update did not replace the old reference")
 check("spot_lights-trace.exr: updated, old reference unreadable" in r.stdout,
       "--update did not report the comparison with the old reference")
+
+# 4. --update on a reference whose pixels a fresh render reproduces keeps the old file (only
+#    the render time in its metadata would differ), so regenerating does not churn git.
+os.utime(sentinel, (1_000_000_000, 1_000_000_000))
+r = refs("--update", "--pipeline", "trace")
+check("spot_lights-trace.exr: pixels identical to the old reference, old file kept" in r.stdout,
+      "--update did not say the pixels were identical")
+check(os.stat(sentinel).st_mtime == 1_000_000_000, "--update rewrote an identical reference")
 
 sys.exit(1 if failures else 0)
