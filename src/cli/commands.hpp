@@ -7,5 +7,8 @@ int runTrace(int argc, char** argv);
 int runRaster(int argc, char** argv);
 // Exit codes as OpenImageIO's idiff: 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file error.
 int runDiff(int argc, char** argv);
+// crossray check SCENE...: both pipelines in comparison mode, two stages (docs/comparison.md);
+// diff's exit codes, 4 also for a scene that cannot be read or is invalid.
+int runCheck(int argc, char** argv);
 
 }  // namespace crossray::cli

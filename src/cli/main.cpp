@@ -23,12 +23,9 @@ const Subcommand kSubcommands[] = {
     {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
     {"raster", "render a scene's direct lighting through OpenGL 4.5 on OSMesa", runRaster},
     {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
+    {"check", "render a scene through both pipelines and compare them (diff's exit codes)", runCheck},
 };
 
-// Subcommands the architecture reserves; they arrive with their own issues.
-const char* const kPlanned[][2] = {
-    {"check", "render through both pipelines and compare (not in this version yet)"},
-};
 
 void printHelp() {
   std::cout << "usage: crossray <command> [options]\n"
@@ -40,15 +37,10 @@ void printHelp() {
     name.resize(10, ' ');
     std::cout << "  " << name << c.summary << "\n";
   }
-  for (const auto& p : kPlanned) {
-    std::string name = p[0];
-    name.resize(10, ' ');
-    std::cout << "  " << name << p[1] << "\n";
-  }
   std::cout << "\nRun 'crossray <command> --help' for a command's options.\n"
                "Exit codes: 0 success, 1 usage error, 2 bad input, 3 failure while rendering or "
                "writing\n"
-               "(diff uses idiff's codes instead: 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file "
+               "(diff and check use idiff's codes instead: 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file "
                "error).\n";
 }
 
@@ -84,12 +76,6 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       std::cerr << "crossray " << command << ": error: " << e.what() << "\n";
       return kExitFailure;
-    }
-  }
-  for (const auto& p : kPlanned) {
-    if (command == p[0]) {
-      std::cerr << "crossray: '" << command << "' is not available in this version yet\n";
-      return kExitUsage;
     }
   }
   std::cerr << "crossray: unknown command '" << command << "'\nRun 'crossray --help'.\n";

@@ -1,0 +1,534 @@
+// crossray check SCENE...: renders each scene through both pipelines in comparison mode
+// (max depth 0, 1 sample at pixel centres, the same shadow setting) and compares them in two
+// stages (docs/comparison.md, "crossray check"):
+//   1. pipeline agreement: the tracer traces the very tessellation the rasterizer draws;
+//   2. analytic agreement: the tracer's exact shapes against the rasterizer's tessellation at
+//      increasing levels; the error must fall at the rate of a second-order approximation.
+// Exit codes as diff's (idiff's): 0 pass, 1 warning or usage error, 2 failure, 3 mismatch,
+// 4 file error (a scene that cannot be read or is not valid, or an output that cannot be
+// written).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_output.hpp"
+#include "image/compare.hpp"
+#include "image/image_io.hpp"
+#include "math/errors.hpp"
+#include "raster/raster_render.hpp"
+#include "scene/scene_loader.hpp"
+#include "trace/render.hpp"
+#include "trace/tessellated_scene.hpp"
+
+namespace crossray::cli {
+
+namespace {
+
+constexpr int kExitFileError = 4;
+constexpr int kMaxSide = 32768;
+
+// Stage 1 criteria (docs/comparison.md): the mean absolute error over all pixels and RGB
+// channels below kStage1MeanRelative times the image's mean value, and at least
+// kStage1WithinPercent % of the pixels off silhouettes with every RGB channel within
+// kStage1PixelTolerance.
+constexpr double kStage1MeanRelative = 1e-4;
+constexpr double kStage1PixelTolerance = 1e-3;
+constexpr double kStage1WithinPercent = 99.5;
+// Stage 2: a second-order approximation's error falls 4x per doubling of the level; a step
+// passes with a ratio of at least kStage2MinRatio. Steps whose previous error is already
+// below kStage2Floor times the image's mean are not judged: there the float rounding of the
+// raster path (stage 1's residual) dominates the tessellation error.
+constexpr double kStage2MinRatio = 3.0;
+constexpr double kStage2Floor = 1e-4;
+
+// Test-only fault injection (CROSSRAY_CHECK_FAULT, documented as test-only in
+// docs/comparison.md) so the tests can show that check catches a broken pipeline.
+enum class Fault { None, ShiftCamera, Attenuation };
+
+Fault faultFromEnvironment() {
+  const char* v = std::getenv("CROSSRAY_CHECK_FAULT");
+  if (!v || !*v) return Fault::None;
+  const std::string s = v;
+  if (s == "shift-camera") return Fault::ShiftCamera;
+  if (s == "attenuation") return Fault::Attenuation;
+  throw UsageError("check: CROSSRAY_CHECK_FAULT must be shift-camera or attenuation, got '" + s + "'");
+}
+
+// The planes both pipelines produce, in one form: RGB and object id, row 0 on top.
+struct Planes {
+  int width = 0, height = 0;
+  std::vector<Vec3f> rgb;
+  std::vector<std::uint32_t> id;
+};
+
+Planes planesOf(const FrameBuffer& f) {
+  Planes p{f.window.width(), f.window.height(), {}, f.objectId};
+  p.rgb.reserve(f.rgba.size());
+  for (const Vec4f& c : f.rgba) p.rgb.emplace_back(c.r, c.g, c.b);
+  return p;
+}
+
+Planes planesOf(const RasterFrame& f) {
+  Planes p{f.width, f.height, {}, f.objectId};
+  p.rgb.reserve(f.rgba.size());
+  for (const Vec4f& c : f.rgba) p.rgb.emplace_back(c.r, c.g, c.b);
+  return p;
+}
+
+// The fault: every raster plane moved one pixel right, as a camera whose principal point is
+// off by one pixel (the leftmost column repeats).
+void shiftRight(RasterFrame& f) {
+  for (int y = 0; y < f.height; ++y) {
+    for (int x = f.width - 1; x > 0; --x) {
+      const std::size_t i = std::size_t(y) * std::size_t(f.width) + std::size_t(x);
+      f.rgba[i] = f.rgba[i - 1];
+      f.depth[i] = f.depth[i - 1];
+      f.normal[i] = f.normal[i - 1];
+      f.albedo[i] = f.albedo[i - 1];
+      f.objectId[i] = f.objectId[i - 1];
+    }
+  }
+}
+
+// A pixel is on a silhouette when its 3x3 neighbourhood (clipped at the image border) holds
+// more than one object id in either image.
+std::vector<bool> silhouetteMask(const Planes& a, const Planes& b) {
+  std::vector<bool> mask(a.id.size(), false);
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(a.width) + std::size_t(x);
+      bool edge = false;
+      for (int dy = -1; dy <= 1 && !edge; ++dy) {
+        for (int dx = -1; dx <= 1 && !edge; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= a.width || ny >= a.height) continue;
+          const std::size_t j = std::size_t(ny) * std::size_t(a.width) + std::size_t(nx);
+          edge = a.id[j] != a.id[i] || b.id[j] != b.id[i];
+        }
+      }
+      mask[i] = edge;
+    }
+  }
+  return mask;
+}
+
+double maxChannelDifference(const Vec3f& a, const Vec3f& b) {
+  return std::max({std::fabs(double(a.x) - b.x), std::fabs(double(a.y) - b.y),
+                   std::fabs(double(a.z) - b.z)});
+}
+
+double meanValue(const Planes& p) {
+  double sum = 0.0;
+  for (const Vec3f& c : p.rgb) sum += double(c.x) + c.y + c.z;
+  return p.rgb.empty() ? 0.0 : sum / (3.0 * double(p.rgb.size()));
+}
+
+struct Stage1 {
+  double imageMean = 0.0, meanAbs = 0.0, meanRelative = 0.0;
+  std::uint64_t pixels = 0, silhouettePixels = 0, interiorPixels = 0, withinPixels = 0;
+  double withinPercent = 100.0;
+  double interiorMaxAbs = 0.0;
+  int maxX = 0, maxY = 0;
+  std::uint64_t nonFinite = 0;
+  std::size_t triangles = 0;
+  bool meanOk = false, pixelsOk = false, pass = false;
+};
+
+Stage1 compareStage1(const Planes& t, const Planes& r) {
+  Stage1 s;
+  s.pixels = t.rgb.size();
+  s.imageMean = meanValue(t);
+  const std::vector<bool> silhouette = silhouetteMask(t, r);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < t.rgb.size(); ++i) {
+    const Vec3f &a = t.rgb[i], &b = r.rgb[i];
+    if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) {
+      ++s.nonFinite;
+      continue;
+    }
+    sum += std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
+    if (silhouette[i]) {
+      ++s.silhouettePixels;
+      continue;
+    }
+    ++s.interiorPixels;
+    const double d = maxChannelDifference(a, b);
+    if (d <= kStage1PixelTolerance) ++s.withinPixels;
+    if (d > s.interiorMaxAbs) {
+      s.interiorMaxAbs = d;
+      s.maxX = int(i % std::size_t(t.width));
+      s.maxY = int(i / std::size_t(t.width));
+    }
+  }
+  s.meanAbs = s.pixels ? sum / (3.0 * double(s.pixels)) : 0.0;
+  s.meanRelative = s.imageMean > 0.0 ? s.meanAbs / s.imageMean : (s.meanAbs > 0.0 ? kInfinity : 0.0);
+  s.withinPercent = s.interiorPixels ? 100.0 * double(s.withinPixels) / double(s.interiorPixels) : 100.0;
+  s.meanOk = s.meanRelative < kStage1MeanRelative;
+  s.pixelsOk = s.withinPercent >= kStage1WithinPercent;
+  s.pass = s.meanOk && s.pixelsOk && s.nonFinite == 0;
+  return s;
+}
+
+struct Stage2Row {
+  int level = 0;
+  std::size_t triangles = 0;
+  std::uint64_t pixels = 0;  // compared: the same curved object in both, off silhouettes
+  double meanAbs = 0.0, maxAbs = 0.0;
+  double ratio = 0.0;  // previous meanAbs / this one; 0 for the first level
+  bool judged = false, pass = true;
+};
+
+struct Stage2 {
+  bool skipped = false;  // no curved analytic shape in the scene
+  double imageMean = 0.0;
+  std::vector<Stage2Row> rows;
+  std::uint64_t nonFinite = 0;
+  bool pass = true;
+};
+
+// Objects whose tessellation depends on the level (flat shapes ignore it beyond 1, meshes
+// have none): only their pixels measure the tessellation error.
+std::vector<bool> curvedObjects(const SceneDesc& scene) {
+  std::vector<bool> curved(scene.objects.size() + 1, false);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ShapePtr& shape = scene.objects[i].shape;
+    curved[i + 1] = shape && shape->tessellate(2).triangleCount() != shape->tessellate(4).triangleCount();
+  }
+  return curved;
+}
+
+Stage2Row compareStage2(const Planes& t, const Planes& r, const std::vector<bool>& curved,
+                        std::uint64_t& nonFinite) {
+  Stage2Row row;
+  const std::vector<bool> silhouette = silhouetteMask(t, r);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < t.rgb.size(); ++i) {
+    if (silhouette[i] || t.id[i] != r.id[i] || t.id[i] >= curved.size() || !curved[t.id[i]]) continue;
+    const Vec3f &a = t.rgb[i], &b = r.rgb[i];
+    if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) {
+      ++nonFinite;
+      continue;
+    }
+    ++row.pixels;
+    sum += std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
+    row.maxAbs = std::max(row.maxAbs, maxChannelDifference(a, b));
+  }
+  row.meanAbs = row.pixels ? sum / (3.0 * double(row.pixels)) : 0.0;
+  return row;
+}
+
+std::vector<int> parseLevels(const std::string& text) {
+  std::vector<int> levels;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 1 || v > 256) {
+      throw UsageError("check: --levels needs integers in [1, 256], got '" + item + "' in '" + text + "'");
+    }
+    if (!levels.empty() && v <= levels.back()) {
+      throw UsageError("check: --levels must increase, got '" + text + "'");
+    }
+    levels.push_back(int(v));
+  }
+  if (levels.size() < 2) throw UsageError("check: --levels needs at least two levels, got '" + text + "'");
+  return levels;
+}
+
+std::string num(double v) { return formatNumber(v, 9); }
+std::string jnum(double v) { return std::isfinite(v) ? formatNumber(v, 9) : "null"; }
+
+struct SceneReport {
+  std::string path;
+  bool loaded = false;
+  std::string error;
+  int width = 0, height = 0;
+  bool shadows = false;
+  bool runStage1 = false, runStage2 = false;
+  int stage1Level = 0;  // the scene's default level (per-object levels may differ)
+  Stage1 stage1;
+  Stage2 stage2;
+  int exitCode = 0;
+};
+
+void writeImages(const std::filesystem::path& dir, const std::string& stem, const Image& trace,
+                 const Image& raster) {
+  writeImage((dir / (stem + "-trace.exr")).string(), trace);
+  writeImage((dir / (stem + "-raster.exr")).string(), raster);
+  const std::vector<std::string> rgb = {"R", "G", "B"};
+  const CompareResult c = compareImages(trace, raster, CompareOptions{rgb});
+  WriteOptions write;
+  write.view = "Raw";  // the heat map's colours are display values already
+  writeImage((dir / (stem + "-heat.png")).string(), heatMapImage(trace, raster, rgb, c.overall.maxAbs), write);
+}
+
+const std::vector<Aov> kAovs = {Aov::ObjectId};
+
+void printStage1(const SceneReport& s) {
+  const Stage1& r = s.stage1;
+  std::printf("  stage 1 (pipeline agreement, tessellation %s%d, %zu triangles): %s\n",
+              "level ", s.stage1Level, r.triangles, r.pass ? "PASS" : "FAILURE");
+  std::printf("    mean abs %s = %s of the image mean %s (limit %s)%s\n", formatNumber(r.meanAbs).c_str(),
+              formatNumber(r.meanRelative).c_str(), formatNumber(r.imageMean).c_str(),
+              formatNumber(kStage1MeanRelative).c_str(), r.meanOk ? "" : "  <- over");
+  std::printf("    %llu of %llu pixels off silhouettes (%s%%) within %s (limit %s%%)%s; max abs %s at (%d, %d); "
+              "%llu silhouette pixels\n",
+              static_cast<unsigned long long>(r.withinPixels), static_cast<unsigned long long>(r.interiorPixels),
+              formatNumber(r.withinPercent).c_str(), formatNumber(kStage1PixelTolerance).c_str(),
+              formatNumber(kStage1WithinPercent).c_str(), r.pixelsOk ? "" : "  <- under",
+              formatNumber(r.interiorMaxAbs).c_str(), r.maxX, r.maxY,
+              static_cast<unsigned long long>(r.silhouettePixels));
+  if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
+}
+
+void printStage2(const SceneReport& s) {
+  const Stage2& r = s.stage2;
+  if (r.skipped) {
+    std::printf("  stage 2 (analytic agreement): skipped, no curved analytic shape\n");
+    return;
+  }
+  std::printf("  stage 2 (analytic agreement, ratio >= %s while the error is over %s of the image mean %s): %s\n",
+              formatNumber(kStage2MinRatio).c_str(), formatNumber(kStage2Floor).c_str(),
+              formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
+  std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs", "max abs", "ratio");
+  for (const Stage2Row& row : r.rows) {
+    std::printf("    %6d %10zu %9llu %13s %13s %8s%s\n", row.level, row.triangles,
+                static_cast<unsigned long long>(row.pixels), formatNumber(row.meanAbs).c_str(),
+                formatNumber(row.maxAbs).c_str(), row.ratio > 0.0 ? formatNumber(row.ratio, 4).c_str() : "-",
+                !row.judged ? (row.ratio > 0.0 ? "  (at the floor)" : "") : (row.pass ? "" : "  <- too slow"));
+  }
+  if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
+}
+
+std::string sceneJson(const SceneReport& s) {
+  std::ostringstream o;
+  o << "{\"scene\": " << jsonString(s.path);
+  if (!s.loaded) {
+    o << ", \"error\": " << jsonString(s.error) << ", \"exitCode\": " << s.exitCode << "}";
+    return o.str();
+  }
+  o << ", \"width\": " << s.width << ", \"height\": " << s.height
+    << ", \"shadows\": " << (s.shadows ? "true" : "false");
+  if (s.runStage1) {
+    const Stage1& r = s.stage1;
+    o << ", \"stage1\": {\"pass\": " << (r.pass ? "true" : "false") << ", \"level\": " << s.stage1Level
+      << ", \"triangles\": " << r.triangles << ", \"imageMean\": " << jnum(r.imageMean)
+      << ", \"meanAbsError\": " << jnum(r.meanAbs) << ", \"meanRelative\": " << jnum(r.meanRelative)
+      << ", \"meanRelativeLimit\": " << num(kStage1MeanRelative) << ", \"pixels\": " << r.pixels
+      << ", \"silhouettePixels\": " << r.silhouettePixels << ", \"interiorPixels\": " << r.interiorPixels
+      << ", \"withinPixels\": " << r.withinPixels << ", \"withinPercent\": " << jnum(r.withinPercent)
+      << ", \"pixelTolerance\": " << num(kStage1PixelTolerance)
+      << ", \"withinPercentLimit\": " << num(kStage1WithinPercent)
+      << ", \"interiorMaxAbsError\": " << jnum(r.interiorMaxAbs) << ", \"maxX\": " << r.maxX
+      << ", \"maxY\": " << r.maxY << ", \"nonFinite\": " << r.nonFinite << "}";
+  }
+  if (s.runStage2) {
+    const Stage2& r = s.stage2;
+    o << ", \"stage2\": {\"pass\": " << (r.pass ? "true" : "false")
+      << ", \"skipped\": " << (r.skipped ? "true" : "false") << ", \"imageMean\": " << jnum(r.imageMean)
+      << ", \"minRatio\": " << num(kStage2MinRatio) << ", \"floor\": " << num(kStage2Floor)
+      << ", \"nonFinite\": " << r.nonFinite << ", \"levels\": [";
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      const Stage2Row& row = r.rows[i];
+      o << (i ? ", " : "") << "{\"level\": " << row.level << ", \"triangles\": " << row.triangles
+        << ", \"pixels\": " << row.pixels << ", \"meanAbsError\": " << jnum(row.meanAbs)
+        << ", \"maxAbsError\": " << jnum(row.maxAbs) << ", \"ratio\": " << (i ? jnum(row.ratio) : "null")
+        << ", \"judged\": " << (row.judged ? "true" : "false") << ", \"pass\": " << (row.pass ? "true" : "false")
+        << "}";
+    }
+    o << "]}";
+  }
+  o << ", \"exitCode\": " << s.exitCode << "}";
+  return o.str();
+}
+
+}  // namespace
+
+int runCheck(int argc, char** argv) {
+  Args args("check", "crossray check SCENE.yaml... [options]",
+            "Renders each scene through the ray tracer and the rasterizer in comparison mode\n"
+            "(max depth 0, 1 sample at pixel centres, shadows off unless --shadows on) and\n"
+            "compares them. Stage 1 (pipeline agreement): the tracer traces the very\n"
+            "tessellation the rasterizer draws; the mean absolute error must be below 1e-4 of\n"
+            "the image's mean and 99.5% of the pixels off silhouettes within 1e-3. Stage 2\n"
+            "(analytic agreement): the exact shapes against the rasterizer's tessellation at\n"
+            "increasing levels; the error on curved shapes must fall at least 3x per step.\n"
+            "See docs/comparison.md.\n\n"
+            "Exit codes (diff's): 0 pass, 1 warning (or a usage error), 2 failure, 3 mismatch,\n"
+            "4 file error (a scene that cannot be read or is invalid, an unwritable -o).",
+            {
+                {"stage", "1|2|all", "which stages to run (default all)"},
+                {"tessellation", "N", "stage 1: tessellation level of every analytic shape "
+                                      "(default: the scene's levels)"},
+                {"levels", "LIST", "stage 2: increasing levels (default 4,8,16,32,64)"},
+                {"width", "N", "override the film width (check at reduced size)"},
+                {"height", "N", "override the film height"},
+                {"shadows", "on|off", "shadow setting of both pipelines (default off: shadow "
+                                      "maps and shadow rays differ at shadow edges)"},
+                {"shadow-map-size", "N", "raster shadow-map side with --shadows on (default 2048)"},
+                {"threads", "N", "threads of both pipelines; the images do not change"},
+                {"output", "DIR", "-o: keep the images and heat maps in this folder"},
+                {"json", "", "print the results as JSON on stdout instead of the table"},
+            });
+  if (!args.parse(argc, argv)) return kExitSuccess;
+  if (args.positionals().empty()) throw UsageError("check: expected at least one scene file");
+  const std::string stage = args.value("stage").value_or("all");
+  if (stage != "1" && stage != "2" && stage != "all") {
+    throw UsageError("check: --stage must be 1, 2 or all, got '" + stage + "'");
+  }
+  const bool stage1 = stage != "2", stage2 = stage != "1";
+  const auto tessellation = args.intValue("tessellation", 1, 256);
+  const std::vector<int> levels = parseLevels(args.value("levels").value_or("4,8,16,32,64"));
+  const auto width = args.intValue("width", 1, kMaxSide);
+  const auto height = args.intValue("height", 1, kMaxSide);
+  const auto threads = args.intValue("threads", 1, 1024);
+  const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
+  bool shadows = false;
+  if (const auto s = args.value("shadows")) {
+    if (*s != "on" && *s != "off") throw UsageError("check: --shadows must be on or off, got '" + *s + "'");
+    shadows = *s == "on";
+  }
+  const Fault fault = faultFromEnvironment();
+  const bool json = args.has("json");
+  const auto output = args.value("output");
+  std::filesystem::path outDir;
+  if (output) {
+    std::error_code ec;
+    outDir = *output;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec || !std::filesystem::is_directory(outDir)) {
+      std::cerr << "crossray check: file error: cannot create the folder " << *output << "\n";
+      return kExitFileError;
+    }
+  }
+
+  TraceOptions traceOptions;
+  traceOptions.threads = threads.value_or(0);
+  RasterOptions rasterOptions;
+  rasterOptions.threads = threads.value_or(0);
+  rasterOptions.shadowMapSize = shadowMapSize.value_or(2048);
+
+  std::vector<SceneReport> reports;
+  int exitCode = 0;
+  for (const std::string& path : args.positionals()) {
+    SceneReport report;
+    report.path = path;
+    report.runStage1 = stage1;
+    report.runStage2 = stage2;
+    SceneDesc scene;
+    try {
+      scene = loadScene(path);
+      if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
+    } catch (const InputError& e) {
+      report.error = e.what();
+      report.exitCode = kExitFileError;
+      std::cerr << "crossray check: file error: " << e.what() << "\n";
+      exitCode = std::max(exitCode, report.exitCode);
+      reports.push_back(report);
+      continue;
+    }
+    report.loaded = true;
+    // Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md).
+    scene.settings.maxDepth = 0;
+    scene.settings.shadows = shadows;
+    scene.film.samplesPerPixel = 1;
+    report.width = scene.film.width;
+    report.height = scene.film.height;
+    report.shadows = shadows;
+    SceneDesc traced = scene;
+    if (fault == Fault::Attenuation) {
+      // The fault: the tracer's point and spot lights 1% weaker (kc, 7.3).
+      for (LightDesc& light : traced.lights) light.constantAttenuation *= 1.01;
+    }
+    const std::string stem = std::filesystem::path(path).stem().string();
+    try {
+      if (stage1) {
+        const std::optional<int> override = tessellation;
+        report.stage1Level = tessellation.value_or(scene.settings.tessellationLevel);
+        const SceneDesc meshes = tessellateAnalyticShapes(
+            traced, [&](const SceneDesc& s, const ObjectDesc& o) { return tessellationLevelFor(s, o, override); });
+        const TraceResult t = traceScene(meshes, traceOptions);
+        RasterOptions ro = rasterOptions;
+        ro.tessellationLevel = tessellation;
+        RasterResult r = rasterScene(scene, ro);
+        if (fault == Fault::ShiftCamera) shiftRight(r.frame);
+        report.stage1 = compareStage1(planesOf(t.frame), planesOf(r.frame));
+        report.stage1.triangles = r.triangles;
+        if (output) writeImages(outDir, stem + "-stage1", toImage(t.frame, kAovs), toImage(r.frame, kAovs));
+      }
+      if (stage2) {
+        const std::vector<bool> curved = curvedObjects(scene);
+        report.stage2.skipped = std::find(curved.begin(), curved.end(), true) == curved.end();
+        if (!report.stage2.skipped) {
+          const TraceResult t = traceScene(traced, traceOptions);
+          const Planes tp = planesOf(t.frame);
+          report.stage2.imageMean = meanValue(tp);
+          const Image traceImage = toImage(t.frame, kAovs);
+          for (int level : levels) {
+            RasterOptions ro = rasterOptions;
+            ro.tessellationLevel = level;
+            RasterResult r = rasterScene(scene, ro);
+            if (fault == Fault::ShiftCamera) shiftRight(r.frame);
+            Stage2Row row = compareStage2(tp, planesOf(r.frame), curved, report.stage2.nonFinite);
+            row.level = level;
+            row.triangles = r.triangles;
+            if (!report.stage2.rows.empty()) {
+              const Stage2Row& previous = report.stage2.rows.back();
+              row.ratio = row.meanAbs > 0.0 ? previous.meanAbs / row.meanAbs : kInfinity;
+              row.judged = previous.meanAbs > kStage2Floor * report.stage2.imageMean;
+              row.pass = !row.judged || row.ratio >= kStage2MinRatio;
+            }
+            report.stage2.pass = report.stage2.pass && row.pass;
+            report.stage2.rows.push_back(row);
+            if (output) {
+              writeImages(outDir, stem + "-stage2-level" + std::to_string(level), traceImage,
+                          toImage(r.frame, kAovs));
+            }
+          }
+          if (report.stage2.nonFinite) report.stage2.pass = false;
+        }
+      }
+    } catch (const InputError& e) {
+      // Invalid for these pipelines (too many lights for the raster path, a bad level, an
+      // output that cannot be written): the scene cannot be checked.
+      report.error = e.what();
+      report.exitCode = kExitFileError;
+      std::cerr << "crossray check: " << path << ": error: " << e.what() << "\n";
+      exitCode = std::max(exitCode, report.exitCode);
+      reports.push_back(report);
+      continue;
+    }
+    const bool failed = (stage1 && !report.stage1.pass) || (stage2 && !report.stage2.pass);
+    report.exitCode = failed ? int(CompareStatus::Failure) : 0;
+    exitCode = std::max(exitCode, report.exitCode);
+    if (!json) {
+      std::printf("crossray check: %s: %dx%d, shadows %s\n", path.c_str(), report.width, report.height,
+                  shadows ? "on" : "off");
+      if (stage1) printStage1(report);
+      if (stage2) printStage2(report);
+      std::printf("  %s\n", failed ? "FAILURE" : "PASS");
+      std::fflush(stdout);
+    }
+    reports.push_back(report);
+  }
+  if (json) {
+    std::cout << "{\"status\": \"" << (exitCode == 0 ? "pass" : exitCode == kExitFileError ? "error" : "failure")
+              << "\", \"exitCode\": " << exitCode << ", \"scenes\": [";
+    for (std::size_t i = 0; i < reports.size(); ++i) std::cout << (i ? ", " : "") << sceneJson(reports[i]);
+    std::cout << "]}\n";
+  } else {
+    std::printf("%s\n", exitCode == 0 ? "PASS" : exitCode == kExitFileError ? "ERROR" : "FAILURE");
+  }
+  return exitCode;
+}
+
+}  // namespace crossray::cli
