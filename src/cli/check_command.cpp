@@ -35,18 +35,22 @@ namespace {
 constexpr int kExitFileError = 4;
 constexpr int kMaxSide = 32768;
 
-// Stage 1 criteria (docs/comparison.md): the mean absolute error over all pixels and RGB
-// channels below kStage1MeanRelative times the image's mean value, and at least
-// kStage1WithinPercent % of the pixels off silhouettes with every RGB channel within
-// kStage1PixelTolerance.
+// Stage 1 criteria (docs/comparison.md): over the pixels off silhouettes, the mean absolute
+// error (RGB) below kStage1MeanRelative times the image's mean value, and at least
+// kStage1WithinPercent % of them with every RGB channel within kStage1PixelTolerance. The
+// mean leaves silhouettes out because a silhouette pixel may legitimately show the other
+// object (llvmpipe snaps vertices to 1/256 pixel; the tracer intersects in float at the exact
+// centre): a handful of them would outweigh the whole image's shading error.
 constexpr double kStage1MeanRelative = 1e-4;
 constexpr double kStage1PixelTolerance = 1e-3;
 constexpr double kStage1WithinPercent = 99.5;
-// Stage 2: a second-order approximation's error falls 4x per doubling of the level; a step
-// passes with a ratio of at least kStage2MinRatio. Steps whose previous error is already
-// below kStage2Floor times the image's mean are not judged: there the float rounding of the
-// raster path (stage 1's residual) dominates the tessellation error.
+// Stage 2: a second-order approximation's error falls 4x per doubling of the level once the
+// facets are small against the scene's distances. Every judged step must fall by at least
+// kStage2MinFall, and the finest judged step (the asymptotic rate) by kStage2MinRatio.
+// Steps whose previous error is already below kStage2Floor times the image's mean are not
+// judged: there the float rounding of the raster path (stage 1's residual) dominates.
 constexpr double kStage2MinRatio = 3.0;
+constexpr double kStage2MinFall = 1.5;
 constexpr double kStage2Floor = 1e-4;
 
 // Test-only fault injection (CROSSRAY_CHECK_FAULT, documented as test-only in
@@ -132,8 +136,11 @@ double meanValue(const Planes& p) {
 }
 
 struct Stage1 {
-  double imageMean = 0.0, meanAbs = 0.0, meanRelative = 0.0;
+  double imageMean = 0.0;
+  double meanAbs = 0.0, meanRelative = 0.0;        // off silhouettes: the criterion
+  double meanAbsAll = 0.0, meanRelativeAll = 0.0;  // every pixel: for information
   std::uint64_t pixels = 0, silhouettePixels = 0, interiorPixels = 0, withinPixels = 0;
+  std::uint64_t silhouetteOver = 0;  // silhouette pixels over the tolerance (information)
   double withinPercent = 100.0;
   double interiorMaxAbs = 0.0;
   int maxX = 0, maxY = 0;
@@ -147,20 +154,23 @@ Stage1 compareStage1(const Planes& t, const Planes& r) {
   s.pixels = t.rgb.size();
   s.imageMean = meanValue(t);
   const std::vector<bool> silhouette = silhouetteMask(t, r);
-  double sum = 0.0;
+  double sumAll = 0.0, sum = 0.0;
   for (std::size_t i = 0; i < t.rgb.size(); ++i) {
     const Vec3f &a = t.rgb[i], &b = r.rgb[i];
     if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) {
       ++s.nonFinite;
       continue;
     }
-    sum += std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
+    const double e = std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
+    const double d = maxChannelDifference(a, b);
+    sumAll += e;
     if (silhouette[i]) {
       ++s.silhouettePixels;
+      if (d > kStage1PixelTolerance) ++s.silhouetteOver;
       continue;
     }
     ++s.interiorPixels;
-    const double d = maxChannelDifference(a, b);
+    sum += e;
     if (d <= kStage1PixelTolerance) ++s.withinPixels;
     if (d > s.interiorMaxAbs) {
       s.interiorMaxAbs = d;
@@ -168,8 +178,11 @@ Stage1 compareStage1(const Planes& t, const Planes& r) {
       s.maxY = int(i / std::size_t(t.width));
     }
   }
-  s.meanAbs = s.pixels ? sum / (3.0 * double(s.pixels)) : 0.0;
-  s.meanRelative = s.imageMean > 0.0 ? s.meanAbs / s.imageMean : (s.meanAbs > 0.0 ? kInfinity : 0.0);
+  const auto relative = [&](double m) { return s.imageMean > 0.0 ? m / s.imageMean : (m > 0.0 ? kInfinity : 0.0); };
+  s.meanAbs = s.interiorPixels ? sum / (3.0 * double(s.interiorPixels)) : 0.0;
+  s.meanRelative = relative(s.meanAbs);
+  s.meanAbsAll = s.pixels ? sumAll / (3.0 * double(s.pixels)) : 0.0;
+  s.meanRelativeAll = relative(s.meanAbsAll);
   s.withinPercent = s.interiorPixels ? 100.0 * double(s.withinPixels) / double(s.interiorPixels) : 100.0;
   s.meanOk = s.meanRelative < kStage1MeanRelative;
   s.pixelsOk = s.withinPercent >= kStage1WithinPercent;
@@ -277,16 +290,19 @@ void printStage1(const SceneReport& s) {
   const Stage1& r = s.stage1;
   std::printf("  stage 1 (pipeline agreement, tessellation %s%d, %zu triangles): %s\n",
               "level ", s.stage1Level, r.triangles, r.pass ? "PASS" : "FAILURE");
-  std::printf("    mean abs %s = %s of the image mean %s (limit %s)%s\n", formatNumber(r.meanAbs).c_str(),
-              formatNumber(r.meanRelative).c_str(), formatNumber(r.imageMean).c_str(),
-              formatNumber(kStage1MeanRelative).c_str(), r.meanOk ? "" : "  <- over");
-  std::printf("    %llu of %llu pixels off silhouettes (%s%%) within %s (limit %s%%)%s; max abs %s at (%d, %d); "
-              "%llu silhouette pixels\n",
+  std::printf("    mean abs off silhouettes %s = %s of the image mean %s (limit %s)%s\n",
+              formatNumber(r.meanAbs).c_str(), formatNumber(r.meanRelative).c_str(),
+              formatNumber(r.imageMean).c_str(), formatNumber(kStage1MeanRelative).c_str(),
+              r.meanOk ? "" : "  <- over");
+  std::printf("    (every pixel: mean abs %s = %s of the mean; %llu of %llu silhouette pixels over %s)\n",
+              formatNumber(r.meanAbsAll).c_str(), formatNumber(r.meanRelativeAll).c_str(),
+              static_cast<unsigned long long>(r.silhouetteOver), static_cast<unsigned long long>(r.silhouettePixels),
+              formatNumber(kStage1PixelTolerance).c_str());
+  std::printf("    %llu of %llu pixels off silhouettes (%s%%) within %s (limit %s%%)%s; max abs %s at (%d, %d)\n",
               static_cast<unsigned long long>(r.withinPixels), static_cast<unsigned long long>(r.interiorPixels),
               formatNumber(r.withinPercent).c_str(), formatNumber(kStage1PixelTolerance).c_str(),
               formatNumber(kStage1WithinPercent).c_str(), r.pixelsOk ? "" : "  <- under",
-              formatNumber(r.interiorMaxAbs).c_str(), r.maxX, r.maxY,
-              static_cast<unsigned long long>(r.silhouettePixels));
+              formatNumber(r.interiorMaxAbs).c_str(), r.maxX, r.maxY);
   if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
 }
 
@@ -296,8 +312,9 @@ void printStage2(const SceneReport& s) {
     std::printf("  stage 2 (analytic agreement): skipped, no curved analytic shape\n");
     return;
   }
-  std::printf("  stage 2 (analytic agreement, ratio >= %s while the error is over %s of the image mean %s): %s\n",
-              formatNumber(kStage2MinRatio).c_str(), formatNumber(kStage2Floor).c_str(),
+  std::printf("  stage 2 (analytic agreement: every step falls >= %sx, the finest >= %sx, while the error is "
+              "over %s of the image mean %s): %s\n",
+              formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(), formatNumber(kStage2Floor).c_str(),
               formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
   std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs", "max abs", "ratio");
   for (const Stage2Row& row : r.rows) {
@@ -323,6 +340,9 @@ std::string sceneJson(const SceneReport& s) {
     o << ", \"stage1\": {\"pass\": " << (r.pass ? "true" : "false") << ", \"level\": " << s.stage1Level
       << ", \"triangles\": " << r.triangles << ", \"imageMean\": " << jnum(r.imageMean)
       << ", \"meanAbsError\": " << jnum(r.meanAbs) << ", \"meanRelative\": " << jnum(r.meanRelative)
+      << ", \"meanAbsErrorAllPixels\": " << jnum(r.meanAbsAll)
+      << ", \"meanRelativeAllPixels\": " << jnum(r.meanRelativeAll)
+      << ", \"silhouettePixelsOver\": " << r.silhouetteOver
       << ", \"meanRelativeLimit\": " << num(kStage1MeanRelative) << ", \"pixels\": " << r.pixels
       << ", \"silhouettePixels\": " << r.silhouettePixels << ", \"interiorPixels\": " << r.interiorPixels
       << ", \"withinPixels\": " << r.withinPixels << ", \"withinPercent\": " << jnum(r.withinPercent)
@@ -335,7 +355,7 @@ std::string sceneJson(const SceneReport& s) {
     const Stage2& r = s.stage2;
     o << ", \"stage2\": {\"pass\": " << (r.pass ? "true" : "false")
       << ", \"skipped\": " << (r.skipped ? "true" : "false") << ", \"imageMean\": " << jnum(r.imageMean)
-      << ", \"minRatio\": " << num(kStage2MinRatio) << ", \"floor\": " << num(kStage2Floor)
+      << ", \"minRatio\": " << num(kStage2MinRatio) << ", \"minFall\": " << num(kStage2MinFall) << ", \"floor\": " << num(kStage2Floor)
       << ", \"nonFinite\": " << r.nonFinite << ", \"levels\": [";
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       const Stage2Row& row = r.rows[i];
@@ -485,15 +505,21 @@ int runCheck(int argc, char** argv) {
               const Stage2Row& previous = report.stage2.rows.back();
               row.ratio = row.meanAbs > 0.0 ? previous.meanAbs / row.meanAbs : kInfinity;
               row.judged = previous.meanAbs > kStage2Floor * report.stage2.imageMean;
-              row.pass = !row.judged || row.ratio >= kStage2MinRatio;
+              row.pass = !row.judged || row.ratio >= kStage2MinFall;
             }
-            report.stage2.pass = report.stage2.pass && row.pass;
             report.stage2.rows.push_back(row);
             if (output) {
               writeImages(outDir, stem + "-stage2-level" + std::to_string(level), traceImage,
                           toImage(r.frame, kAovs));
             }
           }
+          // The finest judged step must show the asymptotic rate.
+          Stage2Row* finest = nullptr;
+          for (Stage2Row& row : report.stage2.rows) {
+            if (row.judged) finest = &row;
+          }
+          if (finest && finest->ratio < kStage2MinRatio) finest->pass = false;
+          for (const Stage2Row& row : report.stage2.rows) report.stage2.pass = report.stage2.pass && row.pass;
           if (report.stage2.nonFinite) report.stage2.pass = false;
         }
       }
