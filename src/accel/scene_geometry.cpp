@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/tangents.hpp"
 #include "math/errors.hpp"
 
 namespace crossray {
@@ -37,6 +38,10 @@ void validateSceneGeometry(const SceneGeometry& geometry) {
     if (!mesh->uvs.empty() && mesh->uvs.size() != vertices) {
       throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->uvs.size()) +
                        " uvs for " + std::to_string(vertices) + " vertices");
+    }
+    if (!mesh->tangents.empty() && mesh->tangents.size() != vertices) {
+      throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->tangents.size()) +
+                       " tangents for " + std::to_string(vertices) + " vertices");
     }
     for (std::size_t k = 0; k < mesh->triangles.size(); ++k) {
       for (std::uint32_t index : mesh->triangles[k]) {
@@ -111,13 +116,12 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
                                         record.geometricNormal);
   }
   record.uv = mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
-  // The triangle's s direction (7.36) where it has uvs, else its first edge.
-  Vec3 objectTangent = p1 - p0;
-  if (!mesh.uvs.empty()) {
-    const Vec2 d1 = mesh.uvs[i1] - mesh.uvs[i0], d2 = mesh.uvs[i2] - mesh.uvs[i0];
-    const double det = d1.x * d2.y - d2.x * d1.y;
-    if (det != 0.0) objectTangent = (d2.y * (p1 - p0) - d1.y * (p2 - p0)) / det;
-  }
+  // Interpolated vertex tangents where the mesh has them (smooth meshes), else the
+  // triangle's own s direction (7.36): the same rule as the raster path.
+  const Vec3 objectTangent =
+      mesh.tangents.empty()
+          ? triangleTangent(mesh, hit.triangleIndex)
+          : w0 * mesh.tangents[i0] + w1 * mesh.tangents[i1] + w2 * mesh.tangents[i2];
   record.tangent = identity ? objectTangent : toWorld.vector(objectTangent);
   record.floatPrecision = true;
   record.objectId = instance.objectId;

@@ -9,12 +9,14 @@
 namespace crossray {
 
 // An indexed triangle mesh in its own object space. Triangles are counter-clockwise seen
-// from the side the normal points to (C7). normals and uvs are per vertex and either empty
-// or the same size as positions.
+// from the side the normal points to (C7). normals, uvs and tangents are per vertex and
+// either empty or the same size as positions. tangents: the direction of increasing u, not
+// necessarily unit or orthogonal to the normal (geometry/tangents.hpp).
 struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
   std::vector<Vec2> uvs;
+  std::vector<Vec3> tangents;
   std::vector<std::array<std::uint32_t, 3>> triangles;
 
   std::size_t triangleCount() const { return triangles.size(); }

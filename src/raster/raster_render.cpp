@@ -11,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "geometry/tangents.hpp"
 #include "math/errors.hpp"
 #include "raster/gl_context.hpp"
 #include "raster/raster_shaders.hpp"
@@ -34,28 +35,14 @@ struct GpuMesh {
   Bounds3 bounds;
 };
 
-// Per-vertex tangents: the sum of the adjacent triangles' s directions (7.36) from the uvs,
-// or of their first edges without uvs (the ray tracer's per-triangle choice,
-// accel/scene_geometry.cpp); the shader orthogonalizes them with the shared TangentFrameX.
+// Tangents by the rule both pipelines share (geometry/tangents.hpp): a smooth mesh's vertex
+// tangents (its own, or the sums of its triangles' s directions), a faceted mesh's per-triangle
+// ones; the shader orthogonalizes them with the shared TangentFrameX.
 std::vector<float> vertexData(const TriangleMesh& mesh, std::vector<std::uint32_t>& indices) {
   std::vector<float> data;
   const bool smooth = !mesh.normals.empty();
-  std::vector<Vec3> tangents(mesh.positions.size(), Vec3(0.0));
-  std::vector<Vec3> faceTangents(mesh.triangles.size());
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& [i0, i1, i2] = mesh.triangles[t];
-    const Vec3 e1 = mesh.positions[i1] - mesh.positions[i0];
-    const Vec3 e2 = mesh.positions[i2] - mesh.positions[i0];
-    Vec3 tangent = e1;
-    if (!mesh.uvs.empty()) {
-      const Vec2 d1 = mesh.uvs[i1] - mesh.uvs[i0], d2 = mesh.uvs[i2] - mesh.uvs[i0];
-      const double det = d1.x * d2.y - d2.x * d1.y;
-      if (det != 0.0) tangent = (d2.y * e1 - d1.y * e2) / det;  // (7.36)
-    }
-    const double length = glm::length(tangent);
-    faceTangents[t] = length > 0.0 && std::isfinite(length) ? tangent / length : Vec3(0.0);
-    for (std::uint32_t i : {i0, i1, i2}) tangents[i] += faceTangents[t];
-  }
+  const std::vector<Vec3> tangents =
+      !smooth ? std::vector<Vec3>{} : (mesh.tangents.empty() ? vertexTangents(mesh) : mesh.tangents);
   auto push = [&](const Vec3& p, const Vec3& n, const Vec3& t) {
     for (const Vec3& v : {p, n, t}) {
       data.push_back(float(v.x));
@@ -76,8 +63,9 @@ std::vector<float> vertexData(const TriangleMesh& mesh, std::vector<std::uint32_
     const auto& [i0, i1, i2] = mesh.triangles[t];
     const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0],
                               mesh.positions[i2] - mesh.positions[i0]);
+    const Vec3 faceTangent = triangleTangent(mesh, t);
     for (std::uint32_t i : {i0, i1, i2}) {
-      push(mesh.positions[i], n, faceTangents[t]);
+      push(mesh.positions[i], n, faceTangent);
       indices.push_back(std::uint32_t(indices.size()));
     }
   }

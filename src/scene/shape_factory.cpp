@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/tangents.hpp"
 #include "math/errors.hpp"
 #include "scene/mesh_io.hpp"
 
@@ -118,6 +119,7 @@ std::shared_ptr<const TriangleMesh> inlineMesh(Fields& f) {
       mesh->uvs.emplace_back(uv[2 * k].number(), uv[2 * k + 1].number());
     }
   }
+  addVertexTangents(*mesh);  // the tangent frame both pipelines interpolate
   return mesh;
 }
 
@@ -165,8 +167,9 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
   }
   std::shared_ptr<const TriangleMesh> mesh;
   try {
-    mesh = std::make_shared<const TriangleMesh>(ext == ".obj" ? parseObj(bytes, shown)
-                                                              : parsePly(bytes, shown));
+    TriangleMesh parsed = ext == ".obj" ? parseObj(bytes, shown) : parsePly(bytes, shown);
+    addVertexTangents(parsed);  // the tangent frame both pipelines interpolate
+    mesh = std::make_shared<const TriangleMesh>(std::move(parsed));
   } catch (const InputError& e) {
     // The mesh file's own location comes first: that is where the mistake is.
     throw InputError(std::string(e.what()) + " (mesh file named at " +

@@ -1,5 +1,7 @@
 #include "trace/tessellated_scene.hpp"
 
+#include "geometry/tangents.hpp"
+
 #include <map>
 #include <string>
 #include <utility>
@@ -19,7 +21,11 @@ SceneDesc tessellateAnalyticShapes(const SceneDesc& scene, const TessellationLev
                        "): tessellation level " + std::to_string(level) + " is below 1");
     }
     auto [it, inserted] = meshes.try_emplace({object.shape.get(), level});
-    if (inserted) it->second = std::make_shared<const TriangleMesh>(object.shape->tessellate(level));
+    if (inserted) {
+      TriangleMesh mesh = object.shape->tessellate(level);
+      addVertexTangents(mesh);  // as the raster path does for the same tessellation
+      it->second = std::make_shared<const TriangleMesh>(std::move(mesh));
+    }
     object.mesh = it->second;
     object.shape.reset();
   }

@@ -16,6 +16,13 @@ foreach(scene_file IN LISTS _scenes)
         --out-dir ${PROJECT_BINARY_DIR}/regression/${scene}/${pipeline})
     set_tests_properties(regression/${scene}/${pipeline} PROPERTIES LABELS regression)
   endforeach()
+  # Cross-validation (docs/comparison.md): both stages of `crossray check`, at 160 x 120 (the
+  # size the reference settings use) so the whole set stays within a few seconds.
+  add_test(NAME check/${scene}
+    COMMAND $<TARGET_FILE:crossray> check scenes/${scene}.yaml --width 160 --height 120
+      -o ${PROJECT_BINARY_DIR}/check/${scene}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(check/${scene} PROPERTIES LABELS regression)
 endforeach()
 
 # The tools themselves: tools/refs leaves an existing reference alone without --update, and
