@@ -3,6 +3,8 @@
 // tessellation error falling at the second-order rate; diff's exit codes.
 #include <gtest/gtest.h>
 
+#include "cli/cli_test_support.hpp"
+
 #include <sys/wait.h>
 
 #include <cctype>
@@ -20,37 +22,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exitCode = -1;
-  std::string out, err;
-};
+using cli_test::CommandResult;
+using cli_test::slurp;
 
-fs::path outputDir(const std::string& name) {
-  const fs::path dir = fs::path(CROSSRAY_BINARY_DIR) / "test-output" / "check-cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path outputDir(const std::string& name) { return cli_test::freshOutputDir("check-cli", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// `environment` is prefixed to the command (e.g. "CROSSRAY_CHECK_FAULT=attenuation").
-CommandResult crossray(const std::string& args, const fs::path& scratch, const std::string& environment = "") {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = "cd '" + scratch.string() + "' && " + environment + " '" + CROSSRAY_EXECUTABLE +
-                              "' check " + args + " >'" + out.string() + "' 2>'" + err.string() +
-                              "' </dev/null";
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+// Runs `crossray check ARGS` in the scratch folder; `environment` is prefixed to the command
+// (e.g. "CROSSRAY_CHECK_FAULT=attenuation").
+CommandResult crossray(const std::string& args, const fs::path& scratch,
+                       const std::string& environment = "") {
+  return cli_test::runCrossray("check " + args, scratch, scratch, environment);
 }
 
 // Built by appending: GCC 12's -Wrestrict misfires on a chain of + starting from a literal.

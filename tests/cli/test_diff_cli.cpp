@@ -2,6 +2,8 @@
 // parses and agrees with the table, the difference and heat-map files.
 #include <gtest/gtest.h>
 
+#include "cli/cli_test_support.hpp"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -21,36 +23,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exitCode = -1;
-  std::string out, err;
-};
+using cli_test::CommandResult;
+using cli_test::slurp;
 
-fs::path outputDir(const std::string& name) {
-  const fs::path dir = fs::path(CROSSRAY_BINARY_DIR) / "test-output" / "diff-cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path outputDir(const std::string& name) { return cli_test::freshOutputDir("diff-cli", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// Runs `crossray diff ARGS` in the scratch folder.
 CommandResult crossray(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = "cd '" + scratch.string() + "' && '" + CROSSRAY_EXECUTABLE +
-                              "' diff " + args + " >'" + out.string() + "' 2>'" + err.string() +
-                              "' </dev/null";
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return cli_test::runCrossray("diff " + args, scratch, scratch);
 }
 
 // A 4x3 RGBA gradient (values multiples of 1/8: exact in float and in the EXR).

@@ -1,6 +1,8 @@
 // crossray raster as a user runs it: exit codes, messages, the EXR's layers and metadata.
 #include <gtest/gtest.h>
 
+#include "cli/cli_test_support.hpp"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -20,37 +22,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exitCode = -1;
-  std::string out, err;
-};
+using cli_test::CommandResult;
+using cli_test::slurp;
 
-fs::path outputDir(const std::string& name) {
-  const fs::path dir = fs::path(CROSSRAY_BINARY_DIR) / "test-output" / "raster-cli" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+fs::path outputDir(const std::string& name) { return cli_test::freshOutputDir("raster-cli", name); }
 
 // Runs `crossray ARGS` in the source folder (scene paths are relative to it).
 CommandResult crossray(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = "cd '" + std::string(CROSSRAY_SOURCE_DIR) + "' && '" +
-                              CROSSRAY_EXECUTABLE + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return cli_test::runCrossray(args, scratch, CROSSRAY_SOURCE_DIR);
 }
 
 std::string stringAttribute(const Image& image, const std::string& name) {
