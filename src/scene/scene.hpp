@@ -13,6 +13,7 @@
 #include "geometry/shape.hpp"
 #include "math/transform.hpp"
 #include "math/types.hpp"
+#include "texture/texture_desc.hpp"
 
 namespace crossray {
 
@@ -70,7 +71,12 @@ struct LightDesc {
   SourceLocation where;               // of its entry in the scene file
 };
 
-enum class BrdfModel { BlinnPhong, CookTorrance };
+// MetallicRoughness is glTF 2.0's model; shading converts it per point (after its maps are
+// sampled) to Cook-Torrance parameters by the one documented mapping in shading/brdf.glsl
+// (MetallicRoughness_ToCookTorrance, docs/gltf.md).
+enum class BrdfModel { BlinnPhong, CookTorrance, MetallicRoughness };
+
+enum class AlphaMode { Opaque, Mask };
 
 struct MaterialDesc {
   std::string name;
@@ -87,6 +93,28 @@ struct MaterialDesc {
   Color mirror{0.0};          // weight of the mirror ray (F51) in Whitted transport
   Color transmission{0.0};    // weight of the refracted ray (F52)
   double ior = 1.5;           // index of refraction of the interior; air outside = 1.0
+  // glTF metallic-roughness factors (model MetallicRoughness); `diffuse` is the base colour.
+  double metallic = 1.0;
+  double roughness = 1.0;  // glTF's perceptual roughness, in [0, 1]
+
+  // Maps (all optional). Colour maps multiply their factor componentwise (C10).
+  std::optional<TextureBinding> diffuseMap;   // T (7.10), multiplies D; glTF baseColorTexture
+  std::optional<TextureBinding> glossMap;     // G (7.11), multiplies S
+  std::optional<TextureBinding> emissionMap;  // M (7.22), multiplies E
+  // Cook-Torrance: the map's first channel multiplies m (m_x and m_y). MetallicRoughness:
+  // glTF's metallicRoughnessTexture (G = roughness, B = metallic, multiplying the factors).
+  std::optional<TextureBinding> roughnessMap;
+  std::optional<TextureBinding> occlusionMap;  // glTF: R multiplies the ambient term D T A
+  // Tangent-space normal map, stored with (7.16); F69. normalScale scales its x and y (glTF).
+  std::optional<TextureBinding> normalMap;
+  double normalScale = 1.0;
+  // Height map for bump mapping: normals from heights by (7.29)-(7.30), a = bumpScale.
+  std::optional<TextureBinding> heightMap;
+  double bumpScale = 1.0;
+
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  double alphaCutoff = 0.5;  // Mask: points whose alpha (factor x map) is below it are not there
+  bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
   SourceLocation where;       // of its name in the scene file; empty for the built-in default
 };
 
@@ -117,8 +145,20 @@ struct RenderSettings {
   // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude (P22).
   double rayEpsilon = 1e-7;
   LambertNormalization lambert = LambertNormalization::Book;
-  Color background{0.0};
+  Color background{0.0};  // seen where no object is hit, unless an environment is given
   int tessellationLevel = 16;  // raster path default (level semantics: Shape::tessellate)
+};
+
+// An environment seen in every direction no object covers: the background of primary rays and
+// what mirrors and glass reflect. Either a cube map (six faces in GL order +x -x +y -y +z -z,
+// looked up by Table 7.1, F65) or one equirectangular image (converted to a cube map on load,
+// docs/textures.md). `intensity` multiplies it.
+struct EnvironmentDesc {
+  std::vector<TextureSource> cubeFaces;  // six, or empty
+  std::optional<TextureSource> equirect;
+  Transform worldToEnvironment;          // rotates the environment
+  double intensity = 1.0;
+  std::string where;
 };
 
 struct SceneDesc {
@@ -130,6 +170,7 @@ struct SceneDesc {
   std::vector<LightDesc> lights;
   std::vector<MaterialDesc> materials;
   std::vector<ObjectDesc> objects;
+  std::optional<EnvironmentDesc> environment;
 };
 
 // The numbering the shared shading source (shading/brdf.glsl) uses, for both pipelines:
@@ -139,6 +180,7 @@ inline int lightTypeIndex(LightType type) {
 }
 inline int materialModelIndex(const MaterialDesc& m) {
   if (m.model == BrdfModel::BlinnPhong) return 0;
+  if (m.model == BrdfModel::MetallicRoughness) return 1;  // converted to isotropic Cook-Torrance
   return m.roughnessX == m.roughnessY ? 1 : 2;  // isotropic (7.71) or anisotropic (7.72)
 }
 
