@@ -80,4 +80,6 @@ crossray_embed_text(crossray_image crossray
 # The crossray command.
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
-target_link_libraries(crossray PRIVATE crossray_trace crossray_raster crossray_image crossray_version)
+find_package(nlohmann_json 3 REQUIRED)  # report entries (cli/report_command.cpp)
+target_link_libraries(crossray PRIVATE crossray_trace crossray_raster crossray_image crossray_version
+                      nlohmann_json::nlohmann_json)

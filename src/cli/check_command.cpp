@@ -21,6 +21,7 @@
 #include "cli/commands.hpp"
 #include "cli/render_output.hpp"
 #include "image/compare.hpp"
+#include "image/html_report.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
 #include "raster/raster_render.hpp"
@@ -271,17 +272,32 @@ struct SceneReport {
   Stage1 stage1;
   Stage2 stage2;
   int exitCode = 0;
+  std::vector<ReportImage> thumbnails;  // for --report: stage 1's images, else stage 2's finest
 };
 
-void writeImages(const std::filesystem::path& dir, const std::string& stem, const Image& trace,
-                 const Image& raster) {
-  writeImage((dir / (stem + "-trace.exr")).string(), trace);
-  writeImage((dir / (stem + "-raster.exr")).string(), raster);
+Image heatMap(const Image& trace, const Image& raster) {
   const std::vector<std::string> rgb = {"R", "G", "B"};
   const CompareResult c = compareImages(trace, raster, CompareOptions{rgb});
-  WriteOptions write;
-  write.view = "Raw";  // the heat map's colours are display values already
-  writeImage((dir / (stem + "-heat.png")).string(), heatMapImage(trace, raster, rgb, c.overall.maxAbs), write);
+  return heatMapImage(trace, raster, rgb, c.overall.maxAbs);
+}
+
+// Keeps the images of one comparison: in the -o folder (EXRs and the heat map) and as the
+// report's thumbnails.
+void keepImages(const std::optional<std::filesystem::path>& dir, bool forReport, const std::string& stem,
+                const std::string& caption, const Image& trace, const Image& raster, SceneReport& report) {
+  if (!dir && !forReport) return;
+  const Image heat = heatMap(trace, raster);
+  if (dir) {
+    writeImage((*dir / (stem + "-trace.exr")).string(), trace);
+    writeImage((*dir / (stem + "-raster.exr")).string(), raster);
+    WriteOptions write;
+    write.view = "Raw";  // the heat map's colours are display values already
+    writeImage((*dir / (stem + "-heat.png")).string(), heat, write);
+  }
+  if (forReport) {
+    report.thumbnails = {renderThumbnail(trace, "trace, " + caption), renderThumbnail(raster, "raster, " + caption),
+                         displayValuesThumbnail(heat, "|trace - raster| (max channel), " + caption)};
+  }
 }
 
 const std::vector<Aov> kAovs = {Aov::ObjectId};
@@ -371,6 +387,57 @@ std::string sceneJson(const SceneReport& s) {
   return o.str();
 }
 
+// The report's entry for a scene. Severity: the worst criterion's value over its limit (1 at
+// the limit, larger when worse).
+ReportEntry reportEntry(const SceneReport& s) {
+  ReportEntry e;
+  e.title = s.path;
+  e.images = s.thumbnails;
+  if (!s.loaded || !s.error.empty()) {
+    e.status = ReportStatus::Error;
+    e.message = s.error;
+    return e;
+  }
+  e.status = s.exitCode == 0 ? ReportStatus::Pass : ReportStatus::Failure;
+  e.metrics.push_back({"size", std::to_string(s.width) + " x " + std::to_string(s.height), false});
+  e.metrics.push_back({"shadows", s.shadows ? "on" : "off", false});
+  if (s.runStage1) {
+    const Stage1& r = s.stage1;
+    e.metrics.push_back({"stage 1", std::string(r.pass ? "pass" : "FAILURE") + " (level " +
+                                        std::to_string(s.stage1Level) + ", " + std::to_string(r.triangles) +
+                                        " triangles)",
+                         !r.pass});
+    e.metrics.push_back({"mean abs / image mean (limit " + formatNumber(kStage1MeanRelative) + ")",
+                         formatNumber(r.meanRelative), !r.meanOk});
+    e.metrics.push_back({"% off silhouettes within " + formatNumber(kStage1PixelTolerance) + " (limit " +
+                             formatNumber(kStage1WithinPercent) + ")",
+                         formatNumber(r.withinPercent), !r.pixelsOk});
+    e.metrics.push_back({"max abs off silhouettes", formatNumber(r.interiorMaxAbs) + " at (" +
+                                                        std::to_string(r.maxX) + ", " + std::to_string(r.maxY) + ")",
+                         false});
+    if (r.nonFinite) e.metrics.push_back({"NaN or Inf pixels", std::to_string(r.nonFinite), true});
+    e.severity = std::max({e.severity, r.meanRelative / kStage1MeanRelative,
+                           (100.0 - r.withinPercent) / (100.0 - kStage1WithinPercent)});
+  }
+  if (s.runStage2) {
+    const Stage2& r = s.stage2;
+    e.metrics.push_back({"stage 2", r.skipped ? "skipped (no curved analytic shape)" : (r.pass ? "pass" : "FAILURE"),
+                         !r.pass});
+    if (!r.skipped) {
+      ReportTable t{"stage 2: analytic shapes against the tessellation", {"level", "triangles", "pixels", "mean abs", "max abs", "ratio", ""}, {}};
+      for (const Stage2Row& row : r.rows) {
+        t.rows.push_back({std::to_string(row.level), std::to_string(row.triangles), std::to_string(row.pixels),
+                          formatNumber(row.meanAbs), formatNumber(row.maxAbs),
+                          row.ratio > 0.0 ? formatNumber(row.ratio, 4) : "-",
+                          !row.judged ? (row.ratio > 0.0 ? "at the floor" : "") : (row.pass ? "ok" : "too slow")});
+        if (row.judged && row.ratio > 0.0) e.severity = std::max(e.severity, kStage2MinFall / row.ratio);
+      }
+      e.tables.push_back(std::move(t));
+    }
+  }
+  return e;
+}
+
 }  // namespace
 
 int runCheck(int argc, char** argv) {
@@ -398,6 +465,8 @@ int runCheck(int argc, char** argv) {
                 {"threads", "N", "threads of both pipelines; the images do not change"},
                 {"output", "DIR", "-o: keep the images and heat maps in this folder"},
                 {"json", "", "print the results as JSON on stdout instead of the table"},
+                {"report", "FILE.html", "write one self-contained HTML page: per scene the trace and "
+                                        "raster images, the heat map, the metrics, worst first"},
             });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().empty()) throw UsageError("check: expected at least one scene file");
@@ -420,13 +489,24 @@ int runCheck(int argc, char** argv) {
   const Fault fault = faultFromEnvironment();
   const bool json = args.has("json");
   const auto output = args.value("output");
-  std::filesystem::path outDir;
+  std::optional<std::filesystem::path> outDir;
   if (output) {
     std::error_code ec;
     outDir = *output;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec || !std::filesystem::is_directory(outDir)) {
+    std::filesystem::create_directories(*outDir, ec);
+    if (ec || !std::filesystem::is_directory(*outDir)) {
       std::cerr << "crossray check: file error: cannot create the folder " << *output << "\n";
+      return kExitFileError;
+    }
+  }
+  const auto reportPath = args.value("report");
+  if (reportPath) {
+    // Refused before anything is rendered: a long check must not end in an unwritable page.
+    const std::filesystem::path folder = std::filesystem::path(*reportPath).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) {
+      std::cerr << "crossray check: file error: --report " << *reportPath << ": the folder " << folder.string()
+                << " does not exist\n";
       return kExitFileError;
     }
   }
@@ -483,7 +563,8 @@ int runCheck(int argc, char** argv) {
         if (fault == Fault::ShiftCamera) shiftRight(r.frame);
         report.stage1 = compareStage1(planesOf(t.frame), planesOf(r.frame));
         report.stage1.triangles = r.triangles;
-        if (output) writeImages(outDir, stem + "-stage1", toImage(t.frame, kAovs), toImage(r.frame, kAovs));
+        keepImages(outDir, reportPath.has_value(), stem + "-stage1", "stage 1", toImage(t.frame, kAovs),
+                   toImage(r.frame, kAovs), report);
       }
       if (stage2) {
         const std::vector<bool> curved = curvedObjects(scene);
@@ -508,10 +589,10 @@ int runCheck(int argc, char** argv) {
               row.pass = !row.judged || row.ratio >= kStage2MinFall;
             }
             report.stage2.rows.push_back(row);
-            if (output) {
-              writeImages(outDir, stem + "-stage2-level" + std::to_string(level), traceImage,
-                          toImage(r.frame, kAovs));
-            }
+            // The report shows stage 1's images; without stage 1, the finest level's.
+            const bool forReport = reportPath && !stage1 && level == levels.back();
+            keepImages(outDir, forReport, stem + "-stage2-level" + std::to_string(level),
+                       "stage 2 level " + std::to_string(level), traceImage, toImage(r.frame, kAovs), report);
           }
           // The finest judged step must show the asymptotic rate.
           Stage2Row* finest = nullptr;
@@ -545,6 +626,17 @@ int runCheck(int argc, char** argv) {
       std::fflush(stdout);
     }
     reports.push_back(report);
+  }
+  if (reportPath) {
+    std::vector<ReportEntry> entries;
+    for (const SceneReport& r : reports) entries.push_back(reportEntry(r));
+    try {
+      writeHtmlReport(*reportPath, "crossray check", std::move(entries));
+    } catch (const std::exception& e) {
+      std::cerr << "crossray check: file error: " << e.what() << "\n";
+      return kExitFileError;
+    }
+    if (!json) std::printf("report: %s\n", reportPath->c_str());
   }
   if (json) {
     std::cout << "{\"status\": \"" << (exitCode == 0 ? "pass" : exitCode == kExitFileError ? "error" : "failure")

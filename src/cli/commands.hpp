@@ -10,5 +10,7 @@ int runDiff(int argc, char** argv);
 // crossray check SCENE...: both pipelines in comparison mode, two stages (docs/comparison.md);
 // diff's exit codes, 4 also for a scene that cannot be read or is invalid.
 int runCheck(int argc, char** argv);
+// crossray report ENTRY.json|FOLDER... -o PAGE.html: the regression run's HTML page.
+int runReport(int argc, char** argv);
 
 }  // namespace crossray::cli

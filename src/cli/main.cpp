@@ -24,6 +24,7 @@ const Subcommand kSubcommands[] = {
     {"raster", "render a scene's direct lighting through OpenGL 4.5 on OSMesa", runRaster},
     {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
     {"check", "render a scene through both pipelines and compare them (diff's exit codes)", runCheck},
+    {"report", "gather regression-test results into one self-contained HTML page", runReport},
 };
 
 

@@ -268,12 +268,12 @@ void syncFolder(const fs::path& folder) {
   ::close(fd);
 }
 
-void writeAtomically(const std::string& path, const Encoded& encoded) {
-  const std::vector<unsigned char> bytes = encodeFile(path, encoded);
+void writeBytesAtomically(const std::string& path, const std::vector<unsigned char>& bytes,
+                          const char* what) {
   const fs::path target(path);
   const fs::path tmp = temporaryPathFor(target);
   auto failure = [&](const std::string& why) {
-    return RenderError(path + ": cannot write the image: " + why);
+    return RenderError(path + ": cannot write the " + what + ": " + why);
   };
   // O_EXCL: never write into (or later delete) a file someone else made under this name.
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -287,6 +287,10 @@ void writeAtomically(const std::string& path, const Encoded& encoded) {
   if (ec) throw failure("renaming " + tmp.string() + " over it: " + ec.message());
   temporary.commit();
   syncFolder(target.parent_path().empty() ? fs::path(".") : target.parent_path());
+}
+
+void writeAtomically(const std::string& path, const Encoded& encoded) {
+  writeBytesAtomically(path, encodeFile(path, encoded), "image");
 }
 
 AttributeValue attributeValue(const OIIO::ParamValue& p) {
@@ -420,6 +424,16 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
                               ? encodeExr(image, options)
                               : encodeDisplay(image, options, kind == OutputKind::Png && options.displayAlpha);
   writeAtomically(path, encoded);
+}
+
+std::vector<unsigned char> encodeDisplayPng(const Image& image, const WriteOptions& options) {
+  checkMetadata(options.metadata);
+  // The name only selects OIIO's PNG writer: the bytes stay in memory.
+  return encodeFile("embedded.png", encodeDisplay(image, options, options.displayAlpha));
+}
+
+void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes) {
+  writeBytesAtomically(path, bytes, "file");
 }
 
 Image readImage(const std::string& path) {

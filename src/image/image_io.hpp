@@ -52,6 +52,15 @@ void validateOutputPath(const std::string& path);
 // if writing fails.
 void writeImage(const std::string& path, const Image& image, const WriteOptions& options = {});
 
+// The display PNG writeImage would write for `image` (metadata, display/view and alpha as
+// in options), in memory: for pages that embed images (image/html_report.hpp).
+std::vector<unsigned char> encodeDisplayPng(const Image& image, const WriteOptions& options = {});
+
+// Writes `bytes` to `path` the way writeImage writes images: into a temporary file in the
+// same folder, flushed, then renamed over the target, so a failure never leaves a
+// half-written file. Throws RenderError naming the path.
+void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes);
+
 // Largest image readImage accepts: width * height * channels values, 2^28 (1 GiB as float:
 // 8192 x 8192 RGBA, or 4096 x 4096 with 16 channels; reading peaks at twice that while the
 // pixels are split into channels), at most 1024 channels, each side at most

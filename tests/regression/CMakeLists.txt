@@ -14,7 +14,8 @@ foreach(scene_file IN LISTS _scenes)
       COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/regression-test
         --crossray $<TARGET_FILE:crossray> --scene ${scene} --pipeline ${pipeline}
         --out-dir ${PROJECT_BINARY_DIR}/regression/${scene}/${pipeline})
-    set_tests_properties(regression/${scene}/${pipeline} PROPERTIES LABELS regression)
+    set_tests_properties(regression/${scene}/${pipeline} PROPERTIES LABELS regression
+      FIXTURES_REQUIRED regression_report)
   endforeach()
   # Cross-validation (docs/comparison.md): both stages of `crossray check`, at 160 x 120 (the
   # size the reference settings use) so the whole set stays within a few seconds.
@@ -25,10 +26,19 @@ foreach(scene_file IN LISTS _scenes)
   set_tests_properties(check/${scene} PROPERTIES LABELS regression)
 endforeach()
 
+# The regression run's HTML page (docs/references.md, "The report"): a fixture cleanup, so
+# CTest runs it after the regression tests it runs, failing or not, and it gathers every
+# report-entry.json they left into <build>/regression/report.html.
+add_test(NAME regression/report
+  COMMAND $<TARGET_FILE:crossray> report ${PROJECT_BINARY_DIR}/regression
+    -o ${PROJECT_BINARY_DIR}/regression/report.html)
+set_tests_properties(regression/report PROPERTIES LABELS regression FIXTURES_CLEANUP regression_report)
+
 # The tools themselves: tools/refs leaves an existing reference alone without --update, and
 # tools/regression-test fails with its artefacts on a wrong reference and accepts a tagged
 # alternate. Each works in its own scratch folder under the build tree.
-foreach(script refs_untouched regression_tool)
+# report_page opens the report pages in headless Chromium.
+foreach(script refs_untouched regression_tool report_page)
   add_test(NAME regression/tools/${script}
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py
       $<TARGET_FILE:crossray> ${PROJECT_BINARY_DIR}/test-output/regression/${script})

@@ -4,6 +4,7 @@ matching tagged alternate (<scene>-<pipeline>-<tag>.exr) when the primary does n
 
   test_regression_tool.py CROSSRAY SCRATCH_DIR
 """
+import json
 import os
 import shutil
 import subprocess
@@ -46,6 +47,11 @@ for name in ("render.exr", "diff.exr", "diff.png"):
     path = os.path.join(out, name)
     check(os.path.exists(path), f"the failure did not leave {name}")
     check(path in r.stdout, f"the failure did not print the path of {name}")
+entry = json.load(open(os.path.join(out, "report-entry.json"), encoding="utf-8"))
+check(entry["status"] == "failure" and entry["title"] == "spot_lights / trace",
+      f"the failure's report entry says {entry['status']} / {entry['title']}")
+check([i["label"] for i in entry["images"]][0] == "rendered" and len(entry["images"]) == 3,
+      "the failure's report entry does not list the render, the reference and the heat map")
 
 # A matching tagged alternate makes it pass, and the failure artefacts of a passing run go.
 shutil.copy(os.path.join(root, "reference", "spot_lights-trace.exr"),
@@ -54,6 +60,12 @@ r = regression(out)
 check(r.returncode == 0, f"a matching tagged alternate gave exit {r.returncode}, expected 0")
 check("PASS: matches " + os.path.join(refs_dir, "spot_lights-trace-otherplatform.exr") in r.stdout,
       "the pass does not name the alternate that matched")
-check(not os.path.exists(os.path.join(out, "diff.png")), "a passing run left a stale heat map")
+check(not os.path.exists(os.path.join(out, "diff.exr")), "a passing run left a stale difference image")
+# The heat map stays, made afresh against the alternate that matched, for the report.
+entry = json.load(open(os.path.join(out, "report-entry.json"), encoding="utf-8"))
+check(entry["status"] == "pass", f"the pass's report entry says {entry['status']}")
+check(any(i["path"].endswith("spot_lights-trace-otherplatform.exr") for i in entry["images"]),
+      "the pass's report entry does not show the alternate that matched")
+check(os.path.exists(os.path.join(out, "diff.png")), "a passing run left no heat map for the report")
 
 sys.exit(1 if failures else 0)
