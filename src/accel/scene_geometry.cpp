@@ -43,6 +43,10 @@ void validateSceneGeometry(const SceneGeometry& geometry) {
       throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->tangents.size()) +
                        " tangents for " + std::to_string(vertices) + " vertices");
     }
+    if (!mesh->tangentSigns.empty() && mesh->tangentSigns.size() != vertices) {
+      throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->tangentSigns.size()) +
+                       " tangent signs for " + std::to_string(vertices) + " vertices");
+    }
     for (std::size_t k = 0; k < mesh->triangles.size(); ++k) {
       for (std::uint32_t index : mesh->triangles[k]) {
         if (index >= vertices) {
@@ -83,6 +87,10 @@ SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, c
   record.shadingNormal = record.geometricNormal;
   record.uv = local.uv;
   record.tangent = toWorld.vector(local.dpdu);
+  record.dpds = toWorld.vector(local.dpds);
+  record.dpdt = toWorld.vector(local.dpdt);
+  // In world space: a mirroring transform flips the frame's handedness (7.40).
+  record.tangentSign = tangentSign(record.geometricNormal, record.tangent, record.dpdt);
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;
   return record;
@@ -123,6 +131,16 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
           ? triangleTangent(mesh, hit.triangleIndex)
           : w0 * mesh.tangents[i0] + w1 * mesh.tangents[i1] + w2 * mesh.tangents[i2];
   record.tangent = identity ? objectTangent : toWorld.vector(objectTangent);
+  const TriangleUvDerivatives d = triangleUvDerivatives(mesh, hit.triangleIndex);
+  record.dpds = identity ? d.dpds : toWorld.vector(d.dpds);
+  record.dpdt = identity ? d.dpdt : toWorld.vector(d.dpdt);
+  // The vertex signs interpolated as the raster path interpolates its varying (the sign of
+  // the sum decides), else the triangle's own; a mirroring transform flips it.
+  const double objectSign =
+      mesh.tangentSigns.empty()
+          ? tangentSign(objectNormal, objectTangent, d.dpdt)
+          : (w0 * mesh.tangentSigns[i0] + w1 * mesh.tangentSigns[i1] + w2 * mesh.tangentSigns[i2] < 0.0 ? -1.0 : 1.0);
+  record.tangentSign = toWorld.flipsHandedness() ? -objectSign : objectSign;
   record.floatPrecision = true;
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;

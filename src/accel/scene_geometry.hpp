@@ -84,6 +84,14 @@ struct SurfaceRecord {
   // normal: only anisotropic shading needs it, so it orthogonalizes it (brdf.glsl's
   // TangentFrameX).
   Vec3 tangent{1.0, 0.0, 0.0};
+  // World-space partial derivatives of the point with respect to uv (SurfaceGeometry::dpds,
+  // dpdt; meshes: T and B of 7.36): ray differentials map a footprint through them.
+  Vec3 dpds{0.0};
+  Vec3 dpdt{0.0};
+  // Handedness of the tangent frame (7.40) in world space: B = sign (N x T). Shapes: from
+  // dpdt; meshes: the interpolated vertex signs (Listing 7.1, or the file's), else the
+  // triangle's own.
+  double tangentSign = 1.0;
   // Intersected by Embree in float (a triangle mesh) rather than in double (a shape).
   bool floatPrecision = false;
   std::uint32_t objectId = 0;

@@ -26,6 +26,12 @@ struct SurfaceGeometry {
   Vec3 normal{0.0};  // unit, outward for closed shapes; (P1-P0)x(P2-P0) side for flat ones
   Vec2 uv{0.0};
   Vec3 dpdu{0.0};    // tangent along u, unit length (tangent frames for bump mapping)
+  // The partial derivatives of the point with respect to the texture coordinates (s, t) =
+  // uv, not normalized: ray differentials turn them into texture footprints (the LOD of
+  // 7.20), and sign((N x dpds) . dpdt) is the tangent frame's handedness (7.40). Zero where
+  // the parametrization is singular (poles, apexes, the axis).
+  Vec3 dpds{0.0};
+  Vec3 dpdt{0.0};
 };
 
 class Shape {

@@ -84,6 +84,8 @@ SurfaceGeometry Box::surface(const Ray& ray, const ShapeHit& hit) const {
   g.normal[a] = upper ? 1.0 : -1.0;
   g.uv = Vec2(g.point[b] / size_[b], g.point[c] / size_[c]);
   g.dpdu[b] = 1.0;
+  g.dpds[b] = size_[b];
+  g.dpdt[c] = size_[c];
   return g;
 }
 

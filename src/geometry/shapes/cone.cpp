@@ -71,6 +71,8 @@ SurfaceGeometry Cone::surface(const Ray& ray, const ShapeHit& hit) const {
     g.normal = Vec3(0.0, 0.0, -1.0);
     g.point = Vec3(p.x, p.y, 0.0);
     g.uv = Vec2(azimuthU(p.x, p.y), std::min(rho / radius_, 1.0));
+    g.dpds = azimuthDerivative(p.x, p.y);
+    g.dpdt = radialDerivative(p.x, p.y, radius_);
     return g;
   }
   const double z = std::clamp(p.z, 0.0, height_);
@@ -89,6 +91,9 @@ SurfaceGeometry Cone::surface(const Ray& ray, const ShapeHit& hit) const {
   // Re-projected along the radial direction; max: k h may round above r next to the apex.
   const double radiusAtZ = std::max(radius_ - slope_ * z, 0.0);
   g.point = Vec3(radiusAtZ * cx, radiusAtZ * cy, z);
+  // P = ((r - k z) cos(2 pi u), (r - k z) sin(2 pi u), z) with z = h v.
+  g.dpds = azimuthDerivative(g.point.x, g.point.y);
+  g.dpdt = height_ * Vec3(-slope_ * cx, -slope_ * cy, 1.0);
   return g;
 }
 

@@ -84,13 +84,16 @@ SurfaceGeometry Cylinder::surface(const Ray& ray, const ShapeHit& hit) const {
     g.normal = Vec3(p.x / rho, p.y / rho, 0.0);
     g.point = Vec3(radius_ * g.normal.x, radius_ * g.normal.y, std::clamp(p.z, 0.0, height_));
     g.uv = Vec2(azimuthU(p.x, p.y), g.point.z / height_);
+    g.dpdt = Vec3(0.0, 0.0, height_);
   } else {
     const bool top = hit.part == kTopCap;
     g.normal = Vec3(0.0, 0.0, top ? 1.0 : -1.0);
     g.point = Vec3(p.x, p.y, top ? height_ : 0.0);
     g.uv = Vec2(azimuthU(p.x, p.y), std::min(rho / radius_, 1.0));
+    g.dpdt = radialDerivative(p.x, p.y, radius_);
   }
   g.dpdu = azimuthTangent(p.x, p.y);
+  g.dpds = azimuthDerivative(g.point.x, g.point.y);
   return g;
 }
 

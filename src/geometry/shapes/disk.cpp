@@ -32,6 +32,8 @@ SurfaceGeometry Disk::surface(const Ray& ray, const ShapeHit& hit) const {
   g.normal = Vec3(0.0, 0.0, 1.0);
   g.uv = Vec2(azimuthU(p.x, p.y), std::min(std::sqrt(p.x * p.x + p.y * p.y) / radius_, 1.0));
   g.dpdu = azimuthTangent(p.x, p.y);
+  g.dpds = azimuthDerivative(p.x, p.y);
+  g.dpdt = radialDerivative(p.x, p.y, radius_);
   return g;
 }
 

@@ -36,6 +36,8 @@ SurfaceGeometry Rectangle::surface(const Ray& ray, const ShapeHit& hit) const {
   g.uv = Vec2(std::clamp(g.point.x / width_ + 0.5, 0.0, 1.0),
               std::clamp(g.point.y / height_ + 0.5, 0.0, 1.0));
   g.dpdu = Vec3(1.0, 0.0, 0.0);
+  g.dpds = Vec3(width_, 0.0, 0.0);
+  g.dpdt = Vec3(0.0, height_, 0.0);
   return g;
 }
 

@@ -17,6 +17,11 @@ Vec3 azimuthTangent(double x, double y) {
   return rho > 0.0 ? Vec3(-y / rho, x / rho, 0.0) : Vec3(0.0, 1.0, 0.0);
 }
 
+Vec3 radialDerivative(double x, double y, double radius) {
+  const double rho = std::sqrt(x * x + y * y);
+  return rho > 0.0 ? (radius / rho) * Vec3(x, y, 0.0) : Vec3(0.0);
+}
+
 int segmentsAround(int level) { return 4 * std::max(level, 1); }
 
 Vec3 circlePoint(double rho, int i, int nu, double z) {

@@ -15,6 +15,13 @@ double azimuthU(double x, double y);
 // tangent, the one at azimuth 0: (0,1,0).
 Vec3 azimuthTangent(double x, double y);
 
+// dP/du of the azimuthal parametrization u = azimuth / 2pi at (x, y): 2pi <-y, x, 0>.
+inline Vec3 azimuthDerivative(double x, double y) { return 2.0 * kPi * Vec3(-y, x, 0.0); }
+
+// dP/dv of a polar cap parametrized by v = rho / radius: radius times the unit radial
+// direction (zero on the axis).
+Vec3 radialDerivative(double x, double y, double radius);
+
 // Segments around a full circle at tessellation level n (shape.hpp: 4n).
 int segmentsAround(int level);
 

@@ -47,6 +47,12 @@ SurfaceGeometry Sphere::surface(const Ray& ray, const ShapeHit& hit) const {
   const Vec3 azimuthal(-g.normal.y, g.normal.x, 0.0);
   const double len = glm::length(azimuthal);
   g.dpdu = len > 0.0 ? azimuthal / len : Vec3(0.0, 1.0, 0.0);  // poles: any tangent
+  // P = r <sin(pi v) cos(2 pi u), sin(pi v) sin(2 pi u), cos(pi v)>: dP/du = 2 pi <-y, x, 0>,
+  // dP/dv = pi <z cos, z sin, -rho> with rho = r sin(pi v) the distance from the axis.
+  const Vec3& q = g.point;
+  g.dpds = 2.0 * kPi * Vec3(-q.y, q.x, 0.0);
+  const double rho = std::sqrt(q.x * q.x + q.y * q.y);
+  g.dpdt = rho > 0.0 ? kPi * Vec3(q.z * q.x / rho, q.z * q.y / rho, -rho) : Vec3(0.0);
   return g;
 }
 

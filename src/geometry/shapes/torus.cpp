@@ -142,6 +142,12 @@ SurfaceGeometry Torus::surface(const Ray& ray, const ShapeHit& hit) const {
   if (v < 0.0) v += 1.0;
   g.uv = Vec2(u < 1.0 ? u : 0.0, v < 1.0 ? v : 0.0);
   g.dpdu = Vec3(-p.y / rho, p.x / rho, 0.0);
+  // P = ((r1 + r2 cos b) cos a, (r1 + r2 cos b) sin a, r2 sin b), a = 2 pi u, b = 2 pi v:
+  // dP/dv = 2 pi r2 <-sin b cos a, -sin b sin a, cos b> = 2 pi <-z cos a, -z sin a, rho - r1>.
+  const Vec3& q = g.point;
+  const double rhoQ = std::sqrt(q.x * q.x + q.y * q.y);
+  g.dpds = 2.0 * kPi * Vec3(-q.y, q.x, 0.0);
+  g.dpdt = 2.0 * kPi * Vec3(-q.z * q.x / rhoQ, -q.z * q.y / rhoQ, rhoQ - r1_);
   return g;
 }
 

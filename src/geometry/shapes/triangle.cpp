@@ -57,6 +57,9 @@ SurfaceGeometry Triangle::surface(const Ray& /*ray*/, const ShapeHit& hit) const
   g.normal = normal_;
   g.uv = hit.uv;
   g.dpdu = glm::normalize(p_[1] - p_[0]);
+  // uv = (w1, w2): P = P0 + w1 (P1 - P0) + w2 (P2 - P0).
+  g.dpds = p_[1] - p_[0];
+  g.dpdt = p_[2] - p_[0];
   return g;
 }
 
