@@ -1,5 +1,6 @@
 # One static library per layer; dependencies point one way:
 #   math -> geometry -> accel -> shading -> scene -> {trace, raster} -> image -> cli
+#   math -> texture (decoding and sampling; used by the renderers)
 # Each library takes every .cpp in its folder, so adding a file needs no CMake edit.
 function(crossray_library name dir)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -13,6 +14,29 @@ target_link_libraries(crossray_math PUBLIC glm::glm)
 
 crossray_library(crossray_geometry geometry)
 target_link_libraries(crossray_geometry PUBLIC crossray_math)
+
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 (libopencv-dev, which OIIO does
+# not need for reading and writing files) among its include folders, and OpenColorIO's,
+# installed straight into /usr/share/cmake, computes its prefix wrongly and lists /include.
+# CMake refuses missing include folders: keep the ones that exist (the headers themselves
+# are in /usr/include).
+foreach(_target OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+  foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+    get_target_property(_dirs ${_target} ${_property})
+    if(_dirs)
+      set(_existing)
+      foreach(_dir IN LISTS _dirs)
+        if(EXISTS ${_dir})
+          list(APPEND _existing ${_dir})
+        endif()
+      endforeach()
+      set_target_properties(${_target} PROPERTIES ${_property} "${_existing}")
+    endif()
+  endforeach()
+endforeach()
+# Textures: decoding (OIIO), the MIP chains and cube maps both pipelines sample.
+crossray_library(crossray_texture texture)
+target_link_libraries(crossray_texture PUBLIC crossray_math PRIVATE OpenImageIO::OpenImageIO)
 
 crossray_library(crossray_accel accel)
 target_link_libraries(crossray_accel PUBLIC crossray_geometry TBB::tbb PRIVATE embree)
@@ -50,25 +74,6 @@ add_dependencies(crossray_version crossray_git_commit)
 target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossray_version PUBLIC crossray_options)
 
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 (libopencv-dev, which OIIO does
-# not need for reading and writing files) among its include folders, and OpenColorIO's,
-# installed straight into /usr/share/cmake, computes its prefix wrongly and lists /include.
-# CMake refuses missing include folders: keep the ones that exist (the headers themselves
-# are in /usr/include).
-foreach(_target OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
-  foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-    get_target_property(_dirs ${_target} ${_property})
-    if(_dirs)
-      set(_existing)
-      foreach(_dir IN LISTS _dirs)
-        if(EXISTS ${_dir})
-          list(APPEND _existing ${_dir})
-        endif()
-      endforeach()
-      set_target_properties(${_target} PROPERTIES ${_property} "${_existing}")
-    endif()
-  endforeach()
-endforeach()
 crossray_library(crossray_image image)
 target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still

@@ -1,0 +1,60 @@
+#pragma once
+// Which image formats a texture may be, decided from the bytes (never the name), and the
+// checks made on those bytes before OpenImageIO sees them (docs/textures.md, "Formats").
+//
+// OIIO 2.4.7 (Debian 12) crashes, aborts or corrupts its heap on crafted files from its own
+// test suite, in code that runs inside ImageInput::open or read_image, before a caller can
+// look at anything. So each accepted format's header is parsed here first and every field
+// those readers trust is bounded by the bytes actually present:
+//   PNG      IHDR size and type; every ancillary chunk is removed (iCCP crashes OIIO's ICC
+//            decoder, issue 4552); unknown critical chunks are refused
+//   JPEG     the frame header's size (a progressive JPEG decodes in open()); APPn segments
+//            other than JFIF (APP0) and Adobe (APP14) and comments are removed (ICC in
+//            APP2, issues 4551/4552; IPTC in APP13 is read past its segment)
+//   TIFF     the first IFD: a supported photometric / compression / sample layout, every
+//            strip or tile inside the file, the ICC profile and IPTC block well formed
+//   BMP      header version, bit depth / compression pairs, the palette and pixel array
+//            inside the file, every palette index and every RLE run inside the image
+//   TGA      image type, pixel and palette depths, palette and pixel data (RLE packets
+//            decoded) inside the file, palette indices in range, the 2.0 footer's
+//            extension area and postage stamp inside the file
+//   OpenEXR, Radiance HDR   the resolution line (HDR); OpenEXR's own header reader
+//            survives the damaged-file corpora and the size is checked after open()
+// Removing metadata changes no texel: crossray takes a texture's encoding from the scene
+// (TextureEncoding), never from a file's ICC profile, gamma or EXIF tags.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace crossray {
+
+enum class TextureFileFormat { Png, Jpeg, OpenExr, Hdr, Tiff, Bmp, Targa };
+
+// "PNG", "JPEG", "OpenEXR", "Radiance HDR", "TIFF", "BMP", "TGA".
+std::string_view textureFormatName(TextureFileFormat format);
+// OIIO's plugin name: "png", "jpeg", "openexr", "hdr", "tiff", "bmp", "targa".
+std::string_view oiioPluginName(TextureFileFormat format);
+
+// The bytes to give OIIO and what the header declares (0 where the format's header is left
+// to OIIO).
+struct CheckedImageBytes {
+  TextureFileFormat format = TextureFileFormat::Png;
+  std::uint64_t width = 0;
+  std::uint64_t height = 0;
+  std::uint64_t channels = 0;
+  // Set when metadata was removed (PNG, JPEG): the bytes to decode instead of the input.
+  std::vector<std::uint8_t> rewritten;
+};
+
+// Identifies the format and checks its header. Throws InputError, message "<label>: ...",
+// for bytes that are not one of the accepted formats (naming the format when it is a known
+// other one: GIF, WebP, PSD, DDS, ...), or whose header fails a check above.
+CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> bytes, const std::string& label);
+
+// Empty when an ICC profile (as TIFF stores it) is safe for OIIO 2.4.7's decoder to parse,
+// otherwise the reason. (image/file_format.hpp has the same rules for JPEG reading.)
+std::string iccProfileDefect(std::span<const std::uint8_t> profile);
+
+}  // namespace crossray
