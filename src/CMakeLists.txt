@@ -51,7 +51,7 @@ crossray_embed_text(crossray_shading crossray
   kBrdfGlslSource ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf.glsl)
 
 crossray_library(crossray_scene scene)
-target_link_libraries(crossray_scene PUBLIC crossray_shading PRIVATE yaml-cpp)
+target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE yaml-cpp)
 
 crossray_library(crossray_trace trace)
 target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)

@@ -149,6 +149,37 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
 
 }  // namespace
 
+std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, const SceneHit& hit,
+                                              const Ray& auxiliaryRay, double tMin) {
+  SceneHit aux = hit;
+  if (hit.kind == HitKind::Shape) {
+    const ShapeInstance& instance = geometry.shapes[hit.instanceIndex];
+    const Ray objectRay = toObjectSpace(instance.objectToWorld, auxiliaryRay);
+    if (!instance.shape->intersect(objectRay, tMin, kInfinity, aux.shapeHit)) return std::nullopt;
+    aux.t = aux.shapeHit.t;
+    return shapeSurface(geometry, auxiliaryRay, aux);
+  }
+  const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
+  const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
+  const auto& [i0, i1, i2] = mesh.triangles[hit.triangleIndex];
+  const Ray r = toObjectSpace(instance.objectToWorld, auxiliaryRay);
+  const Vec3 e1 = mesh.positions[i1] - mesh.positions[i0];
+  const Vec3 e2 = mesh.positions[i2] - mesh.positions[i0];
+  const Vec3 n = glm::cross(e1, e2);
+  const double denominator = glm::dot(r.direction, n);
+  if (!(std::abs(denominator) > 1e-12 * glm::length(r.direction) * glm::length(n))) return std::nullopt;
+  const double t = glm::dot(mesh.positions[i0] - r.origin, n) / denominator;
+  // Barycentrics of the plane point, unclamped (6.60): the attributes extrapolate linearly.
+  const Vec3 q = r.at(t) - mesh.positions[i0];
+  const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+  const double det = d11 * d22 - d12 * d12;
+  if (!(det > 0.0)) return std::nullopt;
+  aux.t = t;
+  aux.barycentric = Vec2((d22 * glm::dot(q, e1) - d12 * glm::dot(q, e2)) / det,
+                         (d11 * glm::dot(q, e2) - d12 * glm::dot(q, e1)) / det);
+  return meshSurface(geometry, aux);
+}
+
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit) {
   return hit.kind == HitKind::Shape ? shapeSurface(geometry, worldRay, hit)

@@ -11,6 +11,7 @@
 //   w0 P0 + w1 P1 + w2 P2 with w0 = 1 - w1 - w2. Embree's (u, v) are the same numbers.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,16 @@ struct SurfaceRecord {
 // for `worldRay`. Call it for the closest hit only.
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit);
+
+// Where an auxiliary ray of a ray differential (the ray through the neighbouring pixel, or
+// its reflection) meets the surface `hit` lies on, for texture footprints (7.20): the same
+// shape instance, or the plane of the same triangle with its vertex attributes extrapolated
+// past the edges (as GL's helper pixels extrapolate them). nullopt when the ray misses the
+// shape or runs parallel to the triangle's plane; the caller then uses the tangent plane.
+// Shape hits are searched beyond tMin (a fraction of the main hit's t keeps a ray that leaves
+// the same shape from finding its own origin).
+std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, const SceneHit& hit,
+                                              const Ray& auxiliaryRay, double tMin);
 
 // The ray in the instance's object space: not renormalized, so t is unchanged (C18).
 inline Ray toObjectSpace(const Transform& objectToWorld, const Ray& worldRay) {

@@ -41,6 +41,10 @@ int runRaster(int argc, char** argv) {
                 {"half", "", "write EXR beauty, normal and albedo as half floats"},
                 {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
                 {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+                {"max-depth", "N", "0: mirrors do not reflect the environment (the tracer's "
+                                   "direct-lighting image); default: the scene's render.max_depth"},
+                {"strict", "", "a texture that cannot be used is an error (exit 2), not a "
+                               "warning and the magenta-black fallback"},
                 {"quiet", "", "no summary line"},
             });
   if (!args.parse(argc, argv)) return kExitSuccess;
@@ -59,6 +63,7 @@ int runRaster(int argc, char** argv) {
   const auto threads = args.intValue("threads", 1, 1024);
   const auto tessellation = args.intValue("tessellation", 1, 256);
   const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
+  const auto maxDepth = args.intValue("max-depth", 0, 64);
   const std::vector<Aov> aovs = parseAovs("raster", args.value("aov").value_or("all"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
@@ -71,12 +76,15 @@ int runRaster(int argc, char** argv) {
   // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
   scene.film.samplesPerPixel = spp.value_or(1);
   if (shadows) scene.settings.shadows = *shadows;
+  if (maxDepth) scene.settings.maxDepth = *maxDepth;
 
   RasterOptions options;
+  options.strictTextures = args.has("strict");
   options.threads = threads.value_or(0);
   options.tessellationLevel = tessellation;
   options.shadowMapSize = shadowMapSize.value_or(2048);
   const RasterResult result = rasterScene(scene, options);
+  for (const std::string& w : result.warnings) std::cerr << "crossray raster: warning: " << w << "\n";
 
   std::uint64_t nonFinite = 0;
   for (const Vec4f& c : result.frame.rgba) {
@@ -89,7 +97,8 @@ int runRaster(int argc, char** argv) {
   write.view = args.value("view").value_or("");
   write.metadata = commonMetadata("raster", argc, argv, scenePath, scene.film);
   write.metadata.insert(write.metadata.end(), {
-      {"maxDepth", 0},
+      // The raster path does not recurse; with max depth > 0 mirrors reflect the environment.
+      {"maxDepth", scene.settings.maxDepth > 0 && scene.environment ? 1 : 0},
       {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
       {"renderTime", float(result.renderSeconds)},
       {"nonFiniteSamples", std::to_string(nonFinite)},

@@ -65,6 +65,8 @@ int runTrace(int argc, char** argv) {
                 {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
                 {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
                 {"png-alpha", "", "keep the alpha channel in PNG output (default: opaque)"},
+                {"strict", "", "a texture that cannot be used is an error (exit 2), not a "
+                               "warning and the magenta-black fallback"},
                 {"quiet", "", "no progress bar and no summary line"},
             });
   if (!args.parse(argc, argv)) return kExitSuccess;
@@ -115,8 +117,10 @@ int runTrace(int argc, char** argv) {
   options.tileSize = tileSize.value_or(32);
   options.progress = !quiet && isatty(2);
   options.crop = crop;
+  options.strictTextures = args.has("strict");
 
   const TraceResult result = traceScene(scene, options);
+  for (const std::string& w : result.warnings) std::cerr << "crossray trace: warning: " << w << "\n";
 
   WriteOptions write;
   write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;

@@ -16,6 +16,7 @@
 #include "raster/gl_context.hpp"
 #include "raster/raster_shaders.hpp"
 #include "scene/camera.hpp"
+#include "scene/scene_textures.hpp"
 #include "shading/brdf_glsl_source.hpp"
 
 namespace crossray {
@@ -28,7 +29,9 @@ std::string fragmentSource(const std::string& own) {
   return std::string("#version 450 core\n") + kBrdfGlslPrelude + kBrdfGlslSource + own;
 }
 
-// Vertex layout: object-space position, normal, tangent (floats).
+// Vertex layout (floats): object-space position, normal, tangent with its handedness w
+// (7.40), uv.
+constexpr int kFloatsPerVertex = 12;
 struct GpuMesh {
   GLuint vao = 0, vertexBuffer = 0, indexBuffer = 0;
   GLsizei indexCount = 0;
@@ -38,34 +41,46 @@ struct GpuMesh {
 // Tangents by the rule both pipelines share (geometry/tangents.hpp): a smooth mesh's vertex
 // tangents (its own, or the sums of its triangles' s directions), a faceted mesh's per-triangle
 // ones; the shader orthogonalizes them with the shared TangentFrameX.
+// Tangent handedness likewise (Listing 7.1 per vertex, or the triangle's own). Uvs: the
+// mesh's; a faceted mesh without uvs gets its triangles' barycentric corners, the (w1, w2)
+// the tracer reports there; a smooth one without uvs has none (0, 0).
 std::vector<float> vertexData(const TriangleMesh& mesh, std::vector<std::uint32_t>& indices) {
   std::vector<float> data;
   const bool smooth = !mesh.normals.empty();
   const std::vector<Vec3> tangents =
       !smooth ? std::vector<Vec3>{} : (mesh.tangents.empty() ? vertexTangents(mesh) : mesh.tangents);
-  auto push = [&](const Vec3& p, const Vec3& n, const Vec3& t) {
+  const std::vector<double> signs =
+      !smooth ? std::vector<double>{} : (mesh.tangentSigns.empty() ? vertexTangentSigns(mesh, tangents) : mesh.tangentSigns);
+  auto push = [&](const Vec3& p, const Vec3& n, const Vec3& t, double sign, const Vec2& uv) {
     for (const Vec3& v : {p, n, t}) {
       data.push_back(float(v.x));
       data.push_back(float(v.y));
       data.push_back(float(v.z));
     }
+    data.push_back(float(sign));
+    data.push_back(float(uv.x));
+    data.push_back(float(uv.y));
   };
   if (smooth) {
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      push(mesh.positions[i], mesh.normals[i], tangents[i]);
+      push(mesh.positions[i], mesh.normals[i], tangents[i], signs[i], mesh.uvs.empty() ? Vec2(0.0) : mesh.uvs[i]);
     }
     for (const auto& tri : mesh.triangles) indices.insert(indices.end(), tri.begin(), tri.end());
     return data;
   }
   // No vertex normals: the ray tracer shades with the face normal (6.52), so each triangle
   // gets its own three vertices.
+  const Vec2 corners[3] = {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(0.0, 1.0)};
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& [i0, i1, i2] = mesh.triangles[t];
     const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0],
                               mesh.positions[i2] - mesh.positions[i0]);
     const Vec3 faceTangent = triangleTangent(mesh, t);
+    const double sign = tangentSign(n, faceTangent, triangleUvDerivatives(mesh, t).dpdt);
+    int corner = 0;
     for (std::uint32_t i : {i0, i1, i2}) {
-      push(mesh.positions[i], n, faceTangent);
+      push(mesh.positions[i], n, faceTangent, sign, mesh.uvs.empty() ? corners[corner] : mesh.uvs[i]);
+      ++corner;
       indices.push_back(std::uint32_t(indices.size()));
     }
   }
@@ -87,11 +102,14 @@ GpuMesh upload(const gl::Functions& gl, const TriangleMesh& mesh) {
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indexBuffer);
   gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
                 indices.data(), GL_STATIC_DRAW);
-  const GLsizei stride = 9 * sizeof(float);
-  for (GLuint a = 0; a < 3; ++a) {
-    gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride,
-                           reinterpret_cast<const void*>(std::uintptr_t(a * 3 * sizeof(float))));
+  const GLsizei stride = kFloatsPerVertex * sizeof(float);
+  // position 3, normal 3, tangent 4, uv 2 floats
+  const GLint sizes[4] = {3, 3, 4, 2};
+  std::uintptr_t offset = 0;
+  for (GLuint a = 0; a < 4; ++a) {
+    gl.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
     gl.EnableVertexAttribArray(a);
+    offset += std::uintptr_t(sizes[a]) * sizeof(float);
   }
   gl.BindVertexArray(0);
   return g;
@@ -131,6 +149,63 @@ const std::array<std::pair<Vec3, Vec3>, 6> kCubeFaces = {{
     {{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
     {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}},
 }};
+
+// Texture units: 0 and 1 the shadow maps, then the seven material maps, then the environment.
+// Every sampler has its own unit at all times (GL refuses two sampler types on one unit),
+// with a 1 x 1 placeholder bound where a material has no map.
+constexpr GLint kFirstMapUnit = 2;
+constexpr int kMapCount = 7;
+constexpr GLint kEnvironmentUnit = kFirstMapUnit + kMapCount;
+const char* const kMapSamplers[kMapCount] = {"uDiffuseMap", "uGlossMap", "uEmissionMap", "uRoughnessMap",
+                                             "uOcclusionMap", "uNormalMap", "uHeightMap"};
+
+GLint glWrap(TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::Repeat: return GL_REPEAT;
+    case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+  }
+  return GL_REPEAT;
+}
+
+// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first, C11).
+void uploadLevels(const gl::Functions& gl, GLenum target, const MipChain& chain) {
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  for (int level = 0; level < chain.levelCount(); ++level) {
+    gl.TexImage2D(target, level, GL_RGBA32F, chain.width(level), chain.height(level), 0, GL_RGBA, GL_FLOAT,
+                  chain.texels(level).data());
+  }
+}
+
+GLuint uploadTexture(const gl::Functions& gl, const MipChain& chain) {
+  GLuint texture = 0;
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture);
+  uploadLevels(gl, GL_TEXTURE_2D, chain);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain.levelCount() - 1);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // (7.21)
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  return texture;
+}
+
+// The cube map's faces in GL order; seamless filtering stays off (GL's default), as the
+// tracer clamps each face to its edge (texture/texture.hpp).
+GLuint uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
+  GLuint texture = 0;
+  gl.GenTextures(1, &texture);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+  for (int face = 0; face < 6; ++face) {
+    uploadLevels(gl, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), cube.face(face));
+  }
+  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, 0);
+  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, cube.face(0).levelCount() - 1);
+  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texture;
+}
 
 void readLayer(const gl::Functions& gl, GLenum attachment, GLenum format, int components,
                int width, int height, std::vector<float>& out) {
@@ -195,6 +270,34 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       context.buildProgram("raster_main", raster_shaders::kMainVertex, fragmentSource(ownFragment));
   const GLuint shadowProgram = context.buildProgram("raster_shadow", raster_shaders::kShadowVertex,
                                                     raster_shaders::kShadowFragment);
+
+  // Textures: the MIP chains the tracer samples (scene/scene_textures.hpp), one GL texture
+  // per distinct chain, and 1 x 1 white placeholders for the units of absent maps.
+  TextureLibrary library(options.strictTextures);
+  const SceneTextures textures(scene, library);
+  result.warnings = library.warnings();
+  std::map<const MipChain*, GLuint> glTextures;
+  auto textureFor = [&](const std::shared_ptr<const MipChain>& chain) {
+    auto [it, inserted] = glTextures.try_emplace(chain.get(), 0);
+    if (inserted) it->second = uploadTexture(gl, *chain);
+    return it->second;
+  };
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    const MaterialTextures& t = textures.material(std::uint32_t(m));
+    for (const auto& chain : {t.diffuse, t.gloss, t.emission, t.roughness, t.occlusion, t.normal, t.height}) {
+      if (chain) textureFor(chain);
+    }
+  }
+  const MipChain white = MipChain::build(1, 1, {1.0f, 1.0f, 1.0f, 1.0f});
+  const GLuint placeholder2D = uploadTexture(gl, white);
+  const CubeMap* environment = textures.environment();
+  const GLuint environmentTexture =
+      uploadCubeMap(gl, environment ? *environment : CubeMap({white, white, white, white, white, white}));
+  const GLuint backgroundProgram =
+      environment ? context.buildProgram("raster_background", raster_shaders::kProbeVertex,
+                                         fragmentSource(raster_shaders::kBackgroundFragment))
+                  : 0;
+  context.check("texture upload");
 
   // Geometry: one upload per distinct shape (and level) or mesh; instances share it.
   std::map<std::pair<const void*, int>, GpuMesh> meshes;
@@ -367,9 +470,22 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   u.v3("uCameraBack", camera.back());
   u.v3("uAmbient", scene.ambient);
   u.i("uNormalizedLambert", scene.settings.lambert == LambertNormalization::Normalized ? 1 : 0);
+  for (int k = 0; k < kMapCount; ++k) u.i(kMapSamplers[k], kFirstMapUnit + k);
+  u.i("uEnvironment", kEnvironmentUnit);
+  gl.ActiveTexture(GLenum(GL_TEXTURE0 + kEnvironmentUnit));
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, environmentTexture);
+  // Mirrors see the environment when the scene has one and recursion is on (max depth 0 is
+  // the direct-lighting image, as the tracer's).
+  u.i("uReflectEnvironment", environment && scene.settings.maxDepth > 0 ? 1 : 0);
+  if (environment) {
+    u.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
+    u.f("uEnvironmentIntensity", scene.environment->intensity);
+  }
   context.check("lighting uniforms");
 
   const Mat4 viewProjection = camera.projectionMatrix() * camera.viewMatrix();
+  GLuint backgroundVao = 0;  // the full-screen triangle has no attributes
+  gl.GenVertexArrays(1, &backgroundVao);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer
@@ -389,6 +505,40 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       u.f("uRoughnessX", m.roughnessX);
       u.f("uRoughnessY", m.roughnessY);
       u.f("uDiffuseFraction", m.diffuseFraction);
+      u.f("uMetallic", m.metallic);
+      u.f("uRoughness", m.roughness);
+      u.f("uNormalScale", m.normalScale);
+      u.f("uBumpScale", m.bumpScale);
+      u.v3("uMirror", m.mirror);
+      u.f("uHandedness", toWorld.flipsHandedness() ? -1.0 : 1.0);
+      const MaterialTextures& t = textures.material(item.object->material);
+      const std::optional<TextureBinding>* bindings[kMapCount] = {&m.diffuseMap, &m.glossMap, &m.emissionMap,
+                                                                  &m.roughnessMap, &m.occlusionMap, &m.normalMap,
+                                                                  &m.heightMap};
+      const std::shared_ptr<const MipChain>* chains[kMapCount] = {&t.diffuse, &t.gloss, &t.emission, &t.roughness,
+                                                                  &t.occlusion, &t.normal, &t.height};
+      for (int k = 0; k < kMapCount; ++k) {
+        auto name = [k](const char* base) {
+          char text[64];
+          std::snprintf(text, sizeof text, "%s[%d]", base, k);
+          return std::string(text);
+        };
+        gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit + k));
+        const bool has = bool(*chains[k]);
+        u.i(name("uHasMap"), has ? 1 : 0);
+        if (!has) {
+          gl.BindTexture(GL_TEXTURE_2D, placeholder2D);
+          continue;
+        }
+        const TextureBinding& b = **bindings[k];
+        gl.BindTexture(GL_TEXTURE_2D, textureFor(*chains[k]));
+        // Wrap modes are the binding's (one image may be bound with different ones).
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(b.wrapT));
+        gl.Uniform2f(u.at(name("uMapOffset")), float(b.offset.x), float(b.offset.y));
+        u.f(name("uMapRotation"), b.rotation);
+        gl.Uniform2f(u.at(name("uMapScale")), float(b.scale.x), float(b.scale.y));
+      }
       u.f("uObjectId", double(item.id));  // exact in float up to 2^24
       gl.BindVertexArray(item.mesh->vao);
       gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
@@ -407,8 +557,26 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     }
     gl.ClearBufferfv(GL_DEPTH, 0, &one);
   };
+  // The environment behind the scene (depth test off: it neither tests nor writes depth).
+  const Mat4 inverseViewProjection = glm::inverse(viewProjection);
+  auto drawBackground = [&] {
+    if (!environment) return;
+    gl.UseProgram(backgroundProgram);
+    const Uniforms b{gl, backgroundProgram};
+    b.i("uEnvironment", kEnvironmentUnit);
+    b.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
+    b.f("uEnvironmentIntensity", scene.environment->intensity);
+    b.m4("uInverseViewProjection", inverseViewProjection);
+    gl.Uniform2f(b.at("uViewport"), float(width), float(height));
+    gl.Disable(GL_DEPTH_TEST);
+    gl.BindVertexArray(backgroundVao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.UseProgram(mainProgram);
+  };
   gl.DrawBuffers(5, attachments);
   clear(5);
+  drawBackground();
   drawScene();
   context.check("main pass");
 
@@ -434,6 +602,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     result.samples = samples;
     gl.DrawBuffers(1, attachments);
     clear(1);
+    drawBackground();
     drawScene();
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
@@ -483,6 +652,11 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   gl.DeleteRenderbuffers(6, renderbuffers);
   gl.DeleteFramebuffers(1, &fbo);
   gl.DeleteTextures(2, shadowTextures);
+  for (const auto& [chain, texture] : glTextures) gl.DeleteTextures(1, &texture);
+  gl.DeleteTextures(1, &placeholder2D);
+  gl.DeleteTextures(1, &environmentTexture);
+  gl.DeleteVertexArrays(1, &backgroundVao);
+  if (backgroundProgram) gl.DeleteProgram(backgroundProgram);
   gl.DeleteProgram(mainProgram);
   gl.DeleteProgram(shadowProgram);
   context.check("cleanup");

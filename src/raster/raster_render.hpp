@@ -18,6 +18,9 @@ struct RasterOptions {
   // Test hook: replaces the main fragment shader's own code (after the shared BRDF), to
   // check that a broken shader is reported.
   std::optional<std::string> fragmentShaderOverride;
+  // A texture that cannot be used is an error (InputError) instead of a warning and the
+  // visible fallback (texture/texture_library.hpp).
+  bool strictTextures = false;
 };
 
 // Row 0 at the top (as the EXR), full image.
@@ -36,6 +39,7 @@ struct RasterResult {
   std::size_t triangles = 0;    // drawn per pass
   double renderSeconds = 0.0;
   std::string renderer;         // GL_RENDERER
+  std::vector<std::string> warnings;  // textures replaced by the fallback, NaN texels
 };
 
 // The level an object is tessellated at: the override, else the object's, else the scene's.

@@ -5,17 +5,23 @@ namespace crossray::raster_shaders {
 const char* const kMainVertex = R"(#version 450 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
-layout(location = 2) in vec3 aTangent;
+layout(location = 2) in vec4 aTangent;  // xyz the s direction, w the handedness (7.40)
+layout(location = 3) in vec2 aTexCoord;
 uniform mat4 uModel;
 uniform mat4 uModelViewProjection;  // product formed in double on the CPU
 uniform mat3 uNormalMatrix;         // inverse transpose of the model matrix (F16)
+uniform float uHandedness;          // -1 when the model matrix mirrors, else 1
 out vec3 vWorld;
 out vec3 vNormal;
 out vec3 vTangent;
+out float vTangentSign;
+out vec2 vTexCoord;
 void main() {
   vWorld = (uModel * vec4(aPosition, 1.0)).xyz;
   vNormal = uNormalMatrix * aNormal;
-  vTangent = mat3(uModel) * aTangent;  // tangents transform as directions
+  vTangent = mat3(uModel) * aTangent.xyz;  // tangents transform as directions
+  vTangentSign = uHandedness * aTangent.w;  // a mirror flips the frame, as in the ray tracer
+  vTexCoord = aTexCoord;
   gl_Position = uModelViewProjection * vec4(aPosition, 1.0);
 }
 )";
@@ -49,11 +55,45 @@ uniform float uShininess;
 uniform float uRoughnessX;
 uniform float uRoughnessY;
 uniform float uDiffuseFraction;
+uniform float uMetallic;
+uniform float uRoughness;
 uniform float uObjectId;
+
+// Maps (texture/texture.hpp: the MIP chains the ray tracer samples, uploaded level by level,
+// LINEAR_MIPMAP_LINEAR), in the order kMap* below; each with its uv transform.
+const int kMapDiffuse = 0;
+const int kMapGloss = 1;
+const int kMapEmission = 2;
+const int kMapRoughness = 3;
+const int kMapOcclusion = 4;
+const int kMapNormal = 5;
+const int kMapHeight = 6;
+uniform bool uHasMap[7];
+uniform vec2 uMapOffset[7];
+uniform float uMapRotation[7];
+uniform vec2 uMapScale[7];
+uniform sampler2D uDiffuseMap;
+uniform sampler2D uGlossMap;
+uniform sampler2D uEmissionMap;
+uniform sampler2D uRoughnessMap;
+uniform sampler2D uOcclusionMap;
+uniform sampler2D uNormalMap;
+uniform sampler2D uHeightMap;
+uniform float uNormalScale;
+uniform float uBumpScale;
+
+// The environment (F65) as mirrors see it, when the scene has one and reflections are on.
+uniform bool uReflectEnvironment;
+uniform samplerCube uEnvironment;
+uniform mat3 uWorldToEnvironment;
+uniform float uEnvironmentIntensity;
+uniform vec3 uMirror;
 
 in vec3 vWorld;
 in vec3 vNormal;
 in vec3 vTangent;
+in float vTangentSign;
+in vec2 vTexCoord;
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out float oDepth;
 layout(location = 2) out vec4 oNormal;
@@ -77,12 +117,41 @@ float shadowVisibility(int i, vec3 P) {
   return texture(uCubeShadows, vec4(d, float(layer)), 0.5 * z + 0.5);  // (F85) viewport
 }
 
+// Map k at the fragment's uv moved by `texels` level-0 texels; 1 without the map. The
+// implicit derivatives of st choose the level (7.20), as the tracer's ray differentials do.
+vec4 mapTexel(int k, sampler2D map, vec2 texels) {
+  if (!uHasMap[k]) return vec4(1.0);
+  vec2 st = TexCoord_Transform(vTexCoord, uMapOffset[k], uMapRotation[k], uMapScale[k]);
+  return texture(map, st + texels / vec2(textureSize(map, 0)));
+}
+
 void main() {
   vec3 P = vWorld;
   vec3 V = uOrthographic ? uCameraBack : normalize(uEye - P);
-  vec3 N = normalize(vNormal);  // interpolated normals are not unit (P14)
-  if (dot(N, V) < 0.0) N = -N;  // two-sided, as the ray tracer (C8)
-  vec3 color = uEmission + uDiffuse * uAmbient;  // (7.28)
+  vec3 Ni = normalize(vNormal);  // interpolated normals are not unit (P14)
+  if (dot(Ni, V) < 0.0) Ni = -Ni;  // two-sided, as the ray tracer (C8)
+  // The maps applied by the shared source (shading/brdf.glsl), as in the ray tracer's
+  // shadePoint (trace/surface_shading.cpp).
+  MaterialPoint m = Material_Apply(uBrdf, uEmission, uDiffuse, uSpecular, uShininess, uRoughnessX,
+                                   uRoughnessY, uDiffuseFraction, uMetallic, uRoughness,
+                                   mapTexel(kMapDiffuse, uDiffuseMap, vec2(0.0)).rgb,
+                                   mapTexel(kMapGloss, uGlossMap, vec2(0.0)).rgb,
+                                   mapTexel(kMapEmission, uEmissionMap, vec2(0.0)).rgb,
+                                   mapTexel(kMapRoughness, uRoughnessMap, vec2(0.0)).rgb,
+                                   mapTexel(kMapOcclusion, uOcclusionMap, vec2(0.0)).r);
+  // float: a tangent shorter than 1e-5 of its length after Gram-Schmidt is parallel to N.
+  vec3 N = Ni;
+  if (uHasMap[kMapNormal]) {
+    vec3 n = NormalMap_Decode(mapTexel(kMapNormal, uNormalMap, vec2(0.0)).rgb, uNormalScale);
+    N = TangentSpace_ToWorld(n, vTangent, vTangentSign, Ni, 1e-5);
+  } else if (uHasMap[kMapHeight]) {
+    vec3 n = BumpMap_Normal(mapTexel(kMapHeight, uHeightMap, vec2(1.0, 0.0)).r,
+                            mapTexel(kMapHeight, uHeightMap, vec2(-1.0, 0.0)).r,
+                            mapTexel(kMapHeight, uHeightMap, vec2(0.0, 1.0)).r,
+                            mapTexel(kMapHeight, uHeightMap, vec2(0.0, -1.0)).r, uBumpScale);
+    N = TangentSpace_ToWorld(n, vTangent, vTangentSign, Ni, 1e-5);
+  }
+  vec3 color = m.emission + m.occlusion * m.diffuse * uAmbient;  // (7.28)
   for (int i = 0; i < uLightCount; ++i) {
     // Light_At and Material_PerLight come from the shared source (shading/brdf.glsl), as in
     // the ray tracer's WhittedIntegrator::directLight.
@@ -92,18 +161,49 @@ void main() {
     vec3 C = s.factor * uLightColor[i];
     if (dot(N, L) <= 0.0 || C == vec3(0.0)) continue;  // (N.L > 0) of (7.28)
     if (shadowVisibility(i, P) <= 0.0) continue;
-    // float: a tangent shorter than 1e-5 of its length after Gram-Schmidt is parallel to N.
-    vec3 T = uBrdf == 2 ? TangentFrameX(vTangent, N, 1e-5) : vTangent;
-    vec3 reflected = Material_PerLight(uBrdf, N, T, L, V, uDiffuse, uSpecular, uShininess,
-                                       uRoughnessX, uRoughnessY, uDiffuseFraction,
-                                       uNormalizedLambert);
+    vec3 T = m.model == 2 ? TangentFrameX(vTangent, N, 1e-5) : vTangent;
+    vec3 reflected = Material_PerLight(m.model, N, T, L, V, m.diffuse, m.specular, m.gloss,
+                                       m.shininess, m.mx, m.my, m.k, uNormalizedLambert);
     color += C * reflected;
+  }
+  // One bounce off mirrors into the environment only (docs/pipelines.md): the raster path
+  // does not see other objects in a mirror.
+  if (uReflectEnvironment && uMirror != vec3(0.0)) {
+    vec3 R = Reflect_Mirror(N, V);  // (6.90)
+    color += uMirror * uEnvironmentIntensity * texture(uEnvironment, uWorldToEnvironment * R).rgb;
   }
   oColor = vec4(color, 1.0);
   oDepth = uOrthographic ? dot(uEye - P, uCameraBack) : length(P - uEye);
   oNormal = vec4(N, 0.0);
-  oAlbedo = vec4(uDiffuse, 0.0);
+  oAlbedo = vec4(m.diffuse, 0.0);
   oId = uObjectId;
+}
+)";
+
+// The environment behind everything: each pixel's view direction (the inverse of the
+// view-projection at the pixel centre, C4) looked up in the cube map; the AOVs get the values
+// of a ray that escapes (as the cleared buffers hold).
+const char* const kBackgroundFragment = R"(
+uniform samplerCube uEnvironment;
+uniform mat3 uWorldToEnvironment;
+uniform float uEnvironmentIntensity;
+uniform mat4 uInverseViewProjection;
+uniform vec2 uViewport;
+layout(location = 0) out vec4 oColor;
+layout(location = 1) out float oDepth;
+layout(location = 2) out vec4 oNormal;
+layout(location = 3) out vec4 oAlbedo;
+layout(location = 4) out float oId;
+void main() {
+  vec2 ndc = 2.0 * gl_FragCoord.xy / uViewport - vec2(1.0);
+  vec4 nearPoint = uInverseViewProjection * vec4(ndc, -1.0, 1.0);
+  vec4 farPoint = uInverseViewProjection * vec4(ndc, 1.0, 1.0);
+  vec3 D = farPoint.xyz / farPoint.w - nearPoint.xyz / nearPoint.w;
+  oColor = vec4(uEnvironmentIntensity * texture(uEnvironment, uWorldToEnvironment * D).rgb, 0.0);
+  oDepth = uintBitsToFloat(0x7F800000u);  // +infinity
+  oNormal = vec4(0.0);
+  oAlbedo = vec4(0.0);
+  oId = 0.0;
 }
 )";
 

@@ -6,6 +6,7 @@ constexpr int kMaxLights = 16;  // the fragment shader's light arrays
 
 extern const char* const kMainVertex;
 extern const char* const kMainFragment;  // placed after kBrdfGlslPrelude + kBrdfGlslSource
+extern const char* const kBackgroundFragment;  // after the shared BRDF, with kProbeVertex
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;
 extern const char* const kProbeVertex;

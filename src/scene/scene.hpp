@@ -174,13 +174,14 @@ struct SceneDesc {
 };
 
 // The numbering the shared shading source (shading/brdf.glsl) uses, for both pipelines:
-// Light_At's light type and Material_PerLight's model.
+// Light_At's light type and Material_Apply's model (Material_PerLight's, plus 3 for glTF's
+// metallic-roughness, which Material_Apply converts to 1).
 inline int lightTypeIndex(LightType type) {
   return type == LightType::Directional ? 0 : (type == LightType::Point ? 1 : 2);
 }
 inline int materialModelIndex(const MaterialDesc& m) {
   if (m.model == BrdfModel::BlinnPhong) return 0;
-  if (m.model == BrdfModel::MetallicRoughness) return 1;  // converted to isotropic Cook-Torrance
+  if (m.model == BrdfModel::MetallicRoughness) return 3;
   return m.roughnessX == m.roughnessY ? 1 : 2;  // isotropic (7.71) or anisotropic (7.72)
 }
 

@@ -128,6 +128,7 @@ class Loader {
     if (auto v = f.get("render")) render(*v);
     if (auto v = f.get("ambient")) ambient_.assign(v->color(), *v);
     if (auto v = f.get("lights")) lights(*v);
+    if (auto v = f.get("environment")) environment(*v);
     if (auto v = f.get("materials")) materials(*v);
     if (auto v = f.get("definitions")) definitions(*v);
     if (auto v = f.get("objects")) objects(*v);
@@ -284,6 +285,89 @@ class Loader {
     }
   }
 
+  // A map: a file name, or {file, encoding, wrap, uv_scale, uv_offset, uv_rotation}.
+  std::optional<TextureBinding> textureMap(Fields& material, std::string_view key, TextureEncoding encoding) {
+    auto v = material.get(key);
+    if (!v) return std::nullopt;
+    TextureBinding b;
+    b.encoding = encoding;
+    b.where = v->location().str();
+    auto source = [&](const Value& file) {
+      namespace fs = std::filesystem;
+      fs::path path(file.string());
+      if (path.is_relative()) path = file.file().dir / path;
+      b.source.path = path.lexically_normal().string();
+      b.source.label = b.source.path;
+    };
+    if (v->isScalar()) {
+      source(*v);
+      return b;
+    }
+    Fields f(*v, std::string(key));
+    if (auto x = f.get("file")) source(*x);
+    else fail(f.location(), std::string(key) + " needs the key 'file'");
+    if (auto x = f.get("encoding")) {
+      b.encoding = x->choice<TextureEncoding>({{"srgb", TextureEncoding::SRGB}, {"linear", TextureEncoding::Linear}});
+    }
+    if (auto x = f.get("wrap")) {
+      const auto wrap = [](const Value& w) {
+        return w.choice<TextureWrap>({{"repeat", TextureWrap::Repeat},
+                                      {"clamp", TextureWrap::ClampToEdge},
+                                      {"mirror", TextureWrap::MirroredRepeat}});
+      };
+      if (x->isSequence()) {
+        if (x->node().size() != 2) x->fail("must be a wrap mode or [s, t], got " + x->describe());
+        const std::vector<Value> e = x->elements();
+        b.wrapS = wrap(e[0]);
+        b.wrapT = wrap(e[1]);
+      } else {
+        b.wrapS = b.wrapT = wrap(*x);
+      }
+    }
+    const auto pair = [](const Value& x) {
+      if (x.isScalar()) return Vec2(x.number());
+      if (!x.isSequence() || x.node().size() != 2) x.fail("must be a number or [s, t], got " + x.describe());
+      const std::vector<Value> e = x.elements();
+      return Vec2(e[0].number(), e[1].number());
+    };
+    if (auto x = f.get("uv_scale")) b.scale = pair(*x);
+    if (auto x = f.get("uv_offset")) b.offset = pair(*x);
+    if (auto x = f.get("uv_rotation")) b.rotation = x->number() * kPi / 180.0;
+    f.finish();
+    return b;
+  }
+
+  // environment: {equirect: file} or {cube: [+x, -x, +y, -y, +z, -z]}, intensity, transform.
+  void environment(const Value& v) {
+    Fields f(v, "environment");
+    EnvironmentDesc e;
+    e.where = v.location().str();
+    const auto source = [](const Value& file) {
+      namespace fs = std::filesystem;
+      fs::path path(file.string());
+      if (path.is_relative()) path = file.file().dir / path;
+      TextureSource s;
+      s.path = path.lexically_normal().string();
+      s.label = s.path;
+      return s;
+    };
+    auto equirect = f.get("equirect");
+    auto cube = f.get("cube");
+    if (equirect && cube) fail(cube->location(), "environment has either 'equirect' or 'cube', not both");
+    if (!equirect && !cube) fail(f.location(), "environment needs 'equirect' (one image) or 'cube' (six images)");
+    if (equirect) e.equirect = source(*equirect);
+    if (cube) {
+      if (!cube->isSequence() || cube->node().size() != 6) {
+        cube->fail("must list six images, +x -x +y -y +z -z, got " + cube->describe());
+      }
+      for (const Value& face : cube->elements()) e.cubeFaces.push_back(source(face));
+    }
+    if (auto x = f.get("intensity")) e.intensity = x->nonNegative();
+    if (auto x = f.get("transform")) e.worldToEnvironment = scene_detail::readTransform(*x).inverted();
+    f.finish();
+    scene_.environment = e;
+  }
+
   void materials(const Value& v) {
     if (v.isNull()) return;
     if (!v.isMap()) v.fail("must be a map from material names to materials, got " + v.describe());
@@ -326,6 +410,19 @@ class Loader {
         }
         if (auto x = f.get("diffuse_fraction")) m.diffuseFraction = x->inRange(0.0, 1.0);  // k (7.53)
       }
+      // Maps (docs/scene-format.md, "Textures"): colour maps are sRGB-encoded by default.
+      m.diffuseMap = textureMap(f, "diffuse_map", TextureEncoding::SRGB);
+      m.glossMap = textureMap(f, "gloss_map", TextureEncoding::SRGB);
+      m.emissionMap = textureMap(f, "emission_map", TextureEncoding::SRGB);
+      m.roughnessMap = textureMap(f, "roughness_map", TextureEncoding::Linear);
+      m.occlusionMap = textureMap(f, "occlusion_map", TextureEncoding::Linear);
+      m.normalMap = textureMap(f, "normal_map", TextureEncoding::Linear);
+      m.heightMap = textureMap(f, "height_map", TextureEncoding::Linear);
+      if (m.normalMap && m.heightMap) {
+        fail(f.keyLocation("height_map"), "material '" + name + "' has both normal_map and height_map; give one");
+      }
+      if (auto x = f.get("normal_scale")) m.normalScale = x->number();
+      if (auto x = f.get("bump_scale")) m.bumpScale = x->number();  // a of (7.29)
       f.finish([&](const std::string& key) -> std::string {
         if (phong && (key == "roughness" || key == "diffuse_fraction")) {
           return "applies only to model cook_torrance (this material is blinn_phong)";
@@ -333,6 +430,7 @@ class Loader {
         if (!phong && key == "shininess") {
           return "applies only to model blinn_phong (this material is cook_torrance)";
         }
+        if (phong && key == "roughness_map") return "applies only to model cook_torrance (this material is blinn_phong)";
         return "";
       });
       materialIndex_.emplace(name, scene_.materials.size());

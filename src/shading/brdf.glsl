@@ -6,7 +6,8 @@
 // (real = float, real3 = vec3, CROSSRAY_SHARED empty). Rules that keep both compilers happy:
 //   - no references, templates, out/inout parameters, swizzle writes or multi-letter swizzles;
 //   - every literal is a real written with a digit after the point (1.0, never 1 or 1.0f);
-//   - only functions GLSL has built in and GLM mirrors: max min clamp dot normalize sqrt exp pow;
+//   - only functions GLSL has built in and GLM mirrors: max min clamp dot normalize sqrt exp pow
+//     cos sin cross length abs;
 //   - structs are filled member by member (GLSL constructors and C++ aggregates differ);
 //   - every function opens with CROSSRAY_SHARED (inline in C++, which includes the file in
 //     many translation units; empty in GLSL), is defined before it is used, never recurses;
@@ -298,18 +299,133 @@ CROSSRAY_SHARED real3 TangentFrameX(real3 tangent, real3 N, real threshold) {
 // Blinn-Phong (7.28), 1 Cook-Torrance with the isotropic Beckmann distribution (7.71, 7.81),
 // 2 Cook-Torrance with the anisotropic one (7.72), m_x along the unit tangent T. For
 // Cook-Torrance, specular is the normal-incidence reflectance giving eta per channel (7.70);
-// no gloss map yet (1).
+// gloss is the Cook-Torrance gloss map G (7.81); Blinn-Phong's is already in specular (7.11).
 CROSSRAY_SHARED real3 Material_PerLight(int model, real3 N, real3 T, real3 L, real3 V,
-                                        real3 diffuse, real3 specular, real shininess,
-                                        real mx, real my, real k, bool normalizedLambert) {
+                                        real3 diffuse, real3 specular, real3 gloss,
+                                        real shininess, real mx, real my, real k,
+                                        bool normalizedLambert) {
   if (model == 0) {
     return BlinnPhong_PerLight(N, L, V, diffuse, specular, shininess, normalizedLambert);
   }
   real3 eta = eta_FromSpecular(specular);
-  real3 gloss = real3(1.0);
   if (model == 1) {
     return CookTorrance_PerLight(N, L, V, diffuse, gloss, eta, mx, k, normalizedLambert);
   }
   return CookTorranceAnisotropic_PerLight(N, T, L, V, diffuse, gloss, eta, mx, my, k,
                                           normalizedLambert);
+}
+
+// Texture maps (7.10, 7.11, 7.22, 7.29-7.40) ----------------------------------------------------
+// Both pipelines sample their maps their own way (the tracer's MipChain, GL's samplers, one
+// filter: texture/texture.hpp) and hand the texels to these functions, so what a map does to
+// the shading is written once.
+
+// KHR_texture_transform's order (docs/textures.md): st = T(offset) R(rotation) S(scale) uv,
+// R rotating by `rotation` radians as the extension's reference matrix does
+// (s' = cos s + sin t, t' = -sin s + cos t).
+CROSSRAY_SHARED real2 TexCoord_Transform(real2 uv, real2 offset, real rotation, real2 scale) {
+  real2 p = real2(uv.x * scale.x, uv.y * scale.y);
+  real c = cos(rotation);
+  real s = sin(rotation);
+  return real2(c * p.x + s * p.y + offset.x, -s * p.x + c * p.y + offset.y);
+}
+
+// The same linear map without the offset, for derivatives: d(st) = R S d(uv).
+CROSSRAY_SHARED real2 TexCoord_TransformDerivative(real2 duv, real rotation, real2 scale) {
+  return TexCoord_Transform(duv, real2(0.0, 0.0), rotation, scale);
+}
+
+// A tangent-space normal from a normal map's texel (7.16 inverted: n = 2 c - 1), x and y
+// scaled by `scale` (glTF's normalTexture.scale), normalized, in the frame (T, B, N) with
+// B = sign (N x T) the direction of increasing t (7.40). Normal maps follow glTF's (and
+// OpenGL-style tools') convention that green points UP the image; t runs DOWN the image
+// (t = 0 is the top row, docs/textures.md), so green is -B and its component is negated.
+// With a glTF file's tangents (sign = -w, docs/gltf.md) this is glTF's T x + w (N x T) y + N z.
+CROSSRAY_SHARED real3 NormalMap_Decode(real3 texel, real scale) {
+  real3 n = 2.0 * texel - real3(1.0);
+  return normalize(real3(scale * n.x, -scale * n.y, n.z));
+}
+
+// A tangent-space normal from a height map (7.29, 7.30): S = <1, 0, a (H(s+) - H(s-))>,
+// T = <0, 1, a (H(t+) - H(t-))>, N = <-S_z, -T_z, 1> / sqrt(S_z^2 + T_z^2 + 1), where H(s+-)
+// and H(t+-) are the heights one level-0 texel to either side. A flat map gives <0, 0, 1>.
+CROSSRAY_SHARED real3 BumpMap_Normal(real hsPlus, real hsMinus, real htPlus, real htMinus, real a) {
+  real Sz = a * (hsPlus - hsMinus);
+  real Tz = a * (htPlus - htMinus);
+  return real3(-Sz, -Tz, 1.0) / sqrt(Sz * Sz + Tz * Tz + 1.0);
+}
+
+// Tangent space to world (7.37): n.x T + n.y B + n.z N with the orthonormal frame
+// T' = TangentFrameX(tangent, N) (Gram-Schmidt, 7.38) and B' = sign (N x T') (7.40, E11).
+// `threshold` as in TangentFrameX.
+CROSSRAY_SHARED real3 TangentSpace_ToWorld(real3 n, real3 tangent, real sign, real3 N, real threshold) {
+  real3 T = TangentFrameX(tangent, N, threshold);
+  real3 B = sign * cross(N, T);
+  return normalize(n.x * T + n.y * B + n.z * N);
+}
+
+// A material at one point with its maps applied: what Material_PerLight, the ambient term
+// and the emission take.
+struct MaterialPoint {
+  int model;         // Material_PerLight's: 0 Blinn-Phong, 1 Cook-Torrance, 2 anisotropic
+  real3 emission;    // E M (7.22)
+  real3 diffuse;     // D T (7.10)
+  real3 specular;    // Blinn-Phong: S G (7.11); Cook-Torrance: the reflectance giving eta (7.70)
+  real3 gloss;       // Cook-Torrance: G (7.81); Blinn-Phong: 1, G being in specular
+  real shininess;
+  real mx;
+  real my;
+  real k;
+  real occlusion;    // multiplies the ambient term; 1 without an occlusion map
+};
+
+// A roughness texel of 0 would make the Beckmann D divide by 0: glTF's roughness gives a
+// slope of at least kMinMappedSlope, a Cook-Torrance roughness map a factor of at least
+// kMinRoughnessFactor.
+const real kMinMappedSlope = 0.01;
+const real kMinRoughnessFactor = 0.01;
+// glTF's dielectric normal-incidence reflectance (F0 = 0.04, index 1.5).
+const real kDielectricReflectance = 0.04;
+
+// Applies the maps to a material (model 0, 1, 2 as Material_PerLight; 3 = glTF
+// metallic-roughness, converted to isotropic Cook-Torrance here). Texels of absent maps are 1.
+//   diffuseTexel  T (7.10); glTF base colour          glossTexel  G (7.11, 7.81)
+//   emissionTexel M (7.22)                           occlusion   glTF occlusion (R)
+//   roughnessTexel: Cook-Torrance: .x multiplies m_x and m_y; glTF: .y roughness, .z metallic.
+// Metallic-roughness mapping (docs/gltf.md): D = base colour, S = mix(0.04, base colour,
+// metallic), m = max(roughness^2, 0.01), k = (1 - metallic) / 2.
+CROSSRAY_SHARED MaterialPoint Material_Apply(int model, real3 emission, real3 diffuse,
+                                             real3 specular, real shininess, real mx, real my,
+                                             real k, real metallic, real roughness,
+                                             real3 diffuseTexel, real3 glossTexel,
+                                             real3 emissionTexel, real3 roughnessTexel,
+                                             real occlusion) {
+  MaterialPoint p;
+  p.model = model;
+  p.emission = emission * emissionTexel;
+  p.diffuse = diffuse * diffuseTexel;
+  p.specular = specular;
+  p.gloss = glossTexel;
+  p.shininess = shininess;
+  p.mx = mx;
+  p.my = my;
+  p.k = k;
+  p.occlusion = occlusion;
+  if (model == 0) {
+    p.specular = specular * glossTexel;
+    p.gloss = real3(1.0);
+  } else if (model == 3) {
+    real metal = clamp(metallic * roughnessTexel.z, 0.0, 1.0);
+    real rough = clamp(roughness * roughnessTexel.y, 0.0, 1.0);
+    p.model = 1;
+    p.specular = (1.0 - metal) * real3(kDielectricReflectance) + metal * p.diffuse;
+    p.mx = max(rough * rough, kMinMappedSlope);
+    p.my = p.mx;
+    p.k = 0.5 * (1.0 - metal);
+  } else {
+    real factor = max(roughnessTexel.x, kMinRoughnessFactor);
+    p.mx = mx * factor;
+    p.my = my * factor;
+  }
+  return p;
 }

@@ -8,7 +8,9 @@
 namespace crossray::brdf {
 
 using real = double;
+using real2 = glm::dvec2;
 using real3 = glm::dvec3;
+using real4 = glm::dvec4;
 
 // brdf.glsl calls GLSL's built-ins unqualified; vector arguments would find them by ADL, scalar
 // ones need these.
@@ -17,11 +19,13 @@ using glm::clamp;
 using glm::cross;
 using glm::length;
 using glm::dot;
+using glm::cos;
 using glm::exp;
 using glm::max;
 using glm::min;
 using glm::normalize;
 using glm::pow;
+using glm::sin;
 using glm::sqrt;
 
 }  // namespace crossray::brdf

@@ -215,17 +215,25 @@ CubeFaceCoords CubeMap::faceCoords(Vec3 dir) {
       std::max({ax, ay, az}) == 0.0) {
     return {0, Vec2(0.5)};
   }
+  const int face = ax >= ay && ax >= az ? (x > 0.0 ? 0 : 1) : (ay >= az ? (y > 0.0 ? 2 : 3) : (z > 0.0 ? 4 : 5));
+  return {face, faceCoordsOn(face, dir)};
+}
+
+Vec2 CubeMap::faceCoordsOn(int face, Vec3 dir) {
+  const double x = dir.x;
+  const double y = dir.y;
+  const double z = dir.z;
   // Table 7.1 (F65); each division is by the signed major component.
-  if (ax >= ay && ax >= az) {
-    if (x > 0.0) return {0, Vec2(0.5 - z / (2.0 * x), 0.5 - y / (2.0 * x))};
-    return {1, Vec2(0.5 - z / (2.0 * x), 0.5 + y / (2.0 * x))};
+  switch (face) {
+    case 0: return Vec2(0.5 - z / (2.0 * x), 0.5 - y / (2.0 * x));
+    case 1: return Vec2(0.5 - z / (2.0 * x), 0.5 + y / (2.0 * x));
+    case 2: return Vec2(0.5 + x / (2.0 * y), 0.5 + z / (2.0 * y));
+    case 3: return Vec2(0.5 - x / (2.0 * y), 0.5 + z / (2.0 * y));
+    case 4: return Vec2(0.5 + x / (2.0 * z), 0.5 - y / (2.0 * z));
+    case 5: return Vec2(0.5 + x / (2.0 * z), 0.5 + y / (2.0 * z));
+    default: break;
   }
-  if (ay >= az) {
-    if (y > 0.0) return {2, Vec2(0.5 + x / (2.0 * y), 0.5 + z / (2.0 * y))};
-    return {3, Vec2(0.5 - x / (2.0 * y), 0.5 + z / (2.0 * y))};
-  }
-  if (z > 0.0) return {4, Vec2(0.5 + x / (2.0 * z), 0.5 - y / (2.0 * z))};
-  return {5, Vec2(0.5 + x / (2.0 * z), 0.5 + y / (2.0 * z))};
+  throw InputError("cube map face index " + std::to_string(face) + " is not in [0, 5]");
 }
 
 Vec3 CubeMap::direction(int face, Vec2 st) {

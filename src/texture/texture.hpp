@@ -86,6 +86,10 @@ class CubeMap {
   // component. Ties between equal magnitudes prefer x, then y, then z (as Mesa's samplers do).
   // A zero direction or one with a NaN or infinite component gives face 0 (+x) at (0.5, 0.5).
   static CubeFaceCoords faceCoords(Vec3 dir);
+  // Table 7.1's (s', t') of `face` for any direction, as if that face were selected (the
+  // derivatives of a face's coordinates across pixels whose directions leave it, 7.20).
+  // Throws InputError for a face outside [0, 5].
+  static Vec2 faceCoordsOn(int face, Vec3 dir);
 
   // The direction whose faceCoords are (face, st): the inverse of Table 7.1, not normalized
   // (its major component is +-1).

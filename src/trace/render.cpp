@@ -60,9 +60,12 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
 
   TraceResult result{FrameBuffer(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
                      stats.droppedTriangles + stats.droppedShapeInstances +
-                         stats.droppedMeshInstances};
+                         stats.droppedMeshInstances, {}};
 
-  const WhittedIntegrator integrator(scene, accelerator);
+  TextureLibrary library(options.strictTextures);
+  const SceneTextures textures(scene, library);
+  result.warnings = library.warnings();
+  const WhittedIntegrator integrator(scene, accelerator, textures);
   // Primary rays are clipped by the near and far planes exactly as the rasterizer's frustum
   // clips: a perspective ray <x, a y, -e> reaches view depth z at t = z / e; an orthographic
   // ray has unit length along -z.
@@ -81,7 +84,9 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const auto renderStart = std::chrono::steady_clock::now();
   const TileStats tileStats =
       renderTiles(result.frame, tiles, [&](int, int, int, double x, double y, RayCounts& rays) {
-        return integrator.tracePrimary(camera.generateRay(x, y), tMin, tMax, rays);
+        // The ray differentials: the rays through the next pixel centres (7.20's x and y).
+        const RayDifferentials differentials{camera.generateRay(x + 1.0, y), camera.generateRay(x, y + 1.0), true};
+        return integrator.tracePrimary(camera.generateRay(x, y), differentials, tMin, tMax, rays);
       });
   result.renderSeconds = secondsSince(renderStart);
   result.rays = tileStats.rays;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accel/scene_geometry.hpp"
 #include "scene/scene.hpp"
@@ -17,6 +18,9 @@ struct TraceOptions {
   int tileSize = 32;
   bool progress = false;
   std::optional<PixelWindow> crop;  // full-image pixel window; the whole image when unset
+  // A texture that cannot be used is an error (InputError) instead of a warning and the
+  // visible fallback (texture/texture_library.hpp).
+  bool strictTextures = false;
 };
 
 struct TraceResult {
@@ -27,6 +31,7 @@ struct TraceResult {
   double buildSeconds = 0.0;
   double renderSeconds = 0.0;
   std::size_t droppedPrimitives = 0;  // NaN/huge geometry Embree would have ignored
+  std::vector<std::string> warnings;  // textures replaced by the fallback, NaN texels
 };
 
 // Object ids are 1 + the index in SceneDesc::objects (0 is the background).

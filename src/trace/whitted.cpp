@@ -8,36 +8,125 @@
 
 namespace crossray {
 
-WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator)
-    : scene_(scene), accelerator_(accelerator) {}
+namespace {
 
-SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, double tMin, double tMax,
-                                             RayCounts& counts) const {
+// Where an auxiliary ray meets the surface the main ray hit: on the surface itself where it
+// can (auxiliarySurface), else on the main hit's tangent plane, with uv from dP = dpds ds +
+// dpdt dt solved in the least-squares sense.
+struct AuxiliaryPoint {
+  Vec3 point{0.0};
+  Vec3 normal{0.0};  // interpolated shading normal there, unflipped
+  Vec2 uv{0.0};
+};
+
+AuxiliaryPoint auxiliaryPoint(const SceneGeometry& geometry, const SceneHit& hit, const SurfaceRecord& s,
+                              const Ray& aux) {
+  if (const auto r = auxiliarySurface(geometry, hit, aux, 0.5 * hit.t)) return {r->point, r->shadingNormal, r->uv};
+  const double denominator = glm::dot(aux.direction, s.geometricNormal);
+  if (!(std::abs(denominator) > 1e-12 * glm::length(aux.direction))) return {s.point, s.shadingNormal, s.uv};
+  const Vec3 p = aux.at(glm::dot(s.point - aux.origin, s.geometricNormal) / denominator);
+  const Vec3 dp = p - s.point;
+  const double a = glm::dot(s.dpds, s.dpds), b = glm::dot(s.dpds, s.dpdt), c = glm::dot(s.dpdt, s.dpdt);
+  const double det = a * c - b * b;
+  if (!(det > 1e-300)) return {p, s.shadingNormal, s.uv};
+  const double e = glm::dot(dp, s.dpds), f = glm::dot(dp, s.dpdt);
+  return {p, s.shadingNormal, s.uv + Vec2((c * e - b * f) / det, (a * f - b * e) / det)};
+}
+
+// An analytic shape's u (and the torus' v) wrap at the seam: the nearer way round is the
+// change of uv (mesh uvs may legitimately run past 1 and do not wrap).
+Vec2 uvChange(const Vec2& to, const Vec2& from, bool periodic) {
+  Vec2 d = to - from;
+  if (periodic) {
+    for (int i = 0; i < 2; ++i) d[i] -= std::round(d[i]);
+  }
+  return d;
+}
+
+Vec3 facing(const Vec3& n, const Vec3& V) { return glm::dot(n, V) < 0.0 ? -n : n; }
+
+}  // namespace
+
+struct WhittedIntegrator::Shading {
+  Ray ray;
+  SurfaceRecord surface;
+  Vec3 V{0.0};   // unit, toward where the ray came from
+  bool entering = true;  // by the sign of N.V on the geometric normal
+  Vec3 Ng{0.0};  // geometric normal on the viewer's side
+  Vec3 N{0.0};   // shading normal on the viewer's side after the normal or height map
+  ShadedPoint point;
+  // The auxiliary rays' points, normals (viewer's side) and view vectors, for the bounces.
+  bool differentials = false;
+  AuxiliaryPoint aux[2];
+  Vec3 auxV[2];
+};
+
+WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator,
+                                     const SceneTextures& textures)
+    : scene_(scene), accelerator_(accelerator), textures_(textures) {}
+
+WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
+                                                         const RayDifferentials& differentials) const {
+  Shading s;
+  s.ray = ray;
+  s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
+  s.V = -glm::normalize(ray.direction);
+  s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
+  s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
+  const Vec3 N = facing(s.surface.shadingNormal, s.V);  // two-sided surfaces (C8)
+  UvFootprint footprint;
+  if (differentials.valid) {
+    s.differentials = true;
+    const bool periodic = hit.kind == HitKind::Shape;
+    const Ray* rays[2] = {&differentials.x, &differentials.y};
+    for (int k = 0; k < 2; ++k) {
+      s.aux[k] = auxiliaryPoint(accelerator_.geometry(), hit, s.surface, *rays[k]);
+      s.auxV[k] = -glm::normalize(rays[k]->direction);
+      // The auxiliary normal on the side the main normal was turned to.
+      s.aux[k].normal = glm::dot(s.surface.shadingNormal, N) < 0.0 ? -s.aux[k].normal : s.aux[k].normal;
+    }
+    footprint.dx = uvChange(s.aux[0].uv, s.surface.uv, periodic);
+    footprint.dy = uvChange(s.aux[1].uv, s.surface.uv, periodic);
+  }
+  const MaterialDesc& material = scene_.materials[s.surface.materialId];
+  s.point = shadePoint(material, textures_.material(s.surface.materialId), s.surface, N, footprint);
+  s.N = s.point.N;
+  return s;
+}
+
+SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferentials& differentials, double tMin,
+                                             double tMax, RayCounts& counts) const {
   SampleResult result;
   ++counts.primary;
   SceneHit hit;
   if (!accelerator_.intersect(ray, tMin, tMax, hit)) {
-    result.radiance = scene_.settings.background;
+    result.radiance = escaped(ray, differentials);
     return result;
   }
-  const SurfaceRecord surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
-  const MaterialDesc& material = scene_.materials[surface.materialId];
+  const Shading s = shadingAt(ray, hit, differentials);
   result.alpha = 1.0;
   result.depth = hit.t * glm::length(ray.direction);
-  const Vec3 V = -glm::normalize(ray.direction);
-  result.normal = glm::dot(surface.shadingNormal, V) < 0.0 ? -surface.shadingNormal
-                                                            : surface.shadingNormal;
-  result.albedo = material.diffuse;
-  result.objectId = surface.objectId;
-  result.radiance = shadeHit(V, surface, scene_.settings.maxDepth, counts);
+  result.normal = s.N;
+  result.albedo = s.point.material.diffuse;  // D T (7.10)
+  result.objectId = s.surface.objectId;
+  result.radiance = shade(s, scene_.settings.maxDepth, counts);
   return result;
 }
 
-Color WhittedIntegrator::radiance(const Ray& ray, int depth, RayCounts& counts) const {
+Color WhittedIntegrator::escaped(const Ray& ray, const RayDifferentials& differentials) const {
+  const CubeMap* environment = textures_.environment();
+  if (!environment) return scene_.settings.background;
+  const Vec3 d = glm::normalize(ray.direction);
+  const Vec3 ddx = differentials.valid ? glm::normalize(differentials.x.direction) - d : Vec3(0.0);
+  const Vec3 ddy = differentials.valid ? glm::normalize(differentials.y.direction) - d : Vec3(0.0);
+  return sampleEnvironment(*environment, *scene_.environment, d, ddx, ddy);
+}
+
+Color WhittedIntegrator::radiance(const Ray& ray, const RayDifferentials& differentials, int depth,
+                                  RayCounts& counts) const {
   SceneHit hit;
-  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) return scene_.settings.background;
-  return shadeHit(-glm::normalize(ray.direction),
-                  completeSurfaceRecord(accelerator_.geometry(), ray, hit), depth, counts);
+  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) return escaped(ray, differentials);
+  return shade(shadingAt(ray, hit, differentials), depth, counts);
 }
 
 Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
@@ -52,74 +141,80 @@ Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
   return {p + (epsilon * magnitude) * side, direction};
 }
 
-Color WhittedIntegrator::directLight(const SurfaceRecord& surface, const Vec3& N, const Vec3& V,
-                                     const MaterialDesc& material, RayCounts& counts) const {
+Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const {
   const bool normalized = scene_.settings.lambert == LambertNormalization::Normalized;
-  // The geometric normal on the viewer's side: shadow rays leave from that side.
-  const Vec3 Ng = glm::dot(surface.geometricNormal, V) < 0.0 ? -surface.geometricNormal
-                                                             : surface.geometricNormal;
+  const brdf::MaterialPoint& m = s.point.material;
   Color sum(0.0);
   for (const LightDesc& light : scene_.lights) {
-    const LightSample s = sampleLight(light, surface.point);
-    if (glm::dot(N, s.L) <= 0.0 || s.color == Color(0.0)) continue;  // (N.L > 0) of (7.28)
+    const LightSample ls = sampleLight(light, s.surface.point);
+    if (glm::dot(s.N, ls.L) <= 0.0 || ls.color == Color(0.0)) continue;  // (N.L > 0) of (7.28)
     if (scene_.settings.shadows) {
       ++counts.shadow;
-      const Ray shadow = spawnRay(surface, Ng, s.L);
-      if (accelerator_.occluded(shadow, 0.0, s.distance)) continue;
+      // Shadow rays leave from the viewer's side of the geometric normal.
+      const Ray shadow = spawnRay(s.surface, s.Ng, ls.L);
+      if (accelerator_.occluded(shadow, 0.0, ls.distance)) continue;
     }
     // The material's term from the shared source (7.28, 7.81); the tangent frame only
     // matters to the anisotropic distribution (7.72).
-    const int model = materialModelIndex(material);
-    const Vec3 T = model == 2 ? brdf::TangentFrameX(surface.tangent, N, 1e-9) : surface.tangent;
-    const Color reflected = brdf::Material_PerLight(
-        model, N, T, s.L, V, material.diffuse, material.specular, material.shininess,
-        material.roughnessX, material.roughnessY, material.diffuseFraction, normalized);
-    sum += s.color * reflected;
+    const Vec3 T = m.model == 2 ? brdf::TangentFrameX(s.surface.tangent, s.N, 1e-9) : s.surface.tangent;
+    const Color reflected = brdf::Material_PerLight(m.model, s.N, T, ls.L, s.V, m.diffuse, m.specular, m.gloss,
+                                                    m.shininess, m.mx, m.my, m.k, normalized);
+    sum += ls.color * reflected;
   }
   return sum;
 }
 
-Color WhittedIntegrator::shadeHit(const Vec3& V, const SurfaceRecord& surface, int depth,
-                                  RayCounts& counts) const {
-  const MaterialDesc& material = scene_.materials[surface.materialId];
-  // Which side the ray arrived from, by the sign of N.V on the geometric normal: for closed
-  // shapes a negative sign means the ray is inside, leaving the medium.
-  const bool entering = glm::dot(surface.geometricNormal, V) >= 0.0;
-  const Vec3 Ng = entering ? surface.geometricNormal : -surface.geometricNormal;
-  // Shading normal on the viewer's side (two-sided surfaces, C8).
-  Vec3 N = surface.shadingNormal;
-  if (glm::dot(N, V) < 0.0) N = -N;
-
-  // (7.28): E M + D T A + sum of the lights. Emission and textures' maps are 1 until the
-  // texture issue brings them.
-  Color color = material.emission + material.diffuse * scene_.ambient;
-  color += directLight(surface, N, V, material, counts);
+Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) const {
+  const MaterialDesc& material = scene_.materials[s.surface.materialId];
+  const brdf::MaterialPoint& m = s.point.material;
+  // (7.28): E M + D T A (times the occlusion map) + the sum over the lights.
+  Color color = m.emission + m.occlusion * m.diffuse * scene_.ambient;
+  color += directLight(s, counts);
 
   if (depth <= 0) return color;
+  const Vec3& N = s.N;
+  // The auxiliary rays bounce at their own points with their own normals (map-free).
+  const auto reflectedDifferentials = [&]() {
+    RayDifferentials d;
+    if (!s.differentials) return d;
+    d.valid = true;
+    d.x = {s.aux[0].point, brdf::Reflect_Mirror(s.aux[0].normal, s.auxV[0])};
+    d.y = {s.aux[1].point, brdf::Reflect_Mirror(s.aux[1].normal, s.auxV[1])};
+    return d;
+  };
 
   if (material.mirror != Color(0.0)) {
     ++counts.reflection;
-    const Ray reflected = spawnRay(surface, Ng, brdf::Reflect_Mirror(N, V));  // (6.90), L = -D
-    color += material.mirror * radiance(reflected, depth - 1, counts);
+    const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));  // (6.90), L = -D
+    color += material.mirror * radiance(reflected, reflectedDifferentials(), depth - 1, counts);
   }
 
   if (material.transmission != Color(0.0)) {
     // Entering: from air (1.0) into the material; exiting: swap the indices and use the
     // normal on the ray's side (E16).
-    const double etaL = entering ? 1.0 : material.ior;
-    const double etaT = entering ? material.ior : 1.0;
-    const brdf::Refraction refraction = brdf::Refract_Snell(N, V, etaL, etaT);  // (6.96)
+    const double etaL = s.entering ? 1.0 : material.ior;
+    const double etaT = s.entering ? material.ior : 1.0;
+    const brdf::Refraction refraction = brdf::Refract_Snell(N, s.V, etaL, etaT);  // (6.96)
     ++counts.reflection;
-    const Ray reflected = spawnRay(surface, Ng, brdf::Reflect_Mirror(N, V));
-    const Color reflectedLight = radiance(reflected, depth - 1, counts);
+    const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));
+    const Color reflectedLight = radiance(reflected, reflectedDifferentials(), depth - 1, counts);
     if (refraction.totalInternalReflection) {
       color += material.transmission * reflectedLight;
     } else {
       // Fresnel split (7.68) at the angle of incidence, relative index etaT / etaL (C9).
-      const double F = brdf::F_Dielectric(glm::dot(N, V), etaT / etaL);
+      const double F = brdf::F_Dielectric(glm::dot(N, s.V), etaT / etaL);
       ++counts.refraction;
-      const Ray refracted = spawnRay(surface, -Ng, refraction.direction);
-      const Color refractedLight = radiance(refracted, depth - 1, counts);
+      RayDifferentials refractedDifferentials;
+      if (s.differentials) {
+        const brdf::Refraction rx = brdf::Refract_Snell(s.aux[0].normal, s.auxV[0], etaL, etaT);
+        const brdf::Refraction ry = brdf::Refract_Snell(s.aux[1].normal, s.auxV[1], etaL, etaT);
+        // An auxiliary ray totally reflected: no footprint past this surface.
+        refractedDifferentials.valid = !rx.totalInternalReflection && !ry.totalInternalReflection;
+        refractedDifferentials.x = {s.aux[0].point, rx.direction};
+        refractedDifferentials.y = {s.aux[1].point, ry.direction};
+      }
+      const Ray refracted = spawnRay(s.surface, -s.Ng, refraction.direction);
+      const Color refractedLight = radiance(refracted, refractedDifferentials, depth - 1, counts);
       color += material.transmission * (F * reflectedLight + (1.0 - F) * refractedLight);
     }
   }

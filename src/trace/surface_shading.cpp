@@ -1,0 +1,64 @@
+#include "trace/surface_shading.hpp"
+
+#include <cmath>
+
+namespace crossray {
+
+namespace {
+
+Vec3 rgb(const Vec4& v) { return Vec3(v.x, v.y, v.z); }
+
+}  // namespace
+
+Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv, const UvFootprint& footprint,
+               Vec2 offset) {
+  const Vec2 st = brdf::TexCoord_Transform(uv, binding.offset, binding.rotation, binding.scale) +
+                  offset * Vec2(1.0 / texture.width(0), 1.0 / texture.height(0));
+  const Vec2 dstdx = brdf::TexCoord_TransformDerivative(footprint.dx, binding.rotation, binding.scale);
+  const Vec2 dstdy = brdf::TexCoord_TransformDerivative(footprint.dy, binding.rotation, binding.scale);
+  const double lambda = lodFromDerivatives(dstdx, dstdy, texture.width(0), texture.height(0));
+  return texture.trilinear(st, lambda, binding.wrapS, binding.wrapT);
+}
+
+ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps, const SurfaceRecord& surface,
+                       const Vec3& N, const UvFootprint& footprint) {
+  const auto texel = [&](const std::optional<TextureBinding>& binding, const std::shared_ptr<const MipChain>& map) {
+    return map ? sampleMap(*binding, *map, surface.uv, footprint) : Vec4(1.0);
+  };
+  ShadedPoint p;
+  p.material = brdf::Material_Apply(
+      materialModelIndex(m), m.emission, m.diffuse, m.specular, m.shininess, m.roughnessX, m.roughnessY,
+      m.diffuseFraction, m.metallic, m.roughness, rgb(texel(m.diffuseMap, maps.diffuse)),
+      rgb(texel(m.glossMap, maps.gloss)), rgb(texel(m.emissionMap, maps.emission)),
+      rgb(texel(m.roughnessMap, maps.roughness)), texel(m.occlusionMap, maps.occlusion).x);
+  p.N = N;
+  // Tangent space (7.37-7.40): the frame of the interpolated normal on the viewer's side. The
+  // double-precision threshold of TangentFrameX, as for anisotropic shading.
+  if (maps.normal) {
+    const Vec3 n = brdf::NormalMap_Decode(rgb(sampleMap(*m.normalMap, *maps.normal, surface.uv, footprint)),
+                                          m.normalScale);
+    p.N = brdf::TangentSpace_ToWorld(n, surface.tangent, surface.tangentSign, N, 1e-9);
+  } else if (maps.height) {
+    const auto height = [&](double ds, double dt) {
+      return sampleMap(*m.heightMap, *maps.height, surface.uv, footprint, Vec2(ds, dt)).x;
+    };
+    const Vec3 n = brdf::BumpMap_Normal(height(1, 0), height(-1, 0), height(0, 1), height(0, -1), m.bumpScale);
+    p.N = brdf::TangentSpace_ToWorld(n, surface.tangent, surface.tangentSign, N, 1e-9);
+  }
+  return p;
+}
+
+Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc, const Vec3& direction,
+                        const Vec3& ddx, const Vec3& ddy) {
+  const Transform& toEnvironment = desc.worldToEnvironment;
+  const Vec3 d = toEnvironment.vector(direction);
+  // lambda (7.20) from the change of the face coordinates on the face the direction selects,
+  // as GL differentiates the coordinates of the face it samples.
+  const CubeFaceCoords c = CubeMap::faceCoords(d);
+  const Vec2 dstdx = CubeMap::faceCoordsOn(c.face, d + toEnvironment.vector(ddx)) - c.st;
+  const Vec2 dstdy = CubeMap::faceCoordsOn(c.face, d + toEnvironment.vector(ddy)) - c.st;
+  const double lambda = lodFromDerivatives(dstdx, dstdy, environment.size(), environment.size());
+  return desc.intensity * rgb(environment.sample(d, lambda));
+}
+
+}  // namespace crossray

@@ -1,0 +1,44 @@
+#pragma once
+// What the ray tracer does with a material's maps at a surface point: sample each map with
+// the footprint the ray differentials give (7.20, 7.21; texture/texture.hpp), and hand the
+// texels to the shared Material_Apply and normal/bump functions (shading/brdf.glsl), so the
+// raster path, which samples the same MIP chains through GL, applies them the same way.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "accel/scene_geometry.hpp"
+#include "scene/scene.hpp"
+#include "shading/brdf.hpp"
+#include "scene/scene_textures.hpp"
+#include "texture/texture.hpp"
+
+namespace crossray {
+
+// The change of a surface point's uv from one pixel to the next in x and in y (from the ray
+// differentials); zero when unknown, which selects level 0.
+struct UvFootprint {
+  Vec2 dx{0.0};
+  Vec2 dy{0.0};
+};
+
+// One map at uv: the binding's uv transform, lambda from the footprint (7.20), GL's
+// LINEAR_MIPMAP_LINEAR (7.21). `offset` moves st by whole level-0 texels (bump mapping).
+Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv,
+               const UvFootprint& footprint, Vec2 offset = Vec2(0.0));
+
+// The material at a surface point with its maps applied, and the shading normal after the
+// normal or height map (F69). N is the interpolated shading normal on the viewer's side.
+struct ShadedPoint {
+  brdf::MaterialPoint material;
+  Vec3 N{0.0, 0.0, 1.0};
+};
+ShadedPoint shadePoint(const MaterialDesc& material, const MaterialTextures& textures,
+                       const SurfaceRecord& surface, const Vec3& N, const UvFootprint& footprint);
+
+// The environment radiance seen along `direction`, with the change of the direction from
+// one pixel to the next (zero: level 0) choosing the cube face's level (7.20).
+Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc, const Vec3& direction,
+                        const Vec3& ddx, const Vec3& ddy);
+
+}  // namespace crossray
