@@ -45,6 +45,16 @@ constexpr int kMaxSide = 32768;
 constexpr double kStage1MeanRelative = 1e-4;
 constexpr double kStage1PixelTolerance = 1e-3;
 constexpr double kStage1WithinPercent = 99.5;
+// Textured scenes: llvmpipe approximates the level of detail (7.20) it computes from exactly
+// the derivatives the tracer computes (measured: lambda lower by up to 0.05), and the two
+// levels' trilinear blend (7.21) differs where the texture changes between levels, i.e. where
+// the image has detail. Each channel may therefore also differ by kTextureDetail times the
+// image's local detail there: the largest difference of that channel to the 4 neighbours in
+// the traced image. Measured over the textured scenes: 99.5 % of pixels need at most 0.06 of
+// it, 99.9 % 0.14; 1/4 leaves room for other llvmpipe builds. The mean criterion then applies
+// to what exceeds it. A pixel shifted by a pixel (a broken camera) differs by the whole local
+// detail and still fails (docs/comparison.md).
+constexpr double kTextureDetail = 0.25;
 // Stage 2: a second-order approximation's error falls 4x per doubling of the level once the
 // facets are small against the scene's distances. Every judged step must fall by at least
 // kStage2MinFall, and the finest judged step (the asymptotic rate) by kStage2MinRatio.
@@ -53,6 +63,9 @@ constexpr double kStage1WithinPercent = 99.5;
 constexpr double kStage2MinRatio = 3.0;
 constexpr double kStage2MinFall = 1.5;
 constexpr double kStage2Floor = 1e-4;
+// Stage 1's residual (the same tessellation through both pipelines) is what stage 2's error
+// falls to at fine levels; the rate is judged only while the error is over this many times it.
+constexpr double kStage2Stage1Margin = 3.0;
 
 // Test-only fault injection (CROSSRAY_CHECK_FAULT, documented as test-only in
 // docs/comparison.md) so the tests can show that check catches a broken pipeline.
@@ -140,6 +153,9 @@ struct Stage1 {
   double imageMean = 0.0;
   double meanAbs = 0.0, meanRelative = 0.0;        // off silhouettes: the criterion
   double meanAbsAll = 0.0, meanRelativeAll = 0.0;  // every pixel: for information
+  double meanDifferenceAll = 0.0;  // every pixel, without the textured allowance
+  // The same on stage 2's pixels (curved objects off silhouettes): stage 2's floor.
+  double meanDifferenceCurved = 0.0;
   std::uint64_t pixels = 0, silhouettePixels = 0, interiorPixels = 0, withinPixels = 0;
   std::uint64_t silhouetteOver = 0;  // silhouette pixels over the tolerance (information)
   double withinPercent = 100.0;
@@ -147,23 +163,52 @@ struct Stage1 {
   int maxX = 0, maxY = 0;
   std::uint64_t nonFinite = 0;
   std::size_t triangles = 0;
+  bool textured = false;  // the textured criteria (kTextureDetail) applied
   bool meanOk = false, pixelsOk = false, pass = false;
 };
 
-Stage1 compareStage1(const Planes& t, const Planes& r) {
+// The largest difference of each channel of pixel i to its 4 neighbours (clipped at the border).
+Vec3 localDetail(const Planes& p, int x, int y) {
+  const Vec3f& c = p.rgb[std::size_t(y) * std::size_t(p.width) + std::size_t(x)];
+  Vec3 detail(0.0);
+  const int offsets[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (const auto& o : offsets) {
+    const int nx = x + o[0], ny = y + o[1];
+    if (nx < 0 || ny < 0 || nx >= p.width || ny >= p.height) continue;
+    const Vec3f& n = p.rgb[std::size_t(ny) * std::size_t(p.width) + std::size_t(nx)];
+    detail = glm::max(detail, glm::abs(Vec3(n) - Vec3(c)));
+  }
+  return detail;
+}
+
+// textured: allow kTextureDetail times the local detail per channel (above). curved: the
+// objects stage 2 measures (curvedObjects), for the mean difference on their pixels.
+Stage1 compareStage1(const Planes& t, const Planes& r, bool textured, const std::vector<bool>& curved) {
   Stage1 s;
+  s.textured = textured;
   s.pixels = t.rgb.size();
   s.imageMean = meanValue(t);
   const std::vector<bool> silhouette = silhouetteMask(t, r);
-  double sumAll = 0.0, sum = 0.0;
+  double sumAll = 0.0, sum = 0.0, sumDifference = 0.0, sumCurved = 0.0;
+  std::uint64_t curvedPixels = 0;
   for (std::size_t i = 0; i < t.rgb.size(); ++i) {
     const Vec3f &a = t.rgb[i], &b = r.rgb[i];
     if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) {
       ++s.nonFinite;
       continue;
     }
-    const double e = std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
-    const double d = maxChannelDifference(a, b);
+    const Vec3 allowed = textured ? kTextureDetail * localDetail(t, int(i % std::size_t(t.width)),
+                                                                 int(i / std::size_t(t.width)))
+                                  : Vec3(0.0);
+    const Vec3 difference = glm::abs(Vec3(a) - Vec3(b));
+    const Vec3 excess = glm::max(difference - allowed, Vec3(0.0));
+    const double e = excess.x + excess.y + excess.z;
+    sumDifference += difference.x + difference.y + difference.z;
+    if (!silhouette[i] && t.id[i] == r.id[i] && t.id[i] < curved.size() && curved[t.id[i]]) {
+      sumCurved += difference.x + difference.y + difference.z;
+      ++curvedPixels;
+    }
+    const double d = std::max({excess.x, excess.y, excess.z});
     sumAll += e;
     if (silhouette[i]) {
       ++s.silhouettePixels;
@@ -183,6 +228,8 @@ Stage1 compareStage1(const Planes& t, const Planes& r) {
   s.meanAbs = s.interiorPixels ? sum / (3.0 * double(s.interiorPixels)) : 0.0;
   s.meanRelative = relative(s.meanAbs);
   s.meanAbsAll = s.pixels ? sumAll / (3.0 * double(s.pixels)) : 0.0;
+  s.meanDifferenceAll = s.pixels ? sumDifference / (3.0 * double(s.pixels)) : 0.0;
+  s.meanDifferenceCurved = curvedPixels ? sumCurved / (3.0 * double(curvedPixels)) : 0.0;
   s.meanRelativeAll = relative(s.meanAbsAll);
   s.withinPercent = s.interiorPixels ? 100.0 * double(s.withinPixels) / double(s.interiorPixels) : 100.0;
   s.meanOk = s.meanRelative < kStage1MeanRelative;
@@ -201,20 +248,31 @@ struct Stage2Row {
 };
 
 struct Stage2 {
-  bool skipped = false;  // no curved analytic shape in the scene
+  bool skipped = false;  // no untextured curved analytic shape in the scene
   double imageMean = 0.0;
+  double floor = 0.0;  // previous errors at or below it are not judged
   std::vector<Stage2Row> rows;
   std::uint64_t nonFinite = 0;
   bool pass = true;
 };
 
+bool hasMaps(const MaterialDesc& m) {
+  return m.diffuseMap || m.glossMap || m.emissionMap || m.roughnessMap || m.occlusionMap || m.normalMap ||
+         m.heightMap;
+}
+
 // Objects whose tessellation depends on the level (flat shapes ignore it beyond 1, meshes
-// have none): only their pixels measure the tessellation error.
+// have none): only their pixels measure the tessellation error. Textured ones are left out:
+// their error is dominated by texture filtering, which does not fall with the level
+// (llvmpipe's level-of-detail approximation, stage 1's textured allowance), so it would hide
+// the rate stage 2 judges (docs/comparison.md).
 std::vector<bool> curvedObjects(const SceneDesc& scene) {
   std::vector<bool> curved(scene.objects.size() + 1, false);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const ShapePtr& shape = scene.objects[i].shape;
-    curved[i + 1] = shape && shape->tessellate(2).triangleCount() != shape->tessellate(4).triangleCount();
+    const ObjectDesc& o = scene.objects[i];
+    const ShapePtr& shape = o.shape;
+    curved[i + 1] = shape && !hasMaps(scene.materials[o.material]) &&
+                    shape->tessellate(2).triangleCount() != shape->tessellate(4).triangleCount();
   }
   return curved;
 }
@@ -319,19 +377,23 @@ void printStage1(const SceneReport& s) {
               formatNumber(r.withinPercent).c_str(), formatNumber(kStage1PixelTolerance).c_str(),
               formatNumber(kStage1WithinPercent).c_str(), r.pixelsOk ? "" : "  <- under",
               formatNumber(r.interiorMaxAbs).c_str(), r.maxX, r.maxY);
+  if (r.textured) {
+    std::printf("    (textured: differences counted beyond %s x each channel's local detail)\n",
+                formatNumber(kTextureDetail).c_str());
+  }
   if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
 }
 
 void printStage2(const SceneReport& s) {
   const Stage2& r = s.stage2;
   if (r.skipped) {
-    std::printf("  stage 2 (analytic agreement): skipped, no curved analytic shape\n");
+    std::printf("  stage 2 (analytic agreement): skipped, no untextured curved analytic shape\n");
     return;
   }
   std::printf("  stage 2 (analytic agreement: every step falls >= %sx, the finest >= %sx, while the error is "
-              "over %s of the image mean %s): %s\n",
-              formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(), formatNumber(kStage2Floor).c_str(),
-              formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
+              "over %s: %s of the image mean %s or 3x stage 1's mean difference there): %s\n",
+              formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(), formatNumber(r.floor).c_str(),
+              formatNumber(kStage2Floor).c_str(), formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
   std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs", "max abs", "ratio");
   for (const Stage2Row& row : r.rows) {
     std::printf("    %6d %10zu %9llu %13s %13s %8s%s\n", row.level, row.triangles,
@@ -365,13 +427,15 @@ std::string sceneJson(const SceneReport& s) {
       << ", \"pixelTolerance\": " << num(kStage1PixelTolerance)
       << ", \"withinPercentLimit\": " << num(kStage1WithinPercent)
       << ", \"interiorMaxAbsError\": " << jnum(r.interiorMaxAbs) << ", \"maxX\": " << r.maxX
-      << ", \"maxY\": " << r.maxY << ", \"nonFinite\": " << r.nonFinite << "}";
+      << ", \"maxY\": " << r.maxY << ", \"textured\": " << (r.textured ? "true" : "false")
+      << ", \"textureDetailAllowance\": " << num(r.textured ? kTextureDetail : 0.0)
+      << ", \"nonFinite\": " << r.nonFinite << "}";
   }
   if (s.runStage2) {
     const Stage2& r = s.stage2;
     o << ", \"stage2\": {\"pass\": " << (r.pass ? "true" : "false")
       << ", \"skipped\": " << (r.skipped ? "true" : "false") << ", \"imageMean\": " << jnum(r.imageMean)
-      << ", \"minRatio\": " << num(kStage2MinRatio) << ", \"minFall\": " << num(kStage2MinFall) << ", \"floor\": " << num(kStage2Floor)
+      << ", \"minRatio\": " << num(kStage2MinRatio) << ", \"minFall\": " << num(kStage2MinFall) << ", \"floor\": " << num(r.floor) << ", \"floorRelative\": " << num(kStage2Floor)
       << ", \"nonFinite\": " << r.nonFinite << ", \"levels\": [";
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       const Stage2Row& row = r.rows[i];
@@ -421,7 +485,7 @@ ReportEntry reportEntry(const SceneReport& s) {
   }
   if (s.runStage2) {
     const Stage2& r = s.stage2;
-    e.metrics.push_back({"stage 2", r.skipped ? "skipped (no curved analytic shape)" : (r.pass ? "pass" : "FAILURE"),
+    e.metrics.push_back({"stage 2", r.skipped ? "skipped (no untextured curved analytic shape)" : (r.pass ? "pass" : "FAILURE"),
                          !r.pass});
     if (!r.skipped) {
       ReportTable t{"stage 2: analytic shapes against the tessellation", {"level", "triangles", "pixels", "mean abs", "max abs", "ratio", ""}, {}};
@@ -561,7 +625,8 @@ int runCheck(int argc, char** argv) {
         ro.tessellationLevel = tessellation;
         RasterResult r = rasterScene(scene, ro);
         if (fault == Fault::ShiftCamera) shiftRight(r.frame);
-        report.stage1 = compareStage1(planesOf(t.frame), planesOf(r.frame));
+        report.stage1 =
+            compareStage1(planesOf(t.frame), planesOf(r.frame), sceneSamplesTextures(scene), curvedObjects(scene));
         report.stage1.triangles = r.triangles;
         keepImages(outDir, reportPath.has_value(), stem + "-stage1", "stage 1", toImage(t.frame, kAovs),
                    toImage(r.frame, kAovs), report);
@@ -573,6 +638,12 @@ int runCheck(int argc, char** argv) {
           const TraceResult t = traceScene(traced, traceOptions);
           const Planes tp = planesOf(t.frame);
           report.stage2.imageMean = meanValue(tp);
+          // Below the pipelines' own disagreement on one tessellation (stage 1's mean difference
+          // on the same pixels, times kStage2Stage1Margin: a textured scene's residual does not
+          // fall with the level) the rate is not judged.
+          const double stage2Floor = std::max(kStage2Floor * report.stage2.imageMean,
+                                              stage1 ? kStage2Stage1Margin * report.stage1.meanDifferenceCurved : 0.0);
+          report.stage2.floor = stage2Floor;
           const Image traceImage = toImage(t.frame, kAovs);
           for (int level : levels) {
             RasterOptions ro = rasterOptions;
@@ -585,7 +656,7 @@ int runCheck(int argc, char** argv) {
             if (!report.stage2.rows.empty()) {
               const Stage2Row& previous = report.stage2.rows.back();
               row.ratio = row.meanAbs > 0.0 ? previous.meanAbs / row.meanAbs : kInfinity;
-              row.judged = previous.meanAbs > kStage2Floor * report.stage2.imageMean;
+              row.judged = previous.meanAbs > stage2Floor;
               row.pass = !row.judged || row.ratio >= kStage2MinFall;
             }
             report.stage2.rows.push_back(row);

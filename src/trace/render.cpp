@@ -40,6 +40,17 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+bool sceneSamplesTextures(const SceneDesc& scene) {
+  if (scene.environment) return true;
+  for (const MaterialDesc& m : scene.materials) {
+    if (m.diffuseMap || m.glossMap || m.emissionMap || m.roughnessMap || m.occlusionMap || m.normalMap ||
+        m.heightMap) {
+      return true;
+    }
+  }
+  return false;
+}
+
 TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const int width = scene.film.width, height = scene.film.height;
   const PixelWindow window = options.crop.value_or(PixelWindow{0, 0, width, height});
@@ -66,6 +77,9 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const SceneTextures textures(scene, library);
   result.warnings = library.warnings();
   const WhittedIntegrator integrator(scene, accelerator, textures);
+  // Footprints cost three auxiliary rays' surface points per hit: only for scenes that sample
+  // textures.
+  const bool footprints = sceneSamplesTextures(scene);
   // Primary rays are clipped by the near and far planes exactly as the rasterizer's frustum
   // clips: a perspective ray <x, a y, -e> reaches view depth z at t = z / e; an orthographic
   // ray has unit length along -z.
@@ -83,9 +97,22 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
 
   const auto renderStart = std::chrono::steady_clock::now();
   const TileStats tileStats =
-      renderTiles(result.frame, tiles, [&](int, int, int, double x, double y, RayCounts& rays) {
-        // The ray differentials: the rays through the next pixel centres (7.20's x and y).
-        const RayDifferentials differentials{camera.generateRay(x + 1.0, y), camera.generateRay(x, y + 1.0), true};
+      renderTiles(result.frame, tiles, [&](int px, int py, int, double x, double y, RayCounts& rays) {
+        RayDifferentials differentials;
+        if (footprints) {
+          // GL's fine derivatives as llvmpipe takes them (docs/textures.md): differences across
+          // the pixel's 2 x 2 quad, along its own row and its own column; quads pair the
+          // columns (2k, 2k + 1) and the rows (2k, 2k + 1) of GL's bottom-up window y.
+          // Measured: the tracer's dFdx and dFdy of a texture coordinate then equal llvmpipe's
+          // to 1e-5 texels, for even and odd image heights. The sample's place in its pixel
+          // moves all four alike.
+          const double fx = x - px, fy = y - py;
+          const int x0 = px - (px & 1);
+          const int glY = height - 1 - py;
+          const int y0 = height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
+          differentials = {camera.generateRay(x0 + fx, y), camera.generateRay(x0 + 1 + fx, y),
+                           camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy), true};
+        }
         return integrator.tracePrimary(camera.generateRay(x, y), differentials, tMin, tMax, rays);
       });
   result.renderSeconds = secondsSince(renderStart);

@@ -37,6 +37,9 @@ struct TraceResult {
 // Object ids are 1 + the index in SceneDesc::objects (0 is the background).
 SceneGeometry buildSceneGeometry(const SceneDesc& scene);
 
+// Whether anything in the scene is textured (a material's map, or the environment).
+bool sceneSamplesTextures(const SceneDesc& scene);
+
 // Throws InputError for a crop outside the image, RenderError if the accelerator fails.
 TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options);
 

@@ -55,10 +55,11 @@ struct WhittedIntegrator::Shading {
   Vec3 Ng{0.0};  // geometric normal on the viewer's side
   Vec3 N{0.0};   // shading normal on the viewer's side after the normal or height map
   ShadedPoint point;
-  // The auxiliary rays' points, normals (viewer's side) and view vectors, for the bounces.
+  // The auxiliary rays' points, normals (viewer's side) and view vectors, for the bounces,
+  // in RayDifferentials' order.
   bool differentials = false;
-  AuxiliaryPoint aux[2];
-  Vec3 auxV[2];
+  AuxiliaryPoint aux[RayDifferentials::kRays];
+  Vec3 auxV[RayDifferentials::kRays];
 };
 
 WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator,
@@ -78,15 +79,15 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const Sc
   if (differentials.valid) {
     s.differentials = true;
     const bool periodic = hit.kind == HitKind::Shape;
-    const Ray* rays[2] = {&differentials.x, &differentials.y};
-    for (int k = 0; k < 2; ++k) {
-      s.aux[k] = auxiliaryPoint(accelerator_.geometry(), hit, s.surface, *rays[k]);
-      s.auxV[k] = -glm::normalize(rays[k]->direction);
+    for (int k = 0; k < RayDifferentials::kRays; ++k) {
+      const Ray& r = differentials.ray(k);
+      s.aux[k] = auxiliaryPoint(accelerator_.geometry(), hit, s.surface, r);
+      s.auxV[k] = -glm::normalize(r.direction);
       // The auxiliary normal on the side the main normal was turned to.
       s.aux[k].normal = glm::dot(s.surface.shadingNormal, N) < 0.0 ? -s.aux[k].normal : s.aux[k].normal;
     }
-    footprint.dx = uvChange(s.aux[0].uv, s.surface.uv, periodic);
-    footprint.dy = uvChange(s.aux[1].uv, s.surface.uv, periodic);
+    footprint.dx = uvChange(s.aux[1].uv, s.aux[0].uv, periodic);
+    footprint.dy = uvChange(s.aux[3].uv, s.aux[2].uv, periodic);
   }
   const MaterialDesc& material = scene_.materials[s.surface.materialId];
   s.point = shadePoint(material, textures_.material(s.surface.materialId), s.surface, N, footprint);
@@ -113,19 +114,25 @@ SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferenti
   return result;
 }
 
+// The environment along the ray, its level from the auxiliary directions: GL's coarse
+// derivatives of the lookup direction (the background pass and mirrors look it up per pixel).
 Color WhittedIntegrator::escaped(const Ray& ray, const RayDifferentials& differentials) const {
   const CubeMap* environment = textures_.environment();
   if (!environment) return scene_.settings.background;
-  const Vec3 d = glm::normalize(ray.direction);
-  const Vec3 ddx = differentials.valid ? glm::normalize(differentials.x.direction) - d : Vec3(0.0);
-  const Vec3 ddy = differentials.valid ? glm::normalize(differentials.y.direction) - d : Vec3(0.0);
-  return sampleEnvironment(*environment, *scene_.environment, d, ddx, ddy);
+  Vec3 ddx(0.0), ddy(0.0);
+  if (differentials.valid) {
+    ddx = glm::normalize(differentials.x1.direction) - glm::normalize(differentials.x0.direction);
+    ddy = glm::normalize(differentials.y1.direction) - glm::normalize(differentials.y0.direction);
+  }
+  return sampleEnvironment(*environment, *scene_.environment, glm::normalize(ray.direction), ddx, ddy);
 }
 
 Color WhittedIntegrator::radiance(const Ray& ray, const RayDifferentials& differentials, int depth,
                                   RayCounts& counts) const {
   SceneHit hit;
-  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) return escaped(ray, differentials);
+  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) {
+    return escaped(ray, differentials);
+  }
   return shade(shadingAt(ray, hit, differentials), depth, counts);
 }
 
@@ -178,8 +185,9 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) c
     RayDifferentials d;
     if (!s.differentials) return d;
     d.valid = true;
-    d.x = {s.aux[0].point, brdf::Reflect_Mirror(s.aux[0].normal, s.auxV[0])};
-    d.y = {s.aux[1].point, brdf::Reflect_Mirror(s.aux[1].normal, s.auxV[1])};
+    for (int k = 0; k < RayDifferentials::kRays; ++k) {
+      d.ray(k) = {s.aux[k].point, brdf::Reflect_Mirror(s.aux[k].normal, s.auxV[k])};
+    }
     return d;
   };
 
@@ -206,12 +214,13 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) c
       ++counts.refraction;
       RayDifferentials refractedDifferentials;
       if (s.differentials) {
-        const brdf::Refraction rx = brdf::Refract_Snell(s.aux[0].normal, s.auxV[0], etaL, etaT);
-        const brdf::Refraction ry = brdf::Refract_Snell(s.aux[1].normal, s.auxV[1], etaL, etaT);
         // An auxiliary ray totally reflected: no footprint past this surface.
-        refractedDifferentials.valid = !rx.totalInternalReflection && !ry.totalInternalReflection;
-        refractedDifferentials.x = {s.aux[0].point, rx.direction};
-        refractedDifferentials.y = {s.aux[1].point, ry.direction};
+        refractedDifferentials.valid = true;
+        for (int k = 0; k < RayDifferentials::kRays; ++k) {
+          const brdf::Refraction r = brdf::Refract_Snell(s.aux[k].normal, s.auxV[k], etaL, etaT);
+          refractedDifferentials.valid = refractedDifferentials.valid && !r.totalInternalReflection;
+          refractedDifferentials.ray(k) = {s.aux[k].point, r.direction};
+        }
       }
       const Ray refracted = spawnRay(s.surface, -s.Ng, refraction.direction);
       const Color refractedLight = radiance(refracted, refractedDifferentials, depth - 1, counts);

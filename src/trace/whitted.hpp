@@ -4,12 +4,13 @@
 // Fresnel factor (7.68), recursing to the configured depth. Rays that escape see the
 // environment (F65) or the background colour.
 //
-// Texture footprints come from ray differentials kept as two auxiliary rays (Igehy's ray
-// differentials in finite-difference form): the rays through the next pixel centres in x and
-// in y, reflected and refracted at their own points of the surface the main ray hit (with that
-// surface's normals there, so a curved mirror spreads them as it spreads the image). Where the
-// main ray hit, the auxiliary rays' uv minus the main uv is the per-pixel change of uv GL's
-// derivatives measure (docs/textures.md).
+// Texture footprints come from ray differentials kept as auxiliary rays (Igehy's ray
+// differentials in finite-difference form), reflected and refracted at their own points of the
+// surface the main ray hit (with that surface's normals there, so a curved mirror spreads them
+// as it spreads the image). They are the rays GL's fine derivatives difference in the pixel's
+// 2 x 2 quad: the two pixels of the quad's row the pixel is in (x0, x1) and the two of its
+// column (y0, y1), so uv(x1) - uv(x0) and uv(y1) - uv(y0) are the dFdx and dFdy the
+// rasterizer's texture lookups see (docs/textures.md).
 #include <cstdint>
 
 #include "accel/accelerator.hpp"
@@ -19,12 +20,18 @@
 
 namespace crossray {
 
-// The auxiliary rays of a ray differential: through (x + 1, y) and (x, y + 1) for a primary
-// ray, then carried through each specular bounce. Not valid: no footprint (level 0).
+// The auxiliary rays of a ray differential: for a primary ray through the pixels of its quad
+// in its row (x0 then x1, one pixel apart in +x) and in its column (y0 then y1), then carried
+// through each specular bounce. Not valid: no footprint (level 0).
 struct RayDifferentials {
-  Ray x{Vec3(0.0), Vec3(0.0)};
-  Ray y{Vec3(0.0), Vec3(0.0)};
+  Ray x0{Vec3(0.0), Vec3(0.0)};
+  Ray x1{Vec3(0.0), Vec3(0.0)};
+  Ray y0{Vec3(0.0), Vec3(0.0)};
+  Ray y1{Vec3(0.0), Vec3(0.0)};
   bool valid = false;
+  static constexpr int kRays = 4;
+  const Ray& ray(int k) const { return k == 0 ? x0 : k == 1 ? x1 : k == 2 ? y0 : y1; }
+  Ray& ray(int k) { return k == 0 ? x0 : k == 1 ? x1 : k == 2 ? y0 : y1; }
 };
 
 class WhittedIntegrator {
