@@ -323,6 +323,99 @@ CheckedImageBytes checkJpeg(Span b, const std::string& label) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// OpenEXR: magic, a version word (flags: 0x200 tiled, 0x800 deep, 0x1000 multi-part), then
+// headers of attributes (name, type name, 32-bit size, value) each ended by an empty name;
+// a multi-part file ends its list of headers with one more empty name.
+
+struct ExrPart {
+  std::uint64_t width = 0;
+  std::uint64_t height = 0;
+  std::uint64_t channels = 0;
+  std::uint64_t tileWidth = 0;
+  std::uint64_t tileHeight = 0;
+};
+
+CheckedImageBytes checkExr(Span b, const std::string& label, const TextureLimits& limits) {
+  CheckedImageBytes out;
+  out.format = TextureFileFormat::OpenExr;
+  if (b.size() < 8) fail(label, "OpenEXR header is truncated");
+  const std::uint32_t version = le32(b, 4);
+  if (version & 0x800) fail(label, "deep images are not supported");
+  const bool multipart = (version & 0x1000) != 0;
+  std::uint64_t at = 8;
+  auto readString = [&](const char* what) {
+    const std::uint64_t start = at;
+    while (at < b.size() && b[at] != 0 && at - start < 256) ++at;
+    if (at >= b.size() || b[at] != 0) fail(label, std::string("OpenEXR header ") + what + " is truncated");
+    std::string text(reinterpret_cast<const char*>(b.data() + start), at - start);
+    ++at;
+    return text;
+  };
+  std::vector<ExrPart> parts;
+  while (true) {
+    if (at >= b.size()) fail(label, "OpenEXR header is truncated");
+    if (b[at] == 0) {  // an empty name: the end of the list of headers (multi-part)
+      if (!multipart || parts.empty()) fail(label, "OpenEXR header is empty");
+      break;
+    }
+    ExrPart part;
+    bool haveWindow = false;
+    while (true) {
+      const std::string name = readString("attribute name");
+      if (name.empty()) break;
+      const std::string type = readString("attribute type");
+      if (!inside(b, at, 4)) fail(label, "OpenEXR attribute '" + name + "' is truncated");
+      const std::uint64_t size = le32(b, at);
+      at += 4;
+      if (size > 0x7fffffffu || !inside(b, at, size)) {
+        fail(label, "OpenEXR attribute '" + name + "' runs past the end of the file");
+      }
+      if (name == "dataWindow" && type == "box2i" && size == 16) {
+        const auto xMin = static_cast<std::int32_t>(le32(b, at));
+        const auto yMin = static_cast<std::int32_t>(le32(b, at + 4));
+        const auto xMax = static_cast<std::int32_t>(le32(b, at + 8));
+        const auto yMax = static_cast<std::int32_t>(le32(b, at + 12));
+        if (xMax < xMin || yMax < yMin) fail(label, "OpenEXR data window is empty");
+        part.width = static_cast<std::uint64_t>(std::int64_t{xMax} - xMin + 1);
+        part.height = static_cast<std::uint64_t>(std::int64_t{yMax} - yMin + 1);
+        haveWindow = true;
+      } else if (name == "tiles" && type == "tiledesc" && size == 9) {
+        part.tileWidth = le32(b, at);
+        part.tileHeight = le32(b, at + 4);
+      } else if (name == "channels" && type == "chlist") {
+        // name, pixel type (4), pLinear and reserved (4), x and y sampling (4 each).
+        std::uint64_t c = at;
+        const std::uint64_t end = at + size;
+        while (c < end && b[c] != 0) {
+          while (c < end && b[c] != 0) ++c;
+          c += 1 + 16;
+          if (c > end) fail(label, "OpenEXR channel list is truncated");
+          ++part.channels;
+        }
+      }
+      at += size;
+    }
+    if (!haveWindow) fail(label, "OpenEXR header has no data window");
+    parts.push_back(part);
+    if (!multipart) break;
+  }
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const ExrPart& p = parts[k];
+    const std::string what = parts.size() == 1 ? "OpenEXR header" : "OpenEXR part " + std::to_string(k);
+    checkDeclaredSize(label, what.c_str(), p.width, p.height, std::max<std::uint64_t>(p.channels, 4),
+                      sizeof(float), limits);
+    if (p.tileWidth != 0 || p.tileHeight != 0) {
+      checkDeclaredSize(label, (what + " tile").c_str(), p.tileWidth, p.tileHeight,
+                        std::max<std::uint64_t>(p.channels, 1), sizeof(float), limits);
+    }
+  }
+  out.width = parts[0].width;
+  out.height = parts[0].height;
+  out.channels = parts[0].channels;
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
 // Radiance HDR: "#?RADIANCE" or "#?RGBE", header lines up to a blank one, then the
 // resolution line ("-Y 512 +X 768" for the standard orientation).
 
@@ -503,7 +596,7 @@ std::string_view tiffPhotometricName(std::uint64_t p) {
   }
 }
 
-CheckedImageBytes checkTiff(Span b, const std::string& label) {
+CheckedImageBytes checkTiff(Span b, const std::string& label, const TextureLimits& limits) {
   CheckedImageBytes out;
   out.format = TextureFileFormat::Tiff;
   if (b.size() < 8) fail(label, "TIFF header is truncated");
@@ -583,6 +676,8 @@ CheckedImageBytes checkTiff(Span b, const std::string& label) {
       fail(label, "TIFF tile size " + std::to_string(blockWidth) + " x " +
                       std::to_string(blockHeight) + " is invalid (multiples of 16 up to 65536)");
     }
+    checkDeclaredSize(label, "TIFF tile", blockWidth, blockHeight, samples, std::max<std::uint64_t>(bits / 8, 1),
+                      limits);
     blocks = ((width + blockWidth - 1) / blockWidth) * ((height + blockHeight - 1) / blockHeight) * planes;
     offsetsTag = 324;
     countsTag = 325;
@@ -891,6 +986,35 @@ CheckedImageBytes checkTga(Span b, const std::string& label) {
 
 }  // namespace
 
+// Each factor is bounded before the products, so none overflows 64 bits.
+void checkDeclaredSize(const std::string& label, const char* what, std::uint64_t width,
+                       std::uint64_t height, std::uint64_t channels, std::uint64_t bytesPerValue,
+                       const TextureLimits& limits) {
+  const auto maxSide = static_cast<std::uint64_t>(std::max(limits.maxDimension, 0));
+  if (width == 0 || height == 0 || channels == 0) {
+    throw InputError(label + ": " + what + " declares an empty size (" + std::to_string(width) +
+                     " x " + std::to_string(height) + " x " + std::to_string(channels) +
+                     " channels)");
+  }
+  if (width > maxSide || height > maxSide) {
+    throw InputError(label + ": " + what + " declares " + std::to_string(width) + " x " +
+                     std::to_string(height) + ", over the limit of " + std::to_string(maxSide) +
+                     " per side");
+  }
+  constexpr std::uint64_t kMaxChannels = 1024;
+  if (channels > kMaxChannels) {
+    throw InputError(label + ": " + what + " declares " + std::to_string(channels) +
+                     " channels, over the limit of " + std::to_string(kMaxChannels));
+  }
+  const std::uint64_t bytes = width * height * channels * bytesPerValue;
+  if (bytes > limits.maxBytes) {
+    throw InputError(label + ": " + what + " of " + std::to_string(width) + " x " +
+                     std::to_string(height) + " x " + std::to_string(channels) + " needs " +
+                     std::to_string(bytes) + " bytes, over the limit of " +
+                     std::to_string(limits.maxBytes));
+  }
+}
+
 std::string_view textureFormatName(TextureFileFormat format) {
   switch (format) {
     case TextureFileFormat::Png: return "PNG";
@@ -917,19 +1041,17 @@ std::string_view oiioPluginName(TextureFileFormat format) {
   return {};
 }
 
-CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> b, const std::string& label) {
+namespace {
+
+CheckedImageBytes identify(Span b, const std::string& label, const TextureLimits& limits) {
   if (b.empty()) fail(label, "is empty");
   if (startsWith(b, "\x89PNG\r\n\x1a\n")) return checkPng(b, label);
   if (startsWith(b, "\xff\xd8\xff")) return checkJpeg(b, label);
-  if (startsWith(b, "\x76\x2f\x31\x01")) {
-    CheckedImageBytes out;
-    out.format = TextureFileFormat::OpenExr;
-    return out;
-  }
+  if (startsWith(b, "\x76\x2f\x31\x01")) return checkExr(b, label, limits);
   if (startsWith(b, "#?RADIANCE") || startsWith(b, "#?RGBE")) return checkHdr(b, label);
   if (startsWith(b, std::string_view("II*\0", 4)) || startsWith(b, std::string_view("MM\0*", 4)) ||
       startsWith(b, std::string_view("II+\0", 4)) || startsWith(b, std::string_view("MM\0+", 4))) {
-    return checkTiff(b, label);
+    return checkTiff(b, label, limits);
   }
   if (startsWith(b, "BM")) return checkBmp(b, label);
   if (const std::string_view name = refusedFormat(b); !name.empty()) {
@@ -942,6 +1064,19 @@ CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> b, const std::st
   }
   fail(label, "is not an image in a supported format (first bytes " + hexBytes(b, 8) +
                   "; accepted: " + std::string(kAccepted) + ")");
+}
+
+}  // namespace
+
+CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> b, const std::string& label,
+                                  const TextureLimits& limits) {
+  CheckedImageBytes out = identify(b, label, limits);
+  if (out.width != 0) {
+    const std::string what = std::string(textureFormatName(out.format)) + " header";
+    checkDeclaredSize(label, what.c_str(), out.width, out.height, std::max<std::uint64_t>(out.channels, 4),
+                      sizeof(float), limits);
+  }
+  return out;
 }
 
 }  // namespace crossray

@@ -18,8 +18,9 @@
 //   TGA      image type, pixel and palette depths, palette and pixel data (RLE packets
 //            decoded) inside the file, palette indices in range, the 2.0 footer's
 //            extension area and postage stamp inside the file
-//   OpenEXR, Radiance HDR   the resolution line (HDR); OpenEXR's own header reader
-//            survives the damaged-file corpora and the size is checked after open()
+//   OpenEXR  every part's data window, channel list and tile size, read from the header
+//            (OpenEXR allocates for them inside open(): a crafted size costs seconds)
+//   HDR      the resolution line
 // Removing metadata changes no texel: crossray takes a texture's encoding from the scene
 // (TextureEncoding), never from a file's ICC profile, gamma or EXIF tags.
 #include <cstdint>
@@ -27,6 +28,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "texture/texture_image.hpp"
 
 namespace crossray {
 
@@ -48,10 +51,19 @@ struct CheckedImageBytes {
   std::vector<std::uint8_t> rewritten;
 };
 
-// Identifies the format and checks its header. Throws InputError, message "<label>: ...",
-// for bytes that are not one of the accepted formats (naming the format when it is a known
-// other one: GIF, WebP, PSD, DDS, ...), or whose header fails a check above.
-CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> bytes, const std::string& label);
+// Identifies the format and checks its header, including the declared sizes against
+// `limits` (checkDeclaredSize). Throws InputError, message "<label>: ...", for bytes that are
+// not one of the accepted formats (naming the format when it is a known other one: GIF,
+// WebP, PSD, DDS, ...), or whose header fails a check above.
+CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> bytes, const std::string& label,
+                                  const TextureLimits& limits);
+
+// Throws InputError ("<label>: <what> declares ...") unless width and height are in
+// [1, limits.maxDimension], channels in [1, 1024], and width * height * channels *
+// bytesPerValue is at most limits.maxBytes.
+void checkDeclaredSize(const std::string& label, const char* what, std::uint64_t width,
+                       std::uint64_t height, std::uint64_t channels, std::uint64_t bytesPerValue,
+                       const TextureLimits& limits);
 
 // Empty when an ICC profile (as TIFF stores it) is safe for OIIO 2.4.7's decoder to parse,
 // otherwise the reason. (image/file_format.hpp has the same rules for JPEG reading.)

@@ -58,35 +58,6 @@ std::vector<std::uint8_t> readFile(const std::string& path, const std::string& l
   return bytes;
 }
 
-// Each factor is bounded before the products, so none overflows 64 bits.
-void checkSize(const std::string& label, const char* what, std::uint64_t width,
-               std::uint64_t height, std::uint64_t channels, std::uint64_t bytesPerValue,
-               const TextureLimits& limits) {
-  const auto maxSide = static_cast<std::uint64_t>(std::max(limits.maxDimension, 0));
-  if (width == 0 || height == 0 || channels == 0) {
-    throw InputError(label + ": " + what + " declares an empty size (" + std::to_string(width) +
-                     " x " + std::to_string(height) + " x " + std::to_string(channels) +
-                     " channels)");
-  }
-  if (width > maxSide || height > maxSide) {
-    throw InputError(label + ": " + what + " declares " + std::to_string(width) + " x " +
-                     std::to_string(height) + ", over the limit of " + std::to_string(maxSide) +
-                     " per side");
-  }
-  constexpr std::uint64_t kMaxChannels = 1024;
-  if (channels > kMaxChannels) {
-    throw InputError(label + ": " + what + " declares " + std::to_string(channels) +
-                     " channels, over the limit of " + std::to_string(kMaxChannels));
-  }
-  const std::uint64_t bytes = width * height * channels * bytesPerValue;
-  if (bytes > limits.maxBytes) {
-    throw InputError(label + ": " + what + " of " + std::to_string(width) + " x " +
-                     std::to_string(height) + " x " + std::to_string(channels) + " needs " +
-                     std::to_string(bytes) + " bytes, over the limit of " +
-                     std::to_string(limits.maxBytes));
-  }
-}
-
 const std::array<float, 256>& srgb8() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> t{};
@@ -131,14 +102,10 @@ std::uint64_t nativeValueBytes(const OIIO::ImageSpec& spec) {
 
 DecodedTexture decodeBytes(std::span<const std::uint8_t> input, const std::string& label,
                            TextureEncoding encoding, const TextureLimits& limits) {
-  const CheckedImageBytes checked = checkImageBytes(input, label);
+  const CheckedImageBytes checked = checkImageBytes(input, label, limits);
   const std::span<const std::uint8_t> bytes =
       checked.rewritten.empty() ? input : std::span<const std::uint8_t>(checked.rewritten);
   const std::string format(textureFormatName(checked.format));
-  if (checked.width != 0) {
-    checkSize(label, (format + " header").c_str(), checked.width, checked.height,
-              std::max<std::uint64_t>(checked.channels, 4), sizeof(float), limits);
-  }
 
   std::unique_ptr<OIIO::ImageInput> in =
       OIIO::ImageInput::create(std::string(oiioPluginName(checked.format)));
@@ -159,14 +126,14 @@ DecodedTexture decodeBytes(std::span<const std::uint8_t> input, const std::strin
   if (spec.deep) throw InputError(label + ": deep images are not supported");
   if (spec.depth > 1) throw InputError(label + ": volume images are not supported");
   const auto dim = [](int v) { return static_cast<std::uint64_t>(std::max(v, 0)); };
-  checkSize(label, "image", dim(spec.width), dim(spec.height),
+  checkDeclaredSize(label, "image", dim(spec.width), dim(spec.height),
             std::max<std::uint64_t>(dim(spec.nchannels), 4), sizeof(float), limits);
-  checkSize(label, "image", dim(spec.width), dim(spec.height), dim(spec.nchannels),
+  checkDeclaredSize(label, "image", dim(spec.width), dim(spec.height), dim(spec.nchannels),
             nativeValueBytes(spec), limits);
   if (spec.tile_width > 0) {
     // Readers allocate whole tiles: a crafted 3604866 x 256 tile of a 64 x 64 image costs
     // seconds and gigabytes before the read fails.
-    checkSize(label, "tile", dim(spec.tile_width), dim(spec.tile_height) * std::max<std::uint64_t>(dim(spec.tile_depth), 1),
+    checkDeclaredSize(label, "tile", dim(spec.tile_width), dim(spec.tile_height) * std::max<std::uint64_t>(dim(spec.tile_depth), 1),
               dim(spec.nchannels), std::max<std::uint64_t>(nativeValueBytes(spec), sizeof(float)), limits);
   }
   if (checked.width != 0 && (checked.width != dim(spec.width) || checked.height != dim(spec.height))) {

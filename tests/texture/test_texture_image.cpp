@@ -197,7 +197,7 @@ TEST(DecodeTexture, JpegAndHdr) {
   EXPECT_NEAR(texel(j, 5, 7, 2), 128.0 / 255.0, 2.0 / 255.0);
 
   const std::vector<std::uint8_t> jpegBytes = readBytes(dir / "a.jpg");
-  const CheckedImageBytes checked = checkImageBytes(jpegBytes, "a.jpg");
+  const CheckedImageBytes checked = checkImageBytes(jpegBytes, "a.jpg", {});
   EXPECT_EQ(checked.format, TextureFileFormat::Jpeg);
   EXPECT_EQ(checked.width, 16u);
   EXPECT_EQ(checked.channels, 3u);
@@ -321,7 +321,7 @@ TEST(CheckImageBytes, JpegIccProfilesAreRemoved) {
   ASSERT_TRUE(fs::exists(file)) << file << " is missing: the shared test data must sit beside the checkout";
   const std::vector<std::uint8_t> bytes = readBytes(file);
   EXPECT_NE(iccProfileDefect({}), "");
-  const CheckedImageBytes checked = checkImageBytes(bytes, "corrupt-icc-4551.jpg");
+  const CheckedImageBytes checked = checkImageBytes(bytes, "corrupt-icc-4551.jpg", {});
   EXPECT_EQ(checked.width, 1500u);
   EXPECT_EQ(checked.height, 1000u);
   const std::string original(bytes.begin(), bytes.end());
@@ -335,7 +335,7 @@ TEST(CheckImageBytes, PngKeepsOnlyTheChunksThatMakeTexels) {
   const std::uint8_t pixels[] = {1, 2, 3, 4};
   writeTestImage(dir / "a.png", 1, 1, 4, OIIO::TypeUInt8, pixels, {{"ImageDescription", "crossray text"}});
   const std::vector<std::uint8_t> bytes = readBytes(dir / "a.png");
-  const CheckedImageBytes checked = checkImageBytes(bytes, "a.png");
+  const CheckedImageBytes checked = checkImageBytes(bytes, "a.png", {});
   EXPECT_EQ(checked.channels, 4u);
   const std::string original(bytes.begin(), bytes.end());
   const std::string rewritten(checked.rewritten.begin(), checked.rewritten.end());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -147,6 +148,27 @@ TEST(TextureLibrary, EnvironmentFromFacesAndEquirect) {
   EXPECT_THROW(library.environment({faces[0]}, std::nullopt, "x"), InputError);
 }
 
+// OpenEXR's test images and their JPEG previews are valid: each decodes, except the two
+// that hold NaN or infinite texels on purpose (BrightRingsNanInf.exr; AllHalfValues.exr holds
+// every half value, infinities and NaNs included).
+TEST(TextureLibrary, ValidTestImagesDecode) {
+  requireSharedData();
+  TextureLibrary library;
+  int images = 0;
+  for (const auto& entry : fs::directory_iterator(kShared / "exr-test-images" / "TestImages")) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".exr" && ext != ".jpg") continue;
+    ++images;
+    const auto texture = library.get(binding(entry.path()));
+    const std::string name = entry.path().filename().string();
+    const bool nonFinite = name == "BrightRingsNanInf.exr" || name == "AllHalfValues.exr";
+    EXPECT_EQ(texture == TextureLibrary::fallbackTexture(), nonFinite) << name;
+  }
+  EXPECT_EQ(images, 21);  // 11 OpenEXR files, 10 JPEG previews
+  ASSERT_EQ(library.warnings().size(), 2u);
+  for (const std::string& w : library.warnings()) EXPECT_NE(w.find(" NaN and "), std::string::npos) << w;
+}
+
 // Every file of the corrupt-image corpora (OIIO's test suite, OpenEXR's damaged images):
 // each gives a texture or a warning with the fallback, and strict mode an InputError exactly
 // when the lenient one warned. A crash or abort here ends the test binary.
@@ -168,7 +190,9 @@ TEST(TextureLibrary, CorruptImagesNeverCrash) {
   TextureLibrary strict(true);
   std::map<std::string, std::string> refused;  // file name -> warning
   int decoded = 0;
+  const bool print = std::getenv("CROSSRAY_PRINT_CORPUS") != nullptr;
   for (const fs::path& file : files) {
+    const auto start = std::chrono::steady_clock::now();
     const std::size_t before = lenient.warnings().size();
     const auto texture = lenient.get(binding(file));
     const bool warned = lenient.warnings().size() == before + 1;
@@ -181,6 +205,10 @@ TEST(TextureLibrary, CorruptImagesNeverCrash) {
       ++decoded;
       EXPECT_NO_THROW(strict.get(binding(file))) << file;
       EXPECT_GT(texture->width(0), 0);
+    }
+    if (print) {
+      const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+      std::cout << "[ corpus   ] " << seconds.count() << " s " << file.filename().string() << "\n";
     }
   }
   auto refusedFor = [&](const std::string& name) {
@@ -211,7 +239,7 @@ TEST(TextureLibrary, CorruptImagesNeverCrash) {
   // Damaged metadata alone does not cost the texture: it is removed before decoding.
   EXPECT_EQ(refusedFor("corrupt-exif.jpg"), "(decoded)");
   EXPECT_EQ(refusedFor("corrupt-exif-1626.jpg"), "(decoded)");
-  if (std::getenv("CROSSRAY_PRINT_CORPUS") != nullptr) {
+  if (print) {
     for (const auto& [name, why] : refused) std::cout << why << "\n";
   }
   std::cout << "[ corpus   ] " << files.size() << " files: " << decoded << " decoded, "
