@@ -75,8 +75,8 @@ double texelCoordinate(double s, int size, TextureWrap wrap) {
 }
 
 Vec4 load(const std::vector<float>& rgba, int width, int i, int j) {
-  const std::size_t k =
-      (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4;
+  const std::size_t k = (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                         static_cast<std::size_t>(i)) * 4;
   return Vec4(rgba[k], rgba[k + 1], rgba[k + 2], rgba[k + 3]);
 }
 
@@ -123,7 +123,9 @@ MipChain MipChain::build(int width, int height, std::vector<float> rgba) {
         }
         const std::size_t k = (static_cast<std::size_t>(j) * static_cast<std::size_t>(child.width) +
                                static_cast<std::size_t>(i)) * 4;
-        for (int c = 0; c < 4; ++c) child.rgba[k + static_cast<std::size_t>(c)] = static_cast<float>(sum[c]);
+        for (int c = 0; c < 4; ++c) {
+          child.rgba[k + static_cast<std::size_t>(c)] = static_cast<float>(sum[c]);
+        }
       }
     }
     chain.levels_.push_back(std::move(child));
@@ -277,7 +279,9 @@ CubeMap CubeMap::fromEquirect(const MipChain& image, int faceSize) {
         const Vec4 c = image.bilinear(0, equirectCoords(direction(f, centre)), TextureWrap::Repeat,
                                       TextureWrap::ClampToEdge);
         const std::size_t k = (static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i)) * 4;
-        for (int ch = 0; ch < 4; ++ch) rgba[k + static_cast<std::size_t>(ch)] = static_cast<float>(c[ch]);
+        for (int ch = 0; ch < 4; ++ch) {
+          rgba[k + static_cast<std::size_t>(ch)] = static_cast<float>(c[ch]);
+        }
       }
     }
     faces[static_cast<std::size_t>(f)] = MipChain::build(faceSize, faceSize, std::move(rgba));

@@ -1,6 +1,8 @@
 #pragma once
 // Which image formats a texture may be, decided from the bytes (never the name), and the
-// checks made on those bytes before OpenImageIO sees them (docs/textures.md, "Formats").
+// checks made on those bytes before OpenImageIO sees them (docs/textures.md, "Decoding").
+// texture_format.cpp: identification, PNG, JPEG, OpenEXR, HDR; texture_format_tiff.cpp: TIFF
+// and its ICC / IPTC blocks; texture_format_bmp_tga.cpp: BMP and TGA.
 //
 // OIIO 2.4.7 (Debian 12) crashes, aborts or corrupts its heap on crafted files from its own
 // test suite, in code that runs inside ImageInput::open or read_image, before a caller can

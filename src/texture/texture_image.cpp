@@ -61,7 +61,9 @@ std::vector<std::uint8_t> readFile(const std::string& path, const std::string& l
 const std::array<float, 256>& srgb8() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> t{};
-    for (int v = 0; v < 256; ++v) t[static_cast<std::size_t>(v)] = static_cast<float>(srgbToLinear(v / 255.0));
+    for (int v = 0; v < 256; ++v) {
+      t[static_cast<std::size_t>(v)] = static_cast<float>(srgbToLinear(v / 255.0));
+    }
     return t;
   }();
   return table;
@@ -70,7 +72,9 @@ const std::array<float, 256>& srgb8() {
 const std::vector<float>& srgb16() {
   static const std::vector<float> table = [] {
     std::vector<float> t(65536);
-    for (int v = 0; v < 65536; ++v) t[static_cast<std::size_t>(v)] = static_cast<float>(srgbToLinear(v / 65535.0));
+    for (int v = 0; v < 65536; ++v) {
+      t[static_cast<std::size_t>(v)] = static_cast<float>(srgbToLinear(v / 65535.0));
+    }
     return t;
   }();
   return table;
@@ -96,7 +100,9 @@ Sample sampleKind(const OIIO::ImageSpec& spec, int channels) {
 // The largest per-channel size in bytes of the file's own sample types.
 std::uint64_t nativeValueBytes(const OIIO::ImageSpec& spec) {
   std::uint64_t size = spec.format.size();
-  for (const OIIO::TypeDesc& t : spec.channelformats) size = std::max<std::uint64_t>(size, t.size());
+  for (const OIIO::TypeDesc& t : spec.channelformats) {
+    size = std::max<std::uint64_t>(size, t.size());
+  }
   return std::max<std::uint64_t>(size, 1);
 }
 
@@ -122,21 +128,26 @@ DecodedTexture decodeBytes(std::span<const std::uint8_t> input, const std::strin
   config.attribute("oiio:UnassociatedAlpha", 1);  // colour as stored, never premultiplied
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
   OIIO::ImageSpec spec;
-  if (!in->open(label, spec, config) || in->has_error()) throw failure(format + " header unreadable");
+  if (!in->open(label, spec, config) || in->has_error()) {
+    throw failure(format + " header unreadable");
+  }
   if (spec.deep) throw InputError(label + ": deep images are not supported");
   if (spec.depth > 1) throw InputError(label + ": volume images are not supported");
   const auto dim = [](int v) { return static_cast<std::uint64_t>(std::max(v, 0)); };
   checkDeclaredSize(label, "image", dim(spec.width), dim(spec.height),
-            std::max<std::uint64_t>(dim(spec.nchannels), 4), sizeof(float), limits);
+                    std::max<std::uint64_t>(dim(spec.nchannels), 4), sizeof(float), limits);
   checkDeclaredSize(label, "image", dim(spec.width), dim(spec.height), dim(spec.nchannels),
-            nativeValueBytes(spec), limits);
+                    nativeValueBytes(spec), limits);
   if (spec.tile_width > 0) {
     // Readers allocate whole tiles: a crafted 3604866 x 256 tile of a 64 x 64 image costs
     // seconds and gigabytes before the read fails.
-    checkDeclaredSize(label, "tile", dim(spec.tile_width), dim(spec.tile_height) * std::max<std::uint64_t>(dim(spec.tile_depth), 1),
-              dim(spec.nchannels), std::max<std::uint64_t>(nativeValueBytes(spec), sizeof(float)), limits);
+    const std::uint64_t tileRows =
+        dim(spec.tile_height) * std::max<std::uint64_t>(dim(spec.tile_depth), 1);
+    checkDeclaredSize(label, "tile", dim(spec.tile_width), tileRows, dim(spec.nchannels),
+                      std::max<std::uint64_t>(nativeValueBytes(spec), sizeof(float)), limits);
   }
-  if (checked.width != 0 && (checked.width != dim(spec.width) || checked.height != dim(spec.height))) {
+  if (checked.width != 0 &&
+      (checked.width != dim(spec.width) || checked.height != dim(spec.height))) {
     throw InputError(label + ": " + format + " header declares " + std::to_string(checked.width) +
                      " x " + std::to_string(checked.height) + " but decodes as " +
                      std::to_string(spec.width) + " x " + std::to_string(spec.height));
@@ -194,12 +205,19 @@ DecodedTexture decodeBytes(std::span<const std::uint8_t> input, const std::strin
   };
   for (std::size_t p = 0; p < texels; ++p) {
     const std::size_t k = p * static_cast<std::size_t>(channels);
-    float rgba[4];
+    float rgba[4] = {0.0f, 0.0f, 0.0f, 1.0f};
     switch (channels) {
-      case 1: rgba[0] = rgba[1] = rgba[2] = value(k, 0); rgba[3] = 1.0f; break;
-      case 2: rgba[0] = rgba[1] = rgba[2] = value(k, 0); rgba[3] = value(k + 1, 1); break;
-      case 3: for (int c = 0; c < 3; ++c) rgba[c] = value(k + static_cast<std::size_t>(c), c); rgba[3] = 1.0f; break;
-      default: for (int c = 0; c < 4; ++c) rgba[c] = value(k + static_cast<std::size_t>(c), c); break;
+      case 1:
+        rgba[0] = rgba[1] = rgba[2] = value(k, 0);
+        rgba[3] = 1.0f;
+        break;
+      case 2:
+        rgba[0] = rgba[1] = rgba[2] = value(k, 0);
+        rgba[3] = value(k + 1, 1);
+        break;
+      default:  // 3 or 4; with 3, alpha stays 1
+        for (int c = 0; c < channels; ++c) rgba[c] = value(k + static_cast<std::size_t>(c), c);
+        break;
     }
     bool nan = false;
     bool inf = false;
@@ -233,11 +251,14 @@ DecodedTexture decodeTexture(const TextureSource& source, TextureEncoding encodi
     if (source.bytes) {
       if (source.bytes->size() > limits.maxBytes) {
         throw InputError(label + ": " + std::to_string(source.bytes->size()) +
-                         " embedded bytes are over the limit of " + std::to_string(limits.maxBytes));
+                         " embedded bytes are over the limit of " +
+                         std::to_string(limits.maxBytes));
       }
       return decodeBytes(*source.bytes, label, encoding, limits);
     }
-    if (source.path.empty()) throw InputError(label + ": texture source has neither a path nor bytes");
+    if (source.path.empty()) {
+      throw InputError(label + ": texture source has neither a path nor bytes");
+    }
     const std::vector<std::uint8_t> bytes = readFile(source.path, label, limits);
     return decodeBytes(bytes, label, encoding, limits);
   } catch (const InputError&) {

@@ -37,7 +37,8 @@ TextureLibrary::TextureLibrary(bool strict, TextureLimits limits)
     : strict_(strict), limits_(limits) {}
 
 std::shared_ptr<const MipChain> TextureLibrary::fallbackTexture() {
-  static const std::shared_ptr<const MipChain> fallback = std::make_shared<const MipChain>(checkerboard());
+  static const std::shared_ptr<const MipChain> fallback =
+      std::make_shared<const MipChain>(checkerboard());
   return fallback;
 }
 
@@ -96,7 +97,8 @@ std::shared_ptr<const CubeMap> TextureLibrary::environment(
     const std::vector<TextureSource>& faces, const std::optional<TextureSource>& equirect,
     const std::string& where) {
   if (equirect && !faces.empty()) {
-    throw InputError(prefixed(where, "environment has both cube faces and an equirectangular image"));
+    throw InputError(
+        prefixed(where, "environment has both cube faces and an equirectangular image"));
   }
   if (!equirect && faces.size() != 6) {
     throw InputError(prefixed(where, "environment needs 6 cube faces (+x -x +y -y +z -z) or an "
@@ -109,7 +111,9 @@ std::shared_ptr<const CubeMap> TextureLibrary::environment(
     key += '\n';
     key += face.key();
   }
-  if (const auto found = environments_.find(key); found != environments_.end()) return found->second;
+  if (const auto found = environments_.find(key); found != environments_.end()) {
+    return found->second;
+  }
 
   std::shared_ptr<const CubeMap> cube;
   std::string failure;

@@ -10,6 +10,7 @@
 namespace crossray {
 namespace {
 
+using test::constant;
 using test::makeTexture;
 
 void expectFace(Vec3 dir, int face, double s, double t) {
@@ -79,7 +80,7 @@ CubeMap numberedCube(int n) {
   std::array<MipChain, 6> faces;
   for (int f = 0; f < 6; ++f) {
     faces[static_cast<std::size_t>(f)] =
-        makeTexture(n, n, [&](int i, int j) { return 100.0 * f + n * j + i; }, [](int, int) { return 0.0; });
+        makeTexture(n, n, [&](int i, int j) { return 100.0 * f + n * j + i; }, constant(0.0));
   }
   return CubeMap(std::move(faces));
 }
@@ -109,7 +110,8 @@ TEST(CubeMap, TexelCentreDirectionsReturnThatTexel) {
         // component, so s', t' may be off by an ulp: alpha of 1e-16 times a neighbour
         // difference of at most 4 * 3 + 3 = 15.
         const Vec3 dir = glm::normalize(CubeMap::direction(f, Vec2((i + 0.5) / n, (j + 0.5) / n)));
-        EXPECT_NEAR(cube.sample(dir, 0.0).r, 100.0 * f + n * j + i, 1e-12) << f << " " << i << " " << j;
+        EXPECT_NEAR(cube.sample(dir, 0.0).r, 100.0 * f + n * j + i, 1e-12)
+            << f << " " << i << " " << j;
       }
     }
   }
@@ -126,10 +128,10 @@ TEST(CubeMap, SampleClampsAtFaceEdgesAndUsesLevels) {
 
 TEST(CubeMap, RejectsFacesOfWrongShape) {
   std::array<MipChain, 6> faces;
-  for (MipChain& f : faces) f = makeTexture(4, 4, [](int, int) { return 0.0; }, [](int, int) { return 0.0; });
-  faces[3] = makeTexture(4, 2, [](int, int) { return 0.0; }, [](int, int) { return 0.0; });
+  for (MipChain& f : faces) f = makeTexture(4, 4, constant(0.0), constant(0.0));
+  faces[3] = makeTexture(4, 2, constant(0.0), constant(0.0));
   EXPECT_THROW(CubeMap{faces}, InputError);
-  faces[3] = makeTexture(8, 8, [](int, int) { return 0.0; }, [](int, int) { return 0.0; });
+  faces[3] = makeTexture(8, 8, constant(0.0), constant(0.0));
   try {
     (void)CubeMap(faces);
     FAIL() << "mismatched face sizes accepted";
@@ -154,8 +156,8 @@ TEST(Equirect, CoordinatesOfTheAxes) {
 
 TEST(Equirect, PlusYIsTheTopRow) {
   // 8 x 4: row 0 red 1, every other row red 0.
-  const MipChain image = makeTexture(8, 4, [](int, int j) { return j == 0 ? 1.0 : 0.0; },
-                                     [](int, int) { return 0.0; });
+  const MipChain image =
+      makeTexture(8, 4, [](int, int j) { return j == 0 ? 1.0 : 0.0; }, constant(0.0));
   // Odd face size: the +y face's centre texel looks exactly along +y, v = 0, which
   // ClampToEdge reads from row 0 alone.
   const CubeMap cube = CubeMap::fromEquirect(image, 3);
@@ -178,7 +180,7 @@ TEST(Equirect, MinusZIsTheImageCentre) {
 }
 
 TEST(Equirect, ConstantImageGivesConstantCube) {
-  const MipChain image = makeTexture(16, 8, [](int, int) { return 0.25; }, [](int, int) { return 0.75; });
+  const MipChain image = makeTexture(16, 8, constant(0.25), constant(0.75));
   const CubeMap cube = CubeMap::fromEquirect(image);
   EXPECT_EQ(cube.size(), 4);  // width / 4
   for (int f = 0; f < 6; ++f) {
@@ -193,8 +195,7 @@ TEST(Equirect, ConstantImageGivesConstantCube) {
     }
   }
   EXPECT_THROW(CubeMap::fromEquirect(image, 0), InputError);
-  EXPECT_EQ(CubeMap::fromEquirect(makeTexture(3, 2, [](int, int) { return 0.0; },
-                                              [](int, int) { return 0.0; })).size(), 1);
+  EXPECT_EQ(CubeMap::fromEquirect(makeTexture(3, 2, constant(0.0), constant(0.0))).size(), 1);
 }
 
 TEST(Equirect, CubeLookupReproducesTheImage) {
@@ -203,10 +204,12 @@ TEST(Equirect, CubeLookupReproducesTheImage) {
   // resamplings on a 256 x 128 image with 64-texel faces, a few 1e-3 of the unit range.
   const int w = 256;
   const int h = 128;
-  const MipChain image = makeTexture(w, h, [&](int i, int) { return std::sin(2 * kPi * (i + 0.5) / w); },
-                                     [&](int, int j) { return (j + 0.5) / h; });
+  const MipChain image =
+      makeTexture(w, h, [&](int i, int) { return std::sin(2 * kPi * (i + 0.5) / w); },
+                  [&](int, int j) { return (j + 0.5) / h; });
   const CubeMap cube = CubeMap::fromEquirect(image);
-  for (const Vec3 d : {Vec3(0.3, 0.2, -1), Vec3(1, -0.4, 0.2), Vec3(-0.5, 0.5, 0.7), Vec3(0.1, -1, 0.3)}) {
+  for (const Vec3 d :
+       {Vec3(0.3, 0.2, -1), Vec3(1, -0.4, 0.2), Vec3(-0.5, 0.5, 0.7), Vec3(0.1, -1, 0.3)}) {
     const Vec2 uv = CubeMap::equirectCoords(d);
     const Vec4 expected = image.bilinear(0, uv, TextureWrap::Repeat, TextureWrap::ClampToEdge);
     const Vec4 got = cube.sample(d, 0.0);

@@ -14,6 +14,7 @@
 namespace crossray {
 namespace {
 
+using test::constant;
 using test::makeTexture;
 constexpr TextureWrap kRepeat = TextureWrap::Repeat;
 constexpr TextureWrap kClamp = TextureWrap::ClampToEdge;
@@ -21,13 +22,13 @@ constexpr TextureWrap kMirror = TextureWrap::MirroredRepeat;
 
 // 2x2: texel (i, j) has red 1, 2, 4, 8 for (0,0), (1,0), (0,1), (1,1).
 MipChain twoByTwo() {
-  return makeTexture(2, 2, [](int i, int j) { return double(1 << (i + 2 * j)); },
-                     [](int, int) { return 0.0; });
+  return makeTexture(2, 2, [](int i, int j) { return double(1 << (i + 2 * j)); }, constant(0.0));
 }
 
 // 4x4: red = column i, green = row j.
 MipChain columnsAndRows() {
-  return makeTexture(4, 4, [](int i, int) { return double(i); }, [](int, int j) { return double(j); });
+  return makeTexture(4, 4, [](int i, int) { return double(i); },
+                     [](int, int j) { return double(j); });
 }
 
 TEST(Bilinear, TexelCentresReturnTheTexel) {
@@ -110,8 +111,7 @@ TEST(Bilinear, NonFiniteAndHugeCoordinatesStayDefined) {
 }
 
 TEST(Texel, IntegerWrapRules) {
-  const MipChain t = makeTexture(4, 1, [](int i, int) { return double(i); },
-                                 [](int, int) { return 0.0; });
+  const MipChain t = makeTexture(4, 1, [](int i, int) { return double(i); }, constant(0.0));
   // i = -8 .. 11; mirrored repeat has period 2w = 8: -1 -> 0 (mirrored about the edge), -4 -> 3.
   const int repeat[] = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
   const int clamp[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3};
@@ -126,8 +126,8 @@ TEST(Texel, IntegerWrapRules) {
 
 TEST(MipChain, FourByFourBoxAverages) {
   // red = i + 4 j
-  const MipChain t = makeTexture(4, 4, [](int i, int j) { return double(i + 4 * j); },
-                                 [](int, int) { return 0.5; });
+  const MipChain t =
+      makeTexture(4, 4, [](int i, int j) { return double(i + 4 * j); }, constant(0.5));
   ASSERT_EQ(t.levelCount(), 3);
   EXPECT_EQ(t.width(1), 2);
   EXPECT_EQ(t.height(1), 2);
@@ -158,7 +158,7 @@ TEST(MipChain, OddSizesUseThreeTapWeights) {
 TEST(MipChain, WeightsSumToOne) {
   // A constant image stays constant at every level of odd and even sizes.
   for (const auto& [w, h] : {std::pair{5, 3}, std::pair{7, 7}, std::pair{9, 2}, std::pair{1, 11}}) {
-    const MipChain t = makeTexture(w, h, [](int, int) { return 0.7; }, [](int, int) { return 0.3; });
+    const MipChain t = makeTexture(w, h, constant(0.7), constant(0.3));
     for (int level = 0; level < t.levelCount(); ++level) {
       for (int j = 0; j < t.height(level); ++j) {
         for (int i = 0; i < t.width(level); ++i) {
@@ -190,8 +190,9 @@ TEST(MipChain, LastLevelIsTheMean) {
 TEST(MipChain, LevelCountAndSizesFollowGl) {
   const std::pair<int, int> sizes[] = {{1, 1}, {256, 256}, {5, 3}, {1, 7}, {1024, 1}, {640, 480}};
   for (const auto& [w, h] : sizes) {
-    const MipChain t = makeTexture(w, h, [](int, int) { return 0.0; }, [](int, int) { return 0.0; });
-    EXPECT_EQ(t.levelCount(), static_cast<int>(std::floor(std::log2(std::max(w, h)))) + 1) << w << "x" << h;
+    const MipChain t = makeTexture(w, h, constant(0.0), constant(0.0));
+    const int expected = static_cast<int>(std::floor(std::log2(std::max(w, h)))) + 1;
+    EXPECT_EQ(t.levelCount(), expected) << w << "x" << h;
     for (int k = 0; k < t.levelCount(); ++k) {
       EXPECT_EQ(t.width(k), std::max(1, w >> k));
       EXPECT_EQ(t.height(k), std::max(1, h >> k));
@@ -214,7 +215,8 @@ TEST(Lod, FromDerivatives) {
   EXPECT_EQ(lodFromDerivatives(Vec2(4.0 / 256, 0.0), Vec2(0.0, 1.0 / 256), 256, 256), 2.0);
   EXPECT_EQ(lodFromDerivatives(Vec2(0.0, 1.0 / 256), Vec2(0.0, 8.0 / 256), 256, 256), 3.0);
   // rho_x = |(3, 4)| = 5 texels.
-  EXPECT_DOUBLE_EQ(lodFromDerivatives(Vec2(3.0 / 256, 4.0 / 256), Vec2(0.0), 256, 256), std::log2(5.0));
+  EXPECT_DOUBLE_EQ(lodFromDerivatives(Vec2(3.0 / 256, 4.0 / 256), Vec2(0.0), 256, 256),
+                   std::log2(5.0));
   // Non-square: u = w s, v = h t.
   EXPECT_EQ(lodFromDerivatives(Vec2(1.0 / 512, 0.0), Vec2(0.0, 2.0 / 128), 512, 128), 1.0);
   // No footprint: -infinity, magnification.
@@ -224,7 +226,8 @@ TEST(Lod, FromDerivatives) {
 MipChain randomTexture(int w, int h, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  return makeTexture(w, h, [&](int, int) { return uniform(rng); }, [&](int, int) { return uniform(rng); });
+  auto random = [&](int, int) { return uniform(rng); };
+  return makeTexture(w, h, random, random);
 }
 
 TEST(Trilinear, BlendsAdjacentLevels) {

@@ -40,6 +40,11 @@ std::string inputError(F f) {
   return "";
 }
 
+// The InputError message of decoding `path` as sRGB.
+std::string decodeError(const fs::path& path, const TextureLimits& limits = {}) {
+  return inputError([&] { decodeTexture(fileSource(path), TextureEncoding::SRGB, limits); });
+}
+
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -167,11 +172,13 @@ TEST(DecodeTexture, TiffTgaBmp) {
     ASSERT_EQ(d.width, 2) << name;
     ASSERT_EQ(d.height, 2) << name;
     for (int k = 0; k < 12; ++k) {
-      EXPECT_FLOAT_EQ(d.rgba[static_cast<std::size_t>(k / 3 * 4 + k % 3)], rgb[k] / 255.0f) << name << " " << k;
+      EXPECT_FLOAT_EQ(texel(d, k / 3 % 2, k / 6, k % 3), rgb[k] / 255.0f) << name << " " << k;
     }
   }
   const DecodedTexture tga = decodeTexture(fileSource(dir / "a.tga"), TextureEncoding::Linear);
-  for (int k = 0; k < 16; ++k) EXPECT_FLOAT_EQ(tga.rgba[static_cast<std::size_t>(k)], rgba[k] / 255.0f) << k;
+  for (int k = 0; k < 16; ++k) {
+    EXPECT_FLOAT_EQ(tga.rgba[static_cast<std::size_t>(k)], rgba[k] / 255.0f) << k;
+  }
 
   const std::uint16_t wide[] = {1000, 40000, 65535};
   writeTestImage(dir / "16.tif", 1, 1, 3, OIIO::TypeUInt16, wide);
@@ -189,7 +196,9 @@ TEST(DecodeTexture, JpegAndHdr) {
   std::vector<std::uint8_t> grey(16 * 16 * 3, 128);
   // EXIF and a description: metadata the checker removes before OIIO decodes.
   writeTestImage(dir / "a.jpg", 16, 16, 3, OIIO::TypeUInt8, grey.data(),
-                 {{"compression", "jpeg:100"}, {"ImageDescription", "crossray test"}, {"Make", "crossray"}});
+                 {{"compression", "jpeg:100"},
+                  {"ImageDescription", "crossray test"},
+                  {"Make", "crossray"}});
   const DecodedTexture j = decodeTexture(fileSource(dir / "a.jpg"), TextureEncoding::Linear);
   ASSERT_EQ(j.width, 16);
   // Quality 100 on a flat image: within 2 levels of 128 (JPEG's colour transform rounding).
@@ -221,7 +230,8 @@ TEST(DecodeTexture, JpegAndHdr) {
 TEST(DecodeTexture, EmbeddedBytes) {
   const fs::path dir = freshTextureDir("embedded");
   const std::uint8_t pixels[] = {128, 10, 255};
-  writeTestImage(dir / "a.png", 1, 1, 3, OIIO::TypeUInt8, pixels, {{"ImageDescription", "metadata"}});
+  writeTestImage(dir / "a.png", 1, 1, 3, OIIO::TypeUInt8, pixels,
+                 {{"ImageDescription", "metadata"}});
   TextureSource embedded;
   embedded.bytes = std::make_shared<const std::vector<std::uint8_t>>(readBytes(dir / "a.png"));
   embedded.mimeType = "image/png";
@@ -231,7 +241,8 @@ TEST(DecodeTexture, EmbeddedBytes) {
   EXPECT_FLOAT_EQ(texel(d, 0, 0, 2), 1.0f);
 
   TextureSource garbage = embedded;
-  garbage.bytes = std::make_shared<const std::vector<std::uint8_t>>(std::vector<std::uint8_t>{1, 2, 3, 4, 5});
+  garbage.bytes =
+      std::make_shared<const std::vector<std::uint8_t>>(std::vector<std::uint8_t>{1, 2, 3, 4, 5});
   const std::string message = inputError([&] { decodeTexture(garbage, TextureEncoding::SRGB); });
   EXPECT_EQ(message.rfind("model.glb: image 0 (albedo): ", 0), 0u) << message;
   EXPECT_TRUE(contains(message, "first bytes 01 02 03 04 05")) << message;
@@ -240,7 +251,8 @@ TEST(DecodeTexture, EmbeddedBytes) {
 // A PNG signature, an IHDR claiming width x height RGB, and IEND (CRCs are not checked
 // before the size is).
 std::vector<std::uint8_t> pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
-  std::vector<std::uint8_t> b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  std::vector<std::uint8_t> b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
+                                 0,    0,   0,   13,  'I',  'H',  'D',  'R'};
   for (const std::uint32_t v : {width, height}) {
     for (int shift = 24; shift >= 0; shift -= 8) b.push_back(static_cast<std::uint8_t>(v >> shift));
   }
@@ -253,7 +265,7 @@ std::vector<std::uint8_t> pngHeaderOnly(std::uint32_t width, std::uint32_t heigh
 TEST(DecodeTexture, HugeDeclaredSizesAreRefusedBeforeDecoding) {
   const fs::path dir = freshTextureDir("bombs");
   writeBytes(dir / "bomb.png", pngHeaderOnly(100000, 100000));
-  const std::string png = inputError([&] { decodeTexture(fileSource(dir / "bomb.png"), TextureEncoding::SRGB); });
+  const std::string png = decodeError(dir / "bomb.png");
   // The message comes from the header check, before OIIO or any allocation.
   EXPECT_EQ(png, "bomb.png: PNG header declares 100000 x 100000, over the limit of 16384 per side");
 
@@ -270,25 +282,25 @@ TEST(DecodeTexture, HugeDeclaredSizesAreRefusedBeforeDecoding) {
   bmp[26] = 1;
   bmp[28] = 24;
   writeBytes(dir / "bomb.bmp", bmp);
-  const std::string b = inputError([&] { decodeTexture(fileSource(dir / "bomb.bmp"), TextureEncoding::SRGB); });
+  const std::string b = decodeError(dir / "bomb.bmp");
   EXPECT_EQ(b, "bomb.bmp: BMP pixel data of 100000 x 100000 runs past the end of the file");
 }
 
 TEST(DecodeTexture, UnsupportedFormatsAreNamed) {
   const fs::path dir = freshTextureDir("unsupported");
   writeBytes(dir / "a.png", {'G', 'I', 'F', '8', '9', 'a', 1, 0, 1, 0, 0, 0, 0});
-  const std::string gif = inputError([&] { decodeTexture(fileSource(dir / "a.png"), TextureEncoding::SRGB); });
+  const std::string gif = decodeError(dir / "a.png");
   EXPECT_EQ(gif.rfind("a.png: GIF is not a supported texture format (accepted: PNG, JPEG, OpenEXR, "
                       "Radiance HDR, TIFF, BMP, TGA)", 0), 0u) << gif;
   writeBytes(dir / "notes.jpg", {'h', 'e', 'l', 'l', 'o', '\n'});
-  const std::string text = inputError([&] { decodeTexture(fileSource(dir / "notes.jpg"), TextureEncoding::SRGB); });
+  const std::string text = decodeError(dir / "notes.jpg");
   EXPECT_TRUE(contains(text, "notes.jpg: is a text file, not an image")) << text;
   writeBytes(dir / "empty.png", {});
-  EXPECT_EQ(inputError([&] { decodeTexture(fileSource(dir / "empty.png"), TextureEncoding::SRGB); }),
+  EXPECT_EQ(decodeError(dir / "empty.png"),
             "empty.png: is empty");
-  const std::string missing = inputError([&] { decodeTexture(fileSource(dir / "none.png"), TextureEncoding::SRGB); });
+  const std::string missing = decodeError(dir / "none.png");
   EXPECT_EQ(missing.rfind("none.png: cannot open", 0), 0u) << missing;
-  const std::string folder = inputError([&] { decodeTexture(fileSource(dir), TextureEncoding::SRGB); });
+  const std::string folder = decodeError(dir);
   EXPECT_TRUE(contains(folder, "is a folder")) << folder;
 }
 
@@ -300,15 +312,15 @@ TEST(DecodeTexture, LimitsAreRespected) {
   TextureLimits small;
   small.maxBytes = 4096;
   // 64 x 64 RGBA float = 65536 bytes.
-  EXPECT_EQ(inputError([&] { decodeTexture(fileSource(dir / "a.png"), TextureEncoding::SRGB, small); }),
+  EXPECT_EQ(decodeError(dir / "a.png", small),
             "a.png: PNG header of 64 x 64 x 4 needs 65536 bytes, over the limit of 4096");
   TextureLimits tiny;
   tiny.maxBytes = 50;
-  EXPECT_TRUE(contains(inputError([&] { decodeTexture(fileSource(dir / "a.png"), TextureEncoding::SRGB, tiny); }),
+  EXPECT_TRUE(contains(decodeError(dir / "a.png", tiny),
                        "bytes is over the limit of 50 bytes"));
   TextureLimits narrow;
   narrow.maxDimension = 32;
-  EXPECT_TRUE(contains(inputError([&] { decodeTexture(fileSource(dir / "a.png"), TextureEncoding::SRGB, narrow); }),
+  EXPECT_TRUE(contains(decodeError(dir / "a.png", narrow),
                        "over the limit of 32 per side"));
   EXPECT_EQ(decodeTexture(fileSource(dir / "a.png"), TextureEncoding::SRGB).width, 64);
 }
@@ -318,7 +330,8 @@ TEST(CheckImageBytes, JpegIccProfilesAreRemoved) {
   // follows out of bounds (a SIGSEGV in ImageInput::open).
   const fs::path file = fs::path(CROSSRAY_SHARED_DATA) / "corrupt-images" / "oiio" / "testsuite" /
                         "jpeg-corrupt" / "src" / "corrupt-icc-4551.jpg";
-  ASSERT_TRUE(fs::exists(file)) << file << " is missing: the shared test data must sit beside the checkout";
+  ASSERT_TRUE(fs::exists(file)) << file
+                                << " is missing: the shared test data must sit beside the checkout";
   const std::vector<std::uint8_t> bytes = readBytes(file);
   EXPECT_NE(iccProfileDefect({}), "");
   const CheckedImageBytes checked = checkImageBytes(bytes, "corrupt-icc-4551.jpg", {});
@@ -333,7 +346,8 @@ TEST(CheckImageBytes, JpegIccProfilesAreRemoved) {
 TEST(CheckImageBytes, PngKeepsOnlyTheChunksThatMakeTexels) {
   const fs::path dir = freshTextureDir("png_chunks");
   const std::uint8_t pixels[] = {1, 2, 3, 4};
-  writeTestImage(dir / "a.png", 1, 1, 4, OIIO::TypeUInt8, pixels, {{"ImageDescription", "crossray text"}});
+  writeTestImage(dir / "a.png", 1, 1, 4, OIIO::TypeUInt8, pixels,
+                 {{"ImageDescription", "crossray text"}});
   const std::vector<std::uint8_t> bytes = readBytes(dir / "a.png");
   const CheckedImageBytes checked = checkImageBytes(bytes, "a.png", {});
   EXPECT_EQ(checked.channels, 4u);

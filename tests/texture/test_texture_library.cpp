@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <thread>
 
 #include "math/errors.hpp"
 #include "texture/texture_library.hpp"
@@ -53,6 +54,21 @@ TEST(TextureLibrary, SameBindingLoadsOnce) {
   EXPECT_TRUE(library.warnings().empty());
 }
 
+TEST(TextureLibrary, ConcurrentGetsShareOneLoad) {
+  const fs::path dir = freshTextureDir("library_threads");
+  const std::vector<std::uint8_t> pixels(32 * 32 * 3, 77);
+  writeTestImage(dir / "a.png", 32, 32, 3, OIIO::TypeUInt8, pixels.data());
+  TextureLibrary library;
+  std::vector<std::shared_ptr<const MipChain>> got(8);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    threads.emplace_back([&, k] { got[k] = library.get(binding(dir / "a.png")); });
+  }
+  for (std::thread& t : threads) t.join();
+  for (const auto& p : got) EXPECT_EQ(p, got[0]);
+  EXPECT_NE(got[0], TextureLibrary::fallbackTexture());
+}
+
 TEST(TextureLibrary, FallbackIsAMagentaCheckerboard) {
   const auto f = TextureLibrary::fallbackTexture();
   ASSERT_EQ(f->width(0), 8);
@@ -84,7 +100,8 @@ TEST(TextureLibrary, BadTextureWarnsAndFallsBack) {
     strict.get(binding(dir / "missing.png"));
     FAIL() << "strict library accepted a missing texture";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:3:7: texture missing.png: cannot open", 0), 0u) << e.what();
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("scene.yaml:3:7: texture missing.png: cannot open", 0), 0u) << message;
   }
   EXPECT_TRUE(strict.warnings().empty());
 }
@@ -97,11 +114,11 @@ TEST(TextureLibrary, NonFiniteTexelsAreReported) {
   TextureLibrary library;
   EXPECT_EQ(library.get(binding(file, TextureEncoding::Linear)), TextureLibrary::fallbackTexture());
   ASSERT_EQ(library.warnings().size(), 1u);
-  const std::string expected = "scene.yaml:3:7: texture BrightRingsNanInf.exr: " +
-                               std::to_string(decoded.nanTexels) + " NaN and " +
-                               std::to_string(decoded.infTexels) + " infinite texels, the first at (" +
-                               std::to_string(decoded.firstNonFiniteX) + ", " +
-                               std::to_string(decoded.firstNonFiniteY) + "); using the fallback";
+  const std::string expected =
+      "scene.yaml:3:7: texture BrightRingsNanInf.exr: " + std::to_string(decoded.nanTexels) +
+      " NaN and " + std::to_string(decoded.infTexels) + " infinite texels, the first at (" +
+      std::to_string(decoded.firstNonFiniteX) + ", " + std::to_string(decoded.firstNonFiniteY) +
+      "); using the fallback";
   EXPECT_EQ(library.warnings()[0], expected);
   TextureLibrary strict(true);
   EXPECT_THROW(strict.get(binding(file, TextureEncoding::Linear)), InputError);
@@ -132,10 +149,12 @@ TEST(TextureLibrary, EnvironmentFromFacesAndEquirect) {
   writeTestImage(dir / "big.png", 8, 8, 1, OIIO::TypeUInt8, big.data());
   std::vector<TextureSource> mixed = faces;
   mixed[2] = binding(dir / "big.png").source;
-  EXPECT_EQ(library.environment(mixed, std::nullopt, "scene.yaml:9:3"), TextureLibrary::fallbackEnvironment());
+  EXPECT_EQ(library.environment(mixed, std::nullopt, "scene.yaml:9:3"),
+            TextureLibrary::fallbackEnvironment());
   ASSERT_EQ(library.warnings().size(), 1u);
-  EXPECT_EQ(library.warnings()[0].rfind("scene.yaml:9:3: environment cube map +y face is 8 x 8 but the +x "
-                                        "face is 4 x 4", 0), 0u) << library.warnings()[0];
+  const std::string expected =
+      "scene.yaml:9:3: environment cube map +y face is 8 x 8 but the +x face is 4 x 4";
+  EXPECT_EQ(library.warnings()[0].rfind(expected, 0), 0u) << library.warnings()[0];
 
   const std::vector<std::uint8_t> wide(16 * 8 * 3, 255);
   writeTestImage(dir / "sky.png", 16, 8, 3, OIIO::TypeUInt8, wide.data());
@@ -166,7 +185,9 @@ TEST(TextureLibrary, ValidTestImagesDecode) {
   }
   EXPECT_EQ(images, 21);  // 11 OpenEXR files, 10 JPEG previews
   ASSERT_EQ(library.warnings().size(), 2u);
-  for (const std::string& w : library.warnings()) EXPECT_NE(w.find(" NaN and "), std::string::npos) << w;
+  for (const std::string& w : library.warnings()) {
+    EXPECT_NE(w.find(" NaN and "), std::string::npos) << w;
+  }
 }
 
 // Every file of the corrupt-image corpora (OIIO's test suite, OpenEXR's damaged images):
@@ -219,7 +240,8 @@ TEST(TextureLibrary, CorruptImagesNeverCrash) {
     return refusedFor(name).find(part) != std::string::npos;
   };
   // What crashes OIIO 2.4.7 is refused by the header checks, with the reason.
-  EXPECT_TRUE(mentions("crash-cmyk-e12b.tif", "separated (CMYK)")) << refusedFor("crash-cmyk-e12b.tif");
+  EXPECT_TRUE(mentions("crash-cmyk-e12b.tif", "separated (CMYK)"))
+      << refusedFor("crash-cmyk-e12b.tif");
   EXPECT_TRUE(mentions("crash-rawstrip-offset-past-eof.tif", "lies outside the file"))
       << refusedFor("crash-rawstrip-offset-past-eof.tif");
   EXPECT_TRUE(mentions("palette32bit-corrupt.bmp", "BMP compression 1 with 32 bits per pixel"))
@@ -232,7 +254,8 @@ TEST(TextureLibrary, CorruptImagesNeverCrash) {
   EXPECT_TRUE(mentions("crash-8a15.psd", "Photoshop PSD is not a supported"));
   // The JPEGs whose ICC profiles crash OIIO 2.4.7 in open() get through it once the profile
   // is removed; their entropy-coded data is damaged too, which libjpeg reports.
-  EXPECT_TRUE(mentions("corrupt-icc-4551.jpg", "JPEG pixels unreadable: JPEG error: Corrupt JPEG data"))
+  EXPECT_TRUE(
+      mentions("corrupt-icc-4551.jpg", "JPEG pixels unreadable: JPEG error: Corrupt JPEG data"))
       << refusedFor("corrupt-icc-4551.jpg");
   EXPECT_TRUE(mentions("corrupt-icc-4552.jpg", "JPEG pixels unreadable: JPEG error: Premature end"))
       << refusedFor("corrupt-icc-4552.jpg");

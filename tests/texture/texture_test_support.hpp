@@ -27,9 +27,11 @@ inline std::filesystem::path freshTextureDir(const std::string& name) {
 
 // Writes `pixels` (width * height * channels values of `type`, rows top first) with OIIO;
 // the format follows the extension. Fails the calling test if OIIO reports an error.
+using Attributes = std::vector<std::pair<std::string, std::string>>;
+
 inline void writeTestImage(const std::filesystem::path& path, int width, int height, int channels,
                            OIIO::TypeDesc type, const void* pixels,
-                           const std::vector<std::pair<std::string, std::string>>& attributes = {}) {
+                           const Attributes& attributes = {}) {
   OIIO::ImageSpec spec(width, height, channels, type);
   for (const auto& [name, value] : attributes) spec.attribute(name, value);
   if (channels == 2 || channels == 4) {
@@ -50,7 +52,13 @@ inline std::vector<std::uint8_t> readBytes(const std::filesystem::path& path) {
 
 inline void writeBytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+}
+
+// A function of the texel (i, j) that is the same everywhere.
+inline auto constant(double v) {
+  return [v](int, int) { return v; };
 }
 
 // A w x h RGBA texture whose texel (i, j) is (r(i, j), g(i, j), 0, 1).
