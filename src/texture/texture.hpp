@@ -83,7 +83,8 @@ class CubeMap {
 
   // Table 7.1 exactly as F65 prints it (the GL specification's sc, tc, ma table): the face is
   // the component of largest magnitude and its sign, and s', t' are divided by that signed
-  // component. Ties between equal magnitudes prefer x, then y, then z (as Mesa's samplers do).
+  // component. Ties between equal magnitudes prefer x, then y, then z (the order Mesa's swrast
+  // and softpipe samplers test in).
   // A zero direction or one with a NaN or infinite component gives face 0 (+x) at (0.5, 0.5).
   static CubeFaceCoords faceCoords(Vec3 dir);
 
