@@ -27,7 +27,10 @@ crossray_embed_text(crossray_shading crossray
   kBrdfGlslSource ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf.glsl)
 
 crossray_library(crossray_scene scene)
-target_link_libraries(crossray_scene PUBLIC crossray_shading PRIVATE yaml-cpp)
+# tinygltf is used header-only (scene/gltf_tinygltf.cpp compiles it without its image
+# decoder): Debian's libtinygltf.so is built with stb_image and is not linked.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(crossray_scene PUBLIC crossray_shading PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 crossray_library(crossray_trace trace)
 target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)

@@ -17,6 +17,7 @@ struct TriangleMesh {
   std::vector<Vec3> normals;
   std::vector<Vec2> uvs;
   std::vector<Vec3> tangents;
+  std::vector<double> tangentSigns;  // handedness w = +-1 per vertex (F68, 7.40), or empty
   std::vector<std::array<std::uint32_t, 3>> triangles;
 
   std::size_t triangleCount() const { return triangles.size(); }

@@ -171,6 +171,7 @@ struct SceneDesc {
   std::vector<MaterialDesc> materials;
   std::vector<ObjectDesc> objects;
   std::optional<EnvironmentDesc> environment;
+  std::vector<std::string> warnings;  // what the loaders accepted but will not render as given
 };
 
 // The numbering the shared shading source (shading/brdf.glsl) uses, for both pipelines:

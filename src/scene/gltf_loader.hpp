@@ -1,0 +1,47 @@
+#pragma once
+// glTF 2.0 files (.gltf with its buffers and images, .glb, data URIs) as scene parts or a
+// whole SceneDesc (docs/gltf.md). Files are untrusted: every file access stays inside the
+// asset's folder and within a byte budget, the JSON is checked before tinygltf sees it, and
+// every index, range and value is checked before any data is read. Every problem is an
+// InputError "file.gltf: accessor 3: message"; what is accepted but not rendered (animations,
+// skins, unsupported extensions, ...) is listed in `warnings`.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace crossray {
+
+struct GltfOptions {
+  int scene = -1;  // -1: the file's `scene`, else scene 0 (or every root node if it has none)
+  std::uintmax_t maxFileBytes = 256ull << 20;  // each file: the .gltf/.glb and each buffer
+  std::uintmax_t maxTotalBytes = 1ull << 30;   // all bytes read or decoded in one load
+};
+
+// The parts of a scene a glTF file gives. Objects' `material` indexes `materials`; the
+// camera is the first one the scene places (docs/gltf.md), lights are KHR_lights_punctual.
+struct GltfAsset {
+  std::vector<MaterialDesc> materials;
+  std::vector<ObjectDesc> objects;
+  std::optional<CameraDesc> camera;
+  std::vector<LightDesc> lights;
+  std::vector<std::string> warnings;
+};
+
+// Objects placed from one file beyond this are refused (a small file can instance a mesh of
+// many primitives from many nodes).
+inline constexpr std::size_t kMaxGltfObjects = std::size_t(1) << 20;
+
+// Throws InputError.
+GltfAsset loadGltf(const std::string& path, const GltfOptions& options = {});
+
+// The asset as a whole scene: its camera, else one framing the scene's bounding sphere; its
+// lights, else one directional light and an ambient term (docs/gltf.md, "Defaults").
+SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options = {});
+
+// True for names ending in .gltf or .glb, in any case.
+bool isGltfPath(const std::string& path);
+
+}  // namespace crossray

@@ -1,0 +1,96 @@
+// loadGltf and loadGltfScene: a glTF asset as scene parts, or as a whole scene with the
+// defaults docs/gltf.md gives for what the file leaves out.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+#include "math/errors.hpp"
+#include "scene/camera.hpp"
+#include "scene/gltf_convert.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace crossray {
+
+namespace {
+
+constexpr double kDefaultVerticalFov = 45.0 * kPi / 180.0;
+constexpr double kDefaultAmbient = 0.1;
+constexpr int kMaxFilmSide = 32768;  // the scene loader's kMaxImageSide
+
+// A camera on +z of the bounding sphere (centre c, radius r) looking down -z at its centre,
+// at the distance d = r / sin(beta / 2) where the sphere just fills the vertical field of
+// view beta; near and far leave room on both sides of the sphere [d - r, d + r].
+CameraDesc framingCamera(const Bounds3& bounds) {
+  const Vec3 centre = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lower + bounds.upper);
+  double radius = bounds.empty() ? 0.0 : 0.5 * glm::length(bounds.upper - bounds.lower);
+  if (!(radius > 0.0) || !std::isfinite(radius)) radius = 1.0;  // nothing, or a single point
+  const double distance = radius / std::sin(0.5 * kDefaultVerticalFov);
+  CameraDesc c;
+  c.projection = Projection::Perspective;
+  c.eye = centre + Vec3(0.0, 0.0, distance);
+  c.lookAt = centre;
+  c.up = Vec3(0.0, 1.0, 0.0);
+  c.verticalFov = kDefaultVerticalFov;
+  c.nearPlane = 0.5 * (distance - radius);
+  c.farPlane = 2.0 * (distance + radius);
+  return c;
+}
+
+// Light travelling along the default camera's view direction -z, tilted towards +x and -y:
+// it comes from above left of the viewer.
+LightDesc defaultLight(const std::string& path) {
+  LightDesc l;
+  l.type = LightType::Directional;
+  l.name = "default light";
+  l.color = Color(1.0);
+  l.direction = glm::normalize(Vec3(0.5, -0.5, -1.0));
+  l.where = SourceLocation{path, 0, 0};
+  return l;
+}
+
+}  // namespace
+
+bool isGltfPath(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".gltf" || ext == ".glb";
+}
+
+GltfAsset loadGltf(const std::string& path, const GltfOptions& options) {
+  return gltf_detail::loadAndConvert(path, options).asset;
+}
+
+SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options) {
+  gltf_detail::ConvertedGltf loaded = gltf_detail::loadAndConvert(path, options);
+  GltfAsset& a = loaded.asset;
+  SceneDesc scene;
+  scene.sourceFile = path;
+  scene.materials = std::move(a.materials);
+  scene.objects = std::move(a.objects);
+  scene.lights = std::move(a.lights);
+  scene.warnings = std::move(a.warnings);
+  if (scene.lights.empty()) {
+    scene.lights.push_back(defaultLight(path));
+    scene.ambient = Color(kDefaultAmbient);
+  }
+  int height = scene.film.height;
+  if (a.camera) {
+    scene.camera = *a.camera;
+    if (loaded.filmAspect) {
+      const double h = std::round(double(scene.film.width) / *loaded.filmAspect);
+      height = int(std::clamp(h, 1.0, double(kMaxFilmSide)));
+    }
+  } else {
+    scene.camera = framingCamera(loaded.bounds);
+  }
+  resizeFilm(scene, scene.film.width, height);  // the horizontal field of view for this film
+  try {
+    Camera(scene.camera, scene.film.width, scene.film.height);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  return scene;
+}
+
+}  // namespace crossray
