@@ -9,6 +9,7 @@
 #include "cli/render_output.hpp"
 #include "image/image_io.hpp"
 #include "raster/raster_render.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace crossray::cli {
@@ -35,6 +36,7 @@ int runRaster(int argc, char** argv) {
                 {"tessellation", "N", "tessellation level of every analytic shape (overrides "
                                       "the scene's render.tessellation and per-object levels)"},
                 {"shadows", "on|off", "override the scene's shadow setting"},
+                {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
                 {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
                 {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
                                 "(default all)"},
@@ -66,7 +68,12 @@ int runRaster(int argc, char** argv) {
     shadows = *s == "on";
   }
 
-  SceneDesc scene = loadScene(scenePath);
+  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
+  if (gltfScene && !isGltfPath(scenePath)) {
+    throw UsageError("raster: --gltf-scene applies only to .gltf and .glb files");
+  }
+  SceneDesc scene = gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  for (const std::string& warning : scene.warnings) std::cerr << "crossray raster: warning: " << warning << "\n";
   if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
   // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
   scene.film.samplesPerPixel = spp.value_or(1);

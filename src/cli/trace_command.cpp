@@ -12,6 +12,7 @@
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/scene_loader.hpp"
 #include "trace/render.hpp"
 
@@ -55,6 +56,7 @@ int runTrace(int argc, char** argv) {
                 {"seed", "N", "override the sampling seed"},
                 {"max-depth", "N", "override the reflection/refraction depth (0 = direct light)"},
                 {"shadows", "on|off", "override the scene's shadow setting"},
+                {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
                 {"threads", "N", "worker threads (default: all cores); the image does not change"},
                 {"tile-size", "N", "tile side in pixels (default 32); the image does not change"},
                 {"crop", "x0,y0,x1,y1", "render only these pixels (x1, y1 exclusive), exactly as "
@@ -97,7 +99,12 @@ int runTrace(int argc, char** argv) {
   std::optional<PixelWindow> crop;
   if (const auto text = args.value("crop")) crop = parseCrop(*text);
 
-  SceneDesc scene = loadScene(scenePath);
+  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
+  if (gltfScene && !isGltfPath(scenePath)) {
+    throw UsageError("trace: --gltf-scene applies only to .gltf and .glb files");
+  }
+  SceneDesc scene = gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  for (const std::string& warning : scene.warnings) std::cerr << "crossray trace: warning: " << warning << "\n";
   if (width || height) {
     const int w = width.value_or(scene.film.width), h = height.value_or(scene.film.height);
     if (std::uint64_t(w) * std::uint64_t(h) > (std::uint64_t{1} << 28)) {

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <filesystem>
 #include <map>
 #include <set>
 
 #include "math/errors.hpp"
 #include "scene/camera.hpp"
+#include "scene/gltf_loader.hpp"
 #include "scene/mesh_io.hpp"
 #include "scene/shape_factory.hpp"
 #include "scene/transform_reader.hpp"
@@ -55,6 +57,7 @@ struct PendingObject {
   ObjectDesc desc;
   Reference material;
   Reference instance;
+  std::optional<std::uint32_t> materialIndex;  // set: the object came with its material (glTF)
 };
 
 struct Definition {
@@ -370,6 +373,10 @@ class Loader {
     if (!v.isSequence()) v.fail("must be a list of objects, got " + v.describe());
     for (const Value& item : v.elements()) {
       Fields f(item, "object");
+      if (auto g = f.get("gltf")) {
+        gltfObjects(*g, f);
+        continue;
+      }
       PendingObject o;
       o.desc.where = f.location();
       if (auto x = f.get("name")) o.desc.name = x->string();
@@ -402,6 +409,49 @@ class Loader {
         return "";
       });
       pending_.push_back(std::move(o));
+    }
+  }
+
+  // {gltf: file, transform: ..., scene: N, name: ...}: the model's objects and materials
+  // under `transform` (after the model's own node transforms); its cameras and lights are
+  // not used.
+  void gltfObjects(const Value& file, Fields& f) {
+    fs::path target(file.string());
+    if (target.is_relative()) target = file.file().dir / target;
+    GltfOptions options;
+    if (auto x = f.get("scene")) options.scene = int(x->integer(0, std::numeric_limits<int>::max()));
+    Transform placement;
+    if (auto x = f.get("transform")) placement = scene_detail::readTransform(*x);
+    std::string name;
+    if (auto x = f.get("name")) name = x->string();
+    f.finish([](const std::string& key) -> std::string {
+      if (key == "shape" || key == "instance" || key == "material" || key == "tessellation") {
+        return "does not apply to a gltf object (the model brings its geometry and materials)";
+      }
+      return "";
+    });
+    GltfAsset asset;
+    try {
+      asset = loadGltf(target.lexically_normal().string(), options);
+    } catch (const InputError& e) {
+      file.fail(std::string("cannot be loaded: ") + e.what());
+    }
+    const auto base = static_cast<std::uint32_t>(scene_.materials.size());
+    scene_.materials.insert(scene_.materials.end(), asset.materials.begin(), asset.materials.end());
+    for (ObjectDesc& object : asset.objects) {
+      PendingObject o;
+      o.desc = std::move(object);
+      o.desc.objectToWorld = placement * o.desc.objectToWorld;
+      o.desc.material += base;
+      o.materialIndex = o.desc.material;
+      o.desc.where = f.location();
+      if (!name.empty()) o.desc.name = name + "/" + o.desc.name;
+      pending_.push_back(std::move(o));
+    }
+    scene_.warnings.insert(scene_.warnings.end(), asset.warnings.begin(), asset.warnings.end());
+    if (asset.camera || !asset.lights.empty()) {
+      scene_.warnings.push_back(file.location().str() + ": the glTF file's camera and lights are not "
+                                                        "used (the scene file gives them)");
     }
   }
 
@@ -487,6 +537,10 @@ class Loader {
     for (const MaterialDesc& m : scene_.materials) materialNames.push_back(m.name);
     for (const auto& [name, d] : definitions_) definitionNames.push_back(name);
     for (PendingObject& o : pending_) {
+      if (o.materialIndex) {
+        scene_.objects.push_back(std::move(o.desc));
+        continue;
+      }
       if (!o.instance.name.empty()) {
         const auto it = definitions_.find(o.instance.name);
         if (it == definitions_.end()) {
@@ -534,6 +588,7 @@ class Loader {
 }  // namespace
 
 SceneDesc loadScene(const std::string& path) {
+  if (isGltfPath(path)) return loadGltfScene(path);
   // No location exists yet: the message is "path: scene file not found" and the like.
   const std::string text = readFileLimited(path, kMaxSceneFileBytes, "scene file");
   return Loader().load(path, text);
