@@ -285,7 +285,7 @@ class Preparer {
   PreparedAsset run() {
     const std::string& shown = out_.shown;
     std::string file = readFileLimited(shown, options_.maxFileBytes, "glTF file");
-    budget_.spend(file.size(), shown);
+    budget_.spend(file.size(), shown + ": the file's " + std::to_string(file.size()) + " bytes");
     out_.binary = file.size() >= 4 &&
                   readU32(reinterpret_cast<const unsigned char*>(file.data())) == kGlbMagic;
     if (!out_.binary && isGlbName(shown)) {
@@ -506,7 +506,7 @@ class Preparer {
           warn("buffer 0: the BIN chunk has " + std::to_string(chunks.binSize - byteLength) +
                " bytes more than byteLength (at most 3 of padding are expected)");
         }
-        budget_.spend(byteLength, what + " (byteLength " + std::to_string(byteLength) + ")");
+        budget_.spend(byteLength, what + ": byteLength " + std::to_string(byteLength));
         continue;
       }
       if (!uri->is_string()) throw InputError(what + ": uri must be a string");
@@ -528,7 +528,7 @@ class Preparer {
           throw InputError(what + ": data URI decodes to " + std::to_string(decoded) +
                            " bytes, byteLength says " + std::to_string(byteLength));
         }
-        budget_.spend(byteLength, what + " (byteLength " + std::to_string(byteLength) + ")");
+        budget_.spend(byteLength, what + ": byteLength " + std::to_string(byteLength));
         if (text.compare(5, d->mimeType.size() + 8, d->mimeType + ";base64,") != 0) {
           buffer["uri"] = "data:" + d->mimeType + ";base64," + std::string(d->payload);  // drops parameters
         }
@@ -551,7 +551,7 @@ class Preparer {
         throw InputError(what + ": uri " + quoted(text) + " is " + std::to_string(size) +
                          " bytes, byteLength says " + std::to_string(byteLength));
       }
-      budget_.spend(byteLength, what + " (byteLength " + std::to_string(byteLength) + ")");
+      budget_.spend(byteLength, what + ": byteLength " + std::to_string(byteLength));
       out_.externalBufferBytes += size;
       buffer["uri"] = percentEncode(relative);
     }
@@ -600,7 +600,7 @@ class Preparer {
             ref.missing = "data URI " + quoted(text) + " is not non-empty base64";
             warn(owner + ": " + ref.missing + "; textures using it are dropped");
           } else {
-            budget_.spend(std::uintmax_t(decoded), what + " (data URI)");
+            budget_.spend(std::uintmax_t(decoded), what + ": the data URI's " + std::to_string(decoded) + " bytes");
             auto bytes = std::make_shared<std::vector<std::uint8_t>>();
             decodeBase64(d->payload, *bytes);
             if (!allowedMime(root, d->mimeType)) {
@@ -763,9 +763,9 @@ bool guardWriteWholeFile(std::string* err, const std::string&, const std::vector
 
 void ByteBudget::spend(std::uintmax_t bytes, const std::string& what) {
   if (bytes > limit_ - used_) {
-    throw InputError(what + " brings the bytes read to " +
-                     std::to_string(double(used_) + double(bytes)) + ", more than the budget of " +
-                     std::to_string(limit_) + " bytes");
+    const std::uintmax_t total = used_ + std::min(bytes, std::numeric_limits<std::uintmax_t>::max() - used_);
+    throw InputError(what + " would bring the bytes read to " + std::to_string(total) +
+                     ", more than the budget of " + std::to_string(limit_) + " bytes");
   }
   used_ += bytes;
 }

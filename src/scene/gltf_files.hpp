@@ -22,7 +22,7 @@ namespace crossray::gltf_detail {
 class ByteBudget {
  public:
   explicit ByteBudget(std::uintmax_t limit) : limit_(limit) {}
-  // Throws InputError "<what> brings the bytes read to more than <limit> ...".
+  // Throws InputError "<what> would bring the bytes read to N, more than the budget ...".
   void spend(std::uintmax_t bytes, const std::string& what);
   std::uintmax_t used() const { return used_; }
   std::uintmax_t limit() const { return limit_; }
