@@ -37,6 +37,10 @@ std::string quoted(const std::string& uri) {
   return "'" + (uri.size() > kShown ? uri.substr(0, kShown) + "..." : uri) + "'";
 }
 
+std::string plural(std::size_t n, const char* kind) {
+  return std::to_string(n) + " " + kind + (n == 1 ? "" : "s");
+}
+
 std::uint32_t readU32(const unsigned char* p) {
   return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
          std::uint32_t(p[3]) << 24;
@@ -366,7 +370,8 @@ class Preparer {
       } else if (value->is_number_float()) {
         const double v = value->get<double>();
         if (v == std::floor(v) && std::abs(v) <= double(std::numeric_limits<std::int32_t>::max())) {
-          *value = static_cast<std::int64_t>(v);
+          if (v >= 0.0) *value = static_cast<std::uint64_t>(v);
+          else *value = static_cast<std::int64_t>(v);
         }
       }
     }
@@ -455,6 +460,20 @@ class Preparer {
         }
       }
     }
+    // tinygltf checks these itself, in its own words; the same checks here name the object.
+    const std::size_t viewCount = root.value("bufferViews", json::array()).size();
+    for (std::size_t i = 0; i < viewCount; ++i) {
+      const json& view = root["bufferViews"][i];
+      const std::string what = shown + ": bufferView " + std::to_string(i);
+      for (const char* key : {"byteOffset", "byteLength", "byteStride"}) sizeMember(view, key, 0, what);
+    }
+    for (std::size_t i = 0; i < viewless.size(); ++i) {
+      const json* view = member(root["accessors"][i], "bufferView");
+      if (view && (!view->is_number_unsigned() || view->get<std::size_t>() >= viewCount)) {
+        throw InputError(shown + ": accessor " + std::to_string(i) + ": bufferView " + view->dump() +
+                         " does not exist (the file has " + plural(viewCount, "buffer view") + ")");
+      }
+    }
     if (root.contains("meshes")) {
       for (std::size_t m = 0; m < root["meshes"].size(); ++m) {
         json& mesh = root["meshes"][m];
@@ -462,6 +481,12 @@ class Preparer {
         for (std::size_t p = 0; p < mesh["primitives"].size(); ++p) {
           json& primitive = mesh["primitives"][p];
           const json* indices = primitive.is_object() ? member(primitive, "indices") : nullptr;
+          if (indices && (!indices->is_number_integer() || indices->get<std::int64_t>() < -1 ||
+                          indices->get<std::int64_t>() >= std::int64_t(viewless.size()))) {
+            throw InputError(shown + ": mesh " + std::to_string(m) + " primitive " + std::to_string(p) +
+                             ": indices " + indices->dump() + " does not exist (the file has " +
+                             plural(viewless.size(), "accessor") + ")");
+          }
           if (indices && indices->is_number_unsigned() && indices->get<std::size_t>() < viewless.size() &&
               viewless[indices->get<std::size_t>()]) {
             out_.detachedIndices.push_back({int(m), int(p), indices->get<int>()});
@@ -648,7 +673,7 @@ class Preparer {
     const json& views = arrayOfObjects(root, "bufferViews", out_.shown);
     if (!view.is_number_unsigned() || view.get<std::uint64_t>() >= views.size()) {
       throw InputError(what + ": bufferView " + view.dump() + " does not exist (the file has " +
-                       std::to_string(views.size()) + " buffer views)");
+                       plural(views.size(), "buffer view") + ")");
     }
     const std::size_t v = view.get<std::size_t>();
     const json& bv = views[v];
