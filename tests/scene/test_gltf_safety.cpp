@@ -3,6 +3,10 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <random>
 #include <limits>
 #include <string>
 
@@ -238,6 +242,53 @@ TEST(GltfSafety, RefusesRequiredExtensionsItDoesNotRead) {
                            "extensionsRequired": ["KHR_draco_mesh_compression"]})"),
                 "requires the extension KHR_draco_mesh_compression, which crossray does not support");
   expectRefused(l.model(R"({"asset": {"version": "1.0"}})"), "asset: version '1.0' is not glTF 2.x");
+}
+
+// Damaged copies of real files (bytes overwritten, runs deleted, the file cut short) load or
+// are refused with an InputError: nothing else escapes, nothing crashes (run under the
+// sanitizers in CI), nothing hangs.
+TEST(GltfSafety, SurvivesDamagedFiles) {
+  const fs::path dir = freshDir("damaged");
+  const std::vector<fs::path> originals = {
+      "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
+      "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf",
+      fs::path(CROSSRAY_SHARED_DATA) / "tinygltf-models/models/SparseMorphTargets-issue280/singleBlendshapeCube_sparse.glb",
+  };
+  std::mt19937_64 random(20240611);
+  int loaded = 0, refused = 0;
+  for (const fs::path& original : originals) {
+    ASSERT_TRUE(fs::exists(original)) << "missing test model " << original;
+    std::ifstream in(original, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (int k = 0; k < 150; ++k) {
+      std::string damaged = bytes;
+      const auto at = [&](std::size_t n) { return std::size_t(random() % std::max<std::size_t>(n, 1)); };
+      switch (k % 3) {
+        case 0:  // a few bytes overwritten, most often in the first kilobyte (headers, JSON)
+          for (int i = 0; i < 1 + k % 4; ++i) {
+            damaged[k % 2 ? at(std::min<std::size_t>(damaged.size(), 1024)) : at(damaged.size())] =
+                char(random() & 0xFF);
+          }
+          break;
+        case 1:  // a run deleted
+          damaged.erase(at(damaged.size()), 1 + at(64));
+          break;
+        default:  // cut short
+          damaged.resize(at(damaged.size()));
+      }
+      const fs::path path = dir / ("damaged" + original.extension().string());
+      writeFile(path, damaged);
+      try {
+        loadGltfScene(path.string());
+        ++loaded;
+      } catch (const InputError&) {
+        ++refused;
+      }
+    }
+  }
+  EXPECT_EQ(loaded + refused, 450);
+  EXPECT_GT(refused, 100);  // most damage is found
+  std::cout << "damaged files: " << loaded << " loaded, " << refused << " refused\n";
 }
 
 }  // namespace
