@@ -622,7 +622,7 @@ Model parse(const PreparedAsset& prep, const GltfOptions& options, std::vector<s
   if (!ok || !err.empty()) {
     std::string reason = trimmed(err);
     if (!guard.refusal.empty()) reason = "refused to read " + guard.refusal + (reason.empty() ? "" : " (" + reason + ")");
-    throw InputError(prep.shown + ": " + (reason.empty() ? "tinygltf cannot parse the file" : reason));
+    throw InputError(prep.shown + ": " + (reason.empty() ? "tinygltf refused the file without saying why" : reason));
   }
   if (!warn.empty()) warnings.push_back(prep.shown + ": tinygltf: " + trimmed(warn));
   return model;

@@ -38,7 +38,9 @@ std::string quoted(const std::string& uri) {
 }
 
 std::string plural(std::size_t n, const char* kind) {
-  return std::to_string(n) + " " + kind + (n == 1 ? "" : "s");
+  const std::string k = kind;
+  const bool es = k.size() >= 2 && (k.compare(k.size() - 2, 2, "sh") == 0 || k.back() == 's');
+  return std::to_string(n) + " " + k + (n == 1 ? "" : es ? "es" : "s");
 }
 
 std::uint32_t readU32(const unsigned char* p) {
@@ -425,7 +427,9 @@ class Preparer {
     // tinygltf requires a skin's inverseBindMatrices and a channel target's node, both
     // optional in glTF; -1 is its "not given".
     if (root.contains("skins")) {
-      for (json& skin : root["skins"]) {
+      for (std::size_t i = 0; i < root["skins"].size(); ++i) {
+        json& skin = root["skins"][i];
+        if (!skin.contains("joints")) throw InputError(shown + ": skin " + std::to_string(i) + ": has no joints");
         if (!skin.contains("inverseBindMatrices")) skin["inverseBindMatrices"] = -1;
       }
     }

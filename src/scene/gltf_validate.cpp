@@ -23,7 +23,9 @@ std::string number(double v) {
 }
 
 std::string plural(std::size_t n, const char* kind) {
-  return std::to_string(n) + " " + kind + (n == 1 ? "" : "s");
+  const std::string k = kind;
+  const bool es = k.size() >= 2 && (k.compare(k.size() - 2, 2, "sh") == 0 || k.back() == 's');
+  return std::to_string(n) + " " + k + (n == 1 ? "" : es ? "es" : "s");
 }
 
 const char* componentName(int componentType) {
