@@ -51,7 +51,10 @@ crossray_embed_text(crossray_shading crossray
   kBrdfGlslSource ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf.glsl)
 
 crossray_library(crossray_scene scene)
-target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE yaml-cpp)
+# tinygltf is used header-only (scene/gltf_tinygltf.cpp compiles it without its image
+# decoder): Debian's libtinygltf.so is built with stb_image and is not linked.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 crossray_library(crossray_trace trace)
 target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)
@@ -85,6 +88,6 @@ crossray_embed_text(crossray_image crossray
 # The crossray command.
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
-find_package(nlohmann_json 3 REQUIRED)  # report entries (cli/report_command.cpp)
+# report entries (cli/report_command.cpp); found above for crossray_scene
 target_link_libraries(crossray PRIVATE crossray_trace crossray_raster crossray_image crossray_version
                       nlohmann_json::nlohmann_json)
