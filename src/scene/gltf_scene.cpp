@@ -16,11 +16,14 @@ namespace {
 
 constexpr double kDefaultVerticalFov = 45.0 * kPi / 180.0;
 constexpr double kDefaultAmbient = 0.1;
+const Vec3 kDefaultViewFrom(0.0, 0.5, 1.0);  // from the centre toward the default eye
 constexpr int kMaxFilmSide = 32768;  // the scene loader's kMaxImageSide
 
-// A camera on +z of the bounding sphere (centre c, radius r) looking down -z at its centre,
-// at the distance d = r / sin(beta / 2) where the sphere just fills the vertical field of
-// view beta; near and far leave room on both sides of the sphere [d - r, d + r].
+// A camera in front of the bounding sphere (centre c, radius r) and above it, looking at its
+// centre along -kDefaultViewFrom (26.6 degrees down from -z: a model lying flat in the
+// xz-plane, common in glTF's y-up world, is not seen edge-on), at the distance
+// d = r / sin(beta / 2) where the sphere just fills the vertical field of view beta; near and
+// far leave room on both sides of the sphere [d - r, d + r].
 CameraDesc framingCamera(const Bounds3& bounds) {
   const Vec3 centre = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lower + bounds.upper);
   double radius = bounds.empty() ? 0.0 : 0.5 * glm::length(bounds.upper - bounds.lower);
@@ -28,7 +31,7 @@ CameraDesc framingCamera(const Bounds3& bounds) {
   const double distance = radius / std::sin(0.5 * kDefaultVerticalFov);
   CameraDesc c;
   c.projection = Projection::Perspective;
-  c.eye = centre + Vec3(0.0, 0.0, distance);
+  c.eye = centre + distance * glm::normalize(kDefaultViewFrom);
   c.lookAt = centre;
   c.up = Vec3(0.0, 1.0, 0.0);
   c.verticalFov = kDefaultVerticalFov;

@@ -37,6 +37,11 @@ set_tests_properties(regression/report PROPERTIES LABELS regression FIXTURES_CLE
 # The tools themselves: tools/refs leaves an existing reference alone without --update, and
 # tools/regression-test fails with its artefacts on a wrong reference and accepts a tagged
 # alternate. Each works in its own scratch folder under the build tree.
+# The committed test textures and glTF model are what tools/make-assets makes, byte for byte.
+add_test(NAME regression/tools/make_assets
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make-assets --check)
+set_tests_properties(regression/tools/make_assets PROPERTIES LABELS regression)
+
 # report_page opens the report pages in headless Chromium.
 foreach(script refs_untouched regression_tool report_page)
   add_test(NAME regression/tools/${script}

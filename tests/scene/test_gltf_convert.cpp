@@ -476,7 +476,7 @@ TEST(GltfScene, DefaultCameraFramesTheBoundingSphere) {
   // 45-degree vertical field of view.
   const double r = std::sqrt(3.0), d = r / std::sin(22.5 * kPi / 180.0);
   EXPECT_EQ(s.camera.projection, Projection::Perspective);
-  expectNear(s.camera.eye, Vec3(0, 0, d));
+  expectNear(s.camera.eye, d * glm::normalize(Vec3(0, 0.5, 1)));  // in front, 26.6 degrees up
   expectNear(s.camera.lookAt, Vec3(0, 0, 0));
   EXPECT_EQ(s.camera.up, Vec3(0, 1, 0));
   ASSERT_TRUE(s.camera.verticalFov);
