@@ -123,5 +123,95 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
   EXPECT_EQ(compared, 3 * cases);
 }
 
+// The texture-map functions of the shared source (TexCoord_Transform, NormalMap_Decode,
+// BumpMap_Normal, TangentSpace_ToWorld, Material_Apply), GLSL against C++.
+constexpr int kMapParams = 28;
+constexpr int kMapFunctions = 6;
+
+const char* const kMapProbeBody = R"(
+  int f = int(param(caseIndex, 0));
+  float p[27];
+  for (int i = 0; i < 27; ++i) p[i] = param(caseIndex, i + 1);
+  if (f == 0) {
+    result = vec4(TexCoord_Transform(vec2(p[0], p[1]), vec2(p[2], p[3]), p[4], vec2(p[5], p[6])), 0.0, 0.0);
+  } else if (f == 1) {
+    result = vec4(NormalMap_Decode(vec3(p[0], p[1], p[2]), p[3]), 0.0);
+  } else if (f == 2) {
+    result = vec4(BumpMap_Normal(p[0], p[1], p[2], p[3], p[4]), 0.0);
+  } else if (f == 3) {
+    result = vec4(TangentSpace_ToWorld(vec3(p[0], p[1], p[2]), vec3(p[3], p[4], p[5]), p[6],
+                                       vec3(p[7], p[8], p[9]), 1e-5), 0.0);
+  } else {
+    MaterialPoint m = Material_Apply(int(p[0]), vec3(p[1], p[2], p[3]), vec3(p[4], p[5], p[6]),
+                                     vec3(p[7], p[8], p[9]), p[10], p[11], p[12], p[13], p[14], p[15],
+                                     vec3(p[16], p[17], p[18]), vec3(p[19], p[20], p[21]),
+                                     vec3(p[22], p[23], p[24]), vec3(p[25], p[26], 0.5), 0.75);
+    result = f == 4 ? vec4(m.diffuse * m.occlusion + m.emission, m.mx)
+                    : vec4(m.specular * m.gloss, m.k + float(m.model));
+  }
+)";
+
+TEST(GlslMaps, MatchTheCppEvaluation) {
+  std::mt19937_64 rng(7122026);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int cases = 100 * kMapFunctions;
+  std::vector<float> params;
+  std::vector<Vec4> expected;
+  for (int c = 0; c < cases; ++c) {
+    const int f = c % kMapFunctions;
+    std::vector<double> p(27);
+    for (double& v : p) v = f1(u01(rng));
+    if (f == 0) {
+      p[4] = f1(6.0 * p[4] - 3.0);                        // rotation
+      p[5] = f1(8.0 * p[5] - 4.0), p[6] = f1(8.0 * p[6] - 4.0);  // scale, either sign
+    } else if (f == 2) {
+      p[4] = f1(8.0 * p[4]);  // bump scale a
+    } else if (f == 3) {
+      const Vec3 N = f3(randomUnit(rng));
+      Vec3 T = randomUnit(rng);
+      while (glm::length(glm::cross(N, T)) < 0.2) T = randomUnit(rng);  // not near parallel
+      const Vec3 n = f3(randomUnit(rng));
+      const double values[10] = {n.x, n.y, n.z, T.x, T.y, T.z, p[6] < 0.5 ? -1.0 : 1.0, N.x, N.y, N.z};
+      for (int i = 0; i < 10; ++i) p[std::size_t(i)] = f1(values[i]);
+    } else if (f >= 4) {
+      p[0] = double(c / kMapFunctions % 4);  // model 0, 1, 2, 3
+      p[10] = f1(1.0 + 60.0 * p[10]);         // shininess
+    }
+    std::vector<float> row = {float(f)};
+    for (double v : p) row.push_back(float(v));
+    params.insert(params.end(), row.begin(), row.end());
+    Vec4 e(0.0);
+    if (f == 0) {
+      e = Vec4(brdf::TexCoord_Transform(Vec2(p[0], p[1]), Vec2(p[2], p[3]), p[4], Vec2(p[5], p[6])), 0.0, 0.0);
+    } else if (f == 1) {
+      e = Vec4(brdf::NormalMap_Decode(Vec3(p[0], p[1], p[2]), p[3]), 0.0);
+    } else if (f == 2) {
+      e = Vec4(brdf::BumpMap_Normal(p[0], p[1], p[2], p[3], p[4]), 0.0);
+    } else if (f == 3) {
+      e = Vec4(brdf::TangentSpace_ToWorld(Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5]), p[6],
+                                          Vec3(p[7], p[8], p[9]), 1e-5), 0.0);
+    } else {
+      const brdf::MaterialPoint m = brdf::Material_Apply(
+          int(p[0]), Vec3(p[1], p[2], p[3]), Vec3(p[4], p[5], p[6]), Vec3(p[7], p[8], p[9]), p[10], p[11],
+          p[12], p[13], p[14], p[15], Vec3(p[16], p[17], p[18]), Vec3(p[19], p[20], p[21]),
+          Vec3(p[22], p[23], p[24]), Vec3(p[25], p[26], 0.5), 0.75);
+      e = f == 4 ? Vec4(m.diffuse * m.occlusion + m.emission, m.mx) : Vec4(m.specular * m.gloss, m.k + m.model);
+    }
+    expected.push_back(e);
+  }
+  const std::vector<float> got = evaluateGlslProbe(kMapProbeBody, kMapParams, params, cases);
+  ASSERT_EQ(got.size(), std::size_t(4 * cases));
+  // Exact float inputs and a handful of roundings (products, a normalization, llvmpipe's
+  // cos/sin within a few ulps of arguments up to 3): 2e-6 relative to the case's scale.
+  for (int c = 0; c < cases; ++c) {
+    const Vec4& e = expected[std::size_t(c)];
+    const double scale = std::max({1.0, std::abs(e.x), std::abs(e.y), std::abs(e.z), std::abs(e.w)});
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(got[std::size_t(4 * c + i)], e[i], 2e-6 * scale) << "case " << c << " function " << c % kMapFunctions
+                                                                   << " component " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace crossray

@@ -537,5 +537,47 @@ TEST(Refract, WaterToAirCriticalAngle) {
   EXPECT_NEAR(glm::distance(straight.direction, -N), 0.0, 1e-15);
 }
 
+// The tangent frame of normal and bump mapping (7.37-7.40): T' = Gram-Schmidt(T) (7.38),
+// B' = sign (N x T') (7.40, E11) and N are orthonormal, and the tangent-space axes map onto them.
+TEST(TangentFrame, IsOrthonormalWithTheGivenHandedness) {
+  std::mt19937_64 rng(40);
+  std::normal_distribution<double> g;
+  const auto unit = [&] { return glm::normalize(Vec3(g(rng), g(rng), g(rng))); };
+  for (int c = 0; c < 1000; ++c) {
+    const Vec3 N = unit();
+    const Vec3 tangent = unit() * (0.5 + std::abs(g(rng)));  // any length, not orthogonal
+    if (glm::length(glm::cross(N, glm::normalize(tangent))) < 1e-3) continue;
+    const double sign = c % 2 ? 1.0 : -1.0;
+    const Vec3 T = brdf::TangentSpace_ToWorld(Vec3(1, 0, 0), tangent, sign, N, 1e-9);
+    const Vec3 B = brdf::TangentSpace_ToWorld(Vec3(0, 1, 0), tangent, sign, N, 1e-9);
+    const Vec3 Z = brdf::TangentSpace_ToWorld(Vec3(0, 0, 1), tangent, sign, N, 1e-9);
+    // Double rounding of a few products and a square root: 1e-14.
+    EXPECT_NEAR(glm::length(T), 1.0, 1e-14);
+    EXPECT_NEAR(glm::length(B), 1.0, 1e-14);
+    EXPECT_NEAR(glm::dot(T, N), 0.0, 1e-14);
+    EXPECT_NEAR(glm::dot(B, N), 0.0, 1e-14);
+    EXPECT_NEAR(glm::dot(T, B), 0.0, 1e-14);
+    EXPECT_NEAR(glm::distance(Z, N), 0.0, 1e-14);
+    // T' lies in the plane of N and the given tangent, on its side; B' = sign (N x T').
+    EXPECT_GT(glm::dot(T, tangent), 0.0);
+    EXPECT_NEAR(glm::distance(B, sign * glm::cross(N, T)), 0.0, 1e-14);
+    // The frame's orientation: det[T B N] = sign.
+    EXPECT_NEAR(glm::dot(glm::cross(T, B), N), sign, 1e-14);
+  }
+}
+
+// A normal map's flat texel (0.5, 0.5, 1) (7.16) and a flat height map (7.30) are <0, 0, 1>;
+// green up the image is -B (docs/textures.md).
+TEST(NormalMaps, FlatTexelsAndTheGreenConvention) {
+  EXPECT_EQ(brdf::NormalMap_Decode(Vec3(0.5, 0.5, 1.0), 1.0), Vec3(0, 0, 1));
+  EXPECT_EQ(brdf::BumpMap_Normal(0.3, 0.3, 0.3, 0.3, 5.0), Vec3(0, 0, 1));
+  const Vec3 up = brdf::NormalMap_Decode(Vec3(0.5, 1.0, 0.5), 1.0);  // green 1: +Y of the image
+  EXPECT_NEAR(glm::distance(up, Vec3(0, -1, 0)), 0.0, 1e-15);
+  // Heights rising toward +s tilt the normal toward -s (7.29, 7.30): S_z = a (H(s+) - H(s-)).
+  const Vec3 n = brdf::BumpMap_Normal(0.6, 0.4, 0.5, 0.5, 2.0);
+  EXPECT_NEAR(n.x, -0.4 / std::sqrt(1.16), 1e-15);
+  EXPECT_NEAR(n.z, 1.0 / std::sqrt(1.16), 1e-15);
+}
+
 }  // namespace
 }  // namespace crossray
