@@ -38,14 +38,16 @@ bool BruteForceAccelerator::intersect(const Ray& worldRay, double tMin, double t
       double t = 0.0, w1 = 0.0, w2 = 0.0;
       if (intersectTriangle(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2], objectRay,
                             tMin, nearest, t, w1, w2)) {
+        SceneHit candidate;
+        candidate.t = t;
+        candidate.kind = HitKind::Mesh;
+        candidate.instanceIndex = static_cast<std::uint32_t>(i);
+        candidate.triangleIndex = static_cast<std::uint32_t>(k);
+        candidate.barycentric = Vec2(w1, w2);
+        if (geometry_.meshHitFilter && !geometry_.meshHitFilter(geometry_, candidate, worldRay, false)) continue;
         nearest = t;
         found = true;
-        hit = SceneHit{};
-        hit.t = t;
-        hit.kind = HitKind::Mesh;
-        hit.instanceIndex = static_cast<std::uint32_t>(i);
-        hit.triangleIndex = static_cast<std::uint32_t>(k);
-        hit.barycentric = Vec2(w1, w2);
+        hit = candidate;
       }
     }
   }
@@ -58,14 +60,22 @@ bool BruteForceAccelerator::occluded(const Ray& worldRay, double tMin, double tM
       return true;
     }
   }
-  for (const MeshInstance& instance : geometry_.meshInstances) {
+  for (std::size_t i = 0; i < geometry_.meshInstances.size(); ++i) {
+    const MeshInstance& instance = geometry_.meshInstances[i];
     const TriangleMesh& mesh = *geometry_.meshes[instance.meshIndex];
     const Ray objectRay = toObjectSpace(instance.objectToWorld, worldRay);
-    for (const auto& [i0, i1, i2] : mesh.triangles) {
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+      const auto& [i0, i1, i2] = mesh.triangles[k];
       double t = 0.0, w1 = 0.0, w2 = 0.0;
       if (intersectTriangle(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2], objectRay,
                             tMin, tMax, t, w1, w2)) {
-        return true;
+        SceneHit candidate;
+        candidate.t = t;
+        candidate.kind = HitKind::Mesh;
+        candidate.instanceIndex = static_cast<std::uint32_t>(i);
+        candidate.triangleIndex = static_cast<std::uint32_t>(k);
+        candidate.barycentric = Vec2(w1, w2);
+        if (!geometry_.meshHitFilter || geometry_.meshHitFilter(geometry_, candidate, worldRay, true)) return true;
       }
     }
   }

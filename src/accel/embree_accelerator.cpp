@@ -252,6 +252,29 @@ void shapeOccluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+// The scene's mesh hit filter on a candidate triangle hit (alpha masks, single-sided
+// materials): a rejected candidate is invisible to both queries.
+void meshFilter(const RTCFilterFunctionNArguments* args, bool occlusion) {
+  if (args->N != 1 || args->valid[0] == 0) return;
+  const DoubleRayContext& context = *doubleRayContext(args->context);
+  const EmbreeAccelerator::Impl& impl = *context.impl;
+  const RTCHit& candidate = *reinterpret_cast<const RTCHit*>(args->hit);
+  const RTCRay& ray = *reinterpret_cast<const RTCRay*>(args->ray);
+  const bool instanced = candidate.instID[0] != kInvalidId;
+  const TopLevelGeometry& top = impl.topLevel[instanced ? candidate.instID[0] : candidate.geomID];
+  const MeshInstance& instance = impl.geometry.meshInstances[top.meshInstanceIndex];
+  SceneHit hit;
+  hit.t = static_cast<double>(ray.tfar);  // the candidate's distance
+  hit.kind = HitKind::Mesh;
+  hit.instanceIndex = top.meshInstanceIndex;
+  hit.triangleIndex = impl.meshes[instance.meshIndex].originalTriangle(candidate.primID);
+  hit.barycentric = Vec2(candidate.u, candidate.v);
+  if (!impl.geometry.meshHitFilter(impl.geometry, hit, *context.worldRay, occlusion)) args->valid[0] = 0;
+}
+
+void meshIntersectFilter(const RTCFilterFunctionNArguments* args) { meshFilter(args, false); }
+void meshOccludedFilter(const RTCFilterFunctionNArguments* args) { meshFilter(args, true); }
+
 void initializeContext(DoubleRayContext& context, const EmbreeAccelerator::Impl* impl,
                        const Ray& worldRay, double tMin, double tMax) {
   rtcInitIntersectContext(&context.embree);
@@ -356,6 +379,11 @@ RTCGeometry EmbreeAccelerator::Impl::newTriangleGeometry(const PreparedMesh& pre
     for (std::size_t k = 0; k < prepared.triangles.size(); ++k) {
       for (int c = 0; c < 3; ++c) indices[3 * k + c] = prepared.triangles[k][c];
     }
+  }
+  if (geometry.meshHitFilter) {
+    rtcSetGeometryUserData(triangles, this);
+    rtcSetGeometryIntersectFilterFunction(triangles, meshIntersectFilter);
+    rtcSetGeometryOccludedFilterFunction(triangles, meshOccludedFilter);
   }
   rtcSetGeometryBuildQuality(triangles, RTC_BUILD_QUALITY_HIGH);
   rtcCommitGeometry(triangles);

@@ -10,6 +10,7 @@
 // - Mesh hits report barycentrics (w1, w2) of the book's F42 (6.60): the hit point is
 //   w0 P0 + w1 P1 + w2 P2 with w0 = 1 - w1 - w2. Embree's (u, v) are the same numbers.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,8 @@
 #include "math/transform.hpp"
 
 namespace crossray {
+
+struct SceneHit;
 
 // An analytic shape placed in the world.
 struct ShapeInstance {
@@ -47,6 +50,14 @@ struct SceneGeometry {
 
   // "mesh 3 'teapot'" (or "mesh 3" without a name), for warnings and errors.
   std::string describeMesh(std::size_t meshIndex) const;
+
+  // Optional: decides whether a candidate mesh hit counts (alpha-masked and single-sided
+  // materials); empty = every hit counts. Called from any thread during traversal with the
+  // geometry the accelerator holds (its own copy of this one), the hit's t, instance,
+  // triangle and barycentrics, the ray, and whether the query is `occluded` (a shadow ray).
+  // Analytic shapes are never filtered (no scene gives them such materials).
+  std::function<bool(const SceneGeometry& geometry, const SceneHit& hit, const Ray& worldRay, bool occlusion)>
+      meshHitFilter;
 };
 
 // Throws InputError naming the offending entry if a shape or mesh pointer is null, a mesh

@@ -70,7 +70,9 @@ namespace crossray::gl {
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                      \
   X(PFNGLTEXIMAGE3DPROC, TexImage3D)                                      \
-  X(PFNGLTEXPARAMETERIPROC, TexParameteri)
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                \
+  X(PFNGLCULLFACEPROC, CullFace)                                          \
+  X(PFNGLFRONTFACEPROC, FrontFace)
 
 struct Functions {
 #define CROSSRAY_GL_MEMBER(type, name) type name = nullptr;

@@ -207,6 +207,18 @@ GLuint uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
   return texture;
 }
 
+// Single-sided materials (glTF doubleSided false) lose their back faces: front faces are
+// counter-clockwise (C7), clockwise in window space under a mirroring model matrix.
+void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld) {
+  if (m.doubleSided) {
+    gl.Disable(GL_CULL_FACE);
+    return;
+  }
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_BACK);
+  gl.FrontFace(toWorld.flipsHandedness() ? GL_CW : GL_CCW);
+}
+
 void readLayer(const gl::Functions& gl, GLenum attachment, GLenum format, int components,
                int width, int height, std::vector<float>& out) {
   out.assign(std::size_t(width) * std::size_t(height) * std::size_t(components), 0.0f);
@@ -269,7 +281,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   const GLuint mainProgram =
       context.buildProgram("raster_main", raster_shaders::kMainVertex, fragmentSource(ownFragment));
   const GLuint shadowProgram = context.buildProgram("raster_shadow", raster_shaders::kShadowVertex,
-                                                    raster_shaders::kShadowFragment);
+                                                    fragmentSource(raster_shaders::kShadowFragment));
 
   // Textures: the MIP chains the tracer samples (scene/scene_textures.hpp), one GL texture
   // per distinct chain, and 1 x 1 white placeholders for the units of absent maps.
@@ -370,6 +382,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     gl.ReadBuffer(GL_NONE);
     gl.UseProgram(shadowProgram);
     const Uniforms u{gl, shadowProgram};
+    u.i("uDiffuseMap", kFirstMapUnit);
     gl.Viewport(0, 0, mapSize, mapSize);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
@@ -383,10 +396,28 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       const float one = 1.0f;
       gl.ClearBufferfv(GL_DEPTH, 0, &one);
       for (const DrawItem& item : items) {
+        const MaterialDesc& m = scene.materials[item.object->material];
         u.m4("uModelLightProjection", lightProjection * item.object->objectToWorld.matrix());
+        cullFaces(gl, m, item.object->objectToWorld);
+        const std::shared_ptr<const MipChain>& diffuse = textures.material(item.object->material).diffuse;
+        u.i("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
+        u.f("uAlpha", m.alpha);
+        u.f("uAlphaCutoff", m.alphaCutoff);
+        u.i("uHasDiffuseMap", diffuse ? 1 : 0);
+        gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit));
+        gl.BindTexture(GL_TEXTURE_2D, diffuse ? textureFor(diffuse) : placeholder2D);
+        if (diffuse) {
+          const TextureBinding& b = *m.diffuseMap;
+          gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
+          gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(b.wrapT));
+          gl.Uniform2f(u.at("uMapOffset"), float(b.offset.x), float(b.offset.y));
+          u.f("uMapRotation", b.rotation);
+          gl.Uniform2f(u.at("uMapScale"), float(b.scale.x), float(b.scale.y));
+        }
         gl.BindVertexArray(item.mesh->vao);
         gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
       }
+      gl.Disable(GL_CULL_FACE);
     };
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
       const LightDesc& light = scene.lights[l];
@@ -488,7 +519,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   gl.GenVertexArrays(1, &backgroundVao);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
-  gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer
+  gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer (cullFaces per material)
   gl.Viewport(0, 0, width, height);
   auto drawScene = [&] {
     for (const DrawItem& item : items) {
@@ -511,6 +542,10 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       u.f("uBumpScale", m.bumpScale);
       u.v3("uMirror", m.mirror);
       u.f("uHandedness", toWorld.flipsHandedness() ? -1.0 : 1.0);
+      u.i("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
+      u.f("uAlpha", m.alpha);
+      u.f("uAlphaCutoff", m.alphaCutoff);
+      cullFaces(gl, m, toWorld);
       const MaterialTextures& t = textures.material(item.object->material);
       const std::optional<TextureBinding>* bindings[kMapCount] = {&m.diffuseMap, &m.glossMap, &m.emissionMap,
                                                                   &m.roughnessMap, &m.occlusionMap, &m.normalMap,
@@ -543,6 +578,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       gl.BindVertexArray(item.mesh->vao);
       gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
     }
+    gl.Disable(GL_CULL_FACE);
   };
   auto clear = [&](int buffers) {
     const Vec3& bg = scene.settings.background;

@@ -81,6 +81,11 @@ uniform sampler2D uNormalMap;
 uniform sampler2D uHeightMap;
 uniform float uNormalScale;
 uniform float uBumpScale;
+// Alpha mask (glTF MASK): the diffuse map's alpha at level 0 times uAlpha against the cutoff,
+// as the tracer's alphaAdmits reads it.
+uniform bool uAlphaMask;
+uniform float uAlpha;
+uniform float uAlphaCutoff;
 
 // The environment (F65) as mirrors see it, when the scene has one and reflections are on.
 uniform bool uReflectEnvironment;
@@ -126,6 +131,14 @@ vec4 mapTexel(int k, sampler2D map, vec2 texels) {
 }
 
 void main() {
+  if (uAlphaMask) {
+    float alpha = uAlpha;
+    if (uHasMap[kMapDiffuse]) {
+      vec2 st = TexCoord_Transform(vTexCoord, uMapOffset[kMapDiffuse], uMapRotation[kMapDiffuse], uMapScale[kMapDiffuse]);
+      alpha *= textureLod(uDiffuseMap, st, 0.0).a;
+    }
+    if (alpha < uAlphaCutoff) discard;
+  }
   vec3 P = vWorld;
   vec3 V = uOrthographic ? uCameraBack : normalize(uEye - P);
   vec3 Ni = normalize(vNormal);  // interpolated normals are not unit (P14)
@@ -209,12 +222,34 @@ void main() {
 
 const char* const kShadowVertex = R"(#version 450 core
 layout(location = 0) in vec3 aPosition;
+layout(location = 3) in vec2 aTexCoord;
 uniform mat4 uModelLightProjection;  // (F84) projection * light^-1 * object
-void main() { gl_Position = uModelLightProjection * vec4(aPosition, 1.0); }
+out vec2 vTexCoord;
+void main() {
+  vTexCoord = aTexCoord;
+  gl_Position = uModelLightProjection * vec4(aPosition, 1.0);
+}
 )";
 
-const char* const kShadowFragment = R"(#version 450 core
-void main() {}
+// Masked points cast no shadow (the main pass's alpha test; the tracer filters its shadow rays
+// alike).
+const char* const kShadowFragment = R"(
+uniform bool uAlphaMask;
+uniform float uAlpha;
+uniform float uAlphaCutoff;
+uniform bool uHasDiffuseMap;
+uniform vec2 uMapOffset;
+uniform float uMapRotation;
+uniform vec2 uMapScale;
+uniform sampler2D uDiffuseMap;
+in vec2 vTexCoord;
+void main() {
+  if (uAlphaMask) {
+    float alpha = uAlpha;
+    if (uHasDiffuseMap) alpha *= textureLod(uDiffuseMap, TexCoord_Transform(vTexCoord, uMapOffset, uMapRotation, uMapScale), 0.0).a;
+    if (alpha < uAlphaCutoff) discard;
+  }
+}
 )";
 
 // A full-screen triangle for the probe pass.

@@ -8,7 +8,7 @@ extern const char* const kMainVertex;
 extern const char* const kMainFragment;  // placed after kBrdfGlslPrelude + kBrdfGlslSource
 extern const char* const kBackgroundFragment;  // after the shared BRDF, with kProbeVertex
 extern const char* const kShadowVertex;
-extern const char* const kShadowFragment;
+extern const char* const kShadowFragment;  // after the shared BRDF (its uv transform)
 extern const char* const kProbeVertex;
 
 }  // namespace crossray::raster_shaders

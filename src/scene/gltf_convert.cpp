@@ -234,10 +234,7 @@ class Converter {
         d.alphaCutoff = 0.5;
         warn(owner, "alphaMode BLEND is rendered as MASK with alphaCutoff 0.5 (crossray does not blend)");
       }
-      if (d.alphaMode == AlphaMode::Mask && pbr.baseColorFactor[3] != 1.0) {
-        warn(owner, "the alpha of baseColorFactor (" + number(pbr.baseColorFactor[3]) +
-                        ") is not kept; only the base colour map's alpha is tested against alphaCutoff");
-      }
+      d.alpha = pbr.baseColorFactor[3];
       d.doubleSided = mat.doubleSided;
       out_.asset.materials.push_back(std::move(d));
     }

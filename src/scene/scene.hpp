@@ -113,6 +113,7 @@ struct MaterialDesc {
   double bumpScale = 1.0;
 
   AlphaMode alphaMode = AlphaMode::Opaque;
+  double alpha = 1.0;        // glTF baseColorFactor's alpha: times the diffuse map's alpha
   double alphaCutoff = 0.5;  // Mask: points whose alpha (factor x map) is below it are not there
   bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
   SourceLocation where;       // of its name in the scene file; empty for the built-in default

@@ -63,19 +63,20 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   }
   const Camera camera(scene.camera, width, height);
 
+  TextureLibrary library(options.strictTextures);
+  const SceneTextures textures(scene, library);
+
   const auto buildStart = std::chrono::steady_clock::now();
   EmbreeOptions embreeOptions;
   if (options.threads > 0) embreeOptions.deviceConfig = "threads=" + std::to_string(options.threads);
-  const EmbreeAccelerator accelerator(buildSceneGeometry(scene), embreeOptions);
+  SceneGeometry geometry = buildSceneGeometry(scene);
+  geometry.meshHitFilter = makeMeshHitFilter(scene, textures);  // alpha masks, single-sided materials
+  const EmbreeAccelerator accelerator(std::move(geometry), embreeOptions);
   const EmbreeBuildStats& stats = accelerator.stats();
 
   TraceResult result{FrameBuffer(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
                      stats.droppedTriangles + stats.droppedShapeInstances +
-                         stats.droppedMeshInstances, {}};
-
-  TextureLibrary library(options.strictTextures);
-  const SceneTextures textures(scene, library);
-  result.warnings = library.warnings();
+                         stats.droppedMeshInstances, library.warnings()};
   const WhittedIntegrator integrator(scene, accelerator, textures);
   // Footprints cost three auxiliary rays' surface points per hit: only for scenes that sample
   // textures.

@@ -1,5 +1,6 @@
 #include "trace/surface_shading.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace crossray {
@@ -46,6 +47,45 @@ ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps, cons
     p.N = brdf::TangentSpace_ToWorld(n, surface.tangent, surface.tangentSign, N, 1e-9);
   }
   return p;
+}
+
+bool alphaAdmits(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv) {
+  if (m.alphaMode != AlphaMode::Mask) return true;
+  double alpha = m.alpha;
+  if (maps.diffuse) {
+    const TextureBinding& b = *m.diffuseMap;
+    alpha *= maps.diffuse->bilinear(0, brdf::TexCoord_Transform(uv, b.offset, b.rotation, b.scale), b.wrapS, b.wrapT).w;
+  }
+  return alpha >= m.alphaCutoff;
+}
+
+std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> makeMeshHitFilter(
+    const SceneDesc& scene, const SceneTextures& textures) {
+  const bool needed = std::any_of(scene.materials.begin(), scene.materials.end(), [](const MaterialDesc& m) {
+    return m.alphaMode == AlphaMode::Mask || !m.doubleSided;
+  });
+  if (!needed) return {};
+  return [&scene, &textures](const SceneGeometry& geometry, const SceneHit& hit, const Ray& worldRay,
+                             bool occlusion) {
+    const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
+    const MaterialDesc& m = scene.materials[instance.materialId];
+    if (m.doubleSided && m.alphaMode != AlphaMode::Mask) return true;
+    const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
+    const auto& [i0, i1, i2] = mesh.triangles[hit.triangleIndex];
+    if (!m.doubleSided) {
+      // The front is where (P1 - P0) x (P2 - P0) points (C7), in world space (F16).
+      const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
+      // Seen from the ray's origin a front face has n.D < 0; a shadow ray runs toward the
+      // light, which sees the front when n.D > 0.
+      const double facing = glm::dot(instance.objectToWorld.normal(n), worldRay.direction);
+      if (occlusion ? facing < 0.0 : facing > 0.0) return false;
+    }
+    if (m.alphaMode != AlphaMode::Mask) return true;
+    const double w1 = hit.barycentric.x, w2 = hit.barycentric.y;
+    const Vec2 uv = mesh.uvs.empty() ? Vec2(w1, w2)
+                                     : (1.0 - w1 - w2) * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+    return alphaAdmits(m, textures.material(instance.materialId), uv);
+  };
 }
 
 Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc, const Vec3& direction,

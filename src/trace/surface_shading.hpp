@@ -4,6 +4,7 @@
 // texels to the shared Material_Apply and normal/bump functions (shading/brdf.glsl), so the
 // raster path, which samples the same MIP chains through GL, applies them the same way.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -35,6 +36,20 @@ struct ShadedPoint {
 };
 ShadedPoint shadePoint(const MaterialDesc& material, const MaterialTextures& textures,
                        const SurfaceRecord& surface, const Vec3& N, const UvFootprint& footprint);
+
+// Whether a point of a material is there: an alpha-masked material's alpha (its `alpha` times
+// the diffuse map's alpha at level 0, bilinear: the raster path's alpha test reads the same
+// texel with textureLod 0) is at least the cutoff. Opaque materials: always.
+bool alphaAdmits(const MaterialDesc& material, const MaterialTextures& textures, Vec2 uv);
+
+// The mesh hit filter the tracer's accelerator gets (SceneGeometry::meshHitFilter) when some
+// material is alpha-masked or single-sided: masked points and the back faces of single-sided
+// materials (glTF doubleSided false; front = counter-clockwise, C7) are not hit by camera and
+// secondary rays; a shadow ray is stopped only by faces the light sees from the front, as the
+// raster path's shadow maps (back faces culled from the light) see them. Empty when no
+// material needs it. The scene and textures must outlive the filter.
+std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> makeMeshHitFilter(
+    const SceneDesc& scene, const SceneTextures& textures);
 
 // The environment radiance seen along `direction`, with the change of the direction from
 // one pixel to the next (zero: level 0) choosing the cube face's level (7.20).

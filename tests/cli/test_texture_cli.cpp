@@ -8,6 +8,7 @@
 
 #include "cli/cli_test_support.hpp"
 #include "image/image_io.hpp"
+#include "scene/gltf_test_support.hpp"
 
 namespace crossray {
 namespace {
@@ -191,6 +192,63 @@ TEST(TextureCli, BadTexturesWarnOrFailUnderStrict) {
     EXPECT_EQ(strict.exitCode, 2) << p << ": " << strict.err;
     EXPECT_NE(strict.err.find("broken.png"), std::string::npos) << strict.err;
     EXPECT_FALSE(fs::exists(dir / (p + "-strict.exr"))) << p;
+  }
+}
+
+// A glTF quad in the z = 0 plane facing +z (counter-clockwise seen from +z), 2 x 2, with one
+// material: base colour white, alpha `alpha`, alphaMode `mode`, doubleSided `doubleSided`.
+std::string quadGltf(double alpha, const std::string& mode, bool doubleSided) {
+  gltf_test::Buffer b;
+  const std::size_t positions = b.add(std::vector<float>{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0});
+  const std::size_t indices = b.add(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+  return R"({"asset": {"version": "2.0"}, "buffers": [)" + b.embedded() + R"(],
+    "bufferViews": [{"buffer": 0, "byteOffset": )" + std::to_string(positions) + R"(, "byteLength": 48},
+                    {"buffer": 0, "byteOffset": )" + std::to_string(indices) + R"(, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4, "min": [-1, -1, 0], "max": [1, 1, 0]},
+                  {"bufferView": 1, "componentType": 5123, "type": "SCALAR", "count": 6}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, )" + std::to_string(alpha) + R"(]},
+                   "alphaMode": ")" + mode + R"(", "doubleSided": )" + (doubleSided ? "true" : "false") + R"(}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+    "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})";
+}
+
+// The quad seen from +z (its front) or -z: which pixels of a 9 x 9 view hit it (the id AOV).
+int coveredPixels(const fs::path& dir, const std::string& pipeline, const std::string& model, double eyeZ) {
+  writeScene(dir, "view.yaml",
+             "camera: {projection: orthographic, ortho_width: 3.3, eye: [0, 0, " + std::to_string(eyeZ) +
+                 "], look_at: [0, 0, 0]}\n"
+             "film: {width: 9, height: 9, spp: 1}\n"
+             "lights: [{type: directional, direction: [0, 0, -1]}]\n"
+             "objects: [{gltf: " + model + "}]\n");
+  const CommandResult r = crossray(pipeline + " view.yaml -o view.exr --quiet", dir);
+  EXPECT_EQ(r.exitCode, 0) << pipeline << ": " << r.err;
+  if (r.exitCode != 0) return -1;
+  const Image image = readImage((dir / "view.exr").string());
+  int covered = 0;
+  for (int y = 0; y < 9; ++y) {
+    for (int x = 0; x < 9; ++x) covered += image.objectId(x, y) != 0 ? 1 : 0;
+  }
+  return covered;
+}
+
+// glTF alphaMode MASK against alphaCutoff (0.5 by default), and doubleSided false: both
+// pipelines drop the masked quad and the back of the single-sided one. The quad spans 2 of
+// the view's 3.3 units: the 5 x 5 middle pixels (centres within +-0.73; the next at +-1.1,
+// so no pixel centre lies on an edge, where the two rasterization rules may differ).
+TEST(TextureCli, AlphaMaskAndSingleSidedMaterials) {
+  const fs::path dir = cli_test::freshOutputDir("texture_cli", "alpha_sides");
+  gltf_test::writeFile(dir / "opaque.gltf", quadGltf(0.3, "OPAQUE", true));
+  gltf_test::writeFile(dir / "kept.gltf", quadGltf(0.7, "MASK", true));
+  gltf_test::writeFile(dir / "masked.gltf", quadGltf(0.3, "MASK", true));
+  gltf_test::writeFile(dir / "one_sided.gltf", quadGltf(1.0, "OPAQUE", false));
+  for (const char* pipeline : kPipelines) {
+    const std::string p = pipeline;
+    EXPECT_EQ(coveredPixels(dir, p, "opaque.gltf", 3.0), 25) << p << ": OPAQUE ignores alpha";
+    EXPECT_EQ(coveredPixels(dir, p, "kept.gltf", 3.0), 25) << p << ": alpha 0.7 passes the cutoff";
+    EXPECT_EQ(coveredPixels(dir, p, "masked.gltf", 3.0), 0) << p << ": alpha 0.3 is masked";
+    EXPECT_EQ(coveredPixels(dir, p, "one_sided.gltf", 3.0), 25) << p << ": the front";
+    EXPECT_EQ(coveredPixels(dir, p, "one_sided.gltf", -3.0), 0) << p << ": the back is culled";
+    EXPECT_EQ(coveredPixels(dir, p, "opaque.gltf", -3.0), 25) << p << ": double-sided";
   }
 }
 
