@@ -11,6 +11,20 @@ BruteForceAccelerator::BruteForceAccelerator(SceneGeometry geometry)
   validateSceneGeometry(geometry_);
 }
 
+namespace {
+
+SceneHit meshHit(std::size_t instance, std::size_t triangle, double t, double w1, double w2) {
+  SceneHit hit;
+  hit.t = t;
+  hit.kind = HitKind::Mesh;
+  hit.instanceIndex = static_cast<std::uint32_t>(instance);
+  hit.triangleIndex = static_cast<std::uint32_t>(triangle);
+  hit.barycentric = Vec2(w1, w2);
+  return hit;
+}
+
+}  // namespace
+
 bool BruteForceAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
                                       SceneHit& hit) const {
   double nearest = tMax;  // shrinks as hits are found: only nearer hits are accepted
@@ -38,12 +52,7 @@ bool BruteForceAccelerator::intersect(const Ray& worldRay, double tMin, double t
       double t = 0.0, w1 = 0.0, w2 = 0.0;
       if (intersectTriangle(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2], objectRay,
                             tMin, nearest, t, w1, w2)) {
-        SceneHit candidate;
-        candidate.t = t;
-        candidate.kind = HitKind::Mesh;
-        candidate.instanceIndex = static_cast<std::uint32_t>(i);
-        candidate.triangleIndex = static_cast<std::uint32_t>(k);
-        candidate.barycentric = Vec2(w1, w2);
+        const SceneHit candidate = meshHit(i, k, t, w1, w2);
         if (geometry_.meshHitFilter && !geometry_.meshHitFilter(geometry_, candidate, worldRay, false)) continue;
         nearest = t;
         found = true;
@@ -69,12 +78,7 @@ bool BruteForceAccelerator::occluded(const Ray& worldRay, double tMin, double tM
       double t = 0.0, w1 = 0.0, w2 = 0.0;
       if (intersectTriangle(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2], objectRay,
                             tMin, tMax, t, w1, w2)) {
-        SceneHit candidate;
-        candidate.t = t;
-        candidate.kind = HitKind::Mesh;
-        candidate.instanceIndex = static_cast<std::uint32_t>(i);
-        candidate.triangleIndex = static_cast<std::uint32_t>(k);
-        candidate.barycentric = Vec2(w1, w2);
+        const SceneHit candidate = meshHit(i, k, t, w1, w2);
         if (!geometry_.meshHitFilter || geometry_.meshHitFilter(geometry_, candidate, worldRay, true)) return true;
       }
     }
