@@ -13,10 +13,11 @@ namespace {
 // Where an auxiliary ray meets the surface the main ray hit: on the surface itself where it
 // can (auxiliarySurface), else on the main hit's tangent plane, with uv from dP = dpds ds +
 // dpdt dt solved in the least-squares sense.
+// Left uninitialized: filled only for scenes with textures (the per-hit cost of the rest).
 struct AuxiliaryPoint {
-  Vec3 point{0.0};
-  Vec3 normal{0.0};  // interpolated shading normal there, unflipped
-  Vec2 uv{0.0};
+  Vec3 point;
+  Vec3 normal;  // interpolated shading normal there, unflipped
+  Vec2 uv;
 };
 
 AuxiliaryPoint auxiliaryPoint(const SceneGeometry& geometry, const SceneHit& hit, const SurfaceRecord& s,
