@@ -24,8 +24,10 @@ int runRaster(int argc, char** argv) {
   Args args("raster", "crossray raster SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
             "Renders a scene file through OpenGL 4.5 core on OSMesa (llvmpipe): tessellated\n"
             "shapes, per-pixel shading with the ray tracer's BRDF source, shadow maps. The\n"
-            "image is the direct-lighting image (no reflection or refraction), to compare with\n"
-            "'crossray trace --max-depth 0'. See docs/pipelines.md.",
+            "image is the direct-lighting image (no reflection or refraction of other objects;\n"
+            "mirrors reflect the scene's environment unless --max-depth 0), to compare with\n"
+            "'crossray trace --max-depth 0'. A .gltf/.glb file renders directly. See\n"
+            "docs/pipelines.md.",
             {
                 {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
                 {"width", "N", "override the film width"},
