@@ -46,7 +46,8 @@ std::string millions(std::uint64_t n) {
 int runTrace(int argc, char** argv) {
   Args args("trace", "crossray trace SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
             "Renders a scene file with the Whitted ray tracer (analytic shapes, Embree meshes,\n"
-            "Blinn-Phong and Cook-Torrance, shadows, reflection, refraction). EXR output is\n"
+            "Blinn-Phong and Cook-Torrance, texture maps, environments, shadows, reflection,\n"
+            "refraction); a .gltf/.glb file renders directly (docs/gltf.md). EXR output is\n"
             "scene-linear Rec.709 with AOV layers; PNG/JPEG go through an OCIO display transform.",
             {
                 {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
