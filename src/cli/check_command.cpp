@@ -256,11 +256,6 @@ struct Stage2 {
   bool pass = true;
 };
 
-bool hasMaps(const MaterialDesc& m) {
-  return m.diffuseMap || m.glossMap || m.emissionMap || m.roughnessMap || m.occlusionMap || m.normalMap ||
-         m.heightMap;
-}
-
 // Objects whose tessellation depends on the level (flat shapes ignore it beyond 1, meshes
 // have none): only their pixels measure the tessellation error. Textured ones are left out:
 // their error is dominated by texture filtering, which does not fall with the level
@@ -271,7 +266,7 @@ std::vector<bool> curvedObjects(const SceneDesc& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& o = scene.objects[i];
     const ShapePtr& shape = o.shape;
-    curved[i + 1] = shape && !hasMaps(scene.materials[o.material]) &&
+    curved[i + 1] = shape && !scene.materials[o.material].hasMaps() &&
                     shape->tessellate(2).triangleCount() != shape->tessellate(4).triangleCount();
   }
   return curved;

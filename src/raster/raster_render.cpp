@@ -26,7 +26,8 @@ namespace {
 using raster_shaders::kMaxLights;
 
 std::string fragmentSource(const std::string& own) {
-  return std::string("#version 450 core\n") + kBrdfGlslPrelude + kBrdfGlslSource + own;
+  return std::string("#version 450 core\n") + kBrdfGlslPrelude + kBrdfGlslSource +
+         raster_shaders::kFragmentCommon + own;
 }
 
 // Vertex layout (floats): object-space position, normal, tangent with its handedness w

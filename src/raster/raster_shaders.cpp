@@ -26,6 +26,14 @@ void main() {
 }
 )";
 
+const char* const kFragmentCommon = R"(
+// The base-colour map's alpha for the alpha mask: level 0, bilinear, 1 without the map (the
+// tracer's alphaAdmits reads the same texel).
+float maskTexelAlpha(bool hasMap, sampler2D map, vec2 uv, vec2 offset, float rotation, vec2 scale) {
+  return hasMap ? textureLod(map, TexCoord_Transform(uv, offset, rotation, scale), 0.0).a : 1.0;
+}
+)";
+
 const char* const kMainFragment = R"(
 const int kMaxLights = 16;
 uniform int uLightCount;
@@ -131,13 +139,11 @@ vec4 mapTexel(int k, sampler2D map, vec2 texels) {
 }
 
 void main() {
-  if (uAlphaMask) {
-    float alpha = uAlpha;
-    if (uHasMap[kMapDiffuse]) {
-      vec2 st = TexCoord_Transform(vTexCoord, uMapOffset[kMapDiffuse], uMapRotation[kMapDiffuse], uMapScale[kMapDiffuse]);
-      alpha *= textureLod(uDiffuseMap, st, 0.0).a;
-    }
-    if (alpha < uAlphaCutoff) discard;
+  if (uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasMap[kMapDiffuse], uDiffuseMap, vTexCoord,
+                                                               uMapOffset[kMapDiffuse], uMapRotation[kMapDiffuse],
+                                                               uMapScale[kMapDiffuse]),
+                                       uAlphaCutoff)) {
+    discard;
   }
   vec3 P = vWorld;
   vec3 V = uOrthographic ? uCameraBack : normalize(uEye - P);
@@ -244,10 +250,10 @@ uniform vec2 uMapScale;
 uniform sampler2D uDiffuseMap;
 in vec2 vTexCoord;
 void main() {
-  if (uAlphaMask) {
-    float alpha = uAlpha;
-    if (uHasDiffuseMap) alpha *= textureLod(uDiffuseMap, TexCoord_Transform(vTexCoord, uMapOffset, uMapRotation, uMapScale), 0.0).a;
-    if (alpha < uAlphaCutoff) discard;
+  if (uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
+                                                               uMapRotation, uMapScale),
+                                       uAlphaCutoff)) {
+    discard;
   }
 }
 )";

@@ -117,6 +117,10 @@ struct MaterialDesc {
   double alphaCutoff = 0.5;  // Mask: points whose alpha (factor x map) is below it are not there
   bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
   SourceLocation where;       // of its name in the scene file; empty for the built-in default
+
+  bool hasMaps() const {
+    return diffuseMap || glossMap || emissionMap || roughnessMap || occlusionMap || normalMap || heightMap;
+  }
 };
 
 // One placed object. Exactly one of shape / mesh is set. Instances of a named definition

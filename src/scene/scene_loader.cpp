@@ -288,6 +288,16 @@ class Loader {
     }
   }
 
+  // An image file named in a scene file, relative to that file's folder.
+  static TextureSource textureSource(const Value& file) {
+    std::filesystem::path path(file.string());
+    if (path.is_relative()) path = file.file().dir / path;
+    TextureSource s;
+    s.path = path.lexically_normal().string();
+    s.label = s.path;
+    return s;
+  }
+
   // A map: a file name, or {file, encoding, wrap, uv_scale, uv_offset, uv_rotation}.
   std::optional<TextureBinding> textureMap(Fields& material, std::string_view key, TextureEncoding encoding) {
     auto v = material.get(key);
@@ -295,19 +305,12 @@ class Loader {
     TextureBinding b;
     b.encoding = encoding;
     b.where = v->location().str();
-    auto source = [&](const Value& file) {
-      namespace fs = std::filesystem;
-      fs::path path(file.string());
-      if (path.is_relative()) path = file.file().dir / path;
-      b.source.path = path.lexically_normal().string();
-      b.source.label = b.source.path;
-    };
     if (v->isScalar()) {
-      source(*v);
+      b.source = textureSource(*v);
       return b;
     }
     Fields f(*v, std::string(key));
-    if (auto x = f.get("file")) source(*x);
+    if (auto x = f.get("file")) b.source = textureSource(*x);
     else fail(f.location(), std::string(key) + " needs the key 'file'");
     if (auto x = f.get("encoding")) {
       b.encoding = x->choice<TextureEncoding>({{"srgb", TextureEncoding::SRGB}, {"linear", TextureEncoding::Linear}});
@@ -345,25 +348,16 @@ class Loader {
     Fields f(v, "environment");
     EnvironmentDesc e;
     e.where = v.location().str();
-    const auto source = [](const Value& file) {
-      namespace fs = std::filesystem;
-      fs::path path(file.string());
-      if (path.is_relative()) path = file.file().dir / path;
-      TextureSource s;
-      s.path = path.lexically_normal().string();
-      s.label = s.path;
-      return s;
-    };
     auto equirect = f.get("equirect");
     auto cube = f.get("cube");
     if (equirect && cube) fail(cube->location(), "environment has either 'equirect' or 'cube', not both");
     if (!equirect && !cube) fail(f.location(), "environment needs 'equirect' (one image) or 'cube' (six images)");
-    if (equirect) e.equirect = source(*equirect);
+    if (equirect) e.equirect = textureSource(*equirect);
     if (cube) {
       if (!cube->isSequence() || cube->node().size() != 6) {
         cube->fail("must list six images, +x -x +y -y +z -z, got " + cube->describe());
       }
-      for (const Value& face : cube->elements()) e.cubeFaces.push_back(source(face));
+      for (const Value& face : cube->elements()) e.cubeFaces.push_back(textureSource(face));
     }
     if (auto x = f.get("intensity")) e.intensity = x->nonNegative();
     if (auto x = f.get("transform")) e.worldToEnvironment = scene_detail::readTransform(*x).inverted();

@@ -429,3 +429,9 @@ CROSSRAY_SHARED MaterialPoint Material_Apply(int model, real3 emission, real3 di
   }
   return p;
 }
+
+// glTF's alpha mask (alphaMode MASK): a point is there when its alpha, the material's factor
+// times the base-colour map's texel alpha (1 without a map), reaches the cutoff.
+CROSSRAY_SHARED bool AlphaMask_Admits(real alpha, real texelAlpha, real cutoff) {
+  return alpha * texelAlpha >= cutoff;
+}

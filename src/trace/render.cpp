@@ -1,5 +1,6 @@
 #include "trace/render.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <string>
@@ -42,13 +43,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 bool sceneSamplesTextures(const SceneDesc& scene) {
   if (scene.environment) return true;
-  for (const MaterialDesc& m : scene.materials) {
-    if (m.diffuseMap || m.glossMap || m.emissionMap || m.roughnessMap || m.occlusionMap || m.normalMap ||
-        m.heightMap) {
-      return true;
-    }
-  }
-  return false;
+  return std::any_of(scene.materials.begin(), scene.materials.end(),
+                     [](const MaterialDesc& m) { return m.hasMaps(); });
 }
 
 TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {

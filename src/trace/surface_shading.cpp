@@ -51,12 +51,13 @@ ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps, cons
 
 bool alphaAdmits(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv) {
   if (m.alphaMode != AlphaMode::Mask) return true;
-  double alpha = m.alpha;
+  double texelAlpha = 1.0;
   if (maps.diffuse) {
     const TextureBinding& b = *m.diffuseMap;
-    alpha *= maps.diffuse->bilinear(0, brdf::TexCoord_Transform(uv, b.offset, b.rotation, b.scale), b.wrapS, b.wrapT).w;
+    texelAlpha =
+        maps.diffuse->bilinear(0, brdf::TexCoord_Transform(uv, b.offset, b.rotation, b.scale), b.wrapS, b.wrapT).w;
   }
-  return alpha >= m.alphaCutoff;
+  return brdf::AlphaMask_Admits(m.alpha, texelAlpha, m.alphaCutoff);
 }
 
 std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> makeMeshHitFilter(
