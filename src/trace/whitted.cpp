@@ -49,7 +49,6 @@ Vec3 facing(const Vec3& n, const Vec3& V) { return glm::dot(n, V) < 0.0 ? -n : n
 }  // namespace
 
 struct WhittedIntegrator::Shading {
-  Ray ray;
   SurfaceRecord surface;
   Vec3 V{0.0};   // unit, toward where the ray came from
   bool entering = true;  // by the sign of N.V on the geometric normal
@@ -70,7 +69,6 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
 WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
                                                          const RayDifferentials& differentials) const {
   Shading s;
-  s.ray = ray;
   s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
   s.V = -glm::normalize(ray.direction);
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
