@@ -3,9 +3,13 @@
 # runs), labelled "unit" (CI runs the "unit" label again under the sanitizers).
 include(GoogleTest)
 
-# Tests that read fixtures from ../shared/data find it here; they fail with a clear message
-# when the folder is missing.
-get_filename_component(CROSSRAY_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+# The external test corpora (README, "Test data"; tests/test_data.hpp): the environment
+# variable CROSSRAY_TEST_DATA overrides this default when the tests run. Tests that need a
+# missing corpus are skipped with a line naming the setting (CTest reports them as skipped),
+# or fail when CROSSRAY_REQUIRE_TEST_DATA=1 (as in CI).
+get_filename_component(_default_test_data "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(CROSSRAY_TEST_DATA "${_default_test_data}" CACHE PATH
+    "The external test-data folder (glTF validator files, corrupt images, OpenEXR test images)")
 
 file(GLOB _layers LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer IN LISTS _layers)
@@ -34,7 +38,7 @@ foreach(layer IN LISTS _layers)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
       CROSSRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      CROSSRAY_SHARED_DATA="${CROSSRAY_SHARED_DATA}"
+      CROSSRAY_TEST_DATA_DEFAULT="${CROSSRAY_TEST_DATA}"
       CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}"
       CROSSRAY_EXECUTABLE="$<TARGET_FILE:crossray>")
     if(layer STREQUAL "cli")
@@ -45,7 +49,7 @@ foreach(layer IN LISTS _layers)
     gtest_discover_tests(${name}
       DISCOVERY_MODE PRE_TEST
       TEST_PREFIX "${layer}/"
-      PROPERTIES LABELS unit)
+      PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   endforeach()
 endforeach()
 

@@ -307,9 +307,11 @@ void initializeRay(RTCRay& ray, const Ray& worldRay, float tNear, double tMax) {
 }  // namespace
 
 void EmbreeAccelerator::Impl::createDevice() {
-  device = rtcNewDevice(options.deviceConfig.empty() ? nullptr : options.deviceConfig.c_str());
+  std::string config = options.deviceConfig;
+  if (!options.isaConfig.empty()) config += (config.empty() ? "" : ",") + options.isaConfig;
+  device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (!device) {
-    throw RenderError("Embree error creating the device with config '" + options.deviceConfig +
+    throw RenderError("Embree error creating the device with config '" + config +
                       "': " + errorName(rtcGetDeviceError(nullptr)));
   }
   rtcSetDeviceErrorFunction(device, recordError, this);

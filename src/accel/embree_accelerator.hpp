@@ -19,6 +19,9 @@ namespace crossray {
 struct EmbreeOptions {
   // Passed to rtcNewDevice (e.g. "threads=1"); empty means Embree's defaults.
   std::string deviceConfig;
+  // Embree's instruction set, checked by checkedEmbreeIsaConfig (accel/embree_isa.hpp):
+  // "", "isa=NAME" or "max_isa=NAME"; joined to deviceConfig.
+  std::string isaConfig;
   // Upper bound on the memory Embree may allocate for the scene, 0 for no bound. Exceeding it
   // fails the build with a RenderError.
   std::size_t memoryLimitBytes = 0;

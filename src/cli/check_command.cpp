@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "accel/embree_isa.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_output.hpp"
@@ -572,6 +573,7 @@ int runCheck(int argc, char** argv) {
 
   TraceOptions traceOptions;
   traceOptions.threads = threads.value_or(0);
+  traceOptions.embreeIsaConfig = embreeIsaConfigFromEnvironment();
   RasterOptions rasterOptions;
   rasterOptions.threads = threads.value_or(0);
   rasterOptions.shadowMapSize = shadowMapSize.value_or(2048);

@@ -4,9 +4,11 @@
 #include <iostream>
 #include <string>
 
+#include "accel/embree_isa.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "math/errors.hpp"
+#include "math/libm_variant.hpp"
 #include "version.hpp"
 
 namespace {
@@ -59,6 +61,19 @@ int main(int argc, char** argv) {
   }
   if (command == "--version") {
     std::cout << "crossray " << crossray::kVersion << " (" << crossray::kGitCommit << ")\n";
+    // What a render on this machine depends on (docs/references.md, "Machine dependence").
+    std::string supported;
+    for (const std::string& isa : crossray::supportedEmbreeIsas()) supported += " " + isa;
+    try {
+      const std::string config = crossray::embreeIsaConfigFromEnvironment();
+      std::cout << "embree isa: " << crossray::effectiveEmbreeIsa(config)
+                << (config.empty() ? "" : " (CROSSRAY_EMBREE_CONFIG=" + config + ")")
+                << "; this CPU runs" << supported << "\n";
+    } catch (const crossray::InputError& e) {
+      std::cerr << "crossray: error: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    std::cout << "libm: " << crossray::libmVariant() << "\n";
     return kExitSuccess;
   }
   for (const Subcommand& c : kSubcommands) {

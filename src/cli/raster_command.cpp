@@ -43,6 +43,7 @@ int runRaster(int argc, char** argv) {
                 {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
                                 "(default all)"},
                 {"half", "", "write EXR beauty, normal and albedo as half floats"},
+                {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
                 {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
                 {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
                 {"max-depth", "N", "0: mirrors do not reflect the environment (the tracer's "
@@ -104,7 +105,8 @@ int runRaster(int argc, char** argv) {
   write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;
   write.display = args.value("display").value_or("");
   write.view = args.value("view").value_or("");
-  write.metadata = commonMetadata("raster", argc, argv, scenePath, scene.film);
+  write.metadata = commonMetadata("raster", argc, argv, scene);
+  if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
   write.metadata.insert(write.metadata.end(), {
       // The raster path does not recurse; with max depth > 0 mirrors reflect the environment.
       {"maxDepth", scene.settings.maxDepth > 0 && scene.environment ? 1 : 0},

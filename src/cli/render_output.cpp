@@ -1,9 +1,11 @@
 #include "cli/render_output.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 #include "cli/args.hpp"
 #include "image/sha256.hpp"
+#include "math/libm_variant.hpp"
 #include "version.hpp"
 
 namespace crossray::cli {
@@ -65,14 +67,34 @@ std::string commandLine(const std::string& command, int argc, char** argv) {
   return line;
 }
 
+std::string inputListing(const SceneDesc& scene) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path base = fs::weakly_canonical(fs::absolute(scene.sourceFile, ec).parent_path(), ec);
+  std::string listing;
+  for (const std::string& file : sceneInputFiles(scene)) {
+    const fs::path canonical = fs::weakly_canonical(fs::absolute(file, ec), ec);
+    fs::path shown = ec ? fs::path(file) : canonical.lexically_relative(base);
+    if (shown.empty()) shown = canonical;
+    listing += sha256File(file) + "  " + shown.generic_string() + "\n";
+  }
+  return listing;
+}
+
 std::vector<Attribute> commonMetadata(const std::string& command, int argc, char** argv,
-                                      const std::string& scenePath, const FilmDesc& film) {
+                                      const SceneDesc& scene) {
+  const std::string& scenePath = scene.sourceFile;
+  const FilmDesc& film = scene.film;
+  const std::string inputs = inputListing(scene);
   return {
       {"version", std::string(kVersion)},
       {"gitCommit", std::string(kGitCommit)},
       {"commandLine", commandLine(command, argc, argv)},
       {"sceneFile", scenePath},
       {"sceneSha256", sha256File(scenePath)},
+      {"inputs", inputs},
+      {"inputsSha256", sha256Hex(inputs)},
+      {"libm", libmVariant()},
       {"resolution", std::to_string(film.width) + "x" + std::to_string(film.height)},
       {"samples", film.samplesPerPixel},
       {"seed", std::to_string(film.seed)},

@@ -22,9 +22,15 @@ Image toImage(const RasterFrame& frame, const std::vector<Aov>& aovs);
 // "crossray <command> <arguments...>".
 std::string commandLine(const std::string& command, int argc, char** argv);
 
-// version, gitCommit, commandLine, sceneFile, sceneSha256, resolution, samples, seed,
-// pipeline = command.
+// Every file the render of `scene` reads (sceneInputFiles), one line each,
+// "<SHA-256 of the file>  <its path relative to the scene file's folder>", in sorted order.
+// Throws InputError naming a file that cannot be read.
+std::string inputListing(const SceneDesc& scene);
+
+// version, gitCommit, commandLine, sceneFile, sceneSha256 (the scene file alone), inputs
+// (inputListing), inputsSha256 (the SHA-256 of that listing: one digest over every input),
+// resolution, samples, seed, libm (math/libm_variant.hpp), pipeline = command.
 std::vector<Attribute> commonMetadata(const std::string& command, int argc, char** argv,
-                                      const std::string& scenePath, const FilmDesc& film);
+                                      const SceneDesc& scene);
 
 }  // namespace crossray::cli

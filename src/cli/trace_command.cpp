@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "accel/embree_isa.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_output.hpp"
@@ -65,6 +66,7 @@ int runTrace(int argc, char** argv) {
                 {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
                                 "(default all)"},
                 {"half", "", "write EXR beauty, normal and albedo as half floats"},
+                {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
                 {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
                 {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
                 {"png-alpha", "", "keep the alpha channel in PNG output (default: opaque)"},
@@ -126,6 +128,7 @@ int runTrace(int argc, char** argv) {
   options.progress = !quiet && isatty(2);
   options.crop = crop;
   options.strictTextures = args.has("strict");
+  options.embreeIsaConfig = embreeIsaConfigFromEnvironment();
 
   const TraceResult result = traceScene(scene, options);
   for (const std::string& w : result.warnings) std::cerr << "crossray trace: warning: " << w << "\n";
@@ -136,8 +139,10 @@ int runTrace(int argc, char** argv) {
   write.view = args.value("view").value_or("");
   write.displayAlpha = args.has("png-alpha");
   const auto& film = scene.film;
-  write.metadata = commonMetadata("trace", argc, argv, scenePath, film);
+  write.metadata = commonMetadata("trace", argc, argv, scene);
+  if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
   write.metadata.insert(write.metadata.end(), {
+      {"embreeIsa", result.embreeIsa},
       {"maxDepth", scene.settings.maxDepth},
       {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
       {"renderTime", float(result.renderSeconds)},

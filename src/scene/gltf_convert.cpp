@@ -601,7 +601,9 @@ std::string trimmed(std::string s) {
   return s;
 }
 
-Model parse(const PreparedAsset& prep, const GltfOptions& options, std::vector<std::string>& warnings) {
+// Parses the prepared asset; appends to `readFiles` the buffer files tinygltf read.
+Model parse(const PreparedAsset& prep, const GltfOptions& options, std::vector<std::string>& warnings,
+            std::vector<std::string>& readFiles) {
   const std::size_t size = prep.binary ? prep.glb.size() : prep.json.size();
   if (size > std::numeric_limits<unsigned int>::max()) throw InputError(prep.shown + ": larger than 4 GiB");
   FileGuard guard;
@@ -624,6 +626,7 @@ Model parse(const PreparedAsset& prep, const GltfOptions& options, std::vector<s
     throw InputError(prep.shown + ": " + (reason.empty() ? "tinygltf refused the file without saying why" : reason));
   }
   if (!warn.empty()) warnings.push_back(prep.shown + ": tinygltf: " + trimmed(warn));
+  readFiles.insert(readFiles.end(), guard.readFiles.begin(), guard.readFiles.end());
   return model;
 }
 
@@ -635,7 +638,8 @@ ConvertedGltf loadAndConvert(const std::string& path, const GltfOptions& options
     PreparedAsset prep = prepareAsset(path, options, budget);
     ConvertedGltf out;
     out.asset.warnings = prep.warnings;
-    Model model = parse(prep, options, out.asset.warnings);
+    out.asset.inputFiles.push_back(path);
+    Model model = parse(prep, options, out.asset.warnings, out.asset.inputFiles);
     restoreModel(prep, model);
     validateModel(model, prep, options, out.asset.warnings);
     Converter converter(model, prep, options, out);

@@ -772,6 +772,7 @@ bool guardReadWholeFile(std::vector<unsigned char>* out, std::string* err, const
         refusal = "cannot read " + path;
       } else {
         guard->read += size;
+        guard->readFiles.push_back(resolved.string());
         return true;
       }
     }

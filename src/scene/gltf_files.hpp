@@ -100,6 +100,7 @@ struct FileGuard {
   std::uintmax_t allowance = 0;
   std::uintmax_t read = 0;
   std::string refusal;
+  std::vector<std::string> readFiles;  // each file read, resolved
 };
 tinygltf::FsCallbacks guardedFileCallbacks(FileGuard& guard);
 

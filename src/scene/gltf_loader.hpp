@@ -28,6 +28,7 @@ struct GltfAsset {
   std::optional<CameraDesc> camera;
   std::vector<LightDesc> lights;
   std::vector<std::string> warnings;
+  std::vector<std::string> inputFiles;  // the glTF file and the buffer files it read
 };
 
 // Objects placed from one file beyond this are refused (a small file can instance a mesh of

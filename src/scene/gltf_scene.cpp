@@ -73,6 +73,7 @@ SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options) {
   scene.objects = std::move(a.objects);
   scene.lights = std::move(a.lights);
   scene.warnings = std::move(a.warnings);
+  scene.inputFiles = std::move(a.inputFiles);
   if (scene.lights.empty()) {
     scene.lights.push_back(defaultLight(path));
     scene.ambient = Color(kDefaultAmbient);

@@ -3,6 +3,8 @@
 // values. Both pipelines render from this; nothing here knows about Embree or OpenGL.
 // Units and conventions: right-handed world (C1), radians internally (files use degrees),
 // linear Rec.709 RGB colours (C10).
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -118,8 +120,13 @@ struct MaterialDesc {
   bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
   SourceLocation where;       // of its name in the scene file; empty for the built-in default
 
+  // Every map slot, for code that treats them alike.
+  std::array<const std::optional<TextureBinding>*, 7> mapSlots() const {
+    return {&diffuseMap, &glossMap, &emissionMap, &roughnessMap, &occlusionMap, &normalMap, &heightMap};
+  }
   bool hasMaps() const {
-    return diffuseMap || glossMap || emissionMap || roughnessMap || occlusionMap || normalMap || heightMap;
+    const auto slots = mapSlots();
+    return std::any_of(slots.begin(), slots.end(), [](const auto* map) { return map->has_value(); });
   }
 };
 
@@ -177,7 +184,15 @@ struct SceneDesc {
   std::vector<ObjectDesc> objects;
   std::optional<EnvironmentDesc> environment;
   std::vector<std::string> warnings;  // what the loaders accepted but will not render as given
+  // The files the loaders read, as they opened them: scene files (the top one and its
+  // includes), mesh files, glTF files and their buffers. Texture files are in the materials
+  // and the environment; sceneInputFiles gathers both.
+  std::vector<std::string> inputFiles;
 };
+
+// Every file a render of `scene` reads (inputFiles and every texture file), sorted, each once.
+// Embedded images (data URIs, GLB buffer views) are inside a listed glTF file.
+std::vector<std::string> sceneInputFiles(const SceneDesc& scene);
 
 // The numbering the shared shading source (shading/brdf.glsl) uses, for both pipelines:
 // Light_At's light type and Material_Apply's model (Material_PerLight's, plus 3 for glTF's

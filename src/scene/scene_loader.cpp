@@ -93,6 +93,7 @@ class Loader {
     stack_.push_back(path);
     stackKeys_.push_back(canonicalKey(path));
     loaded_.insert(stackKeys_.back());
+    scene_.inputFiles.push_back(path);
     loadText(path, text, 0);
     return finish(path);
   }
@@ -172,6 +173,7 @@ class Loader {
                    " bytes; put big meshes in OBJ or PLY files");
       }
       loaded_.insert(key);
+      scene_.inputFiles.push_back(shown);
       stack_.push_back(shown);
       stackKeys_.push_back(key);
       loadText(shown, text, depth + 1);
@@ -541,6 +543,7 @@ class Loader {
       pending_.push_back(std::move(o));
     }
     scene_.warnings.insert(scene_.warnings.end(), asset.warnings.begin(), asset.warnings.end());
+    scene_.inputFiles.insert(scene_.inputFiles.end(), asset.inputFiles.begin(), asset.inputFiles.end());
     if (asset.camera || !asset.lights.empty()) {
       scene_.warnings.push_back(file.location().str() + ": the glTF file's camera and lights are not "
                                                         "used (the scene file gives them)");
@@ -549,6 +552,7 @@ class Loader {
 
   SceneDesc finish(const std::string& path) {
     scene_.sourceFile = path;
+    scene_.inputFiles.insert(scene_.inputFiles.end(), meshes_.files().begin(), meshes_.files().end());
     if (ambient_.set) scene_.ambient = ambient_.value;
     if (width_.set) scene_.film.width = width_.value;
     if (height_.set) scene_.film.height = height_.value;

@@ -176,6 +176,7 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
                      fileValue.location().str() + ")");
   }
   meshes_.emplace(key, mesh);
+  files_.push_back(shown);
   return mesh;
 }
 

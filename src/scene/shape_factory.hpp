@@ -23,9 +23,12 @@ struct Geometry {
 class MeshCache {
  public:
   std::shared_ptr<const TriangleMesh> load(const Value& fileValue);
+  // The mesh files read, as opened, in the order they were first loaded.
+  const std::vector<std::string>& files() const { return files_; }
 
  private:
   std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
+  std::vector<std::string> files_;
 };
 
 struct ShapeKind {

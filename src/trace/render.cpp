@@ -6,6 +6,7 @@
 #include <string>
 
 #include "accel/embree_accelerator.hpp"
+#include "accel/embree_isa.hpp"
 #include "math/errors.hpp"
 #include "scene/camera.hpp"
 #include "trace/tile_renderer.hpp"
@@ -65,6 +66,7 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const auto buildStart = std::chrono::steady_clock::now();
   EmbreeOptions embreeOptions;
   if (options.threads > 0) embreeOptions.deviceConfig = "threads=" + std::to_string(options.threads);
+  embreeOptions.isaConfig = checkedEmbreeIsaConfig(options.embreeIsaConfig, "the Embree ISA setting");
   SceneGeometry geometry = buildSceneGeometry(scene);
   geometry.meshHitFilter = makeMeshHitFilter(scene, textures);  // alpha masks, single-sided materials
   const EmbreeAccelerator accelerator(std::move(geometry), embreeOptions);
@@ -72,7 +74,8 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
 
   TraceResult result{FrameBuffer(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
                      stats.droppedTriangles + stats.droppedShapeInstances +
-                         stats.droppedMeshInstances, library.warnings()};
+                         stats.droppedMeshInstances, library.warnings(),
+                     effectiveEmbreeIsa(embreeOptions.isaConfig)};
   const WhittedIntegrator integrator(scene, accelerator, textures);
   // Footprints cost three auxiliary rays' surface points per hit: only for scenes that sample
   // textures.

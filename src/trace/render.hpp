@@ -21,6 +21,9 @@ struct TraceOptions {
   // A texture that cannot be used is an error (InputError) instead of a warning and the
   // visible fallback (texture/texture_library.hpp).
   bool strictTextures = false;
+  // Embree's kernels: "" for Embree's own choice, or a checked "isa=NAME" / "max_isa=NAME"
+  // (accel/embree_isa.hpp). The CLI passes the environment's CROSSRAY_EMBREE_CONFIG.
+  std::string embreeIsaConfig;
 };
 
 struct TraceResult {
@@ -32,6 +35,7 @@ struct TraceResult {
   double renderSeconds = 0.0;
   std::size_t droppedPrimitives = 0;  // NaN/huge geometry Embree would have ignored
   std::vector<std::string> warnings;  // textures replaced by the fallback, NaN texels
+  std::string embreeIsa;  // the instruction set of Embree's kernels (accel/embree_isa.hpp)
 };
 
 // Object ids are 1 + the index in SceneDesc::objects (0 is the background).

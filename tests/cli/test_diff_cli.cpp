@@ -4,6 +4,7 @@
 
 #include "cli/cli_test_support.hpp"
 #include "cli/json_test_support.hpp"
+#include "test_data.hpp"
 
 #include <sys/wait.h>
 
@@ -43,7 +44,13 @@ Image gradient() {
   return image;
 }
 
-const std::string kTestImages = std::string(CROSSRAY_SHARED_DATA) + "/exr-test-images/TestImages/";
+// OpenEXR's test images, quoted for the shell.
+std::string testImage(const std::string& name) {
+  std::string quoted(1, '\'');  // appended, not operator+: GCC 12's -Wrestrict misfires on it
+  quoted += test_data::path("exr-test-images/TestImages/" + name).string();
+  quoted += '\'';
+  return quoted;
+}
 
 using cli_test::Json;
 
@@ -53,8 +60,13 @@ TEST(DiffCli, IdenticalImagesPass) {
   const CommandResult r = crossray("a.exr a.exr", dir);
   EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS"), std::string::npos);
-  EXPECT_EQ(crossray("'" + kTestImages + "SquaresSwirls.exr' '" + kTestImages +
-                         "SquaresSwirls.exr' --quiet", dir).exitCode, 0);
+}
+
+TEST(DiffCli, IdenticalOpenExrTestImagesPass) {
+  CROSSRAY_NEED_TEST_DATA("exr-test-images/TestImages");
+  const fs::path dir = outputDir("IdenticalTestImages");
+  EXPECT_EQ(crossray(testImage("SquaresSwirls.exr") + " " + testImage("SquaresSwirls.exr") +
+                         " --quiet", dir).exitCode, 0);
 }
 
 TEST(DiffCli, FailWarnAndHardFailThresholds) {
@@ -92,7 +104,13 @@ TEST(DiffCli, NanAndInfFailWithTheirLocation) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("2 NaN/Inf values in image B, the first at (1, 2) channel B"),
             std::string::npos) << r.err;
-  r = crossray("'" + kTestImages + "BrightRings.exr' '" + kTestImages + "BrightRingsNanInf.exr'", dir);
+}
+
+TEST(DiffCli, NanAndInfInOpenExrTestImagesFail) {
+  CROSSRAY_NEED_TEST_DATA("exr-test-images/TestImages");
+  const fs::path dir = outputDir("NanInfTestImages");
+  const CommandResult r =
+      crossray(testImage("BrightRings.exr") + " " + testImage("BrightRingsNanInf.exr"), dir);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("NaN/Inf values in image B, the first at ("), std::string::npos) << r.err;
 }
@@ -118,10 +136,16 @@ TEST(DiffCli, UnreadableFilesAreFour) {
   std::ofstream(dir / "text.exr") << "not an image\n";
   EXPECT_EQ(crossray("a.exr text.exr", dir).exitCode, 4);
   EXPECT_EQ(crossray("a.exr missing.exr", dir).exitCode, 4);
-  const std::string damaged = std::string(CROSSRAY_SHARED_DATA) +
-      "/corrupt-images/openexr-damaged/Damaged/asan_heap-oob_4cb169_255_cc7ac9cde4b8634b31cb41c8fe89b92d_exr";
-  ASSERT_TRUE(fs::exists(damaged)) << damaged;
-  const CommandResult r = crossray("a.exr '" + damaged + "'", dir);
+}
+
+TEST(DiffCli, DamagedOpenExrFileIsFour) {
+  const std::string damaged =
+      "corrupt-images/openexr-damaged/Damaged/"
+      "asan_heap-oob_4cb169_255_cc7ac9cde4b8634b31cb41c8fe89b92d_exr";
+  CROSSRAY_NEED_TEST_DATA(damaged);
+  const fs::path dir = outputDir("Damaged");
+  writeImage((dir / "a.exr").string(), gradient());
+  const CommandResult r = crossray("a.exr '" + test_data::path(damaged).string() + "'", dir);
   EXPECT_EQ(r.exitCode, 4) << r.err;
   EXPECT_NE(r.err.find("file error"), std::string::npos) << r.err;
 }

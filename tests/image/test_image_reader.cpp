@@ -14,6 +14,7 @@
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
 #include "output_dir.hpp"
+#include "test_data.hpp"
 
 // OpenEXR answers a few damaged headers (e.g. a 16777216-pixel-wide data window) by
 // attempting a huge allocation and throwing std::bad_alloc, which readImage turns into an
@@ -24,7 +25,7 @@ namespace crossray {
 namespace fs = std::filesystem;
 namespace {
 
-const fs::path kShared(CROSSRAY_SHARED_DATA);
+using test_data::path;
 
 std::string readError(const std::string& path) {
   try {
@@ -72,8 +73,8 @@ bool mentions(const std::map<std::string, std::string>& messages, const std::str
 }
 
 TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
-  const fs::path folder = kShared / "corrupt-images" / "oiio";
-  ASSERT_TRUE(fs::is_directory(folder)) << "shared test data missing: " << folder;
+  CROSSRAY_NEED_TEST_DATA("corrupt-images/oiio");
+  const fs::path folder = path("corrupt-images/oiio");
   const CorpusResult r = runCorpus(folder);
   EXPECT_EQ(r.files, 100);  // every file: the images, two generator scripts, the license
   EXPECT_EQ(r.read + r.rejected, r.files);
@@ -96,8 +97,8 @@ TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
 }
 
 TEST(ImageReader, DamagedOpenExrCorpusReadsOrIsRejected) {
-  const fs::path folder = kShared / "corrupt-images" / "openexr-damaged";
-  ASSERT_TRUE(fs::is_directory(folder)) << "shared test data missing: " << folder;
+  CROSSRAY_NEED_TEST_DATA("corrupt-images/openexr-damaged");
+  const fs::path folder = path("corrupt-images/openexr-damaged");
   const CorpusResult r = runCorpus(folder);
   EXPECT_EQ(r.files, 187);
   EXPECT_EQ(r.read + r.rejected, r.files);
@@ -110,8 +111,8 @@ TEST(ImageReader, DamagedOpenExrCorpusReadsOrIsRejected) {
 }
 
 TEST(ImageReader, ReadsForeignExrFilesWithTheirChannels) {
-  const fs::path file = kShared / "exr-test-images" / "TestImages" / "GrayRampsHorizontal.exr";
-  ASSERT_TRUE(fs::exists(file)) << "shared test data missing: " << file;
+  CROSSRAY_NEED_TEST_DATA("exr-test-images/TestImages");
+  const fs::path file = path("exr-test-images/TestImages/GrayRampsHorizontal.exr");
   const Image image = readImage(file.string());
   EXPECT_EQ(image.width(), 800);
   EXPECT_EQ(image.height(), 800);
@@ -119,7 +120,7 @@ TEST(ImageReader, ReadsForeignExrFilesWithTheirChannels) {
   EXPECT_EQ(image.channels()[0].name, "Y");
   EXPECT_FALSE(image.hasBeauty());
   const Image rings =
-      readImage((kShared / "exr-test-images" / "TestImages" / "BrightRingsNanInf.exr").string());
+      readImage(path("exr-test-images/TestImages/BrightRingsNanInf.exr").string());
   bool sawNan = false;
   bool sawInf = false;
   for (float v : rings.findChannel("R")->values) {

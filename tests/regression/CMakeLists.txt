@@ -26,6 +26,45 @@ foreach(scene_file IN LISTS _scenes)
   set_tests_properties(check/${scene} PROPERTIES LABELS regression)
 endforeach()
 
+# Machine dependence (docs/references.md): the regression suite again as other CPUs would run
+# it, one test portability/<config>/<scene>/<pipeline> per configuration of
+# tools/refs_settings.py (every Embree ISA, glibc's SSE2 libm, both at once) and pipeline it
+# can change. Each render must record the configuration in its metadata; a configuration this
+# CPU cannot run (an ISA it lacks) is skipped. Label "portability" (.ci/run runs it).
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c
+    "import refs_settings; [print(n + ' ' + ','.join(c['pipelines'])) for n, c in refs_settings.portability_configs().items()]"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tools
+  OUTPUT_VARIABLE _configs OUTPUT_STRIP_TRAILING_WHITESPACE
+  COMMAND_ERROR_IS_FATAL ANY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/refs_settings.py)
+string(REPLACE "\n" ";" _configs "${_configs}")
+foreach(line IN LISTS _configs)
+  string(REPLACE " " ";" line "${line}")
+  list(GET line 0 config)
+  list(GET line 1 pipelines)
+  string(REPLACE "," ";" pipelines "${pipelines}")
+  foreach(scene_file IN LISTS _scenes)
+    get_filename_component(scene ${scene_file} NAME_WE)
+    foreach(pipeline IN LISTS pipelines)
+      set(name portability/${config}/${scene}/${pipeline})
+      add_test(NAME ${name}
+        COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/regression-test
+          --crossray $<TARGET_FILE:crossray> --scene ${scene} --pipeline ${pipeline}
+          --config ${config} --out-dir ${PROJECT_BINARY_DIR}/${name})
+      set_tests_properties(${name} PROPERTIES LABELS portability SKIP_RETURN_CODE 77)
+    endforeach()
+  endforeach()
+endforeach()
+
+# Negative controls (docs/references.md): deliberate small changes that the regression
+# comparison must fail (a light 1 % brighter, a normal map's sign flipped, the camera moved by
+# 1e-4), so the thresholds above can never grow loose enough to let a real change through.
+add_test(NAME regression/tools/negative_controls
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_negative_controls.py
+    $<TARGET_FILE:crossray> ${PROJECT_BINARY_DIR}/test-output/regression/negative_controls)
+set_tests_properties(regression/tools/negative_controls PROPERTIES LABELS "regression;portability")
+
 # The regression run's HTML page (docs/references.md, "The report"): a fixture cleanup, so
 # CTest runs it after the regression tests it runs, failing or not, and it gathers every
 # report-entry.json they left into <build>/regression/report.html.

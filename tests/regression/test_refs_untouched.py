@@ -9,7 +9,11 @@
    that passes the regression comparison.
 3. With --update the sentinel is replaced and the run prints what changed (the old file is
    unreadable, so the diff reports a file error).
-4. A second --update, whose render has the same pixels, keeps the file.
+4. A second --update, whose render has the same pixels, keeps the file (when the work tree is
+   clean, as in CI; in a dirty tree the run needs --allow-dirty, records it in crossray:note
+   and therefore replaces the file).
+5. A crossray built from another commit than HEAD is refused without --allow-dirty, and
+   nothing is written.
 """
 import os
 import shutil
@@ -29,10 +33,20 @@ def check(condition, message):
         print("FAIL:", message)
 
 
-def refs(*extra):
-    r = subprocess.run([sys.executable, os.path.join(root, "tools", "refs"), "--crossray", crossray,
-                        "--reference-dir", scratch, "--scene", "spot_lights", *extra],
-                       capture_output=True, text=True)
+sys.path.insert(0, os.path.join(root, "tools"))
+import refs_settings  # noqa: E402
+
+# tools/refs refuses a dirty work tree (item 5); a developer's tree may be dirty, CI's is not.
+dirty = subprocess.run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no", "--",
+                        ".", ":(exclude)reference"], capture_output=True, text=True).stdout.strip()
+allow = ["--allow-dirty"] if dirty else []
+print("work tree " + ("dirty: the runs pass --allow-dirty" if dirty else "clean"))
+
+
+def refs(*extra, exe=None):
+    r = subprocess.run([sys.executable, os.path.join(root, "tools", "refs"), "--crossray",
+                        exe or crossray, "--reference-dir", scratch, "--scene", "spot_lights",
+                        *allow, *extra], capture_output=True, text=True)
     print(f"$ tools/refs {' '.join(extra)} -> exit {r.returncode}\n{r.stdout}{r.stderr}", end="")
     return r
 
@@ -76,8 +90,28 @@ check("spot_lights-trace.exr: updated, old reference unreadable" in r.stdout,
 #    the render time in its metadata would differ), so regenerating does not churn git.
 os.utime(sentinel, (1_000_000_000, 1_000_000_000))
 r = refs("--update", "--pipeline", "trace")
-check("spot_lights-trace.exr: pixels identical to the old reference, old file kept" in r.stdout,
-      "--update did not say the pixels were identical")
-check(os.stat(sentinel).st_mtime == 1_000_000_000, "--update rewrote an identical reference")
+if dirty:
+    check("note" in refs_settings.render_metadata(sentinel),
+          "--allow-dirty was not recorded in crossray:note")
+    check(os.stat(sentinel).st_mtime != 1_000_000_000,
+          "--update kept a reference although the new one records a dirty tree")
+else:
+    check("spot_lights-trace.exr: pixels identical to the old reference, old file kept" in r.stdout,
+          "--update did not say the pixels were identical")
+    check(os.stat(sentinel).st_mtime == 1_000_000_000, "--update rewrote an identical reference")
+    check("note" not in refs_settings.render_metadata(sentinel), "a clean reference has a note")
+
+# 5. A stale build: a crossray whose --version names another commit is refused.
+stale = os.path.join(scratch, "stale-crossray")
+with open(stale, "w") as f:
+    f.write("#!/bin/sh\n[ \"$1\" = --version ] && { echo 'crossray 0.1.0 (000000000000)'; exit 0; }\n"
+            f"exec '{crossray}' \"$@\"\n")
+os.chmod(stale, 0o755)
+os.remove(raster)
+allow_saved, allow = allow, []
+r = refs(exe=stale)
+allow = allow_saved
+check(r.returncode == 1 and "not from HEAD" in r.stderr, "a stale build was not refused")
+check(not os.path.exists(raster), "a refused run wrote a reference")
 
 sys.exit(1 if failures else 0)

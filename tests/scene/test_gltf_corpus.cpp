@@ -16,13 +16,14 @@
 #include "cli/json_test_support.hpp"
 #include "math/errors.hpp"
 #include "scene/gltf_loader.hpp"
+#include "test_data.hpp"
 
 namespace crossray {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCorpus = fs::path(CROSSRAY_SHARED_DATA) / "gltf-validator" / "test";
+const fs::path kCorpus = test_data::path("gltf-validator/test");
 
 // Validator errors that say the data is out of range, missing or malformed: the loader must
 // refuse these files rather than read past a buffer or guess.
@@ -116,9 +117,7 @@ Report readReport(const fs::path& file) {
 }
 
 TEST(GltfCorpus, ValidatorTestFiles) {
-  ASSERT_TRUE(fs::is_directory(kCorpus))
-      << "the glTF-Validator test files are missing: expected them in " << kCorpus
-      << " (the shared data folder beside the checkout, /work/shared/data)";
+  CROSSRAY_NEED_TEST_DATA("gltf-validator/test");
   std::vector<fs::path> files;
   for (const auto& entry : fs::recursive_directory_iterator(kCorpus)) {
     const std::string ext = entry.path().extension().string();

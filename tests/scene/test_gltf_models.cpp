@@ -7,22 +7,22 @@
 #include "scene/gltf_loader.hpp"
 #include "scene/gltf_test_support.hpp"
 #include "scene/scene_loader.hpp"
+#include "test_data.hpp"
 
 namespace crossray {
 namespace {
 
 using namespace gltf_test;
 
-const fs::path kTinygltf = fs::path(CROSSRAY_SHARED_DATA) / "tinygltf-models";
 const fs::path kAssimp = "/usr/share/assimp/models/glTF2";
 
 // Values read from float32 data and put through one 4x4 product: 1e-6 is float precision.
 constexpr double kFloatTol = 1e-6;
 
+// tinygltf's test models; each test that reads them starts with CROSSRAY_NEED_TEST_DATA.
 std::string tinygltf(const std::string& relative) {
-  const fs::path p = kTinygltf / relative;
-  EXPECT_TRUE(fs::exists(p)) << "missing shared test data: " << p
-                             << " (the shared data folder beside the checkout, /work/shared/data)";
+  const fs::path p = test_data::path("tinygltf-models/" + relative);
+  EXPECT_TRUE(fs::exists(p)) << "missing " << p << " in the tinygltf models";
   return p.string();
 }
 
@@ -34,6 +34,7 @@ std::string boxTextured(const std::string& form, const std::string& file) {
 }
 
 TEST(GltfModels, TinygltfCube) {
+  CROSSRAY_NEED_TEST_DATA("tinygltf-models");
   const GltfAsset a = loadGltf(tinygltf("models/Cube/Cube.gltf"));
   ASSERT_EQ(a.objects.size(), 1u);
   const TriangleMesh& m = *a.objects[0].mesh;
@@ -56,6 +57,7 @@ TEST(GltfModels, TinygltfCube) {
 }
 
 TEST(GltfModels, TinygltfTextureTransformAndUrisWithSpaces) {
+  CROSSRAY_NEED_TEST_DATA("tinygltf-models");
   const GltfAsset t = loadGltf(tinygltf("models/Cube-texture-ext/Cube-textransform.gltf"));
   ASSERT_EQ(t.materials.size(), 2u);
   ASSERT_TRUE(t.materials[0].emissionMap);
@@ -74,6 +76,7 @@ TEST(GltfModels, TinygltfTextureTransformAndUrisWithSpaces) {
 }
 
 TEST(GltfModels, TinygltfBoundsCheckingFilesAreRefused) {
+  CROSSRAY_NEED_TEST_DATA("tinygltf-models");
   for (const char* file : {"invalid-buffer-index.gltf", "invalid-buffer-view-index.gltf",
                            "invalid-primitive-indices.gltf", "integer-out-of-bounds.gltf"}) {
     const std::string path = tinygltf(std::string("models/BoundsChecking/") + file);
@@ -86,6 +89,7 @@ TEST(GltfModels, TinygltfBoundsCheckingFilesAreRefused) {
 }
 
 TEST(GltfModels, TinygltfRegressionFilesAreValid) {
+  CROSSRAY_NEED_TEST_DATA("tinygltf-models");
   // tinygltf's regression/ folder holds the repaired files of fixed bugs: valid glTF.
   const GltfAsset glb = loadGltf(tinygltf("models/regression/zero-sized-bin-chunk-issue-440.glb"));
   ASSERT_EQ(glb.objects.size(), 1u);

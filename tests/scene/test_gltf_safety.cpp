@@ -12,6 +12,7 @@
 
 #include "scene/gltf_loader.hpp"
 #include "scene/gltf_test_support.hpp"
+#include "test_data.hpp"
 
 namespace crossray {
 namespace {
@@ -126,8 +127,8 @@ TEST(GltfSafety, RefusesBuffersBeyondTheBudget) {
 
 TEST(GltfSafety, RefusesTheTinygltfAllocationBomb) {
   // 56 bytes that make tinygltf 2.7 read its folder as a file of the size of a directory.
-  const std::string path = std::string(CROSSRAY_SHARED_DATA) + "/tinygltf-models/tests/issue-416.gltf";
-  ASSERT_TRUE(fs::exists(path)) << "missing shared test data: " << path;
+  CROSSRAY_NEED_TEST_DATA("tinygltf-models/tests/issue-416.gltf");
+  const std::string path = test_data::path("tinygltf-models/tests/issue-416.gltf").string();
   expectRefused(path, "image 0: uri '%!QAAAQAAA5' has a bad percent escape at character 1");
 }
 
@@ -248,11 +249,14 @@ TEST(GltfSafety, RefusesRequiredExtensionsItDoesNotRead) {
 // are refused with an InputError: nothing else escapes, nothing crashes (run under the
 // sanitizers in CI), nothing hangs.
 TEST(GltfSafety, SurvivesDamagedFiles) {
+  const std::string sparse =
+      "tinygltf-models/models/SparseMorphTargets-issue280/singleBlendshapeCube_sparse.glb";
+  CROSSRAY_NEED_TEST_DATA(sparse);
   const fs::path dir = freshDir("damaged");
   const std::vector<fs::path> originals = {
       "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
       "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf",
-      fs::path(CROSSRAY_SHARED_DATA) / "tinygltf-models/models/SparseMorphTargets-issue280/singleBlendshapeCube_sparse.glb",
+      test_data::path(sparse),
   };
   std::mt19937_64 random(20240611);
   int loaded = 0, refused = 0;

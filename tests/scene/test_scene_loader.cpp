@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -279,6 +281,25 @@ TEST(SceneLoader, OrthographicWidthIsHalvedIntoTheDescription) {
       "camera:\n  projection: orthographic\n  ortho_width: 6\n", "o.yaml");
   EXPECT_EQ(s.camera.projection, Projection::Orthographic);
   EXPECT_EQ(s.camera.orthoHalfWidth, 3.0);
+}
+
+// Every file a render reads, for the digest in each image's metadata (crossray:inputsSha256):
+// the scene file, each include once (common.yaml is included twice), and the mesh file.
+TEST(SceneLoader, InputFilesListEveryFileReadOnce) {
+  const SceneDesc s = loadScene(kData + "/variant.yaml");
+  const std::vector<std::string> expected = {
+      kData + "/meshes/tetra.obj",          kData + "/parts/base.yaml",
+      kData + "/parts/common.yaml",         kData + "/parts/diamond_left.yaml",
+      kData + "/parts/diamond_right.yaml",  kData + "/variant.yaml"};
+  EXPECT_EQ(sceneInputFiles(s), expected);
+
+  SceneDesc textured = s;
+  textured.materials[0].diffuseMap = TextureBinding{};
+  textured.materials[0].diffuseMap->source.path = kData + "/a_texture.png";
+  textured.materials[1].normalMap = textured.materials[0].diffuseMap;  // listed once
+  const std::vector<std::string> files = sceneInputFiles(textured);
+  EXPECT_EQ(files.size(), expected.size() + 1);
+  EXPECT_EQ(std::count(files.begin(), files.end(), kData + "/a_texture.png"), 1);
 }
 
 TEST(SceneLoader, IncludesOverrideKeyByKeyAndLoadEachFileOnce) {

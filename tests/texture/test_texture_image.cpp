@@ -11,6 +11,7 @@
 #include "math/errors.hpp"
 #include "texture/texture_format.hpp"
 #include "texture/texture_image.hpp"
+#include "test_data.hpp"
 #include "texture_test_support.hpp"
 
 namespace crossray {
@@ -328,10 +329,9 @@ TEST(DecodeTexture, LimitsAreRespected) {
 TEST(CheckImageBytes, JpegIccProfilesAreRemoved) {
   // corrupt-icc-4551.jpg's profile has a tag offset near 2^32 that OIIO 2.4.7's ICC decoder
   // follows out of bounds (a SIGSEGV in ImageInput::open).
-  const fs::path file = fs::path(CROSSRAY_SHARED_DATA) / "corrupt-images" / "oiio" / "testsuite" /
-                        "jpeg-corrupt" / "src" / "corrupt-icc-4551.jpg";
-  ASSERT_TRUE(fs::exists(file)) << file
-                                << " is missing: the shared test data must sit beside the checkout";
+  const std::string corrupt = "corrupt-images/oiio/testsuite/jpeg-corrupt/src/corrupt-icc-4551.jpg";
+  CROSSRAY_NEED_TEST_DATA(corrupt);
+  const fs::path file = test_data::path(corrupt);
   const std::vector<std::uint8_t> bytes = readBytes(file);
   EXPECT_NE(iccProfileDefect({}), "");
   const CheckedImageBytes checked = checkImageBytes(bytes, "corrupt-icc-4551.jpg", {});

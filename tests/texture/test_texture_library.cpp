@@ -11,6 +11,7 @@
 
 #include "math/errors.hpp"
 #include "texture/texture_library.hpp"
+#include "test_data.hpp"
 #include "texture_test_support.hpp"
 
 namespace crossray {
@@ -20,13 +21,7 @@ namespace fs = std::filesystem;
 using test::freshTextureDir;
 using test::writeTestImage;
 
-const fs::path kShared = CROSSRAY_SHARED_DATA;
-
-void requireSharedData() {
-  ASSERT_TRUE(fs::is_directory(kShared))
-      << "test data folder " << kShared << " is missing: it must sit beside the checkout as "
-      << "../shared/data (see its README.md)";
-}
+using test_data::path;
 
 TextureBinding binding(const fs::path& path, TextureEncoding encoding = TextureEncoding::SRGB) {
   TextureBinding b;
@@ -107,8 +102,8 @@ TEST(TextureLibrary, BadTextureWarnsAndFallsBack) {
 }
 
 TEST(TextureLibrary, NonFiniteTexelsAreReported) {
-  requireSharedData();
-  const fs::path file = kShared / "exr-test-images" / "TestImages" / "BrightRingsNanInf.exr";
+  CROSSRAY_NEED_TEST_DATA("exr-test-images/TestImages");
+  const fs::path file = path("exr-test-images/TestImages/BrightRingsNanInf.exr");
   const DecodedTexture decoded = decodeTexture(binding(file).source, TextureEncoding::Linear);
   ASSERT_GT(decoded.nanTexels, 0u);
   TextureLibrary library;
@@ -171,10 +166,10 @@ TEST(TextureLibrary, EnvironmentFromFacesAndEquirect) {
 // that hold NaN or infinite texels on purpose (BrightRingsNanInf.exr; AllHalfValues.exr holds
 // every half value, infinities and NaNs included).
 TEST(TextureLibrary, ValidTestImagesDecode) {
-  requireSharedData();
+  CROSSRAY_NEED_TEST_DATA("exr-test-images/TestImages");
   TextureLibrary library;
   int images = 0;
-  for (const auto& entry : fs::directory_iterator(kShared / "exr-test-images" / "TestImages")) {
+  for (const auto& entry : fs::directory_iterator(path("exr-test-images/TestImages"))) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".exr" && ext != ".jpg") continue;
     ++images;
@@ -194,9 +189,10 @@ TEST(TextureLibrary, ValidTestImagesDecode) {
 // each gives a texture or a warning with the fallback, and strict mode an InputError exactly
 // when the lenient one warned. A crash or abort here ends the test binary.
 TEST(TextureLibrary, CorruptImagesNeverCrash) {
-  requireSharedData();
-  const fs::path roots[] = {kShared / "corrupt-images" / "oiio",
-                            kShared / "corrupt-images" / "openexr-damaged" / "Damaged"};
+  CROSSRAY_NEED_TEST_DATA("corrupt-images/oiio");
+  CROSSRAY_NEED_TEST_DATA("corrupt-images/openexr-damaged/Damaged");
+  const fs::path roots[] = {path("corrupt-images/oiio"),
+                            path("corrupt-images/openexr-damaged/Damaged")};
   std::vector<fs::path> files;
   for (const fs::path& root : roots) {
     ASSERT_TRUE(fs::is_directory(root)) << root;

@@ -51,7 +51,9 @@ TEST(TessellatedScene, ReplacesShapesByTheirMeshesKeepingEverythingElse) {
 
 TEST(TessellatedScene, TracedIdsAreTheObjectIndices) {
   const SceneDesc meshes = tessellateAnalyticShapes(loadSceneFromString(kScene, "tess.yaml"), levelFor);
-  const TraceResult r = traceScene(meshes, TraceOptions{1, 32, false, {}});
+  TraceOptions oneThread;
+  oneThread.threads = 1;
+  const TraceResult r = traceScene(meshes, oneThread);
   bool seen[5] = {};
   for (std::uint32_t id : r.frame.objectId) {
     ASSERT_LT(id, 5u);
