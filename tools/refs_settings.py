@@ -42,9 +42,7 @@ _HALF_WARNING = ["--warn", repr(HALF_ABSOLUTE), "--warnrelative", repr(HALF_RELA
 _TRACE_VALUES = ["--fail", repr(2.0 ** -16), "--failrelative", repr(2.0 ** -10)] + _HALF_WARNING
 COMPARISONS = {
     "trace": [
-        ("colour", "R,G,B,A", _TRACE_VALUES),
-        ("albedo", "albedo", _TRACE_VALUES),
-        ("normals", "N", _TRACE_VALUES),
+        ("colour, albedo, normals", "R,G,B,A,albedo,N", _TRACE_VALUES),
         ("depth", "Z", ["--fail", "0", "--failrelative", repr(2.0 ** -18),
                         "--warn", "0", "--warnrelative", repr(2.0 ** -20)]),
         ("id", "id", ["--fail", "0", "--warn", "0"]),

@@ -60,6 +60,14 @@ bool representable(const Bounds3& b) {
   return !b.empty() && representable(b.lower) && representable(b.upper);
 }
 
+// What Embree's ray.valid() asserts (Debian builds it with assertions on): origin and
+// direction within +-1.844e18 in float, no NaN interval. No scene value may reach that
+// assertion: a ray Embree cannot hold hits nothing.
+bool embreeCanTrace(const Ray& ray, double tMin, double tMax) {
+  return representable(ray.origin) && representable(ray.direction) && !std::isnan(tMin) &&
+         !std::isnan(tMax);
+}
+
 Bounds3 padded(const Bounds3& b) {
   const Vec3 magnitude = glm::max(glm::abs(b.lower), glm::abs(b.upper));
   const double scale = std::max({magnitude.x, magnitude.y, magnitude.z,
@@ -503,6 +511,7 @@ const EmbreeBuildStats& EmbreeAccelerator::stats() const { return impl_->stats; 
 
 bool EmbreeAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
                                   SceneHit& hit) const {
+  if (!embreeCanTrace(worldRay, tMin, tMax)) return false;
   float tNear = std::max(0.0f, roundedDown(tMin));
   // A float triangle hit can land within an ulp outside (tMin, tMax); one at or below tMin
   // must not hide a real hit behind it, so look again past it (a few times at most).
@@ -548,6 +557,7 @@ bool EmbreeAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
 bool EmbreeAccelerator::occluded(const Ray& worldRay, double tMin, double tMax) const {
   // Triangle hits within a float ulp outside (tMin, tMax) may count: harmless for shadow rays,
   // whose intervals stop well short of the surfaces at either end.
+  if (!embreeCanTrace(worldRay, tMin, tMax)) return false;
   DoubleRayContext context;
   initializeContext(context, impl_.get(), worldRay, tMin, tMax);
   RTCRay ray;

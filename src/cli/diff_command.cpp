@@ -13,6 +13,7 @@
 #include "image/compare.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
+#include "math/input_files.hpp"
 
 namespace crossray::cli {
 
@@ -134,7 +135,15 @@ int runDiff(int argc, char** argv) {
 
   Image a, b;
   try {
-    if (output) validateOutputPath(*output);
+    if (output) {
+      validateOutputPath(*output);
+      for (const std::string& input : {pathA, pathB}) {
+        if (sameFile(*output, input)) {
+          throw InputError("-o " + *output + " is the input " + input +
+                           " (by device and inode): refusing to overwrite an input");
+        }
+      }
+    }
     a = readImage(pathA);
     b = readImage(pathB);
   } catch (const InputError& e) {

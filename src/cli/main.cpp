@@ -8,6 +8,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "math/errors.hpp"
+#include "math/interrupts.hpp"
 #include "math/libm_variant.hpp"
 #include "version.hpp"
 
@@ -50,6 +51,7 @@ void printHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  crossray::installInterruptHandlers();
   if (argc < 2) {
     printHelp();
     return kExitUsage;

@@ -81,6 +81,7 @@ int runRaster(int argc, char** argv) {
     throw UsageError("raster: --gltf-scene applies only to .gltf and .glb files");
   }
   SceneDesc scene = gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  refuseOverwritingInputs(*output, scene);
   for (const std::string& warning : scene.warnings) std::cerr << "crossray raster: warning: " << warning << "\n";
   if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
   // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).

@@ -5,6 +5,8 @@
 
 #include "cli/args.hpp"
 #include "image/sha256.hpp"
+#include "math/errors.hpp"
+#include "math/input_files.hpp"
 #include "math/libm_variant.hpp"
 #include "version.hpp"
 
@@ -65,6 +67,15 @@ std::string commandLine(const std::string& command, int argc, char** argv) {
   std::string line = "crossray " + command;
   for (int i = 0; i < argc; ++i) line += std::string(" ") + argv[i];
   return line;
+}
+
+void refuseOverwritingInputs(const std::string& output, const SceneDesc& scene) {
+  for (const std::string& input : sceneInputFiles(scene)) {
+    if (sameFile(output, input)) {
+      throw InputError("-o " + output + " is the input file " + input +
+                       " (by device and inode): refusing to overwrite an input");
+    }
+  }
 }
 
 std::string inputListing(const SceneDesc& scene) {

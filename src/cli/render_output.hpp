@@ -22,6 +22,10 @@ Image toImage(const RasterFrame& frame, const std::vector<Aov>& aovs);
 // "crossray <command> <arguments...>".
 std::string commandLine(const std::string& command, int argc, char** argv);
 
+// Throws InputError when `output` is one of the files the render of `scene` reads (by device
+// and inode): a render never overwrites its own input.
+void refuseOverwritingInputs(const std::string& output, const SceneDesc& scene);
+
 // Every file the render of `scene` reads (sceneInputFiles), one line each,
 // "<SHA-256 of the file>  <its path relative to the scene file's folder>", in sorted order.
 // Throws InputError naming a file that cannot be read.

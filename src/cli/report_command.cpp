@@ -16,6 +16,7 @@
 #include "image/html_report.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
+#include "math/input_files.hpp"
 
 namespace crossray::cli {
 
@@ -37,6 +38,7 @@ ReportStatus statusFromName(const std::string& name, const std::string& file) {
 // Reads one entry. A missing or unreadable image does not lose the entry: the page says
 // which image is missing and why.
 ReportEntry readEntry(const fs::path& file) {
+  requireRegularFile(file.string(), file.string());
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) throw InputError(file.string() + ": cannot read: " + ec.message());
@@ -95,7 +97,8 @@ std::vector<fs::path> entryFiles(const std::vector<std::string>& arguments) {
       if (ec) throw InputError(a + ": cannot list the folder: " + ec.message());
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
-    } else if (fs::is_regular_file(a, ec)) {
+    } else if (fs::exists(a, ec)) {
+      requireRegularFile(a, a);  // a FIFO or device would block the read
       files.emplace_back(a);
     } else {
       throw InputError(a + ": no such file or folder");

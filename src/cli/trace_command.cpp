@@ -109,6 +109,7 @@ int runTrace(int argc, char** argv) {
     throw UsageError("trace: --gltf-scene applies only to .gltf and .glb files");
   }
   SceneDesc scene = gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  refuseOverwritingInputs(*output, scene);
   for (const std::string& warning : scene.warnings) std::cerr << "crossray trace: warning: " << warning << "\n";
   if (width || height) {
     const int w = width.value_or(scene.film.width), h = height.value_or(scene.film.height);

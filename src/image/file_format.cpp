@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "math/errors.hpp"
+#include "math/input_files.hpp"
 
 namespace crossray {
 namespace {
@@ -153,6 +154,7 @@ ImageFileFormat sniffImageFormat(std::span<const std::uint8_t> head) {
 
 DeclaredSize precheckHeader(const std::string& path, ImageFileFormat format) {
   if (format != ImageFileFormat::Png && format != ImageFileFormat::Jpeg) return {};
+  requireRegularFile(path, path);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open");
   return format == ImageFileFormat::Png ? pngSize(path, in) : jpegSize(path, in);

@@ -20,6 +20,8 @@
 #include "image/display.hpp"
 #include "image/file_format.hpp"
 #include "math/errors.hpp"
+#include "math/interrupts.hpp"
+#include "math/input_files.hpp"
 #include "version.hpp"
 
 
@@ -200,6 +202,18 @@ class TemporaryFile {
   bool committed_ = false;
 };
 
+// Holds a temporary file's slot in the signal handlers' table for as long as it may exist.
+class InterruptCleanup {
+ public:
+  explicit InterruptCleanup(const fs::path& path) : slot_(registerTemporaryFile(path.c_str())) {}
+  ~InterruptCleanup() { releaseTemporaryFile(slot_); }
+  InterruptCleanup(const InterruptCleanup&) = delete;
+  InterruptCleanup& operator=(const InterruptCleanup&) = delete;
+
+ private:
+  int slot_;
+};
+
 fs::path temporaryPathFor(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
   // Same folder (rename is atomic only within a file system), same extension (the type
@@ -275,6 +289,8 @@ void writeBytesAtomically(const std::string& path, const std::vector<unsigned ch
   auto failure = [&](const std::string& why) {
     return RenderError(path + ": cannot write the " + what + ": " + why);
   };
+  // Registered before it exists, so a Ctrl-C or kill at any moment removes it (math/interrupts).
+  const InterruptCleanup cleanup(tmp);
   // O_EXCL: never write into (or later delete) a file someone else made under this name.
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw failure("creating " + tmp.string() + ": " + std::strerror(errno));
@@ -320,8 +336,7 @@ void checkBudget(const std::string& path, const char* what, std::uint64_t width,
 }
 
 ImageFileFormat sniffFile(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not an image");
+  requireRegularFile(path, path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
   std::uint8_t head[16] = {};

@@ -13,6 +13,7 @@
 
 #include "geometry/tangents.hpp"
 #include "math/errors.hpp"
+#include "math/memory_budget.hpp"
 #include "raster/gl_context.hpp"
 #include "raster/raster_shaders.hpp"
 #include "scene/camera.hpp"
@@ -273,6 +274,12 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
                      " exceeds the driver's GL_MAX_SAMPLES " + std::to_string(limits.maxSamples));
   }
 
+  // Per pixel and sample: the colour, depth and AOV attachments (56 bytes); per pixel the
+  // resolved copy, the read-back frame, the output image and the writer's copy (48 each).
+  checkMemoryBudget((56.0 * requestedSamples + 4.0 * 48.0) * double(width) * double(height),
+                    "the " + std::to_string(width) + "x" + std::to_string(height) + " frame at " +
+                        std::to_string(requestedSamples) + " samples (GL buffers, AOVs, output image)");
+
   const auto start = std::chrono::steady_clock::now();
   RasterResult result;
   result.renderer = context.renderer();
@@ -314,6 +321,8 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
 
   // Geometry: one upload per distinct shape (and level) or mesh; instances share it.
   std::map<std::pair<const void*, int>, GpuMesh> meshes;
+  std::size_t uploadedTriangles = 0;
+  double uploadedBytes = 0.0;
   std::vector<DrawItem> items;
   Bounds3 worldBounds;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -326,7 +335,23 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
                        "): tessellation level " + std::to_string(level) + " is below 1");
     }
     auto [it, inserted] = meshes.try_emplace({key, level});
-    if (inserted) it->second = upload(gl, object.shape ? object.shape->tessellate(level) : *object.mesh);
+    if (inserted) {
+      const TriangleMesh tessellated = object.shape ? object.shape->tessellate(level) : TriangleMesh{};
+      const TriangleMesh& mesh = object.shape ? tessellated : *object.mesh;
+      // Each distinct mesh is held in double precision (positions, normals, tangents, uvs:
+      // 88 bytes a vertex) while its float copy (48) goes to GL; indices 12 bytes a triangle.
+      uploadedTriangles += mesh.triangles.size();
+      uploadedBytes += 136.0 * double(mesh.positions.size()) + 12.0 * double(mesh.triangles.size());
+      if (uploadedTriangles > kMaxRasterTriangles) {
+        throw InputError("object '" + object.name + "' (" + object.where.str() + ") brings the " +
+                         "raster path to " + std::to_string(uploadedTriangles) + " triangles, more " +
+                         "than its limit of " + std::to_string(kMaxRasterTriangles) +
+                         " (lower the tessellation level)");
+      }
+      checkMemoryBudget(uploadedBytes, "the tessellated geometry up to object '" + object.name + "' (" +
+                                           object.where.str() + ")");
+      it->second = upload(gl, mesh);
+    }
     items.push_back({&it->second, &object, std::uint32_t(i + 1)});
     result.triangles += std::size_t(it->second.indexCount / 3);
     const Bounds3& b = it->second.bounds;

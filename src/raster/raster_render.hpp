@@ -2,6 +2,7 @@
 // crossray raster: the scene description drawn through OpenGL 4.5 core on OSMesa. The image
 // is the direct-lighting image (the ray tracer with maxDepth 0): per-pixel shading with the
 // shared BRDF (shading/brdf.glsl), shadow maps instead of shadow rays (docs/pipelines.md).
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -10,6 +11,10 @@
 #include "scene/scene.hpp"
 
 namespace crossray {
+
+// The raster path draws at most this many triangles (2^24: llvmpipe takes seconds a million
+// per thread); a scene beyond it is an input error naming the object that crossed it.
+inline constexpr std::size_t kMaxRasterTriangles = std::size_t(1) << 24;
 
 struct RasterOptions {
   int threads = 0;                       // LP_NUM_THREADS; 0 = llvmpipe's default

@@ -1,7 +1,10 @@
 #include "scene/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 
 #include "math/errors.hpp"
 
@@ -9,6 +12,25 @@ namespace crossray {
 
 namespace {
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Every primary ray's origin and direction stay below this in each coordinate: under the
+// +-1.844e18 Embree accepts in a float ray (beyond it Embree asserts), with room for the
+// secondary rays' offsets.
+constexpr double kLargestRayCoordinate = 1e18;
+// A narrower field of view (a focal length beyond 10^5 image widths) is refused: directions
+// grow as 1 / tan(fov / 2), and neighbouring pixels' rays stop being distinct in float.
+constexpr double kSmallestFovDegrees = 1e-3;
+
+bool withinRayRange(const Vec3& v) {
+  return std::abs(v.x) < kLargestRayCoordinate && std::abs(v.y) < kLargestRayCoordinate &&
+         std::abs(v.z) < kLargestRayCoordinate;
+}
+
+std::string shown(const Vec3& v) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%g, %g, %g)", v.x, v.y, v.z);
+  return text;
+}
 }  // namespace
 
 Camera::Camera(const CameraDesc& desc, int width, int height)
@@ -19,6 +41,12 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   }
   if (!finite(desc.eye) || !finite(desc.lookAt) || !finite(desc.up)) {
     throw InputError("camera: eye, look_at and up must be finite");
+  }
+  for (const auto& [name, point] : {std::pair{"eye", desc.eye}, std::pair{"look_at", desc.lookAt}}) {
+    if (!withinRayRange(point)) {
+      throw InputError(std::string("camera: ") + name + " " + shown(point) +
+                       " is beyond the largest coordinate a ray can start from, 1e18");
+    }
   }
   const Vec3 back = desc.eye - desc.lookAt;
   if (!(glm::length(back) > 0.0)) throw InputError("camera: eye and look_at are the same point");
@@ -35,6 +63,17 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
       throw InputError("camera: field of view must be in (0, 180) degrees, got " +
                        std::to_string(desc.horizontalFov * 180.0 / kPi));
     }
+    const double verticalFov = 2.0 * std::atan(a_ * std::tan(0.5 * desc.horizontalFov));  // (5.28)
+    const double narrowest = std::min(desc.horizontalFov, verticalFov) * 180.0 / kPi;
+    if (!(narrowest >= kSmallestFovDegrees)) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "camera: the %s field of view is %g degrees, narrower than the smallest "
+                    "crossray renders, %g degrees",
+                    verticalFov < desc.horizontalFov ? "vertical" : "horizontal", narrowest,
+                    kSmallestFovDegrees);
+      throw InputError(text);
+    }
     e_ = 1.0 / std::tan(0.5 * desc.horizontalFov);  // (5.27)
   } else if (!(desc.orthoHalfWidth > 0.0) || !std::isfinite(desc.orthoHalfWidth)) {
     throw InputError("camera: orthographic width must be positive");
@@ -42,6 +81,18 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   if (!(desc.nearPlane > 0.0 && desc.farPlane > desc.nearPlane) || !std::isfinite(desc.farPlane)) {
     throw InputError("camera: need 0 < near < far, got near " + std::to_string(desc.nearPlane) +
                      ", far " + std::to_string(desc.farPlane));
+  }
+  // The corner rays bound every primary ray (origins and directions are affine in x and y).
+  for (const double x : {0.0, double(width)}) {
+    for (const double y : {0.0, double(height)}) {
+      const Ray corner = generateRay(x, y);
+      if (!withinRayRange(corner.origin) || !withinRayRange(corner.direction)) {
+        throw InputError("camera: the ray through the image corner (" + std::to_string(int(x)) +
+                         ", " + std::to_string(int(y)) + ") starts at " + shown(corner.origin) +
+                         " with direction " + shown(corner.direction) +
+                         ", beyond the largest ray coordinate, 1e18 (orthographic width or eye too large)");
+      }
+    }
   }
 }
 

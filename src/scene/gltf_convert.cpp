@@ -209,6 +209,12 @@ class Converter {
         if (it->second.Has("emissiveStrength")) strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
       }
       d.emission = strength * Color(mat.emissiveFactor[0], mat.emissiveFactor[1], mat.emissiveFactor[2]);
+      for (int k = 0; k < 3; ++k) {
+        if (!(d.emission[k] >= 0.0 && d.emission[k] <= kMaxRadiance)) {
+          fail(owner, "emissiveStrength x emissiveFactor = " + std::to_string(d.emission[k]) +
+                          " is outside [0, 1e15], the radiance crossray renders");
+        }
+      }
       setFactorMapping(d);
       d.diffuseMap = binding(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                              pbr.baseColorTexture.extensions, TextureEncoding::SRGB, owner + " baseColorTexture");
@@ -490,6 +496,12 @@ class Converter {
     d.where = SourceLocation{shown_, 0, 0};
     const Color color = l.color.empty() ? Color(1.0) : Color(l.color[0], l.color[1], l.color[2]);
     d.color = color * l.intensity;  // C0 (F54); photometric units are not converted
+    for (int k = 0; k < 3; ++k) {
+      if (!(d.color[k] >= 0.0 && d.color[k] <= kMaxRadiance)) {
+        fail(owner, "light " + std::to_string(index) + ": intensity x colour = " +
+                        std::to_string(d.color[k]) + " is outside [0, 1e15], the radiance crossray renders");
+      }
+    }
     if (l.type != "point") {
       const double length = glm::length(f.forward);
       if (!(length > 0.0) || !std::isfinite(length)) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "math/errors.hpp"
+#include "math/input_files.hpp"
 
 namespace crossray {
 
@@ -742,11 +743,8 @@ std::string lowerExtension(const std::string& path) {
 std::string readFileLimited(const std::string& path, std::uintmax_t maxBytes, std::string_view what) {
   namespace fs = std::filesystem;
   const std::string prefix = path + ": " + std::string(what);
+  requireRegularFile(path, prefix);
   std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) throw InputError(prefix + " not found");
-  // FIFOs and devices could stream forever; only regular files have a size to check.
-  if (!fs::is_regular_file(status)) throw InputError(prefix + " is not a regular file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw InputError(prefix + " cannot be read: " + ec.message());
   if (size > maxBytes) {

@@ -19,6 +19,12 @@
 
 namespace crossray {
 
+// The largest colour component a scene may give a light, an emission, the ambient term or the
+// background (README, "Limits"). Every shading product of two such values (a light times a
+// Cook-Torrance distribution peak, an ambient term times a diffuse colour) stays far inside
+// float's 3.4e38, so no pixel can overflow to infinity from a finite scene.
+inline constexpr double kMaxRadiance = 1e15;
+
 using Color = Vec3;  // linear RGB
 
 // Where a value came from, for error messages ("scenes/a.yaml:12:7").
@@ -152,6 +158,10 @@ enum class LambertNormalization {
 
 struct RenderSettings {
   int maxDepth = 5;        // recursion depth of reflection/refraction; 0 = direct lighting only
+  // A reflected or refracted ray whose weight (the product of the mirror, transmission and
+  // Fresnel factors on its way to the pixel) is below this in every channel is not traced
+  // (POV-Ray's adc_bailout): it bounds the Whitted tree at any depth. 0 traces every branch.
+  double rayWeightCutoff = 0x1.0p-24;
   bool shadows = true;
   // Secondary-ray origins are offset along the geometric normal by
   // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude (P22).

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "math/errors.hpp"
 #include "scene/camera.hpp"
@@ -14,6 +15,9 @@
 #include "scene/shape_factory.hpp"
 #include "scene/transform_reader.hpp"
 #include "scene/yaml_value.hpp"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 namespace crossray {
 
@@ -104,23 +108,53 @@ class Loader {
     budget_.limit = scene_detail::kBaseValueBudget + scene_detail::kValueBudgetPerByte * totalBytes_;
     files_.push_back({path, fs::path(path).parent_path(), &budget_});
     const FileContext& file = files_.back();
-    std::vector<YAML::Node> documents;
+    YAML::Node document;
     try {
-      documents = YAML::LoadAll(text);
+      checkOneDocument(text, file);
+      document = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       fail(scene_detail::locate(file, e.mark), "YAML syntax error: " + e.msg);
     }
-    if (documents.size() > 1) {
-      fail(scene_detail::locate(file, documents[1].Mark()),
-           "a scene file holds one YAML document; this is a second one");
-    }
-    if (documents.empty() || documents[0].IsNull()) return;  // an empty scene
+    if (!document || document.IsNull()) return;  // an empty scene
     try {
-      sections(Value(documents[0], path, YAML::Mark(), file), depth);
+      sections(Value(document, path, YAML::Mark(), file), depth);
     } catch (const YAML::Exception& e) {
       // Only the parser should throw these; if a node access ever does, it is still bad input.
       fail(scene_detail::locate(file, e.mark), "YAML error: " + e.msg);
     }
+  }
+
+  // The text must hold at most one YAML document. yaml-cpp 0.7's LoadAll cannot be used to
+  // find out: on text its parser cannot consume (a lone ',', a comma after the closing brace of
+  // a JSON scene) every call yields another empty document at the same place, and LoadAll
+  // allocates them until memory runs out (yaml-cpp issue 1040). Two calls of the parser tell
+  // a second document from such text: a second document starts with its "---".
+  void checkOneDocument(const std::string& text, const FileContext& file) {
+    struct DocumentStarts : YAML::EventHandler {
+      std::vector<YAML::Mark> marks;
+      void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+      void OnDocumentEnd() override {}
+      void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                           YAML::EmitterStyle::value) override {}
+      void OnSequenceEnd() override {}
+      void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                      YAML::EmitterStyle::value) override {}
+      void OnMapEnd() override {}
+    } starts;
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    if (!parser.HandleNextDocument(starts) || !parser.HandleNextDocument(starts)) return;
+    const YAML::Mark second = starts.marks.size() > 1 ? starts.marks[1] : YAML::Mark();
+    const std::size_t at = second.pos >= 0 ? std::size_t(second.pos) : 0;
+    if (text.compare(at, 3, "---") == 0) {
+      fail(scene_detail::locate(file, second), "a scene file holds one YAML document; this is a second one");
+    }
+    std::string unexpected = at < text.size() ? text.substr(at, 1) : "end of file";
+    fail(scene_detail::locate(file, second), "YAML syntax error: unexpected '" + unexpected +
+                                                 "' after the end of the document");
   }
 
   // Includes first, so that this file's own settings override theirs.
@@ -228,6 +262,10 @@ class Loader {
     Fields f(v, "render");
     RenderSettings& r = scene_.settings;
     if (auto x = f.get("max_depth")) r.maxDepth = int(x->integer(0, kMaxRecursionDepth));
+    if (auto x = f.get("ray_weight_cutoff")) {
+      r.rayWeightCutoff = x->nonNegative();
+      if (r.rayWeightCutoff > 1.0) x->fail("must be in [0, 1], got " + scene_detail::formatNumber(r.rayWeightCutoff));
+    }
     r.shadows = f.boolean("shadows", r.shadows);
     if (auto x = f.get("ray_epsilon")) {
       r.rayEpsilon = x->positive();
@@ -256,7 +294,14 @@ class Loader {
       if (auto x = f.get("name")) light.name = x->string();
       // The light's colour C0 (F54) is colour times intensity.
       const Color color = f.color("color", Color(1.0));
-      light.color = color * f.nonNegative("intensity", 1.0);
+      const double intensity = f.nonNegative("intensity", 1.0);
+      light.color = color * intensity;
+      const double brightest = std::max({light.color.r, light.color.g, light.color.b});
+      if (!(brightest <= kMaxRadiance)) {
+        fail(f.location(), "light colour x intensity = " + scene_detail::formatNumber(brightest) +
+                               " is more than the largest radiance crossray renders, " +
+                               scene_detail::formatNumber(kMaxRadiance));
+      }
       const bool positioned = light.type != LightType::Directional;
       const bool aimed = light.type != LightType::Point;
       if (aimed) {
@@ -361,7 +406,13 @@ class Loader {
       }
       for (const Value& face : cube->elements()) e.cubeFaces.push_back(textureSource(face));
     }
-    if (auto x = f.get("intensity")) e.intensity = x->nonNegative();
+    if (auto x = f.get("intensity")) {
+      e.intensity = x->nonNegative();
+      if (!(e.intensity <= kMaxRadiance)) {
+        x->fail("must be at most " + scene_detail::formatNumber(kMaxRadiance) + " (the largest radiance crossray renders), got " +
+                scene_detail::formatNumber(e.intensity));
+      }
+    }
     if (auto x = f.get("transform")) e.worldToEnvironment = scene_detail::readTransform(*x).inverted();
     f.finish();
     scene_.environment = e;
@@ -624,7 +675,13 @@ class Loader {
     try {
       Camera(c, scene_.film.width, scene_.film.height);
     } catch (const InputError& e) {
-      fail(cameraAt, e.what());
+      // Point at the key that decides: the field of view, the orthographic width or the eye.
+      const std::string message = e.what();
+      SourceLocation at = cameraAt;
+      if (message.find("field of view") != std::string::npos && fov.set) at = fov.where;
+      else if (message.find("corner") != std::string::npos && s.orthoWidth.set) at = s.orthoWidth.where;
+      else if (message.find("eye") != std::string::npos || message.find("look_at") != std::string::npos) at = eyeAt;
+      fail(at, message);
     }
   }
 

@@ -52,17 +52,26 @@ std::string shorten(const std::string& s) {
 }  // namespace
 
 std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
+  // Bounded work whatever the file holds: the edit distance costs |word| x |candidate|, so
+  // long words and long names get no suggestion, and only the first names are compared.
+  constexpr std::size_t kLongestCompared = 64;
+  constexpr std::size_t kMostCandidates = 4096;
+  constexpr std::size_t kMostListed = 6;
+  if (word.size() > kLongestCompared) return "";
   const std::string w = lower(word);
   const std::string* best = nullptr;
   std::size_t bestDistance = std::max<std::size_t>(2, w.size() / 3) + 1;
   std::vector<const std::string*> containing;
+  std::size_t compared = 0;
   for (const std::string& c : candidates) {
+    if (c.size() > kLongestCompared) continue;
+    if (++compared > kMostCandidates) break;
     const std::size_t d = editDistance(w, lower(c));
     if (d < bestDistance) {
       bestDistance = d;
       best = &c;
     }
-    if (w.size() >= 3 && lower(c).find(w) != std::string::npos &&
+    if (w.size() >= 3 && containing.size() < kMostListed && lower(c).find(w) != std::string::npos &&
         std::find(containing.begin(), containing.end(), &c) == containing.end()) {
       containing.push_back(&c);
     }
@@ -155,12 +164,16 @@ std::string Value::scalarForNumber(const char* expected) const {
   if (!node_.IsScalar() || node_.Tag() == "!") {
     fail(std::string("must be ") + expected + ", got " + describe());
   }
+  // An explicit tag other than YAML's own numeric ones ("!!str 5") says "not a number".
+  if (const std::string& tag = node_.Tag();
+      tag != "?" && tag != "tag:yaml.org,2002:int" && tag != "tag:yaml.org,2002:float") {
+    fail(std::string("must be ") + expected + ", got a value tagged " + shorten(tag));
+  }
   return node_.Scalar();
 }
 
 double Value::number() const {
-  if (!node_.IsScalar() || node_.Tag() == "!") fail("must be a number, got " + describe());
-  const std::string& s = node_.Scalar();
+  const std::string s = scalarForNumber("a number");
   std::string_view text(s);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   double value = 0.0;
@@ -241,6 +254,10 @@ bool Value::boolean() const {
 
 std::string Value::string() const {
   if (!node_.IsScalar() || node_.Scalar().empty()) fail("must be a name, got " + describe());
+  // A NUL ("\0" in a quoted string) would cut a file name short where the system reads it.
+  if (const std::size_t nul = node_.Scalar().find('\0'); nul != std::string::npos) {
+    fail("must not contain a NUL character (at character " + std::to_string(nul + 1) + ")");
+  }
   return node_.Scalar();
 }
 

@@ -84,7 +84,7 @@ class Value {
   Vec3 vec3() const;            // [x, y, z]
   Vec3 direction() const;       // a non-zero [x, y, z], normalized
   // A grey level c or [r, g, b]; components in [0, maxComponent].
-  Color color(double maxComponent = kInfinity) const;
+  Color color(double maxComponent = kMaxRadiance) const;
 
   template <class E>
   E choice(std::initializer_list<std::pair<std::string_view, E>> options) const {
@@ -132,7 +132,7 @@ class Fields {
   double positive(std::string_view key, double fallback);
   double nonNegative(std::string_view key, double fallback);
   bool boolean(std::string_view key, bool fallback);
-  Color color(std::string_view key, const Color& fallback, double maxComponent = kInfinity);
+  Color color(std::string_view key, const Color& fallback, double maxComponent = kMaxRadiance);
 
   // `misplaced(key)` may explain a key that belongs elsewhere; "" means simply unknown.
   void finish(const std::function<std::string(const std::string&)>& misplaced = {});

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "math/errors.hpp"
+#include "math/memory_budget.hpp"
 
 namespace crossray {
 namespace {
@@ -270,13 +271,17 @@ Vec2 CubeMap::equirectCoords(Vec3 dir) {
 }
 
 CubeMap CubeMap::fromEquirect(const MipChain& image) {
-  return fromEquirect(image, std::max(1, image.width(0) / 4));
+  return fromEquirect(image, std::max(1, std::min(image.width(0) / 4, image.height(0) / 2)));
 }
 
 CubeMap CubeMap::fromEquirect(const MipChain& image, int faceSize) {
   if (faceSize < 1) {
     throw InputError("cube map face size " + std::to_string(faceSize) + " must be at least 1");
   }
+  // Six faces of float RGBA texels and their MIP levels (4/3 of the top level).
+  checkMemoryBudget(6.0 * 16.0 * double(faceSize) * double(faceSize) * 4.0 / 3.0,
+                    "an environment cube map of " + std::to_string(faceSize) + " x " +
+                        std::to_string(faceSize) + " texels a face");
   std::array<MipChain, 6> faces;
   const std::size_t n = static_cast<std::size_t>(faceSize);
   for (int f = 0; f < 6; ++f) {

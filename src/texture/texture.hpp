@@ -105,8 +105,9 @@ class CubeMap {
   // (x, y, z) sits at u = 1/2 + atan2(x, -z) / (2 pi) (E20: atan2, not the arccos form), v =
   // acos(y) / pi, with v = 0 the image's first (top) row; so -z is the image's centre and +y
   // its top row. Each face texel is the image's level 0 sampled bilinearly (Repeat in u,
-  // ClampToEdge in v) at the direction of the texel's centre. faceSize defaults to width / 4
-  // (at least 1), which matches the image's resolution at the centre of the four side faces.
+  // ClampToEdge in v) at the direction of the texel's centre. faceSize defaults to
+  // min(width / 4, height / 2) (at least 1), the image's resolution at the centre of the four
+  // side faces in both directions (a 2:1 image's width / 4; a thin strip gives small faces).
   // Throws InputError for faceSize < 1.
   static CubeMap fromEquirect(const MipChain& image);
   static CubeMap fromEquirect(const MipChain& image, int faceSize);

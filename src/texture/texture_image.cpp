@@ -16,6 +16,7 @@
 #include <span>
 
 #include "math/errors.hpp"
+#include "math/input_files.hpp"
 #include "texture/texture_format.hpp"
 
 namespace crossray {
@@ -40,8 +41,7 @@ std::string labelOf(const TextureSource& source) {
 
 std::vector<std::uint8_t> readFile(const std::string& path, const std::string& label,
                                    const TextureLimits& limits) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(label + ": is a folder, not an image");
+  requireRegularFile(path, label);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(label + ": cannot open: " + std::strerror(errno));
   in.seekg(0, std::ios::end);

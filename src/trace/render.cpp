@@ -8,6 +8,7 @@
 #include "accel/embree_accelerator.hpp"
 #include "accel/embree_isa.hpp"
 #include "math/errors.hpp"
+#include "math/memory_budget.hpp"
 #include "scene/camera.hpp"
 #include "trace/tile_renderer.hpp"
 
@@ -59,6 +60,11 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
                      std::to_string(height) + " image");
   }
   const Camera camera(scene.camera, width, height);
+  // Per pixel: the frame buffer (RGBA, Z, N, albedo, id: 48 bytes), the output image of the
+  // same layers and the writer's copy of it.
+  checkMemoryBudget(48.0 * 3.0 * double(window.width()) * double(window.height()),
+                    "the " + std::to_string(window.width()) + "x" + std::to_string(window.height()) +
+                        " frame (buffers, AOVs and output image)");
 
   TextureLibrary library(options.strictTextures);
   const SceneTextures textures(scene, library);

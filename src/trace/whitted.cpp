@@ -109,7 +109,7 @@ SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferenti
   result.normal = s.N;
   result.albedo = s.point.material.diffuse;  // D T (7.10)
   result.objectId = s.surface.objectId;
-  result.radiance = shade(s, scene_.settings.maxDepth, counts);
+  result.radiance = shade(s, scene_.settings.maxDepth, Color(1.0), counts);
   return result;
 }
 
@@ -127,12 +127,16 @@ Color WhittedIntegrator::escaped(const Ray& ray, const RayDifferentials& differe
 }
 
 Color WhittedIntegrator::radiance(const Ray& ray, const RayDifferentials& differentials, int depth,
-                                  RayCounts& counts) const {
+                                  const Color& weight, RayCounts& counts) const {
   SceneHit hit;
   if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) {
     return escaped(ray, differentials);
   }
-  return shade(shadingAt(ray, hit, differentials), depth, counts);
+  return shade(shadingAt(ray, hit, differentials), depth, weight, counts);
+}
+
+bool WhittedIntegrator::traced(const Color& weight) const {
+  return std::max({weight.r, weight.g, weight.b}) >= scene_.settings.rayWeightCutoff;
 }
 
 Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
@@ -170,7 +174,7 @@ Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const 
   return sum;
 }
 
-Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) const {
+Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight, RayCounts& counts) const {
   const MaterialDesc& material = scene_.materials[s.surface.materialId];
   const brdf::MaterialPoint& m = s.point.material;
   // (7.28): E M + D T A (times the occlusion map) + the sum over the lights.
@@ -190,10 +194,11 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) c
     return d;
   };
 
-  if (material.mirror != Color(0.0)) {
+  if (material.mirror != Color(0.0) && traced(weight * material.mirror)) {
     ++counts.reflection;
     const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));  // (6.90), L = -D
-    color += material.mirror * radiance(reflected, reflectedDifferentials(), depth - 1, counts);
+    color += material.mirror *
+             radiance(reflected, reflectedDifferentials(), depth - 1, weight * material.mirror, counts);
   }
 
   if (material.transmission != Color(0.0)) {
@@ -202,14 +207,24 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) c
     const double etaL = s.entering ? 1.0 : material.ior;
     const double etaT = s.entering ? material.ior : 1.0;
     const brdf::Refraction refraction = brdf::Refract_Snell(N, s.V, etaL, etaT);  // (6.96)
-    ++counts.reflection;
-    const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));
-    const Color reflectedLight = radiance(reflected, reflectedDifferentials(), depth - 1, counts);
+    // Fresnel split (7.68) at the angle of incidence, relative index etaT / etaL (C9); all of
+    // it reflected under total internal reflection.
+    const double F = refraction.totalInternalReflection
+                         ? 1.0
+                         : brdf::F_Dielectric(glm::dot(N, s.V), etaT / etaL);
+    const Color reflectedWeight = weight * material.transmission * F;
+    Color reflectedLight(0.0);
+    if (traced(reflectedWeight)) {
+      ++counts.reflection;
+      const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));
+      reflectedLight = radiance(reflected, reflectedDifferentials(), depth - 1, reflectedWeight, counts);
+    }
+    const Color refractedWeight = weight * material.transmission * (1.0 - F);
     if (refraction.totalInternalReflection) {
       color += material.transmission * reflectedLight;
+    } else if (!traced(refractedWeight)) {
+      color += material.transmission * (F * reflectedLight);
     } else {
-      // Fresnel split (7.68) at the angle of incidence, relative index etaT / etaL (C9).
-      const double F = brdf::F_Dielectric(glm::dot(N, s.V), etaT / etaL);
       ++counts.refraction;
       RayDifferentials refractedDifferentials;
       if (s.differentials) {
@@ -222,7 +237,8 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, RayCounts& counts) c
         }
       }
       const Ray refracted = spawnRay(s.surface, -s.Ng, refraction.direction);
-      const Color refractedLight = radiance(refracted, refractedDifferentials, depth - 1, counts);
+      const Color refractedLight =
+          radiance(refracted, refractedDifferentials, depth - 1, refractedWeight, counts);
       color += material.transmission * (F * reflectedLight + (1.0 - F) * refractedLight);
     }
   }

@@ -48,9 +48,15 @@ class WhittedIntegrator {
  private:
   struct Shading;  // the hit with its footprint, maps applied
   Shading shadingAt(const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials) const;
-  Color radiance(const Ray& ray, const RayDifferentials& differentials, int depth, RayCounts& counts) const;
+  // `weight` is what the radiance is multiplied by on its way to the pixel (the product of the
+  // mirror, transmission and Fresnel factors above it): a branch whose weight falls below
+  // render.ray_weight_cutoff is not traced (docs/ray-tracer.md, "Bounded work").
+  Color radiance(const Ray& ray, const RayDifferentials& differentials, int depth, const Color& weight,
+                 RayCounts& counts) const;
   Color escaped(const Ray& ray, const RayDifferentials& differentials) const;
-  Color shade(const Shading& s, int depth, RayCounts& counts) const;
+  Color shade(const Shading& s, int depth, const Color& weight, RayCounts& counts) const;
+  // Whether a branch of this weight is worth tracing.
+  bool traced(const Color& weight) const;
   Color directLight(const Shading& s, RayCounts& counts) const;
   // A ray leaving the surface to the side of `side` (+N or -N), origin offset off the surface.
   Ray spawnRay(const SurfaceRecord& surface, const Vec3& side, const Vec3& direction) const;

@@ -75,5 +75,19 @@ TEST(EmbreeIsa, EverySupportedIsaHitsTheSameTriangles) {
   }
 }
 
+// Rays Embree cannot hold (a coordinate beyond +-1.844e18 in float) would reach its ray.valid()
+// assertion (Debian builds Embree with assertions on); they hit nothing instead.
+TEST(EmbreeIsa, RaysBeyondEmbreesRangeHitNothing) {
+  SceneGeometry geometry;
+  geometry.meshes = {std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(4))};
+  geometry.meshInstances = {{0, Transform(), 1, 0}};
+  const EmbreeAccelerator embree(geometry);
+  SceneHit hit;
+  EXPECT_FALSE(embree.intersect(Ray(Vec3(0, 0, 1e20), Vec3(0, 0, -1)), 0.0, kInfinity, hit));
+  EXPECT_FALSE(embree.intersect(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1e22)), 0.0, kInfinity, hit));
+  EXPECT_FALSE(embree.occluded(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1e22)), 0.0, kInfinity));
+  EXPECT_TRUE(embree.intersect(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1)), 0.0, kInfinity, hit));  // control
+}
+
 }  // namespace
 }  // namespace crossray

@@ -3,7 +3,7 @@
 each is a deliberate small change to a scene that the comparison with the unchanged scene's
 reference must fail, in the layer named. Together they bound the thresholds from above, as the
 portability label bounds them from below: a light 1 % brighter (colour), a normal map's sign
-flipped (normals and colour), the camera moved by 1e-4 along its view (depth).
+flipped (colour and normals), the camera moved by 1e-4 along its view (depth).
 
   test_negative_controls.py CROSSRAY SCRATCH_DIR
 """
@@ -37,7 +37,7 @@ lights:
     position: [3, 5, 4]
     color: [0.01, 0.0095, 0.009]
     attenuation: [1, 0, 0.01]
-""", ("colour",)
+""", ("colour, albedo, normals",)
 
 
 def moved_camera():
@@ -65,7 +65,7 @@ def flipped_normal_map():
         text = f.read()
     text, n = re.subn(r"gltf: models/normal_tiles\.gltf", f"gltf: {gltf}", text)
     assert n == 1, "gltf_normal_tiles.yaml no longer names models/normal_tiles.gltf"
-    return "gltf_normal_tiles", text, ("normals", "colour")
+    return "gltf_normal_tiles", text, ("colour, albedo, normals",)
 
 
 for control in (brighter_key_light, moved_camera, flipped_normal_map):

@@ -114,4 +114,24 @@ allow = allow_saved
 check(r.returncode == 1 and "not from HEAD" in r.stderr, "a stale build was not refused")
 check(not os.path.exists(raster), "a refused run wrote a reference")
 
+# 6. tools/refs --update stopped by SIGTERM at any moment: nothing is left in the reference
+#    folder but the reference itself, old or new and whole, and the exit code says so.
+import signal  # noqa: E402
+import time  # noqa: E402
+for delay in (0.3, 0.8, 1.5):
+    p = subprocess.Popen([sys.executable, os.path.join(root, "tools", "refs"), "--crossray", crossray,
+                          "--reference-dir", scratch, "--scene", "spot_lights", "--pipeline", "trace",
+                          "--update", *allow], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    time.sleep(delay)
+    p.send_signal(signal.SIGTERM)
+    p.communicate()
+    # 143 from its handler; -15 when the signal came before Python had installed it (nothing
+    # was made yet); 0 when the run was over.
+    check(p.returncode in (0, 128 + signal.SIGTERM, -signal.SIGTERM),
+          f"SIGTERM after {delay} s: exit {p.returncode}")
+    left = [n for n in os.listdir(scratch) if n.startswith(".")]
+    check(not left, f"SIGTERM after {delay} s left {left} in the reference folder")
+    with open(sentinel, "rb") as f:
+        check(f.read(4) == b"\x76\x2f\x31\x01", f"SIGTERM after {delay} s: the reference is not a whole EXR")
+
 sys.exit(1 if failures else 0)
