@@ -78,7 +78,8 @@ target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossray_version PUBLIC crossray_options)
 
 crossray_library(crossray_image image)
-target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+# image reads files through texture's byte checks (the one pre-check of untrusted images).
+target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
 # overrides it).
 crossray_embed_text(crossray_image crossray

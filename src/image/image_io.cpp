@@ -21,6 +21,7 @@
 #include "image/file_format.hpp"
 #include "math/errors.hpp"
 #include "math/interrupts.hpp"
+#include "texture/texture_format.hpp"
 #include "math/input_files.hpp"
 #include "version.hpp"
 
@@ -318,7 +319,7 @@ AttributeValue attributeValue(const OIIO::ParamValue& p) {
 }
 
 void checkBudget(const std::string& path, const char* what, std::uint64_t width,
-                 std::uint64_t height, std::uint64_t channels) {
+                 std::uint64_t height, std::uint64_t channels, std::uint64_t maxValues) {
   if (width == 0 || height == 0 || channels == 0) {
     throw InputError(path + ": " + what + " declares an empty size (" + std::to_string(width) +
                      " x " + std::to_string(height) + " x " + std::to_string(channels) +
@@ -326,10 +327,10 @@ void checkBudget(const std::string& path, const char* what, std::uint64_t width,
   }
   // Each factor is bounded first, so the product cannot overflow 64 bits.
   if (width > kMaxImageDimension || height > kMaxImageDimension ||
-      channels > kMaxReadChannels || width * height * channels > kMaxReadValues) {
+      channels > kMaxReadChannels || width * height * channels > maxValues) {
     throw InputError(path + ": " + what + " declares " + std::to_string(width) + " x " +
                      std::to_string(height) + " x " + std::to_string(channels) +
-                     " channels, over the read budget of " + std::to_string(kMaxReadValues) +
+                     " channels, over the read budget of " + std::to_string(maxValues) +
                      " values (at most " + std::to_string(kMaxImageDimension) +
                      " per side, " + std::to_string(kMaxReadChannels) + " channels)");
   }
@@ -349,7 +350,7 @@ ImageFileFormat sniffFile(const std::string& path) {
   return format;
 }
 
-Image readWithOiio(const std::string& path, ImageFileFormat format) {
+Image readWithOiio(const std::string& path, ImageFileFormat format, std::uint64_t maxValues) {
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(oiioFormatName(format));
   if (!in) throw InputError(path + ": " + OIIO::geterror());
   OIIO::ImageSpec config;
@@ -360,14 +361,14 @@ Image readWithOiio(const std::string& path, ImageFileFormat format) {
   if (spec.depth > 1) throw InputError(path + ": volume images are not supported");
   checkBudget(path, "image", static_cast<std::uint64_t>(std::max(spec.width, 0)),
               static_cast<std::uint64_t>(std::max(spec.height, 0)),
-              static_cast<std::uint64_t>(std::max(spec.nchannels, 0)));
+              static_cast<std::uint64_t>(std::max(spec.nchannels, 0)), maxValues);
   if (spec.tile_width > 0) {
     // Readers allocate a whole tile at a time: a crafted 3604866 x 256 tile on a 64 x 64
     // image costs seconds and gigabytes before the read fails.
     checkBudget(path, "tile", static_cast<std::uint64_t>(std::max(spec.tile_width, 0)),
                 static_cast<std::uint64_t>(std::max(spec.tile_height, 0)) *
                     static_cast<std::uint64_t>(std::max(spec.tile_depth, 1)),
-                static_cast<std::uint64_t>(spec.nchannels));
+                static_cast<std::uint64_t>(spec.nchannels), maxValues);
   }
   // The data window relative to the display window's corner (OIIO reports both absolute).
   const std::int64_t originX = std::int64_t{spec.x} - spec.full_x;
@@ -451,15 +452,41 @@ void writeFileAtomically(const std::string& path, const std::vector<unsigned cha
   writeBytesAtomically(path, bytes, "file");
 }
 
-Image readImage(const std::string& path) {
+// The texture layer's checks of the bytes (texture/texture_format.hpp) before OIIO opens the
+// file: OpenEXR part headers (crafted data windows, tiles and channel lists cost OpenEXR
+// seconds and gigabytes inside open()), PNG chunks (OIIO 2.4.7's PNG reader leaks on a
+// truncated file), the JPEG frame and the HDR resolution line. One set of checks for every
+// image crossray reads.
+void precheckBytes(const std::string& path, std::uint64_t maxValues) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path + ": cannot read: " + ec.message());
+  TextureLimits limits;
+  limits.maxDimension = kMaxImageDimension;
+  limits.maxBytes = 4 * maxValues;  // the decoded float values
+  // Compressed pixels are smaller than the decoded ones; anything larger is not an image
+  // this budget can hold.
+  if (size > limits.maxBytes + (std::uintmax_t{1} << 20)) {
+    throw InputError(path + ": " + std::to_string(size) + " bytes, more than an image within the read budget");
+  }
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
+    throw InputError(path + ": read error");
+  }
+  checkImageBytes(bytes, path, limits);
+}
+
+Image readImage(const std::string& path, std::uint64_t maxValues) {
   configureOiio();
   const ImageFileFormat format = sniffFile(path);
   try {
     const DeclaredSize declared = precheckHeader(path, format);
     if (declared.width != 0) {
-      checkBudget(path, "image", declared.width, declared.height, declared.channels);
+      checkBudget(path, "image", declared.width, declared.height, declared.channels, maxValues);
     }
-    return readWithOiio(path, format);
+    precheckBytes(path, maxValues);
+    return readWithOiio(path, format, maxValues);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

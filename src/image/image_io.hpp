@@ -75,7 +75,8 @@ inline constexpr int kMaxReadChannels = 1024;
 // rest layer by layer), and the header attributes. 8-bit files read as value / 255, colour
 // as stored (PNG alpha stays unassociated). Pixels are the data window's, placed by the
 // image's frame (origin relative to the display window's corner). Throws InputError
-// naming the file and OIIO's error for anything unreadable, deep, or over the budget.
-Image readImage(const std::string& path);
+// naming the file and OIIO's error for anything unreadable, deep, or over the budget
+// (`maxValues`, kMaxReadValues unless a caller such as the fuzz target asks for less).
+Image readImage(const std::string& path, std::uint64_t maxValues = kMaxReadValues);
 
 }  // namespace crossray

@@ -89,7 +89,8 @@ TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
   EXPECT_TRUE(mentions(r.messages, "corrupt-iptc-8011.jpg", "IPTC block declares 335 bytes"));
   // Size bombs are refused from the declared size.
   EXPECT_TRUE(mentions(r.messages, "bomb.png", "46340 x 46340"));
-  EXPECT_TRUE(mentions(r.messages, "bomb-40000.hdr", "over the read budget"));
+  // refused from its declared size by the byte checks every read goes through (texture_format)
+  EXPECT_TRUE(mentions(r.messages, "bomb-40000.hdr", "40000 x 40000 x 4 needs 25600000000 bytes"));
   EXPECT_TRUE(mentions(r.messages, "bomb.exr", "bomb.exr: "));
   // Mildly corrupt files OIIO can decode still read.
   EXPECT_EQ(r.messages.count("corrupt-exif.jpg"), 0u);
@@ -133,7 +134,7 @@ TEST(ImageReader, ReadsForeignExrFilesWithTheirChannels) {
 TEST(ImageReader, MissingAndNonImageFilesAreInputErrorsNamingTheFile) {
   const auto dir = test::freshOutputDir("ReaderBadFiles");
   const std::string missing = (dir / "missing.exr").string();
-  EXPECT_EQ(readError(missing).rfind(missing + ": cannot open", 0), 0u) << readError(missing);
+  EXPECT_EQ(readError(missing).rfind(missing + " not found", 0), 0u) << readError(missing);
   const std::string text = (dir / "notes.exr").string();
   std::ofstream(text) << "not an image at all";
   EXPECT_NE(readError(text).find("not an OpenEXR, PNG, JPEG or Radiance HDR file"),
