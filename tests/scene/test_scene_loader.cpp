@@ -381,7 +381,7 @@ TEST_P(BrokenScene, IsRejectedAtTheOffendingKey) {
 
 const Broken kBroken[] = {
     {"SyntaxError", "camera:\n  eye: [0, 0, 5\n  up: [0, 1, 0]\n", "3:5", "YAML syntax error"},
-    {"SecondDocument", "film: {}\n---\nfilm: {}\n", "3:1", "one YAML document"},
+    {"SecondDocument", "film: {}\n---\nfilm: {}\n", "2:1", "one YAML document"},  // at its "---"
     {"TopLevelList", "- camera\n", "1:1", "must be a map"},
     {"UnknownTopLevelKey", "camrea:\n  eye: [0, 0, 5]\n", "1:1",
      "unknown key 'camrea' in the scene file; did you mean 'camera'?"},

@@ -300,7 +300,7 @@ TEST(DecodeTexture, UnsupportedFormatsAreNamed) {
   EXPECT_EQ(decodeError(dir / "empty.png"),
             "empty.png: is empty");
   const std::string missing = decodeError(dir / "none.png");
-  EXPECT_EQ(missing.rfind("none.png: cannot open", 0), 0u) << missing;
+  EXPECT_EQ(missing.rfind("none.png not found", 0), 0u) << missing;
   const std::string folder = decodeError(dir);
   EXPECT_TRUE(contains(folder, "is a folder")) << folder;
 }

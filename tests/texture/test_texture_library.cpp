@@ -84,7 +84,7 @@ TEST(TextureLibrary, BadTextureWarnsAndFallsBack) {
   EXPECT_EQ(t, TextureLibrary::fallbackTexture());
   ASSERT_EQ(library.warnings().size(), 1u);
   const std::string& w = library.warnings()[0];
-  EXPECT_EQ(w.rfind("scene.yaml:3:7: texture missing.png: cannot open", 0), 0u) << w;
+  EXPECT_EQ(w.rfind("scene.yaml:3:7: texture missing.png not found", 0), 0u) << w;
   EXPECT_EQ(w.substr(w.size() - 20), "; using the fallback") << w;
   // Asked again: the same fallback, no second warning.
   EXPECT_EQ(library.get(binding(dir / "missing.png")), t);
@@ -96,7 +96,7 @@ TEST(TextureLibrary, BadTextureWarnsAndFallsBack) {
     FAIL() << "strict library accepted a missing texture";
   } catch (const InputError& e) {
     const std::string message = e.what();
-    EXPECT_EQ(message.rfind("scene.yaml:3:7: texture missing.png: cannot open", 0), 0u) << message;
+    EXPECT_EQ(message.rfind("scene.yaml:3:7: texture missing.png not found", 0), 0u) << message;
   }
   EXPECT_TRUE(strict.warnings().empty());
 }
