@@ -15,8 +15,10 @@ option(CROSSRAY_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(CROSSRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CROSSRAY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CROSSRAY_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(CROSSRAY_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 include(cmake/CrossrayWarnings.cmake)
+include(cmake/CrossrayFuzz.cmake)
 include(cmake/CrossrayDependencies.cmake)
 
 add_subdirectory(src)
@@ -27,4 +29,9 @@ if(CROSSRAY_BUILD_TESTS)
 endif()
 if(CROSSRAY_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+# tests/fuzz: the libFuzzer targets (CROSSRAY_FUZZ=ON), else the replay of their regression
+# corpus as "unit" tests (fuzz/replay/<target>).
+if(CROSSRAY_FUZZ OR CROSSRAY_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,0 +1,3 @@
+objects:
+  - shape: sphere
+    radus: 2
