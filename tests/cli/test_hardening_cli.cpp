@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "image/image.hpp"
@@ -190,6 +191,23 @@ TEST(Hardening, FifosAreRefusedWhereverAPathIsOpened) {
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "entry.json is not a regular file")) << r.err;
   EXPECT_FALSE(fs::exists(dir / "page.html"));
+}
+
+// The checks follow the decoded data, never the file name: an EXR with NaN renamed .jpg.
+TEST(Hardening, NanChecksFollowTheDataNotTheName) {
+  const fs::path dir = outputDir("RenamedExr");
+  Image image(4, 4);
+  image.setBeauty(1, 2, Vec4f(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 1.0f));
+  writeImage((dir / "nan.exr").string(), image);
+  fs::rename(dir / "nan.exr", dir / "nan.jpg");
+  CommandResult r = crossray("diff nan.jpg nan.jpg", dir);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "NaN/Inf values in image A, the first at (1, 2) channel R")) << r.err;
+  write(dir / "tex.yaml", "materials:\n  t: {diffuse_map: {file: nan.jpg}}\nobjects:\n"
+                          "  - {shape: sphere, material: t}\n");
+  r = crossray("trace tex.yaml -o out.exr --quiet --strict", dir);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "texture nan.jpg: 1 NaN and 0 infinite texels, the first at (1, 2)")) << r.err;
 }
 
 TEST(Hardening, OutputsNeverOverwriteAnInput) {
