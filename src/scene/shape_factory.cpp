@@ -6,44 +6,36 @@
 #include <functional>
 #include <limits>
 
-#include "geometry/shapes/sphere.hpp"
+#include "geometry/shape_catalog.hpp"
 #include "geometry/tangents.hpp"
 #include "math/errors.hpp"
 #include "scene/mesh_io.hpp"
-
-#include "geometry/shapes/box.hpp"
-#include "geometry/shapes/cylinder.hpp"
-#include "geometry/shapes/cone.hpp"
-#include "geometry/shapes/torus.hpp"
-#include "geometry/shapes/disk.hpp"
-#include "geometry/shapes/rectangle.hpp"
-#include "geometry/shapes/triangle.hpp"
 
 namespace crossray::scene_detail {
 
 namespace {
 
-enum class ShapeType { Sphere, Box, Cylinder, Cone, Torus, Disk, Rectangle, Triangle, Mesh };
+// The one geometry that is not an analytic shape (from a file or inline arrays).
+constexpr std::string_view kMeshName = "mesh";
 
-struct KindRow {
-  ShapeType type;
-  ShapeKind kind;
+// Every `shape:` the loader builds with the keys it takes: the catalog's shapes in order, then
+// mesh. Messages list them in this order.
+struct GeometryKind {
+  std::string_view name;
+  std::vector<std::string_view> parameters;
 };
-
-// Parameters and their defaults are documented in docs/scene-format.md.
-const std::vector<KindRow>& kindRows() {
-  static const std::vector<KindRow> rows = {
-      {ShapeType::Sphere, {"sphere", {"radius"}}},
-      {ShapeType::Box, {"box", {"size"}}},
-      {ShapeType::Cylinder, {"cylinder", {"radius", "height", "capped"}}},
-      {ShapeType::Cone, {"cone", {"radius", "height", "capped"}}},
-      {ShapeType::Torus, {"torus", {"major_radius", "minor_radius"}}},
-      {ShapeType::Disk, {"disk", {"radius"}}},
-      {ShapeType::Rectangle, {"rectangle", {"width", "height"}}},
-      {ShapeType::Triangle, {"triangle", {"p0", "p1", "p2"}}},
-      {ShapeType::Mesh, {"mesh", {"file", "positions", "indices", "normals", "uvs"}}},
-  };
-  return rows;
+const std::vector<GeometryKind>& geometryKinds() {
+  static const std::vector<GeometryKind> kinds = [] {
+    std::vector<GeometryKind> out;
+    for (const ShapeSpec* spec : shapeCatalog()) {
+      GeometryKind kind{spec->name, {}};
+      for (const ShapeParameter& p : spec->parameters) kind.parameters.push_back(p.name);
+      out.push_back(std::move(kind));
+    }
+    out.push_back({kMeshName, {"file", "positions", "indices", "normals", "uvs"}});
+    return out;
+  }();
+  return kinds;
 }
 
 // Runs a shape constructor; its InputError names the parameter, we add the location.
@@ -53,6 +45,29 @@ ShapePtr construct(const Value& type, const std::function<ShapePtr()>& make) {
   } catch (const InputError& e) {
     fail(type.location(), e.what());
   }
+}
+
+// Reads one parameter as its kind says; an absent optional one takes its default.
+ParameterValue readParameter(Fields& f, const ShapeParameter& p) {
+  const std::optional<Value> v = p.fallback ? f.get(p.name) : f.require(p.name);
+  if (!v) return *p.fallback;
+  switch (p.kind) {
+    case ParameterKind::PositiveNumber:
+      return v->positive();
+    case ParameterKind::Boolean:
+      return v->boolean();
+    case ParameterKind::PositiveVector: {
+      const Vec3 x = v->vec3();
+      if (!(x.x > 0.0 && x.y > 0.0 && x.z > 0.0)) {
+        v->fail("components must be positive, got [" + formatNumber(x.x) + ", " +
+                formatNumber(x.y) + ", " + formatNumber(x.z) + "]");
+      }
+      return x;
+    }
+    case ParameterKind::Point:
+      return v->vec3();
+  }
+  v->fail("has a parameter kind the loader does not read");  // unreachable: every kind is above
 }
 
 // A list of n-tuples written either nested ([[x, y, z], ...]) or flat ([x, y, z, ...]).
@@ -180,92 +195,27 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
   return mesh;
 }
 
-const std::vector<ShapeKind>& shapeKinds() {
-  static const std::vector<ShapeKind> kinds = [] {
-    std::vector<ShapeKind> out;
-    for (const KindRow& row : kindRows()) out.push_back(row.kind);
-    return out;
-  }();
-  return kinds;
-}
-
 Geometry makeGeometry(const Value& type, Fields& f, MeshCache& meshes) {
   const std::string name = type.string();
-  const KindRow* row = nullptr;
-  std::vector<std::string> names;
-  for (const KindRow& r : kindRows()) {
-    if (r.kind.name == name) row = &r;
-    names.emplace_back(r.kind.name);
-  }
-  if (!row) {
+  if (name == kMeshName) return {nullptr, mesh(f, meshes)};
+  const ShapeSpec* spec = findShapeSpec(name);
+  if (!spec) {
+    std::vector<std::string> names;
+    for (const GeometryKind& kind : geometryKinds()) names.emplace_back(kind.name);
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     type.fail("must be one of " + list + "; got '" + name + "'" + didYouMean(name, names));
   }
-
-  switch (row->type) {
-    case ShapeType::Sphere: {
-      const double radius = f.positive("radius", 1.0);
-      return {construct(type, [&] { return std::make_shared<Sphere>(radius); }), nullptr};
-    }
-    case ShapeType::Box: {
-      Vec3 size(1.0);
-      if (const auto v = f.get("size")) {
-        size = v->vec3();
-        if (!(size.x > 0.0 && size.y > 0.0 && size.z > 0.0)) {
-          v->fail("components must be positive, got [" + formatNumber(size.x) + ", " +
-                  formatNumber(size.y) + ", " + formatNumber(size.z) + "]");
-        }
-      }
-      // C13: the box spans [0, size.x] x [0, size.y] x [0, size.z].
-      return {construct(type, [&] { return std::make_shared<Box>(size.x, size.y, size.z); }),
-              nullptr};
-    }
-    case ShapeType::Cylinder: {
-      const double radius = f.positive("radius", 1.0);
-      const double height = f.positive("height", 1.0);
-      const bool capped = f.boolean("capped", true);
-      return {construct(type, [&] { return std::make_shared<Cylinder>(radius, height, capped); }),
-              nullptr};
-    }
-    case ShapeType::Cone: {
-      const double radius = f.positive("radius", 1.0);
-      const double height = f.positive("height", 1.0);
-      const bool capped = f.boolean("capped", true);
-      return {construct(type, [&] { return std::make_shared<Cone>(radius, height, capped); }),
-              nullptr};
-    }
-    case ShapeType::Torus: {
-      const double major = f.positive("major_radius", 1.0);
-      const double minor = f.positive("minor_radius", 0.25);
-      return {construct(type, [&] { return std::make_shared<Torus>(major, minor); }), nullptr};
-    }
-    case ShapeType::Disk: {
-      const double radius = f.positive("radius", 1.0);
-      return {construct(type, [&] { return std::make_shared<Disk>(radius); }), nullptr};
-    }
-    case ShapeType::Rectangle: {
-      const double width = f.positive("width", 1.0);
-      const double height = f.positive("height", 1.0);
-      return {construct(type, [&] { return std::make_shared<Rectangle>(width, height); }),
-              nullptr};
-    }
-    case ShapeType::Triangle: {
-      const Vec3 p0 = f.require("p0").vec3();
-      const Vec3 p1 = f.require("p1").vec3();
-      const Vec3 p2 = f.require("p2").vec3();
-      return {construct(type, [&] { return std::make_shared<Triangle>(p0, p1, p2); }), nullptr};
-    }
-    case ShapeType::Mesh:
-      return {nullptr, mesh(f, meshes)};
-  }
-  type.fail("is not a shape");  // unreachable: every ShapeType is handled above
+  std::vector<ParameterValue> values;
+  for (const ShapeParameter& p : spec->parameters) values.push_back(readParameter(f, p));
+  return {construct(type, [&] { return spec->build(ShapeArguments(*spec, std::move(values))); }),
+          nullptr};
 }
 
 std::string explainShapeKey(std::string_view shape, const std::string& key) {
   std::vector<std::string_view> takers;
   std::string own;
-  for (const ShapeKind& kind : shapeKinds()) {
+  for (const GeometryKind& kind : geometryKinds()) {
     const bool takes = std::find(kind.parameters.begin(), kind.parameters.end(), key) !=
                        kind.parameters.end();
     if (takes) takers.push_back(kind.name);

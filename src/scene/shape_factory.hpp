@@ -1,6 +1,7 @@
 #pragma once
 // Internal to crossray_scene: building geometry from the keys of an object or definition.
-// Adding a shape means one row in shapeKinds() and one case in makeGeometry().
+// Analytic shapes come from the geometry catalog (geometry/shape_catalog.hpp): each declares
+// its parameters and builds itself, so adding a shape needs no change here.
 #include <map>
 #include <memory>
 #include <string>
@@ -30,12 +31,6 @@ class MeshCache {
   std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
   std::vector<std::string> files_;
 };
-
-struct ShapeKind {
-  std::string_view name;
-  std::vector<std::string_view> parameters;
-};
-const std::vector<ShapeKind>& shapeKinds();
 
 // Reads the parameters of the shape `type` names from `fields` (the caller finish()es them)
 // and constructs it; a constructor's InputError is rethrown at `type`'s location.

@@ -1,6 +1,7 @@
 #include "geometry/shapes/box.hpp"
 
 #include <algorithm>
+#include <memory>
 
 #include "geometry/shape_params.hpp"
 #include "geometry/tessellate.hpp"
@@ -112,6 +113,20 @@ TriangleMesh Box::tessellate(int /*level*/) const {
   }
   orientTriangles(mesh, 0);
   return mesh;
+}
+
+const ShapeSpec& Box::spec() {
+  static const ShapeSpec spec{
+      "box",
+      {{"size", ParameterKind::PositiveVector, Vec3(1.0)}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        const Vec3 size = a.vector("size");
+        return std::make_shared<Box>(size.x, size.y, size.z);
+      },
+      // Three different edges: a mix-up of axes shows.
+      {{"Box", {{"size", Vec3(1.0, 2.0, 3.0)}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "geometry/shape_params.hpp"
 #include "geometry/shapes/revolution.hpp"
@@ -117,6 +118,22 @@ TriangleMesh Cone::tessellate(int level) const {
   orientTriangles(mesh, 0);
   if (capped_) appendDiskGrid(mesh, radius_, 0.0, -1.0, nu, nv);
   return mesh;
+}
+
+const ShapeSpec& Cone::spec() {
+  static const ShapeSpec spec{
+      "cone",
+      {{"radius", ParameterKind::PositiveNumber, 1.0},
+       {"height", ParameterKind::PositiveNumber, 1.0},
+       {"capped", ParameterKind::Boolean, true}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Cone>(a.number("radius"), a.number("height"), a.boolean("capped"));
+      },
+      // A tall one and a flat one: the slope r / h either side of 1.
+      {{"CappedCone", {{"radius", 1.0}, {"height", 2.0}}},
+       {"OpenCone", {{"radius", 2.0}, {"height", 0.5}, {"capped", false}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

@@ -1,5 +1,5 @@
 #pragma once
-#include "geometry/shape.hpp"
+#include "geometry/shape_spec.hpp"
 
 namespace crossray {
 
@@ -15,7 +15,9 @@ class Cone final : public Shape {
   // Throws InputError unless radius and height are finite and > 0.
   Cone(double radius, double height, bool capped = true);
 
-  std::string_view typeName() const override { return "cone"; }
+  // `shape: cone` in a scene file: its parameters and defaults, and test examples.
+  static const ShapeSpec& spec();
+  std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;

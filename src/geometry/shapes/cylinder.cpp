@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 
 #include "geometry/shape_params.hpp"
@@ -116,6 +117,22 @@ TriangleMesh Cylinder::tessellate(int level) const {
     appendDiskGrid(mesh, radius_, height_, 1.0, nu, nv);
   }
   return mesh;
+}
+
+const ShapeSpec& Cylinder::spec() {
+  static const ShapeSpec spec{
+      "cylinder",
+      {{"radius", ParameterKind::PositiveNumber, 1.0},
+       {"height", ParameterKind::PositiveNumber, 1.0},
+       {"capped", ParameterKind::Boolean, true}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Cylinder>(a.number("radius"), a.number("height"),
+                                          a.boolean("capped"));
+      },
+      {{"CappedCylinder", {{"radius", 1.0}, {"height", 2.0}}},
+       {"OpenCylinder", {{"radius", 0.75}, {"height", 1.5}, {"capped", false}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

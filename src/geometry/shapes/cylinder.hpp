@@ -1,5 +1,5 @@
 #pragma once
-#include "geometry/shape.hpp"
+#include "geometry/shape_spec.hpp"
 
 namespace crossray {
 
@@ -16,7 +16,9 @@ class Cylinder final : public Shape {
   // Throws InputError unless radius and height are finite and > 0.
   Cylinder(double radius, double height, bool capped = true);
 
-  std::string_view typeName() const override { return "cylinder"; }
+  // `shape: cylinder` in a scene file: its parameters and defaults, and test examples.
+  static const ShapeSpec& spec();
+  std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "geometry/shape_params.hpp"
 #include "geometry/shapes/revolution.hpp"
@@ -45,6 +46,18 @@ TriangleMesh Disk::tessellate(int level) const {
   TriangleMesh mesh;
   appendDiskGrid(mesh, radius_, 0.0, 1.0, segmentsAround(level), std::max(level, 1));
   return mesh;
+}
+
+const ShapeSpec& Disk::spec() {
+  static const ShapeSpec spec{
+      "disk",
+      {{"radius", ParameterKind::PositiveNumber, 1.0}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Disk>(a.number("radius"));
+      },
+      {{"Disk", {{"radius", 2.0}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "geometry/shape_params.hpp"
 #include "geometry/tessellate.hpp"
@@ -53,6 +54,19 @@ TriangleMesh Rectangle::tessellate(int /*level*/) const {
   });
   orientTriangles(mesh, 0);
   return mesh;
+}
+
+const ShapeSpec& Rectangle::spec() {
+  static const ShapeSpec spec{
+      "rectangle",
+      {{"width", ParameterKind::PositiveNumber, 1.0},
+       {"height", ParameterKind::PositiveNumber, 1.0}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Rectangle>(a.number("width"), a.number("height"));
+      },
+      {{"Rectangle", {{"width", 4.0}, {"height", 2.0}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

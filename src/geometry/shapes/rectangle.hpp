@@ -1,5 +1,5 @@
 #pragma once
-#include "geometry/shape.hpp"
+#include "geometry/shape_spec.hpp"
 
 namespace crossray {
 
@@ -10,7 +10,9 @@ class Rectangle final : public Shape {
  public:
   Rectangle(double width, double height);  // throws InputError unless both are finite and > 0
 
-  std::string_view typeName() const override { return "rectangle"; }
+  // `shape: rectangle` in a scene file: its parameters and defaults, and test examples.
+  static const ShapeSpec& spec();
+  std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;

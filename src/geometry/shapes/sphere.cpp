@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "geometry/shape_params.hpp"
 #include "geometry/tessellate.hpp"
@@ -75,6 +76,18 @@ TriangleMesh Sphere::tessellate(int level) const {
   });
   orientTriangles(mesh, 0);
   return mesh;
+}
+
+const ShapeSpec& Sphere::spec() {
+  static const ShapeSpec spec{
+      "sphere",
+      {{"radius", ParameterKind::PositiveNumber, 1.0}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Sphere>(a.number("radius"));
+      },
+      {{"Sphere", {{"radius", 1.5}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

@@ -1,5 +1,5 @@
 #pragma once
-#include "geometry/shape.hpp"
+#include "geometry/shape_spec.hpp"
 
 namespace crossray {
 
@@ -9,7 +9,9 @@ class Sphere final : public Shape {
  public:
   explicit Sphere(double radius);  // throws InputError unless radius is finite and > 0
 
-  std::string_view typeName() const override { return "sphere"; }
+  // `shape: sphere` in a scene file: its parameters and defaults, and test examples.
+  static const ShapeSpec& spec();
+  std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "geometry/shape_params.hpp"
@@ -171,6 +172,19 @@ TriangleMesh Torus::tessellate(int level) const {
     return SurfaceSample{position, normal, Vec2(double(i) / n, double(j) / n)};
   });
   return mesh;
+}
+
+const ShapeSpec& Torus::spec() {
+  static const ShapeSpec spec{
+      "torus",
+      {{"major_radius", ParameterKind::PositiveNumber, 1.0},
+       {"minor_radius", ParameterKind::PositiveNumber, 0.25}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Torus>(a.number("major_radius"), a.number("minor_radius"));
+      },
+      {{"Torus", {{"major_radius", 2.0}, {"minor_radius", 0.5}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

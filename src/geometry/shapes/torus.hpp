@@ -1,5 +1,5 @@
 #pragma once
-#include "geometry/shape.hpp"
+#include "geometry/shape_spec.hpp"
 
 namespace crossray {
 
@@ -19,7 +19,9 @@ class Torus final : public Shape {
  public:
   Torus(double majorRadius, double minorRadius);  // throws InputError (see above)
 
-  std::string_view typeName() const override { return "torus"; }
+  // `shape: torus` in a scene file: its parameters and defaults, and test examples.
+  static const ShapeSpec& spec();
+  std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;

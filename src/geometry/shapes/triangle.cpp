@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -76,6 +77,22 @@ TriangleMesh Triangle::tessellate(int /*level*/) const {
   mesh.uvs = {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(0.0, 1.0)};
   mesh.triangles = {{0, 1, 2}};
   return mesh;
+}
+
+const ShapeSpec& Triangle::spec() {
+  static const ShapeSpec spec{
+      "triangle",
+      {{"p0", ParameterKind::Point, std::nullopt},
+       {"p1", ParameterKind::Point, std::nullopt},
+       {"p2", ParameterKind::Point, std::nullopt}},
+      [](const ShapeArguments& a) -> ShapePtr {
+        return std::make_shared<Triangle>(a.vector("p0"), a.vector("p1"), a.vector("p2"));
+      },
+      // Scalene and tilted: no edge or normal along an axis.
+      {{"Triangle",
+        {{"p0", Vec3(1.0, -2.0, 0.5)}, {"p1", Vec3(3.0, 1.0, 2.0)}, {"p2", Vec3(-1.0, 2.0, 1.0)}}}},
+  };
+  return spec;
 }
 
 }  // namespace crossray

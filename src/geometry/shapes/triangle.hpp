@@ -1,5 +1,5 @@
 #pragma once
-#include "geometry/shape.hpp"
+#include "geometry/shape_spec.hpp"
 
 namespace crossray {
 
@@ -20,7 +20,9 @@ class Triangle final : public Shape {
   // |N| / (longest edge)^2, this bound keeps that error below about 1e-4.
   static constexpr double kMinimumAreaRatio = 1e-6;
 
-  std::string_view typeName() const override { return "triangle"; }
+  // `shape: triangle` in a scene file: its parameters and defaults, and test examples.
+  static const ShapeSpec& spec();
+  std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
