@@ -1,7 +1,8 @@
 // Intersector speed. Two families:
-// - BM_<Shape>: ns per Shape::intersect call (object space, through the virtual interface as
-//   the accelerator calls it) on a fixed pool of rays, half hitting and half missing. Adding a
-//   shape is one line in kIntersectors.
+// - BM_<example>: ns per Shape::intersect call (object space, through the virtual interface as
+//   the accelerator calls it) on a fixed pool of rays, half hitting and half missing, for the
+//   reference instance (the first example) of every shape in the shape catalog
+//   (geometry/shape_catalog.hpp): a new shape is measured by being in the catalog.
 // - BM_EmbreePrimaryRays/<scene>: primary rays of a 512x512 pinhole camera through the
 //   EmbreeAccelerator, one thread, reported as rays/s.
 #include <benchmark/benchmark.h>
@@ -13,33 +14,15 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "accel/embree_accelerator.hpp"
-#include "geometry/shapes/box.hpp"
-#include "geometry/shapes/cone.hpp"
-#include "geometry/shapes/cylinder.hpp"
+#include "geometry/shape_catalog.hpp"
 #include "geometry/shapes/sphere.hpp"
-#include "geometry/shapes/torus.hpp"
-#include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
 namespace {
-
-struct IntersectorCase {
-  const char* name;
-  std::function<ShapePtr()> make;
-};
-
-const IntersectorCase kIntersectors[] = {
-    {"BM_Sphere", [] { return std::make_shared<Sphere>(1.0); }},
-    {"BM_Box", [] { return std::make_shared<Box>(1.0, 1.0, 1.0); }},
-    {"BM_Triangle",
-     [] { return std::make_shared<Triangle>(Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(0, 1, 0)); }},
-    {"BM_CappedCylinder", [] { return std::make_shared<Cylinder>(1.0, 2.0, true); }},
-    {"BM_CappedCone", [] { return std::make_shared<Cone>(1.0, 2.0, true); }},
-    {"BM_Torus", [] { return std::make_shared<Torus>(1.0, 0.3); }},
-};
 
 double uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -76,8 +59,7 @@ std::vector<Ray> halfHittingRays(const Shape& shape, std::size_t count) {
   return hits;
 }
 
-void benchIntersector(benchmark::State& state, const IntersectorCase& intersector) {
-  const ShapePtr shape = intersector.make();
+void benchIntersector(benchmark::State& state, const ShapePtr& shape) {
   const std::vector<Ray> rays = halfHittingRays(*shape, 4096);  // 4096 rays: fits in L2
   const Shape& target = *shape;
   std::size_t i = 0;
@@ -171,8 +153,10 @@ void benchPrimaryRays(benchmark::State& state, const PrimaryRayScene& sceneCase)
 
 int main(int argc, char** argv) {
   using namespace crossray;
-  for (const IntersectorCase& intersector : kIntersectors) {
-    benchmark::RegisterBenchmark(intersector.name, benchIntersector, intersector);
+  for (const ShapeSpec* spec : shapeCatalog()) {
+    const ShapeExample& reference = spec->examples.front();
+    benchmark::RegisterBenchmark(("BM_" + std::string(reference.name)).c_str(), benchIntersector,
+                                 spec->make(reference));
   }
   for (const PrimaryRayScene& scene : kPrimaryRayScenes) {
     benchmark::RegisterBenchmark((std::string("BM_EmbreePrimaryRays/") + scene.name).c_str(),

@@ -1,5 +1,7 @@
 // Embree against the brute-force oracle on random rays, one scene kind per entry of
-// sceneCases(): adding a shape to the comparison is one line there.
+// sceneCases(): six placements of each example of the shape catalog
+// (geometry/shape_catalog.hpp), so a new shape is compared by being in the catalog, and the
+// mesh cases.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -9,17 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "accel/accel_test_support.hpp"
 #include "accel/brute_force_accelerator.hpp"
 #include "accel/embree_accelerator.hpp"
-#include "accel/accel_test_support.hpp"
-#include "geometry/shapes/box.hpp"
-#include "geometry/shapes/cone.hpp"
-#include "geometry/shapes/cylinder.hpp"
-#include "geometry/shapes/disk.hpp"
-#include "geometry/shapes/rectangle.hpp"
+#include "geometry/shape_catalog.hpp"
 #include "geometry/shapes/sphere.hpp"
-#include "geometry/shapes/torus.hpp"
-#include "geometry/shapes/triangle.hpp"
 
 namespace crossray {
 namespace {
@@ -34,11 +30,11 @@ struct SceneCase {
 };
 
 // Six randomly placed (overlapping) instances of one analytic shape.
-SceneCase shapeCase(std::string name, std::function<ShapePtr()> makeShape) {
-  return {std::move(name), [makeShape](std::mt19937_64& rng) {
+SceneCase shapeCase(std::string name, ShapePtr shape) {
+  return {std::move(name), [shape](std::mt19937_64& rng) {
             SceneGeometry geometry;
             for (std::uint32_t i = 0; i < 6; ++i) {
-              geometry.shapes.push_back({makeShape(), randomPlacement(rng), 100 + i, i});
+              geometry.shapes.push_back({shape, randomPlacement(rng), 100 + i, i});
             }
             return geometry;
           }};
@@ -60,28 +56,20 @@ SceneCase meshCase(std::string name, std::function<TriangleMesh()> makeMesh, int
           }};
 }
 
-ShapePtr unitSphere() { return std::make_shared<Sphere>(1.0); }
 TriangleMesh tessellatedSphere() { return Sphere(1.0).tessellate(4); }  // 16 x 8 segments
 
 std::vector<SceneCase> sceneCases() {
-  return {
-      shapeCase("Sphere", unitSphere),
-      shapeCase("Box", [] { return std::make_shared<Box>(1.0, 0.7, 1.3); }),
-      shapeCase("CappedCylinder", [] { return std::make_shared<Cylinder>(0.8, 1.5, true); }),
-      shapeCase("OpenCylinder", [] { return std::make_shared<Cylinder>(0.8, 1.5, false); }),
-      shapeCase("CappedCone", [] { return std::make_shared<Cone>(0.9, 1.4, true); }),
-      shapeCase("Torus", [] { return std::make_shared<Torus>(1.0, 0.3); }),
-      shapeCase("Disk", [] { return std::make_shared<Disk>(1.1); }),
-      shapeCase("Rectangle", [] { return std::make_shared<Rectangle>(1.6, 0.9); }),
-      shapeCase("Triangle", [] {
-        return std::make_shared<Triangle>(Vec3(-1, -0.5, 0), Vec3(1, -0.4, 0.2), Vec3(0.1, 1, -0.3));
-      }),
+  std::vector<SceneCase> cases;
+  for (const CatalogExample& example : catalogExamples()) {
+    cases.push_back(shapeCase(example.name, example.shape));
+  }
+  const std::vector<SceneCase> meshCases = {
       meshCase("TessellatedSphereAtIdentity", tessellatedSphere, 0),
       meshCase("TessellatedSpherePlacedOnce", tessellatedSphere, 1),
       meshCase("TessellatedSpherePlacedTwice", tessellatedSphere, 2),
       {"SpheresAndMeshes",
        [](std::mt19937_64& rng) {
-         SceneGeometry geometry = shapeCase("", unitSphere).build(rng);
+         SceneGeometry geometry = shapeCase("", std::make_shared<Sphere>(1.0)).build(rng);
          geometry.shapes.resize(3);
          const SceneGeometry meshes = meshCase("", tessellatedSphere, 2).build(rng);
          geometry.meshes = meshes.meshes;
@@ -89,6 +77,8 @@ std::vector<SceneCase> sceneCases() {
          return geometry;
        }},
   };
+  cases.insert(cases.end(), meshCases.begin(), meshCases.end());
+  return cases;
 }
 
 void PrintTo(const SceneCase& sceneCase, std::ostream* out) { *out << sceneCase.name; }

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the shape tests: instance rays, error-message checks, random hits.
+// Helpers shared by the shape tests: instance rays, error-message checks, random hits, and
+// printing the catalog's examples as test parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +11,16 @@
 #include <vector>
 
 #include "geometry/shape.hpp"
+#include "geometry/shape_catalog.hpp"
 #include "math/errors.hpp"
 #include "math/transform.hpp"
+
+namespace crossray {
+
+// Short parameter text in test listings (CTest puts it into the discovered test names).
+inline void PrintTo(const CatalogExample& example, std::ostream* os) { *os << example.name; }
+
+}  // namespace crossray
 
 namespace crossray::shapetest {
 

@@ -1,7 +1,8 @@
-// Every analytic shape's tessellate(level), checked against the shape's implicit surface.
-// To add a shape, add one entry to shapeCases(): a factory and its surface as implicit
-// pieces f(p) = 0 (gradient pointing outward, or to the documented normal side of an open
-// surface), each restricted to where it is part of the shape.
+// Every catalog example's tessellate(level) (geometry/shape_catalog.hpp), checked against
+// the shape's implicit surface. A new shape is covered by being in the catalog; its implicit
+// surface, written here independently of the shape's code, is one entry of
+// implicitSurfaces(): pieces f(p) = 0 (gradient pointing outward, or to the documented normal
+// side of an open surface), each restricted to where it is part of the shape.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,9 +11,12 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "geometry/shape_catalog.hpp"
+#include "geometry/shape_testing.hpp"
 #include "geometry/shapes/box.hpp"
 #include "geometry/shapes/cone.hpp"
 #include "geometry/shapes/cylinder.hpp"
@@ -34,23 +38,8 @@ struct Piece {
   Domain contains = [](const Vec3&, double) { return true; };
 };
 
-struct ShapeCase {
-  std::string name;
-  std::function<ShapePtr()> make;
-  std::vector<Piece> pieces;
-  bool vWraps = false;  // v is an angle too (the torus's tube): compared modulo 1
-};
-
-// Short parameter text in test listings (CTest puts it into the discovered test names).
-void PrintTo(const ShapeCase& c, std::ostream* os) { *os << c.name; }
-
 bool between(double x, double lo, double hi, double tol) { return x >= lo - tol && x <= hi + tol; }
 double radial2(const Vec3& p) { return p.x * p.x + p.y * p.y; }
-
-template <class S, class... Args>
-std::function<ShapePtr()> make(Args... args) {
-  return [=] { return std::make_shared<const S>(args...); };
-}
 
 // The six faces of [0,r.x] x [0,r.y] x [0,r.z]: f = -p_a on the lower, p_a - r_a on the upper.
 std::vector<Piece> boxFaces(const Vec3& r) {
@@ -92,32 +81,71 @@ Piece triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
           }};
 }
 
-const std::vector<ShapeCase>& shapeCases() {
-  static const std::vector<ShapeCase> cases = {
-      {"Sphere", make<Sphere>(1.5), {{[](const Vec3& p) { return glm::dot(p, p) - 2.25; }}}},
-      {"Box", make<Box>(1.0, 2.0, 3.0), boxFaces(Vec3(1, 2, 3))},
-      {"Cylinder", make<Cylinder>(1.0, 2.0, true),
-       {cylinderLateral(1, 2), disk(1, 0, -1), disk(1, 2, 1)}},
-      {"OpenCylinder", make<Cylinder>(0.75, 1.5, false), {cylinderLateral(0.75, 1.5)}},
-      {"Cone", make<Cone>(1.0, 2.0, true), {coneLateral(1, 2), disk(1, 0, -1)}},
-      {"OpenCone", make<Cone>(2.0, 0.5, false), {coneLateral(2, 0.5)}},
-      {"Disk", make<Disk>(2.0), {disk(2, 0, 1)}},
-      // (6.78) with r1 = 2, r2 = 0.5, scaled by 1/r1^2 so the residual bound stays relative.
-      {"Torus", make<Torus>(2.0, 0.5),
-       {{[](const Vec3& p) {
-         const double q = glm::dot(p, p) + 4.0 - 0.25;
-         return (q * q - 16.0 * (p.x * p.x + p.y * p.y)) / 4.0;
-       }}},
-       true},
-      {"Rectangle", make<Rectangle>(4.0, 2.0),
-       {{[](const Vec3& p) { return p.z; },
-         [](const Vec3& p, double tol) {
-           return between(p.x, -2, 2, tol) && between(p.y, -1, 1, tol);
-         }}}},
-      {"Triangle", make<Triangle>(Vec3(1, -2, 0.5), Vec3(3, 1, 2), Vec3(-1, 2, 1)),
-       {triangle(Vec3(1, -2, 0.5), Vec3(3, 1, 2), Vec3(-1, 2, 1))}},
+// A shape's surface, from its own parameters.
+struct ImplicitSurface {
+  std::function<std::vector<Piece>(const Shape&)> pieces;
+  bool vWraps = false;  // v is an angle too (the torus's tube): compared modulo 1
+};
+
+template <class S>
+const S& as(const Shape& shape) {
+  return dynamic_cast<const S&>(shape);
+}
+
+// By ShapeSpec::name.
+const std::map<std::string_view, ImplicitSurface>& implicitSurfaces() {
+  static const std::map<std::string_view, ImplicitSurface> surfaces = {
+      {"sphere",
+       {[](const Shape& s) {
+          const double r = as<Sphere>(s).radius();
+          return std::vector<Piece>{{[=](const Vec3& p) { return glm::dot(p, p) - r * r; }}};
+        }}},
+      {"box", {[](const Shape& s) { return boxFaces(as<Box>(s).size()); }}},
+      {"cylinder",
+       {[](const Shape& s) {
+          const Cylinder& c = as<Cylinder>(s);
+          std::vector<Piece> pieces{cylinderLateral(c.radius(), c.height())};
+          if (c.capped()) {
+            pieces.push_back(disk(c.radius(), 0, -1));
+            pieces.push_back(disk(c.radius(), c.height(), 1));
+          }
+          return pieces;
+        }}},
+      {"cone",
+       {[](const Shape& s) {
+          const Cone& c = as<Cone>(s);
+          std::vector<Piece> pieces{coneLateral(c.radius(), c.height())};
+          if (c.capped()) pieces.push_back(disk(c.radius(), 0, -1));
+          return pieces;
+        }}},
+      // (6.78) scaled by 1/r1^2 so the residual bound stays relative.
+      {"torus",
+       {[](const Shape& s) {
+          const double r1 = as<Torus>(s).majorRadius();
+          const double r2 = as<Torus>(s).minorRadius();
+          return std::vector<Piece>{{[=](const Vec3& p) {
+            const double q = glm::dot(p, p) + r1 * r1 - r2 * r2;
+            return (q * q - 4.0 * r1 * r1 * (p.x * p.x + p.y * p.y)) / (r1 * r1);
+          }}};
+        },
+        true}},
+      {"disk",
+       {[](const Shape& s) { return std::vector<Piece>{disk(as<Disk>(s).radius(), 0, 1)}; }}},
+      {"rectangle",
+       {[](const Shape& s) {
+          const double w = as<Rectangle>(s).width() / 2, h = as<Rectangle>(s).height() / 2;
+          return std::vector<Piece>{{[](const Vec3& p) { return p.z; },
+                                     [=](const Vec3& p, double tol) {
+                                       return between(p.x, -w, w, tol) && between(p.y, -h, h, tol);
+                                     }}};
+        }}},
+      {"triangle",
+       {[](const Shape& s) {
+          const Triangle& t = as<Triangle>(s);
+          return std::vector<Piece>{triangle(t.vertex(0), t.vertex(1), t.vertex(2))};
+        }}},
   };
-  return cases;
+  return surfaces;
 }
 
 // Central differences: exact for the quadratic and linear pieces up to rounding (~eps |f| / h
@@ -133,18 +161,23 @@ Vec3 gradient(const Implicit& f, const Vec3& p) {
   return g;
 }
 
-class Tessellation : public ::testing::TestWithParam<std::tuple<ShapeCase, int>> {
+class Tessellation : public ::testing::TestWithParam<std::tuple<CatalogExample, int>> {
  protected:
   void SetUp() override {
-    const auto& [shapeCase, level] = GetParam();
-    shape_ = shapeCase.make();
-    pieces_ = shapeCase.pieces;
-    vWraps_ = shapeCase.vWraps;
+    const auto& [example, level] = GetParam();
+    shape_ = example.shape;
+    const auto surface = implicitSurfaces().find(example.spec->name);
+    if (surface != implicitSurfaces().end()) {
+      hasSurface_ = true;
+      pieces_ = surface->second.pieces(*shape_);
+      vWraps_ = surface->second.vWraps;
+    }
     mesh_ = shape_->tessellate(level);
     const Bounds3 b = shape_->bounds();
     size_ = glm::length(b.upper - b.lower);
   }
   ShapePtr shape_;
+  bool hasSurface_ = false;
   std::vector<Piece> pieces_;
   bool vWraps_ = false;
   TriangleMesh mesh_;
@@ -177,6 +210,8 @@ TEST_P(Tessellation, VerticesLieOnTheSurfaceWithOutwardGradientNormals) {
   // Normals within 1e-7 of the normalized gradient: the numerical gradient's own error is
   // ~2e-10 (see gradient()). Where the gradient vanishes (the cone's apex) there is no
   // direction to compare; such vertices are checked for unit length and winding only.
+  ASSERT_TRUE(hasSurface_) << "no implicit surface for shape '"
+                           << std::get<0>(GetParam()).spec->name << "' in implicitSurfaces()";
   const double tol = 1e-13 * size_;
   for (std::size_t v = 0; v < mesh_.positions.size(); ++v) {
     const Vec3& p = mesh_.positions[v];
@@ -274,7 +309,7 @@ std::string caseName(const ::testing::TestParamInfo<Tessellation::ParamType>& in
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShapes, Tessellation,
-                         ::testing::Combine(::testing::ValuesIn(shapeCases()),
+                         ::testing::Combine(::testing::ValuesIn(catalogExamples()),
                                             ::testing::Values(1, 4, 16)),
                          caseName);
 
