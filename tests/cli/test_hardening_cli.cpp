@@ -300,6 +300,14 @@ TEST(Hardening, RasterBudgetsTrianglesAndEnvironmentTextures) {
 
 // Ctrl-C and kill during a long render: out within a second, no temporary file, the existing
 // output as it was, 130 for SIGINT and 143 for SIGTERM.
+// A background job of a non-interactive shell starts with SIGINT ignored, so a signal sent
+// before crossray has installed its handlers (a slow start on a loaded machine) would be lost:
+// wait until /proc shows SIGINT (bit 2) and SIGTERM (bit 15) caught.
+constexpr const char* kWaitForHandlers =
+    "i=0; while [ $i -lt 600 ]; do m=$(awk '/^SigCgt/{print $2}' /proc/$pid/status); "
+    "[ -n \"$m\" ] && [ $(( 0x$m & 0x4002 )) -eq $(( 0x4002 )) ] && break; "
+    "i=$((i + 1)); sleep 0.05; done; ";
+
 TEST(Hardening, InterruptsCancelAtOnceAndLeaveNothingBehind) {
   const fs::path dir = outputDir("Interrupts");
   write(dir / "slow.yaml", std::string("film: {width: 1024, height: 768, spp: 64}\n"
@@ -309,7 +317,8 @@ TEST(Hardening, InterruptsCancelAtOnceAndLeaveNothingBehind) {
   for (const auto& [signal, code] : {std::pair{"INT", 130}, std::pair{"TERM", 143}}) {
     const std::string script =
         std::string("cd '") + dir.string() + "' && ('" + CROSSRAY_EXECUTABLE +
-        "' trace slow.yaml -o out.exr --quiet & pid=$!; sleep 1.5; start=$(date +%s%N); kill -" +
+        "' trace slow.yaml -o out.exr --quiet & pid=$!; " + kWaitForHandlers +
+        "sleep 1.5; start=$(date +%s%N); kill -" +
         signal + " $pid; wait $pid; echo $? > code.txt; echo $(( ($(date +%s%N) - start) / 1000000 )) > ms.txt)";
     ASSERT_EQ(std::system(script.c_str()), 0);
     EXPECT_EQ(std::stoi(slurp(dir / "code.txt")), code) << signal;
