@@ -12,6 +12,10 @@ endfunction()
 crossray_library(crossray_math math)
 target_link_libraries(crossray_math PUBLIC glm::glm)
 
+# The frame both pipelines render into (frame/frame.hpp).
+crossray_library(crossray_frame frame)
+target_link_libraries(crossray_frame PUBLIC crossray_math)
+
 crossray_library(crossray_geometry geometry)
 target_link_libraries(crossray_geometry PUBLIC crossray_math)
 
@@ -57,12 +61,16 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 crossray_library(crossray_trace trace)
-target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)
+target_link_libraries(crossray_trace PUBLIC crossray_frame crossray_scene crossray_accel TBB::tbb)
 
 crossray_library(crossray_raster raster)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
-target_link_libraries(crossray_raster PUBLIC crossray_scene PRIVATE PkgConfig::OSMesa)
+target_link_libraries(crossray_raster PUBLIC crossray_frame crossray_scene PRIVATE PkgConfig::OSMesa)
+
+# crossray check's cross-validation of the two pipelines (check/check_scene.hpp).
+crossray_library(crossray_check check)
+target_link_libraries(crossray_check PUBLIC crossray_trace crossray_raster)
 
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -79,7 +87,7 @@ target_link_libraries(crossray_version PUBLIC crossray_options)
 
 crossray_library(crossray_image image)
 # image reads files through texture's byte checks (the one pre-check of untrusted images).
-target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+target_link_libraries(crossray_image PUBLIC crossray_frame PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
 # overrides it).
 crossray_embed_text(crossray_image crossray
@@ -90,5 +98,5 @@ crossray_embed_text(crossray_image crossray
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
 # report entries (cli/report_command.cpp); found above for crossray_scene
-target_link_libraries(crossray PRIVATE crossray_trace crossray_raster crossray_image crossray_version
+target_link_libraries(crossray PRIVATE crossray_check crossray_image crossray_version
                       nlohmann_json::nlohmann_json)

@@ -129,7 +129,7 @@ int runRaster(int argc, char** argv) {
     char line[512];
     std::snprintf(line, sizeof line,
                   "crossray raster: %s -> %s: %dx%d, %d samples, %zu triangles, render %.3f s (%s)\n",
-                  scenePath.c_str(), output->c_str(), result.frame.width, result.frame.height,
+                  scenePath.c_str(), output->c_str(), result.frame.width(), result.frame.height(),
                   result.samples, result.triangles, result.renderSeconds, result.renderer.c_str());
     std::cerr << line;
   }

@@ -28,41 +28,6 @@ std::vector<Aov> parseAovs(const std::string& command, const std::string& text) 
   return aovs;
 }
 
-Image toImage(const FrameBuffer& frame, const std::vector<Aov>& aovs) {
-  const PixelWindow& w = frame.window;
-  Image image(w.width(), w.height());
-  image.setFrame(w.x0, w.y0, frame.fullWidth, frame.fullHeight);
-  for (Aov aov : aovs) image.addAov(aov);
-  for (int y = w.y0; y < w.y1; ++y) {
-    for (int x = w.x0; x < w.x1; ++x) {
-      const std::size_t i = frame.index(x, y);
-      const int ix = x - w.x0, iy = y - w.y0;
-      image.setBeauty(ix, iy, frame.rgba[i]);
-      if (image.hasAov(Aov::Depth)) image.setDepth(ix, iy, frame.depth[i]);
-      if (image.hasAov(Aov::Normal)) image.setNormal(ix, iy, frame.normal[i]);
-      if (image.hasAov(Aov::Albedo)) image.setAlbedo(ix, iy, frame.albedo[i]);
-      if (image.hasAov(Aov::ObjectId)) image.setObjectId(ix, iy, frame.objectId[i]);
-    }
-  }
-  return image;
-}
-
-Image toImage(const RasterFrame& frame, const std::vector<Aov>& aovs) {
-  Image image(frame.width, frame.height);
-  for (Aov aov : aovs) image.addAov(aov);
-  for (int y = 0; y < frame.height; ++y) {
-    for (int x = 0; x < frame.width; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(frame.width) + std::size_t(x);
-      image.setBeauty(x, y, frame.rgba[i]);
-      if (image.hasAov(Aov::Depth)) image.setDepth(x, y, frame.depth[i]);
-      if (image.hasAov(Aov::Normal)) image.setNormal(x, y, frame.normal[i]);
-      if (image.hasAov(Aov::Albedo)) image.setAlbedo(x, y, frame.albedo[i]);
-      if (image.hasAov(Aov::ObjectId)) image.setObjectId(x, y, frame.objectId[i]);
-    }
-  }
-  return image;
-}
-
 std::string commandLine(const std::string& command, int argc, char** argv) {
   std::string line = "crossray " + command;
   for (int i = 0; i < argc; ++i) line += std::string(" ") + argv[i];

@@ -28,6 +28,7 @@
 #include <variant>
 #include <vector>
 
+#include "frame/frame.hpp"
 #include "math/types.hpp"
 
 namespace crossray {
@@ -128,5 +129,9 @@ class Image {
   int layerChannels_[kLayers][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1},
                                     {-1, -1, -1, -1}, {-1, -1, -1, -1}};
 };
+
+// A rendered frame as an image: the beauty layer, then the `aovs` layers in that order, in
+// the frame's place in the full image. Throws InputError for an object id above kMaxObjectId.
+Image toImage(const Frame& frame, const std::vector<Aov>& aovs);
 
 }  // namespace crossray

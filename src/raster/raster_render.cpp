@@ -238,6 +238,15 @@ int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
 }
 
 RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
+  TextureLibrary library(options.strictTextures);
+  const SceneTextures textures(scene, library);
+  RasterResult result = rasterScene(scene, textures, options);
+  result.warnings = library.warnings();
+  return result;
+}
+
+RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
+                         const RasterOptions& options) {
   const int width = scene.film.width, height = scene.film.height;
   if (options.tessellationLevel && (*options.tessellationLevel < 1 || *options.tessellationLevel > 256)) {
     throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
@@ -293,9 +302,6 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
 
   // Textures: the MIP chains the tracer samples (scene/scene_textures.hpp), one GL texture
   // per distinct chain, and 1 x 1 white placeholders for the units of absent maps.
-  TextureLibrary library(options.strictTextures);
-  const SceneTextures textures(scene, library);
-  result.warnings = library.warnings();
   std::map<const MipChain*, GLuint> glTextures;
   auto textureFor = [&](const std::shared_ptr<const MipChain>& chain) {
     auto [it, inserted] = glTextures.try_emplace(chain.get(), 0);
@@ -678,15 +684,8 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   }
 
   // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top (C4).
-  RasterFrame& frame = result.frame;
-  frame.width = width;
-  frame.height = height;
-  const std::size_t pixels = std::size_t(width) * std::size_t(height);
-  frame.rgba.resize(pixels);
-  frame.depth.resize(pixels);
-  frame.normal.resize(pixels);
-  frame.albedo.resize(pixels);
-  frame.objectId.resize(pixels);
+  result.frame = Frame(width, height);
+  Frame& frame = result.frame;
   std::vector<float> rgba, depth, normal, albedo, id;
   readLayer(gl, attachments[0], GL_RGBA, 4, width, height, rgba);
   readLayer(gl, attachments[1], GL_RED, 1, width, height, depth);

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "frame/frame.hpp"
 #include "scene/scene.hpp"
+#include "scene/scene_textures.hpp"
 
 namespace crossray {
 
@@ -23,36 +25,32 @@ struct RasterOptions {
   // Test hook: replaces the main fragment shader's own code (after the shared BRDF), to
   // check that a broken shader is reported.
   std::optional<std::string> fragmentShaderOverride;
-  // A texture that cannot be used is an error (InputError) instead of a warning and the
-  // visible fallback (texture/texture_library.hpp).
+  // When rasterScene loads the textures: a texture that cannot be used is an error
+  // (InputError) instead of a warning and the visible fallback (texture/texture_library.hpp).
   bool strictTextures = false;
 };
 
-// Row 0 at the top (as the EXR), full image.
-struct RasterFrame {
-  int width = 0, height = 0;
-  std::vector<Vec4f> rgba;
-  std::vector<float> depth;       // distance from the eye (perspective) / image plane (ortho)
-  std::vector<Vec3f> normal;      // world shading normal, toward the viewer
-  std::vector<Vec3f> albedo;      // material diffuse colour
-  std::vector<std::uint32_t> objectId;  // 1 + object index, 0 = background
-};
-
 struct RasterResult {
-  RasterFrame frame;
+  Frame frame;  // the full image
   int samples = 1;              // MSAA samples actually used (the driver may round up)
   std::size_t triangles = 0;    // drawn per pass
   double renderSeconds = 0.0;
   std::string renderer;         // GL_RENDERER
-  std::vector<std::string> warnings;  // textures replaced by the fallback, NaN texels
+  // When rasterScene loads the textures: those replaced by the fallback, NaN texels.
+  std::vector<std::string> warnings;
 };
 
 // The level an object is tessellated at: the override, else the object's, else the scene's.
 int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
                          const std::optional<int>& override);
 
-// Throws InputError for a size above the driver's limit, more lights than the shader holds,
-// a bad level or shadow-map size; RenderError for GL errors and shader failures.
+// Draws with `textures`, loaded from `scene` by the caller (several renders of one scene
+// share one set). Throws InputError for a size above the driver's limit, more lights than the
+// shader holds, a bad level or shadow-map size; RenderError for GL errors and shader failures.
+RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
+                         const RasterOptions& options);
+// The same for a single render: loads the scene's textures first (options.strictTextures),
+// with their warnings in the result.
 RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options);
 
 // For tests: evaluates `body` (GLSL statements after the shared BRDF, setting

@@ -50,6 +50,14 @@ bool sceneSamplesTextures(const SceneDesc& scene) {
 }
 
 TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
+  TextureLibrary library(options.strictTextures);
+  const SceneTextures textures(scene, library);
+  TraceResult result = traceScene(scene, textures, options);
+  result.warnings = library.warnings();
+  return result;
+}
+
+TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, const TraceOptions& options) {
   const int width = scene.film.width, height = scene.film.height;
   const PixelWindow window = options.crop.value_or(PixelWindow{0, 0, width, height});
   if (window.x0 < 0 || window.y0 < 0 || window.x1 > width || window.y1 > height ||
@@ -66,9 +74,6 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
                     "the " + std::to_string(window.width()) + "x" + std::to_string(window.height()) +
                         " frame (buffers, AOVs and output image)");
 
-  TextureLibrary library(options.strictTextures);
-  const SceneTextures textures(scene, library);
-
   const auto buildStart = std::chrono::steady_clock::now();
   EmbreeOptions embreeOptions;
   if (options.threads > 0) embreeOptions.deviceConfig = "threads=" + std::to_string(options.threads);
@@ -78,9 +83,9 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   const EmbreeAccelerator accelerator(std::move(geometry), embreeOptions);
   const EmbreeBuildStats& stats = accelerator.stats();
 
-  TraceResult result{FrameBuffer(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
+  TraceResult result{Frame(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
                      stats.droppedTriangles + stats.droppedShapeInstances +
-                         stats.droppedMeshInstances, library.warnings(),
+                         stats.droppedMeshInstances, {},
                      effectiveEmbreeIsa(embreeOptions.isaConfig)};
   const WhittedIntegrator integrator(scene, accelerator, textures);
   // Footprints cost three auxiliary rays' surface points per hit: only for scenes that sample

@@ -1,5 +1,5 @@
 #pragma once
-// crossray trace from a scene description to a frame buffer: builds the Embree scene, the
+// crossray trace from a scene description to a frame: builds the Embree scene, the
 // camera and the Whitted integrator, and renders the tiles.
 #include <cstdint>
 #include <optional>
@@ -8,7 +8,8 @@
 
 #include "accel/scene_geometry.hpp"
 #include "scene/scene.hpp"
-#include "trace/framebuffer.hpp"
+#include "scene/scene_textures.hpp"
+#include "frame/frame.hpp"
 #include "trace/whitted.hpp"
 
 namespace crossray {
@@ -18,8 +19,8 @@ struct TraceOptions {
   int tileSize = 32;
   bool progress = false;
   std::optional<PixelWindow> crop;  // full-image pixel window; the whole image when unset
-  // A texture that cannot be used is an error (InputError) instead of a warning and the
-  // visible fallback (texture/texture_library.hpp).
+  // When traceScene loads the textures: a texture that cannot be used is an error
+  // (InputError) instead of a warning and the visible fallback (texture/texture_library.hpp).
   bool strictTextures = false;
   // Embree's kernels: "" for Embree's own choice, or a checked "isa=NAME" / "max_isa=NAME"
   // (accel/embree_isa.hpp). The CLI passes the environment's CROSSRAY_EMBREE_CONFIG.
@@ -27,14 +28,15 @@ struct TraceOptions {
 };
 
 struct TraceResult {
-  FrameBuffer frame;
+  Frame frame;
   RayCounts rays;
   std::uint64_t nonFiniteSamples = 0;
   std::uint64_t pixelsWithoutSamples = 0;
   double buildSeconds = 0.0;
   double renderSeconds = 0.0;
   std::size_t droppedPrimitives = 0;  // NaN/huge geometry Embree would have ignored
-  std::vector<std::string> warnings;  // textures replaced by the fallback, NaN texels
+  // When traceScene loads the textures: those replaced by the fallback, NaN texels.
+  std::vector<std::string> warnings;
   std::string embreeIsa;  // the instruction set of Embree's kernels (accel/embree_isa.hpp)
 };
 
@@ -44,7 +46,12 @@ SceneGeometry buildSceneGeometry(const SceneDesc& scene);
 // Whether anything in the scene is textured (a material's map, or the environment).
 bool sceneSamplesTextures(const SceneDesc& scene);
 
-// Throws InputError for a crop outside the image, RenderError if the accelerator fails.
+// Traces with `textures`, loaded from `scene` by the caller (several renders of one scene
+// share one set). Throws InputError for a crop outside the image, RenderError if the
+// accelerator fails.
+TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, const TraceOptions& options);
+// The same for a single render: loads the scene's textures first (options.strictTextures),
+// with their warnings in the result.
 TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options);
 
 }  // namespace crossray

@@ -49,7 +49,7 @@ class ProgressBar {
 
 }  // namespace
 
-TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const SampleFunction& sample) {
+TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFunction& sample) {
   const PixelWindow w = frame.window;
   const int tile = std::max(1, settings.tileSize);
   const int tilesX = (w.width() + tile - 1) / tile;

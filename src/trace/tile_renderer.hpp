@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <functional>
 
-#include "trace/framebuffer.hpp"
+#include "frame/frame.hpp"
+#include "trace/sample_result.hpp"
 
 namespace crossray {
 
@@ -28,6 +29,6 @@ struct TileStats {
 using SampleFunction =
     std::function<SampleResult(int px, int py, int s, double x, double y, RayCounts& rays)>;
 
-TileStats renderTiles(FrameBuffer& frame, const TileSettings& settings, const SampleFunction& sample);
+TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFunction& sample);
 
 }  // namespace crossray

@@ -15,7 +15,7 @@
 
 #include "accel/accelerator.hpp"
 #include "scene/scene.hpp"
-#include "trace/framebuffer.hpp"
+#include "trace/sample_result.hpp"
 #include "trace/surface_shading.hpp"
 
 namespace crossray {

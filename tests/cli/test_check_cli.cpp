@@ -1,6 +1,5 @@
-// crossray check as a script runs it: stage 1 passes where the pipelines agree and catches a
-// pipeline broken on purpose (CROSSRAY_CHECK_FAULT, test-only); stage 2 shows the
-// tessellation error falling at the second-order rate; diff's exit codes.
+// crossray check as a script runs it: the JSON, the table, the kept images and diff's exit
+// codes (the criteria themselves are tested on the library, tests/check).
 #include <gtest/gtest.h>
 
 #include "cli/cli_test_support.hpp"
@@ -28,11 +27,9 @@ using cli_test::slurp;
 
 fs::path outputDir(const std::string& name) { return cli_test::freshOutputDir("check-cli", name); }
 
-// Runs `crossray check ARGS` in the scratch folder; `environment` is prefixed to the command
-// (e.g. "CROSSRAY_CHECK_FAULT=attenuation").
-CommandResult crossray(const std::string& args, const fs::path& scratch,
-                       const std::string& environment = "") {
-  return cli_test::runCrossray("check " + args, scratch, scratch, environment);
+// Runs `crossray check ARGS` in the scratch folder.
+CommandResult crossray(const std::string& args, const fs::path& scratch) {
+  return cli_test::runCrossray("check " + args, scratch, scratch);
 }
 
 // Built by appending: GCC 12's -Wrestrict misfires on a chain of + starting from a literal.
@@ -77,65 +74,6 @@ TEST(CheckCli, StageOnePassesOnShippedScenes) {
   }
 }
 
-// A camera off by one pixel in one pipeline moves every edge and gradient: stage 1 fails.
-TEST(CheckCli, StageOneCatchesACameraShiftedByOnePixel) {
-  const fs::path dir = outputDir("ShiftedCamera");
-  const CommandResult r = crossray(scene("three_spheres.yaml") + kSmall + " --stage 1 --json", dir,
-                                   "CROSSRAY_CHECK_FAULT=shift-camera");
-  ASSERT_EQ(r.exitCode, 2) << r.out << r.err;
-  const Json json(r.out);
-  ASSERT_TRUE(json.ok()) << r.out;
-  EXPECT_EQ(json.values.at("status"), "failure");
-  EXPECT_EQ(json.values.at("scenes.0.stage1.pass"), "false");
-  // Measured 52% of the pixels within 1e-3 and a mean error of 1.3% of the image mean.
-  EXPECT_LT(number(json, "scenes.0.stage1.withinPercent"), 90.0);
-  EXPECT_GT(number(json, "scenes.0.stage1.meanRelative"), 1e-3);
-}
-
-// The tracer's point light 1% weaker (kc x 1.01, 7.3): a shading error of about 0.5% of the
-// image's mean (the directional fill and the ambient term are untouched), far above 1e-4.
-TEST(CheckCli, StageOneCatchesAWrongLightAttenuation) {
-  const fs::path dir = outputDir("WrongAttenuation");
-  const CommandResult r = crossray(scene("three_spheres.yaml") + kSmall + " --stage 1 --json", dir,
-                                   "CROSSRAY_CHECK_FAULT=attenuation");
-  ASSERT_EQ(r.exitCode, 2) << r.out << r.err;
-  const Json json(r.out);
-  ASSERT_TRUE(json.ok()) << r.out;
-  EXPECT_EQ(json.values.at("scenes.0.stage1.pass"), "false");
-  const double relative = number(json, "scenes.0.stage1.meanRelative");
-  EXPECT_GT(relative, 1e-3);
-  EXPECT_LT(relative, 1e-2);  // a 1% light error cannot exceed 1% of the image
-}
-
-// Inscribed polygons with exact vertex normals are a second-order approximation: the shading
-// error on the spheres falls about 4x per doubling of the level (measured 3.9 to 4.1).
-TEST(CheckCli, StageTwoErrorFallsAtTheSecondOrderRate) {
-  const fs::path dir = outputDir("StageTwo");
-  const CommandResult r =
-      crossray(scene("three_spheres.yaml") + kSmall + " --stage 2 --levels 4,8,16,32 --json", dir);
-  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
-  const Json json(r.out);
-  ASSERT_TRUE(json.ok()) << r.out;
-  const std::string k = "scenes.0.stage2.levels.";
-  EXPECT_EQ(json.values.at("scenes.0.stage2.pass"), "true");
-  EXPECT_EQ(json.values.at(k + "3.level"), "32");
-  double previousTriangles = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const std::string row = k + std::to_string(i) + ".";
-    const double triangles = number(json, row + "triangles");
-    EXPECT_GT(triangles, 3.5 * previousTriangles);  // 4x the triangles per doubling
-    previousTriangles = triangles;
-    if (i == 0) continue;
-    const double ratio = number(json, row + "ratio");
-    // 4 for a second-order error; the band leaves room for the changing set of compared
-    // pixels and the specular highlight's nonlinearity, and excludes first order (2).
-    EXPECT_GT(ratio, 3.0) << row;
-    EXPECT_LT(ratio, 5.5) << row;
-    EXPECT_NEAR(number(json, row + "meanAbsError") * ratio, number(json, k + std::to_string(i - 1) + ".meanAbsError"),
-                1e-6 * number(json, k + std::to_string(i - 1) + ".meanAbsError"));
-  }
-}
-
 TEST(CheckCli, TableAndKeptImages) {
   const fs::path dir = outputDir("Table");
   const CommandResult r = crossray(scene("three_spheres.yaml") + " --width 48 --height 36 --levels 4,8 -o kept", dir);
@@ -165,7 +103,6 @@ TEST(CheckCli, ExitCodes) {
   EXPECT_EQ(crossray(scene("three_spheres.yaml") + " --stage 3", dir).exitCode, 1);
   EXPECT_EQ(crossray(scene("three_spheres.yaml") + " --levels 8,4", dir).exitCode, 1);
   EXPECT_EQ(crossray("", dir).exitCode, 1);
-  EXPECT_EQ(crossray(scene("three_spheres.yaml") + " --stage 1", dir, "CROSSRAY_CHECK_FAULT=bogus").exitCode, 1);
 }
 
 }  // namespace

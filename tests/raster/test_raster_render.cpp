@@ -27,8 +27,8 @@ film:
   spp: 1
 )";
 
-std::size_t centre(const RasterFrame& f) {
-  return std::size_t(f.height / 2) * std::size_t(f.width) + std::size_t(f.width / 2);
+std::size_t centre(const Frame& f) {
+  return std::size_t(f.height() / 2) * std::size_t(f.width()) + std::size_t(f.width() / 2);
 }
 
 TEST(RasterRender, DiffuseSphereCentrePixelIsDCNdotL) {

@@ -21,8 +21,8 @@ SampleResult syntheticSample(int px, int py, int s, double x, double y, RayCount
   return r;
 }
 
-FrameBuffer render(int threads, int tile, PixelWindow window, int spp = 4) {
-  FrameBuffer frame(97, 61, window);
+Frame render(int threads, int tile, PixelWindow window, int spp = 4) {
+  Frame frame(97, 61, window);
   TileSettings settings;
   settings.samplesPerPixel = spp;
   settings.seed = 42;
@@ -38,16 +38,16 @@ bool bitIdentical(const std::vector<Vec4f>& a, const std::vector<Vec4f>& b) {
 
 TEST(TileRenderer, BitIdenticalForAnyThreadCountAndTileSize) {
   const PixelWindow full{0, 0, 97, 61};
-  const FrameBuffer reference = render(1, 32, full);
+  const Frame reference = render(1, 32, full);
   EXPECT_TRUE(bitIdentical(reference.rgba, render(2, 32, full).rgba));
   EXPECT_TRUE(bitIdentical(reference.rgba, render(2, 7, full).rgba));
   EXPECT_TRUE(bitIdentical(reference.rgba, render(1, 1000, full).rgba));
 }
 
 TEST(TileRenderer, CropEqualsTheSameRegionOfTheFullRender) {
-  const FrameBuffer full = render(2, 16, {0, 0, 97, 61});
+  const Frame full = render(2, 16, {0, 0, 97, 61});
   const PixelWindow crop{13, 5, 71, 40};
-  const FrameBuffer part = render(2, 9, crop);
+  const Frame part = render(2, 9, crop);
   for (int y = crop.y0; y < crop.y1; ++y) {
     for (int x = crop.x0; x < crop.x1; ++x) {
       ASSERT_EQ(std::memcmp(&full.rgba[full.index(x, y)], &part.rgba[part.index(x, y)],
@@ -59,7 +59,7 @@ TEST(TileRenderer, CropEqualsTheSameRegionOfTheFullRender) {
 }
 
 TEST(TileRenderer, OneSampleIsExactlyThePixelCentre) {
-  FrameBuffer frame(4, 3, {0, 0, 4, 3});
+  Frame frame(4, 3, {0, 0, 4, 3});
   TileSettings settings;
   renderTiles(frame, settings, [](int px, int py, int, double x, double y, RayCounts&) {
     SampleResult r;
@@ -86,7 +86,7 @@ TEST(TileRenderer, StratifiedSamplesStayInTheirStrata) {
 }
 
 TEST(TileRenderer, NonFiniteSamplesAreDroppedAndCounted) {
-  FrameBuffer frame(2, 1, {0, 0, 2, 1});
+  Frame frame(2, 1, {0, 0, 2, 1});
   TileSettings settings;
   settings.samplesPerPixel = 4;
   const TileStats stats = renderTiles(frame, settings, [](int px, int, int s, double, double, RayCounts&) {

@@ -1,9 +1,10 @@
-#include "trace/framebuffer.hpp"
+#include "frame/frame.hpp"
+
+#include <limits>
 
 namespace crossray {
 
-FrameBuffer::FrameBuffer(int width, int height, PixelWindow w)
-    : window(w), fullWidth(width), fullHeight(height) {
+Frame::Frame(int width, int height, PixelWindow w) : window(w), fullWidth(width), fullHeight(height) {
   const std::size_t n = std::size_t(w.width()) * std::size_t(w.height());
   rgba.assign(n, Vec4f(0.0f));
   depth.assign(n, std::numeric_limits<float>::infinity());

@@ -1,0 +1,73 @@
+#include "check/check_scene.hpp"
+
+#include <algorithm>
+
+#include "scene/scene_textures.hpp"
+#include "texture/texture_library.hpp"
+#include "trace/tessellated_scene.hpp"
+
+namespace crossray {
+
+namespace {
+
+// Stage 1: the tracer traces the very tessellation the rasterizer draws.
+void runStage1(const SceneDesc& scene, const SceneTextures& textures, const std::vector<bool>& curved,
+               const CheckOptions& options, CheckResult& result) {
+  const std::optional<int>& override = options.tessellation;
+  result.stage1Level = override.value_or(scene.settings.tessellationLevel);
+  const SceneDesc meshes = tessellateAnalyticShapes(
+      scene, [&](const SceneDesc& s, const ObjectDesc& o) { return tessellationLevelFor(s, o, override); });
+  const TraceResult t = traceScene(meshes, textures, options.trace);
+  RasterOptions ro = options.raster;
+  ro.tessellationLevel = override;
+  const RasterResult r = rasterScene(scene, textures, ro);
+  result.stage1 = compareStage1(t.frame, r.frame, sceneSamplesTextures(scene), curved);
+  result.stage1.triangles = r.triangles;
+  if (options.onFrames) options.onFrames({1, result.stage1Level, t.frame, r.frame});
+}
+
+// Stage 2: the exact shapes against the rasterizer's tessellation at each level.
+void runStage2(const SceneDesc& scene, const SceneTextures& textures, const std::vector<bool>& curved,
+               const CheckOptions& options, CheckResult& result) {
+  Stage2Result& stage2 = result.stage2;
+  stage2.skipped = std::find(curved.begin(), curved.end(), true) == curved.end();
+  if (stage2.skipped) return;
+  const TraceResult t = traceScene(scene, textures, options.trace);
+  stage2.imageMean = meanValue(t.frame);
+  // Below the pipelines' own disagreement on one tessellation (stage 1's mean difference on
+  // the same pixels, times kStage2Stage1Margin: a textured scene's residual does not fall
+  // with the level) the rate is not judged.
+  stage2.floor = std::max(kStage2Floor * stage2.imageMean,
+                          options.stage1 ? kStage2Stage1Margin * result.stage1.meanDifferenceCurved : 0.0);
+  for (int level : options.levels) {
+    RasterOptions ro = options.raster;
+    ro.tessellationLevel = level;
+    const RasterResult r = rasterScene(scene, textures, ro);
+    Stage2Level row = compareStage2Level(t.frame, r.frame, curved, stage2.nonFinite);
+    row.level = level;
+    row.triangles = r.triangles;
+    stage2.levels.push_back(row);
+    if (options.onFrames) options.onFrames({2, level, t.frame, r.frame});
+  }
+  judgeStage2(stage2);
+}
+
+}  // namespace
+
+CheckResult checkScene(const SceneDesc& original, const CheckOptions& options) {
+  // Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md).
+  SceneDesc scene = original;
+  scene.settings.maxDepth = 0;
+  scene.settings.shadows = options.shadows;
+  scene.film.samplesPerPixel = 1;
+  TextureLibrary library;
+  const SceneTextures textures(scene, library);
+  const std::vector<bool> curved = curvedObjects(scene);
+  CheckResult result;
+  if (options.stage1) runStage1(scene, textures, curved, options, result);
+  if (options.stage2) runStage2(scene, textures, curved, options, result);
+  result.pass = (!options.stage1 || result.stage1.pass) && (!options.stage2 || result.stage2.pass);
+  return result;
+}
+
+}  // namespace crossray

@@ -1,0 +1,48 @@
+#pragma once
+// crossray check on one scene: renders it through both pipelines in comparison mode (max
+// depth 0, 1 sample at pixel centres, the same shadow setting; docs/pipelines.md) and judges
+// the frames by the criteria of check/criteria.hpp. The scene's textures are loaded once and
+// shared by every render.
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "check/criteria.hpp"
+#include "frame/frame.hpp"
+#include "raster/raster_render.hpp"
+#include "scene/scene.hpp"
+#include "trace/render.hpp"
+
+namespace crossray {
+
+// One compared pair: stage 1 (level: the scene's, or the override), or one level of stage 2.
+struct CheckFrames {
+  int stage = 1;
+  int level = 0;
+  const Frame& trace;
+  const Frame& raster;
+};
+
+struct CheckOptions {
+  bool stage1 = true, stage2 = true;
+  std::optional<int> tessellation;  // stage 1: every analytic shape's level; else the scene's
+  std::vector<int> levels{4, 8, 16, 32, 64};  // stage 2: at least two, increasing
+  bool shadows = false;  // both pipelines' shadow setting
+  TraceOptions trace;
+  RasterOptions raster;  // tessellationLevel is set per render
+  // Called with every compared pair (to keep the images), after its comparison.
+  std::function<void(const CheckFrames&)> onFrames;
+};
+
+struct CheckResult {
+  int stage1Level = 0;  // the level of stage 1 (per-object levels may differ)
+  Stage1Result stage1;  // when options.stage1
+  Stage2Result stage2;  // when options.stage2
+  bool pass = false;    // every stage run passed
+};
+
+// Throws InputError for a scene these pipelines cannot render (too many lights for the
+// raster path, a bad level) and whatever onFrames throws.
+CheckResult checkScene(const SceneDesc& scene, const CheckOptions& options);
+
+}  // namespace crossray

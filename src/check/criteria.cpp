@@ -1,0 +1,166 @@
+#include "check/criteria.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crossray {
+
+namespace {
+
+double maxChannelDifference(const Vec4f& a, const Vec4f& b) {
+  return std::max({std::fabs(double(a.x) - b.x), std::fabs(double(a.y) - b.y),
+                   std::fabs(double(a.z) - b.z)});
+}
+
+// The largest difference of each channel of pixel (x, y) to its 4 neighbours (clipped at the
+// border).
+Vec3 localDetail(const Frame& f, int x, int y) {
+  const int width = f.width(), height = f.height();
+  const Vec4f& c = f.rgba[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+  Vec3 detail(0.0);
+  const int offsets[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (const auto& o : offsets) {
+    const int nx = x + o[0], ny = y + o[1];
+    if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+    const Vec4f& n = f.rgba[std::size_t(ny) * std::size_t(width) + std::size_t(nx)];
+    detail = glm::max(detail, glm::abs(Vec3(n) - Vec3(c)));
+  }
+  return detail;
+}
+
+}  // namespace
+
+std::vector<bool> silhouetteMask(const Frame& a, const Frame& b) {
+  const int width = a.width(), height = a.height();
+  std::vector<bool> mask(a.objectId.size(), false);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      bool edge = false;
+      for (int dy = -1; dy <= 1 && !edge; ++dy) {
+        for (int dx = -1; dx <= 1 && !edge; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+          const std::size_t j = std::size_t(ny) * std::size_t(width) + std::size_t(nx);
+          edge = a.objectId[j] != a.objectId[i] || b.objectId[j] != b.objectId[i];
+        }
+      }
+      mask[i] = edge;
+    }
+  }
+  return mask;
+}
+
+double meanValue(const Frame& frame) {
+  double sum = 0.0;
+  for (const Vec4f& c : frame.rgba) sum += double(c.x) + c.y + c.z;
+  return frame.rgba.empty() ? 0.0 : sum / (3.0 * double(frame.rgba.size()));
+}
+
+std::vector<bool> curvedObjects(const SceneDesc& scene) {
+  std::vector<bool> curved(scene.objects.size() + 1, false);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectDesc& o = scene.objects[i];
+    const ShapePtr& shape = o.shape;
+    curved[i + 1] = shape && !scene.materials[o.material].hasMaps() &&
+                    shape->tessellate(2).triangleCount() != shape->tessellate(4).triangleCount();
+  }
+  return curved;
+}
+
+Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured, const std::vector<bool>& curved) {
+  Stage1Result s;
+  s.textured = textured;
+  s.pixels = t.rgba.size();
+  s.imageMean = meanValue(t);
+  const std::size_t width = std::size_t(t.width());
+  const std::vector<bool> silhouette = silhouetteMask(t, r);
+  double sumAll = 0.0, sum = 0.0, sumDifference = 0.0, sumCurved = 0.0;
+  std::uint64_t curvedPixels = 0;
+  for (std::size_t i = 0; i < t.rgba.size(); ++i) {
+    const Vec4f &a = t.rgba[i], &b = r.rgba[i];
+    if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) {
+      ++s.nonFinite;
+      continue;
+    }
+    const Vec3 allowed = textured ? kTextureDetail * localDetail(t, int(i % width), int(i / width)) : Vec3(0.0);
+    const Vec3 difference = glm::abs(Vec3(a) - Vec3(b));
+    const Vec3 excess = glm::max(difference - allowed, Vec3(0.0));
+    const double e = excess.x + excess.y + excess.z;
+    sumDifference += difference.x + difference.y + difference.z;
+    const std::uint32_t id = t.objectId[i];
+    if (!silhouette[i] && id == r.objectId[i] && id < curved.size() && curved[id]) {
+      sumCurved += difference.x + difference.y + difference.z;
+      ++curvedPixels;
+    }
+    const double d = std::max({excess.x, excess.y, excess.z});
+    sumAll += e;
+    if (silhouette[i]) {
+      ++s.silhouettePixels;
+      if (d > kStage1PixelTolerance) ++s.silhouetteOver;
+      continue;
+    }
+    ++s.interiorPixels;
+    sum += e;
+    if (d <= kStage1PixelTolerance) ++s.withinPixels;
+    if (d > s.interiorMaxAbs) {
+      s.interiorMaxAbs = d;
+      s.maxX = int(i % width);
+      s.maxY = int(i / width);
+    }
+  }
+  const auto relative = [&](double m) { return s.imageMean > 0.0 ? m / s.imageMean : (m > 0.0 ? kInfinity : 0.0); };
+  s.meanAbs = s.interiorPixels ? sum / (3.0 * double(s.interiorPixels)) : 0.0;
+  s.meanRelative = relative(s.meanAbs);
+  s.meanAbsAll = s.pixels ? sumAll / (3.0 * double(s.pixels)) : 0.0;
+  s.meanDifferenceAll = s.pixels ? sumDifference / (3.0 * double(s.pixels)) : 0.0;
+  s.meanDifferenceCurved = curvedPixels ? sumCurved / (3.0 * double(curvedPixels)) : 0.0;
+  s.meanRelativeAll = relative(s.meanAbsAll);
+  s.withinPercent = s.interiorPixels ? 100.0 * double(s.withinPixels) / double(s.interiorPixels) : 100.0;
+  s.meanOk = s.meanRelative < kStage1MeanRelative;
+  s.pixelsOk = s.withinPercent >= kStage1WithinPercent;
+  s.pass = s.meanOk && s.pixelsOk && s.nonFinite == 0;
+  return s;
+}
+
+Stage2Level compareStage2Level(const Frame& t, const Frame& r, const std::vector<bool>& curved,
+                               std::uint64_t& nonFinite) {
+  Stage2Level row;
+  const std::vector<bool> silhouette = silhouetteMask(t, r);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < t.rgba.size(); ++i) {
+    const std::uint32_t id = t.objectId[i];
+    if (silhouette[i] || id != r.objectId[i] || id >= curved.size() || !curved[id]) continue;
+    const Vec4f &a = t.rgba[i], &b = r.rgba[i];
+    if (!std::isfinite(a.x + a.y + a.z) || !std::isfinite(b.x + b.y + b.z)) {
+      ++nonFinite;
+      continue;
+    }
+    ++row.pixels;
+    sum += std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
+    row.maxAbs = std::max(row.maxAbs, maxChannelDifference(a, b));
+  }
+  row.meanAbs = row.pixels ? sum / (3.0 * double(row.pixels)) : 0.0;
+  return row;
+}
+
+void judgeStage2(Stage2Result& stage2) {
+  std::vector<Stage2Level>& levels = stage2.levels;
+  for (std::size_t i = 1; i < levels.size(); ++i) {
+    Stage2Level& row = levels[i];
+    const Stage2Level& previous = levels[i - 1];
+    row.ratio = row.meanAbs > 0.0 ? previous.meanAbs / row.meanAbs : kInfinity;
+    row.judged = previous.meanAbs > stage2.floor;
+    row.pass = !row.judged || row.ratio >= kStage2MinFall;
+  }
+  // The finest judged step must show the asymptotic rate.
+  Stage2Level* finest = nullptr;
+  for (Stage2Level& row : levels) {
+    if (row.judged) finest = &row;
+  }
+  if (finest && finest->ratio < kStage2MinRatio) finest->pass = false;
+  stage2.pass = stage2.nonFinite == 0;
+  for (const Stage2Level& row : levels) stage2.pass = stage2.pass && row.pass;
+}
+
+}  // namespace crossray

@@ -1,0 +1,114 @@
+#pragma once
+// The criteria of `crossray check` (docs/comparison.md, "crossray check") on a pair of frames
+// of one scene, the ray tracer's and the rasterizer's, both in comparison mode:
+//   1. pipeline agreement: the tracer has traced the very tessellation the rasterizer drew;
+//   2. analytic agreement: the tracer's exact shapes against the rasterizer's tessellation at
+//      increasing levels; the error must fall at the rate of a second-order approximation.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "frame/frame.hpp"
+#include "scene/scene.hpp"
+
+namespace crossray {
+
+// Stage 1 criteria: over the pixels off silhouettes, the mean absolute error (RGB) below
+// kStage1MeanRelative times the image's mean value, and at least kStage1WithinPercent % of
+// them with every RGB channel within kStage1PixelTolerance. The mean leaves silhouettes out
+// because a silhouette pixel may legitimately show the other object (llvmpipe snaps vertices
+// to 1/256 pixel; the tracer intersects in float at the exact centre): a handful of them
+// would outweigh the whole image's shading error.
+inline constexpr double kStage1MeanRelative = 1e-4;
+inline constexpr double kStage1PixelTolerance = 1e-3;
+inline constexpr double kStage1WithinPercent = 99.5;
+// Textured scenes: llvmpipe approximates the level of detail (7.20) it computes from exactly
+// the derivatives the tracer computes (measured: lambda lower by up to 0.05), and the two
+// levels' trilinear blend (7.21) differs where the texture changes between levels, i.e. where
+// the image has detail. Each channel may therefore also differ by kTextureDetail times the
+// image's local detail there: the largest difference of that channel to the 4 neighbours in
+// the traced image. Measured over the textured scenes: 99.5 % of pixels need at most 0.06 of
+// it, 99.9 % 0.14; 1/4 leaves room for other llvmpipe builds. The mean criterion then applies
+// to what exceeds it. A pixel shifted by a pixel (a broken camera) differs by the whole local
+// detail and still fails (docs/comparison.md).
+inline constexpr double kTextureDetail = 0.25;
+// Stage 2: a second-order approximation's error falls 4x per doubling of the level once the
+// facets are small against the scene's distances. Every judged step must fall by at least
+// kStage2MinFall, and the finest judged step (the asymptotic rate) by kStage2MinRatio.
+// Steps whose previous error is already below kStage2Floor times the image's mean are not
+// judged: there the float rounding of the raster path (stage 1's residual) dominates.
+inline constexpr double kStage2MinRatio = 3.0;
+inline constexpr double kStage2MinFall = 1.5;
+inline constexpr double kStage2Floor = 1e-4;
+// Stage 1's residual (the same tessellation through both pipelines) is what stage 2's error
+// falls to at fine levels; the rate is judged only while the error is over this many times it.
+inline constexpr double kStage2Stage1Margin = 3.0;
+
+struct Stage1Result {
+  double imageMean = 0.0;
+  double meanAbs = 0.0, meanRelative = 0.0;        // off silhouettes: the criterion
+  double meanAbsAll = 0.0, meanRelativeAll = 0.0;  // every pixel: for information
+  double meanDifferenceAll = 0.0;  // every pixel, without the textured allowance
+  // The same on stage 2's pixels (curved objects off silhouettes): stage 2's floor.
+  double meanDifferenceCurved = 0.0;
+  std::uint64_t pixels = 0, silhouettePixels = 0, interiorPixels = 0, withinPixels = 0;
+  std::uint64_t silhouetteOver = 0;  // silhouette pixels over the tolerance (information)
+  double withinPercent = 100.0;
+  double interiorMaxAbs = 0.0;
+  int maxX = 0, maxY = 0;
+  std::uint64_t nonFinite = 0;
+  std::size_t triangles = 0;
+  bool textured = false;  // the textured criteria (kTextureDetail) applied
+  bool meanOk = false, pixelsOk = false, pass = false;
+};
+
+struct Stage2Level {
+  int level = 0;
+  std::size_t triangles = 0;
+  std::uint64_t pixels = 0;  // compared: the same curved object in both, off silhouettes
+  double meanAbs = 0.0, maxAbs = 0.0;
+  double ratio = 0.0;  // previous meanAbs / this one; 0 for the first level
+  bool judged = false, pass = true;
+};
+
+struct Stage2Result {
+  bool skipped = false;  // no untextured curved analytic shape in the scene
+  double imageMean = 0.0;
+  double floor = 0.0;  // previous errors at or below it are not judged
+  std::vector<Stage2Level> levels;
+  std::uint64_t nonFinite = 0;
+  bool pass = true;
+};
+
+// A pixel is on a silhouette when its 3x3 neighbourhood (clipped at the image border) holds
+// more than one object id in either frame. Both frames are the same full image.
+std::vector<bool> silhouetteMask(const Frame& a, const Frame& b);
+
+// The mean of the RGB channels over every pixel.
+double meanValue(const Frame& frame);
+
+// Objects whose tessellation depends on the level (flat shapes ignore it beyond 1, meshes
+// have none): only their pixels measure the tessellation error. Textured ones are left out:
+// their error is dominated by texture filtering, which does not fall with the level
+// (llvmpipe's level-of-detail approximation, stage 1's textured allowance), so it would hide
+// the rate stage 2 judges (docs/comparison.md). Indexed by object id (0: the background).
+std::vector<bool> curvedObjects(const SceneDesc& scene);
+
+// Stage 1 on the traced tessellation and the raster frame. textured: allow kTextureDetail
+// times the local detail per channel (above). curved: curvedObjects, for the mean difference
+// on their pixels. Leaves `triangles` 0.
+Stage1Result compareStage1(const Frame& trace, const Frame& raster, bool textured,
+                           const std::vector<bool>& curved);
+
+// One level of stage 2: the exact shapes' frame against the raster frame at that level, over
+// the pixels of the same curved object in both, off silhouettes. Counts the pixels skipped
+// for a NaN or an infinity into `nonFinite`. Leaves level, triangles and the verdict unset.
+Stage2Level compareStage2Level(const Frame& trace, const Frame& raster,
+                               const std::vector<bool>& curved, std::uint64_t& nonFinite);
+
+// The verdict on stage2.levels (in increasing level, meanAbs filled) against stage2.floor:
+// each step's ratio and whether it is judged and passes, the finest judged step's asymptotic
+// rate, and stage2.pass (false as well for any NaN or Inf pixel).
+void judgeStage2(Stage2Result& stage2);
+
+}  // namespace crossray

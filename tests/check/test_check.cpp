@@ -1,0 +1,320 @@
+// crossray check's criteria as a specification: the silhouette mask, stage 1 on frames made
+// to agree or to differ, stage 2's verdict on error sequences; and the whole check on shipped
+// scenes, where it passes, and on frames broken on purpose (a camera off by one pixel, a
+// light 1% weaker in one pipeline), where it must fail.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "check/check_scene.hpp"
+#include "check/criteria.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace crossray {
+namespace {
+
+// A frame of one colour, every pixel of object `id`.
+Frame uniformFrame(int width, int height, Vec3f colour, std::uint32_t id) {
+  Frame f(width, height);
+  for (std::size_t i = 0; i < f.rgba.size(); ++i) {
+    f.rgba[i] = Vec4f(colour, 1.0f);
+    f.objectId[i] = id;
+  }
+  return f;
+}
+
+TEST(Criteria, SilhouettesAreTheNeighbourhoodOfAnIdChangeInEitherFrame) {
+  // A 5 x 3 frame of object 1 with object 2 at (0, 1) in the trace and at (4, 1) in the raster.
+  Frame trace = uniformFrame(5, 3, Vec3f(0.5f), 1), raster = trace;
+  trace.objectId[trace.index(0, 1)] = 2;
+  raster.objectId[raster.index(4, 1)] = 2;
+  const std::vector<bool> mask = silhouetteMask(trace, raster);
+  const std::vector<bool> expected = {true, true, false, true, true,   // row 0
+                                      true, true, false, true, true,   // row 1
+                                      true, true, false, true, true};  // row 2
+  EXPECT_EQ(mask, expected);
+}
+
+TEST(Criteria, StageOnePassesOnIdenticalFrames) {
+  const Frame f = uniformFrame(8, 6, Vec3f(0.25f, 0.5f, 0.75f), 1);
+  const Stage1Result s = compareStage1(f, f, false, {false, false});
+  EXPECT_TRUE(s.pass);
+  EXPECT_EQ(s.pixels, 48u);
+  EXPECT_EQ(s.silhouettePixels, 0u);
+  EXPECT_EQ(s.interiorPixels, 48u);
+  EXPECT_EQ(s.withinPixels, 48u);
+  EXPECT_EQ(s.meanAbs, 0.0);
+  EXPECT_EQ(s.withinPercent, 100.0);
+  EXPECT_DOUBLE_EQ(s.imageMean, (0.25 + 0.5 + 0.75) / 3.0);
+}
+
+TEST(Criteria, StageOneMeasuresTheErrorRelativeToTheImageMean) {
+  // The raster's red channel 0.002 higher everywhere: mean abs 0.002 / 3 of a mean of 0.5,
+  // and no pixel within 1e-3.
+  const Frame trace = uniformFrame(8, 6, Vec3f(0.5f), 1);
+  const Frame raster = uniformFrame(8, 6, Vec3f(0.502f, 0.5f, 0.5f), 1);
+  const Stage1Result s = compareStage1(trace, raster, false, {false, false});
+  EXPECT_FALSE(s.pass);
+  EXPECT_FALSE(s.meanOk);
+  EXPECT_FALSE(s.pixelsOk);
+  EXPECT_NEAR(s.meanAbs, 0.002 / 3.0, 1e-7);
+  EXPECT_NEAR(s.meanRelative, 0.002 / 3.0 / 0.5, 2e-7);
+  EXPECT_EQ(s.withinPixels, 0u);
+  EXPECT_NEAR(s.interiorMaxAbs, 0.002, 1e-7);
+}
+
+TEST(Criteria, StageOneLeavesSilhouettesOutOfTheCriteria) {
+  // One pixel of another object in the raster, far off in colour: its 3 x 3 neighbourhood is
+  // silhouette, and the 39 pixels outside it agree exactly.
+  const Frame trace = uniformFrame(8, 6, Vec3f(0.5f), 1);
+  Frame raster = trace;
+  raster.rgba[raster.index(3, 2)] = Vec4f(1.0f, 0.0f, 0.0f, 1.0f);
+  raster.objectId[raster.index(3, 2)] = 2;
+  const Stage1Result s = compareStage1(trace, raster, false, {false, false, false});
+  EXPECT_TRUE(s.pass);
+  EXPECT_EQ(s.silhouettePixels, 9u);
+  EXPECT_EQ(s.silhouetteOver, 1u);
+  EXPECT_EQ(s.interiorPixels, 39u);
+  EXPECT_EQ(s.meanAbs, 0.0);
+  EXPECT_NEAR(s.meanAbsAll, 1.5 / (3.0 * 48.0), 1e-9);  // |0.5| + |0.5| + |0.5| at one pixel
+}
+
+TEST(Criteria, StageOneFailsOnANonFinitePixel) {
+  const Frame trace = uniformFrame(4, 4, Vec3f(0.5f), 1);
+  Frame raster = trace;
+  raster.rgba[5].g = std::numeric_limits<float>::quiet_NaN();
+  const Stage1Result s = compareStage1(trace, raster, false, {false, false});
+  EXPECT_EQ(s.nonFinite, 1u);
+  EXPECT_TRUE(s.meanOk);
+  EXPECT_FALSE(s.pass);
+}
+
+TEST(Criteria, TexturedScenesAllowAQuarterOfTheLocalDetail) {
+  // Columns alternating 0.4 and 0.6 in the trace (local detail 0.2 everywhere); the raster
+  // 0.04 higher (0.2 of the detail): within the textured allowance of 0.25 x 0.2 = 0.05, far
+  // outside the untextured criteria.
+  Frame trace = uniformFrame(8, 6, Vec3f(0.0f), 1);
+  Frame raster = trace;
+  for (int y = 0; y < 6; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const float v = x % 2 ? 0.6f : 0.4f;
+      trace.rgba[trace.index(x, y)] = Vec4f(Vec3f(v), 1.0f);
+      raster.rgba[raster.index(x, y)] = Vec4f(Vec3f(v + 0.04f), 1.0f);
+    }
+  }
+  const Stage1Result textured = compareStage1(trace, raster, true, {false, false});
+  EXPECT_TRUE(textured.textured);
+  EXPECT_TRUE(textured.pass);
+  EXPECT_EQ(textured.meanAbs, 0.0);
+  const Stage1Result plain = compareStage1(trace, raster, false, {false, false});
+  EXPECT_FALSE(plain.pass);
+  EXPECT_NEAR(plain.meanAbs, 0.04, 1e-6);
+}
+
+TEST(Criteria, StageTwoLevelComparesOnlyCurvedObjectsOffSilhouettes) {
+  // Left half object 1 (curved), right half object 2 (flat); the raster 0.01 brighter.
+  Frame trace = uniformFrame(8, 4, Vec3f(0.5f), 1);
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 4; x < 8; ++x) trace.objectId[trace.index(x, y)] = 2;
+  }
+  Frame raster = trace;
+  for (Vec4f& c : raster.rgba) c = Vec4f(0.51f, 0.51f, 0.51f, 1.0f);
+  std::uint64_t nonFinite = 0;
+  const Stage2Level row = compareStage2Level(trace, raster, {false, true, false}, nonFinite);
+  EXPECT_EQ(row.pixels, 12u);  // columns 0-2 of object 1; column 3 is next to object 2
+  EXPECT_NEAR(row.meanAbs, 0.01, 1e-6);
+  EXPECT_NEAR(row.maxAbs, 0.01, 1e-6);
+  EXPECT_EQ(nonFinite, 0u);
+}
+
+Stage2Result stage2Of(const std::vector<double>& errors, double floor) {
+  Stage2Result s;
+  s.floor = floor;
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    Stage2Level row;
+    row.level = 4 << i;
+    row.meanAbs = errors[i];
+    s.levels.push_back(row);
+  }
+  judgeStage2(s);
+  return s;
+}
+
+TEST(Criteria, StageTwoPassesASecondOrderFall) {
+  const Stage2Result s = stage2Of({0.16, 0.04, 0.01}, 1e-4);
+  EXPECT_TRUE(s.pass);
+  EXPECT_EQ(s.levels[0].ratio, 0.0);
+  EXPECT_FALSE(s.levels[0].judged);
+  EXPECT_DOUBLE_EQ(s.levels[1].ratio, 4.0);
+  EXPECT_DOUBLE_EQ(s.levels[2].ratio, 4.0);
+  EXPECT_TRUE(s.levels[2].judged);
+}
+
+TEST(Criteria, StageTwoFailsAFirstOrderFallAtTheFinestStep) {
+  // Halving per step: every step falls more than 1.5x, but the asymptotic rate is 2 < 3.
+  const Stage2Result s = stage2Of({0.08, 0.04, 0.02}, 1e-4);
+  EXPECT_FALSE(s.pass);
+  EXPECT_TRUE(s.levels[1].pass);
+  EXPECT_FALSE(s.levels[2].pass);
+}
+
+TEST(Criteria, StageTwoFailsAStepThatDoesNotFall) {
+  const Stage2Result s = stage2Of({0.16, 0.15, 0.0375}, 1e-4);
+  EXPECT_FALSE(s.levels[1].pass);
+  EXPECT_TRUE(s.levels[2].pass);
+  EXPECT_FALSE(s.pass);
+}
+
+TEST(Criteria, StageTwoDoesNotJudgeStepsFromTheFloor) {
+  // The last step starts at the floor (0.01 <= 0.02): not judged, so the finest judged step
+  // is the second, at 4x.
+  const Stage2Result s = stage2Of({0.16, 0.04, 0.01, 0.01}, 0.02);
+  EXPECT_TRUE(s.pass);
+  EXPECT_FALSE(s.levels[3].judged);
+  EXPECT_DOUBLE_EQ(s.levels[3].ratio, 1.0);
+  EXPECT_TRUE(s.levels[2].judged);
+}
+
+TEST(Criteria, StageTwoFailsOnNonFinitePixels) {
+  Stage2Result s;
+  s.nonFinite = 1;
+  s.levels = {Stage2Level{}, Stage2Level{}};
+  s.levels[0].meanAbs = 0.16;
+  s.levels[1].meanAbs = 0.04;
+  judgeStage2(s);
+  EXPECT_FALSE(s.pass);
+}
+
+// The shipped scene at a small size: stage 1's statistics are per pixel, so the size does not
+// change what they mean (160 x 120 gives the same verdicts).
+SceneDesc shippedScene(const std::string& name) {
+  SceneDesc scene = loadScene(std::string(CROSSRAY_SOURCE_DIR) + "/scenes/" + name);
+  resizeFilm(scene, 96, 72);
+  return scene;
+}
+
+struct Stage1Frames {
+  CheckResult result;
+  Frame trace, raster;
+};
+
+Stage1Frames stage1(const SceneDesc& scene) {
+  CheckOptions options;
+  options.stage2 = false;
+  Stage1Frames out;
+  options.onFrames = [&](const CheckFrames& f) {
+    out.trace = f.trace;
+    out.raster = f.raster;
+  };
+  out.result = checkScene(scene, options);
+  return out;
+}
+
+TEST(CheckScene, StageOnePassesOnShippedScenes) {
+  for (const char* name : {"three_spheres.yaml", "spot_lights.yaml"}) {
+    const Stage1Frames s = stage1(shippedScene(name));
+    const Stage1Result& r = s.result.stage1;
+    EXPECT_TRUE(s.result.pass) << name;
+    // Measured: below 1e-6 of the mean (the float rounding of the raster path); the
+    // criterion is 1e-4.
+    EXPECT_LT(r.meanRelative, 1e-4) << name;
+    EXPECT_GE(r.withinPercent, 99.5) << name;
+    EXPECT_EQ(r.pixels, 96u * 72u) << name;
+    EXPECT_GT(r.interiorPixels, 0.9 * 96 * 72 * 0.5) << name;
+    EXPECT_GT(r.triangles, 0u) << name;
+    EXPECT_EQ(s.trace.width(), 96) << name;
+    EXPECT_TRUE(s.result.stage2.levels.empty()) << name;  // stage 1 only
+  }
+}
+
+// A camera off by one pixel in one pipeline moves every edge and gradient: stage 1 fails.
+TEST(CheckScene, StageOneCatchesACameraShiftedByOnePixel) {
+  Stage1Frames s = stage1(shippedScene("three_spheres.yaml"));
+  Frame& f = s.raster;
+  // Every raster layer one pixel right (the leftmost column repeats), as a camera whose
+  // principal point is off by one pixel.
+  for (int y = 0; y < f.height(); ++y) {
+    for (int x = f.width() - 1; x > 0; --x) {
+      f.rgba[f.index(x, y)] = f.rgba[f.index(x - 1, y)];
+      f.objectId[f.index(x, y)] = f.objectId[f.index(x - 1, y)];
+    }
+  }
+  const SceneDesc scene = shippedScene("three_spheres.yaml");
+  const Stage1Result r = compareStage1(s.trace, f, false, curvedObjects(scene));
+  EXPECT_FALSE(r.pass);
+  // Measured 52% of the pixels within 1e-3 and a mean error of 1.3% of the image mean.
+  EXPECT_LT(r.withinPercent, 90.0);
+  EXPECT_GT(r.meanRelative, 1e-3);
+}
+
+// The tracer's point light 1% weaker (kc x 1.01, 7.3): a shading error of about 0.5% of the
+// image's mean (the directional fill and the ambient term are untouched), far above 1e-4.
+TEST(CheckScene, StageOneCatchesAWrongLightAttenuation) {
+  const SceneDesc scene = shippedScene("three_spheres.yaml");
+  SceneDesc weaker = scene;
+  for (LightDesc& light : weaker.lights) light.constantAttenuation *= 1.01;
+  const Stage1Frames good = stage1(scene), broken = stage1(weaker);
+  const Stage1Result r = compareStage1(broken.trace, good.raster, false, curvedObjects(scene));
+  EXPECT_FALSE(r.pass);
+  EXPECT_GT(r.meanRelative, 1e-3);
+  EXPECT_LT(r.meanRelative, 1e-2);  // a 1% light error cannot exceed 1% of the image
+}
+
+// Inscribed polygons with exact vertex normals are a second-order approximation: the shading
+// error on the spheres falls about 4x per doubling of the level (measured 3.9 to 4.1).
+TEST(CheckScene, StageTwoErrorFallsAtTheSecondOrderRate) {
+  CheckOptions options;
+  options.stage1 = false;
+  options.levels = {4, 8, 16, 32};
+  int calls = 0;
+  options.onFrames = [&](const CheckFrames& f) {
+    EXPECT_EQ(f.stage, 2);
+    EXPECT_EQ(f.level, options.levels[std::size_t(calls++)]);
+  };
+  const CheckResult c = checkScene(shippedScene("three_spheres.yaml"), options);
+  EXPECT_EQ(calls, 4);
+  const Stage2Result& r = c.stage2;
+  EXPECT_TRUE(c.pass);
+  EXPECT_FALSE(r.skipped);
+  ASSERT_EQ(r.levels.size(), 4u);
+  EXPECT_EQ(r.levels[3].level, 32);
+  std::size_t previousTriangles = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Stage2Level& row = r.levels[i];
+    EXPECT_GT(double(row.triangles), 3.5 * double(previousTriangles));  // 4x per doubling
+    previousTriangles = row.triangles;
+    if (i == 0) continue;
+    // 4 for a second-order error; the band leaves room for the changing set of compared
+    // pixels and the specular highlight's nonlinearity, and excludes first order (2).
+    EXPECT_GT(row.ratio, 3.0) << i;
+    EXPECT_LT(row.ratio, 5.5) << i;
+    EXPECT_TRUE(row.judged) << i;
+    EXPECT_DOUBLE_EQ(row.meanAbs * row.ratio, r.levels[i - 1].meanAbs) << i;
+  }
+}
+
+TEST(CheckScene, StageTwoIsSkippedWithoutCurvedShapes) {
+  SceneDesc scene = shippedScene("three_spheres.yaml");
+  for (ObjectDesc& o : scene.objects) {
+    if (o.shape && o.shape->tessellate(2).triangleCount() != o.shape->tessellate(4).triangleCount()) {
+      o.shape = nullptr;
+    }
+  }
+  scene.objects.erase(std::remove_if(scene.objects.begin(), scene.objects.end(),
+                                     [](const ObjectDesc& o) { return !o.shape && !o.mesh; }),
+                      scene.objects.end());
+  CheckOptions options;
+  options.stage1 = false;
+  const CheckResult c = checkScene(scene, options);
+  EXPECT_TRUE(c.stage2.skipped);
+  EXPECT_TRUE(c.stage2.levels.empty());
+  EXPECT_TRUE(c.pass);
+}
+
+}  // namespace
+}  // namespace crossray
