@@ -87,7 +87,8 @@ target_link_libraries(crossray_version PUBLIC crossray_options)
 
 crossray_library(crossray_image image)
 # image reads files through texture's byte checks (the one pre-check of untrusted images).
-target_link_libraries(crossray_image PUBLIC crossray_frame PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+target_link_libraries(crossray_image PUBLIC crossray_frame PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
+                      nlohmann_json::nlohmann_json)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
 # overrides it).
 crossray_embed_text(crossray_image crossray
@@ -97,6 +98,6 @@ crossray_embed_text(crossray_image crossray
 # The crossray command.
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
-# report entries (cli/report_command.cpp); found above for crossray_scene
+# report entries (cli/report_command.cpp) and check --json; found above for crossray_scene
 target_link_libraries(crossray PRIVATE crossray_check crossray_image crossray_version
                       nlohmann_json::nlohmann_json)

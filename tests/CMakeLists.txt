@@ -2,6 +2,8 @@
 # and each of its TESTs is one CTest test named <layer>/<Suite>.<Test> (discovered when ctest
 # runs), labelled "unit" (CI runs the "unit" label again under the sanitizers).
 include(GoogleTest)
+# Imported targets are local to the folder that finds them.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 
 # The external test corpora (README, "Test data"; tests/test_data.hpp): the environment
 # variable CROSSRAY_TEST_DATA overrides this default when the tests run. Tests that need a
@@ -34,7 +36,8 @@ foreach(layer IN LISTS _layers)
   foreach(source IN LISTS _tests)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE ${_link} GTest::gtest_main)
+    # nlohmann-json reads the JSON the CLI writes and the glTF validator's reports.
+    target_link_libraries(${name} PRIVATE ${_link} GTest::gtest_main nlohmann_json::nlohmann_json)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
       CROSSRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

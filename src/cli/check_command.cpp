@@ -4,7 +4,6 @@
 // 2 failure, 3 mismatch, 4 file error (a scene that cannot be read or is not valid, or an
 // output that cannot be written).
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "accel/embree_isa.hpp"
 #include "check/check_scene.hpp"
@@ -49,9 +50,6 @@ std::vector<int> parseLevels(const std::string& text) {
   if (levels.size() < 2) throw UsageError("check: --levels needs at least two levels, got '" + text + "'");
   return levels;
 }
-
-std::string num(double v) { return formatNumber(v, 9); }
-std::string jnum(double v) { return std::isfinite(v) ? formatNumber(v, 9) : "null"; }
 
 struct SceneReport {
   std::string path;
@@ -150,51 +148,70 @@ void printStage2(const SceneReport& s) {
   if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
 }
 
-std::string sceneJson(const SceneReport& s) {
-  std::ostringstream o;
-  o << "{\"scene\": " << jsonString(s.path);
+// Numbers go in as doubles: nlohmann-json writes the shortest decimal that reads back as the
+// same double, and NaN or an infinity as null.
+nlohmann::ordered_json sceneJson(const SceneReport& s) {
+  nlohmann::ordered_json o = {{"scene", s.path}};
   if (!s.loaded) {
-    o << ", \"error\": " << jsonString(s.error) << ", \"exitCode\": " << s.exitCode << "}";
-    return o.str();
+    o["error"] = s.error;
+    o["exitCode"] = s.exitCode;
+    return o;
   }
-  o << ", \"width\": " << s.width << ", \"height\": " << s.height
-    << ", \"shadows\": " << (s.shadows ? "true" : "false");
+  o["width"] = s.width;
+  o["height"] = s.height;
+  o["shadows"] = s.shadows;
   if (s.runStage1) {
     const Stage1Result& r = s.check.stage1;
-    o << ", \"stage1\": {\"pass\": " << (r.pass ? "true" : "false") << ", \"level\": " << s.check.stage1Level
-      << ", \"triangles\": " << r.triangles << ", \"imageMean\": " << jnum(r.imageMean)
-      << ", \"meanAbsError\": " << jnum(r.meanAbs) << ", \"meanRelative\": " << jnum(r.meanRelative)
-      << ", \"meanAbsErrorAllPixels\": " << jnum(r.meanAbsAll)
-      << ", \"meanRelativeAllPixels\": " << jnum(r.meanRelativeAll)
-      << ", \"silhouettePixelsOver\": " << r.silhouetteOver
-      << ", \"meanRelativeLimit\": " << num(kStage1MeanRelative) << ", \"pixels\": " << r.pixels
-      << ", \"silhouettePixels\": " << r.silhouettePixels << ", \"interiorPixels\": " << r.interiorPixels
-      << ", \"withinPixels\": " << r.withinPixels << ", \"withinPercent\": " << jnum(r.withinPercent)
-      << ", \"pixelTolerance\": " << num(kStage1PixelTolerance)
-      << ", \"withinPercentLimit\": " << num(kStage1WithinPercent)
-      << ", \"interiorMaxAbsError\": " << jnum(r.interiorMaxAbs) << ", \"maxX\": " << r.maxX
-      << ", \"maxY\": " << r.maxY << ", \"textured\": " << (r.textured ? "true" : "false")
-      << ", \"textureDetailAllowance\": " << num(r.textured ? kTextureDetail : 0.0)
-      << ", \"nonFinite\": " << r.nonFinite << "}";
+    o["stage1"] = {{"pass", r.pass},
+                   {"level", s.check.stage1Level},
+                   {"triangles", r.triangles},
+                   {"imageMean", r.imageMean},
+                   {"meanAbsError", r.meanAbs},
+                   {"meanRelative", r.meanRelative},
+                   {"meanAbsErrorAllPixels", r.meanAbsAll},
+                   {"meanRelativeAllPixels", r.meanRelativeAll},
+                   {"silhouettePixelsOver", r.silhouetteOver},
+                   {"meanRelativeLimit", kStage1MeanRelative},
+                   {"pixels", r.pixels},
+                   {"silhouettePixels", r.silhouettePixels},
+                   {"interiorPixels", r.interiorPixels},
+                   {"withinPixels", r.withinPixels},
+                   {"withinPercent", r.withinPercent},
+                   {"pixelTolerance", kStage1PixelTolerance},
+                   {"withinPercentLimit", kStage1WithinPercent},
+                   {"interiorMaxAbsError", r.interiorMaxAbs},
+                   {"maxX", r.maxX},
+                   {"maxY", r.maxY},
+                   {"textured", r.textured},
+                   {"textureDetailAllowance", r.textured ? kTextureDetail : 0.0},
+                   {"nonFinite", r.nonFinite}};
   }
   if (s.runStage2) {
     const Stage2Result& r = s.check.stage2;
-    o << ", \"stage2\": {\"pass\": " << (r.pass ? "true" : "false")
-      << ", \"skipped\": " << (r.skipped ? "true" : "false") << ", \"imageMean\": " << jnum(r.imageMean)
-      << ", \"minRatio\": " << num(kStage2MinRatio) << ", \"minFall\": " << num(kStage2MinFall) << ", \"floor\": " << num(r.floor) << ", \"floorRelative\": " << num(kStage2Floor)
-      << ", \"nonFinite\": " << r.nonFinite << ", \"levels\": [";
+    nlohmann::ordered_json levels = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < r.levels.size(); ++i) {
       const Stage2Level& row = r.levels[i];
-      o << (i ? ", " : "") << "{\"level\": " << row.level << ", \"triangles\": " << row.triangles
-        << ", \"pixels\": " << row.pixels << ", \"meanAbsError\": " << jnum(row.meanAbs)
-        << ", \"maxAbsError\": " << jnum(row.maxAbs) << ", \"ratio\": " << (i ? jnum(row.ratio) : "null")
-        << ", \"judged\": " << (row.judged ? "true" : "false") << ", \"pass\": " << (row.pass ? "true" : "false")
-        << "}";
+      levels.push_back({{"level", row.level},
+                        {"triangles", row.triangles},
+                        {"pixels", row.pixels},
+                        {"meanAbsError", row.meanAbs},
+                        {"maxAbsError", row.maxAbs},
+                        {"ratio", i ? nlohmann::ordered_json(row.ratio) : nlohmann::ordered_json()},
+                        {"judged", row.judged},
+                        {"pass", row.pass}});
     }
-    o << "]}";
+    o["stage2"] = {{"pass", r.pass},
+                   {"skipped", r.skipped},
+                   {"imageMean", r.imageMean},
+                   {"minRatio", kStage2MinRatio},
+                   {"minFall", kStage2MinFall},
+                   {"floor", r.floor},
+                   {"floorRelative", kStage2Floor},
+                   {"nonFinite", r.nonFinite},
+                   {"levels", std::move(levels)}};
   }
-  o << ", \"exitCode\": " << s.exitCode << "}";
-  return o.str();
+  o["exitCode"] = s.exitCode;
+  return o;
 }
 
 // The report's entry for a scene. Severity: the worst criterion's value over its limit (1 at
@@ -393,10 +410,13 @@ int runCheck(int argc, char** argv) {
     if (!json) std::printf("report: %s\n", reportPath->c_str());
   }
   if (json) {
-    std::cout << "{\"status\": \"" << (exitCode == 0 ? "pass" : exitCode == kExitFileError ? "error" : "failure")
-              << "\", \"exitCode\": " << exitCode << ", \"scenes\": [";
-    for (std::size_t i = 0; i < reports.size(); ++i) std::cout << (i ? ", " : "") << sceneJson(reports[i]);
-    std::cout << "]}\n";
+    nlohmann::ordered_json out = {
+        {"status", exitCode == 0 ? "pass" : exitCode == kExitFileError ? "error" : "failure"},
+        {"exitCode", exitCode},
+        {"scenes", nlohmann::ordered_json::array()}};
+    for (const SceneReport& r : reports) out["scenes"].push_back(sceneJson(r));
+    // A path that is not UTF-8 gets U+FFFD for its invalid bytes: JSON text is UTF-8.
+    std::cout << out.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
     std::printf("%s\n", exitCode == 0 ? "PASS" : exitCode == kExitFileError ? "ERROR" : "FAILURE");
   }

@@ -4,7 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "math/errors.hpp"
 
@@ -301,53 +302,24 @@ std::string formatNumber(double value, int digits) {
   return text;
 }
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char ch : text) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      default:
-        if (c < 0x20) {
-          char esc[8];
-          std::snprintf(esc, sizeof esc, "\\u%04x", unsigned(c));
-          out += esc;
-        } else {
-          out += ch;  // UTF-8 bytes pass through: JSON text is UTF-8
-        }
-    }
-  }
-  return out + "\"";
-}
-
 namespace {
 
-std::string jsonNumber(double v) { return std::isfinite(v) ? formatNumber(v, 9) : "null"; }
-
-std::string jsonStats(const ErrorStats& s) {
-  std::ostringstream o;
-  o << "{\"channel\": " << jsonString(s.channel) << ", \"values\": " << s.values
-    << ", \"meanAbsError\": " << jsonNumber(s.meanAbs) << ", \"rmsError\": " << jsonNumber(s.rms)
-    << ", \"maxAbsError\": " << jsonNumber(s.maxAbs) << ", \"maxX\": " << s.maxX
-    << ", \"maxY\": " << s.maxY << ", \"maxChannel\": " << jsonString(s.maxChannel)
-    << ", \"psnr\": " << jsonNumber(s.psnr) << "}";
-  return o.str();
+// Numbers go in as doubles: nlohmann-json writes the shortest decimal that reads back as the
+// same double, and NaN or an infinity as null.
+nlohmann::ordered_json jsonStats(const ErrorStats& s) {
+  return {{"channel", s.channel}, {"values", s.values},     {"meanAbsError", s.meanAbs},
+          {"rmsError", s.rms},    {"maxAbsError", s.maxAbs}, {"maxX", s.maxX},
+          {"maxY", s.maxY},       {"maxChannel", s.maxChannel}, {"psnr", s.psnr}};
 }
 
-std::string jsonNonFinite(const NonFinite& n) {
-  std::ostringstream o;
-  o << "{\"count\": " << n.count;
+nlohmann::ordered_json jsonNonFinite(const NonFinite& n) {
+  nlohmann::ordered_json j = {{"count", n.count}};
   if (n.count > 0) {
-    o << ", \"x\": " << n.x << ", \"y\": " << n.y << ", \"channel\": " << jsonString(n.channel);
+    j["x"] = n.x;
+    j["y"] = n.y;
+    j["channel"] = n.channel;
   }
-  o << "}";
-  return o.str();
+  return j;
 }
 
 const char* statusName(CompareStatus s) {
@@ -363,25 +335,27 @@ const char* statusName(CompareStatus s) {
 }  // namespace
 
 std::string compareJson(const CompareResult& r, const std::string& pathA, const std::string& pathB) {
-  std::ostringstream o;
-  o << "{\n  \"imageA\": " << jsonString(pathA) << ",\n  \"imageB\": " << jsonString(pathB)
-    << ",\n  \"status\": \"" << statusName(r.status) << "\",\n  \"exitCode\": " << int(r.status);
+  nlohmann::ordered_json j = {{"imageA", pathA},
+                              {"imageB", pathB},
+                              {"status", statusName(r.status)},
+                              {"exitCode", int(r.status)}};
   if (r.status == CompareStatus::Mismatch) {
-    o << ",\n  \"mismatch\": " << jsonString(r.mismatch) << "\n}\n";
-    return o.str();
+    j["mismatch"] = r.mismatch;
+  } else {
+    j["pixels"] = r.pixels;
+    j["failPixels"] = r.failPixels;
+    j["failPercent"] = r.failPercent;
+    j["warnPixels"] = r.warnPixels;
+    j["warnPercent"] = r.warnPercent;
+    j["nonFiniteA"] = jsonNonFinite(r.nonFiniteA);
+    j["nonFiniteB"] = jsonNonFinite(r.nonFiniteB);
+    j["channels"] = nlohmann::ordered_json::array();
+    for (const ErrorStats& c : r.perChannel) j["channels"].push_back(jsonStats(c));
+    j["overall"] = jsonStats(r.overall);
+    j["notes"] = r.notes;
   }
-  o << ",\n  \"pixels\": " << r.pixels << ",\n  \"failPixels\": " << r.failPixels
-    << ",\n  \"failPercent\": " << jsonNumber(r.failPercent) << ",\n  \"warnPixels\": " << r.warnPixels
-    << ",\n  \"warnPercent\": " << jsonNumber(r.warnPercent)
-    << ",\n  \"nonFiniteA\": " << jsonNonFinite(r.nonFiniteA)
-    << ",\n  \"nonFiniteB\": " << jsonNonFinite(r.nonFiniteB) << ",\n  \"channels\": [";
-  for (std::size_t i = 0; i < r.perChannel.size(); ++i) {
-    o << (i ? ",\n    " : "\n    ") << jsonStats(r.perChannel[i]);
-  }
-  o << "\n  ],\n  \"overall\": " << jsonStats(r.overall) << ",\n  \"notes\": [";
-  for (std::size_t i = 0; i < r.notes.size(); ++i) o << (i ? ", " : "") << jsonString(r.notes[i]);
-  o << "]\n}\n";
-  return o.str();
+  // A path that is not UTF-8 gets U+FFFD for its invalid bytes: JSON text is UTF-8.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace crossray

@@ -79,13 +79,12 @@ Image differenceImage(const Image& a, const Image& b, const std::vector<std::str
 Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
                    double scale);
 
-// The result as a JSON object (see docs/comparison.md); non-finite numbers are null.
+// The result as a JSON object (see docs/comparison.md): each number the shortest decimal
+// that reads back as the same double, non-finite numbers null.
 std::string compareJson(const CompareResult& result, const std::string& pathA,
                         const std::string& pathB);
-// A JSON string literal with quotes, backslashes and control characters escaped.
-std::string jsonString(const std::string& text);
-// printf("%.*g", digits, value), with "inf", "-inf" and "nan" spelled out (the table uses 6
-// digits, the JSON 9).
+// printf("%.*g", digits, value), with "inf", "-inf" and "nan" spelled out (the tables use 6
+// digits).
 std::string formatNumber(double value, int digits = 6);
 
 }  // namespace crossray

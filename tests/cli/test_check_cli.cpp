@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "cli/cli_test_support.hpp"
-#include "cli/json_test_support.hpp"
 
 #include <sys/wait.h>
 
@@ -14,8 +13,11 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "image/image_io.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace crossray {
 namespace {
@@ -42,36 +44,64 @@ std::string scene(const std::string& name) {
   return quoted;
 }
 
-using cli_test::Json;
-
-double number(const Json& json, const std::string& key) {
-  const auto it = json.values.find(key);
-  EXPECT_NE(it, json.values.end()) << key;
-  return it == json.values.end() ? -1.0 : std::stod(it->second);
-}
-
 // Small images keep the test fast; stage 1's statistics are per pixel, so the size does not
 // change what they mean (the shipped scenes at 160x120 give the same verdicts).
 const std::string kSmall = " --width 96 --height 72";
 
-TEST(CheckCli, StageOnePassesOnShippedScenes) {
+std::vector<std::string> keys(const nlohmann::ordered_json& object) {
+  std::vector<std::string> names;
+  for (const auto& item : object.items()) names.push_back(item.key());
+  return names;
+}
+
+// The JSON scripts read: its keys in order, and the stage 1 verdicts.
+TEST(CheckCli, StageOneJsonOnShippedScenes) {
   const fs::path dir = outputDir("StageOnePasses");
   const CommandResult r =
       crossray(scene("three_spheres.yaml") + " " + scene("spot_lights.yaml") + kSmall + " --stage 1 --json", dir);
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
-  const Json json(r.out);
-  ASSERT_TRUE(json.ok()) << r.out;
-  EXPECT_EQ(json.values.at("status"), "pass");
-  for (const char* s : {"scenes.0", "scenes.1"}) {
-    const std::string k = std::string(s) + ".stage1.";
-    EXPECT_EQ(json.values.at(k + "pass"), "true");
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  EXPECT_EQ(keys(json), (std::vector<std::string>{"status", "exitCode", "scenes"}));
+  EXPECT_EQ(json["status"], "pass");
+  ASSERT_EQ(json["scenes"].size(), 2u);
+  for (const auto& scene : json["scenes"]) {
+    // --stage 1 only: no stage2.
+    EXPECT_EQ(keys(scene), (std::vector<std::string>{"scene", "width", "height", "shadows", "stage1", "exitCode"}));
+    EXPECT_EQ(scene["width"], 96);
+    const auto& stage1 = scene["stage1"];
+    EXPECT_EQ(keys(stage1),
+              (std::vector<std::string>{"pass", "level", "triangles", "imageMean", "meanAbsError", "meanRelative",
+                                        "meanAbsErrorAllPixels", "meanRelativeAllPixels", "silhouettePixelsOver",
+                                        "meanRelativeLimit", "pixels", "silhouettePixels", "interiorPixels",
+                                        "withinPixels", "withinPercent", "pixelTolerance", "withinPercentLimit",
+                                        "interiorMaxAbsError", "maxX", "maxY", "textured",
+                                        "textureDetailAllowance", "nonFinite"}));
+    EXPECT_EQ(stage1["pass"], true);
+    EXPECT_EQ(stage1["meanRelativeLimit"].get<double>(), 1e-4);
+    EXPECT_EQ(stage1["pixels"], 96 * 72);
     // Measured: below 1e-6 of the mean (the float rounding of the raster path); the
     // criterion is 1e-4.
-    EXPECT_LT(number(json, k + "meanRelative"), 1e-4);
-    EXPECT_GE(number(json, k + "withinPercent"), 99.5);
-    EXPECT_GT(number(json, k + "interiorPixels"), 0.9 * 96 * 72 * 0.5);
-    EXPECT_EQ(json.values.count(std::string(s) + ".stage2.pass"), 0u);  // --stage 1 only
+    EXPECT_LT(stage1["meanRelative"].get<double>(), 1e-4);
+    EXPECT_GE(stage1["withinPercent"].get<double>(), 99.5);
   }
+}
+
+TEST(CheckCli, StageTwoJson) {
+  const fs::path dir = outputDir("StageTwo");
+  const CommandResult r = crossray(scene("three_spheres.yaml") + " --width 48 --height 36 --stage 2 --levels 4,8 --json", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  const auto& stage2 = json["scenes"][0]["stage2"];
+  EXPECT_EQ(keys(stage2), (std::vector<std::string>{"pass", "skipped", "imageMean", "minRatio", "minFall", "floor",
+                                                     "floorRelative", "nonFinite", "levels"}));
+  ASSERT_EQ(stage2["levels"].size(), 2u);
+  EXPECT_EQ(keys(stage2["levels"][0]), (std::vector<std::string>{"level", "triangles", "pixels", "meanAbsError",
+                                                                  "maxAbsError", "ratio", "judged", "pass"}));
+  EXPECT_TRUE(stage2["levels"][0]["ratio"].is_null());  // no previous level
+  EXPECT_EQ(stage2["levels"][1]["level"], 8);
+  // The ratio reads back as the very quotient of the two errors it is printed from.
+  EXPECT_EQ(stage2["levels"][1]["ratio"].get<double>(),
+            stage2["levels"][0]["meanAbsError"].get<double>() / stage2["levels"][1]["meanAbsError"].get<double>());
 }
 
 TEST(CheckCli, TableAndKeptImages) {

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "cli/cli_test_support.hpp"
-#include "cli/json_test_support.hpp"
 #include "test_data.hpp"
 
 #include <sys/wait.h>
@@ -19,6 +18,8 @@
 
 #include "image/image.hpp"
 #include "image/image_io.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace crossray {
 namespace {
@@ -52,7 +53,6 @@ std::string testImage(const std::string& name) {
   return quoted;
 }
 
-using cli_test::Json;
 
 TEST(DiffCli, IdenticalImagesPass) {
   const fs::path dir = outputDir("Identical");
@@ -158,19 +158,18 @@ TEST(DiffCli, JsonParsesAndMatchesTheTable) {
   writeImage((dir / "b \"q\".exr").string(), b);  // a name JSON must escape
   const CommandResult j = crossray("a.exr 'b \"q\".exr' --json --fail 0.01", dir);
   EXPECT_EQ(j.exitCode, 2);
-  const Json json(j.out);
-  ASSERT_TRUE(json.ok()) << j.out;
-  EXPECT_EQ(json.values.at("imageB"), "b \"q\".exr");
-  EXPECT_EQ(json.values.at("status"), "failure");
-  EXPECT_EQ(json.values.at("failPixels"), "1");
-  EXPECT_EQ(json.values.at("channels.2.channel"), "B");
-  EXPECT_EQ(std::stod(json.values.at("overall.maxAbsError")), 0.25);
-  EXPECT_EQ(json.values.at("overall.maxX"), "2");
-  EXPECT_EQ(json.values.at("overall.psnr").empty(), false);
+  const auto json = nlohmann::json::parse(j.out);
+  EXPECT_EQ(json["imageB"], "b \"q\".exr");
+  EXPECT_EQ(json["status"], "failure");
+  EXPECT_EQ(json["failPixels"], 1);
+  EXPECT_EQ(json["channels"][2]["channel"], "B");
+  EXPECT_EQ(json["overall"]["maxAbsError"].get<double>(), 0.25);
+  EXPECT_EQ(json["overall"]["maxX"], 2);
+  EXPECT_TRUE(json["overall"]["psnr"].is_number());
   // The table prints each channel's numbers with 6 digits; the JSON's agree with them.
   const CommandResult t = crossray("a.exr 'b \"q\".exr' --fail 0.01", dir);
   for (int c = 0; c < 4; ++c) {
-    const std::string p = "channels." + std::to_string(c) + ".";
+    const auto& channel = json["channels"][std::size_t(c)];
     std::istringstream lines(t.out);
     std::string line;
     bool found = false;
@@ -178,13 +177,13 @@ TEST(DiffCli, JsonParsesAndMatchesTheTable) {
       std::istringstream words(line);
       std::string name, mae, rms, maxAbs;
       words >> name >> mae >> rms >> maxAbs;
-      if (name != json.values.at(p + "channel")) continue;
+      if (name != channel["channel"]) continue;
       found = true;
-      EXPECT_NEAR(std::stod(mae), std::stod(json.values.at(p + "meanAbsError")), 1e-6);
-      EXPECT_NEAR(std::stod(rms), std::stod(json.values.at(p + "rmsError")), 1e-6);
-      EXPECT_NEAR(std::stod(maxAbs), std::stod(json.values.at(p + "maxAbsError")), 1e-6);
+      EXPECT_NEAR(std::stod(mae), channel["meanAbsError"].get<double>(), 1e-6);
+      EXPECT_NEAR(std::stod(rms), channel["rmsError"].get<double>(), 1e-6);
+      EXPECT_NEAR(std::stod(maxAbs), channel["maxAbsError"].get<double>(), 1e-6);
     }
-    EXPECT_TRUE(found) << p << "\n" << t.out;
+    EXPECT_TRUE(found) << c << "\n" << t.out;
   }
 }
 

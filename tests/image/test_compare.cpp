@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <limits>
 
@@ -156,8 +158,24 @@ TEST(Compare, DifferenceAndHeatMapImages) {
   EXPECT_EQ(map.beauty(1, 0), Vec4f(1, 0, 0, 1));
 }
 
-TEST(Compare, JsonEscapesStrings) {
-  EXPECT_EQ(jsonString("a\"b\\c\n\x01"), "\"a\\\"b\\\\c\\n\\u0001\"");
+TEST(Compare, JsonEscapesStringsAndRoundTripsNumbers) {
+  const Image a = twoByTwo({0, 0, 0, 0}, {1, 1, 1, 1});
+  const Image b = twoByTwo({0.1f, 0, 0, 0}, {1, 1, 1, 1});
+  CompareOptions options;
+  options.channels = {"R"};
+  const CompareResult r = compareImages(a, b, options);
+  const std::string path = "a\"b\\c\n\x01";
+  const std::string text = compareJson(r, path, "b.exr");
+  EXPECT_NE(text.find("\"a\\\"b\\\\c\\n\\u0001\""), std::string::npos) << text;
+  const auto json = nlohmann::json::parse(text);
+  EXPECT_EQ(json["imageA"], path);
+  // Every double reads back exactly; PSNR of identical channels (+inf) is null.
+  EXPECT_EQ(json["overall"]["meanAbsError"].get<double>(), r.overall.meanAbs);
+  EXPECT_EQ(json["overall"]["rmsError"].get<double>(), r.overall.rms);
+  EXPECT_EQ(json["overall"]["psnr"].get<double>(), r.overall.psnr);
+  EXPECT_EQ(json["failPercent"].get<double>(), r.failPercent);
+  options.channels = {"G"};
+  EXPECT_TRUE(nlohmann::json::parse(compareJson(compareImages(a, b, options), "a", "b"))["overall"]["psnr"].is_null());
   EXPECT_EQ(formatNumber(std::numeric_limits<double>::infinity()), "inf");
   EXPECT_EQ(formatNumber(0.125), "0.125");
 }

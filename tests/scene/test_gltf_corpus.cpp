@@ -13,10 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/json_test_support.hpp"
 #include "math/errors.hpp"
 #include "scene/gltf_loader.hpp"
 #include "test_data.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace crossray {
 namespace {
@@ -99,18 +100,16 @@ Report readReport(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
-  const cli_test::Json json(text.str());
-  EXPECT_TRUE(json.ok()) << file;
+  const auto json = nlohmann::json::parse(text.str(), nullptr, false);
+  EXPECT_FALSE(json.is_discarded()) << file;
   Report r;
-  r.errors = std::atoi(json.values.at("issues.numErrors").c_str());
-  for (int i = 0;; ++i) {
-    const std::string prefix = "issues.messages." + std::to_string(i) + ".";
-    const auto code = json.values.find(prefix + "code");
-    if (code == json.values.end()) break;
-    if (json.values.at(prefix + "severity") == "0") {
-      r.codes.push_back(code->second);
-      const auto pointer = json.values.find(prefix + "pointer");
-      r.pointers.push_back(pointer == json.values.end() ? "" : pointer->second);
+  if (json.is_discarded()) return r;
+  const auto& issues = json["issues"];
+  r.errors = issues["numErrors"].get<int>();
+  for (const auto& message : issues["messages"]) {
+    if (message["severity"] == 0) {
+      r.codes.push_back(message["code"].get<std::string>());
+      r.pointers.push_back(message.value("pointer", ""));
     }
   }
   return r;
