@@ -1,6 +1,8 @@
 # One static library per layer; dependencies point one way:
 #   math -> geometry -> accel -> shading -> scene -> {trace, raster} -> image -> cli
 #   math -> texture (decoding and sampling; used by the renderers)
+#   math -> frame (the frame both renderers fill) -> {trace, raster, image}
+#   {trace, raster} -> check -> cli
 # Each library takes every .cpp in its folder, so adding a file needs no CMake edit.
 function(crossray_library name dir)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)

@@ -11,12 +11,14 @@ namespace crossray {
 namespace {
 
 // Stage 1: the tracer traces the very tessellation the rasterizer draws.
-void runStage1(const SceneDesc& scene, const SceneTextures& textures, const std::vector<bool>& curved,
-               const CheckOptions& options, CheckResult& result) {
+void runStage1(const SceneDesc& scene, const SceneTextures& textures,
+               const std::vector<bool>& curved, const CheckOptions& options, CheckResult& result) {
   const std::optional<int>& override = options.tessellation;
   result.stage1Level = override.value_or(scene.settings.tessellationLevel);
-  const SceneDesc meshes = tessellateAnalyticShapes(
-      scene, [&](const SceneDesc& s, const ObjectDesc& o) { return tessellationLevelFor(s, o, override); });
+  const SceneDesc meshes =
+      tessellateAnalyticShapes(scene, [&](const SceneDesc& s, const ObjectDesc& o) {
+        return tessellationLevelFor(s, o, override);
+      });
   const TraceResult t = traceScene(meshes, textures, options.trace);
   RasterOptions ro = options.raster;
   ro.tessellationLevel = override;
@@ -27,8 +29,8 @@ void runStage1(const SceneDesc& scene, const SceneTextures& textures, const std:
 }
 
 // Stage 2: the exact shapes against the rasterizer's tessellation at each level.
-void runStage2(const SceneDesc& scene, const SceneTextures& textures, const std::vector<bool>& curved,
-               const CheckOptions& options, CheckResult& result) {
+void runStage2(const SceneDesc& scene, const SceneTextures& textures,
+               const std::vector<bool>& curved, const CheckOptions& options, CheckResult& result) {
   Stage2Result& stage2 = result.stage2;
   stage2.skipped = std::find(curved.begin(), curved.end(), true) == curved.end();
   if (stage2.skipped) return;
@@ -37,8 +39,9 @@ void runStage2(const SceneDesc& scene, const SceneTextures& textures, const std:
   // Below the pipelines' own disagreement on one tessellation (stage 1's mean difference on
   // the same pixels, times kStage2Stage1Margin: a textured scene's residual does not fall
   // with the level) the rate is not judged.
-  stage2.floor = std::max(kStage2Floor * stage2.imageMean,
-                          options.stage1 ? kStage2Stage1Margin * result.stage1.meanDifferenceCurved : 0.0);
+  stage2.floor =
+      std::max(kStage2Floor * stage2.imageMean,
+               options.stage1 ? kStage2Stage1Margin * result.stage1.meanDifferenceCurved : 0.0);
   for (int level : options.levels) {
     RasterOptions ro = options.raster;
     ro.tessellationLevel = level;

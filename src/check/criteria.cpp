@@ -8,8 +8,8 @@ namespace crossray {
 namespace {
 
 double maxChannelDifference(const Vec4f& a, const Vec4f& b) {
-  return std::max({std::fabs(double(a.x) - b.x), std::fabs(double(a.y) - b.y),
-                   std::fabs(double(a.z) - b.z)});
+  return std::max(
+      {std::fabs(double(a.x) - b.x), std::fabs(double(a.y) - b.y), std::fabs(double(a.z) - b.z)});
 }
 
 // The largest difference of each channel of pixel (x, y) to its 4 neighbours (clipped at the
@@ -68,7 +68,8 @@ std::vector<bool> curvedObjects(const SceneDesc& scene) {
   return curved;
 }
 
-Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured, const std::vector<bool>& curved) {
+Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured,
+                           const std::vector<bool>& curved) {
   Stage1Result s;
   s.textured = textured;
   s.pixels = t.rgba.size();
@@ -83,7 +84,8 @@ Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured, const 
       ++s.nonFinite;
       continue;
     }
-    const Vec3 allowed = textured ? kTextureDetail * localDetail(t, int(i % width), int(i / width)) : Vec3(0.0);
+    const Vec3 allowed =
+        textured ? kTextureDetail * localDetail(t, int(i % width), int(i / width)) : Vec3(0.0);
     const Vec3 difference = glm::abs(Vec3(a) - Vec3(b));
     const Vec3 excess = glm::max(difference - allowed, Vec3(0.0));
     const double e = excess.x + excess.y + excess.z;
@@ -109,14 +111,17 @@ Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured, const 
       s.maxY = int(i / width);
     }
   }
-  const auto relative = [&](double m) { return s.imageMean > 0.0 ? m / s.imageMean : (m > 0.0 ? kInfinity : 0.0); };
+  const auto relative = [&](double m) {
+    return s.imageMean > 0.0 ? m / s.imageMean : (m > 0.0 ? kInfinity : 0.0);
+  };
   s.meanAbs = s.interiorPixels ? sum / (3.0 * double(s.interiorPixels)) : 0.0;
   s.meanRelative = relative(s.meanAbs);
   s.meanAbsAll = s.pixels ? sumAll / (3.0 * double(s.pixels)) : 0.0;
   s.meanDifferenceAll = s.pixels ? sumDifference / (3.0 * double(s.pixels)) : 0.0;
   s.meanDifferenceCurved = curvedPixels ? sumCurved / (3.0 * double(curvedPixels)) : 0.0;
   s.meanRelativeAll = relative(s.meanAbsAll);
-  s.withinPercent = s.interiorPixels ? 100.0 * double(s.withinPixels) / double(s.interiorPixels) : 100.0;
+  s.withinPercent =
+      s.interiorPixels ? 100.0 * double(s.withinPixels) / double(s.interiorPixels) : 100.0;
   s.meanOk = s.meanRelative < kStage1MeanRelative;
   s.pixelsOk = s.withinPercent >= kStage1WithinPercent;
   s.pass = s.meanOk && s.pixelsOk && s.nonFinite == 0;
@@ -137,7 +142,8 @@ Stage2Level compareStage2Level(const Frame& t, const Frame& r, const std::vector
       continue;
     }
     ++row.pixels;
-    sum += std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
+    sum +=
+        std::fabs(double(a.x) - b.x) + std::fabs(double(a.y) - b.y) + std::fabs(double(a.z) - b.z);
     row.maxAbs = std::max(row.maxAbs, maxChannelDifference(a, b));
   }
   row.meanAbs = row.pixels ? sum / (3.0 * double(row.pixels)) : 0.0;

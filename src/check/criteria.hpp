@@ -48,7 +48,7 @@ struct Stage1Result {
   double imageMean = 0.0;
   double meanAbs = 0.0, meanRelative = 0.0;        // off silhouettes: the criterion
   double meanAbsAll = 0.0, meanRelativeAll = 0.0;  // every pixel: for information
-  double meanDifferenceAll = 0.0;  // every pixel, without the textured allowance
+  double meanDifferenceAll = 0.0;                  // every pixel, without the textured allowance
   // The same on stage 2's pixels (curved objects off silhouettes): stage 2's floor.
   double meanDifferenceCurved = 0.0;
   std::uint64_t pixels = 0, silhouettePixels = 0, interiorPixels = 0, withinPixels = 0;

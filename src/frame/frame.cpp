@@ -4,7 +4,8 @@
 
 namespace crossray {
 
-Frame::Frame(int width, int height, PixelWindow w) : window(w), fullWidth(width), fullHeight(height) {
+Frame::Frame(int width, int height, PixelWindow w)
+    : window(w), fullWidth(width), fullHeight(height) {
   const std::size_t n = std::size_t(w.width()) * std::size_t(w.height());
   rgba.assign(n, Vec4f(0.0f));
   depth.assign(n, std::numeric_limits<float>::infinity());

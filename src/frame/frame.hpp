@@ -19,10 +19,10 @@ struct PixelWindow {
 struct Frame {
   PixelWindow window;  // the pixels held, in full-image coordinates
   int fullWidth = 0, fullHeight = 0;
-  std::vector<Vec4f> rgba;         // linear radiance, alpha-premultiplied; A = 1 on a hit
-  std::vector<float> depth;        // distance from the eye (perspective) / image plane (ortho)
-  std::vector<Vec3f> normal;       // world shading normal, toward the viewer
-  std::vector<Vec3f> albedo;       // material diffuse colour
+  std::vector<Vec4f> rgba;              // linear radiance, alpha-premultiplied; A = 1 on a hit
+  std::vector<float> depth;             // distance from the eye (perspective) / image plane (ortho)
+  std::vector<Vec3f> normal;            // world shading normal, toward the viewer
+  std::vector<Vec3f> albedo;            // material diffuse colour
   std::vector<std::uint32_t> objectId;  // 1 + object index, 0 = background
 
   Frame() = default;

@@ -68,7 +68,7 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, co
                      std::to_string(height) + " image");
   }
   const Camera camera(scene.camera, width, height);
-  // Per pixel: the frame buffer (RGBA, Z, N, albedo, id: 48 bytes), the output image of the
+  // Per pixel: the frame (RGBA, Z, N, albedo, id: 48 bytes), the output image of the
   // same layers and the writer's copy of it.
   checkMemoryBudget(48.0 * 3.0 * double(window.width()) * double(window.height()),
                     "the " + std::to_string(window.width()) + "x" + std::to_string(window.height()) +

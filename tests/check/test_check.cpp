@@ -301,7 +301,8 @@ TEST(CheckScene, StageTwoErrorFallsAtTheSecondOrderRate) {
 TEST(CheckScene, StageTwoIsSkippedWithoutCurvedShapes) {
   SceneDesc scene = shippedScene("three_spheres.yaml");
   for (ObjectDesc& o : scene.objects) {
-    if (o.shape && o.shape->tessellate(2).triangleCount() != o.shape->tessellate(4).triangleCount()) {
+    if (o.shape &&
+        o.shape->tessellate(2).triangleCount() != o.shape->tessellate(4).triangleCount()) {
       o.shape = nullptr;
     }
   }
