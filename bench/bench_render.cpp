@@ -43,7 +43,7 @@ SceneDesc benchScene(int width, int height, const std::shared_ptr<const Triangle
   scene.settings.shadows = true;
   LightDesc sun;
   sun.type = LightType::Directional;
-  sun.direction = glm::normalize(Vec3(-0.4, -0.6, -0.7));
+  sun.direction = unitLightDirection(Vec3(-0.4, -0.6, -0.7));
   scene.lights.push_back(sun);
   scene.materials.push_back(MaterialDesc{});
   ObjectDesc object;

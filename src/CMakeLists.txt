@@ -43,12 +43,15 @@ target_link_libraries(crossray_accel PUBLIC crossray_geometry TBB::tbb PRIVATE e
 
 crossray_library(crossray_shading shading)
 target_link_libraries(crossray_shading PUBLIC crossray_geometry)
-# The shared BRDF's GLSL text for the raster path (shading/brdf_glsl_source.hpp).
+# The shared shading source's GLSL text for the raster path (shading/brdf_glsl_source.hpp).
 include(${PROJECT_SOURCE_DIR}/cmake/CrossrayEmbedText.cmake)
 crossray_embed_text(crossray_shading crossray
   ${CMAKE_CURRENT_BINARY_DIR}/generated/brdf_glsl_source.cpp
   kBrdfGlslPrelude ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf_prelude.glsl
-  kBrdfGlslSource ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf.glsl)
+  kBrdfGlslTerms ${CMAKE_CURRENT_SOURCE_DIR}/shading/brdf_terms.glsl
+  kBrdfGlslLights ${CMAKE_CURRENT_SOURCE_DIR}/shading/lights.glsl
+  kBrdfGlslMaterials ${CMAKE_CURRENT_SOURCE_DIR}/shading/materials.glsl
+  kBrdfGlslShadingEquation ${CMAKE_CURRENT_SOURCE_DIR}/shading/shading_equation.glsl)
 
 crossray_library(crossray_scene scene)
 # tinygltf is used header-only (scene/gltf_tinygltf.cpp compiles it without its image

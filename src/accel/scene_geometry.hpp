@@ -93,7 +93,7 @@ struct SurfaceRecord {
   // The direction of increasing u in world space (the x axis of the tangent frame, C12),
   // which orients anisotropic highlights (7.72). Shapes: dpdu; meshes: the triangle's s
   // direction (7.36), or its first edge without uvs. Neither unit nor orthogonal to the
-  // normal: only anisotropic shading needs it, so it orthogonalizes it (brdf.glsl's
+  // normal: only anisotropic shading needs it, so it orthogonalizes it (materials.glsl's
   // TangentFrameX).
   Vec3 tangent{1.0, 0.0, 0.0};
   // World-space partial derivatives of the point with respect to uv (SurfaceGeometry::dpds,

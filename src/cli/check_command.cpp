@@ -608,7 +608,7 @@ int runCheck(int argc, char** argv) {
     SceneDesc traced = scene;
     if (fault == Fault::Attenuation) {
       // The fault: the tracer's point and spot lights 1% weaker (kc, 7.3).
-      for (LightDesc& light : traced.lights) light.constantAttenuation *= 1.01;
+      for (LightDesc& light : traced.lights) light.attenuation.x *= 1.01;
     }
     const std::string stem = std::filesystem::path(path).stem().string();
     try {

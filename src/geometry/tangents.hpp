@@ -26,7 +26,7 @@ double tangentSign(const Vec3& N, const Vec3& tangent, const Vec3& dpdt);
 
 // Per-vertex tangents: the sum of triangleTangent over the triangles sharing each vertex
 // (the accumulation of Listing 7.1, F68), not normalized. Shading makes them orthogonal to
-// the normal and unit (TangentFrameX in shading/brdf.glsl).
+// the normal and unit (TangentFrameX in shading/materials.glsl).
 std::vector<Vec3> vertexTangents(const TriangleMesh& mesh);
 
 // Per-vertex handedness by Listing 7.1: tangentSign of the vertex normal, its tangent and

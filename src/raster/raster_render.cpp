@@ -18,17 +18,17 @@
 #include "raster/raster_shaders.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_textures.hpp"
+#include "scene/shading_inputs.hpp"
 #include "shading/brdf_glsl_source.hpp"
 
 namespace crossray {
 
 namespace {
 
-using raster_shaders::kMaxLights;
+using brdf::kMaxLights;
 
 std::string fragmentSource(const std::string& own) {
-  return std::string("#version 450 core\n") + kBrdfGlslPrelude + kBrdfGlslSource +
-         raster_shaders::kFragmentCommon + own;
+  return "#version 450 core\n" + sharedShadingGlsl() + raster_shaders::kFragmentCommon + own;
 }
 
 // Vertex layout (floats): object-space position, normal, tangent with its handedness w
@@ -449,7 +449,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       const LightDesc& light = scene.lights[l];
       if (light.type == LightType::Directional) {
         // Light frame with -z along the light's direction; a box around the whole scene.
-        const Vec3 dir = glm::normalize(light.direction);
+        const Vec3& dir = light.direction;  // unit (unitLightDirection)
         const Vec3 up = std::abs(dir.y) < 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
         const Mat4 view = glm::lookAt(center - 2.0 * radius * dir, center, up);
         const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
@@ -506,18 +506,18 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     const LightDesc& light = scene.lights[l];
     // Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
-    auto name = [l](const char* base) {
+    auto name = [l](const char* base, const char* member = "") {
       char text[64];
-      std::snprintf(text, sizeof text, "%s[%zu]", base, l);
+      std::snprintf(text, sizeof text, "%s[%zu]%s", base, l, member);
       return std::string(text);
     };
-    u.i(name("uLightType"), lightTypeIndex(light.type));
-    u.v3(name("uLightPosition"), light.position);
-    u.v3(name("uLightDirection"), glm::normalize(light.direction));
-    u.v3(name("uLightColor"), light.color);
-    u.v3(name("uLightAttenuation"),
-         Vec3(light.constantAttenuation, light.linearAttenuation, light.quadraticAttenuation));
-    u.f(name("uLightSpotExponent"), light.spotExponent);
+    const brdf::Light shaded = shadingLight(light);
+    u.i(name("uLights", ".type"), shaded.type);
+    u.v3(name("uLights", ".position"), shaded.position);
+    u.v3(name("uLights", ".direction"), shaded.direction);
+    u.v3(name("uLights", ".color"), shaded.color);
+    u.v3(name("uLights", ".attenuation"), shaded.attenuation);
+    u.f(name("uLights", ".spotExponent"), shaded.spotExponent);
     u.i(name("uLightShadowLayer"), shadowLayer[l]);
     u.m4(name("uLightMatrix"), lightMatrix[l]);
     gl.Uniform2f(u.at(name("uLightNearFar")), float(lightNearFar[l].x), float(lightNearFar[l].y));
@@ -554,16 +554,17 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       u.m4("uModel", toWorld.matrix());
       u.m4("uModelViewProjection", viewProjection * toWorld.matrix());
       u.m3("uNormalMatrix", glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
-      u.i("uBrdf", materialModelIndex(m));
-      u.v3("uEmission", m.emission);
-      u.v3("uDiffuse", m.diffuse);
-      u.v3("uSpecular", m.specular);
-      u.f("uShininess", m.shininess);
-      u.f("uRoughnessX", m.roughnessX);
-      u.f("uRoughnessY", m.roughnessY);
-      u.f("uDiffuseFraction", m.diffuseFraction);
-      u.f("uMetallic", m.metallic);
-      u.f("uRoughness", m.roughness);
+      const brdf::MaterialFactors factors = shadingFactors(m);
+      u.i("uMaterial.model", factors.model);
+      u.v3("uMaterial.emission", factors.emission);
+      u.v3("uMaterial.diffuse", factors.diffuse);
+      u.v3("uMaterial.specular", factors.specular);
+      u.f("uMaterial.shininess", factors.shininess);
+      u.f("uMaterial.mx", factors.mx);
+      u.f("uMaterial.my", factors.my);
+      u.f("uMaterial.k", factors.k);
+      u.f("uMaterial.metallic", factors.metallic);
+      u.f("uMaterial.roughness", factors.roughness);
       u.f("uNormalScale", m.normalScale);
       u.f("uBumpScale", m.bumpScale);
       u.v3("uMirror", m.mirror);

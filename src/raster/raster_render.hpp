@@ -1,7 +1,7 @@
 #pragma once
 // crossray raster: the scene description drawn through OpenGL 4.5 core on OSMesa. The image
 // is the direct-lighting image (the ray tracer with maxDepth 0): per-pixel shading with the
-// shared BRDF (shading/brdf.glsl), shadow maps instead of shadow rays (docs/pipelines.md).
+// shared shading source (shading/brdf.hpp), shadow maps instead of shadow rays (docs/pipelines.md).
 #include <cstddef>
 #include <cstdint>
 #include <optional>

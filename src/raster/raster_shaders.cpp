@@ -35,14 +35,8 @@ float maskTexelAlpha(bool hasMap, sampler2D map, vec2 uv, vec2 offset, float rot
 )";
 
 const char* const kMainFragment = R"(
-const int kMaxLights = 16;
 uniform int uLightCount;
-uniform int uLightType[kMaxLights];  // 0 directional, 1 point, 2 spot
-uniform vec3 uLightPosition[kMaxLights];
-uniform vec3 uLightDirection[kMaxLights];  // unit; the direction the light travels / spot axis
-uniform vec3 uLightColor[kMaxLights];
-uniform vec3 uLightAttenuation[kMaxLights];  // kc, kl, kq (7.3)
-uniform float uLightSpotExponent[kMaxLights];
+uniform Light uLights[kMaxLights];  // the shared source's lights (shading/lights.glsl)
 uniform int uLightShadowLayer[kMaxLights];  // -1: no shadow map
 uniform mat4 uLightMatrix[kMaxLights];      // directional: world -> <s, t, p> (F85)
 uniform vec2 uLightNearFar[kMaxLights];     // point/spot: the cube faces' frustum
@@ -55,16 +49,7 @@ uniform vec3 uCameraBack;
 uniform vec3 uAmbient;
 uniform bool uNormalizedLambert;
 
-uniform int uBrdf;  // 0 Blinn-Phong, 1 Cook-Torrance, 2 anisotropic Cook-Torrance
-uniform vec3 uEmission;
-uniform vec3 uDiffuse;
-uniform vec3 uSpecular;
-uniform float uShininess;
-uniform float uRoughnessX;
-uniform float uRoughnessY;
-uniform float uDiffuseFraction;
-uniform float uMetallic;
-uniform float uRoughness;
+uniform MaterialFactors uMaterial;  // the shared source's (shading/materials.glsl)
 uniform float uObjectId;
 
 // Maps (texture/texture.hpp: the MIP chains the ray tracer samples, uploaded level by level,
@@ -117,12 +102,12 @@ layout(location = 4) out float oId;
 float shadowVisibility(int i, vec3 P) {
   int layer = uLightShadowLayer[i];
   if (layer < 0) return 1.0;
-  if (uLightType[i] == 0) {
+  if (uLights[i].type == kLightDirectional) {
     vec4 s = uLightMatrix[i] * vec4(P, 1.0);  // q = 1 for the orthographic map
     if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
     return texture(uDirectionalShadows, vec4(s.xy, float(layer), s.z));
   }
-  vec3 d = P - uLightPosition[i];
+  vec3 d = P - uLights[i].position;
   float m = max(abs(d.x), max(abs(d.y), abs(d.z)));  // view depth in the face GL selects
   float n = uLightNearFar[i].x;
   float f = uLightNearFar[i].y;
@@ -149,41 +134,38 @@ void main() {
   vec3 V = uOrthographic ? uCameraBack : normalize(uEye - P);
   vec3 Ni = normalize(vNormal);  // interpolated normals are not unit (P14)
   if (dot(Ni, V) < 0.0) Ni = -Ni;  // two-sided, as the ray tracer (C8)
-  // The maps applied by the shared source (shading/brdf.glsl), as in the ray tracer's
+  // The maps applied by the shared source (shading/materials.glsl), as in the ray tracer's
   // shadePoint (trace/surface_shading.cpp).
-  MaterialPoint m = Material_Apply(uBrdf, uEmission, uDiffuse, uSpecular, uShininess, uRoughnessX,
-                                   uRoughnessY, uDiffuseFraction, uMetallic, uRoughness,
-                                   mapTexel(kMapDiffuse, uDiffuseMap, vec2(0.0)).rgb,
-                                   mapTexel(kMapGloss, uGlossMap, vec2(0.0)).rgb,
-                                   mapTexel(kMapEmission, uEmissionMap, vec2(0.0)).rgb,
-                                   mapTexel(kMapRoughness, uRoughnessMap, vec2(0.0)).rgb,
-                                   mapTexel(kMapOcclusion, uOcclusionMap, vec2(0.0)).r);
-  // float: a tangent shorter than 1e-5 of its length after Gram-Schmidt is parallel to N.
-  vec3 N = Ni;
-  if (uHasMap[kMapNormal]) {
-    vec3 n = NormalMap_Decode(mapTexel(kMapNormal, uNormalMap, vec2(0.0)).rgb, uNormalScale);
-    N = TangentSpace_ToWorld(n, vTangent, vTangentSign, Ni, 1e-5);
-  } else if (uHasMap[kMapHeight]) {
-    vec3 n = BumpMap_Normal(mapTexel(kMapHeight, uHeightMap, vec2(1.0, 0.0)).r,
-                            mapTexel(kMapHeight, uHeightMap, vec2(-1.0, 0.0)).r,
-                            mapTexel(kMapHeight, uHeightMap, vec2(0.0, 1.0)).r,
-                            mapTexel(kMapHeight, uHeightMap, vec2(0.0, -1.0)).r, uBumpScale);
-    N = TangentSpace_ToWorld(n, vTangent, vTangentSign, Ni, 1e-5);
-  }
-  vec3 color = m.emission + m.occlusion * m.diffuse * uAmbient;  // (7.28)
+  MaterialTexels texels;
+  texels.diffuse = mapTexel(kMapDiffuse, uDiffuseMap, vec2(0.0)).rgb;
+  texels.gloss = mapTexel(kMapGloss, uGlossMap, vec2(0.0)).rgb;
+  texels.emission = mapTexel(kMapEmission, uEmissionMap, vec2(0.0)).rgb;
+  texels.roughness = mapTexel(kMapRoughness, uRoughnessMap, vec2(0.0)).rgb;
+  texels.occlusion = mapTexel(kMapOcclusion, uOcclusionMap, vec2(0.0)).r;
+  MaterialPoint m = Material_Apply(uMaterial, texels);
+  NormalMaps maps;
+  maps.hasNormalMap = uHasMap[kMapNormal];
+  maps.normalTexel = mapTexel(kMapNormal, uNormalMap, vec2(0.0)).rgb;
+  maps.normalScale = uNormalScale;
+  maps.hasHeightMap = uHasMap[kMapHeight];
+  maps.heights = vec4(mapTexel(kMapHeight, uHeightMap, vec2(1.0, 0.0)).r,
+                      mapTexel(kMapHeight, uHeightMap, vec2(-1.0, 0.0)).r,
+                      mapTexel(kMapHeight, uHeightMap, vec2(0.0, 1.0)).r,
+                      mapTexel(kMapHeight, uHeightMap, vec2(0.0, -1.0)).r);
+  maps.bumpScale = uBumpScale;
+  vec3 N = NormalMaps_Apply(maps, vTangent, vTangentSign, Ni);
+  // The standard shading equation from the shared source (shading/shading_equation.glsl), as
+  // in the ray tracer's WhittedIntegrator::shade; the shadow maps are the raster path's.
+  SurfaceFrame frame;
+  frame.N = N;
+  frame.V = V;
+  frame.tangent = vTangent;
+  vec3 color = ShadingEquation_Unlit(m, uAmbient);
   for (int i = 0; i < uLightCount; ++i) {
-    // Light_At and Material_PerLight come from the shared source (shading/brdf.glsl), as in
-    // the ray tracer's WhittedIntegrator::directLight.
-    LightSample s = Light_At(uLightType[i], uLightPosition[i], uLightDirection[i],
-                             uLightAttenuation[i], uLightSpotExponent[i], P);
-    vec3 L = s.L;
-    vec3 C = s.factor * uLightColor[i];
-    if (dot(N, L) <= 0.0 || C == vec3(0.0)) continue;  // (N.L > 0) of (7.28)
+    LightSample s = Light_At(uLights[i], P);
+    if (Light_Skipped(N, s)) continue;
     if (shadowVisibility(i, P) <= 0.0) continue;
-    vec3 T = m.model == 2 ? TangentFrameX(vTangent, N, 1e-5) : vTangent;
-    vec3 reflected = Material_PerLight(m.model, N, T, L, V, m.diffuse, m.specular, m.gloss,
-                                       m.shininess, m.mx, m.my, m.k, uNormalizedLambert);
-    color += C * reflected;
+    color = ShadingEquation_AddLight(color, m, frame, s, uNormalizedLambert);
   }
   // One bounce off mirrors into the environment only (docs/pipelines.md): the raster path
   // does not see other objects in a mirror.

@@ -1,8 +1,7 @@
 #pragma once
-// The raster path's own GLSL (everything else is the shared BRDF, shading/brdf.glsl).
+// The raster path's own GLSL (everything else is the shared shading source, shading/brdf.hpp).
+// The main fragment shader's light arrays hold brdf::kMaxLights lights.
 namespace crossray::raster_shaders {
-
-constexpr int kMaxLights = 16;  // the fragment shader's light arrays
 
 extern const char* const kMainVertex;
 // The raster path's own fragment functions, after the shared BRDF and before every fragment

@@ -215,7 +215,6 @@ class Converter {
                           " is outside [0, 1e15], the radiance crossray renders");
         }
       }
-      setFactorMapping(d);
       d.diffuseMap = binding(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                              pbr.baseColorTexture.extensions, TextureEncoding::SRGB, owner + " baseColorTexture");
       d.roughnessMap = binding(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
@@ -246,15 +245,6 @@ class Converter {
     }
   }
 
-  // The factors' Cook-Torrance parameters by the mapping docs/gltf.md gives (shading repeats
-  // it per point once the maps are sampled): m = max(r^2, 0.01) (7.71), S = mix(0.04, D,
-  // metallic) (then eta by 7.70), k = 0.5 (1 - metallic) (7.81).
-  static void setFactorMapping(MaterialDesc& d) {
-    d.roughnessX = d.roughnessY = std::max(d.roughness * d.roughness, 0.01);
-    d.specular = Color(0.04) + d.metallic * (d.diffuse - Color(0.04));
-    d.diffuseFraction = 0.5 * (1.0 - d.metallic);
-  }
-
   std::uint32_t defaultMaterial() {
     if (!defaultMaterial_) {
       // glTF 2.0's default material (3.9.6): base colour 1, metallic 1, roughness 1.
@@ -266,7 +256,6 @@ class Converter {
       d.metallic = 1.0;
       d.roughness = 1.0;
       d.doubleSided = false;
-      setFactorMapping(d);
       defaultMaterial_ = std::uint32_t(out_.asset.materials.size());
       out_.asset.materials.push_back(std::move(d));
     }
@@ -508,7 +497,7 @@ class Converter {
         warn(owner, "light " + std::to_string(index) + " is skipped: its node's transform has no -z direction");
         return;
       }
-      d.direction = f.forward / length;
+      d.direction = unitLightDirection(f.forward / length);
     }
     if (l.type == "directional") {
       d.type = LightType::Directional;
@@ -516,9 +505,7 @@ class Converter {
       d.type = l.type == "point" ? LightType::Point : LightType::Spot;
       d.position = f.origin;
       // glTF's inverse-square falloff: 1 / d^2 is (7.3) with kc = kl = 0, kq = 1.
-      d.constantAttenuation = 0.0;
-      d.linearAttenuation = 0.0;
-      d.quadraticAttenuation = 1.0;
+      d.attenuation = Vec3(0.0, 0.0, 1.0);
       if (l.range > 0.0) {
         warn(owner, "light " + std::to_string(index) + ": range " + number(l.range) + " is ignored (no cutoff)");
       }

@@ -47,7 +47,7 @@ LightDesc defaultLight(const std::string& path) {
   l.type = LightType::Directional;
   l.name = "default light";
   l.color = Color(1.0);
-  l.direction = glm::normalize(Vec3(0.5, -0.5, -1.0));
+  l.direction = unitLightDirection(Vec3(0.5, -0.5, -1.0));
   l.where = SourceLocation{path, 0, 0};
   return l;
 }

@@ -66,21 +66,25 @@ struct FilmDesc {
 
 enum class LightType { Directional, Point, Spot };
 
+// Light directions are UNIT vectors wherever a LightDesc is read: whatever makes a light (the
+// scene loader, the glTF converter, a test) stores its direction through unitLightDirection,
+// and shading takes it as it is.
+inline Vec3 unitLightDirection(const Vec3& direction) { return glm::normalize(direction); }
+
 struct LightDesc {
   LightType type = LightType::Point;
   std::string name;
   Color color{1.0};          // C0
   Vec3 position{0.0};        // point, spot
-  Vec3 direction{0.0, 0.0, -1.0};  // directional: direction the light travels; spot: axis R (F54)
-  double constantAttenuation = 1.0;   // kc (7.3)
-  double linearAttenuation = 0.0;     // kl
-  double quadraticAttenuation = 0.0;  // kq
-  double spotExponent = 1.0;          // p (7.4)
-  SourceLocation where;               // of its entry in the scene file
+  // Unit (unitLightDirection). Directional: the direction the light travels; spot: axis R (F54).
+  Vec3 direction{0.0, 0.0, -1.0};
+  Vec3 attenuation{1.0, 0.0, 0.0};  // (kc, kl, kq) of (7.3), point and spot
+  double spotExponent = 1.0;        // p (7.4)
+  SourceLocation where;             // of its entry in the scene file
 };
 
 // MetallicRoughness is glTF 2.0's model; shading converts it per point (after its maps are
-// sampled) to Cook-Torrance parameters by the one documented mapping in shading/brdf.glsl
+// sampled) to Cook-Torrance parameters by the one documented mapping in shading/materials.glsl
 // (MetallicRoughness_ToCookTorrance, docs/gltf.md).
 enum class BrdfModel { BlinnPhong, CookTorrance, MetallicRoughness };
 
@@ -203,18 +207,6 @@ struct SceneDesc {
 // Every file a render of `scene` reads (inputFiles and every texture file), sorted, each once.
 // Embedded images (data URIs, GLB buffer views) are inside a listed glTF file.
 std::vector<std::string> sceneInputFiles(const SceneDesc& scene);
-
-// The numbering the shared shading source (shading/brdf.glsl) uses, for both pipelines:
-// Light_At's light type and Material_Apply's model (Material_PerLight's, plus 3 for glTF's
-// metallic-roughness, which Material_Apply converts to 1).
-inline int lightTypeIndex(LightType type) {
-  return type == LightType::Directional ? 0 : (type == LightType::Point ? 1 : 2);
-}
-inline int materialModelIndex(const MaterialDesc& m) {
-  if (m.model == BrdfModel::BlinnPhong) return 0;
-  if (m.model == BrdfModel::MetallicRoughness) return 3;
-  return m.roughnessX == m.roughnessY ? 1 : 2;  // isotropic (7.71) or anisotropic (7.72)
-}
 
 // Changes the film size, keeping the field of view the file gave (horizontal, or vertical
 // with the horizontal one recomputed for the new aspect, C5).

@@ -306,7 +306,7 @@ class Loader {
       const bool aimed = light.type != LightType::Point;
       if (aimed) {
         // Directional: the direction the light travels; spot: the beam axis R (C8).
-        light.direction = f.require("direction").direction();
+        light.direction = unitLightDirection(f.require("direction").direction());
       }
       if (positioned) {
         light.position = f.require("position").vec3();
@@ -317,9 +317,7 @@ class Loader {
                     scene_detail::formatNumber(k.x) + ", " + scene_detail::formatNumber(k.y) +
                     ", " + scene_detail::formatNumber(k.z) + "]");
           }
-          light.constantAttenuation = k.x;
-          light.linearAttenuation = k.y;
-          light.quadraticAttenuation = k.z;
+          light.attenuation = k;
         }
       }
       if (light.type == LightType::Spot) light.spotExponent = f.nonNegative("spot_exponent", 1.0);

@@ -26,26 +26,30 @@ ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps, cons
   const auto texel = [&](const std::optional<TextureBinding>& binding, const std::shared_ptr<const MipChain>& map) {
     return map ? sampleMap(*binding, *map, surface.uv, footprint) : Vec4(1.0);
   };
+  brdf::MaterialTexels t;
+  t.diffuse = rgb(texel(m.diffuseMap, maps.diffuse));
+  t.gloss = rgb(texel(m.glossMap, maps.gloss));
+  t.emission = rgb(texel(m.emissionMap, maps.emission));
+  t.roughness = rgb(texel(m.roughnessMap, maps.roughness));
+  t.occlusion = texel(m.occlusionMap, maps.occlusion).x;
   ShadedPoint p;
-  p.material = brdf::Material_Apply(
-      materialModelIndex(m), m.emission, m.diffuse, m.specular, m.shininess, m.roughnessX, m.roughnessY,
-      m.diffuseFraction, m.metallic, m.roughness, rgb(texel(m.diffuseMap, maps.diffuse)),
-      rgb(texel(m.glossMap, maps.gloss)), rgb(texel(m.emissionMap, maps.emission)),
-      rgb(texel(m.roughnessMap, maps.roughness)), texel(m.occlusionMap, maps.occlusion).x);
-  p.N = N;
-  // Tangent space (7.37-7.40): the frame of the interpolated normal on the viewer's side. The
-  // double-precision threshold of TangentFrameX, as for anisotropic shading.
+  p.material = brdf::Material_Apply(shadingFactors(m), t);
+  // Tangent space (7.37-7.40): the frame of the interpolated normal on the viewer's side. A
+  // height map is sampled only where it is used, without a normal map.
+  brdf::NormalMaps normalMaps{};
+  normalMaps.hasNormalMap = bool(maps.normal);
+  normalMaps.normalScale = m.normalScale;
+  normalMaps.hasHeightMap = bool(maps.height);
+  normalMaps.bumpScale = m.bumpScale;
   if (maps.normal) {
-    const Vec3 n = brdf::NormalMap_Decode(rgb(sampleMap(*m.normalMap, *maps.normal, surface.uv, footprint)),
-                                          m.normalScale);
-    p.N = brdf::TangentSpace_ToWorld(n, surface.tangent, surface.tangentSign, N, 1e-9);
+    normalMaps.normalTexel = rgb(sampleMap(*m.normalMap, *maps.normal, surface.uv, footprint));
   } else if (maps.height) {
     const auto height = [&](double ds, double dt) {
       return sampleMap(*m.heightMap, *maps.height, surface.uv, footprint, Vec2(ds, dt)).x;
     };
-    const Vec3 n = brdf::BumpMap_Normal(height(1, 0), height(-1, 0), height(0, 1), height(0, -1), m.bumpScale);
-    p.N = brdf::TangentSpace_ToWorld(n, surface.tangent, surface.tangentSign, N, 1e-9);
+    normalMaps.heights = Vec4(height(1, 0), height(-1, 0), height(0, 1), height(0, -1));
   }
+  p.N = brdf::NormalMaps_Apply(normalMaps, surface.tangent, surface.tangentSign, N);
   return p;
 }
 

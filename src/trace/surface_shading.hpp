@@ -1,7 +1,7 @@
 #pragma once
 // What the ray tracer does with a material's maps at a surface point: sample each map with
 // the footprint the ray differentials give (7.20, 7.21; texture/texture.hpp), and hand the
-// texels to the shared Material_Apply and normal/bump functions (shading/brdf.glsl), so the
+// texels to the shared Material_Apply and NormalMaps_Apply (shading/materials.glsl), so the
 // raster path, which samples the same MIP chains through GL, applies them the same way.
 #include <cstdint>
 #include <functional>
@@ -10,8 +10,9 @@
 
 #include "accel/scene_geometry.hpp"
 #include "scene/scene.hpp"
-#include "shading/brdf.hpp"
 #include "scene/scene_textures.hpp"
+#include "scene/shading_inputs.hpp"
+#include "shading/brdf.hpp"
 #include "texture/texture.hpp"
 
 namespace crossray {

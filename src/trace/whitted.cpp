@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/shading_inputs.hpp"
 #include "shading/brdf.hpp"
-#include "trace/lights.hpp"
 
 namespace crossray {
 
@@ -151,25 +151,25 @@ Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
   return {p + (epsilon * magnitude) * side, direction};
 }
 
+// The sum over the lights of (7.28), from the shared source; the shadow rays are the tracer's.
 Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const {
   const bool normalized = scene_.settings.lambert == LambertNormalization::Normalized;
-  const brdf::MaterialPoint& m = s.point.material;
+  brdf::SurfaceFrame frame;
+  frame.N = s.N;
+  frame.V = s.V;
+  frame.tangent = s.surface.tangent;
   Color sum(0.0);
   for (const LightDesc& light : scene_.lights) {
-    const LightSample ls = sampleLight(light, s.surface.point);
-    if (glm::dot(s.N, ls.L) <= 0.0 || ls.color == Color(0.0)) continue;  // (N.L > 0) of (7.28)
+    // (7.3)-(7.5)
+    const brdf::LightSample ls = brdf::Light_At(shadingLight(light), s.surface.point);
+    if (brdf::Light_Skipped(s.N, ls)) continue;
     if (scene_.settings.shadows) {
       ++counts.shadow;
       // Shadow rays leave from the viewer's side of the geometric normal.
       const Ray shadow = spawnRay(s.surface, s.Ng, ls.L);
-      if (accelerator_.occluded(shadow, 0.0, ls.distance)) continue;
+      if (accelerator_.occluded(shadow, 0.0, ls.distance < 0.0 ? kInfinity : ls.distance)) continue;
     }
-    // The material's term from the shared source (7.28, 7.81); the tangent frame only
-    // matters to the anisotropic distribution (7.72).
-    const Vec3 T = m.model == 2 ? brdf::TangentFrameX(s.surface.tangent, s.N, 1e-9) : s.surface.tangent;
-    const Color reflected = brdf::Material_PerLight(m.model, s.N, T, ls.L, s.V, m.diffuse, m.specular, m.gloss,
-                                                    m.shininess, m.mx, m.my, m.k, normalized);
-    sum += ls.color * reflected;
+    sum = brdf::ShadingEquation_AddLight(sum, s.point.material, frame, ls, normalized);
   }
   return sum;
 }
@@ -178,7 +178,7 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
   const MaterialDesc& material = scene_.materials[s.surface.materialId];
   const brdf::MaterialPoint& m = s.point.material;
   // (7.28): E M + D T A (times the occlusion map) + the sum over the lights.
-  Color color = m.emission + m.occlusion * m.diffuse * scene_.ambient;
+  Color color = brdf::ShadingEquation_Unlit(m, scene_.ambient);
   color += directLight(s, counts);
 
   if (depth <= 0) return color;

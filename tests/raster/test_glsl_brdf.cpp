@@ -142,10 +142,24 @@ const char* const kMapProbeBody = R"(
     result = vec4(TangentSpace_ToWorld(vec3(p[0], p[1], p[2]), vec3(p[3], p[4], p[5]), p[6],
                                        vec3(p[7], p[8], p[9]), 1e-5), 0.0);
   } else {
-    MaterialPoint m = Material_Apply(int(p[0]), vec3(p[1], p[2], p[3]), vec3(p[4], p[5], p[6]),
-                                     vec3(p[7], p[8], p[9]), p[10], p[11], p[12], p[13], p[14], p[15],
-                                     vec3(p[16], p[17], p[18]), vec3(p[19], p[20], p[21]),
-                                     vec3(p[22], p[23], p[24]), vec3(p[25], p[26], 0.5), 0.75);
+    MaterialFactors factors;
+    factors.model = int(p[0]);
+    factors.emission = vec3(p[1], p[2], p[3]);
+    factors.diffuse = vec3(p[4], p[5], p[6]);
+    factors.specular = vec3(p[7], p[8], p[9]);
+    factors.shininess = p[10];
+    factors.mx = p[11];
+    factors.my = p[12];
+    factors.k = p[13];
+    factors.metallic = p[14];
+    factors.roughness = p[15];
+    MaterialTexels texels;
+    texels.diffuse = vec3(p[16], p[17], p[18]);
+    texels.gloss = vec3(p[19], p[20], p[21]);
+    texels.emission = vec3(p[22], p[23], p[24]);
+    texels.roughness = vec3(p[25], p[26], 0.5);
+    texels.occlusion = 0.75;
+    MaterialPoint m = Material_Apply(factors, texels);
     result = f == 4 ? vec4(m.diffuse * m.occlusion + m.emission, m.mx)
                     : vec4(m.specular * m.gloss, m.k + float(m.model));
   }
@@ -174,7 +188,7 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
       const double values[10] = {n.x, n.y, n.z, T.x, T.y, T.z, p[6] < 0.5 ? -1.0 : 1.0, N.x, N.y, N.z};
       for (int i = 0; i < 10; ++i) p[std::size_t(i)] = f1(values[i]);
     } else if (f >= 4) {
-      p[0] = double(c / kMapFunctions % 4);  // model 0, 1, 2, 3
+      p[0] = double(c / kMapFunctions % 4);  // the four kModel* constants
       p[10] = f1(1.0 + 60.0 * p[10]);         // shininess
     }
     std::vector<float> row = {float(f)};
@@ -191,10 +205,24 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
       e = Vec4(brdf::TangentSpace_ToWorld(Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5]), p[6],
                                           Vec3(p[7], p[8], p[9]), 1e-5), 0.0);
     } else {
-      const brdf::MaterialPoint m = brdf::Material_Apply(
-          int(p[0]), Vec3(p[1], p[2], p[3]), Vec3(p[4], p[5], p[6]), Vec3(p[7], p[8], p[9]), p[10], p[11],
-          p[12], p[13], p[14], p[15], Vec3(p[16], p[17], p[18]), Vec3(p[19], p[20], p[21]),
-          Vec3(p[22], p[23], p[24]), Vec3(p[25], p[26], 0.5), 0.75);
+      brdf::MaterialFactors factors;
+      factors.model = int(p[0]);
+      factors.emission = Vec3(p[1], p[2], p[3]);
+      factors.diffuse = Vec3(p[4], p[5], p[6]);
+      factors.specular = Vec3(p[7], p[8], p[9]);
+      factors.shininess = p[10];
+      factors.mx = p[11];
+      factors.my = p[12];
+      factors.k = p[13];
+      factors.metallic = p[14];
+      factors.roughness = p[15];
+      brdf::MaterialTexels texels;
+      texels.diffuse = Vec3(p[16], p[17], p[18]);
+      texels.gloss = Vec3(p[19], p[20], p[21]);
+      texels.emission = Vec3(p[22], p[23], p[24]);
+      texels.roughness = Vec3(p[25], p[26], 0.5);
+      texels.occlusion = 0.75;
+      const brdf::MaterialPoint m = brdf::Material_Apply(factors, texels);
       e = f == 4 ? Vec4(m.diffuse * m.occlusion + m.emission, m.mx) : Vec4(m.specular * m.gloss, m.k + m.model);
     }
     expected.push_back(e);
@@ -209,6 +237,198 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
     for (int i = 0; i < 4; ++i) {
       EXPECT_NEAR(got[std::size_t(4 * c + i)], e[i], 2e-6 * scale) << "case " << c << " function " << c % kMapFunctions
                                                                    << " component " << i;
+    }
+  }
+}
+
+// The shared shading equation and its glue (lights.glsl, materials.glsl,
+// shading_equation.glsl) on fixed cases, the GLSL build and the C++ build (which
+// equationCasesInCpp mirrors case by case) each against values worked out by hand.
+const char* const kEquationProbeBody = R"(
+  Light point;
+  point.type = kLightPoint;
+  point.position = vec3(0.0, 0.0, 3.0);
+  point.direction = vec3(0.0, 0.0, -1.0);
+  point.color = vec3(3.0);
+  point.attenuation = vec3(1.0, 0.5, 0.25);
+  point.spotExponent = 1.0;
+  Light spot = point;
+  spot.type = kLightSpot;
+  spot.direction = vec3(0.6, 0.0, -0.8);
+  spot.color = vec3(1.0);
+  spot.attenuation = vec3(1.0, 0.0, 0.0);
+  spot.spotExponent = 2.0;
+  Light sun = point;
+  sun.type = kLightDirectional;
+  sun.direction = vec3(-0.6, 0.0, -0.8);
+  sun.color = vec3(2.0);
+  vec3 P = vec3(0.0, 0.0, 1.0);
+  vec3 N = vec3(0.0, 0.0, 1.0);
+  MaterialPoint m;
+  m.model = kModelBlinnPhong;
+  m.emission = vec3(0.1, 0.2, 0.3);
+  m.diffuse = vec3(0.8, 0.6, 0.4);
+  m.specular = vec3(0.0);
+  m.gloss = vec3(1.0);
+  m.shininess = 8.0;
+  m.mx = 0.3;
+  m.my = 0.3;
+  m.k = 0.5;
+  m.occlusion = 0.5;
+  SurfaceFrame frame;
+  frame.N = N;
+  frame.V = vec3(0.0, 0.0, 1.0);
+  frame.tangent = vec3(1.0, 0.0, 1.0);
+  if (caseIndex == 0) {
+    LightSample s = Light_At(point, P);
+    result = vec4(s.color, s.distance);
+  } else if (caseIndex == 1) {
+    LightSample s = Light_At(spot, P);
+    result = vec4(s.color, s.distance);
+  } else if (caseIndex == 2) {
+    LightSample s = Light_At(sun, P);
+    result = vec4(s.L, s.distance);
+  } else if (caseIndex == 3) {
+    Light behind = sun;
+    behind.direction = vec3(0.0, 0.0, 1.0);
+    Light black = sun;
+    black.color = vec3(0.0);
+    result = vec4(Light_Skipped(N, Light_At(behind, P)) ? 1.0 : 0.0,
+                  Light_Skipped(N, Light_At(black, P)) ? 1.0 : 0.0,
+                  Light_Skipped(N, Light_At(sun, P)) ? 1.0 : 0.0, 0.0);
+  } else if (caseIndex == 4) {
+    result = vec4(ShadingEquation_Unlit(m, vec3(0.5)), 0.0);
+  } else if (caseIndex == 5) {
+    result = vec4(ShadingEquation_AddLight(vec3(0.1), m, frame, Light_At(sun, P), false), 0.0);
+  } else if (caseIndex == 6) {
+    result = vec4(Material_Tangent(kModelCookTorranceAnisotropic, frame.tangent, N),
+                  Material_Tangent(kModelCookTorrance, frame.tangent, N).z);
+  } else if (caseIndex == 7) {
+    CookTorranceParameters c = MetallicRoughness_ToCookTorrance(vec3(0.5, 0.25, 0.125), 0.3, 0.6);
+    result = vec4(c.specular, c.m);
+  } else if (caseIndex == 8) {
+    CookTorranceParameters c = MetallicRoughness_ToCookTorrance(vec3(0.5, 0.25, 0.125), 0.3, 0.6);
+    CookTorranceParameters clamped = MetallicRoughness_ToCookTorrance(vec3(0.5), 1.5, 0.05);
+    result = vec4(c.k, clamped.k, clamped.m, clamped.specular.x);
+  } else {
+    NormalMaps maps;
+    maps.hasNormalMap = true;
+    maps.normalTexel = vec3(1.0, 0.5, 0.5);  // tangent-space +x
+    maps.normalScale = 1.0;
+    maps.hasHeightMap = true;  // the normal map wins
+    maps.heights = vec4(1.0, 0.0, 0.0, 0.0);
+    maps.bumpScale = 1.0;
+    NormalMaps none = maps;
+    none.hasNormalMap = false;
+    none.hasHeightMap = false;
+    result = vec4(NormalMaps_Apply(maps, vec3(1.0, 0.0, 0.0), 1.0, N),
+                  NormalMaps_Apply(none, vec3(1.0, 0.0, 0.0), 1.0, N).z);
+  }
+)";
+
+std::vector<Vec4> equationCasesInCpp() {
+  using namespace brdf;
+  Light point;
+  point.type = kLightPoint;
+  point.position = Vec3(0.0, 0.0, 3.0);
+  point.direction = Vec3(0.0, 0.0, -1.0);
+  point.color = Vec3(3.0);
+  point.attenuation = Vec3(1.0, 0.5, 0.25);
+  point.spotExponent = 1.0;
+  Light spot = point;
+  spot.type = kLightSpot;
+  spot.direction = Vec3(0.6, 0.0, -0.8);
+  spot.color = Vec3(1.0);
+  spot.attenuation = Vec3(1.0, 0.0, 0.0);
+  spot.spotExponent = 2.0;
+  Light sun = point;
+  sun.type = kLightDirectional;
+  sun.direction = Vec3(-0.6, 0.0, -0.8);
+  sun.color = Vec3(2.0);
+  const Vec3 P(0.0, 0.0, 1.0), N(0.0, 0.0, 1.0);
+  MaterialPoint m;
+  m.model = kModelBlinnPhong;
+  m.emission = Vec3(0.1, 0.2, 0.3);
+  m.diffuse = Vec3(0.8, 0.6, 0.4);
+  m.specular = Vec3(0.0);
+  m.gloss = Vec3(1.0);
+  m.shininess = 8.0;
+  m.mx = m.my = 0.3;
+  m.k = 0.5;
+  m.occlusion = 0.5;
+  SurfaceFrame frame;
+  frame.N = N;
+  frame.V = Vec3(0.0, 0.0, 1.0);
+  frame.tangent = Vec3(1.0, 0.0, 1.0);
+  std::vector<Vec4> out;
+  LightSample s = Light_At(point, P);
+  out.emplace_back(s.color, s.distance);
+  s = Light_At(spot, P);
+  out.emplace_back(s.color, s.distance);
+  s = Light_At(sun, P);
+  out.emplace_back(s.L, s.distance);
+  Light behind = sun;
+  behind.direction = Vec3(0.0, 0.0, 1.0);
+  Light black = sun;
+  black.color = Vec3(0.0);
+  out.emplace_back(Light_Skipped(N, Light_At(behind, P)) ? 1.0 : 0.0,
+                   Light_Skipped(N, Light_At(black, P)) ? 1.0 : 0.0,
+                   Light_Skipped(N, Light_At(sun, P)) ? 1.0 : 0.0, 0.0);
+  out.emplace_back(ShadingEquation_Unlit(m, Vec3(0.5)), 0.0);
+  out.emplace_back(ShadingEquation_AddLight(Vec3(0.1), m, frame, Light_At(sun, P), false), 0.0);
+  out.emplace_back(Material_Tangent(kModelCookTorranceAnisotropic, frame.tangent, N),
+                   Material_Tangent(kModelCookTorrance, frame.tangent, N).z);
+  const CookTorranceParameters c =
+      MetallicRoughness_ToCookTorrance(Vec3(0.5, 0.25, 0.125), 0.3, 0.6);
+  out.emplace_back(c.specular, c.m);
+  const CookTorranceParameters clamped = MetallicRoughness_ToCookTorrance(Vec3(0.5), 1.5, 0.05);
+  out.emplace_back(c.k, clamped.k, clamped.m, clamped.specular.x);
+  NormalMaps maps;
+  maps.hasNormalMap = true;
+  maps.normalTexel = Vec3(1.0, 0.5, 0.5);
+  maps.normalScale = 1.0;
+  maps.hasHeightMap = true;
+  maps.heights = Vec4(1.0, 0.0, 0.0, 0.0);
+  maps.bumpScale = 1.0;
+  NormalMaps none = maps;
+  none.hasNormalMap = false;
+  none.hasHeightMap = false;
+  out.emplace_back(NormalMaps_Apply(maps, Vec3(1.0, 0.0, 0.0), 1.0, N),
+                   NormalMaps_Apply(none, Vec3(1.0, 0.0, 0.0), 1.0, N).z);
+  return out;
+}
+
+TEST(GlslShadingEquation, MatchesTheCppEvaluationAndTheWorkedValues) {
+  // By hand. Point light d = 2: C0 / (1 + 0.5 d + 0.25 d^2) = 3 / 3 (7.3). Spot: -R.L = 0.8,
+  // 0.8^2 (7.4). Sun: L = -direction, distance -1 (infinitely far). Skipped: behind the
+  // surface, black, lit. Unlit: E + occlusion D A (7.28). One Blinn-Phong light without
+  // specular: 0.1 + C (D (N.L)) with N.L = 0.8. Anisotropic tangent: (1, 0, 1) made orthogonal
+  // to N; other models keep it. glTF metallic 0.3, roughness 0.6: S = 0.7 x 0.04 + 0.3 base,
+  // m = 0.36, k = 0.35; clamped metallic 1.5 and roughness 0.05: k = 0, m = 0.01, S = base.
+  // A normal map's tangent-space +x is the tangent; no map keeps N.
+  const std::vector<Vec4> worked = {
+      {1.0, 1.0, 1.0, 2.0},
+      {0.64, 0.64, 0.64, 2.0},
+      {0.6, 0.0, 0.8, -1.0},
+      {1.0, 1.0, 0.0, 0.0},
+      {0.3, 0.35, 0.4, 0.0},
+      {0.1 + 2.0 * 0.8 * 0.8, 0.1 + 2.0 * 0.6 * 0.8, 0.1 + 2.0 * 0.4 * 0.8, 0.0},
+      {1.0, 0.0, 0.0, 1.0},
+      {0.028 + 0.15, 0.028 + 0.075, 0.028 + 0.0375, 0.36},
+      {0.35, 0.0, 0.01, 0.5},
+      {1.0, 0.0, 0.0, 1.0},
+  };
+  const int cases = int(worked.size());
+  const std::vector<Vec4> cpp = equationCasesInCpp();
+  ASSERT_EQ(cpp.size(), worked.size());
+  const std::vector<float> unused(std::size_t(cases), 0.0f);
+  const std::vector<float> got = evaluateGlslProbe(kEquationProbeBody, 1, unused, cases);
+  ASSERT_EQ(got.size(), std::size_t(4 * cases));
+  for (int c = 0; c < cases; ++c) {
+    for (int i = 0; i < 4; ++i) {
+      const double w = worked[std::size_t(c)][i];
+      EXPECT_NEAR(cpp[std::size_t(c)][i], w, 1e-15) << "C++, case " << c << " component " << i;
+      EXPECT_NEAR(got[std::size_t(4 * c + i)], w, 1e-6) << "GLSL, case " << c << " component " << i;
     }
   }
 }

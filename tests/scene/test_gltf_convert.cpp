@@ -9,6 +9,7 @@
 
 #include "scene/gltf_loader.hpp"
 #include "scene/gltf_test_support.hpp"
+#include "scene/shading_inputs.hpp"
 
 namespace crossray {
 namespace {
@@ -24,6 +25,14 @@ void expectNear(const Vec3& actual, const Vec3& expected, double tol = kTol) {
   EXPECT_NEAR(actual.x, expected.x, tol);
   EXPECT_NEAR(actual.y, expected.y, tol);
   EXPECT_NEAR(actual.z, expected.z, tol);
+}
+
+// A material as shading sees it where none of its maps is bound (every texel 1).
+brdf::MaterialPoint unmapped(const MaterialDesc& m) {
+  brdf::MaterialTexels ones;
+  ones.diffuse = ones.gloss = ones.emission = ones.roughness = Vec3(1.0);
+  ones.occlusion = 1.0;
+  return brdf::Material_Apply(shadingFactors(m), ones);
 }
 
 std::string num(double v) {
@@ -356,9 +365,7 @@ TEST(GltfLights, PunctualLightsFromTheirNodes) {
   EXPECT_EQ(bulb.position, Vec3(1, 2, 3));
   EXPECT_EQ(bulb.color, Color(3.0));
   // Inverse-square falloff: (7.3) with kc = kl = 0, kq = 1.
-  EXPECT_EQ(bulb.constantAttenuation, 0.0);
-  EXPECT_EQ(bulb.linearAttenuation, 0.0);
-  EXPECT_EQ(bulb.quadraticAttenuation, 1.0);
+  EXPECT_EQ(bulb.attenuation, Vec3(0.0, 0.0, 1.0));
   EXPECT_TRUE(said(a, "light 1: range 10 is ignored"));
   const LightDesc& spot = a.lights[2];
   EXPECT_EQ(spot.type, LightType::Spot);
@@ -411,12 +418,15 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   EXPECT_EQ(d.alphaMode, AlphaMode::Mask);
   EXPECT_EQ(d.alphaCutoff, 0.3);
   EXPECT_TRUE(d.doubleSided);
-  // The factors mapped as docs/gltf.md says: m = max(r^2, 0.01), S = mix(0.04, D, metallic),
-  // k = 0.5 (1 - metallic). One or two roundings each.
-  EXPECT_NEAR(d.roughnessX, 0.36, kTol);
-  EXPECT_EQ(d.roughnessY, d.roughnessX);
-  expectNear(d.specular, Color(0.04) + 0.3 * (Color(0.5, 0.25, 0.125) - Color(0.04)));
-  EXPECT_NEAR(d.diffuseFraction, 0.35, kTol);
+  // The factors reach shading as they are, where the one metallic-roughness mapping
+  // (docs/gltf.md) gives m = max(r^2, 0.01), S = mix(0.04, D, metallic), k = 0.5 (1 - metallic).
+  // One or two roundings each.
+  const brdf::MaterialPoint shaded = unmapped(d);
+  EXPECT_EQ(shaded.model, brdf::kModelCookTorrance);
+  EXPECT_NEAR(shaded.mx, 0.36, kTol);
+  EXPECT_EQ(shaded.my, shaded.mx);
+  expectNear(shaded.specular, Color(0.04) + 0.3 * (Color(0.5, 0.25, 0.125) - Color(0.04)));
+  EXPECT_NEAR(shaded.k, 0.35, kTol);
 
   ASSERT_TRUE(d.diffuseMap);
   EXPECT_EQ(d.diffuseMap->encoding, TextureEncoding::SRGB);
@@ -460,8 +470,8 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   EXPECT_EQ(fallback.diffuse, Color(1.0));
   EXPECT_EQ(fallback.metallic, 1.0);
   EXPECT_EQ(fallback.roughness, 1.0);
-  EXPECT_EQ(fallback.roughnessX, 1.0);
-  EXPECT_EQ(fallback.diffuseFraction, 0.0);
+  EXPECT_EQ(unmapped(fallback).mx, 1.0);
+  EXPECT_EQ(unmapped(fallback).k, 0.0);
 }
 
 // ---- whole scenes ----

@@ -155,9 +155,7 @@ TEST(SceneLoader, FullSceneParsesEveryKey) {
   EXPECT_EQ(s.lights[0].color, Color(2, 1, 0.5));     // colour x intensity
   EXPECT_EQ(s.lights[1].type, LightType::Point);
   EXPECT_EQ(s.lights[1].position, Vec3(1, 2, 3));
-  EXPECT_EQ(s.lights[1].constantAttenuation, 1.0);
-  EXPECT_EQ(s.lights[1].linearAttenuation, 0.1);
-  EXPECT_EQ(s.lights[1].quadraticAttenuation, 0.01);
+  EXPECT_EQ(s.lights[1].attenuation, Vec3(1.0, 0.1, 0.01));
   EXPECT_EQ(s.lights[2].type, LightType::Spot);
   EXPECT_EQ(s.lights[2].direction, Vec3(0, -1, 0));
   EXPECT_EQ(s.lights[2].spotExponent, 8.0);

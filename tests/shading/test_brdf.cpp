@@ -1,4 +1,4 @@
-// The shared BRDF (shading/brdf.glsl through its C++ wrapper) against closed forms worked out
+// The shared BRDF (src/shading/*.glsl through shading/brdf.hpp) against closed forms worked out
 // here, independently, from the book's equations: the expected values take another route
 // through the algebra (tan/sin Fresnel instead of the g form, tan^2 instead of cos^2 in the
 // Beckmann exponent, the tangent-space G, the identity of Ex 7.4), so a slip in the shared
@@ -433,13 +433,13 @@ TEST(CookTorrance, SpecularLobeDoesNotCreateEnergy) {
 
 TEST(Light, AttenuationFollowsTheInverseQuadratic) {
   // (7.3): the ratio of intensities at two distances is the inverse ratio of the denominators.
-  const double atTwo = brdf::Attenuation_Distance(2.0, 1.0, 0.5, 0.25);  // 1 + 1 + 1 = 3
-  const double atFour = brdf::Attenuation_Distance(4.0, 1.0, 0.5, 0.25);   // 1 + 2 + 4 = 7
+  const double atTwo = brdf::Attenuation_Distance(2.0, Vec3(1.0, 0.5, 0.25));  // 1 + 1 + 1 = 3
+  const double atFour = brdf::Attenuation_Distance(4.0, Vec3(1.0, 0.5, 0.25));   // 1 + 2 + 4 = 7
   EXPECT_NEAR(atTwo / atFour, 7.0 / 3.0, 1e-15);
-  EXPECT_NEAR(brdf::Attenuation_Distance(1.0, 0.0, 0.0, 1.0) /
-                  brdf::Attenuation_Distance(3.0, 0.0, 0.0, 1.0),
+  EXPECT_NEAR(brdf::Attenuation_Distance(1.0, Vec3(0.0, 0.0, 1.0)) /
+                  brdf::Attenuation_Distance(3.0, Vec3(0.0, 0.0, 1.0)),
               9.0, 1e-14);
-  EXPECT_EQ(brdf::Attenuation_Distance(123.0, 1.0, 0.0, 0.0), 1.0);
+  EXPECT_EQ(brdf::Attenuation_Distance(123.0, Vec3(1.0, 0.0, 0.0)), 1.0);
 }
 
 TEST(Light, SpotFalloffIsAPowerOfTheAxisCosine) {

@@ -1,4 +1,5 @@
-// The raster path's copy of the shared BRDF: the embedded text must be the files' bytes, and
+// The raster path's copy of the shared shading source: the embedded text must be the files'
+// bytes, and
 // that text must compile as GLSL 4.50 (checked with glslangValidator when it is installed).
 #include <gtest/gtest.h>
 
@@ -23,20 +24,29 @@ std::string readFile(const std::string& path) {
 
 TEST(BrdfGlslSource, EmbedsTheFilesByteForByte) {
   const std::string dir = std::string(CROSSRAY_SOURCE_DIR) + "/src/shading/";
-  EXPECT_EQ(std::string(kBrdfGlslSource), readFile(dir + "brdf.glsl"));
   EXPECT_EQ(std::string(kBrdfGlslPrelude), readFile(dir + "brdf_prelude.glsl"));
+  EXPECT_EQ(std::string(kBrdfGlslTerms), readFile(dir + "brdf_terms.glsl"));
+  EXPECT_EQ(std::string(kBrdfGlslLights), readFile(dir + "lights.glsl"));
+  EXPECT_EQ(std::string(kBrdfGlslMaterials), readFile(dir + "materials.glsl"));
+  EXPECT_EQ(std::string(kBrdfGlslShadingEquation), readFile(dir + "shading_equation.glsl"));
+  std::string all;
+  for (const char* file : {"brdf_prelude.glsl", "brdf_terms.glsl", "lights.glsl", "materials.glsl",
+                           "shading_equation.glsl"}) {
+    all += readFile(dir + file);
+  }
+  EXPECT_EQ(sharedShadingGlsl(), all);
 }
 
 bool haveGlslang() { return std::system("glslangValidator -v > /dev/null 2>&1") == 0; }
 
-// Compiles "#version 450 core" + prelude + source + body as one shader of the given stage.
+// Compiles "#version 450 core" + the shared source + body as one shader of the given stage.
 void expectCompiles(const std::string& stage, const std::string& body) {
   const std::string base = ::testing::TempDir() + "crossray_brdf_" + std::to_string(getpid());
   const std::string shader = base + "." + stage;
   const std::string log = base + "_" + stage + ".log";
   {
     std::ofstream out(shader, std::ios::binary);
-    out << "#version 450 core\n" << kBrdfGlslPrelude << kBrdfGlslSource << body;
+    out << "#version 450 core\n" << sharedShadingGlsl() << body;
   }
   const int status = std::system(("glslangValidator " + shader + " > " + log + " 2>&1").c_str());
   EXPECT_EQ(status, 0) << readFile(log);
@@ -60,7 +70,7 @@ void main() {
          + CookTorranceAnisotropic_PerLight(N, vec3(1.0, 0.0, 0.0), L, V, vec3(0.5),
                                             vec3(1.0), eta, 0.2, 0.4, 0.5, false);
   Refraction r = Refract_Snell(N, L, 1.0, 1.5);
-  colour = vec4(k * Attenuation_Distance(2.0, 1.0, 0.0, 0.5)
+  colour = vec4(k * Attenuation_Distance(2.0, vec3(1.0, 0.0, 0.5))
                   * Attenuation_Spot(vec3(0.0, 0.0, -1.0), L, 8.0)
                 + (r.totalInternalReflection ? vec3(0.0) : r.direction), 1.0);
 }

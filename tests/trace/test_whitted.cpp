@@ -56,7 +56,7 @@ void expectColorNear(const Vec3& actual, const Vec3& expected) {
 LightDesc directional(const Vec3& travel, const Color& color) {
   LightDesc light;
   light.type = LightType::Directional;
-  light.direction = travel;
+  light.direction = unitLightDirection(travel);
   light.color = color;
   return light;
 }
@@ -94,9 +94,7 @@ TEST(Whitted, PointLightFollowsInverseSquareAttenuation) {
     LightDesc light;
     light.type = LightType::Point;
     light.position = Vec3(0, 0, 1 + height);
-    light.constantAttenuation = 0.5;
-    light.linearAttenuation = 0.25;
-    light.quadraticAttenuation = 1.0;
+    light.attenuation = Vec3(0.5, 0.25, 1.0);
     scene.lights.push_back(light);
     return centrePixel(scene);
   };
@@ -112,9 +110,9 @@ TEST(Whitted, SpotLightFallsOffWithThePowerOfTheAxisCosine) {
   spot.type = LightType::Spot;
   spot.position = Vec3(0, 0, 3);  // d = 2 above the top of the sphere
   const double tilt = 0.5;        // axis tilted away from the point by 0.5 rad
-  spot.direction = Vec3(std::sin(tilt), 0, -std::cos(tilt));
+  spot.direction = unitLightDirection(Vec3(std::sin(tilt), 0, -std::cos(tilt)));
   spot.spotExponent = 8.0;
-  spot.quadraticAttenuation = 0.0;
+  spot.attenuation.z = 0.0;
   scene.lights.push_back(spot);
   // (7.4): max(-R.L, 0)^p / (kc + kl d + kq d^2) with kc = 1: -R.L = cos(tilt).
   expectColorNear(centrePixel(scene), scene.materials[0].diffuse * std::pow(std::cos(tilt), 8.0));

@@ -1,18 +1,24 @@
-// crossray's shared BRDF and light-source terms (seed-spec F51-F59, F70-F76).
+// crossray's shared shading source, part 1 of 4: the BRDF terms (seed-spec F51-F59, F70-F76).
 //
-// This file is written ONCE, in the common subset of C++20 and GLSL 4.50 core. The ray tracer
-// includes it from shading/brdf.hpp (real = double, real3 = glm::dvec3, CROSSRAY_SHARED =
-// inline); the raster path compiles the same bytes, embedded by CMake, after brdf_prelude.glsl
-// (real = float, real3 = vec3, CROSSRAY_SHARED empty). Rules that keep both compilers happy:
+// The shared source is written ONCE, in the common subset of C++20 and GLSL 4.50 core, in four
+// files included in this order: brdf_terms.glsl (the terms), lights.glsl (what reaches a
+// point from a light), materials.glsl (materials and their maps), shading_equation.glsl (the
+// standard shading equation's sum). The ray tracer includes them from shading/brdf.hpp
+// (real = double, real3 = glm::dvec3, CROSSRAY_SHARED = inline); the raster path compiles the
+// same bytes, embedded by CMake, after brdf_prelude.glsl (real = float, real3 = vec3,
+// CROSSRAY_SHARED empty). Rules that keep both compilers happy:
 //   - no references, templates, out/inout parameters, swizzle writes or multi-letter swizzles;
-//   - every literal is a real written with a digit after the point (1.0, never 1 or 1.0f);
+//   - every literal is a real written with a digit after the point (1.0, never 1 or 1.0f),
+//     except int constants;
 //   - only functions GLSL has built in and GLM mirrors: max min clamp dot normalize sqrt exp pow
 //     cos sin cross length abs;
 //   - structs are filled member by member (GLSL constructors and C++ aggregates differ);
 //   - every function opens with CROSSRAY_SHARED (inline in C++, which includes the file in
 //     many translation units; empty in GLSL), is defined before it is used, never recurses;
 //   - overloads differ in parameter types only (GLSL allows no more); ASCII only;
-//   - no names that either language reserves (input, output, filter, sample, half, and, or, not).
+//   - no names that either language reserves (input, output, filter, sample, half, and, or, not);
+//   - the precision-dependent constant kParallelThreshold comes from the including side
+//     (brdf.hpp, brdf_prelude.glsl).
 //
 // Vectors (C8): unit length; L from the surface point toward the light, V toward the viewer,
 // N the shading normal on the viewer's side, H = normalize(L + V) (7.9). Dot products are
@@ -21,11 +27,11 @@
 // CONVENTION: a term Fd_* / Fs_* and a per-light function *_PerLight return the radiance
 // reflected toward V per unit light colour, rho (N.L) in the notation of (7.50):
 //     K = E M + D T A + sum over lights i of  C_i * X_PerLight(...)        (7.28, 7.50)
-// so they INCLUDE the cosine N.L and EXCLUDE the light's attenuated colour C_i, which the
-// caller multiplies in (with Attenuation_Distance and Attenuation_Spot). D_*, G_* and F_* are
-// the bare microfacet factors. Colour arguments come already modulated by their maps:
-// diffuse = D T (7.10), specular = S times the gloss map (7.11), gloss = the gloss map
-// (7.81); the gloss map is not the geometric factor G (E6).
+// so they INCLUDE the cosine N.L and EXCLUDE the light's attenuated colour C_i (Light_At,
+// lights.glsl), which ShadingEquation_AddLight (shading_equation.glsl) multiplies in.
+// D_*, G_* and F_* are the bare microfacet factors. Colour arguments come already modulated by
+// their maps: diffuse = D T (7.10), specular = S times the gloss map (7.11), gloss = the gloss
+// map (7.81); the gloss map is not the geometric factor G (E6).
 //
 // Domains (the constructors of materials and lights enforce them, these functions cannot
 // throw): slopes m, m_x, m_y > 0; exponents m, p >= 0; indices eta > 0; attenuation
@@ -236,202 +242,3 @@ CROSSRAY_SHARED real3 CookTorranceAnisotropic_PerLight(real3 N, real3 T, real3 L
   return CookTorrance_Split(k, diffuse, Fd_Lambert(NoL, normalizedLambert), gloss, Fs);
 }
 
-// Light sources (7.3-7.5) ------------------------------------------------------------------
-
-// Distance attenuation of point and spot lights (7.3): C = C0 / (kc + kl d + kq d^2),
-// d = |P - Q|. Directional lights are not attenuated.
-CROSSRAY_SHARED real Attenuation_Distance(real d, real kc, real kl, real kq) {
-  return 1.0 / (kc + kl * d + kq * d * d);
-}
-
-// Spot falloff (7.4-7.5): max(-R.L, 0)^p, R the unit spot axis (the direction of emission),
-// L the unit vector from the surface point toward the light. No cone cutoff: the book has
-// none and the GL path sets GL_SPOT_CUTOFF = 90 (E23). Zero at and beyond 90 degrees from
-// the axis for every p >= 0 (pow(0, 0) is undefined in GLSL).
-CROSSRAY_SHARED real Attenuation_Spot(real3 R, real3 L, real p) {
-  real cosine = -dot(R, L);
-  return cosine > 0.0 ? pow(cosine, p) : 0.0;
-}
-
-// Where a light reaches a surface point P (F54). type: 0 directional, 1 point, 2 spot
-// (LightType's order). position: point and spot; direction: unit, the direction a
-// directional light travels or a spot's axis R; attenuation: (kc, kl, kq).
-// L is unit, from P toward the light (C8); distance < 0 means infinitely far (directional);
-// factor is the attenuation (7.3) times the spot falloff (7.4), 1 for directional lights.
-struct LightSample {
-  real3 L;
-  real distance;
-  real factor;
-};
-
-CROSSRAY_SHARED LightSample Light_At(int type, real3 position, real3 direction,
-                                     real3 attenuation, real spotExponent, real3 P) {
-  LightSample s;
-  if (type == 0) {
-    s.L = -direction;
-    s.distance = -1.0;
-    s.factor = 1.0;
-    return s;
-  }
-  real3 toLight = position - P;
-  s.distance = length(toLight);
-  s.L = toLight / s.distance;
-  s.factor = Attenuation_Distance(s.distance, attenuation.x, attenuation.y, attenuation.z);
-  if (type == 2) s.factor = s.factor * Attenuation_Spot(direction, s.L, spotExponent);
-  return s;
-}
-
-// Materials ---------------------------------------------------------------------------------
-
-// The x axis of the tangent frame (C12): the tangent made orthogonal to the unit normal N by
-// Gram-Schmidt (7.38) and normalized; a fixed axis made orthogonal to N when the tangent is
-// (nearly) parallel to it. `threshold` is the relative length below which that happens
-// (the precision of the caller's arithmetic).
-CROSSRAY_SHARED real3 TangentFrameX(real3 tangent, real3 N, real threshold) {
-  real3 t = tangent - dot(N, tangent) * N;
-  real len = length(t);
-  if (len > threshold * length(tangent)) return t / len;
-  real3 axis = abs(N.x) < 0.9 ? real3(1.0, 0.0, 0.0) : real3(0.0, 1.0, 0.0);
-  return normalize(cross(N, cross(axis, N)));
-}
-
-// The per-light term of a material (the CONVENTION at the top of this file): model 0
-// Blinn-Phong (7.28), 1 Cook-Torrance with the isotropic Beckmann distribution (7.71, 7.81),
-// 2 Cook-Torrance with the anisotropic one (7.72), m_x along the unit tangent T. For
-// Cook-Torrance, specular is the normal-incidence reflectance giving eta per channel (7.70);
-// gloss is the Cook-Torrance gloss map G (7.81); Blinn-Phong's is already in specular (7.11).
-CROSSRAY_SHARED real3 Material_PerLight(int model, real3 N, real3 T, real3 L, real3 V,
-                                        real3 diffuse, real3 specular, real3 gloss,
-                                        real shininess, real mx, real my, real k,
-                                        bool normalizedLambert) {
-  if (model == 0) {
-    return BlinnPhong_PerLight(N, L, V, diffuse, specular, shininess, normalizedLambert);
-  }
-  real3 eta = eta_FromSpecular(specular);
-  if (model == 1) {
-    return CookTorrance_PerLight(N, L, V, diffuse, gloss, eta, mx, k, normalizedLambert);
-  }
-  return CookTorranceAnisotropic_PerLight(N, T, L, V, diffuse, gloss, eta, mx, my, k,
-                                          normalizedLambert);
-}
-
-// Texture maps (7.10, 7.11, 7.22, 7.29-7.40) ----------------------------------------------------
-// Both pipelines sample their maps their own way (the tracer's MipChain, GL's samplers, one
-// filter: texture/texture.hpp) and hand the texels to these functions, so what a map does to
-// the shading is written once.
-
-// KHR_texture_transform's order (docs/textures.md): st = T(offset) R(rotation) S(scale) uv,
-// R rotating by `rotation` radians as the extension's reference matrix does
-// (s' = cos s + sin t, t' = -sin s + cos t).
-CROSSRAY_SHARED real2 TexCoord_Transform(real2 uv, real2 offset, real rotation, real2 scale) {
-  real2 p = real2(uv.x * scale.x, uv.y * scale.y);
-  real c = cos(rotation);
-  real s = sin(rotation);
-  return real2(c * p.x + s * p.y + offset.x, -s * p.x + c * p.y + offset.y);
-}
-
-// The same linear map without the offset, for derivatives: d(st) = R S d(uv).
-CROSSRAY_SHARED real2 TexCoord_TransformDerivative(real2 duv, real rotation, real2 scale) {
-  return TexCoord_Transform(duv, real2(0.0, 0.0), rotation, scale);
-}
-
-// A tangent-space normal from a normal map's texel (7.16 inverted: n = 2 c - 1), x and y
-// scaled by `scale` (glTF's normalTexture.scale), normalized, in the frame (T, B, N) with
-// B = sign (N x T) the direction of increasing t (7.40). Normal maps follow glTF's (and
-// OpenGL-style tools') convention that green points UP the image; t runs DOWN the image
-// (t = 0 is the top row, docs/textures.md), so green is -B and its component is negated.
-// With a glTF file's tangents (sign = -w, docs/gltf.md) this is glTF's T x + w (N x T) y + N z.
-CROSSRAY_SHARED real3 NormalMap_Decode(real3 texel, real scale) {
-  real3 n = 2.0 * texel - real3(1.0);
-  return normalize(real3(scale * n.x, -scale * n.y, n.z));
-}
-
-// A tangent-space normal from a height map (7.29, 7.30): S = <1, 0, a (H(s+) - H(s-))>,
-// T = <0, 1, a (H(t+) - H(t-))>, N = <-S_z, -T_z, 1> / sqrt(S_z^2 + T_z^2 + 1), where H(s+-)
-// and H(t+-) are the heights one level-0 texel to either side. A flat map gives <0, 0, 1>.
-CROSSRAY_SHARED real3 BumpMap_Normal(real hsPlus, real hsMinus, real htPlus, real htMinus, real a) {
-  real Sz = a * (hsPlus - hsMinus);
-  real Tz = a * (htPlus - htMinus);
-  return real3(-Sz, -Tz, 1.0) / sqrt(Sz * Sz + Tz * Tz + 1.0);
-}
-
-// Tangent space to world (7.37): n.x T + n.y B + n.z N with the orthonormal frame
-// T' = TangentFrameX(tangent, N) (Gram-Schmidt, 7.38) and B' = sign (N x T') (7.40, E11).
-// `threshold` as in TangentFrameX.
-CROSSRAY_SHARED real3 TangentSpace_ToWorld(real3 n, real3 tangent, real sign, real3 N, real threshold) {
-  real3 T = TangentFrameX(tangent, N, threshold);
-  real3 B = sign * cross(N, T);
-  return normalize(n.x * T + n.y * B + n.z * N);
-}
-
-// A material at one point with its maps applied: what Material_PerLight, the ambient term
-// and the emission take.
-struct MaterialPoint {
-  int model;         // Material_PerLight's: 0 Blinn-Phong, 1 Cook-Torrance, 2 anisotropic
-  real3 emission;    // E M (7.22)
-  real3 diffuse;     // D T (7.10)
-  real3 specular;    // Blinn-Phong: S G (7.11); Cook-Torrance: the reflectance giving eta (7.70)
-  real3 gloss;       // Cook-Torrance: G (7.81); Blinn-Phong: 1, G being in specular
-  real shininess;
-  real mx;
-  real my;
-  real k;
-  real occlusion;    // multiplies the ambient term; 1 without an occlusion map
-};
-
-// A roughness texel of 0 would make the Beckmann D divide by 0: glTF's roughness gives a
-// slope of at least kMinMappedSlope, a Cook-Torrance roughness map a factor of at least
-// kMinRoughnessFactor.
-const real kMinMappedSlope = 0.01;
-const real kMinRoughnessFactor = 0.01;
-// glTF's dielectric normal-incidence reflectance (F0 = 0.04, index 1.5).
-const real kDielectricReflectance = 0.04;
-
-// Applies the maps to a material (model 0, 1, 2 as Material_PerLight; 3 = glTF
-// metallic-roughness, converted to isotropic Cook-Torrance here). Texels of absent maps are 1.
-//   diffuseTexel  T (7.10); glTF base colour          glossTexel  G (7.11, 7.81)
-//   emissionTexel M (7.22)                           occlusion   glTF occlusion (R)
-//   roughnessTexel: Cook-Torrance: .x multiplies m_x and m_y; glTF: .y roughness, .z metallic.
-// Metallic-roughness mapping (docs/gltf.md): D = base colour, S = mix(0.04, base colour,
-// metallic), m = max(roughness^2, 0.01), k = (1 - metallic) / 2.
-CROSSRAY_SHARED MaterialPoint Material_Apply(int model, real3 emission, real3 diffuse,
-                                             real3 specular, real shininess, real mx, real my,
-                                             real k, real metallic, real roughness,
-                                             real3 diffuseTexel, real3 glossTexel,
-                                             real3 emissionTexel, real3 roughnessTexel,
-                                             real occlusion) {
-  MaterialPoint p;
-  p.model = model;
-  p.emission = emission * emissionTexel;
-  p.diffuse = diffuse * diffuseTexel;
-  p.specular = specular;
-  p.gloss = glossTexel;
-  p.shininess = shininess;
-  p.mx = mx;
-  p.my = my;
-  p.k = k;
-  p.occlusion = occlusion;
-  if (model == 0) {
-    p.specular = specular * glossTexel;
-    p.gloss = real3(1.0);
-  } else if (model == 3) {
-    real metal = clamp(metallic * roughnessTexel.z, 0.0, 1.0);
-    real rough = clamp(roughness * roughnessTexel.y, 0.0, 1.0);
-    p.model = 1;
-    p.specular = (1.0 - metal) * real3(kDielectricReflectance) + metal * p.diffuse;
-    p.mx = max(rough * rough, kMinMappedSlope);
-    p.my = p.mx;
-    p.k = 0.5 * (1.0 - metal);
-  } else {
-    real factor = max(roughnessTexel.x, kMinRoughnessFactor);
-    p.mx = mx * factor;
-    p.my = my * factor;
-  }
-  return p;
-}
-
-// glTF's alpha mask (alphaMode MASK): a point is there when its alpha, the material's factor
-// times the base-colour map's texel alpha (1 without a map), reaches the cutoff.
-CROSSRAY_SHARED bool AlphaMask_Admits(real alpha, real texelAlpha, real cutoff) {
-  return alpha * texelAlpha >= cutoff;
-}
