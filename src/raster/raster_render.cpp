@@ -15,6 +15,7 @@
 #include "math/errors.hpp"
 #include "math/memory_budget.hpp"
 #include "raster/gl_context.hpp"
+#include "raster/gl_handles.hpp"
 #include "raster/raster_shaders.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_textures.hpp"
@@ -35,7 +36,7 @@ std::string fragmentSource(const std::string& own) {
 // (7.40), uv.
 constexpr int kFloatsPerVertex = 12;
 struct GpuMesh {
-  GLuint vao = 0, vertexBuffer = 0, indexBuffer = 0;
+  gl::Object vao, vertexBuffer, indexBuffer;
   GLsizei indexCount = 0;
   Bounds3 bounds;
 };
@@ -95,13 +96,13 @@ GpuMesh upload(const gl::Functions& gl, const TriangleMesh& mesh) {
   const std::vector<float> data = vertexData(mesh, indices);
   g.bounds = mesh.bounds();
   g.indexCount = GLsizei(indices.size());
-  gl.GenVertexArrays(1, &g.vao);
-  gl.BindVertexArray(g.vao);
-  gl.GenBuffers(1, &g.vertexBuffer);
-  gl.BindBuffer(GL_ARRAY_BUFFER, g.vertexBuffer);
+  g.vao = gl::Object(gl, gl::ObjectKind::VertexArray);
+  gl.BindVertexArray(g.vao.id());
+  g.vertexBuffer = gl::Object(gl, gl::ObjectKind::Buffer);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.vertexBuffer.id());
   gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-  gl.GenBuffers(1, &g.indexBuffer);
-  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indexBuffer);
+  g.indexBuffer = gl::Object(gl, gl::ObjectKind::Buffer);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indexBuffer.id());
   gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
                 indices.data(), GL_STATIC_DRAW);
   const GLsizei stride = kFloatsPerVertex * sizeof(float);
@@ -179,10 +180,9 @@ void uploadLevels(const gl::Functions& gl, GLenum target, const MipChain& chain)
   }
 }
 
-GLuint uploadTexture(const gl::Functions& gl, const MipChain& chain) {
-  GLuint texture = 0;
-  gl.GenTextures(1, &texture);
-  gl.BindTexture(GL_TEXTURE_2D, texture);
+gl::Object uploadTexture(const gl::Functions& gl, const MipChain& chain) {
+  gl::Object texture(gl, gl::ObjectKind::Texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture.id());
   uploadLevels(gl, GL_TEXTURE_2D, chain);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain.levelCount() - 1);
@@ -193,10 +193,9 @@ GLuint uploadTexture(const gl::Functions& gl, const MipChain& chain) {
 
 // The cube map's faces in GL order; seamless filtering stays off (GL's default), as the
 // tracer clamps each face to its edge (texture/texture.hpp).
-GLuint uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
-  GLuint texture = 0;
-  gl.GenTextures(1, &texture);
-  gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture);
+gl::Object uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
+  gl::Object texture(gl, gl::ObjectKind::Texture);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
   for (int face = 0; face < 6; ++face) {
     uploadLevels(gl, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), cube.face(face));
   }
@@ -286,21 +285,24 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
 
   const std::string ownFragment =
       options.fragmentShaderOverride.value_or(raster_shaders::kMainFragment);
-  const GLuint mainProgram =
-      context.buildProgram("raster_main", raster_shaders::kMainVertex, fragmentSource(ownFragment));
-  const GLuint shadowProgram = context.buildProgram("raster_shadow", raster_shaders::kShadowVertex,
-                                                    fragmentSource(raster_shaders::kShadowFragment));
+  const auto program = [&](const std::string& name, const char* vertex, const std::string& fragment) {
+    return gl::Object::adopt(gl, gl::ObjectKind::Program,
+                             context.buildProgram(name, vertex, fragmentSource(fragment)));
+  };
+  const gl::Object mainProgram = program("raster_main", raster_shaders::kMainVertex, ownFragment);
+  const gl::Object shadowProgram =
+      program("raster_shadow", raster_shaders::kShadowVertex, raster_shaders::kShadowFragment);
 
   // Textures: the MIP chains the tracer samples (scene/scene_textures.hpp), one GL texture
   // per distinct chain, and 1 x 1 white placeholders for the units of absent maps.
   TextureLibrary library(options.strictTextures);
   const SceneTextures textures(scene, library);
   result.warnings = library.warnings();
-  std::map<const MipChain*, GLuint> glTextures;
+  std::map<const MipChain*, gl::Object> glTextures;
   auto textureFor = [&](const std::shared_ptr<const MipChain>& chain) {
-    auto [it, inserted] = glTextures.try_emplace(chain.get(), 0);
+    auto [it, inserted] = glTextures.try_emplace(chain.get());
     if (inserted) it->second = uploadTexture(gl, *chain);
-    return it->second;
+    return it->second.id();
   };
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
     const MaterialTextures& t = textures.material(std::uint32_t(m));
@@ -309,14 +311,14 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     }
   }
   const MipChain white = MipChain::build(1, 1, {1.0f, 1.0f, 1.0f, 1.0f});
-  const GLuint placeholder2D = uploadTexture(gl, white);
+  const gl::Object placeholder2D = uploadTexture(gl, white);
   const CubeMap* environment = textures.environment();
-  const GLuint environmentTexture =
+  const gl::Object environmentTexture =
       uploadCubeMap(gl, environment ? *environment : CubeMap({white, white, white, white, white, white}));
-  const GLuint backgroundProgram =
-      environment ? context.buildProgram("raster_background", raster_shaders::kProbeVertex,
-                                         fragmentSource(raster_shaders::kBackgroundFragment))
-                  : 0;
+  const gl::Object backgroundProgram =
+      environment
+          ? program("raster_background", raster_shaders::kProbeVertex, raster_shaders::kBackgroundFragment)
+          : gl::Object();
   context.check("texture upload");
 
   // Geometry: one upload per distinct shape (and level) or mesh; instances share it.
@@ -376,8 +378,8 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       shadowLayer[l] = scene.lights[l].type == LightType::Directional ? directionalCount++ : cubeCount++;
     }
   }
-  GLuint shadowTextures[2] = {0, 0};
-  gl.GenTextures(2, shadowTextures);
+  const gl::Object shadowTextures[2] = {gl::Object(gl, gl::ObjectKind::Texture),
+                                        gl::Object(gl, gl::ObjectKind::Texture)};
   auto setupDepthTexture = [&](GLenum target, GLuint texture, int layers, int size) {
     gl.BindTexture(target, texture);
     gl.TexImage3D(target, 0, GL_DEPTH_COMPONENT32F, size, size, layers, 0, GL_DEPTH_COMPONENT,
@@ -390,9 +392,9 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     gl.TexParameteri(target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   };
   // Unused samplers still need complete textures of their type: 1x1 placeholders.
-  setupDepthTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0], std::max(directionalCount, 1),
+  setupDepthTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0].id(), std::max(directionalCount, 1),
                     directionalCount > 0 ? mapSize : 1);
-  setupDepthTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1], 6 * std::max(cubeCount, 1),
+  setupDepthTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1].id(), 6 * std::max(cubeCount, 1),
                     cubeCount > 0 ? mapSize : 1);
   context.check("shadow-map allocation");
 
@@ -400,14 +402,13 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   const double radius =
       worldBounds.empty() ? 1.0 : std::max(0.5 * glm::length(worldBounds.upper - worldBounds.lower), 1e-6);
   if (directionalCount + cubeCount > 0) {
-    GLuint fbo = 0;
-    gl.GenFramebuffers(1, &fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const gl::Object shadowFbo(gl, gl::ObjectKind::Framebuffer);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo.id());
     const GLenum none = GL_NONE;
     gl.DrawBuffers(1, &none);
     gl.ReadBuffer(GL_NONE);
-    gl.UseProgram(shadowProgram);
-    const Uniforms u{gl, shadowProgram};
+    gl.UseProgram(shadowProgram.id());
+    const Uniforms u{gl, shadowProgram.id()};
     u.i("uDiffuseMap", kFirstMapUnit);
     gl.Viewport(0, 0, mapSize, mapSize);
     gl.Enable(GL_DEPTH_TEST);
@@ -431,7 +432,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
         u.f("uAlphaCutoff", m.alphaCutoff);
         u.i("uHasDiffuseMap", diffuse ? 1 : 0);
         gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit));
-        gl.BindTexture(GL_TEXTURE_2D, diffuse ? textureFor(diffuse) : placeholder2D);
+        gl.BindTexture(GL_TEXTURE_2D, diffuse ? textureFor(diffuse) : placeholder2D.id());
         if (diffuse) {
           const TextureBinding& b = *m.diffuseMap;
           gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
@@ -440,7 +441,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
           u.f("uMapRotation", b.rotation);
           gl.Uniform2f(u.at("uMapScale"), float(b.scale.x), float(b.scale.y));
         }
-        gl.BindVertexArray(item.mesh->vao);
+        gl.BindVertexArray(item.mesh->vao.id());
         gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
       }
       gl.Disable(GL_CULL_FACE);
@@ -455,7 +456,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
         const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
         const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
         lightMatrix[l] = viewport * projection * view;  // (F85) (10.2)
-        renderLayer(shadowTextures[0], shadowLayer[l], projection * view);
+        renderLayer(shadowTextures[0].id(), shadowLayer[l], projection * view);
       } else {
         const double farthest = glm::length(glm::abs(light.position - center)) + radius;
         const double nearPlane = std::max(1e-4 * farthest, 1e-6);
@@ -465,12 +466,11 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
         for (int face = 0; face < 6; ++face) {
           const Mat4 view = glm::lookAt(light.position, light.position + kCubeFaces[std::size_t(face)].first,
                                         kCubeFaces[std::size_t(face)].second);
-          renderLayer(shadowTextures[1], 6 * shadowLayer[l] + face, projection * view);
+          renderLayer(shadowTextures[1].id(), 6 * shadowLayer[l] + face, projection * view);
         }
       }
     }
     gl.Disable(GL_POLYGON_OFFSET_FILL);
-    gl.DeleteFramebuffers(1, &fbo);
     context.check("shadow-map pass");
   }
 
@@ -478,30 +478,29 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   const GLenum formats[5] = {GL_RGBA32F, GL_R32F, GL_RGBA32F, GL_RGBA32F, GL_R32F};
   const GLenum attachments[5] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
                                  GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4};
-  GLuint renderbuffers[6] = {};
-  gl.GenRenderbuffers(6, renderbuffers);
-  GLuint fbo = 0;
-  gl.GenFramebuffers(1, &fbo);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  std::vector<gl::Object> renderbuffers;
+  for (int a = 0; a < 6; ++a) renderbuffers.emplace_back(gl, gl::ObjectKind::Renderbuffer);
+  const gl::Object fbo(gl, gl::ObjectKind::Framebuffer);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
   for (int a = 0; a < 6; ++a) {
-    gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers[a]);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers[std::size_t(a)].id());
     gl.RenderbufferStorage(GL_RENDERBUFFER, a < 5 ? formats[a] : GL_DEPTH_COMPONENT32F, width, height);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, a < 5 ? attachments[a] : GL_DEPTH_ATTACHMENT,
-                               GL_RENDERBUFFER, renderbuffers[a]);
+                               GL_RENDERBUFFER, renderbuffers[std::size_t(a)].id());
   }
   if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     throw RenderError("main framebuffer is incomplete");
   }
   context.check("framebuffer setup");
 
-  gl.UseProgram(mainProgram);
-  const Uniforms u{gl, mainProgram};
+  gl.UseProgram(mainProgram.id());
+  const Uniforms u{gl, mainProgram.id()};
   u.i("uDirectionalShadows", 0);
   u.i("uCubeShadows", 1);
   gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0]);
+  gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0].id());
   gl.ActiveTexture(GL_TEXTURE1);
-  gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1]);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1].id());
   u.i("uLightCount", int(scene.lights.size()));
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     const LightDesc& light = scene.lights[l];
@@ -530,7 +529,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   for (int k = 0; k < kMapCount; ++k) u.i(kMapSamplers[k], kFirstMapUnit + k);
   u.i("uEnvironment", kEnvironmentUnit);
   gl.ActiveTexture(GLenum(GL_TEXTURE0 + kEnvironmentUnit));
-  gl.BindTexture(GL_TEXTURE_CUBE_MAP, environmentTexture);
+  gl.BindTexture(GL_TEXTURE_CUBE_MAP, environmentTexture.id());
   // Mirrors see the environment when the scene has one and recursion is on (max depth 0 is
   // the direct-lighting image, as the tracer's).
   u.i("uReflectEnvironment", environment && scene.settings.maxDepth > 0 ? 1 : 0);
@@ -541,8 +540,8 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   context.check("lighting uniforms");
 
   const Mat4 viewProjection = camera.projectionMatrix() * camera.viewMatrix();
-  GLuint backgroundVao = 0;  // the full-screen triangle has no attributes
-  gl.GenVertexArrays(1, &backgroundVao);
+  // The full-screen triangle has no attributes.
+  const gl::Object backgroundVao(gl, gl::ObjectKind::VertexArray);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer (cullFaces per material)
@@ -589,7 +588,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
         const bool has = bool(*chains[k]);
         u.i(name("uHasMap"), has ? 1 : 0);
         if (!has) {
-          gl.BindTexture(GL_TEXTURE_2D, placeholder2D);
+          gl.BindTexture(GL_TEXTURE_2D, placeholder2D.id());
           continue;
         }
         const TextureBinding& b = **bindings[k];
@@ -602,7 +601,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
         gl.Uniform2f(u.at(name("uMapScale")), float(b.scale.x), float(b.scale.y));
       }
       u.f("uObjectId", double(item.id));  // exact in float up to 2^24
-      gl.BindVertexArray(item.mesh->vao);
+      gl.BindVertexArray(item.mesh->vao.id());
       gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
     }
     gl.Disable(GL_CULL_FACE);
@@ -624,18 +623,18 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   const Mat4 inverseViewProjection = glm::inverse(viewProjection);
   auto drawBackground = [&] {
     if (!environment) return;
-    gl.UseProgram(backgroundProgram);
-    const Uniforms b{gl, backgroundProgram};
+    gl.UseProgram(backgroundProgram.id());
+    const Uniforms b{gl, backgroundProgram.id()};
     b.i("uEnvironment", kEnvironmentUnit);
     b.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
     b.f("uEnvironmentIntensity", scene.environment->intensity);
     b.m4("uInverseViewProjection", inverseViewProjection);
     gl.Uniform2f(b.at("uViewport"), float(width), float(height));
     gl.Disable(GL_DEPTH_TEST);
-    gl.BindVertexArray(backgroundVao);
+    gl.BindVertexArray(backgroundVao.id());
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.Enable(GL_DEPTH_TEST);
-    gl.UseProgram(mainProgram);
+    gl.UseProgram(mainProgram.id());
   };
   gl.DrawBuffers(5, attachments);
   clear(5);
@@ -646,17 +645,17 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   // Antialiasing: the beauty again into a multisampled buffer, resolved into attachment 0.
   // The AOVs stay the single-sample, pixel-centre values.
   if (requestedSamples > 1) {
-    GLuint msFbo = 0, msBuffers[2] = {};
-    gl.GenFramebuffers(1, &msFbo);
-    gl.GenRenderbuffers(2, msBuffers);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msFbo);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[0]);
+    const gl::Object msFbo(gl, gl::ObjectKind::Framebuffer);
+    const gl::Object msBuffers[2] = {gl::Object(gl, gl::ObjectKind::Renderbuffer),
+                                     gl::Object(gl, gl::ObjectKind::Renderbuffer)};
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msFbo.id());
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[0].id());
     gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, requestedSamples, GL_RGBA32F, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msBuffers[0]);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[1]);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msBuffers[0].id());
+    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[1].id());
     gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, requestedSamples, GL_DEPTH_COMPONENT32F,
                                       width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msBuffers[1]);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msBuffers[1].id());
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw RenderError("multisampled framebuffer is incomplete");
     }
@@ -667,14 +666,12 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     clear(1);
     drawBackground();
     drawScene();
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo.id());
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo.id());
     gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
     gl.DrawBuffers(1, attachments);
     gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.DeleteRenderbuffers(2, msBuffers);
-    gl.DeleteFramebuffers(1, &msFbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
     context.check("multisample pass");
   }
 
@@ -707,22 +704,6 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     }
   }
 
-  for (auto& [key, mesh] : meshes) {
-    gl.DeleteVertexArrays(1, &mesh.vao);
-    gl.DeleteBuffers(1, &mesh.vertexBuffer);
-    gl.DeleteBuffers(1, &mesh.indexBuffer);
-  }
-  gl.DeleteRenderbuffers(6, renderbuffers);
-  gl.DeleteFramebuffers(1, &fbo);
-  gl.DeleteTextures(2, shadowTextures);
-  for (const auto& [chain, texture] : glTextures) gl.DeleteTextures(1, &texture);
-  gl.DeleteTextures(1, &placeholder2D);
-  gl.DeleteTextures(1, &environmentTexture);
-  gl.DeleteVertexArrays(1, &backgroundVao);
-  if (backgroundProgram) gl.DeleteProgram(backgroundProgram);
-  gl.DeleteProgram(mainProgram);
-  gl.DeleteProgram(shadowProgram);
-  context.check("cleanup");
   result.renderSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -744,41 +725,36 @@ std::vector<float> evaluateGlslProbe(const std::string& body, int paramsPerCase,
       "  vec4 result = vec4(0.0);\n" + body + "\n"
       "  oResult = result;\n"
       "}\n");
-  const GLuint program = context.buildProgram("brdf_probe", raster_shaders::kProbeVertex, fragment);
-  GLuint texture = 0, vao = 0, color = 0, fbo = 0;
-  gl.GenTextures(1, &texture);
+  const gl::Object program = gl::Object::adopt(
+      gl, gl::ObjectKind::Program, context.buildProgram("brdf_probe", raster_shaders::kProbeVertex, fragment));
+  const gl::Object texture(gl, gl::ObjectKind::Texture);
   gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture.id());
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, paramsPerCase, cases, 0, GL_RED, GL_FLOAT, params.data());
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  gl.GenFramebuffers(1, &fbo);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl.GenRenderbuffers(1, &color);
-  gl.BindRenderbuffer(GL_RENDERBUFFER, color);
+  const gl::Object fbo(gl, gl::ObjectKind::Framebuffer);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  const gl::Object color(gl, gl::ObjectKind::Renderbuffer);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, color.id());
   gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, cases, 1);
-  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
   const GLenum attachment = GL_COLOR_ATTACHMENT0;
   gl.DrawBuffers(1, &attachment);
   if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     throw RenderError("probe framebuffer is incomplete");
   }
-  gl.UseProgram(program);
-  gl.Uniform1i(gl.GetUniformLocation(program, "uParams"), 0);
-  gl.GenVertexArrays(1, &vao);
-  gl.BindVertexArray(vao);
+  gl.UseProgram(program.id());
+  gl.Uniform1i(gl.GetUniformLocation(program.id(), "uParams"), 0);
+  const gl::Object vao(gl, gl::ObjectKind::VertexArray);
+  gl.BindVertexArray(vao.id());
   gl.Viewport(0, 0, cases, 1);
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   context.check("probe pass");
   std::vector<float> out;
   readLayer(gl, attachment, GL_RGBA, 4, cases, 1, out);
   context.check("probe read back");
-  gl.DeleteVertexArrays(1, &vao);
-  gl.DeleteRenderbuffers(1, &color);
-  gl.DeleteFramebuffers(1, &fbo);
-  gl.DeleteTextures(1, &texture);
-  gl.DeleteProgram(program);
   return out;
 }
 
