@@ -121,23 +121,28 @@ GpuMesh upload(const gl::Functions& gl, const TriangleMesh& mesh) {
 Mat4f toFloat(const Mat4& m) { return Mat4f(m); }
 
 // Uniform setters by name on the current program (a missing name is -1, ignored by GL).
+// Setters by location or by name (a location looked up each time).
 struct Uniforms {
   const gl::Functions& gl;
   GLuint program;
   GLint at(const std::string& name) const { return gl.GetUniformLocation(program, name.c_str()); }
-  void i(const std::string& n, int v) const { gl.Uniform1i(at(n), v); }
-  void f(const std::string& n, double v) const { gl.Uniform1f(at(n), float(v)); }
-  void v3(const std::string& n, const Vec3& v) const {
-    gl.Uniform3f(at(n), float(v.x), float(v.y), float(v.z));
-  }
-  void m4(const std::string& n, const Mat4& m) const {
+  void i(GLint at, int v) const { gl.Uniform1i(at, v); }
+  void f(GLint at, double v) const { gl.Uniform1f(at, float(v)); }
+  void v2(GLint at, const Vec2& v) const { gl.Uniform2f(at, float(v.x), float(v.y)); }
+  void v3(GLint at, const Vec3& v) const { gl.Uniform3f(at, float(v.x), float(v.y), float(v.z)); }
+  void m4(GLint at, const Mat4& m) const {
     const Mat4f f = toFloat(m);
-    gl.UniformMatrix4fv(at(n), 1, GL_FALSE, &f[0][0]);
+    gl.UniformMatrix4fv(at, 1, GL_FALSE, &f[0][0]);
   }
-  void m3(const std::string& n, const Mat3& m) const {
+  void m3(GLint at, const Mat3& m) const {
     const glm::mat3 f(m);
-    gl.UniformMatrix3fv(at(n), 1, GL_FALSE, &f[0][0]);
+    gl.UniformMatrix3fv(at, 1, GL_FALSE, &f[0][0]);
   }
+  void i(const std::string& n, int v) const { i(at(n), v); }
+  void f(const std::string& n, double v) const { f(at(n), v); }
+  void v3(const std::string& n, const Vec3& v) const { v3(at(n), v); }
+  void m4(const std::string& n, const Mat4& m) const { m4(at(n), m); }
+  void m3(const std::string& n, const Mat3& m) const { m3(at(n), m); }
 };
 
 struct DrawItem {
@@ -161,6 +166,50 @@ constexpr int kMapCount = 7;
 constexpr GLint kEnvironmentUnit = kFirstMapUnit + kMapCount;
 const char* const kMapSamplers[kMapCount] = {"uDiffuseMap", "uGlossMap", "uEmissionMap", "uRoughnessMap",
                                              "uOcclusionMap", "uNormalMap", "uHeightMap"};
+
+std::string indexed(const char* base, int k) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%s[%d]", base, k);
+  return std::string(text);
+}
+
+// The main program's per-object uniforms (transform, material, maps), located once for the
+// draws of every pass.
+struct ObjectUniforms {
+  explicit ObjectUniforms(const Uniforms& u)
+      : model(u.at("uModel")),
+        modelViewProjection(u.at("uModelViewProjection")),
+        normalMatrix(u.at("uNormalMatrix")),
+        handedness(u.at("uHandedness")),
+        objectId(u.at("uObjectId")),
+        brdfModel(u.at("uMaterial.model")),
+        emission(u.at("uMaterial.emission")),
+        diffuse(u.at("uMaterial.diffuse")),
+        specular(u.at("uMaterial.specular")),
+        shininess(u.at("uMaterial.shininess")),
+        mx(u.at("uMaterial.mx")),
+        my(u.at("uMaterial.my")),
+        diffuseFraction(u.at("uMaterial.k")),
+        metallic(u.at("uMaterial.metallic")),
+        roughness(u.at("uMaterial.roughness")),
+        normalScale(u.at("uNormalScale")),
+        bumpScale(u.at("uBumpScale")),
+        mirror(u.at("uMirror")),
+        alphaMask(u.at("uAlphaMask")),
+        alpha(u.at("uAlpha")),
+        alphaCutoff(u.at("uAlphaCutoff")) {
+    for (int map = 0; map < kMapCount; ++map) {
+      hasMap[map] = u.at(indexed("uHasMap", map));
+      mapOffset[map] = u.at(indexed("uMapOffset", map));
+      mapRotation[map] = u.at(indexed("uMapRotation", map));
+      mapScale[map] = u.at(indexed("uMapScale", map));
+    }
+  }
+  GLint model, modelViewProjection, normalMatrix, handedness, objectId;
+  GLint brdfModel, emission, diffuse, specular, shininess, mx, my, diffuseFraction, metallic, roughness;
+  GLint normalScale, bumpScale, mirror, alphaMask, alpha, alphaCutoff;
+  GLint hasMap[kMapCount], mapOffset[kMapCount], mapRotation[kMapCount], mapScale[kMapCount];
+};
 
 GLint glWrap(TextureWrap wrap) {
   switch (wrap) {
@@ -546,61 +595,60 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   gl.DepthFunc(GL_LESS);
   gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer (cullFaces per material)
   gl.Viewport(0, 0, width, height);
+  const ObjectUniforms ou(u);
+  // A material's factors (the shared source's MaterialFactors) and maps on their units.
+  auto bindMaterial = [&](const MaterialDesc& m, const MaterialTextures& t) {
+    const brdf::MaterialFactors factors = shadingFactors(m);
+    u.i(ou.brdfModel, factors.model);
+    u.v3(ou.emission, factors.emission);
+    u.v3(ou.diffuse, factors.diffuse);
+    u.v3(ou.specular, factors.specular);
+    u.f(ou.shininess, factors.shininess);
+    u.f(ou.mx, factors.mx);
+    u.f(ou.my, factors.my);
+    u.f(ou.diffuseFraction, factors.k);
+    u.f(ou.metallic, factors.metallic);
+    u.f(ou.roughness, factors.roughness);
+    u.f(ou.normalScale, m.normalScale);
+    u.f(ou.bumpScale, m.bumpScale);
+    u.v3(ou.mirror, m.mirror);
+    u.i(ou.alphaMask, m.alphaMode == AlphaMode::Mask ? 1 : 0);
+    u.f(ou.alpha, m.alpha);
+    u.f(ou.alphaCutoff, m.alphaCutoff);
+    const std::optional<TextureBinding>* bindings[kMapCount] = {&m.diffuseMap, &m.glossMap, &m.emissionMap,
+                                                                &m.roughnessMap, &m.occlusionMap, &m.normalMap,
+                                                                &m.heightMap};
+    const std::shared_ptr<const MipChain>* chains[kMapCount] = {&t.diffuse, &t.gloss, &t.emission, &t.roughness,
+                                                                &t.occlusion, &t.normal, &t.height};
+    for (int k = 0; k < kMapCount; ++k) {
+      gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit + k));
+      const bool has = bool(*chains[k]);
+      u.i(ou.hasMap[k], has ? 1 : 0);
+      if (!has) {
+        gl.BindTexture(GL_TEXTURE_2D, placeholder2D.id());
+        continue;
+      }
+      const TextureBinding& b = **bindings[k];
+      gl.BindTexture(GL_TEXTURE_2D, textureFor(*chains[k]));
+      // Wrap modes are the binding's (one image may be bound with different ones).
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(b.wrapT));
+      u.v2(ou.mapOffset[k], b.offset);
+      u.f(ou.mapRotation[k], b.rotation);
+      u.v2(ou.mapScale[k], b.scale);
+    }
+  };
   auto drawScene = [&] {
     for (const DrawItem& item : items) {
       const MaterialDesc& m = scene.materials[item.object->material];
       const Transform& toWorld = item.object->objectToWorld;
-      u.m4("uModel", toWorld.matrix());
-      u.m4("uModelViewProjection", viewProjection * toWorld.matrix());
-      u.m3("uNormalMatrix", glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
-      const brdf::MaterialFactors factors = shadingFactors(m);
-      u.i("uMaterial.model", factors.model);
-      u.v3("uMaterial.emission", factors.emission);
-      u.v3("uMaterial.diffuse", factors.diffuse);
-      u.v3("uMaterial.specular", factors.specular);
-      u.f("uMaterial.shininess", factors.shininess);
-      u.f("uMaterial.mx", factors.mx);
-      u.f("uMaterial.my", factors.my);
-      u.f("uMaterial.k", factors.k);
-      u.f("uMaterial.metallic", factors.metallic);
-      u.f("uMaterial.roughness", factors.roughness);
-      u.f("uNormalScale", m.normalScale);
-      u.f("uBumpScale", m.bumpScale);
-      u.v3("uMirror", m.mirror);
-      u.f("uHandedness", toWorld.flipsHandedness() ? -1.0 : 1.0);
-      u.i("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
-      u.f("uAlpha", m.alpha);
-      u.f("uAlphaCutoff", m.alphaCutoff);
+      u.m4(ou.model, toWorld.matrix());
+      u.m4(ou.modelViewProjection, viewProjection * toWorld.matrix());
+      u.m3(ou.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
+      u.f(ou.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
+      bindMaterial(m, textures.material(item.object->material));
       cullFaces(gl, m, toWorld);
-      const MaterialTextures& t = textures.material(item.object->material);
-      const std::optional<TextureBinding>* bindings[kMapCount] = {&m.diffuseMap, &m.glossMap, &m.emissionMap,
-                                                                  &m.roughnessMap, &m.occlusionMap, &m.normalMap,
-                                                                  &m.heightMap};
-      const std::shared_ptr<const MipChain>* chains[kMapCount] = {&t.diffuse, &t.gloss, &t.emission, &t.roughness,
-                                                                  &t.occlusion, &t.normal, &t.height};
-      for (int k = 0; k < kMapCount; ++k) {
-        auto name = [k](const char* base) {
-          char text[64];
-          std::snprintf(text, sizeof text, "%s[%d]", base, k);
-          return std::string(text);
-        };
-        gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit + k));
-        const bool has = bool(*chains[k]);
-        u.i(name("uHasMap"), has ? 1 : 0);
-        if (!has) {
-          gl.BindTexture(GL_TEXTURE_2D, placeholder2D.id());
-          continue;
-        }
-        const TextureBinding& b = **bindings[k];
-        gl.BindTexture(GL_TEXTURE_2D, textureFor(*chains[k]));
-        // Wrap modes are the binding's (one image may be bound with different ones).
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(b.wrapT));
-        gl.Uniform2f(u.at(name("uMapOffset")), float(b.offset.x), float(b.offset.y));
-        u.f(name("uMapRotation"), b.rotation);
-        gl.Uniform2f(u.at(name("uMapScale")), float(b.scale.x), float(b.scale.y));
-      }
-      u.f("uObjectId", double(item.id));  // exact in float up to 2^24
+      u.f(ou.objectId, double(item.id));  // exact in float up to 2^24
       gl.BindVertexArray(item.mesh->vao.id());
       gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
     }
