@@ -257,7 +257,7 @@ TEST(CheckScene, StageOneCatchesACameraShiftedByOnePixel) {
 TEST(CheckScene, StageOneCatchesAWrongLightAttenuation) {
   const SceneDesc scene = shippedScene("three_spheres.yaml");
   SceneDesc weaker = scene;
-  for (LightDesc& light : weaker.lights) light.constantAttenuation *= 1.01;
+  for (LightDesc& light : weaker.lights) light.attenuation.x *= 1.01;
   const Stage1Frames good = stage1(scene), broken = stage1(weaker);
   const Stage1Result r = compareStage1(broken.trace, good.raster, false, curvedObjects(scene));
   EXPECT_FALSE(r.pass);
