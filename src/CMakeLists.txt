@@ -78,8 +78,10 @@ target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossray_version PUBLIC crossray_options)
 
 crossray_library(crossray_image image)
-# image reads files through texture's byte checks (the one pre-check of untrusted images).
-target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+# image reads files through texture's byte checks (the one pre-check of untrusted images) and
+# hashes them with OpenSSL's SHA-256.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO OpenSSL::Crypto)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
 # overrides it).
 crossray_embed_text(crossray_image crossray

@@ -1,8 +1,9 @@
 #pragma once
-// SHA-256 (FIPS 180-4, identical to 180-2 for this function), for the scene hash recorded in
-// every image header and for comparing files.
+// SHA-256 (FIPS 180-4), OpenSSL's (libcrypto, which stays out of this header), for the scene
+// hash recorded in every image header and for comparing files.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -14,6 +15,10 @@ class Sha256 {
   using Digest = std::array<std::uint8_t, 32>;
 
   Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
+
   void update(std::span<const std::uint8_t> bytes);
   void update(std::string_view text);
   // Pads and returns the digest; the object is then reset for a new message.
@@ -22,12 +27,8 @@ class Sha256 {
   static std::string toHex(const Digest& digest);  // 64 lower-case hex digits
 
  private:
-  void compress(const std::uint8_t* block);
-
-  std::array<std::uint32_t, 8> state_;
-  std::array<std::uint8_t, 64> buffer_{};
-  std::size_t buffered_ = 0;
-  std::uint64_t totalBytes_ = 0;
+  struct Context;
+  std::unique_ptr<Context> context_;
 };
 
 std::string sha256Hex(std::string_view data);
