@@ -1,6 +1,8 @@
 # One static library per layer; dependencies point one way:
 #   math -> geometry -> accel -> shading -> scene -> {trace, raster} -> image -> cli
-#   math -> texture (decoding and sampling; used by the renderers)
+#   geometry -> input (every file crossray did not write: bounded reads, image pre-checks and
+#   the one OIIO read, OBJ/PLY, base64) -> {texture, scene, image}
+#   input -> texture (texels, MIP chains and sampling; used by scene and the renderers)
 # Each library takes every .cpp in its folder, so adding a file needs no CMake edit.
 function(crossray_library name dir)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -34,9 +36,13 @@ foreach(_target OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
     endif()
   endforeach()
 endforeach()
-# Textures: decoding (OIIO), the MIP chains and cube maps both pipelines sample.
+# Untrusted input: the one layer that reads files crossray did not write (see the top).
+crossray_library(crossray_input input)
+target_link_libraries(crossray_input PUBLIC crossray_geometry PRIVATE OpenImageIO::OpenImageIO)
+
+# Textures: decoding (through input), the MIP chains and cube maps both pipelines sample.
 crossray_library(crossray_texture texture)
-target_link_libraries(crossray_texture PUBLIC crossray_math PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(crossray_texture PUBLIC crossray_math crossray_input)
 
 crossray_library(crossray_accel accel)
 target_link_libraries(crossray_accel PUBLIC crossray_geometry TBB::tbb PRIVATE embree)
@@ -54,7 +60,7 @@ crossray_library(crossray_scene scene)
 # tinygltf is used header-only (scene/gltf_tinygltf.cpp compiles it without its image
 # decoder): Debian's libtinygltf.so is built with stb_image and is not linked.
 find_package(nlohmann_json 3 CONFIG REQUIRED)
-target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE crossray_input yaml-cpp nlohmann_json::nlohmann_json)
 
 crossray_library(crossray_trace trace)
 target_link_libraries(crossray_trace PUBLIC crossray_scene crossray_accel TBB::tbb)
@@ -78,10 +84,10 @@ target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossray_version PUBLIC crossray_options)
 
 crossray_library(crossray_image image)
-# image reads files through texture's byte checks (the one pre-check of untrusted images) and
+# image reads files through input (the one pre-check and OIIO read of untrusted images) and
 # hashes them with OpenSSL's SHA-256.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_texture crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO OpenSSL::Crypto)
+target_link_libraries(crossray_image PUBLIC crossray_math PRIVATE crossray_input crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO OpenSSL::Crypto)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
 # overrides it).
 crossray_embed_text(crossray_image crossray

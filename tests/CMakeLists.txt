@@ -19,9 +19,9 @@ foreach(layer IN LISTS _layers)
   elseif(layer STREQUAL "raster")
     # The raster tests compare with the ray tracer and read the EXRs back.
     set(_link crossray_raster crossray_trace crossray_image)
-  elseif(layer STREQUAL "texture")
-    # The texture tests write their fixture images with OIIO.
-    set(_link crossray_texture OpenImageIO::OpenImageIO)
+  elseif(layer STREQUAL "texture" OR layer STREQUAL "image")
+    # The texture and image tests write fixture images (TIFF, BMP, TGA ...) with OIIO.
+    set(_link crossray_${layer} OpenImageIO::OpenImageIO)
   elseif(TARGET crossray_${layer})
     set(_link crossray_${layer})
   else()

@@ -84,7 +84,7 @@ void printHuman(const CompareResult& r, const std::string& pathA, const std::str
 
 int runDiff(int argc, char** argv) {
   Args args("diff", "crossray diff A B [options]",
-            "Compares image B against image A (any OpenEXR, PNG, JPEG or HDR file) channel by\n"
+            "Compares image B against image A (OpenEXR, PNG, JPEG, HDR, TIFF, BMP or TGA) channel by\n"
             "channel in linear values: mean absolute error, RMS, maximum with its pixel, PSNR\n"
             "(peak 1.0), and the pixels over the fail and warn thresholds, as OpenImageIO's idiff.\n"
             "A pixel fails when any compared channel's |A - B| exceeds --fail (and, with\n"

@@ -4,10 +4,8 @@
 // writes (image/html_report.hpp). Entry format: docs/references.md, "The report".
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "image/html_report.hpp"
 #include "image/image_io.hpp"
+#include "input/file_read.hpp"
 #include "math/errors.hpp"
 #include "math/input_files.hpp"
 
@@ -38,17 +37,10 @@ ReportStatus statusFromName(const std::string& name, const std::string& file) {
 // Reads one entry. A missing or unreadable image does not lose the entry: the page says
 // which image is missing and why.
 ReportEntry readEntry(const fs::path& file) {
-  requireRegularFile(file.string(), file.string());
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(file, ec);
-  if (ec) throw InputError(file.string() + ": cannot read: " + ec.message());
-  if (size > kMaxEntryBytes) throw InputError(file.string() + ": " + std::to_string(size) + " bytes, over the 1 MiB an entry may have");
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readFileLimited(file.string(), kMaxEntryBytes, "report entry");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text.str());
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string() + ": not JSON: " + e.what());
   }

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "image/image_io.hpp"
+#include "input/base64.hpp"
 #include "math/errors.hpp"
 
 namespace crossray {
@@ -58,23 +59,6 @@ std::string escapeHtml(const std::string& text) {
       case '"': out += "&quot;"; break;
       default: out += c;
     }
-  }
-  return out;
-}
-
-std::string base64(const std::vector<unsigned char>& bytes) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t b0 = bytes[i];
-    const std::uint32_t b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0u;
-    const std::uint32_t b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0u;
-    const std::uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-    out += kAlphabet[(triple >> 18) & 63];
-    out += kAlphabet[(triple >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(triple >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[triple & 63] : '=';
   }
   return out;
 }
@@ -155,7 +139,7 @@ std::string htmlReport(const std::string& title, std::vector<ReportEntry> entrie
     if (!e.message.empty()) o << "<pre>" << escapeHtml(e.message) << "</pre>\n";
     for (const ReportImage& image : e.images) {
       o << "<figure><img alt=\"" << escapeHtml(image.label) << "\" width=\"" << image.width << "\" height=\""
-        << image.height << "\" src=\"data:image/png;base64," << base64(image.png) << "\"><figcaption>"
+        << image.height << "\" src=\"data:image/png;base64," << encodeBase64(image.png) << "\"><figcaption>"
         << escapeHtml(image.label) << "</figcaption></figure>\n";
     }
     if (!e.metrics.empty()) {

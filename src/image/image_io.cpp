@@ -8,23 +8,19 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <cstdlib>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <mutex>
 
 #include "image/display.hpp"
-#include "image/file_format.hpp"
+#include "input/file_read.hpp"
+#include "input/image_decode.hpp"
 #include "math/errors.hpp"
 #include "math/interrupts.hpp"
-#include "texture/texture_format.hpp"
-#include "math/input_files.hpp"
 #include "version.hpp"
-
 
 namespace crossray {
 namespace fs = std::filesystem;
@@ -45,20 +41,6 @@ OutputKind outputKind(const std::string& path) {
   if (ext == ".png") return OutputKind::Png;
   if (ext == ".jpg" || ext == ".jpeg") return OutputKind::Jpeg;
   return OutputKind::Unknown;
-}
-
-// Process-wide OIIO settings, made once before the first read.
-void configureOiio() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    // Only the reader we pick from the file's bytes may touch it; OIIO's default would hand
-    // a file its named reader rejects to every other reader in turn.
-    OIIO::attribute("try_all_readers", 0);
-    // Readers that check sizes in open() use these; 1024 MB covers kMaxReadValues of any
-    // pixel type up to 32-bit float.
-    OIIO::attribute("limits:imagesize_MB", 1024);
-    OIIO::attribute("limits:channels", kMaxReadChannels);
-  });
 }
 
 std::string localDateTime() {
@@ -310,91 +292,30 @@ void writeAtomically(const std::string& path, const Encoded& encoded) {
   writeBytesAtomically(path, encodeFile(path, encoded), "image");
 }
 
-AttributeValue attributeValue(const OIIO::ParamValue& p) {
-  const OIIO::TypeDesc type = p.type();
-  if (type == OIIO::TypeString) return std::string(p.get_string());
-  if (type == OIIO::TypeInt) return p.get_int();
-  if (type == OIIO::TypeFloat) return p.get_float();
-  return std::string(p.get_string());  // any other type as text
-}
-
-void checkBudget(const std::string& path, const char* what, std::uint64_t width,
-                 std::uint64_t height, std::uint64_t channels, std::uint64_t maxValues) {
-  if (width == 0 || height == 0 || channels == 0) {
-    throw InputError(path + ": " + what + " declares an empty size (" + std::to_string(width) +
-                     " x " + std::to_string(height) + " x " + std::to_string(channels) +
-                     " channels)");
-  }
-  // Each factor is bounded first, so the product cannot overflow 64 bits.
-  if (width > kMaxImageDimension || height > kMaxImageDimension ||
-      channels > kMaxReadChannels || width * height * channels > maxValues) {
-    throw InputError(path + ": " + what + " declares " + std::to_string(width) + " x " +
-                     std::to_string(height) + " x " + std::to_string(channels) +
-                     " channels, over the read budget of " + std::to_string(maxValues) +
-                     " values (at most " + std::to_string(kMaxImageDimension) +
-                     " per side, " + std::to_string(kMaxReadChannels) + " channels)");
-  }
-}
-
-ImageFileFormat sniffFile(const std::string& path) {
-  requireRegularFile(path, path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::uint8_t head[16] = {};
-  in.read(reinterpret_cast<char*>(head), sizeof head);
-  const ImageFileFormat format =
-      sniffImageFormat(std::span(head, static_cast<std::size_t>(in.gcount())));
-  if (format == ImageFileFormat::Unknown) {
-    throw InputError(path + ": not an OpenEXR, PNG, JPEG or Radiance HDR file");
-  }
-  return format;
-}
-
-Image readWithOiio(const std::string& path, ImageFileFormat format, std::uint64_t maxValues) {
-  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::create(oiioFormatName(format));
-  if (!in) throw InputError(path + ": " + OIIO::geterror());
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // values as stored, no premultiplication
-  OIIO::ImageSpec spec;
-  if (!in->open(path, spec, config)) throw InputError(path + ": " + in->geterror());
-  if (spec.deep) throw InputError(path + ": deep images are not supported");
-  if (spec.depth > 1) throw InputError(path + ": volume images are not supported");
-  checkBudget(path, "image", static_cast<std::uint64_t>(std::max(spec.width, 0)),
-              static_cast<std::uint64_t>(std::max(spec.height, 0)),
-              static_cast<std::uint64_t>(std::max(spec.nchannels, 0)), maxValues);
-  if (spec.tile_width > 0) {
-    // Readers allocate a whole tile at a time: a crafted 3604866 x 256 tile on a 64 x 64
-    // image costs seconds and gigabytes before the read fails.
-    checkBudget(path, "tile", static_cast<std::uint64_t>(std::max(spec.tile_width, 0)),
-                static_cast<std::uint64_t>(std::max(spec.tile_height, 0)) *
-                    static_cast<std::uint64_t>(std::max(spec.tile_depth, 1)),
-                static_cast<std::uint64_t>(spec.nchannels), maxValues);
-  }
+// The data window (ImageDecoder reads it) placed in the display window: the image's frame.
+Image readPixels(const std::string& path, ImageDecoder& decoder) {
+  const ImageHeader& h = decoder.header();
   // The data window relative to the display window's corner (OIIO reports both absolute).
-  const std::int64_t originX = std::int64_t{spec.x} - spec.full_x;
-  const std::int64_t originY = std::int64_t{spec.y} - spec.full_y;
-  if (spec.full_width < 1 || spec.full_height < 1 || spec.full_width > kMaxImageDimension ||
-      spec.full_height > kMaxImageDimension || std::abs(originX) > kMaxImageDimension ||
+  const std::int64_t originX = std::int64_t{h.x} - h.fullX;
+  const std::int64_t originY = std::int64_t{h.y} - h.fullY;
+  if (h.fullWidth < 1 || h.fullHeight < 1 || h.fullWidth > kMaxImageDimension ||
+      h.fullHeight > kMaxImageDimension || std::abs(originX) > kMaxImageDimension ||
       std::abs(originY) > kMaxImageDimension) {
-    throw InputError(path + ": display window " + std::to_string(spec.full_width) + " x " +
-                     std::to_string(spec.full_height) + " with the data at (" +
+    throw InputError(path + ": display window " + std::to_string(h.fullWidth) + " x " +
+                     std::to_string(h.fullHeight) + " with the data at (" +
                      std::to_string(originX) + ", " + std::to_string(originY) +
                      ") is outside the supported range");
   }
-  const std::size_t channels = static_cast<std::size_t>(spec.nchannels);
-  const std::size_t pixels =
-      static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
+  const std::size_t channels = static_cast<std::size_t>(h.channels);
+  const std::size_t pixels = static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.height);
   std::vector<float> pixelsRead(pixels * channels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, pixelsRead.data())) {
-    throw InputError(path + ": " + in->geterror());
-  }
-  in->close();
+  decoder.read(h.channels, SampleType::Float, pixelsRead.data());
 
-  Image image = Image::withoutChannels(spec.width, spec.height);
-  image.setFrame(static_cast<int>(originX), static_cast<int>(originY), spec.full_width,
-                 spec.full_height);
+  Image image = Image::withoutChannels(h.width, h.height);
+  image.setFrame(static_cast<int>(originX), static_cast<int>(originY), h.fullWidth,
+                 h.fullHeight);
   for (std::size_t c = 0; c < channels; ++c) {
-    std::string name = c < spec.channelnames.size() ? spec.channelnames[c] : std::string();
+    std::string name = c < h.channelNames.size() ? h.channelNames[c] : std::string();
     if (name.empty()) name = "channel" + std::to_string(c);
     if (image.findChannel(name) != nullptr) {
       throw InputError(path + ": channel name '" + name + "' appears twice");
@@ -402,9 +323,7 @@ Image readWithOiio(const std::string& path, ImageFileFormat format, std::uint64_
     ImageChannel& channel = image.addChannel(std::move(name));
     for (std::size_t p = 0; p < pixels; ++p) channel.values[p] = pixelsRead[p * channels + c];
   }
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    image.attributes.push_back({p.name().string(), attributeValue(p)});
-  }
+  for (const auto& [name, value] : h.attributes) image.attributes.push_back({name, value});
   return image;
 }
 
@@ -452,47 +371,22 @@ void writeFileAtomically(const std::string& path, const std::vector<unsigned cha
   writeBytesAtomically(path, bytes, "file");
 }
 
-// The texture layer's checks of the bytes (texture/texture_format.hpp) before OIIO opens the
-// file: OpenEXR part headers (crafted data windows, tiles and channel lists cost OpenEXR
-// seconds and gigabytes inside open()), PNG chunks (OIIO 2.4.7's PNG reader leaks on a
-// truncated file), the JPEG frame and the HDR resolution line. One set of checks for every
-// image crossray reads.
-void precheckBytes(const std::string& path, std::uint64_t maxValues) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw InputError(path + ": cannot read: " + ec.message());
-  TextureLimits limits;
+Image readImage(const std::string& path, std::uint64_t maxValues) {
+  ImageLimits limits;
   limits.maxDimension = kMaxImageDimension;
   limits.maxBytes = 4 * maxValues;  // the decoded float values
-  // Compressed pixels are smaller than the decoded ones; anything larger is not an image
-  // this budget can hold.
-  if (size > limits.maxBytes + (std::uintmax_t{1} << 20)) {
-    throw InputError(path + ": " + std::to_string(size) + " bytes, more than an image within the read budget");
-  }
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  std::ifstream in(path, std::ios::binary);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
-    throw InputError(path + ": read error");
-  }
-  checkImageBytes(bytes, path, limits);
-}
-
-Image readImage(const std::string& path, std::uint64_t maxValues) {
-  configureOiio();
-  const ImageFileFormat format = sniffFile(path);
-  try {
-    const DeclaredSize declared = precheckHeader(path, format);
-    if (declared.width != 0) {
-      checkBudget(path, "image", declared.width, declared.height, declared.channels, maxValues);
-    }
-    precheckBytes(path, maxValues);
-    return readWithOiio(path, format, maxValues);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    // OpenEXR and others throw std::bad_alloc or std::length_error for absurd headers.
-    throw InputError(path + ": " + e.what());
-  }
+  Image image;
+  guardDecoding(path, [&] {
+    // Compressed pixels are smaller than the decoded ones; a larger file is not an image this
+    // budget can hold.
+    const std::vector<std::uint8_t> bytes =
+        readFileBytes(path, path, limits.maxBytes + (std::uint64_t{1} << 20));
+    // The file's attributes are part of what is read: its metadata is validated, not removed.
+    const CheckedImageBytes checked = checkImageBytes(bytes, path, limits, ImageMetadata::Keep);
+    ImageDecoder decoder(bytes, checked, path, limits);
+    image = readPixels(path, decoder);
+  });
+  return image;
 }
 
 }  // namespace crossray

@@ -61,21 +61,21 @@ std::vector<unsigned char> encodeDisplayPng(const Image& image, const WriteOptio
 // half-written file. Throws RenderError naming the path.
 void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes);
 
-// Largest image readImage accepts: width * height * channels values, 2^28 (1 GiB as float:
-// 8192 x 8192 RGBA, or 4096 x 4096 with 16 channels; reading peaks at twice that while the
-// pixels are split into channels), at most 1024 channels, each side at most
+// Largest image readImage accepts: width * height * max(channels, 4) values, 2^28 (1 GiB as
+// float: 8192 x 8192 RGBA, or 4096 x 4096 with 16 channels; reading peaks at twice that while
+// the pixels are split into channels), at most 1024 channels, each side at most
 // kMaxImageDimension; a tiled file's tile must fit the same budget. Checked on the size the
 // header declares, before any pixel is decoded, so a "bomb" header costs nothing.
 inline constexpr std::uint64_t kMaxReadValues = std::uint64_t{1} << 28;
-inline constexpr int kMaxReadChannels = 1024;
 
-// Reads subimage 0 / MIP level 0 of an OpenEXR, PNG, JPEG or Radiance HDR file (chosen by
-// its first bytes, not its name; see file_format.hpp for why no other format) as float:
-// every channel under the name OIIO reports, in OIIO's order (R G B A Z first, then the
-// rest layer by layer), and the header attributes. 8-bit files read as value / 255, colour
-// as stored (PNG alpha stays unassociated). Pixels are the data window's, placed by the
-// image's frame (origin relative to the display window's corner). Throws InputError
-// naming the file and OIIO's error for anything unreadable, deep, or over the budget
+// Reads subimage 0 / MIP level 0 of a file in any format crossray reads (input/image_format.hpp:
+// OpenEXR, PNG, JPEG, Radiance HDR, TIFF, BMP, TGA, chosen by its first bytes, not its name,
+// and pre-checked there) as float, through the input layer's one OIIO read
+// (input/image_decode.hpp): every channel under the name OIIO reports, in OIIO's order (R G B
+// A Z first, then the rest layer by layer), and the header attributes. Integer files read as
+// value / max, colour as stored (PNG alpha stays unassociated). Pixels are the data window's,
+// placed by the image's frame (origin relative to the display window's corner). Throws
+// InputError naming the file and the reason for anything unreadable, deep, or over the budget
 // (`maxValues`, kMaxReadValues unless a caller such as the fuzz target asks for less).
 Image readImage(const std::string& path, std::uint64_t maxValues = kMaxReadValues);
 

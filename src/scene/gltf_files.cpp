@@ -12,8 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "input/base64.hpp"
+#include "input/file_read.hpp"
 #include "math/errors.hpp"
-#include "scene/mesh_io.hpp"
 
 namespace crossray::gltf_detail {
 
@@ -766,14 +767,13 @@ bool guardReadWholeFile(std::vector<unsigned char>* out, std::string* err, const
     if (ec || size > guard->allowance - guard->read) {
       refusal = path + " is more than the bytes left for buffers";
     } else {
-      std::ifstream in(resolved, std::ios::binary);
-      out->resize(std::size_t(size));
-      if (!in || !in.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
-        refusal = "cannot read " + path;
-      } else {
-        guard->read += size;
+      try {
+        *out = readFileBytes(resolved.string(), path, size);
+        guard->read += out->size();
         guard->readFiles.push_back(resolved.string());
         return true;
+      } catch (const InputError& e) {
+        refusal = e.what();
       }
     }
   }
@@ -847,44 +847,6 @@ fs::path resolveInside(const fs::path& dir, const std::string& relative, const s
                  &resolved);
   if (!refusal.empty()) throw InputError(what + ": uri " + quoted(uri) + ": " + refusal);
   return resolved;
-}
-
-std::int64_t base64DecodedSize(std::string_view text) {
-  if (text.size() % 4 != 0) return -1;
-  std::size_t padding = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c == '=') {
-      if (i + 2 < text.size()) return -1;  // '=' only in the last two places
-      ++padding;
-    } else if (padding > 0 || !(std::isalnum(c) || c == '+' || c == '/')) {
-      return -1;
-    }
-  }
-  return std::int64_t(text.size() / 4 * 3 - padding);
-}
-
-bool decodeBase64(std::string_view text, std::vector<std::uint8_t>& out) {
-  const std::int64_t size = base64DecodedSize(text);
-  if (size < 0) return false;
-  auto value = [](char ch) -> std::uint32_t {
-    if (ch >= 'A' && ch <= 'Z') return std::uint32_t(ch - 'A');
-    if (ch >= 'a' && ch <= 'z') return std::uint32_t(ch - 'a' + 26);
-    if (ch >= '0' && ch <= '9') return std::uint32_t(ch - '0' + 52);
-    if (ch == '+') return 62;
-    if (ch == '/') return 63;
-    return 0;  // '='
-  };
-  out.clear();
-  out.reserve(std::size_t(size));
-  for (std::size_t i = 0; i < text.size(); i += 4) {
-    const std::uint32_t bits = value(text[i]) << 18 | value(text[i + 1]) << 12 |
-                               value(text[i + 2]) << 6 | value(text[i + 3]);
-    for (int k = 0; k < 3 && out.size() < std::size_t(size); ++k) {
-      out.push_back(static_cast<std::uint8_t>((bits >> (16 - 8 * k)) & 0xFF));
-    }
-  }
-  return true;
 }
 
 PreparedAsset prepareAsset(const std::string& path, const GltfOptions& options, ByteBudget& budget) {

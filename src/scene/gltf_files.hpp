@@ -86,11 +86,6 @@ std::string decodeRelativeUri(const std::string& uri, const std::string& what);
 std::filesystem::path resolveInside(const std::filesystem::path& dir, const std::string& relative,
                                     const std::string& uri, const std::string& what);
 
-// Strict base64 (RFC 4648 alphabet, '=' padding only at the end, no whitespace).
-bool decodeBase64(std::string_view text, std::vector<std::uint8_t>& out);
-// The decoded size of valid base64 text, or -1 if the text is not valid base64.
-std::int64_t base64DecodedSize(std::string_view text);
-
 // The file callbacks tinygltf uses: they read only regular files inside `dir`, each at most
 // maxFileBytes, all together at most `allowance` bytes; anything else is refused (and the
 // reason kept in `refusal` for the error message).

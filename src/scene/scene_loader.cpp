@@ -11,7 +11,7 @@
 #include "math/errors.hpp"
 #include "scene/camera.hpp"
 #include "scene/gltf_loader.hpp"
-#include "scene/mesh_io.hpp"
+#include "input/file_read.hpp"
 #include "scene/shape_factory.hpp"
 #include "scene/transform_reader.hpp"
 #include "scene/yaml_value.hpp"

@@ -9,7 +9,8 @@
 #include "geometry/shapes/sphere.hpp"
 #include "geometry/tangents.hpp"
 #include "math/errors.hpp"
-#include "scene/mesh_io.hpp"
+#include "input/file_read.hpp"
+#include "input/mesh_files.hpp"
 
 #include "geometry/shapes/box.hpp"
 #include "geometry/shapes/cylinder.hpp"
@@ -153,12 +154,8 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
   const std::string key = ec ? shown : canonical.string();
   if (const auto it = meshes_.find(key); it != meshes_.end()) return it->second;
 
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".obj" && ext != ".ply") {
-    fileValue.fail("must name an .obj or .ply file, got \"" + given + "\"");
-  }
+  const std::optional<MeshFileFormat> format = meshFileFormat(shown);
+  if (!format) fileValue.fail("must name an .obj or .ply file, got \"" + given + "\"");
   std::string bytes;
   try {
     bytes = readFileLimited(shown, kMaxMeshFileBytes, "mesh file");
@@ -167,7 +164,7 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
   }
   std::shared_ptr<const TriangleMesh> mesh;
   try {
-    TriangleMesh parsed = ext == ".obj" ? parseObj(bytes, shown) : parsePly(bytes, shown);
+    TriangleMesh parsed = parseMesh(*format, bytes, shown);
     addVertexTangents(parsed);  // the tangent frame both pipelines interpolate
     mesh = std::make_shared<const TriangleMesh>(std::move(parsed));
   } catch (const InputError& e) {

@@ -1,22 +1,19 @@
 #pragma once
-// Decoding a texture's image file or embedded bytes into RGBA float texels, through
-// OpenImageIO (which stays out of this header), safely: the format is chosen from the bytes,
-// the header is checked against TextureLimits before a single pixel is decoded, and every
-// failure (OIIO's error state, its exceptions, std::bad_alloc) becomes an InputError.
+// Decoding a texture's image file or embedded bytes into RGBA float texels, through the input
+// layer's one safe OpenImageIO read (input/image_decode.hpp): the format is chosen from the
+// bytes, the header is checked against TextureLimits before a single pixel is decoded, and
+// every failure (OIIO's error state, its exceptions, std::bad_alloc) becomes an InputError.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "input/image_format.hpp"
 #include "texture/texture_desc.hpp"
 
 namespace crossray {
 
-struct TextureLimits {
-  // Bounds the file's size, the decoded RGBA float texels (width * height * 16 bytes), the
-  // buffer OIIO decodes into at the file's own sample type and channel count, and one tile.
-  std::uint64_t maxBytes = std::uint64_t{1} << 30;
-  int maxDimension = 16384;  // per side
-};
+// A texture's limits are those of any image crossray reads (input/image_format.hpp).
+using TextureLimits = ImageLimits;
 
 struct DecodedTexture {
   int width = 0;
@@ -34,7 +31,7 @@ struct DecodedTexture {
 
 // Decodes subimage 0, MIP level 0 of `source` (its file, or its bytes when set). Accepted
 // formats, recognized from the first bytes: PNG, JPEG, OpenEXR, Radiance HDR, TIFF, BMP, TGA
-// (texture/texture_format.hpp lists what each must satisfy). With TextureEncoding::SRGB the
+// (input/image_format.hpp lists what each must satisfy). With TextureEncoding::SRGB the
 // colour channels of integer files (8 and 16 bits) are converted with the IEC 61966-2-1
 // curve; float files (OpenEXR, HDR, float TIFF) are linear already and left as they are, and
 // alpha is never converted. Linear leaves every value as stored (integers as value / max).

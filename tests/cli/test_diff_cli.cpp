@@ -8,6 +8,7 @@
 
 #include <sys/wait.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "image/image.hpp"
 #include "image/image_io.hpp"
@@ -136,6 +138,108 @@ TEST(DiffCli, UnreadableFilesAreFour) {
   std::ofstream(dir / "text.exr") << "not an image\n";
   EXPECT_EQ(crossray("a.exr text.exr", dir).exitCode, 4);
   EXPECT_EQ(crossray("a.exr missing.exr", dir).exitCode, 4);
+}
+
+// 2 x 1 pixels, 8-bit RGB, written byte by byte: (r, g, b) then (r2, g2, b2).
+using Rgb2 = std::array<unsigned char, 6>;
+
+void writeBytes(const fs::path& path, const std::vector<unsigned char>& bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+void append16(std::vector<unsigned char>& out, unsigned v) {
+  out.push_back(static_cast<unsigned char>(v & 0xff));
+  out.push_back(static_cast<unsigned char>(v >> 8));
+}
+
+void append32(std::vector<unsigned char>& out, unsigned v) {
+  append16(out, v & 0xffff);
+  append16(out, v >> 16);
+}
+
+// BMP with a BITMAPINFOHEADER, bottom-up rows of BGR padded to 4 bytes.
+std::vector<unsigned char> bmp(const Rgb2& p) {
+  std::vector<unsigned char> out = {'B', 'M'};
+  append32(out, 14 + 40 + 8);
+  append32(out, 0);
+  append32(out, 14 + 40);
+  for (unsigned v : {40u, 2u, 1u}) append32(out, v);  // header size, width, height
+  append16(out, 1);                                   // planes
+  append16(out, 24);                                  // bits per pixel
+  for (unsigned v : {0u, 8u, 2835u, 2835u, 0u, 0u}) append32(out, v);
+  for (int i : {2, 1, 0, 5, 4, 3}) out.push_back(p[std::size_t(i)]);
+  out.insert(out.end(), {0, 0});
+  return out;
+}
+
+// Uncompressed true-colour TGA, top-left origin, BGR.
+std::vector<unsigned char> tga(const Rgb2& p) {
+  std::vector<unsigned char> out = {0, 0, 2, 0, 0, 0, 0, 0};
+  for (unsigned v : {0u, 0u, 2u, 1u}) append16(out, v);  // origin, width, height
+  out.insert(out.end(), {24, 0x20});
+  for (int i : {2, 1, 0, 5, 4, 3}) out.push_back(p[std::size_t(i)]);
+  return out;
+}
+
+// Little-endian baseline RGB TIFF: one uncompressed strip.
+std::vector<unsigned char> tiff(const Rgb2& p) {
+  std::vector<unsigned char> out = {'I', 'I', 42, 0};
+  append32(out, 8);
+  const unsigned entries = 10;
+  const unsigned bitsAt = 8 + 2 + 12 * entries + 4;
+  const unsigned pixelsAt = bitsAt + 6;
+  append16(out, entries);
+  auto entry = [&](unsigned tag, unsigned type, unsigned count, unsigned value) {
+    append16(out, tag);
+    append16(out, type);
+    append32(out, count);
+    if (type == 3 && count == 1) {
+      append16(out, value);
+      append16(out, 0);
+    } else {
+      append32(out, value);
+    }
+  };
+  entry(256, 3, 1, 2);          // ImageWidth
+  entry(257, 3, 1, 1);          // ImageLength
+  entry(258, 3, 3, bitsAt);     // BitsPerSample: 8, 8, 8
+  entry(259, 3, 1, 1);          // Compression: none
+  entry(262, 3, 1, 2);          // PhotometricInterpretation: RGB
+  entry(273, 4, 1, pixelsAt);   // StripOffsets
+  entry(277, 3, 1, 3);          // SamplesPerPixel
+  entry(278, 3, 1, 1);          // RowsPerStrip
+  entry(279, 4, 1, 6);          // StripByteCounts
+  entry(284, 3, 1, 1);          // PlanarConfiguration: chunky
+  append32(out, 0);             // no next IFD
+  for (int k = 0; k < 3; ++k) append16(out, 8);
+  out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+// diff reads every format textures accept, through the same checks.
+TEST(DiffCli, ComparesTiffBmpAndTga) {
+  const fs::path dir = outputDir("Formats");
+  const Rgb2 pixels = {255, 0, 0, 0, 128, 255};
+  writeBytes(dir / "a.tif", tiff(pixels));
+  writeBytes(dir / "a.bmp", bmp(pixels));
+  writeBytes(dir / "a.tga", tga(pixels));
+  for (const char* pair : {"a.tif a.bmp", "a.bmp a.tga", "a.tga a.tif"}) {
+    const CommandResult r = crossray(pair, dir);
+    EXPECT_EQ(r.exitCode, 0) << pair << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find("PASS"), std::string::npos) << pair;
+  }
+  Rgb2 other = pixels;
+  other[4] = 0;  // the second pixel's green: 128 / 255 -> 0
+  writeBytes(dir / "b.tga", tga(other));
+  const CommandResult differs = crossray("a.tif b.tga --fail 0.1", dir);
+  EXPECT_EQ(differs.exitCode, 2) << differs.out << differs.err;
+  std::vector<unsigned char> cut = bmp(pixels);
+  cut.resize(cut.size() - 4);
+  writeBytes(dir / "cut.bmp", cut);
+  const CommandResult damaged = crossray("a.bmp cut.bmp", dir);
+  EXPECT_EQ(damaged.exitCode, 4);
+  EXPECT_NE(damaged.err.find("cut.bmp: BMP "), std::string::npos) << damaged.err;
 }
 
 TEST(DiffCli, DamagedOpenExrFileIsFour) {

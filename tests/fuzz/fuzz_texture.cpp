@@ -10,9 +10,9 @@
 #include <span>
 #include <vector>
 
+#include "input/image_format.hpp"
 #include "math/errors.hpp"
 #include "texture/texture_desc.hpp"
-#include "texture/texture_format.hpp"
 #include "texture/texture_image.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include <array>
 #include <chrono>
 #include <cstring>
@@ -9,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "image/file_format.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
@@ -78,18 +79,20 @@ TEST(ImageReader, OiioCorruptCorpusReadsOrIsRejected) {
   const CorpusResult r = runCorpus(folder);
   EXPECT_EQ(r.files, 100);  // every file: the images, two generator scripts, the license
   EXPECT_EQ(r.read + r.rejected, r.files);
-  // The formats OIIO 2.4.7 crashes on are refused before any reader sees them.
-  EXPECT_TRUE(mentions(r.messages, "crash-cmyk-e12b.tif", "not an OpenEXR, PNG, JPEG"));
-  EXPECT_TRUE(mentions(r.messages, "crash-8a15.psd", "not an OpenEXR, PNG, JPEG"));
-  EXPECT_TRUE(mentions(r.messages, "broken01.sgi", "not an OpenEXR, PNG, JPEG"));
+  // The formats crossray does not read are refused by name before any reader sees them; the
+  // TIFF that crashes OIIO 2.4.7 is refused by the TIFF checks textures use too.
+  EXPECT_TRUE(mentions(r.messages, "crash-8a15.psd", "Photoshop PSD is not a supported image"));
+  EXPECT_TRUE(mentions(r.messages, "broken01.sgi", "SGI is not a supported image format"));
+  EXPECT_TRUE(mentions(r.messages, "crash-cmyk-e12b.tif", "crash-cmyk-e12b.tif: TIFF "));
   // JPEG: what would crash OIIO 2.4.7 inside ImageInput::open.
   EXPECT_TRUE(mentions(r.messages, "corrupt-icc-4551.jpg", "corrupt ICC profile"));
   EXPECT_TRUE(mentions(r.messages, "corrupt-icc-4552.jpg", "corrupt ICC profile"));
-  EXPECT_TRUE(mentions(r.messages, "bomb-progressive-65500x65500.jpg", "over the read budget"));
+  EXPECT_TRUE(mentions(r.messages, "bomb-progressive-65500x65500.jpg",
+                       "JPEG header of 65500 x 65500 x 4 needs"));
   EXPECT_TRUE(mentions(r.messages, "corrupt-iptc-8011.jpg", "IPTC block declares 335 bytes"));
   // Size bombs are refused from the declared size.
   EXPECT_TRUE(mentions(r.messages, "bomb.png", "46340 x 46340"));
-  // refused from its declared size by the byte checks every read goes through (texture_format)
+  // refused from its declared size by the byte checks every read goes through (input)
   EXPECT_TRUE(mentions(r.messages, "bomb-40000.hdr", "40000 x 40000 x 4 needs 25600000000 bytes"));
   EXPECT_TRUE(mentions(r.messages, "bomb.exr", "bomb.exr: "));
   // Mildly corrupt files OIIO can decode still read.
@@ -137,8 +140,10 @@ TEST(ImageReader, MissingAndNonImageFilesAreInputErrorsNamingTheFile) {
   EXPECT_EQ(readError(missing).rfind(missing + " not found", 0), 0u) << readError(missing);
   const std::string text = (dir / "notes.exr").string();
   std::ofstream(text) << "not an image at all";
-  EXPECT_NE(readError(text).find("not an OpenEXR, PNG, JPEG or Radiance HDR file"),
-            std::string::npos);
+  EXPECT_NE(readError(text).find(text + ": is a text file, not an image (accepted: PNG, JPEG, "
+                                 "OpenEXR, Radiance HDR, TIFF, BMP, TGA)"),
+            std::string::npos)
+      << readError(text);
   const std::string empty = (dir / "empty.png").string();
   std::ofstream(empty).flush();
   EXPECT_NE(readError(empty).find(empty + ": "), std::string::npos);
@@ -154,59 +159,50 @@ TEST(ImageReader, MissingAndNonImageFilesAreInputErrorsNamingTheFile) {
 
 TEST(ImageReader, BudgetIsCheckedOnTheDeclaredSize) {
   const auto dir = test::freshOutputDir("ReaderBudget");
-  // A PNG header declaring 65536 x 8192 RGBA (2^31 values) followed by nothing: refused
+  // A PNG header declaring 65536 x 8192 RGBA (2^31 values) and no pixel data at all: refused
   // from the header alone (the data would be needed for anything else).
   const std::string path = (dir / "huge.png").string();
   const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13,
-                               'I', 'H', 'D', 'R', 0, 1, 0, 0, 0, 0, 0x20, 0, 8, 6, 0, 0, 0};
+                               'I', 'H', 'D', 'R', 0, 1, 0, 0, 0, 0, 0x20, 0, 8, 6, 0, 0, 0,
+                               'C', 'R', 'C', '!', 0, 0, 0, 0, 'I', 'E', 'N', 'D',
+                               'C', 'R', 'C', '!'};
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
-  EXPECT_NE(readError(path).find("65536 x 8192 x 4 channels, over the read budget"),
+  EXPECT_NE(readError(path).find("PNG header of 65536 x 8192 x 4 needs 8589934592 bytes, over "
+                                 "the limit of 1073741824"),
             std::string::npos)
       << readError(path);
 }
 
-TEST(FileFormat, SniffsByMagicNumber) {
-  auto sniff = [](std::string_view bytes) {
-    return sniffImageFormat(
-        std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
-  };
-  EXPECT_EQ(sniff(std::string_view("\x76\x2f\x31\x01\x02\0\0\0", 8)), ImageFileFormat::OpenExr);
-  EXPECT_EQ(sniff("\x89PNG\r\n\x1a\n...."), ImageFileFormat::Png);
-  EXPECT_EQ(sniff("\xff\xd8\xff\xe0"), ImageFileFormat::Jpeg);
-  EXPECT_EQ(sniff("#?RADIANCE\n"), ImageFileFormat::Hdr);
-  EXPECT_EQ(sniff("II*\0"), ImageFileFormat::Unknown);  // TIFF
-  EXPECT_EQ(sniff("\x76\x2f"), ImageFileFormat::Unknown);  // too short
-}
-
-// A minimal ICC profile: 128-byte header, one tag of the given type and size.
-std::vector<std::uint8_t> iccProfile(const char* type, std::uint32_t tagSize,
-                                     std::uint32_t tagOffset = 144) {
-  std::vector<std::uint8_t> p(144 + 40, 0);
-  auto put32 = [&](std::size_t at, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[at + i] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
-  };
-  put32(0, static_cast<std::uint32_t>(p.size()));
-  std::memcpy(p.data() + 36, "acsp", 4);
-  put32(128, 1);
-  std::memcpy(p.data() + 132, "cprt", 4);
-  put32(136, tagOffset);
-  put32(140, tagSize);
-  std::memcpy(p.data() + 144, type, 4);
-  return p;
-}
-
-TEST(FileFormat, IccValidatorCatchesWhatOverrunsOiio) {
-  EXPECT_EQ(iccProfileProblem(iccProfile("text", 40)), "");
-  // corrupt-icc-4552.jpg: a text tag of 3 bytes, which OIIO reads as 3 - 8 bytes.
-  EXPECT_NE(iccProfileProblem(iccProfile("text", 3)), "");
-  EXPECT_NE(iccProfileProblem(iccProfile("desc", 11)), "");
-  EXPECT_NE(iccProfileProblem(iccProfile("text", 41)), "");  // one byte past the end
-  // corrupt-icc-4551.jpg: an offset near 2^32, which wraps around in 32-bit arithmetic.
-  EXPECT_NE(iccProfileProblem(iccProfile("text", 2060, 4294967100u)), "");
-  std::vector<std::uint8_t> badMagic = iccProfile("text", 40);
-  badMagic[36] = 'x';
-  EXPECT_NE(iccProfileProblem(badMagic), "");
-  EXPECT_NE(iccProfileProblem(std::vector<std::uint8_t>(100, 0)), "");
+// The formats textures accept read here too, with the same checks (input/image_format.hpp):
+// `diff` compares any of them.
+TEST(ImageReader, ReadsTiffBmpAndTga) {
+  const auto dir = test::freshOutputDir("ReaderFormats");
+  const std::uint8_t rgb[] = {10, 20, 30, 200, 100, 50, 0, 255, 128, 7, 8, 9};  // 2 x 2
+  for (const char* name : {"a.tif", "a.bmp", "a.tga"}) {
+    const std::string file = (dir / name).string();
+    const std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(file);
+    ASSERT_TRUE(out) << OIIO::geterror();
+    ASSERT_TRUE(out->open(file, OIIO::ImageSpec(2, 2, 3, OIIO::TypeUInt8))) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeUInt8, rgb)) << out->geterror();
+    ASSERT_TRUE(out->close()) << out->geterror();
+    const Image image = readImage(file);
+    ASSERT_EQ(image.width(), 2) << name;
+    ASSERT_EQ(image.height(), 2) << name;
+    const std::vector<std::string> rgbNames = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+      const ImageChannel* channel = image.findChannel(rgbNames[static_cast<std::size_t>(c)]);
+      ASSERT_NE(channel, nullptr) << name;
+      for (int p = 0; p < 4; ++p) {
+        EXPECT_FLOAT_EQ(channel->values[static_cast<std::size_t>(p)], rgb[3 * p + c] / 255.0f)
+            << name << " pixel " << p << " channel " << c;
+      }
+    }
+  }
+  // A BMP whose pixel array lies past the end of the file: refused by the BMP checks.
+  const std::string cut = (dir / "cut.bmp").string();
+  fs::copy_file(dir / "a.bmp", cut);
+  fs::resize_file(cut, 60);
+  EXPECT_EQ(readError(cut).rfind(cut + ": BMP ", 0), 0u) << readError(cut);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "math/errors.hpp"
-#include "texture/texture_format.hpp"
+#include "input/image_format.hpp"
 #include "texture/texture_image.hpp"
 #include "test_data.hpp"
 #include "texture_test_support.hpp"
@@ -208,7 +208,7 @@ TEST(DecodeTexture, JpegAndHdr) {
 
   const std::vector<std::uint8_t> jpegBytes = readBytes(dir / "a.jpg");
   const CheckedImageBytes checked = checkImageBytes(jpegBytes, "a.jpg", {});
-  EXPECT_EQ(checked.format, TextureFileFormat::Jpeg);
+  EXPECT_EQ(checked.format, ImageFileFormat::Jpeg);
   EXPECT_EQ(checked.width, 16u);
   EXPECT_EQ(checked.channels, 3u);
   ASSERT_FALSE(checked.rewritten.empty());
@@ -291,7 +291,7 @@ TEST(DecodeTexture, UnsupportedFormatsAreNamed) {
   const fs::path dir = freshTextureDir("unsupported");
   writeBytes(dir / "a.png", {'G', 'I', 'F', '8', '9', 'a', 1, 0, 1, 0, 0, 0, 0});
   const std::string gif = decodeError(dir / "a.png");
-  EXPECT_EQ(gif.rfind("a.png: GIF is not a supported texture format (accepted: PNG, JPEG, OpenEXR, "
+  EXPECT_EQ(gif.rfind("a.png: GIF is not a supported image format (accepted: PNG, JPEG, OpenEXR, "
                       "Radiance HDR, TIFF, BMP, TGA)", 0), 0u) << gif;
   writeBytes(dir / "notes.jpg", {'h', 'e', 'l', 'l', 'o', '\n'});
   const std::string text = decodeError(dir / "notes.jpg");
@@ -318,7 +318,7 @@ TEST(DecodeTexture, LimitsAreRespected) {
   TextureLimits tiny;
   tiny.maxBytes = 50;
   EXPECT_TRUE(contains(decodeError(dir / "a.png", tiny),
-                       "bytes is over the limit of 50 bytes"));
+                       "bytes, more than the limit of 50"));
   TextureLimits narrow;
   narrow.maxDimension = 32;
   EXPECT_TRUE(contains(decodeError(dir / "a.png", narrow),
@@ -333,7 +333,7 @@ TEST(CheckImageBytes, JpegIccProfilesAreRemoved) {
   CROSSRAY_NEED_TEST_DATA(corrupt);
   const fs::path file = test_data::path(corrupt);
   const std::vector<std::uint8_t> bytes = readBytes(file);
-  EXPECT_NE(iccProfileDefect({}), "");
+  EXPECT_NE(iccProfileProblem({}), "");
   const CheckedImageBytes checked = checkImageBytes(bytes, "corrupt-icc-4551.jpg", {});
   EXPECT_EQ(checked.width, 1500u);
   EXPECT_EQ(checked.height, 1000u);

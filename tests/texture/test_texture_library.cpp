@@ -246,7 +246,7 @@ TEST(TextureLibrary, CorruptImagesNeverCrash) {
   EXPECT_TRUE(mentions("bomb-progressive-65500x65500.jpg", "65500 x 65500, over the limit"))
       << refusedFor("bomb-progressive-65500x65500.jpg");
   EXPECT_TRUE(mentions("bomb.png", "46340 x 46340, over the limit")) << refusedFor("bomb.png");
-  EXPECT_TRUE(mentions("crash_4163.gif", "GIF is not a supported texture format"));
+  EXPECT_TRUE(mentions("crash_4163.gif", "GIF is not a supported image format"));
   EXPECT_TRUE(mentions("crash-8a15.psd", "Photoshop PSD is not a supported"));
   // The JPEGs whose ICC profiles crash OIIO 2.4.7 in open() get through it once the profile
   // is removed; their entropy-coded data is damaged too, which libjpeg reports.

@@ -5,7 +5,8 @@
 #include <string>
 
 #include "math/errors.hpp"
-#include "scene/mesh_io.hpp"
+#include "input/file_read.hpp"
+#include "input/mesh_files.hpp"
 
 namespace crossray {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
-// Internal to texture/texture_format*.cpp: bounds-checked byte access and the per-format
-// header checks (texture_format.hpp says what each checks and why).
+// Bounds-checked reading of untrusted bytes: every multi-byte field of a file header is read
+// through these, after `inside` has said that it lies in the bytes actually present.
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -8,18 +8,9 @@
 #include <string>
 #include <string_view>
 
-#include "math/errors.hpp"
-#include "texture/texture_format.hpp"
-
-namespace crossray::format_detail {
+namespace crossray::byte_reader {
 
 using Span = std::span<const std::uint8_t>;
-
-inline constexpr std::string_view kAccepted = "PNG, JPEG, OpenEXR, Radiance HDR, TIFF, BMP, TGA";
-
-[[noreturn]] inline void fail(const std::string& label, const std::string& why) {
-  throw InputError(label + ": " + why);
-}
 
 inline bool startsWith(Span bytes, std::string_view prefix, std::size_t at = 0) {
   return at <= bytes.size() && bytes.size() - at >= prefix.size() &&
@@ -46,6 +37,7 @@ inline std::uint32_t be32(Span b, std::uint64_t at) {
          (std::uint32_t{b[at + 2]} << 8) | std::uint32_t{b[at + 3]};
 }
 
+// The first `count` bytes as "89 50 4e 47" (for messages about unrecognized data).
 inline std::string hexBytes(Span bytes, std::size_t count) {
   static const char* const kDigits = "0123456789abcdef";
   std::string out;
@@ -57,11 +49,4 @@ inline std::string hexBytes(Span bytes, std::size_t count) {
   return out;
 }
 
-// texture_format_tiff.cpp
-CheckedImageBytes checkTiff(Span b, const std::string& label, const TextureLimits& limits);
-// texture_format_bmp_tga.cpp
-CheckedImageBytes checkBmp(Span b, const std::string& label);
-bool looksLikeTga(Span b);
-CheckedImageBytes checkTga(Span b, const std::string& label);
-
-}  // namespace crossray::format_detail
+}  // namespace crossray::byte_reader

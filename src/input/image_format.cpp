@@ -1,6 +1,9 @@
-#include "texture/texture_format.hpp"
+#include "input/image_format.hpp"
 
-#include "texture/texture_format_detail.hpp"
+#include <map>
+#include <vector>
+
+#include "input/image_format_detail.hpp"
 
 namespace crossray {
 namespace format_detail {
@@ -58,10 +61,11 @@ bool looksLikeText(Span b) {
 // ---------------------------------------------------------------------------------------------
 // PNG (ISO/IEC 15948): signature, IHDR first, chunks of length, type, data, CRC.
 
-CheckedImageBytes checkPng(Span b, const std::string& label) {
+CheckedImageBytes checkPng(Span b, const std::string& label, ImageMetadata metadata) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::Png;
-  out.rewritten.assign(b.begin(), b.begin() + 8);
+  out.format = ImageFileFormat::Png;
+  const bool strip = metadata == ImageMetadata::Strip;
+  if (strip) out.rewritten.assign(b.begin(), b.begin() + 8);
   std::uint64_t at = 8;
   bool sawIend = false;
   bool transparency = false;
@@ -114,7 +118,7 @@ CheckedImageBytes checkPng(Span b, const std::string& label) {
     }
     if (type == "tRNS") transparency = true;
     if (type == "IEND") sawIend = true;
-    if (keep) out.rewritten.insert(out.rewritten.end(), b.begin() + static_cast<std::ptrdiff_t>(at),
+    if (keep && strip) out.rewritten.insert(out.rewritten.end(), b.begin() + static_cast<std::ptrdiff_t>(at),
                                    b.begin() + static_cast<std::ptrdiff_t>(at + 12 + length));
     at += 12 + length;
   }
@@ -131,14 +135,73 @@ CheckedImageBytes checkPng(Span b, const std::string& label) {
 // and libjpeg reads every one of them inside OIIO's open(), so metadata is removed wherever
 // it sits; anything after EOI is dropped.
 
-CheckedImageBytes checkJpeg(Span b, const std::string& label) {
+// With ImageMetadata::Keep the bytes stay as they are: the checks below still run, and the
+// metadata libjpeg saves for OIIO (the segments before the first scan) is validated by
+// JpegMetadata instead of being removed.
+
+// APP2 "ICC_PROFILE" chunks and APP13 IPTC blocks, as OIIO 2.4.7 reads them.
+class JpegMetadata {
+ public:
+  explicit JpegMetadata(const std::string& label) : label_(label) {}
+
+  void add(std::uint8_t marker, Span segment) {
+    if (marker == 0xe2 && startsWith(segment, std::string_view("ICC_PROFILE\0", 12))) {
+      if (segment.size() < 14) fail(label_, "JPEG ICC profile chunk is truncated");
+      const int sequence = segment[12];
+      const int count = segment[13];
+      // The chunks must agree on their count and number 1..count once each; OIIO 2.4 copies
+      // them to offsets it trusts, so a gap or a duplicate is rejected here.
+      if (count == 0 || sequence == 0 || sequence > count ||
+          (iccChunkCount_ >= 0 && count != iccChunkCount_) || iccChunks_.count(sequence) != 0) {
+        fail(label_, "JPEG ICC profile chunks are inconsistent (chunk " +
+                         std::to_string(sequence) + " of " + std::to_string(count) + ")");
+      }
+      iccChunkCount_ = count;
+      iccChunks_[sequence].assign(segment.begin() + 14, segment.end());
+    } else if (marker == 0xed && startsWith(segment, "Photoshop 3.0")) {
+      // OIIO 2.4 finds IPTC data at fixed offsets ("Photoshop 3.0\0", "8BIM", resource
+      // 0x0404, 4 bytes, a 16-bit size, then the records) and trusts that size, reading
+      // past the segment when it is too large (corrupt-iptc-8011.jpg).
+      if (segment.size() < 26) fail(label_, "JPEG Photoshop (IPTC) segment is truncated");
+      const bool iptc = startsWith(segment, "8BIM", 14) && be16(segment, 18) == 0x0404;
+      if (iptc && 26u + be16(segment, 24) > segment.size()) {
+        fail(label_, "JPEG IPTC block declares " + std::to_string(be16(segment, 24)) +
+                         " bytes but its segment holds " + std::to_string(segment.size() - 26));
+      }
+    }
+  }
+
+  // At the first scan: every chunk of the ICC profile is there, and the profile is sound.
+  void finish() const {
+    if (iccChunkCount_ < 0) return;
+    if (static_cast<int>(iccChunks_.size()) != iccChunkCount_) {
+      fail(label_, "JPEG ICC profile is missing chunks");
+    }
+    std::vector<std::uint8_t> profile;
+    for (const auto& [sequence, chunk] : iccChunks_) {
+      profile.insert(profile.end(), chunk.begin(), chunk.end());
+    }
+    const std::string problem = iccProfileProblem(profile);
+    if (!problem.empty()) fail(label_, "corrupt ICC profile: " + problem);
+  }
+
+ private:
+  const std::string& label_;
+  std::map<int, std::vector<std::uint8_t>> iccChunks_;
+  int iccChunkCount_ = -1;
+};
+
+CheckedImageBytes checkJpeg(Span b, const std::string& label, ImageMetadata metadata) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::Jpeg;
-  out.rewritten = {0xff, 0xd8};
+  out.format = ImageFileFormat::Jpeg;
+  const bool strip = metadata == ImageMetadata::Strip;
+  if (strip) out.rewritten = {0xff, 0xd8};
+  JpegMetadata kept(label);
   std::uint64_t at = 2;
   bool haveFrame = false;
   bool inScan = false;  // inside entropy-coded data
   auto copy = [&](std::uint64_t from, std::uint64_t to) {
+    if (!strip) return;
     out.rewritten.insert(out.rewritten.end(), b.begin() + static_cast<std::ptrdiff_t>(from),
                          b.begin() + static_cast<std::ptrdiff_t>(to));
   };
@@ -203,6 +266,7 @@ CheckedImageBytes checkJpeg(Span b, const std::string& label) {
       keep = true;
     } else if (marker == 0xda) {
       if (!haveFrame) fail(label, "JPEG scan comes before its frame header");
+      if (!strip && !inScan) kept.finish();
       keep = true;
       inScan = true;
     } else if (marker == 0xdb || marker == 0xc4 || marker == 0xcc || marker == 0xdd ||
@@ -214,6 +278,7 @@ CheckedImageBytes checkJpeg(Span b, const std::string& label) {
     } else if (marker == 0xee) {
       keep = startsWith(segment, "Adobe");  // tells libjpeg how the colour was transformed
     }
+    if (!strip && !inScan) kept.add(marker, segment);
     if (keep) copy(start, at);
   }
 }
@@ -231,9 +296,9 @@ struct ExrPart {
   std::uint64_t tileHeight = 0;
 };
 
-CheckedImageBytes checkExr(Span b, const std::string& label, const TextureLimits& limits) {
+CheckedImageBytes checkExr(Span b, const std::string& label, const ImageLimits& limits) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::OpenExr;
+  out.format = ImageFileFormat::OpenExr;
   if (b.size() < 8) fail(label, "OpenEXR header is truncated");
   const std::uint32_t version = le32(b, 4);
   if (version & 0x800) fail(label, "deep images are not supported");
@@ -320,7 +385,7 @@ CheckedImageBytes checkExr(Span b, const std::string& label, const TextureLimits
 
 CheckedImageBytes checkHdr(Span b, const std::string& label) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::Hdr;
+  out.format = ImageFileFormat::Hdr;
   constexpr std::uint64_t kMaxHeader = 64 * 1024;
   std::uint64_t at = 0;
   bool blank = false;
@@ -371,10 +436,11 @@ CheckedImageBytes checkHdr(Span b, const std::string& label) {
   return out;
 }
 
-CheckedImageBytes identify(Span b, const std::string& label, const TextureLimits& limits) {
+CheckedImageBytes identify(Span b, const std::string& label, const ImageLimits& limits,
+                           ImageMetadata metadata) {
   if (b.empty()) fail(label, "is empty");
-  if (startsWith(b, "\x89PNG\r\n\x1a\n")) return checkPng(b, label);
-  if (startsWith(b, "\xff\xd8\xff")) return checkJpeg(b, label);
+  if (startsWith(b, "\x89PNG\r\n\x1a\n")) return checkPng(b, label, metadata);
+  if (startsWith(b, "\xff\xd8\xff")) return checkJpeg(b, label, metadata);
   if (startsWith(b, "\x76\x2f\x31\x01")) return checkExr(b, label, limits);
   if (startsWith(b, "#?RADIANCE") || startsWith(b, "#?RGBE")) return checkHdr(b, label);
   if (startsWith(b, std::string_view("II*\0", 4)) || startsWith(b, std::string_view("MM\0*", 4)) ||
@@ -383,24 +449,70 @@ CheckedImageBytes identify(Span b, const std::string& label, const TextureLimits
   }
   if (startsWith(b, "BM")) return checkBmp(b, label);
   if (const std::string_view name = refusedFormat(b); !name.empty()) {
-    fail(label, std::string(name) + " is not a supported texture format (accepted: " +
-                    std::string(kAccepted) + ")");
+    fail(label, std::string(name) + " is not a supported image format (accepted: " +
+                    std::string(kReadableImageFormats) + ")");
   }
   if (looksLikeTga(b)) return checkTga(b, label);
   if (looksLikeText(b)) {
-    fail(label, "is a text file, not an image (accepted: " + std::string(kAccepted) + ")");
+    fail(label, "is a text file, not an image (accepted: " + std::string(kReadableImageFormats) + ")");
   }
   fail(label, "is not an image in a supported format (first bytes " + hexBytes(b, 8) +
-                  "; accepted: " + std::string(kAccepted) + ")");
+                  "; accepted: " + std::string(kReadableImageFormats) + ")");
 }
 
 }  // namespace
 }  // namespace format_detail
 
+// ICC profiles (ICC.1:2010 section 7): a 128-byte header, a tag count, 12-byte entries
+// (signature, offset, size) with offsets from the profile's start. 64-bit sums: a crafted
+// offset near 2^32 must not wrap around.
+std::string iccProfileProblem(std::span<const std::uint8_t> p) {
+  using byte_reader::be32;
+  using byte_reader::startsWith;
+  const std::uint64_t length = p.size();
+  if (length < 132) return "shorter than its 132-byte header";
+  if (!startsWith(p, "acsp", 36)) return "bad magic number";
+  if (be32(p, 0) != length) {
+    return "declares " + std::to_string(be32(p, 0)) + " bytes but holds " + std::to_string(length);
+  }
+  const std::uint64_t tags = be32(p, 128);
+  if (132 + 12 * tags > length) return "tag table runs past the end";
+  for (std::uint64_t i = 0; i < tags; ++i) {
+    const std::uint64_t entry = 132 + 12 * i;
+    const std::string signature(reinterpret_cast<const char*>(p.data() + entry), 4);
+    const std::uint64_t offset = be32(p, entry + 4);
+    const std::uint64_t size = be32(p, entry + 8);
+    if (offset + std::max<std::uint64_t>(size, 4) > length) {
+      return "tag '" + signature + "' lies outside the profile";
+    }
+    const std::string_view type(reinterpret_cast<const char*>(p.data() + offset), 4);
+    // OIIO reads the text of these types as (size - 8) and (size - 12) bytes.
+    if (type == "text" && size < 8) return "text tag '" + signature + "' is too short";
+    if (type == "desc" && size < 12) return "desc tag '" + signature + "' is too short";
+    if (type == "mluc") {
+      // "mluc", 4 reserved bytes, record count, record size, then records (language,
+      // country, string length, string offset from the tag's start).
+      if (offset + 16 > length) return "mluc tag '" + signature + "' is truncated";
+      const std::uint64_t records = be32(p, offset + 8);
+      if (be32(p, offset + 12) != 12) continue;  // OIIO stops at a foreign record size
+      if (offset + 16 + 12 * records > length) {
+        return "mluc tag '" + signature + "' has records past the end";
+      }
+      for (std::uint64_t r = 0; r < records; ++r) {
+        const std::uint64_t record = offset + 16 + 12 * r;
+        if (offset + be32(p, record + 8) + std::uint64_t{be32(p, record + 4)} > length) {
+          return "mluc tag '" + signature + "' has a string outside the profile";
+        }
+      }
+    }
+  }
+  return {};
+}
+
 // Each factor is bounded before the products, so none overflows 64 bits.
 void checkDeclaredSize(const std::string& label, const char* what, std::uint64_t width,
                        std::uint64_t height, std::uint64_t channels, std::uint64_t bytesPerValue,
-                       const TextureLimits& limits) {
+                       const ImageLimits& limits) {
   const auto maxSide = static_cast<std::uint64_t>(std::max(limits.maxDimension, 0));
   if (width == 0 || height == 0 || channels == 0) {
     throw InputError(label + ": " + what + " declares an empty size (" + std::to_string(width) +
@@ -426,37 +538,37 @@ void checkDeclaredSize(const std::string& label, const char* what, std::uint64_t
   }
 }
 
-std::string_view textureFormatName(TextureFileFormat format) {
+std::string_view imageFormatName(ImageFileFormat format) {
   switch (format) {
-    case TextureFileFormat::Png: return "PNG";
-    case TextureFileFormat::Jpeg: return "JPEG";
-    case TextureFileFormat::OpenExr: return "OpenEXR";
-    case TextureFileFormat::Hdr: return "Radiance HDR";
-    case TextureFileFormat::Tiff: return "TIFF";
-    case TextureFileFormat::Bmp: return "BMP";
-    case TextureFileFormat::Targa: return "TGA";
+    case ImageFileFormat::Png: return "PNG";
+    case ImageFileFormat::Jpeg: return "JPEG";
+    case ImageFileFormat::OpenExr: return "OpenEXR";
+    case ImageFileFormat::Hdr: return "Radiance HDR";
+    case ImageFileFormat::Tiff: return "TIFF";
+    case ImageFileFormat::Bmp: return "BMP";
+    case ImageFileFormat::Targa: return "TGA";
   }
   return {};
 }
 
-std::string_view oiioPluginName(TextureFileFormat format) {
+std::string_view oiioPluginName(ImageFileFormat format) {
   switch (format) {
-    case TextureFileFormat::Png: return "png";
-    case TextureFileFormat::Jpeg: return "jpeg";
-    case TextureFileFormat::OpenExr: return "openexr";
-    case TextureFileFormat::Hdr: return "hdr";
-    case TextureFileFormat::Tiff: return "tiff";
-    case TextureFileFormat::Bmp: return "bmp";
-    case TextureFileFormat::Targa: return "targa";
+    case ImageFileFormat::Png: return "png";
+    case ImageFileFormat::Jpeg: return "jpeg";
+    case ImageFileFormat::OpenExr: return "openexr";
+    case ImageFileFormat::Hdr: return "hdr";
+    case ImageFileFormat::Tiff: return "tiff";
+    case ImageFileFormat::Bmp: return "bmp";
+    case ImageFileFormat::Targa: return "targa";
   }
   return {};
 }
 
 CheckedImageBytes checkImageBytes(std::span<const std::uint8_t> b, const std::string& label,
-                                  const TextureLimits& limits) {
-  CheckedImageBytes out = format_detail::identify(b, label, limits);
+                                  const ImageLimits& limits, ImageMetadata metadata) {
+  CheckedImageBytes out = format_detail::identify(b, label, limits, metadata);
   if (out.width != 0) {
-    const std::string what = std::string(textureFormatName(out.format)) + " header";
+    const std::string what = std::string(imageFormatName(out.format)) + " header";
     checkDeclaredSize(label, what.c_str(), out.width, out.height,
                       std::max<std::uint64_t>(out.channels, 4), sizeof(float), limits);
   }

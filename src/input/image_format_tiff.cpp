@@ -1,55 +1,9 @@
 #include <map>
 #include <vector>
 
-#include "texture/texture_format_detail.hpp"
+#include "input/image_format_detail.hpp"
 
 namespace crossray {
-
-// ICC profiles (ICC.1:2010 section 7): a 128-byte header, a tag count, 12-byte entries
-// (signature, offset, size) with offsets from the profile's start. The same rules as
-// image/file_format.cpp's for JPEG reading; here they guard TIFF's ICC tag.
-std::string iccProfileDefect(std::span<const std::uint8_t> p) {
-  using format_detail::be32;
-  using format_detail::startsWith;
-  const std::uint64_t length = p.size();
-  if (length < 132) return "shorter than its 132-byte header";
-  if (!startsWith(p, "acsp", 36)) return "bad magic number";
-  if (be32(p, 0) != length) {
-    return "declares " + std::to_string(be32(p, 0)) + " bytes but holds " + std::to_string(length);
-  }
-  const std::uint64_t tags = be32(p, 128);
-  if (132 + 12 * tags > length) return "tag table runs past the end";
-  for (std::uint64_t i = 0; i < tags; ++i) {
-    const std::uint64_t entry = 132 + 12 * i;
-    const std::string signature(reinterpret_cast<const char*>(p.data() + entry), 4);
-    const std::uint64_t offset = be32(p, entry + 4);
-    const std::uint64_t size = be32(p, entry + 8);
-    if (offset + std::max<std::uint64_t>(size, 4) > length) {
-      return "tag '" + signature + "' lies outside the profile";
-    }
-    const std::string_view type(reinterpret_cast<const char*>(p.data() + offset), 4);
-    // OIIO reads the text of these types as (size - 8) and (size - 12) bytes.
-    if (type == "text" && size < 8) return "text tag '" + signature + "' is too short";
-    if (type == "desc" && size < 12) return "desc tag '" + signature + "' is too short";
-    if (type == "mluc") {
-      // "mluc", 4 reserved bytes, record count, record size, then records (language,
-      // country, string length, string offset from the tag's start).
-      if (offset + 16 > length) return "mluc tag '" + signature + "' is truncated";
-      const std::uint64_t records = be32(p, offset + 8);
-      if (be32(p, offset + 12) != 12) continue;  // OIIO stops at a foreign record size
-      if (offset + 16 + 12 * records > length) {
-        return "mluc tag '" + signature + "' has records past the end";
-      }
-      for (std::uint64_t r = 0; r < records; ++r) {
-        const std::uint64_t record = offset + 16 + 12 * r;
-        if (offset + be32(p, record + 8) + std::uint64_t{be32(p, record + 4)} > length) {
-          return "mluc tag '" + signature + "' has a string outside the profile";
-        }
-      }
-    }
-  }
-  return {};
-}
 
 namespace format_detail {
 namespace {
@@ -197,9 +151,9 @@ std::string_view tiffPhotometricName(std::uint64_t p) {
 
 }  // namespace
 
-CheckedImageBytes checkTiff(Span b, const std::string& label, const TextureLimits& limits) {
+CheckedImageBytes checkTiff(Span b, const std::string& label, const ImageLimits& limits) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::Tiff;
+  out.format = ImageFileFormat::Tiff;
   if (b.size() < 8) fail(label, "TIFF header is truncated");
   TiffReader tiff(b, label);
   if (tiff.u16(2) == 43) fail(label, "BigTIFF is not supported");
@@ -325,7 +279,7 @@ CheckedImageBytes checkTiff(Span b, const std::string& label, const TextureLimit
     }
   }
   if (tiff.has(34675)) {
-    const std::string problem = iccProfileDefect(tiff.bytes(34675));
+    const std::string problem = iccProfileProblem(tiff.bytes(34675));
     if (!problem.empty()) fail(label, "corrupt ICC profile: " + problem);
   }
   if (tiff.has(33723)) {

@@ -4,6 +4,7 @@
 // anything is allocated, and every bad token or index is reported as an InputError
 // "file:line:column: message" (1-based), never a crash or a silent fix-up.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -13,11 +14,6 @@ namespace crossray {
 
 // Mesh files larger than this are rejected before they are read.
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 256ull << 20;  // 256 MiB
-
-// Reads a whole regular file of at most maxBytes. Throws InputError "path: message" when the
-// file is missing, not a regular file, unreadable or too large; `what` names it ("mesh file").
-std::string readFileLimited(const std::string& path, std::uintmax_t maxBytes,
-                            std::string_view what);
 
 // OBJ: v (x y z [w] or x y z r g b: the first three are used), vt (u [v [w]]), vn (x y z),
 // f with 3 or more corners v, v/vt, v//vn, v/vt/vn (1-based, negative = relative to the
@@ -33,8 +29,16 @@ TriangleMesh parseObj(std::string_view text, const std::string& name);
 // and properties are skipped. binary_big_endian is rejected.
 TriangleMesh parsePly(std::string_view bytes, const std::string& name);
 
-// Reads path (at most kMaxMeshFileBytes) and parses it by its extension, .obj or .ply
-// (case-insensitive).
+enum class MeshFileFormat { Obj, Ply };
+
+// The format a mesh file's name says (.obj or .ply, any case), or nothing for another name.
+std::optional<MeshFileFormat> meshFileFormat(const std::string& path);
+
+// parseObj or parsePly.
+TriangleMesh parseMesh(MeshFileFormat format, std::string_view bytes, const std::string& name);
+
+// Reads path (at most kMaxMeshFileBytes, input/file_read.hpp) and parses it by its extension.
+// Throws InputError "<path>: mesh file must end in .obj or .ply, got '<ext>'" for another name.
 TriangleMesh readMeshFile(const std::string& path);
 
 }  // namespace crossray

@@ -1,4 +1,4 @@
-#include "texture/texture_format_detail.hpp"
+#include "input/image_format_detail.hpp"
 
 namespace crossray::format_detail {
 
@@ -8,7 +8,7 @@ namespace crossray::format_detail {
 
 CheckedImageBytes checkBmp(Span b, const std::string& label) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::Bmp;
+  out.format = ImageFileFormat::Bmp;
   if (!inside(b, 0, 18)) fail(label, "BMP header is truncated");
   const std::uint64_t pixelOffset = le32(b, 10);
   const std::uint64_t headerSize = le32(b, 14);
@@ -182,7 +182,7 @@ bool looksLikeTga(Span b) {
 
 CheckedImageBytes checkTga(Span b, const std::string& label) {
   CheckedImageBytes out;
-  out.format = TextureFileFormat::Targa;
+  out.format = ImageFileFormat::Targa;
   if (b.size() < 18) fail(label, "TGA header is truncated");
   const std::uint64_t idLength = b[0];
   const std::uint8_t cmapType = b[1];

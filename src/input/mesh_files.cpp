@@ -1,19 +1,18 @@
-#include "scene/mesh_io.hpp"
+#include "input/mesh_files.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "input/file_read.hpp"
 #include "math/errors.hpp"
-#include "math/input_files.hpp"
 
 namespace crossray {
 
@@ -740,26 +739,6 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
-std::string readFileLimited(const std::string& path, std::uintmax_t maxBytes, std::string_view what) {
-  namespace fs = std::filesystem;
-  const std::string prefix = path + ": " + std::string(what);
-  requireRegularFile(path, prefix);
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw InputError(prefix + " cannot be read: " + ec.message());
-  if (size > maxBytes) {
-    throw InputError(prefix + " is " + std::to_string(size) + " bytes, more than the limit of " +
-                     std::to_string(maxBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(prefix + " cannot be opened");
-  std::string data(size, '\0');
-  in.read(data.data(), static_cast<std::streamsize>(size));
-  data.resize(static_cast<std::size_t>(in.gcount()));  // it may have shrunk meanwhile
-  if (in.bad()) throw InputError(prefix + " cannot be read");
-  return data;
-}
-
 TriangleMesh parseObj(std::string_view text, const std::string& name) {
   return ObjParser(text, name).parse();
 }
@@ -768,13 +747,24 @@ TriangleMesh parsePly(std::string_view bytes, const std::string& name) {
   return PlyParser(bytes, name).parse();
 }
 
-TriangleMesh readMeshFile(const std::string& path) {
+std::optional<MeshFileFormat> meshFileFormat(const std::string& path) {
   const std::string ext = lowerExtension(path);
-  if (ext != ".obj" && ext != ".ply") {
-    throw InputError(path + ": mesh file must end in .obj or .ply, got '" + ext + "'");
+  if (ext == ".obj") return MeshFileFormat::Obj;
+  if (ext == ".ply") return MeshFileFormat::Ply;
+  return std::nullopt;
+}
+
+TriangleMesh parseMesh(MeshFileFormat format, std::string_view bytes, const std::string& name) {
+  return format == MeshFileFormat::Obj ? parseObj(bytes, name) : parsePly(bytes, name);
+}
+
+TriangleMesh readMeshFile(const std::string& path) {
+  const std::optional<MeshFileFormat> format = meshFileFormat(path);
+  if (!format) {
+    throw InputError(path + ": mesh file must end in .obj or .ply, got '" + lowerExtension(path) +
+                     "'");
   }
-  const std::string bytes = readFileLimited(path, kMaxMeshFileBytes, "mesh file");
-  return ext == ".obj" ? parseObj(bytes, path) : parsePly(bytes, path);
+  return parseMesh(*format, readFileLimited(path, kMaxMeshFileBytes, "mesh file"), path);
 }
 
 }  // namespace crossray
