@@ -1,10 +1,12 @@
-# One static library per layer; dependencies point one way:
-#   math -> geometry -> accel -> shading -> scene -> {trace, raster} -> image -> cli
-#   math -> frame (the frame both renderers fill) -> {trace, raster, image}
-#   {trace, raster} -> check -> cli
-#   geometry -> input (every file crossray did not write: bounded reads, image pre-checks and
-#   the one OIIO read, OBJ/PLY, base64) -> {texture, scene, image}
-#   input -> texture (texels, MIP chains and sampling; used by scene and the renderers)
+# One static library per layer (src/<layer>/); each links exactly the layers its sources
+# include, so the links below are the include graph (tests/architecture/check_layers.py
+# checks it) and it points one way:
+#   math -> geometry -> {input, accel}          shading (GLM only: the shared C++/GLSL source)
+#   math -> frame (the frame both renderers fill)
+#   input (every file crossray did not write) -> {texture, scene, image}
+#   {geometry, input, shading, texture} -> scene -> {trace, raster} -> check -> cli
+#   {accel, frame, shading, texture} -> trace       {frame, shading} -> raster
+#   {frame, input} -> image -> cli
 # Each library takes every .cpp in its folder, so adding a file needs no CMake edit.
 function(crossray_library name dir)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -51,10 +53,11 @@ crossray_library(crossray_texture texture)
 target_link_libraries(crossray_texture PUBLIC crossray_math crossray_input)
 
 crossray_library(crossray_accel accel)
-target_link_libraries(crossray_accel PUBLIC crossray_geometry TBB::tbb PRIVATE embree)
+# Embree brings its own TBB; the accelerator itself uses none.
+target_link_libraries(crossray_accel PUBLIC crossray_geometry PRIVATE embree)
 
 crossray_library(crossray_shading shading)
-target_link_libraries(crossray_shading PUBLIC crossray_geometry)
+target_link_libraries(crossray_shading PUBLIC glm::glm)
 # The shared shading source's GLSL text for the raster path (shading/brdf_glsl_source.hpp).
 include(${PROJECT_SOURCE_DIR}/cmake/CrossrayEmbedText.cmake)
 crossray_embed_text(crossray_shading crossray
@@ -69,19 +72,22 @@ crossray_library(crossray_scene scene)
 # tinygltf is used header-only (scene/gltf_tinygltf.cpp compiles it without its image
 # decoder): Debian's libtinygltf.so is built with stb_image and is not linked.
 find_package(nlohmann_json 3 CONFIG REQUIRED)
-target_link_libraries(crossray_scene PUBLIC crossray_shading crossray_texture PRIVATE crossray_input yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(crossray_scene PUBLIC crossray_geometry crossray_shading crossray_texture
+                      PRIVATE crossray_input yaml-cpp nlohmann_json::nlohmann_json)
 
 crossray_library(crossray_trace trace)
-target_link_libraries(crossray_trace PUBLIC crossray_frame crossray_scene crossray_accel TBB::tbb)
+target_link_libraries(crossray_trace PUBLIC crossray_frame crossray_scene crossray_accel crossray_shading
+                      crossray_texture TBB::tbb)
 
 crossray_library(crossray_raster raster)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
-target_link_libraries(crossray_raster PUBLIC crossray_frame crossray_scene PRIVATE PkgConfig::OSMesa)
+target_link_libraries(crossray_raster PUBLIC crossray_frame crossray_scene crossray_shading PRIVATE PkgConfig::OSMesa)
 
 # crossray check's cross-validation of the two pipelines (check/check_scene.hpp).
 crossray_library(crossray_check check)
-target_link_libraries(crossray_check PUBLIC crossray_trace crossray_raster)
+target_link_libraries(crossray_check PUBLIC crossray_frame crossray_scene crossray_texture crossray_trace
+                      crossray_raster)
 
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -112,5 +118,6 @@ crossray_embed_text(crossray_image crossray
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
 # report entries (cli/report_command.cpp) and check --json; found above for crossray_scene
-target_link_libraries(crossray PRIVATE crossray_check crossray_image crossray_version
+target_link_libraries(crossray PRIVATE crossray_accel crossray_check crossray_image crossray_input
+                      crossray_raster crossray_scene crossray_trace crossray_version
                       nlohmann_json::nlohmann_json)

@@ -56,5 +56,12 @@ foreach(layer IN LISTS _layers)
   endforeach()
 endforeach()
 
+# The layer links in src/CMakeLists.txt against the includes (docs/architecture.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME architecture/layers
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture/layers PROPERTIES LABELS unit)
+
 # The EXR regression suite against reference/ (label "regression"; docs/references.md).
 add_subdirectory(regression)
