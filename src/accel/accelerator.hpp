@@ -9,7 +9,7 @@ class Accelerator {
  public:
   virtual ~Accelerator() = default;
 
-  // Nearest hit with tMin < t < tMax along worldRay (t as in C18: the direction need not be
+  // Nearest hit with tMin < t < tMax along worldRay (t as in (6.51): the direction need not be
   // unit length). Requires 0 <= tMin < tMax and a finite, non-zero direction; tMax may be
   // infinite. On a hit fills `hit` and returns true; on a miss leaves `hit` untouched.
   virtual bool intersect(const Ray& worldRay, double tMin, double tMax, SceneHit& hit) const = 0;

@@ -548,7 +548,7 @@ bool EmbreeAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
     hit.kind = HitKind::Mesh;
     hit.instanceIndex = top.meshInstanceIndex;
     hit.triangleIndex = impl_->meshes[instance.meshIndex].originalTriangle(rayHit.hit.primID);
-    hit.barycentric = Vec2(rayHit.hit.u, rayHit.hit.v);  // Embree's (u, v) = (w1, w2) of F42
+    hit.barycentric = Vec2(rayHit.hit.u, rayHit.hit.v);  // Embree's (u, v) = (w1, w2) of (6.60)
     return true;
   }
   return false;

@@ -83,7 +83,7 @@ SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, c
       instance.shape->surface(toObjectSpace(toWorld, worldRay), hit.shapeHit);
   SurfaceRecord record;
   record.point = toWorld.point(local.point);
-  record.geometricNormal = normalizedOr(toWorld.normal(local.normal), local.normal);  // F16
+  record.geometricNormal = normalizedOr(toWorld.normal(local.normal), local.normal);  // §4.5
   record.shadingNormal = record.geometricNormal;
   record.uv = local.uv;
   record.tangent = toWorld.vector(local.dpdu);

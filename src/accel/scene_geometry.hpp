@@ -5,9 +5,9 @@
 // Conventions:
 // - Every instance carries an object-to-world Transform. Rays are taken to object space with
 //   inversePoint / inverseVector and are NOT renormalized, so t means the same thing in world
-//   and object space (C18) and a hit's t can be compared across instances.
-// - Triangles are counter-clockwise seen from the side their normal points to (C7).
-// - Mesh hits report barycentrics (w1, w2) of the book's F42 (6.60): the hit point is
+//   and object space (6.51) and a hit's t can be compared across instances.
+// - Triangles are counter-clockwise seen from the side their normal points to (7.23).
+// - Mesh hits report barycentrics (w1, w2) of the book's §6.2.1 (6.60): the hit point is
 //   w0 P0 + w1 P1 + w2 P2 with w0 = 1 - w1 - w2. Embree's (u, v) are the same numbers.
 #include <cstdint>
 #include <functional>
@@ -76,21 +76,21 @@ struct SceneHit {
   std::uint32_t instanceIndex = 0;
   ShapeHit shapeHit;                // kind Shape: the shape's own uv and part
   std::uint32_t triangleIndex = 0;  // kind Mesh: index into the mesh's triangles
-  Vec2 barycentric{0.0};            // kind Mesh: (w1, w2) of F42, see the file comment
+  Vec2 barycentric{0.0};            // kind Mesh: (w1, w2) of (6.60), see the file comment
 };
 
 // Phase 2 result, world space.
 struct SurfaceRecord {
   Vec3 point{0.0};  // on the surface (the shape's re-projected point, or the barycentric point)
   // Unit. Shapes: the shape's normal (outward for closed shapes). Meshes: the side of
-  // (P1-P0)x(P2-P0) in object space. Carried to world space by the inverse transpose (F16),
+  // (P1-P0)x(P2-P0) in object space. Carried to world space by the inverse transpose (§4.5),
   // so it stays outward under mirroring transforms too.
   Vec3 geometricNormal{0.0};
   // Unit. Meshes with vertex normals: the interpolated normal (6.61) carried to world space
   // by the inverse transpose; otherwise the geometric normal.
   Vec3 shadingNormal{0.0};
   Vec2 uv{0.0};  // shapes: the shape's uv; meshes: interpolated uvs, or (w1, w2) without them
-  // The direction of increasing u in world space (the x axis of the tangent frame, C12),
+  // The direction of increasing u in world space (the x axis of the tangent frame, 7.37),
   // which orients anisotropic highlights (7.72). Shapes: dpdu; meshes: the triangle's s
   // direction (7.36), or its first edge without uvs. Neither unit nor orthogonal to the
   // normal: only anisotropic shading needs it, so it orthogonalizes it (brdf.glsl's
@@ -125,7 +125,7 @@ SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& wo
 std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, const SceneHit& hit,
                                               const Ray& auxiliaryRay, double tMin);
 
-// The ray in the instance's object space: not renormalized, so t is unchanged (C18).
+// The ray in the instance's object space: not renormalized, so t is unchanged (6.51).
 inline Ray toObjectSpace(const Transform& objectToWorld, const Ray& worldRay) {
   return {objectToWorld.inversePoint(worldRay.origin),
           objectToWorld.inverseVector(worldRay.direction)};
