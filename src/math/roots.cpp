@@ -210,7 +210,7 @@ int appendHugeRoot(const double* c, double* roots, int n) {
 
 // Candidate roots of the monic cubic t^3 + A t^2 + B t + C (6.7), unpolished, in no
 // particular order (up to 3). With largestOnly, just the largest real root (for the
-// quartic's resolvent, E13).
+// quartic's resolvent, 6.31).
 int monicCubic(double A, double B, double C, double* roots, bool largestOnly) {
   const double A2 = A * A;
   const double p = -A2 / 9.0 + B / 3.0;                    // p' (6.14)
@@ -218,7 +218,7 @@ int monicCubic(double A, double B, double C, double* roots, bool largestOnly) {
   const double shift = -A / 3.0;                           // t = x - A/3 (6.8)
   const double disc = -(p * p * p + q * q);                // D' (6.16)
   // Rounding bound of D' from those of p' and q' (each a few eps times the sum of its terms'
-  // magnitudes) times a safety factor: within it D' is treated as zero (E14, P22).
+  // magnitudes) times a safety factor: within it D' is treated as zero (6.18).
   const double pScale = A2 / 9.0 + std::abs(B) / 3.0;
   const double qScale = std::abs(A2 * A) / 27.0 + std::abs(A * B) / 6.0 + 0.5 * std::abs(C);
   const double tolerance = 16.0 * kEpsilon * (p * p * pScale + std::abs(q) * qScale);
@@ -257,7 +257,7 @@ int monicCubic(double A, double B, double C, double* roots, bool largestOnly) {
     return 3;
   }
   // Three distinct real roots; D' > 0 implies p' < 0 (6.19-6.26). The acos argument is
-  // clamped against rounding (P22).
+  // clamped against rounding.
   const double m = std::sqrt(-p);
   const double theta = std::acos(std::clamp(-q / (m * m * m), -1.0, 1.0)) / 3.0;  // (6.23)
   roots[0] = 2.0 * m * std::cos(theta) + shift;  // (6.24), the largest: theta in [0, pi/3]
@@ -391,7 +391,7 @@ int solveMonicQuarticUnpolished(double b, double c, double d, double e, double r
   int n = 0;
   const double qScale = 0.125 * std::abs(A2 * A) + 0.5 * std::abs(A * B) + std::abs(C);
   if (std::abs(q) <= 8.0 * kEpsilon * qScale) {
-    // q = 0 up to rounding (P22): the biquadratic x^4 + p x^2 + r, a quadratic in z = x^2.
+    // q = 0 up to rounding: the biquadratic x^4 + p x^2 + r, a quadratic in z = x^2.
     // A double z (or the real part of a complex pair) gives each x twice; z <= 0 gives the
     // candidate double root x = 0 (the real part of x = +-i sqrt(-z)).
     double z[2];
@@ -408,7 +408,7 @@ int solveMonicQuarticUnpolished(double b, double c, double d, double e, double r
     }
   } else {
     // The resolvent cubic (6.31) and its largest real root, which keeps 2y - p >= 0 and
-    // y^2 - r >= 0 (E13); one Newton step on the resolvent sharpens it.
+    // y^2 - r >= 0 (6.31-6.33); one Newton step on the resolvent sharpens it.
     const double resolvent[4] = {1.0, -0.5 * p, -r, 0.125 * (4.0 * r * p - q * q)};
     double y = 0.0;
     monicCubic(resolvent[1], resolvent[2], resolvent[3], &y, true);

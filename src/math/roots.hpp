@@ -1,10 +1,10 @@
 #pragma once
-// Real roots of polynomials (book §6.1, F36-F40, errata E13/E14, P22).
+// Real roots of polynomials (book §6.1; its traps: docs/conventions.md).
 // Every solver returns the number of real roots written to `roots`, in ascending order.
 //
 // How the cubic and quartic get there: the book's closed forms propose candidates (a complex
 // pair proposes its real part as a possible double root, since rounding can push a real
-// double root off the axis); each candidate is polished by Newton (F39) on the original
+// double root off the axis); each candidate is polished by Newton (6.35) on the original
 // polynomial; two candidates too close for the closed forms to separate are judged on the
 // original polynomial by its quadratic model around the extremum between them (one double
 // root if the extremum is zero within Horner's rounding bound, two roots if the model
@@ -29,12 +29,12 @@ namespace crossray {
 int solveQuadratic(double a, double b, double c, double roots[2]);
 
 // a t^3 + b t^2 + c t + d = 0 (6.7-6.26), all three discriminant cases, with tolerances
-// relative to the coefficients' magnitude instead of exact-zero tests (E14); roots polished
-// by Newton (F39) on the original polynomial.
+// relative to the coefficients' magnitude instead of the book's exact-zero tests; roots polished
+// by Newton (6.35) on the original polynomial.
 int solveCubic(double a, double b, double c, double d, double roots[3]);
 
 // a t^4 + b t^3 + c t^2 + d t + e = 0 by the book's resolvent method (6.27-6.33) using the
-// largest real root of the resolvent cubic (E13), each root polished by Newton (F39).
+// largest real root of the resolvent cubic (6.31), each root polished by Newton (6.35).
 int solveQuartic(double a, double b, double c, double d, double e, double roots[4]);
 
 // The closed form alone for a monic quartic t^4 + b t^3 + c t^2 + d t + e: up to four

@@ -1,11 +1,11 @@
 #pragma once
-// Object-to-world transforms (book Ch. 4). Column vectors, P' = M P (C2); a product A*B
+// Object-to-world transforms (book Ch. 4). Column vectors, P' = M P; a product A*B
 // applies B first. The inverse is kept alongside so rays go to object space without a solve.
 #include "math/types.hpp"
 
 namespace crossray {
 
-// Unit quaternion q = w + xi + yj + zk, scalar first as in the book (C14, eq. 4.32).
+// Unit quaternion q = w + xi + yj + zk, scalar first as in the book (eq. 4.32).
 struct Quaternion {
   double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
 
@@ -36,14 +36,14 @@ class Transform {
 
   Vec3 point(const Vec3& p) const { return Vec3(m_ * Vec4(p, 1.0)); }
   Vec3 vector(const Vec3& v) const { return Mat3(m_) * v; }
-  // Normals transform by the inverse transpose (4.30-4.31, F16); result not normalized.
+  // Normals transform by the inverse transpose (4.30-4.31, §4.5); result not normalized.
   Vec3 normal(const Vec3& n) const { return glm::transpose(Mat3(inv_)) * n; }
 
   Vec3 inversePoint(const Vec3& p) const { return Vec3(inv_ * Vec4(p, 1.0)); }
   Vec3 inverseVector(const Vec3& v) const { return Mat3(inv_) * v; }
 
   bool isIdentity() const;
-  // det(M) < 0: the transform mirrors, so triangle winding flips (F12, C7).
+  // det(M) < 0: the transform mirrors, so triangle winding flips (§4.1.2, §5.6).
   bool flipsHandedness() const;
 
  private:
