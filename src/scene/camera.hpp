@@ -1,5 +1,5 @@
 #pragma once
-// The camera both pipelines share (C1, C4, C5). Camera space: +x right, +y up, looking down
+// The camera both pipelines share (§5.3, §5.5). Camera space: +x right, +y up, looking down
 // -z. The ray tracer's primary ray through raster position (x, y) — x to the right, y down
 // from the top row, pixel centres at half-integers — and the rasterizer's view/projection
 // matrices are derived from the same numbers, so the two images overlay pixel for pixel.
@@ -17,17 +17,17 @@ class Camera {
 
   // Primary ray through raster position (x, y) in [0, width] x [0, height]; (0, 0) is the
   // top-left corner of the image, the centre of pixel (i, j) is (i + 0.5, j + 0.5).
-  // Perspective: direction <x_ndc, a y_ndc, -e> in camera space (C5), not normalized.
+  // Perspective: direction <x_ndc, a y_ndc, -e> in camera space (from 5.38), not normalized.
   Ray generateRay(double x, double y) const;
 
   // World to camera (the book's M_camera^-1), for the raster path.
   Mat4 viewMatrix() const;
   // glFrustum (5.52) with l,r = -+n/e, b,t = -+a n/e, or glOrtho (5.58) with the same
-  // rectangle; maps to GL clip space (C4).
+  // rectangle; maps to GL clip space (§5.5).
   Mat4 projectionMatrix() const;
 
   double focalLength() const { return e_; }   // e = 1 / tan(alpha/2) (5.27)
-  double aspect() const { return a_; }        // a = height / width (C5)
+  double aspect() const { return a_; }        // a = height / width (5.28)
   const CameraDesc& desc() const { return desc_; }
   Vec3 right() const { return u_; }
   Vec3 upVector() const { return v_; }

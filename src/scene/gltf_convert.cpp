@@ -34,7 +34,7 @@ std::string number(double v) {
   return out.str();
 }
 
-// glTF's column-major matrix (element (row r, column c) at 4c + r, C2) into GLM's.
+// glTF's column-major matrix (element (row r, column c) at 4c + r, as GL stores it) into GLM's.
 Mat4 fromColumnMajor(const std::vector<double>& m) {
   Mat4 out;
   for (int c = 0; c < 4; ++c) {
@@ -44,7 +44,7 @@ Mat4 fromColumnMajor(const std::vector<double>& m) {
 }
 
 // A node's local transform: its matrix, or T * R * S (glTF 2.0, 3.5.2). glTF stores the
-// rotation as (x, y, z, w); the book's quaternion is <w, x, y, z> (C14).
+// rotation as (x, y, z, w); the book's quaternion is <w, x, y, z> (4.32).
 Mat4 localMatrix(const tinygltf::Node& node) {
   if (!node.matrix.empty()) return fromColumnMajor(node.matrix);
   Mat4 t(1.0), r(1.0), s(1.0);
@@ -297,7 +297,7 @@ class Converter {
     return out;
   }
 
-  // Triangles in glTF's order (glTF 2.0, 3.7.2.1), counter-clockwise as in the file (C7):
+  // Triangles in glTF's order (glTF 2.0, 3.7.2.1), counter-clockwise as in the file (7.23):
   // strip triangle i is (v_i, v_i+1, v_i+2) for even i and (v_i, v_i+2, v_i+1) for odd i;
   // fan triangle i is (v_i+1, v_i+2, v_0), kept as its rotation (v_0, v_i+1, v_i+2).
   void triangulate(int mode, const std::vector<std::uint32_t>& v, TriangleMesh& mesh,
@@ -368,7 +368,7 @@ class Converter {
       if (signsOff) warn(owner, "TANGENT has w other than +1 or -1; its sign is used");
     }
     if (uv >= 0) {
-      // glTF's uv is used as (s, t) unchanged (texture/texture_desc.hpp, C11).
+      // glTF's uv is used as (s, t) unchanged (texture/texture_desc.hpp, 7.17).
       mesh->uvs.resize(vertices);
       forEachElement(m_, uv, [&](std::size_t i, const double* v) { mesh->uvs[i] = Vec2(v[0], v[1]); });
     }
@@ -432,7 +432,7 @@ class Converter {
       stack.pop_back();
       const tinygltf::Node& node = m_.nodes[std::size_t(p.node)];
       const std::string owner = "node " + std::to_string(p.node);
-      const Mat4 world = p.parent * localMatrix(node);  // parent . child (C2)
+      const Mat4 world = p.parent * localMatrix(node);  // parent . child (column vectors)
       if (!finite(world)) fail(owner, "its world transform overflows");
       if (node.mesh >= 0) placeMesh(node, world, owner);
       if (node.camera >= 0 && (cameraNode < 0 || p.node < cameraNode)) {
@@ -495,7 +495,7 @@ class Converter {
     d.name = l.name.empty() ? "light " + std::to_string(index) : l.name;
     d.where = SourceLocation{shown_, 0, 0};
     const Color color = l.color.empty() ? Color(1.0) : Color(l.color[0], l.color[1], l.color[2]);
-    d.color = color * l.intensity;  // C0 (F54); photometric units are not converted
+    d.color = color * l.intensity;  // C0 (7.3-7.5); photometric units are not converted
     for (int k = 0; k < 3; ++k) {
       if (!(d.color[k] >= 0.0 && d.color[k] <= kMaxRadiance)) {
         fail(owner, "light " + std::to_string(index) + ": intensity x colour = " +
@@ -548,7 +548,7 @@ class Converter {
     if (c.type == "perspective") {
       const auto& p = c.perspective;
       d.projection = Projection::Perspective;
-      // C5: tan(beta / 2) = a tan(alpha / 2), a = height / width.
+      // (5.27-5.28): tan(beta / 2) = a tan(alpha / 2), a = height / width.
       const double aspect = p.aspectRatio > 0.0 ? p.aspectRatio : kDefaultFilmAspect;  // width / height
       d.verticalFov = p.yfov;
       d.horizontalFov = 2.0 * std::atan(std::tan(0.5 * p.yfov) * aspect);
@@ -580,7 +580,7 @@ class Converter {
   }
 
   // p with cos^p = 1/2 halfway between the cone angles: the book's spot (7.4) has no cutoff
-  // (E23), so its beam falls to half at the middle of glTF's smooth edge.
+  // angle, so its beam falls to half at the middle of glTF's smooth edge.
   static double spotExponent(double inner, double outer) {
     return -std::log(2.0) / std::log(std::cos(0.5 * (inner + outer)));
   }

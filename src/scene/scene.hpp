@@ -1,8 +1,8 @@
 #pragma once
 // The scene description: what a scene file (or a glTF file, later) says, resolved into plain
 // values. Both pipelines render from this; nothing here knows about Embree or OpenGL.
-// Units and conventions: right-handed world (C1), radians internally (files use degrees),
-// linear Rec.709 RGB colours (C10).
+// Units and conventions: right-handed world (§5.3), radians internally (files use degrees),
+// linear Rec.709 RGB colours (§7.1).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -42,7 +42,7 @@ struct CameraDesc {
   Vec3 eye{0.0, 0.0, 5.0};
   Vec3 lookAt{0.0};
   Vec3 up{0.0, 1.0, 0.0};
-  // Perspective: the book's primary parameter is the horizontal field of view (C5, 5.27).
+  // Perspective: the book's primary parameter is the horizontal field of view (5.27).
   // A file may give either; the loader converts a vertical one with the film's aspect.
   double horizontalFov = 60.0 * kPi / 180.0;  // radians
   // Set when the file gave the vertical field of view (radians): it is then the one kept
@@ -71,7 +71,7 @@ struct LightDesc {
   std::string name;
   Color color{1.0};          // C0
   Vec3 position{0.0};        // point, spot
-  Vec3 direction{0.0, 0.0, -1.0};  // directional: direction the light travels; spot: axis R (F54)
+  Vec3 direction{0.0, 0.0, -1.0};  // directional: direction the light travels; spot: axis R (7.4)
   double constantAttenuation = 1.0;   // kc (7.3)
   double linearAttenuation = 0.0;     // kl
   double quadraticAttenuation = 0.0;  // kq
@@ -98,14 +98,14 @@ struct MaterialDesc {
   double roughnessX = 0.3;    // Beckmann RMS slope m, or m_x when anisotropic (7.71, 7.72)
   double roughnessY = 0.3;    // m_y; equal to roughnessX for the isotropic distribution
   double diffuseFraction = 0.5;  // k (7.53, 7.81), Cook-Torrance only
-  Color mirror{0.0};          // weight of the mirror ray (F51) in Whitted transport
-  Color transmission{0.0};    // weight of the refracted ray (F52)
+  Color mirror{0.0};          // weight of the mirror ray (6.90) in Whitted transport
+  Color transmission{0.0};    // weight of the refracted ray (6.96)
   double ior = 1.5;           // index of refraction of the interior; air outside = 1.0
   // glTF metallic-roughness factors (model MetallicRoughness); `diffuse` is the base colour.
   double metallic = 1.0;
   double roughness = 1.0;  // glTF's perceptual roughness, in [0, 1]
 
-  // Maps (all optional). Colour maps multiply their factor componentwise (C10).
+  // Maps (all optional). Colour maps multiply their factor componentwise (7.2).
   std::optional<TextureBinding> diffuseMap;   // T (7.10), multiplies D; glTF baseColorTexture
   std::optional<TextureBinding> glossMap;     // G (7.11), multiplies S
   std::optional<TextureBinding> emissionMap;  // M (7.22), multiplies E
@@ -113,7 +113,7 @@ struct MaterialDesc {
   // glTF's metallicRoughnessTexture (G = roughness, B = metallic, multiplying the factors).
   std::optional<TextureBinding> roughnessMap;
   std::optional<TextureBinding> occlusionMap;  // glTF: R multiplies the ambient term D T A
-  // Tangent-space normal map, stored with (7.16); F69. normalScale scales its x and y (glTF).
+  // Tangent-space normal map, stored with (7.16); §7.8.4. normalScale scales its x and y (glTF).
   std::optional<TextureBinding> normalMap;
   double normalScale = 1.0;
   // Height map for bump mapping: normals from heights by (7.29)-(7.30), a = bumpScale.
@@ -164,7 +164,7 @@ struct RenderSettings {
   double rayWeightCutoff = 0x1.0p-24;
   bool shadows = true;
   // Secondary-ray origins are offset along the geometric normal by
-  // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude (P22).
+  // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude.
   double rayEpsilon = 1e-7;
   LambertNormalization lambert = LambertNormalization::Book;
   Color background{0.0};  // seen where no object is hit, unless an environment is given
@@ -173,7 +173,7 @@ struct RenderSettings {
 
 // An environment seen in every direction no object covers: the background of primary rays and
 // what mirrors and glass reflect. Either a cube map (six faces in GL order +x -x +y -y +z -z,
-// looked up by Table 7.1, F65) or one equirectangular image (converted to a cube map on load,
+// looked up by Table 7.1, §7.5.3) or one equirectangular image (converted to a cube map on load,
 // docs/textures.md). `intensity` multiplies it.
 struct EnvironmentDesc {
   std::vector<TextureSource> cubeFaces;  // six, or empty
@@ -217,7 +217,7 @@ inline int materialModelIndex(const MaterialDesc& m) {
 }
 
 // Changes the film size, keeping the field of view the file gave (horizontal, or vertical
-// with the horizontal one recomputed for the new aspect, C5).
+// with the horizontal one recomputed for the new aspect, 5.28).
 void resizeFilm(SceneDesc& scene, int width, int height);
 
 }  // namespace crossray

@@ -292,7 +292,7 @@ class Loader {
                                            {"point", LightType::Point},
                                            {"spot", LightType::Spot}});
       if (auto x = f.get("name")) light.name = x->string();
-      // The light's colour C0 (F54) is colour times intensity.
+      // The light's colour C0 (7.3-7.5) is colour times intensity.
       const Color color = f.color("color", Color(1.0));
       const double intensity = f.nonNegative("intensity", 1.0);
       light.color = color * intensity;
@@ -305,7 +305,7 @@ class Loader {
       const bool positioned = light.type != LightType::Directional;
       const bool aimed = light.type != LightType::Point;
       if (aimed) {
-        // Directional: the direction the light travels; spot: the beam axis R (C8).
+        // Directional: the direction the light travels; spot: the beam axis R (7.4).
         light.direction = f.require("direction").direction();
       }
       if (positioned) {
@@ -637,7 +637,7 @@ class Loader {
       }
       if (s.horizontalFov.set) c.horizontalFov = s.horizontalFov.value * kPi / 180.0;
       if (s.verticalFov.set) {
-        // C5: beta = 2 atan(a / e) with e = 1 / tan(alpha / 2) (5.27) and a = height / width,
+        // (5.28): beta = 2 atan(a / e) with e = 1 / tan(alpha / 2) (5.27) and a = height / width,
         // so tan(beta / 2) = a tan(alpha / 2).
         const double a = double(scene_.film.height) / double(scene_.film.width);
         const double beta = s.verticalFov.value * kPi / 180.0;

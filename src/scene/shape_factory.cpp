@@ -217,7 +217,7 @@ Geometry makeGeometry(const Value& type, Fields& f, MeshCache& meshes) {
                   formatNumber(size.y) + ", " + formatNumber(size.z) + "]");
         }
       }
-      // C13: the box spans [0, size.x] x [0, size.y] x [0, size.z].
+      // (6.62): the box spans [0, size.x] x [0, size.y] x [0, size.z].
       return {construct(type, [&] { return std::make_shared<Box>(size.x, size.y, size.z); }),
               nullptr};
     }

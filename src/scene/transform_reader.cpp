@@ -57,7 +57,7 @@ Transform step(const Value& item) {
     Fields r(*v, "rotate");
     const Vec3 axis = r.require("axis").vec3();
     const Value angleValue = r.require("angle");
-    const double radians = angleValue.number() * kPi / 180.0;  // files use degrees (C6)
+    const double radians = angleValue.number() * kPi / 180.0;  // files use degrees
     r.finish();
     return checked(*v, [&] { return Transform::rotate(axis, radians); });  // (4.22)
   }
@@ -83,7 +83,7 @@ Transform readTransform(const Value& value) {
                value.describe());
   }
   Transform m;
-  for (const Value& item : value.elements()) m = step(item) * m;  // later steps act after (C2)
+  for (const Value& item : value.elements()) m = step(item) * m;  // later steps act after
   // Each step was valid; the product can still lose its rank to rounding (scale 1e-200
   // twice), so check it as a whole.
   return checked(value, [&] { return Transform(m.matrix()); });
