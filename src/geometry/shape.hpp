@@ -1,5 +1,5 @@
 #pragma once
-// The analytic shape interface. Each shape lives in the book's object space (C13) and is
+// The analytic shape interface. Each shape lives in the book's object space (§6.2) and is
 // placed in the world by an instance transform. Intersection has two phases, as in pbrt:
 // intersect() is the cheap test run inside the accelerator (t, uv, part), surface() builds
 // the full record for the closest hit only.

@@ -25,7 +25,7 @@ TriangleUvDerivatives triangleUvDerivatives(const TriangleMesh& mesh, std::size_
 double tangentSign(const Vec3& N, const Vec3& tangent, const Vec3& dpdt);
 
 // Per-vertex tangents: the sum of triangleTangent over the triangles sharing each vertex
-// (the accumulation of Listing 7.1, F68), not normalized. Shading makes them orthogonal to
+// (the accumulation of Listing 7.1, §7.8.3), not normalized. Shading makes them orthogonal to
 // the normal and unit (TangentFrameX in shading/brdf.glsl).
 std::vector<Vec3> vertexTangents(const TriangleMesh& mesh);
 

@@ -7,11 +7,11 @@ bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray
   const Vec3 q1 = p1 - p0;  // (6.56)
   const Vec3 q2 = p2 - p0;
   const Vec3 n = glm::cross(q1, q2);  // (6.52)
-  // L = <N, -N.P0>: L.S = N.(S - P0) and L.V = N.V, the direction having w = 0 (C3).
+  // L = <N, -N.P0>: L.S = N.(S - P0) and L.V = N.V, the direction having w = 0 (§4.4.2).
   const double lv = glm::dot(n, ray.direction);
   if (lv == 0.0) return false;  // parallel to the plane (or a degenerate triangle)
   const double tHit = -glm::dot(n, ray.origin - p0) / lv;  // (6.53)
-  // The book has no range test (E15); it goes first as the cheapest rejection.
+  // The book has no range test in (6.53); it goes first as the cheapest rejection.
   if (!(tHit > tMin) || !(tHit < tMax)) return false;
   const Vec3 r = ray.at(tHit) - p0;  // (6.56)
   const double q11 = glm::dot(q1, q1);

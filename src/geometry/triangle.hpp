@@ -1,5 +1,5 @@
 #pragma once
-// The book's ray-triangle test (F42, 6.52-6.60), shared by the analytic Triangle shape and the
+// The book's ray-triangle test (§6.2.1, 6.52-6.60), shared by the analytic Triangle shape and the
 // brute-force mesh accelerator, which uses it as the exact oracle for Embree.
 #include "geometry/ray.hpp"
 #include "math/types.hpp"

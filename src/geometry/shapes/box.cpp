@@ -28,7 +28,7 @@ inline bool onFace(const Ray& ray, double t, int axis, const Vec3& size) {
 bool Box::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
   const Vec3& S = ray.origin;
   const Vec3& V = ray.direction;
-  // F43: per axis only the plane facing the ray can be entered (V_a > 0: the plane 0, V_a < 0:
+  // §6.2.2: per axis only the plane facing the ray can be entered (V_a > 0: the plane 0, V_a < 0:
   // the plane r_a, V_a = 0: neither), so at most three planes (6.63); the line enters the box
   // through one face only, hence the first plane whose point passes (6.64) is the entry.
   // Its t is not checked against tMin yet: a backward entry tells an inside origin apart.
@@ -52,7 +52,7 @@ bool Box::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) con
     return true;
   }
   // No entry ahead of tMin. Either the line misses the box, or the origin is inside (or on
-  // the surface): then the hit is on an exit plane, the opposite ones (E15 spec note). The
+  // the surface): then the hit is on an exit plane, the opposite ones (not in §6.2.2). The
   // containment test keeps an inside origin whose backward entry fell on an edge and failed
   // (6.64) by rounding from being reported as a miss.
   if (entryFace < 0 && !(glm::all(glm::greaterThanEqual(S, Vec3(0.0))) &&

@@ -4,7 +4,7 @@
 namespace crossray {
 
 // The box 0 <= x <= rx, 0 <= y <= ry, 0 <= z <= rz (6.62): corner at the origin, not centred
-// (C13). part = face index 2 * axis + (1 on the upper plane): 0 x=0, 1 x=rx, 2 y=0, 3 y=ry,
+// (§6.2.2). part = face index 2 * axis + (1 on the upper plane): 0 x=0, 1 x=rx, 2 y=0, 3 y=ry,
 // 4 z=0, 5 z=rz; the normal is -axis on even faces and +axis on odd ones.
 // uv on a face of axis a uses the next two axes in cyclic order, b = a+1 and c = a+2 (mod 3):
 // u = P_b / r_b, v = P_c / r_c, so x faces (y/ry, z/rz), y faces (z/rz, x/rx), z faces

@@ -24,7 +24,7 @@ bool Cone::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   const double r = radius_;
   double best = tMax;
   int part = -1;
-  // F48 (Exercise 6.7): the double cone x^2 + y^2 = (r - k z)^2 along the ray.
+  // Exercise 6.7: the double cone x^2 + y^2 = (r - k z)^2 along the ray.
   const double a = V.x * V.x + V.y * V.y - k * k * V.z * V.z;
   const double b = 2.0 * (S.x * V.x + S.y * V.y + k * V.z * (r - k * S.z));
   const double c = S.x * S.x + S.y * S.y + k * S.z * (2.0 * r - k * S.z) - r * r;
@@ -33,7 +33,7 @@ bool Cone::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   const int count = solveQuadratic(a, b, c, roots);
   // Ascending roots: the first one ahead of tMin inside 0 <= z <= h is the hit. The z range
   // both bounds the cone and discards the upper nappe beyond the apex; when the near root
-  // fails it the far one may still pass (E15, as for the cylinder).
+  // fails it the far one may still pass (as for the cylinder, §6.2.4).
   for (int n = 0; n < count; ++n) {
     const double t = roots[n];
     if (!(t > tMin) || !(t < best)) continue;
@@ -82,7 +82,7 @@ SurfaceGeometry Cone::surface(const Ray& ray, const ShapeHit& hit) const {
     g.point = Vec3(0.0, 0.0, height_);
     return g;
   }
-  // grad f = 2 <x, y, k (r - k z)> (F50) and r - k z = rho on the surface, so the unit normal
+  // grad f = 2 <x, y, k (r - k z)> (§6.3) and r - k z = rho on the surface, so the unit normal
   // is <x/rho, y/rho, k> / sqrt(1 + k^2): the same direction, and still defined next to the
   // apex where the gradient itself underflows to nothing.
   const double cx = p.x / rho;

@@ -3,10 +3,10 @@
 
 namespace crossray {
 
-// Lateral surface x^2 + y^2 = (r/h)^2 (h - z)^2, 0 <= z <= h (F48, Exercise 6.7): base of radius
-// r centred at the origin in the xy-plane, apex at (0,0,h) (C13). The base cap is the disk
+// Lateral surface x^2 + y^2 = (r/h)^2 (h - z)^2, 0 <= z <= h (Exercise 6.7): base of radius
+// r centred at the origin in the xy-plane, apex at (0,0,h). The base cap is the disk
 // z = 0, normal -z, present when `capped`. The normal is the gradient of
-// x^2 + y^2 - (r/h)^2 (h - z)^2 (F50); at the apex, where it vanishes, it is +z.
+// x^2 + y^2 - (r/h)^2 (h - z)^2 (§6.3); at the apex, where it vanishes, it is +z.
 // part: 0 lateral, 1 base cap.
 // uv: lateral (azimuth / 2pi from +x, z / h); cap (azimuth / 2pi, distance from the axis / r).
 // dpdu: the unit tangent of increasing azimuth ((0,1,0) on the axis).

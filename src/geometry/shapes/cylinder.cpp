@@ -34,14 +34,14 @@ bool Cylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit
     const double dx = S.x - s * V.x;
     const double dy = S.y - s * V.y;
     const double quarterD = a * (radius_ * radius_ - (dx * dx + dy * dy));
-    if (quarterD >= 0.0) {  // D < 0: the line misses the infinite cylinder (F36)
+    if (quarterD >= 0.0) {  // D < 0: the line misses the infinite cylinder (§6.1.1)
       const double q = -(bh + std::copysign(std::sqrt(quarterD), bh));
       // q == 0 only for an origin on the surface moving tangentially: double root t = 0.
       double t0 = q != 0.0 ? c / q : 0.0;
       double t1 = q != 0.0 ? q / a : 0.0;
       if (t0 > t1) std::swap(t0, t1);
       // Near root first; if it is behind tMin or outside 0 <= z <= h the far root may still
-      // be on the finite cylinder (E15).
+      // be on the finite cylinder (a case §6.2.4 leaves out).
       for (const double t : {t0, t1}) {
         if (!(t > tMin) || !(t < best)) continue;
         const double z = S.z + t * V.z;
@@ -54,7 +54,7 @@ bool Cylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit
     }
   }
   if (capped_ && V.z != 0.0) {
-    // The cap planes z = 0 and z = h; a cap point must satisfy x^2 + y^2 <= r^2 (F46 note).
+    // The cap planes z = 0 and z = h; a cap point must satisfy x^2 + y^2 <= r^2.
     const double invVz = 1.0 / V.z;
     const double r2 = radius_ * radius_;
     for (const int cap : {kBottomCap, kTopCap}) {
@@ -80,7 +80,7 @@ SurfaceGeometry Cylinder::surface(const Ray& ray, const ShapeHit& hit) const {
   const Vec3 p = ray.at(hit.t);
   const double rho = std::sqrt(p.x * p.x + p.y * p.y);
   if (hit.part == kLateral) {
-    // N = <x, m^2 y, 0> normalized (F46) with m = 1; rho >= r - rounding > 0 on this part.
+    // N = <x, m^2 y, 0> normalized (§6.2.4) with m = 1; rho >= r - rounding > 0 on this part.
     g.normal = Vec3(p.x / rho, p.y / rho, 0.0);
     g.point = Vec3(radius_ * g.normal.x, radius_ * g.normal.y, std::clamp(p.z, 0.0, height_));
     g.uv = Vec2(azimuthU(p.x, p.y), g.point.z / height_);

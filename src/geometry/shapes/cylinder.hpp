@@ -4,9 +4,9 @@
 namespace crossray {
 
 // Lateral surface x^2 + y^2 = r^2, 0 <= z <= h (6.72 with m = 1): base centred at the origin
-// in the xy-plane, axis +z (C13). The book's elliptical cylinder (m = x radius / y radius) is
+// in the xy-plane, axis +z. The book's elliptical cylinder (m = x radius / y radius) is
 // this shape under a non-uniform scale of its instance, Transform::scale({1, 1/m, 1}).
-// Caps (the book has none, E15) are the disks z = 0 and z = h, normals -z and +z, present when
+// Caps (the book has none, §6.2.4) are the disks z = 0 and z = h, normals -z and +z, present when
 // `capped`; an uncapped cylinder is an open tube (normals point away from the axis).
 // part: 0 lateral, 1 cap z=0, 2 cap z=h.
 // uv: lateral (azimuth / 2pi from +x, z / h); caps (azimuth / 2pi, distance from the axis / r).

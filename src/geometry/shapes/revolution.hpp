@@ -8,7 +8,7 @@
 
 namespace crossray {
 
-// u = azimuth / 2pi measured from +x (atan2, not the acos form of E20), in [0,1].
+// u = azimuth / 2pi measured from +x (atan2, not the acos form of C.14), in [0,1].
 double azimuthU(double x, double y);
 
 // Unit tangent of increasing azimuth at (x, y); on the axis, where every direction is a

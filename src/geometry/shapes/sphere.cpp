@@ -21,7 +21,7 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   const double c = glm::dot(S, S) - radius_ * radius_;
   const Vec3 closest = S - (bh / a) * V;
   const double quarterD = a * (radius_ * radius_ - glm::dot(closest, closest));
-  if (quarterD < 0.0) return false;  // D < 0: miss (F36)
+  if (quarterD < 0.0) return false;  // D < 0: miss (§6.1.1)
   const double q = -(bh + std::copysign(std::sqrt(quarterD), bh));
   double t0 = c / q;
   double t1 = q / a;

@@ -3,8 +3,8 @@
 
 namespace crossray {
 
-// x^2 + y^2 + z^2 = r^2 centred at the origin (6.65, C13). An ellipsoid is a sphere under a
-// non-uniform scale (F45). uv: u = azimuth / 2pi from +x (atan2), v = polar angle / pi from +z.
+// x^2 + y^2 + z^2 = r^2 centred at the origin (6.65). An ellipsoid is a sphere under a
+// non-uniform scale (6.70). uv: u = azimuth / 2pi from +x (atan2), v = polar angle / pi from +z.
 class Sphere final : public Shape {
  public:
   explicit Sphere(double radius);  // throws InputError unless radius is finite and > 0

@@ -52,7 +52,7 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
   const double outer = r1_ + r2_;
   const double pad = kBoundsPadding * outer;
 
-  // Bounding sphere |P| <= r1 + r2 and slab |z| <= r2 clip [sMin, sMax] (P3: cull first).
+  // Bounding sphere |P| <= r1 + r2 and slab |z| <= r2 clip [sMin, sMax] (§6.1: cull first).
   // The sphere's chord is measured from the foot of the perpendicular from the centre, which
   // does not cancel for far origins.
   const double along = glm::dot(S, D);
@@ -124,7 +124,7 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
 SurfaceGeometry Torus::surface(const Ray& ray, const ShapeHit& hit) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
-  // Gradient of (6.78) (F49 spec note): 4 (|P|^2 + r1^2 - r2^2) P - 8 r1^2 (x, y, 0).
+  // Gradient of (6.78) (§6.3): 4 (|P|^2 + r1^2 - r2^2) P - 8 r1^2 (x, y, 0).
   const double R2 = r1_ * r1_;
   const Vec3 gradient =
       4.0 * (glm::dot(p, p) + R2 - r2_ * r2_) * p - 8.0 * R2 * Vec3(p.x, p.y, 0.0);

@@ -5,13 +5,13 @@ namespace crossray {
 
 // Ring torus centred at the origin, the ring (radius r1, "majorRadius") in the xy-plane
 // around z, tube radius r2 ("minorRadius"): (x^2 + y^2 + z^2 + r1^2 - r2^2)^2 = 4 r1^2 (x^2 + y^2)
-// (6.75-6.78, C13). Only ring tori are supported: r2 >= r1 (horn and spindle tori, whose
+// (6.75-6.78). Only ring tori are supported: r2 >= r1 (horn and spindle tori, whose
 // tube reaches or crosses the axis) is rejected, as is any r1, r2 that is not finite and > 0.
 //
 // uv: u = angle around z from +x / 2pi (atan2(y, x)), v = angle around the tube / 2pi, from
 // the outer equator (z = 0, distance r1 + r2 from the axis) towards +z, both in [0, 1).
 //
-// The intersection is solved in double (F49): the ray is first clipped to a bounding slab
+// The intersection is solved in double (§6.2.5): the ray is first clipped to a bounding slab
 // and sphere, the quartic (6.80-6.82) is formed from the entry point (so its coefficients
 // have the torus's scale however far away the origin is), and the chosen root is polished
 // by Newton on the implicit function along the ray.

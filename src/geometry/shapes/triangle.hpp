@@ -3,9 +3,9 @@
 
 namespace crossray {
 
-// A single triangle p0 p1 p2, intersected by the book's method (F42) through
+// A single triangle p0 p1 p2, intersected by the book's method (§6.2.1) through
 // intersectTriangle(), from either side. Its normal is (p1 - p0) x (p2 - p0) normalized (6.52,
-// C7): counter-clockwise seen from the normal's side.
+// 7.23): counter-clockwise seen from the normal's side.
 // uv = (w1, w2), the barycentric coordinates of p1 and p2 (Embree's u, v), which intersect()
 // already writes into ShapeHit::uv; dpdu = (p1 - p0) normalized (the direction of dP/dw1).
 // part = 0.
