@@ -1,7 +1,7 @@
 #pragma once
 // The float image both pipelines render into and `crossray diff` reads back: a set of named
 // channels of one width and height, grouped by name into layers the way OpenEXR groups them
-// ("N.X" is channel X of layer N). Row 0 is the top row (C4), x runs to the right.
+// ("N.X" is channel X of layer N). Row 0 is the top row (as in files), x runs to the right.
 //
 // A render has an RGBA beauty layer plus optional AOV layers, with these channel names (the
 // conventions oiiotool, exrheader and Nuke read as layers):
