@@ -167,7 +167,7 @@ Vec4 MipChain::trilinear(Vec2 st, double lambda, TextureWrap wrapS, TextureWrap 
   const int last = levelCount() - 1;
   lambda = std::min(lambda, static_cast<double>(last));
   const int d1 = static_cast<int>(std::floor(lambda));
-  const int d2 = std::min(d1 + 1, last);  // E18: the book leaves this clamp unstated
+  const int d2 = std::min(d1 + 1, last);  // the book (§7.5.4) leaves this clamp unstated
   const double f = lambda - d1;
   const Vec4 t1 = bilinear(d1, st, wrapS, wrapT);
   if (f == 0.0 || d2 == d1) return t1;
@@ -226,7 +226,7 @@ Vec2 CubeMap::faceCoordsOn(int face, Vec3 dir) {
   const double x = dir.x;
   const double y = dir.y;
   const double z = dir.z;
-  // Table 7.1 (F65); each division is by the signed major component.
+  // Table 7.1 (§7.5.3); each division is by the signed major component.
   switch (face) {
     case 0: return Vec2(0.5 - z / (2.0 * x), 0.5 - y / (2.0 * x));
     case 1: return Vec2(0.5 - z / (2.0 * x), 0.5 + y / (2.0 * x));

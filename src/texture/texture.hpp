@@ -1,12 +1,12 @@
 #pragma once
-// Texels and the filters both pipelines share (F63, F65, F66; docs/textures.md).
+// Texels and the filters both pipelines share (§7.5; docs/textures.md).
 //
 // The ray tracer samples these levels with the functions below and the raster path uploads
 // exactly the same levels (glTexImage2D per level, GL_RGBA32F, rows in file order), so the two
 // agree: level k is max(1, floor(w / 2^k)) x max(1, floor(h / 2^k)), GL's own size rule, and the
-// filters follow the GL 4.5 specification where the book leaves a choice open (E18).
+// filters follow the GL 4.5 specification where the book leaves a choice open (§7.5.4).
 //
-// Texture space (C11, E19): texel (i, j) of a w x h level is centred at ((i + 1/2) / w,
+// Texture space (7.17): texel (i, j) of a w x h level is centred at ((i + 1/2) / w,
 // (j + 1/2) / h), and row j = 0 is the first row of the file (GL's t = 0).
 #include <array>
 #include <cstddef>
@@ -41,7 +41,7 @@ class MipChain {
   // (w - 1) - mirror((i mod 2w) - w) with mirror(a) = a for a >= 0, -(1 + a) otherwise.
   Vec4 texel(int level, int i, int j, TextureWrap wrapS, TextureWrap wrapT) const;
 
-  // Bilinear filtering (7.17, 7.18; F66): i = floor(w s - 1/2), alpha = frac(w s - 1/2), and
+  // Bilinear filtering (7.17, 7.18): i = floor(w s - 1/2), alpha = frac(w s - 1/2), and
   // likewise j, beta for t; the wrap rule applies to i, i + 1, j and j + 1 separately, as GL
   // does. `level` must be in [0, levelCount()).
   Vec4 bilinear(int level, Vec2 st, TextureWrap wrapS, TextureWrap wrapT) const;
@@ -65,7 +65,7 @@ class MipChain {
 // lambda = log2 rho, for the level-0 size w x h. rho = 0 gives -infinity (magnification).
 double lodFromDerivatives(Vec2 dstdx, Vec2 dstdy, int width, int height);
 
-// Which cube face a direction selects and where on it (Table 7.1; F65).
+// Which cube face a direction selects and where on it (Table 7.1, §7.5.3).
 struct CubeFaceCoords {
   int face = 0;    // GL order: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
   Vec2 st{0.5};    // (s', t') in [0, 1] on that face, t' = 0 the face image's first row
@@ -81,7 +81,7 @@ class CubeMap {
   const MipChain& face(int index) const { return faces_.at(static_cast<std::size_t>(index)); }
   int size() const { return faces_[0].width(0); }
 
-  // Table 7.1 exactly as F65 prints it (the GL specification's sc, tc, ma table): the face is
+  // Table 7.1 exactly as the book prints it (the GL specification's sc, tc, ma table): the face is
   // the component of largest magnitude and its sign, and s', t' are divided by that signed
   // component. Ties between equal magnitudes prefer x, then y, then z (the order Mesa's swrast
   // and softpipe samplers test in).
@@ -102,7 +102,7 @@ class CubeMap {
   Vec4 sample(Vec3 dir, double lambda) const;
 
   // A cube map from an equirectangular (latitude-longitude) image in a y-up world: direction
-  // (x, y, z) sits at u = 1/2 + atan2(x, -z) / (2 pi) (E20: atan2, not the arccos form), v =
+  // (x, y, z) sits at u = 1/2 + atan2(x, -z) / (2 pi) (atan2, not the arccos form of C.14), v =
   // acos(y) / pi, with v = 0 the image's first (top) row; so -z is the image's centre and +y
   // its top row. Each face texel is the image's level 0 sampled bilinearly (Repeat in u,
   // ClampToEdge in v) at the direction of the texel's centre. faceSize defaults to

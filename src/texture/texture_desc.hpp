@@ -2,7 +2,7 @@
 // What a scene says about a texture: where its image comes from, how its texels are encoded
 // and how coordinates outside [0,1] wrap. Plain values; loading is texture/texture_library.hpp.
 //
-// Texture space (C11, E19): s, t in [0,1] span the image, texel (i, j) is centred at
+// Texture space (§7.5): s, t in [0,1] span the image, texel (i, j) is centred at
 // ((i + 1/2)/w, (j + 1/2)/h) (7.17), and t = 0 is the FIRST row of the file (its top row, as
 // glTF's uv origin is the image's top-left corner). Both pipelines use this one rule: the ray
 // tracer indexes rows in file order and the raster path uploads rows in file order, which GL
@@ -20,7 +20,7 @@ namespace crossray {
 // GL_MIRRORED_REPEAT).
 enum class TextureWrap { Repeat, ClampToEdge, MirroredRepeat };
 
-// How stored values become linear values (C10). Colour maps (diffuse/base colour, gloss,
+// How stored values become linear values (§7.1). Colour maps (diffuse/base colour, gloss,
 // emission) are sRGB-encoded when they come from 8-bit files; data maps (normal, height,
 // roughness, metallic, occlusion) are always read as they are stored.
 enum class TextureEncoding { Linear, SRGB };
