@@ -170,7 +170,7 @@ GLint glWrap(TextureWrap wrap) {
   return GL_REPEAT;
 }
 
-// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first, C11).
+// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first).
 void uploadLevels(const gl::Functions& gl, GLenum target, const MipChain& chain) {
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (int level = 0; level < chain.levelCount(); ++level) {
@@ -210,7 +210,7 @@ GLuint uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
 }
 
 // Single-sided materials (glTF doubleSided false) lose their back faces: front faces are
-// counter-clockwise (C7), clockwise in window space under a mirroring model matrix.
+// counter-clockwise (7.23), clockwise in window space under a mirroring model matrix.
 void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld) {
   if (m.doubleSided) {
     gl.Disable(GL_CULL_FACE);
@@ -363,8 +363,8 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
   }
   context.check("geometry upload");
 
-  // Shadow maps (F84): directional lights in layers of a 2D array, point and spot lights in
-  // a cube-map array (a spot light has no cone cutoff, E23: it lights a hemisphere).
+  // Shadow maps (§10.2): directional lights in layers of a 2D array, point and spot lights in
+  // a cube-map array (a spot light has no cone cutoff in (7.4): it lights a hemisphere).
   const bool shadows = scene.settings.shadows && !items.empty();
   const int mapSize = options.shadowMapSize;
   std::vector<int> shadowLayer(scene.lights.size(), -1);
@@ -386,7 +386,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // (F85)
+    gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // §10.2.2
     gl.TexParameteri(target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   };
   // Unused samplers still need complete textures of their type: 1x1 placeholders.
@@ -413,7 +413,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(1.0f, 1.0f);  // (F86)
+    gl.PolygonOffset(1.0f, 1.0f);  // §10.2.3
     auto renderLayer = [&](GLuint texture, int layer, const Mat4& lightProjection) {
       gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture, 0, layer);
       if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -454,7 +454,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
         const Mat4 view = glm::lookAt(center - 2.0 * radius * dir, center, up);
         const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
         const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
-        lightMatrix[l] = viewport * projection * view;  // (F85) (10.2)
+        lightMatrix[l] = viewport * projection * view;  // (10.2)
         renderLayer(shadowTextures[0], shadowLayer[l], projection * view);
       } else {
         const double farthest = glm::length(glm::abs(light.position - center)) + radius;
@@ -553,7 +553,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
       const Transform& toWorld = item.object->objectToWorld;
       u.m4("uModel", toWorld.matrix());
       u.m4("uModelViewProjection", viewProjection * toWorld.matrix());
-      u.m3("uNormalMatrix", glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
+      u.m3("uNormalMatrix", glm::transpose(Mat3(toWorld.inverse())));  // (4.30-4.31), in double
       u.i("uBrdf", materialModelIndex(m));
       u.v3("uEmission", m.emission);
       u.v3("uDiffuse", m.diffuse);
@@ -677,7 +677,7 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
     context.check("multisample pass");
   }
 
-  // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top (C4).
+  // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top.
   RasterFrame& frame = result.frame;
   frame.width = width;
   frame.height = height;

@@ -9,7 +9,7 @@ layout(location = 2) in vec4 aTangent;  // xyz the s direction, w the handedness
 layout(location = 3) in vec2 aTexCoord;
 uniform mat4 uModel;
 uniform mat4 uModelViewProjection;  // product formed in double on the CPU
-uniform mat3 uNormalMatrix;         // inverse transpose of the model matrix (F16)
+uniform mat3 uNormalMatrix;         // inverse transpose of the model matrix (4.30-4.31)
 uniform float uHandedness;          // -1 when the model matrix mirrors, else 1
 out vec3 vWorld;
 out vec3 vNormal;
@@ -44,7 +44,7 @@ uniform vec3 uLightColor[kMaxLights];
 uniform vec3 uLightAttenuation[kMaxLights];  // kc, kl, kq (7.3)
 uniform float uLightSpotExponent[kMaxLights];
 uniform int uLightShadowLayer[kMaxLights];  // -1: no shadow map
-uniform mat4 uLightMatrix[kMaxLights];      // directional: world -> <s, t, p> (F85)
+uniform mat4 uLightMatrix[kMaxLights];      // directional: world -> <s, t, p> (10.2)
 uniform vec2 uLightNearFar[kMaxLights];     // point/spot: the cube faces' frustum
 uniform sampler2DArrayShadow uDirectionalShadows;
 uniform samplerCubeArrayShadow uCubeShadows;
@@ -95,7 +95,7 @@ uniform bool uAlphaMask;
 uniform float uAlpha;
 uniform float uAlphaCutoff;
 
-// The environment (F65) as mirrors see it, when the scene has one and reflections are on.
+// The environment (Table 7.1) as mirrors see it, when the scene has one and reflections are on.
 uniform bool uReflectEnvironment;
 uniform samplerCube uEnvironment;
 uniform mat3 uWorldToEnvironment;
@@ -113,7 +113,7 @@ layout(location = 2) out vec4 oNormal;
 layout(location = 3) out vec4 oAlbedo;
 layout(location = 4) out float oId;
 
-// 1 where the light reaches P, 0 in shadow (F85: shadowed iff p > stored depth).
+// 1 where the light reaches P, 0 in shadow (section 10.2.2: shadowed iff p > stored depth).
 float shadowVisibility(int i, vec3 P) {
   int layer = uLightShadowLayer[i];
   if (layer < 0) return 1.0;
@@ -127,7 +127,7 @@ float shadowVisibility(int i, vec3 P) {
   float n = uLightNearFar[i].x;
   float f = uLightNearFar[i].y;
   float z = (f + n) / (f - n) - 2.0 * f * n / ((f - n) * m);  // (5.52) clip z / w
-  return texture(uCubeShadows, vec4(d, float(layer)), 0.5 * z + 0.5);  // (F85) viewport
+  return texture(uCubeShadows, vec4(d, float(layer)), 0.5 * z + 0.5);  // (10.2) viewport
 }
 
 // Map k at the fragment's uv moved by `texels` level-0 texels; 1 without the map. The
@@ -147,8 +147,8 @@ void main() {
   }
   vec3 P = vWorld;
   vec3 V = uOrthographic ? uCameraBack : normalize(uEye - P);
-  vec3 Ni = normalize(vNormal);  // interpolated normals are not unit (P14)
-  if (dot(Ni, V) < 0.0) Ni = -Ni;  // two-sided, as the ray tracer (C8)
+  vec3 Ni = normalize(vNormal);  // interpolated normals are not unit (section 7.7.3)
+  if (dot(Ni, V) < 0.0) Ni = -Ni;  // two-sided, as the ray tracer
   // The maps applied by the shared source (shading/brdf.glsl), as in the ray tracer's
   // shadePoint (trace/surface_shading.cpp).
   MaterialPoint m = Material_Apply(uBrdf, uEmission, uDiffuse, uSpecular, uShininess, uRoughnessX,
@@ -200,7 +200,7 @@ void main() {
 )";
 
 // The environment behind everything: each pixel's view direction (the inverse of the
-// view-projection at the pixel centre, C4) looked up in the cube map; the AOVs get the values
+// view-projection at the pixel centre) looked up in the cube map; the AOVs get the values
 // of a ray that escapes (as the cleared buffers hold).
 const char* const kBackgroundFragment = R"(
 uniform samplerCube uEnvironment;
@@ -229,7 +229,7 @@ void main() {
 const char* const kShadowVertex = R"(#version 450 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 3) in vec2 aTexCoord;
-uniform mat4 uModelLightProjection;  // (F84) projection * light^-1 * object
+uniform mat4 uModelLightProjection;  // (section 10.2.1) projection * light^-1 * object
 out vec2 vTexCoord;
 void main() {
   vTexCoord = aTexCoord;
