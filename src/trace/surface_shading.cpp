@@ -74,7 +74,7 @@ std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> mak
     const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
     const auto& [i0, i1, i2] = mesh.triangles[hit.triangleIndex];
     if (!m.doubleSided) {
-      // The front is where (P1 - P0) x (P2 - P0) points (C7), in world space (F16).
+      // The front is where (P1 - P0) x (P2 - P0) points (6.52), in world space (§4.5).
       const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
       // Seen from the ray's origin a front face has n.D < 0; a shadow ray runs toward the
       // light, which sees the front when n.D > 0.

@@ -29,7 +29,7 @@ Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv,
                const UvFootprint& footprint, Vec2 offset = Vec2(0.0));
 
 // The material at a surface point with its maps applied, and the shading normal after the
-// normal or height map (F69). N is the interpolated shading normal on the viewer's side.
+// normal or height map (§7.8). N is the interpolated shading normal on the viewer's side.
 struct ShadedPoint {
   brdf::MaterialPoint material;
   Vec3 N{0.0, 0.0, 1.0};
@@ -44,7 +44,7 @@ bool alphaAdmits(const MaterialDesc& material, const MaterialTextures& textures,
 
 // The mesh hit filter the tracer's accelerator gets (SceneGeometry::meshHitFilter) when some
 // material is alpha-masked or single-sided: masked points and the back faces of single-sided
-// materials (glTF doubleSided false; front = counter-clockwise, C7) are not hit by camera and
+// materials (glTF doubleSided false; front = counter-clockwise, 7.23) are not hit by camera and
 // secondary rays; a shadow ray is stopped only by faces the light sees from the front, as the
 // raster path's shadow maps (back faces culled from the light) see them. Empty when no
 // material needs it. The scene and textures must outlive the filter.

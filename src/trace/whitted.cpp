@@ -73,7 +73,7 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const Sc
   s.V = -glm::normalize(ray.direction);
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
   s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
-  const Vec3 N = facing(s.surface.shadingNormal, s.V);  // two-sided surfaces (C8)
+  const Vec3 N = facing(s.surface.shadingNormal, s.V);  // two-sided surfaces
   UvFootprint footprint;
   if (differentials.valid) {
     s.differentials = true;
@@ -141,7 +141,7 @@ bool WhittedIntegrator::traced(const Color& weight) const {
 
 Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
                                 const Vec3& direction) const {
-  // The offset scales with the hit's magnitude: the rounding of P grows with |P| (P22).
+  // The offset scales with the hit's magnitude: the rounding of P grows with |P|.
   // Mesh hits come from Embree's float arithmetic, so their offset is at least a few float
   // ulps (2^-17 relative: 16 ulps of float's 2^-24 relative precision).
   const Vec3& p = surface.point;
@@ -203,11 +203,11 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
 
   if (material.transmission != Color(0.0)) {
     // Entering: from air (1.0) into the material; exiting: swap the indices and use the
-    // normal on the ray's side (E16).
+    // normal on the ray's side ((6.96) needs N.L >= 0).
     const double etaL = s.entering ? 1.0 : material.ior;
     const double etaT = s.entering ? material.ior : 1.0;
     const brdf::Refraction refraction = brdf::Refract_Snell(N, s.V, etaL, etaT);  // (6.96)
-    // Fresnel split (7.68) at the angle of incidence, relative index etaT / etaL (C9); all of
+    // Fresnel split (7.68) at the angle of incidence, relative index etaT / etaL (7.61); all of
     // it reflected under total internal reflection.
     const double F = refraction.totalInternalReflection
                          ? 1.0

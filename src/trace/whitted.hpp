@@ -1,8 +1,8 @@
 #pragma once
 // Whitted transport (book §6.4 with the shading of Ch. 7): direct light from every light
-// source with shadow rays, a mirror ray (F51) and a refracted ray (F52) split by the exact
+// source with shadow rays, a mirror ray (6.90) and a refracted ray (6.96) split by the exact
 // Fresnel factor (7.68), recursing to the configured depth. Rays that escape see the
-// environment (F65) or the background colour.
+// environment (Table 7.1) or the background colour.
 //
 // Texture footprints come from ray differentials kept as auxiliary rays (Igehy's ray
 // differentials in finite-difference form), reflected and refracted at their own points of the
