@@ -1,4 +1,4 @@
-// crossray's shared BRDF and light-source terms (seed-spec F51-F59, F70-F76).
+// crossray's shared BRDF and light-source terms (book 6.90-6.96, 7.3-7.28, 7.50-7.82).
 //
 // This file is written ONCE, in the common subset of C++20 and GLSL 4.50 core. The ray tracer
 // includes it from shading/brdf.hpp (real = double, real3 = glm::dvec3, CROSSRAY_SHARED =
@@ -14,7 +14,7 @@
 //   - overloads differ in parameter types only (GLSL allows no more); ASCII only;
 //   - no names that either language reserves (input, output, filter, sample, half, and, or, not).
 //
-// Vectors (C8): unit length; L from the surface point toward the light, V toward the viewer,
+// Vectors: unit length; L from the surface point toward the light, V toward the viewer,
 // N the shading normal on the viewer's side, H = normalize(L + V) (7.9). Dot products are
 // named NoL = N.L, NoV, NoH, LoH (L.H = V.H by construction).
 //
@@ -25,7 +25,7 @@
 // caller multiplies in (with Attenuation_Distance and Attenuation_Spot). D_*, G_* and F_* are
 // the bare microfacet factors. Colour arguments come already modulated by their maps:
 // diffuse = D T (7.10), specular = S times the gloss map (7.11), gloss = the gloss map
-// (7.81); the gloss map is not the geometric factor G (E6).
+// (7.81); the gloss map is not the geometric factor G (the book writes both G).
 //
 // Domains (the constructors of materials and lights enforce them, these functions cannot
 // throw): slopes m, m_x, m_y > 0; exponents m, p >= 0; indices eta > 0; attenuation
@@ -35,7 +35,7 @@ const real kBrdfPi = 3.14159265358979323846;
 
 // Reflection and refraction (6.4) ---------------------------------------------------------
 
-// Mirror direction (6.90): R = 2 (N.L) N - L. For a traced ray with direction D, L = -D (F51).
+// Mirror direction (6.90): R = 2 (N.L) N - L. For a traced ray with direction D, L = -D.
 CROSSRAY_SHARED real3 Reflect_Mirror(real3 N, real3 L) {
   return 2.0 * dot(N, L) * N - L;
 }
@@ -46,8 +46,8 @@ struct Refraction {
 };
 
 // Snell refraction (6.91-6.96): etaL sin(thetaL) = etaT sin(thetaT), etaL the index of the
-// medium the light leaves, etaT the one it enters (C9). Needs N.L >= 0: for a ray leaving an
-// object flip N and swap the indices first (E16). A negative radicand, possible only when
+// medium the light leaves, etaT the one it enters (6.91). Needs N.L >= 0: for a ray leaving an
+// object flip N and swap the indices first. A negative radicand, possible only when
 // etaL > etaT, is total internal reflection, where the book reflects instead (6.90).
 CROSSRAY_SHARED Refraction Refract_Snell(real3 N, real3 L, real etaL, real etaT) {
   real ratio = etaL / etaT;
@@ -66,10 +66,10 @@ CROSSRAY_SHARED Refraction Refract_Snell(real3 N, real3 L, real etaL, real etaT)
 // Fresnel (7.56-7.70) ----------------------------------------------------------------------
 
 // Unpolarized reflectance of a dielectric, the book's exact form (7.68) with
-// g = sqrt(eta^2 - 1 + (L.H)^2) (7.64); eta = eta2/eta1 is the relative index (7.61, C9) and
+// g = sqrt(eta^2 - 1 + (L.H)^2) (7.64); eta = eta2/eta1 is the relative index (7.61) and
 // L.H = cos(theta1). Equals the mean of the tan/sin forms (7.56)-(7.58); 1 at grazing and
 // ((eta - 1)/(eta + 1))^2 at normal incidence (7.69). An imaginary g (eta < 1 beyond the
-// critical angle) is total internal reflection: F = 1 (E16); g = 0 is the same limit.
+// critical angle) is total internal reflection: F = 1; g = 0 is the same limit.
 CROSSRAY_SHARED real F_Dielectric(real LoH, real eta) {
   real c = clamp(LoH, 0.0, 1.0);
   real g2 = eta * eta - 1.0 + c * c;
@@ -80,12 +80,12 @@ CROSSRAY_SHARED real F_Dielectric(real LoH, real eta) {
   return 0.5 * a * a * (b * b + 1.0);
 }
 
-// (7.68) per colour channel, one relative index per R, G, B (F72).
+// (7.68) per colour channel, one relative index per R, G, B (7.70).
 CROSSRAY_SHARED real3 F_Dielectric(real LoH, real3 eta) {
   return real3(F_Dielectric(LoH, eta.x), F_Dielectric(LoH, eta.y), F_Dielectric(LoH, eta.z));
 }
 
-// S = 1 would make (7.70) divide by zero (F73); the clamp caps eta near 4e4, F(0) = 0.9999.
+// S = 1 would make (7.70) divide by zero; the clamp caps eta near 4e4, F(0) = 0.9999.
 const real kMaxNormalReflectance = 0.9999;
 
 // Relative index from the normal-incidence reflectance S, the specular colour, per channel
@@ -104,7 +104,7 @@ CROSSRAY_SHARED real3 eta_FromSpecular(real3 S) {
 // Isotropic Beckmann distribution with the BOOK's constant (7.71), m the RMS slope:
 // D = exp(((N.H)^2 - 1) / (m^2 (N.H)^2)) / (4 m^2 (N.H)^4). The book puts pi in the BRDF's
 // denominator (7.54), so this is pi/4 times the normalized Beckmann of pbrt; the complete
-// rho_s agrees with theirs, D alone does not (E5). Facets facing away have D = 0 (F74).
+// rho_s agrees with theirs, D alone does not. Facets facing away have D = 0.
 // Near N.H = 0 the exponential underflows to 0 long before (N.H)^4 does, except when both do
 // and 0/0 would follow: hence the test of the exponential.
 CROSSRAY_SHARED real D_Beckmann(real NoH, real m) {
@@ -118,7 +118,7 @@ CROSSRAY_SHARED real D_Beckmann(real NoH, real m) {
 // (T.P)^2 of (7.72), P = the unit projection of H onto the tangent plane (7.73), T the unit
 // tangent along which the slope is m_x. In tangent space this is H_x^2 / (H_x^2 + H_y^2)
 // (7.88-7.89). When H is parallel to N, P is undefined, but (7.72) multiplies its factor by
-// (N.H)^2 - 1 = 0, so any value is right: 0 (F74).
+// (N.H)^2 - 1 = 0, so any value is right: 0.
 CROSSRAY_SHARED real ToP2_FromHalfVector(real3 N, real3 T, real3 H) {
   real3 P = H - dot(N, H) * N;
   real P2 = dot(P, P);
@@ -127,7 +127,7 @@ CROSSRAY_SHARED real ToP2_FromHalfVector(real3 N, real3 T, real3 H) {
   return min(ToP * ToP / P2, 1.0);
 }
 
-// Anisotropic Beckmann distribution (7.72), book constant 1 / (4 m_x m_y (N.H)^4) (E5):
+// Anisotropic Beckmann distribution (7.72), book constant 1 / (4 m_x m_y (N.H)^4) (not pbrt's):
 // slope m_x along T, m_y along the bitangent; ToP2 from ToP2_FromHalfVector. m_x = m_y gives
 // (7.71). A mixture (7.74) is a weighted sum of these values.
 CROSSRAY_SHARED real D_BeckmannAnisotropic(real NoH, real ToP2, real mx, real my) {
@@ -165,10 +165,10 @@ CROSSRAY_SHARED real Fd_Lambert(real NoL, bool normalized) {
   return normalized ? cosine / kBrdfPi : cosine;
 }
 
-// Blinn's specular term max(N.H, 0)^m (N.L > 0) (7.8, 7.28 with the clamps of E4). The
+// Blinn's specular term max(N.H, 0)^m (N.L > 0) (7.8, 7.28 with its clamps restored). The
 // boolean removes highlights where N.H > 0 but the light is behind the surface (Ex 7.3). It is
 // the product rho (N.L) of (7.50)-(7.51): the BRDF alone divides by N.L and blows up at
-// grazing light (E24). The early return also keeps pow off 0, undefined in GLSL for m = 0.
+// grazing light. The early return also keeps pow off 0, undefined in GLSL for m = 0.
 CROSSRAY_SHARED real Fs_BlinnPhong(real NoL, real NoH, real m) {
   if (NoL <= 0.0 || NoH <= 0.0) return 0.0;
   return pow(NoH, m);
@@ -176,7 +176,7 @@ CROSSRAY_SHARED real Fs_BlinnPhong(real NoL, real NoH, real m) {
 
 // Cook-Torrance specular term rho_s (N.L) = F D G / (pi (N.V)) (7.54, 7.82) for a
 // distribution value Dm (D_Beckmann or D_BeckmannAnisotropic, book constant) and Fresnel
-// values F (F_Dielectric per channel). Zero unless N.L > 0 and N.V > 0 (F76).
+// values F (F_Dielectric per channel). Zero unless N.L > 0 and N.V > 0 (7.82).
 CROSSRAY_SHARED real3 Fs_CookTorrance(real NoL, real NoV, real NoH, real LoH, real Dm, real3 F) {
   if (NoL <= 0.0 || NoV <= 0.0) return real3(0.0);
   return F * (Dm * G_CookTorrance(NoL, NoV, NoH, LoH) / (kBrdfPi * NoV));
@@ -184,8 +184,8 @@ CROSSRAY_SHARED real3 Fs_CookTorrance(real NoL, real NoV, real NoH, real LoH, re
 
 // Per-light functions (the CONVENTION above) -----------------------------------------------
 
-// One light's bracket of the standard shading equation (7.28, F59), without C_i:
-// diffuse (N.L) + specular (N.H)^m (N.L > 0), both dot products clamped (E4).
+// One light's bracket of the standard shading equation (7.28), without C_i:
+// diffuse (N.L) + specular (N.H)^m (N.L > 0), both dot products clamped (7.28 omits the max).
 CROSSRAY_SHARED real3 BlinnPhong_PerLight(real3 N, real3 L, real3 V, real3 diffuse,
                                           real3 specular, real m, bool normalizedLambert) {
   real NoL = dot(N, L);
@@ -205,7 +205,7 @@ CROSSRAY_SHARED real3 CookTorrance_Split(real k, real3 diffuse, real Fd, real3 g
 // One light's Cook-Torrance radiance without C_i (7.81-7.82):
 // k diffuse (N.L) + (1 - k) gloss F D_m G / (pi (N.V)), Beckmann slope m, eta per channel
 // (7.70), the Lambert variant as in Fd_Lambert. The light is skipped, diffuse included, when
-// N.L <= 0 or N.V <= 0 (F76).
+// N.L <= 0 or N.V <= 0.
 CROSSRAY_SHARED real3 CookTorrance_PerLight(real3 N, real3 L, real3 V, real3 diffuse,
                                             real3 gloss, real3 eta, real m, real k,
                                             bool normalizedLambert) {
@@ -246,17 +246,17 @@ CROSSRAY_SHARED real Attenuation_Distance(real d, real kc, real kl, real kq) {
 
 // Spot falloff (7.4-7.5): max(-R.L, 0)^p, R the unit spot axis (the direction of emission),
 // L the unit vector from the surface point toward the light. No cone cutoff: the book has
-// none and the GL path sets GL_SPOT_CUTOFF = 90 (E23). Zero at and beyond 90 degrees from
+// none and the GL path sets GL_SPOT_CUTOFF = 90. Zero at and beyond 90 degrees from
 // the axis for every p >= 0 (pow(0, 0) is undefined in GLSL).
 CROSSRAY_SHARED real Attenuation_Spot(real3 R, real3 L, real p) {
   real cosine = -dot(R, L);
   return cosine > 0.0 ? pow(cosine, p) : 0.0;
 }
 
-// Where a light reaches a surface point P (F54). type: 0 directional, 1 point, 2 spot
+// Where a light reaches a surface point P (section 7.2). type: 0 directional, 1 point, 2 spot
 // (LightType's order). position: point and spot; direction: unit, the direction a
 // directional light travels or a spot's axis R; attenuation: (kc, kl, kq).
-// L is unit, from P toward the light (C8); distance < 0 means infinitely far (directional);
+// L is unit, from P toward the light; distance < 0 means infinitely far (directional);
 // factor is the attenuation (7.3) times the spot falloff (7.4), 1 for directional lights.
 struct LightSample {
   real3 L;
@@ -283,7 +283,7 @@ CROSSRAY_SHARED LightSample Light_At(int type, real3 position, real3 direction,
 
 // Materials ---------------------------------------------------------------------------------
 
-// The x axis of the tangent frame (C12): the tangent made orthogonal to the unit normal N by
+// The x axis of the tangent frame (7.37): the tangent made orthogonal to the unit normal N by
 // Gram-Schmidt (7.38) and normalized; a fixed axis made orthogonal to N when the tangent is
 // (nearly) parallel to it. `threshold` is the relative length below which that happens
 // (the precision of the caller's arithmetic).
@@ -356,7 +356,7 @@ CROSSRAY_SHARED real3 BumpMap_Normal(real hsPlus, real hsMinus, real htPlus, rea
 }
 
 // Tangent space to world (7.37): n.x T + n.y B + n.z N with the orthonormal frame
-// T' = TangentFrameX(tangent, N) (Gram-Schmidt, 7.38) and B' = sign (N x T') (7.40, E11).
+// T' = TangentFrameX(tangent, N) (Gram-Schmidt, 7.38) and B' = sign (N x T') (7.40, Listing 7.1).
 // `threshold` as in TangentFrameX.
 CROSSRAY_SHARED real3 TangentSpace_ToWorld(real3 n, real3 tangent, real sign, real3 N, real threshold) {
   real3 T = TangentFrameX(tangent, N, threshold);
