@@ -59,7 +59,7 @@ inline std::vector<Bounds3> instanceBounds(const SceneGeometry& geometry) {
 }
 
 // Origins anywhere in [-7, 7]^3 (some inside objects), aimed at a point of a random instance's
-// world bounds (so roughly half the rays hit), directions of length 0.5..2 (not unit: C18).
+// world bounds (so roughly half the rays hit), directions of length 0.5..2 (not unit, 6.51).
 // One ray in five has tMin > 0 and one in five a finite tMax.
 inline QueryRay randomQueryRay(std::mt19937_64& rng, const std::vector<Bounds3>& targets) {
   QueryRay query;

@@ -152,7 +152,7 @@ TEST_P(AcceleratorAgreement, EmbreeMatchesBruteForceOnRandomRays) {
         tolerance = floatTTolerance(q.ray, expected.t, magnitude, cosine);
       }
       agree = std::abs(actual.t - expected.t) <= tolerance;
-      // The same triangle must report the same barycentrics (Embree's u, v = F42's w1, w2).
+      // The same triangle must report the same barycentrics (Embree's u, v = w1, w2 of 6.60).
       if (agree && actual.kind == HitKind::Mesh && expected.kind == HitKind::Mesh &&
           actual.instanceIndex == expected.instanceIndex &&
           actual.triangleIndex == expected.triangleIndex) {

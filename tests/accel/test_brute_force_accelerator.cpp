@@ -19,7 +19,7 @@ std::shared_ptr<const TriangleMesh> unitRightTriangle() {
 
 TEST(BruteForceAccelerator, EllipsoidInstanceGivesTheWorldT) {
   // Radius 2 scaled by 3 along z and moved to z = 5: the surface spans z in [-1, 11]. A ray
-  // from z = -10 with V = (0, 0, 2) (not unit, C18) reaches z = -1 at t = 4.5, z = 11 at 10.5.
+  // from z = -10 with V = (0, 0, 2) (not unit, 6.51) reaches z = -1 at t = 4.5, z = 11 at 10.5.
   SceneGeometry geometry;
   geometry.shapes.push_back({std::make_shared<Sphere>(2.0),
                              Transform::translate({0, 0, 5}) * Transform::scale({1, 1, 3}), 4, 1});

@@ -46,7 +46,7 @@ TEST(SurfaceRecord, AxisAlignedEllipsoidNormalIsTheGradient) {
 TEST(SurfaceRecord, ShapeNormalsAreUnitAndPerpendicularUnderNonUniformScale) {
   // Tangents of the object-space sphere carried to world space by M (not the inverse
   // transpose) must be perpendicular to the world normal: this fails if the normal were
-  // transformed by M, as soon as the scale is non-uniform (F16).
+  // transformed by M, as soon as the scale is non-uniform (§4.5).
   std::mt19937_64 rng(3);
   int checked = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -94,7 +94,7 @@ TEST(SurfaceRecord, MirroredSphereNormalStaysOutward) {
 TEST(SurfaceRecord, MeshRecordInterpolatesNormalsAndUvs) {
   // One triangle with deliberately non-unit, different vertex normals, stretched by
   // (2, 1, 3) then rotated and moved. At barycentrics (w1, w2) = (0.2, 0.3), w0 = 0.5:
-  // shading normal = normalize(M^-T (0.5 n0 + 0.2 n1 + 0.3 n2)) (6.61, F16).
+  // shading normal = normalize(M^-T (0.5 n0 + 0.2 n1 + 0.3 n2)) (6.61, §4.5).
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh->normals = {{0, 0, 2}, {1, 0, 1}, {0, -1, 1}};

@@ -30,9 +30,9 @@ CommandResult crossray(const std::string& args, const fs::path& dir) { return cl
 double srgbToLinear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
 // An emissive unit square filling an orthographic 256 x 256 view of scenes/textures/checker.png:
-// every pixel centre is a texel centre (C11), so both pipelines return the texel itself, sRGB
-// decoded (C10). uv_scale [1, -1] with offset [0, 1] shows the file upright: the rectangle's
-// v runs up (its parametrization) and t = 0 is the file's top row (E19).
+// every pixel centre is a texel centre (7.17), so both pipelines return the texel itself, sRGB
+// decoded. uv_scale [1, -1] with offset [0, 1] shows the file upright: the rectangle's
+// v runs up (its parametrization) and t = 0 is the file's top row (docs/textures.md).
 std::string checkerQuad(const std::string& mapExtra) {
   return "camera: {projection: orthographic, ortho_width: 1, eye: [0, 0, 2], look_at: [0, 0, 0]}\n"
          "film: {width: 256, height: 256, spp: 1}\n"

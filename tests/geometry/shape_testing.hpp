@@ -15,7 +15,7 @@
 
 namespace crossray::shapetest {
 
-// The object-space ray of an instance (C18): origin by the inverse point transform, direction
+// The object-space ray of an instance (6.51): origin by the inverse point transform, direction
 // by the inverse vector transform and not renormalized, so t is the same in both spaces.
 inline Ray objectRay(const Transform& objectToWorld, const Ray& world) {
   return {objectToWorld.inversePoint(world.origin), objectToWorld.inverseVector(world.direction)};
@@ -51,7 +51,7 @@ inline double diagonal(const Shape& shape) {
 
 // Rays from random points on a sphere three diagonals around the shape's bounds, aimed at
 // random points of the bounds grown by 10% (so some miss), with direction lengths between
-// 0.5 and 2 (object-space rays are not unit, C18). Returns the hits; fixed seed.
+// 0.5 and 2 (object-space rays are not unit). Returns the hits; fixed seed.
 inline std::vector<RandomHit> randomHits(const Shape& shape, int rays, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -195,7 +195,7 @@ TEST(Box, TransformedInstanceGivesTheWorldSpaceT) {
 }
 
 TEST(Box, NormalIsTheNormalizedGradientAtRandomHits) {
-  // Implicit box (F50 pattern): f = max_a |2 p_a - r_a| / r_a - 1; on a face of axis a its
+  // Implicit box (§6.3 pattern): f = max_a |2 p_a - r_a| / r_a - 1; on a face of axis a its
   // gradient is sgn(2 p_a - r_a) (2 / r_a) e_a. The face is the term that attains the max.
   const Vec3 r(2, 3, 4);
   const auto hits = shapetest::randomHits(kBox, 2000, 3);

@@ -13,7 +13,7 @@ using shapetest::expectInputErrorNaming;
 using shapetest::objectRay;
 
 // r = 1, h = 2, so k = r / h = 0.5 and the implicit function is
-// f = x^2 + y^2 - (1 - z/2)^2. The rays below make (F48)'s coefficients exact binary numbers.
+// f = x^2 + y^2 - (1 - z/2)^2. The rays below make Ex. 6.7's coefficients exact binary numbers.
 const Cone kCone(1.0, 2.0);
 const Cone kOpenCone(1.0, 2.0, false);
 const double kNormalScale = 1.0 / std::sqrt(1.25);  // 1 / sqrt(1 + k^2)
@@ -46,7 +46,7 @@ TEST(Cone, FarRootWhenNearRootIsOnTheUpperNappe) {
 }
 
 TEST(Cone, RayParallelToAGeneratorHasOneRoot) {
-  // V = (1, 0, -2) has Vx^2 - k^2 Vz^2 = 0: (F48) is linear, -t + 1.75 = 0.
+  // V = (1, 0, -2) has Vx^2 - k^2 Vz^2 = 0: Ex. 6.7's is linear, -t + 1.75 = 0.
   ShapeHit hit;
   ASSERT_TRUE(kCone.intersect({Vec3(-2, 0, 5), Vec3(1, 0, -2)}, 1e-9, kInfinity, hit));
   EXPECT_DOUBLE_EQ(hit.t, 1.75);
@@ -54,7 +54,7 @@ TEST(Cone, RayParallelToAGeneratorHasOneRoot) {
 }
 
 TEST(Cone, ApexHitHasPlusZNormalAndNoNaN) {
-  // Down the axis: (F48) becomes -0.25 t^2 + 1.5 t - 2.25 = 0, the double root t = 3 at the
+  // Down the axis: Ex. 6.7's becomes -0.25 t^2 + 1.5 t - 2.25 = 0, the double root t = 3 at the
   // apex, where grad f = 0.
   const Ray ray{Vec3(0, 0, 5), Vec3(0, 0, -1)};
   ShapeHit hit;
@@ -77,7 +77,7 @@ TEST(Cone, Misses) {
 }
 
 TEST(Cone, TangentRayTouchesOnceAndAGrazingOneMisses) {
-  // At z = 1 the radius is 0.5: y = 0.5 touches at x = 0, (F48) = (t - 5)^2 exactly.
+  // At z = 1 the radius is 0.5: y = 0.5 touches at x = 0, Ex. 6.7's = (t - 5)^2 exactly.
   ShapeHit hit;
   ASSERT_TRUE(kCone.intersect({Vec3(-5, 0.5, 1), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));
   EXPECT_DOUBLE_EQ(hit.t, 5.0);
@@ -159,7 +159,7 @@ TEST(Cone, TransformedInstanceGivesTheWorldSpaceT) {
 }
 
 TEST(Cone, NormalIsTheNormalizedGradientAtRandomHits) {
-  // grad(x^2 + y^2 - (r/h)^2 (h - z)^2) = <2x, 2y, 2 (r/h)^2 (h - z)> (F48, F50); cap -z.
+  // grad(x^2 + y^2 - (r/h)^2 (h - z)^2) = <2x, 2y, 2 (r/h)^2 (h - z)> (Ex. 6.7, §6.3); cap -z.
   const double k = 0.5;
   const auto hits = shapetest::randomHits(kCone, 3000, 6);
   int perPart[2] = {0, 0};
@@ -171,7 +171,7 @@ TEST(Cone, NormalIsTheNormalizedGradientAtRandomHits) {
     // 1e-10: the test's gradient at the unprojected p loses accuracy as 1/rho near the apex
     // (its z part is r - k z, a difference); the shape's normal does not.
     EXPECT_NEAR(glm::length(g.normal - glm::normalize(gradient)), 0.0, 1e-10);
-    // Re-projection moves p by its distance from the surface. (F48)'s c is a difference of
+    // Re-projection moves p by its distance from the surface. Ex. 6.7's c is a difference of
     // terms of order |S|^2, so f(p) is off by about eps |S|^2 and p by that over |grad f|,
     // which shrinks toward the apex (2 rho sqrt(1 + k^2)). 8 eps |S|^2 / |grad f| bounds it.
     const double eps = std::numeric_limits<double>::epsilon();

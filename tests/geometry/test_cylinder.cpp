@@ -24,7 +24,7 @@ TEST(Cylinder, HitsTheLateralSurfaceFromOutside) {
   EXPECT_NEAR(hit.t, 4.2, 1e-15);
   EXPECT_EQ(hit.part, Cylinder::kLateral);
   const SurfaceGeometry g = kCapped.surface(ray, hit);
-  EXPECT_NEAR(g.normal.x, -0.8, 1e-15);  // <x, y, 0> / r (F46)
+  EXPECT_NEAR(g.normal.x, -0.8, 1e-15);  // <x, y, 0> / r (§6.2.4)
   EXPECT_NEAR(g.normal.y, 0.6, 1e-15);
   EXPECT_EQ(g.normal.z, 0.0);
   EXPECT_NEAR(g.uv.x, std::atan2(0.6, -0.8) / (2 * kPi), 1e-15);
@@ -34,7 +34,7 @@ TEST(Cylinder, HitsTheLateralSurfaceFromOutside) {
 
 TEST(Cylinder, FarRootWhenNearRootOutsideHeight) {
   // The line enters the infinite cylinder at x = -1, z = 2.5 (above h = 2) and leaves at
-  // x = 1, z = 0.5: the far root is the hit on the tube (E15).
+  // x = 1, z = 0.5: the far root is the hit on the tube (not in §6.2.4).
   const Ray ray{Vec3(-2, 0, 3.5), Vec3(1, 0, -1)};
   ShapeHit hit;
   ASSERT_TRUE(kTube.intersect(ray, 1e-9, kInfinity, hit));
@@ -76,7 +76,7 @@ TEST(Cylinder, Misses) {
 
 TEST(Cylinder, TangentRayTouchesOnceAndAGrazingOneMisses) {
   ShapeHit hit;
-  // y = r: discriminant 0, the double root x = 0 (F36).
+  // y = r: discriminant 0, the double root x = 0 (§6.1.1).
   ASSERT_TRUE(kCapped.intersect({Vec3(-5, 1, 1), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));
   EXPECT_DOUBLE_EQ(hit.t, 5.0);
   EXPECT_FALSE(kCapped.intersect({Vec3(-5, 1 + 1e-12, 1), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));
@@ -180,7 +180,7 @@ TEST(Cylinder, TransformedInstanceGivesTheWorldSpaceT) {
 TEST(Cylinder, EllipticalCylinderIsANonUniformScale) {
   // The book's x^2 + m^2 y^2 = r^2 (6.72) with r = 2 and y radius s = 1, m = r / s = 2, is the
   // circular cylinder of radius 2 under scale(1, s / r, 1). Its t must solve (6.74) and its
-  // world normal (inverse transpose, F16) must be along <x, m^2 y, 0> (F46).
+  // world normal (inverse transpose, §4.5) must be along <x, m^2 y, 0> (§6.2.4).
   const Cylinder circular(2.0, 3.0, false);
   const double m = 2.0;
   const Transform instance = Transform::scale(Vec3(1.0, 1.0 / m, 1.0));
@@ -205,7 +205,7 @@ TEST(Cylinder, EllipticalCylinderIsANonUniformScale) {
       EXPECT_FALSE(found);
       continue;
     }
-    // The first root ahead with 0 <= z <= 3 (E15).
+    // The first root ahead with 0 <= z <= 3, not only the near one.
     double expected = kInfinity;
     for (const double t : {(-b - std::sqrt(D)) / (2 * a), (-b + std::sqrt(D)) / (2 * a)}) {
       const double z = S.z + t * V.z;
@@ -228,7 +228,7 @@ TEST(Cylinder, EllipticalCylinderIsANonUniformScale) {
 }
 
 TEST(Cylinder, NormalIsTheNormalizedGradientAtRandomHits) {
-  // Lateral: grad(x^2 + y^2 - r^2) = <2x, 2y, 0> (F46, F50); caps: grad(z - h) = +z,
+  // Lateral: grad(x^2 + y^2 - r^2) = <2x, 2y, 0> (§6.2.4, §6.3); caps: grad(z - h) = +z,
   // grad(-z) = -z.
   const auto hits = shapetest::randomHits(kCapped, 3000, 4);
   int perPart[3] = {0, 0, 0};

@@ -1,6 +1,6 @@
-// An ellipsoid is a Sphere under a non-uniform scale (F45): its t must be the book's
+// An ellipsoid is a Sphere under a non-uniform scale (6.70): its t must be the book's
 // ellipsoid quadratic (6.70-6.71), computed here independently, and its world normal, the
-// sphere's by the inverse transpose (F16), must point along the gradient <x, m^2 y, n^2 z>.
+// sphere's by the inverse transpose (§4.5), must point along the gradient <x, m^2 y, n^2 z>.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,7 +74,7 @@ TEST(Ellipsoid, ScaledSphereSolvesTheBookEllipsoidQuadratic) {
     const Quadratic q = ellipsoid(world);
     ShapeHit hit;
     const bool found = kSphere.intersect(objectRay(kScale, world), 1e-9, kInfinity, hit);
-    if (q.discriminant() < 0) {  // F36: the discriminant alone decides
+    if (q.discriminant() < 0) {  // §6.1.1: the discriminant alone decides
       EXPECT_FALSE(found);
       ++misses;
       continue;
@@ -104,7 +104,7 @@ TEST(Ellipsoid, RayFromInsideGivesTheFarRoot) {
 }
 
 TEST(Ellipsoid, WorldNormalIsAlongTheGradient) {
-  // F45: grad (x^2 + m^2 y^2 + n^2 z^2) is along <x, m^2 y, n^2 z> (6.88 pattern).
+  // (6.70): grad (x^2 + m^2 y^2 + n^2 z^2) is along <x, m^2 y, n^2 z> (6.88 pattern).
   std::mt19937_64 rng(22);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int hits = 0;

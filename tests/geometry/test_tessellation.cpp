@@ -76,7 +76,7 @@ Piece cylinderLateral(double r, double h) {
           [=](const Vec3& p, double tol) { return between(p.z, 0, h, tol); }};
 }
 
-Piece coneLateral(double r, double h) {  // x^2 + y^2 - (r/h)^2 (h - z)^2 (F48)
+Piece coneLateral(double r, double h) {  // x^2 + y^2 - (r/h)^2 (h - z)^2 (Exercise 6.7)
   return {[=](const Vec3& p) { return radial2(p) - (r / h) * (r / h) * (h - p.z) * (h - p.z); },
           [=](const Vec3& p, double tol) { return between(p.z, 0, h, tol); }};
 }
@@ -230,7 +230,7 @@ TEST_P(Tessellation, VertexNormalsAndUvsAreWhatSurfaceGivesThere) {
 }
 
 TEST_P(Tessellation, TrianglesWindCounterClockwiseSeenFromTheirNormals) {
-  // C7: (P1 - P0) x (P2 - P0) on the side of every vertex normal of the triangle.
+  // (6.52): (P1 - P0) x (P2 - P0) on the side of every vertex normal of the triangle.
   for (std::size_t k = 0; k < mesh_.triangleCount(); ++k) {
     const auto& tri = mesh_.triangles[k];
     const Vec3& p0 = mesh_.positions[tri[0]];

@@ -73,7 +73,7 @@ TEST(Torus, AlongTheXAxisHitsAllFourCrossingsInOrder) {
 }
 
 TEST(Torus, ParameterIsInTheRaysOwnUnits) {
-  // A non-unit direction (object-space rays are not renormalized, C18): t halves.
+  // A non-unit direction (object-space rays are not renormalized, 6.51): t halves.
   const Torus torus(3.0, 1.0);
   ShapeHit hit;
   ASSERT_TRUE(torus.intersect({Vec3(10, 0, 0), Vec3(-2, 0, 0)}, 1e-9, kInfinity, hit));
@@ -486,7 +486,7 @@ class RandomRays {
     const double z = uniform(-1, 1), phi = uniform(0, 2 * kPi), s = std::sqrt(1 - z * z);
     return {s * std::cos(phi), s * std::sin(phi), z};
   }
-  // A direction of random length (object-space rays are not unit, C18).
+  // A direction of random length (object-space rays are not unit, 6.51).
   Vec3 scaled(const Vec3& unit) { return unit * std::pow(10.0, uniform(-2, 2)); }
   Vec3 inBox() {
     const double outer = R_ + r_;
@@ -670,7 +670,7 @@ TEST(Torus, Bounds) {
 
 // Tessellation per the Shape contract: 4n segments around the ring and around the tube,
 // vertices on the surface with analytic unit normals, seams bit-identical, closed and
-// wound counter-clockwise seen from outside (C7).
+// wound counter-clockwise seen from outside (7.23).
 TEST(Torus, TessellationLiesOnTheSurfaceAndIsWatertight) {
   for (const auto& [r1, r2] : {std::pair{3.0, 1.0}, std::pair{1.0, 0.05}}) {
     const Torus torus(r1, r2);

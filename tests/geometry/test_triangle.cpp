@@ -85,7 +85,7 @@ TEST(Triangle, Misses) {
 }
 
 TEST(Triangle, PlaneBehindTheOriginIsNoHit) {
-  // The book's (6.53) gives t = -3 here; without the t > tMin test (E15) this would "hit".
+  // The book's (6.53) gives t = -3 here; with no t > tMin test (it has none) this would "hit".
   ShapeHit hit;
   EXPECT_FALSE(kRight.intersect({Vec3(1, 0.5, -3), Vec3(0, 0, -1)}, 1e-9, kInfinity, hit));
 }
@@ -124,7 +124,7 @@ TEST(Triangle, RayStartingOnTheSurfaceDoesNotHitItself) {
 }
 
 TEST(Triangle, TransformedInstanceGivesTheWorldSpaceT) {
-  // The triangle is the one primitive the book intersects in world space (F41), so the two
+  // The triangle is the one primitive the book intersects in world space (§6.2), so the two
   // must agree: object-space instance vs the world-space vertices M P_i.
   const Transform instance = Transform::translate(Vec3(-1, 4, 2)) *
                              Transform::rotate(Vec3(1, 2, 3), 0.7) *
@@ -149,7 +149,7 @@ TEST(Triangle, TransformedInstanceGivesTheWorldSpaceT) {
     ASSERT_EQ(inWorld, inObject);
     if (!inWorld) continue;
     ++hits;
-    // Barycentrics are affine invariants and t is not renormalized (C18): same numbers up to
+    // Barycentrics are affine invariants and t is not renormalized (6.51): same numbers up to
     // the rounding of transforming the ray (1e-12 for O(10) coordinates).
     EXPECT_NEAR(hit.t, t, 1e-12);
     EXPECT_NEAR(hit.uv.x, w1, 1e-12);

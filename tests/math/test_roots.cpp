@@ -45,7 +45,7 @@ void expectRoots(const std::vector<double>& got, const std::vector<double>& want
   EXPECT_TRUE(std::is_sorted(got.begin(), got.end()));
 }
 
-// --- Quadratic (F36) ----------------------------------------------------------------------
+// --- Quadratic (6.2) -----------------------------------------------------------------------
 
 TEST(SolveQuadratic, TwoRootsOneRootNone) {
   expectRoots(quadratic(1, -3, 2), {1, 2}, 0.0);  // exact in binary
@@ -76,7 +76,7 @@ TEST(SolveQuadratic, DegenerateAndNonFiniteCoefficients) {
   EXPECT_NEAR(r[1], -1.0, 2 * kEps);
 }
 
-// --- Cubic (F37, E14) ---------------------------------------------------------------------
+// --- Cubic (6.7-6.26) ---------------------------------------------------------------------
 
 TEST(SolveCubic, ThreeDistinctRealRootsTrigonometricBranch) {
   expectRoots(cubic(1, -6, 11, -6), {1, 2, 3}, kFewUlps);
@@ -85,7 +85,7 @@ TEST(SolveCubic, ThreeDistinctRealRootsTrigonometricBranch) {
 }
 
 TEST(SolveCubic, DoubleRootWhereDPrimeIsNotExactlyZero) {
-  // E14's worked example: t^3 - 4t^2 + 5t - 2 = (t-1)^2 (t-2) has D' = 0, but in double
+  // A double root: t^3 - 4t^2 + 5t - 2 = (t-1)^2 (t-2) has D' = 0, but in double
   // D' evaluates to +1.4e-17, which the exact-zero test would send to the trigonometric
   // branch. The double root at 1 is reported once. Its copies scatter by ~sqrt(eps), so the
   // double root is only good to ~1e-8 (the conditioning of a double root, not the solver).
@@ -101,7 +101,7 @@ TEST(SolveCubic, DoubleRootWhereDPrimeIsNotExactlyZero) {
 }
 
 TEST(SolveCubic, OneRealRootUsesTheRealCubeRoot) {
-  // t^3 + 8 = 0: pow(-8, 1/3) is NaN, cbrt gives -2 (P22).
+  // t^3 + 8 = 0: pow(-8, 1/3) is NaN, cbrt gives -2.
   expectRoots(cubic(1, 0, 0, 8), {-2}, kFewUlps);
   expectRoots(cubic(1, 2, 1, 2), {-2}, kFewUlps);  // (t+2)(t^2+1)
   expectRoots(cubic(-1, 0, 0, -27), {-3}, kFewUlps);
@@ -120,7 +120,7 @@ TEST(SolveCubic, DegenerateLeadingCoefficient) {
   expectRoots(cubic(std::nan(""), 1, 1, 1), {}, 0.0);
 }
 
-// --- Quartic (F38, E13) -------------------------------------------------------------------
+// --- Quartic (6.27-6.33) -----------------------------------------------------------------
 
 TEST(SolveQuartic, FourDistinctRoots) {
   expectRoots(quartic(1, -10, 35, -50, 24), {1, 2, 3, 4}, kFewUlps);
@@ -141,7 +141,7 @@ TEST(SolveQuartic, BothFactorOrientations) {
 }
 
 TEST(SolveQuartic, NeedsTheLargestResolventRoot) {
-  // E13: t^4 - 8t^3 + 27t^2 - 50t + 50 has roots 1 +- 2i and 3 +- i. Its resolvent (6.31)
+  // t^4 - 8t^3 + 27t^2 - 50t + 50 has roots 1 +- 2i and 3 +- i. Its resolvent (6.31)
   // has the real roots -3, 1 and 3.5; y = 1 gives 2y - p = -1 and y^2 - r = -9 (complex
   // factor coefficients), y = 3.5 gives the real factors (t^2 - 2t + 5)(t^2 - 6t + 10).
   expectRoots(quartic(1, -8, 27, -50, 50), {}, 0.0);
@@ -150,7 +150,7 @@ TEST(SolveQuartic, NeedsTheLargestResolventRoot) {
 }
 
 TEST(SolveQuartic, BiquadraticQIsZero) {
-  // (t^2 - 1)(t^2 - 4): q = 0 exactly (E13's perpendicular-ray case).
+  // (t^2 - 1)(t^2 - 4): q = 0 exactly (every ray perpendicular to a torus's axis).
   expectRoots(quartic(1, 0, -5, 0, 4), {-2, -1, 1, 2}, kFewUlps);
   // (t-1)(t-2)(t-4)(t-5): symmetric about 3, so q = 0 only after the shift (6.28).
   expectRoots(quartic(1, -12, 49, -78, 40), {1, 2, 4, 5}, kFewUlps);

@@ -28,7 +28,7 @@ void expectNear(const Mat4& a, const Mat4& b, double tolerance, const char* what
   }
 }
 
-// A matrix from rows as printed in the book (C2: GLM stores columns).
+// A matrix from rows as printed in the book (GLM stores columns).
 Mat3 rows(const Vec3& r0, const Vec3& r1, const Vec3& r2) {
   return glm::transpose(Mat3(r0, r1, r2));
 }
@@ -50,7 +50,7 @@ class Random {
 TEST(Transform, TranslationMovesPointsNotDirections) {
   const Transform t = Transform::translate(Vec3(1, -2, 3));
   EXPECT_EQ(t.point(Vec3(1, 1, 1)), Vec3(2, -1, 4));
-  EXPECT_EQ(t.vector(Vec3(1, 1, 1)), Vec3(1, 1, 1));  // w = 0 (F15)
+  EXPECT_EQ(t.vector(Vec3(1, 1, 1)), Vec3(1, 1, 1));  // w = 0 (§4.4.2)
   EXPECT_EQ(t.normal(Vec3(0, 0, 1)), Vec3(0, 0, 1));
   EXPECT_EQ(t.inversePoint(Vec3(2, -1, 4)), Vec3(1, 1, 1));
   EXPECT_FALSE(t.flipsHandedness());
@@ -65,7 +65,7 @@ TEST(Transform, NonUniformScale) {
   EXPECT_EQ(s.inverse(), Mat4(Vec4(0.5, 0, 0, 0), Vec4(0, 0.25, 0, 0), Vec4(0, 0, 2, 0), Vec4(0, 0, 0, 1)));
 }
 
-// (4.15) and (4.16), positive angles counter-clockwise looking down the axis (C6).
+// (4.15) and (4.16), positive angles counter-clockwise looking down the axis.
 TEST(Transform, RotationsAboutTheAxesMatchTheBook) {
   expectNear(Transform::rotate(Vec3(0, 0, 1), kPi / 2).point(Vec3(1, 0, 0)), Vec3(0, 1, 0), kTight);
   expectNear(Transform::rotate(Vec3(1, 0, 0), kPi / 2).point(Vec3(0, 1, 0)), Vec3(0, 0, 1), kTight);
@@ -94,7 +94,7 @@ TEST(Transform, AxisAngleMatrixEqualsRodrigues) {
     // Both sum O(|p|) terms with a few roundings each.
     expectNear(Transform::rotate(a, theta).point(p), rodrigues, 8 * kTight * 10);
     const Mat3 r(Transform::rotate(a, theta).matrix());
-    expectNear(Mat4(glm::transpose(r) * r), Mat4(1.0), 4 * kTight, "orthogonal");  // F11
+    expectNear(Mat4(glm::transpose(r) * r), Mat4(1.0), 4 * kTight, "orthogonal");  // Def. 4.1
     EXPECT_NEAR(glm::determinant(r), 1.0, 4 * kTight);
   }
 }
@@ -147,7 +147,7 @@ TEST(Quaternion, ProductAppliesTheRightFactorFirst) {
   }
 }
 
-// A product applies its right factor first (C2), and its inverse is G^-1 F^-1 (Thm 3.11).
+// A product applies its right factor first (P' = M P), and its inverse is G^-1 F^-1 (Thm 3.11).
 TEST(Transform, CompositionAndInverse) {
   const Transform t = Transform::translate(Vec3(1, 0, 0));
   const Transform r = Transform::rotate(Vec3(0, 0, 1), kPi / 2);
@@ -166,7 +166,7 @@ TEST(Transform, CompositionAndInverse) {
       continue;  // a random matrix that happens to be near-singular
     }
     const Mat3 linear(m);
-    // The inverse's error grows with the condition number (F7); 1e3 eps per unit of it.
+    // The inverse's error grows with the condition number (3.62); 1e3 eps per unit of it.
     const double cond = glm::length(linear[0]) * glm::length(linear[1]) * glm::length(linear[2]) /
                         std::abs(glm::determinant(linear));
     if (cond > 1e4) continue;
@@ -182,7 +182,7 @@ TEST(Transform, CompositionAndInverse) {
   EXPECT_GT(checked, 150);
 }
 
-// F16: normals by the inverse transpose stay perpendicular to the transformed tangents; by
+// (4.30-4.31): normals by the inverse transpose stay perpendicular to the transformed tangents; by
 // M itself they do not under a non-uniform scale. Exercise 4.4:
 // (M S) x (M T) = det(M) (M^-1)^T (S x T).
 TEST(Transform, NormalsUseTheInverseTranspose) {
@@ -208,7 +208,7 @@ TEST(Transform, NormalsUseTheInverseTranspose) {
   }
 }
 
-// det < 0 mirrors (F12): the reflection (4.8) and a negative uniform scale flip handedness,
+// det < 0 mirrors (§4.1.2): the reflection (4.8) and a negative uniform scale flip handedness,
 // rotations and a double mirror do not.
 TEST(Transform, FlipsHandednessForMirrors) {
   EXPECT_TRUE(Transform::scale(Vec3(1, 1, -1)).flipsHandedness());

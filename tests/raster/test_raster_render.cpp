@@ -54,7 +54,7 @@ objects:
   ASSERT_EQ(r.frame.objectId[c], 1u);
   const Vec3 L = glm::normalize(Vec3(1, 0, 1));
   const Vec3 D(0.6, 0.5, 0.4), C(1, 0.8, 0.6);
-  // With the fragment's own (renormalized, P14) normal the shading is D C (N.L) to float
+  // With the fragment's own (renormalized, §7.7.3) normal the shading is D C (N.L) to float
   // precision: a few roundings of 6e-8 each, 1e-6 relative.
   const Vec3 N(r.frame.normal[c]);
   for (int i = 0; i < 3; ++i) {

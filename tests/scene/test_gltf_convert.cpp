@@ -111,7 +111,7 @@ TEST(GltfGeometry, ReadsEveryIndexTypeAndNonIndexedPrimitives) {
   EXPECT_TRUE(a.objects[0].mesh->normals.empty());  // the renderers use face normals (6.52)
 }
 
-// Every triangle's normal (P1 - P0) x (P2 - P0) (C7) points to +z: counter-clockwise from +z.
+// Every triangle's normal (P1 - P0) x (P2 - P0) (6.52) points to +z: counter-clockwise from +z.
 void expectFacingPlusZ(const TriangleMesh& mesh) {
   for (const Tri& t : mesh.triangles) {
     const Vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
@@ -239,7 +239,7 @@ const std::string kQuarterTurnY = "[0, " + num(std::sqrt(0.5)) + ", 0, " + num(s
 TEST(GltfNodes, QuaternionsAreXyzw) {
   const GltfAsset a = withNodes("quaternion", R"([{"mesh": 0, "rotation": )" + kQuarterTurnY + "}]");
   ASSERT_EQ(a.objects.size(), 1u);
-  // 90 degrees about +y, counter-clockwise looking down the axis (C6): +x goes to -z.
+  // 90 degrees about +y, counter-clockwise looking down the axis (right-hand rule): +x goes to -z.
   expectNear(a.objects[0].objectToWorld.point(Vec3(1, 0, 0)), Vec3(0, 0, -1));
   expectNear(a.objects[0].objectToWorld.point(Vec3(0, 0, 1)), Vec3(1, 0, 0));
 }
@@ -293,7 +293,7 @@ TEST(GltfCameras, PerspectiveFromANodeLookingDownItsMinusZ) {
   EXPECT_EQ(c.projection, Projection::Perspective);
   ASSERT_TRUE(c.verticalFov);
   EXPECT_EQ(*c.verticalFov, 0.8);
-  // C5: tan(alpha / 2) = tan(beta / 2) * width / height, with width / height = aspectRatio.
+  // (5.28): tan(alpha / 2) = tan(beta / 2) * width / height, with width / height = aspectRatio.
   EXPECT_NEAR(c.horizontalFov, 2.0 * std::atan(std::tan(0.4) * 1.5), kTol);
   expectNear(c.eye, Vec3(1, 2, 3));
   // -z turned a quarter about +y is -x.
@@ -349,7 +349,7 @@ TEST(GltfLights, PunctualLightsFromTheirNodes) {
   const LightDesc& sun = a.lights[0];
   EXPECT_EQ(sun.type, LightType::Directional);
   expectNear(sun.direction, Vec3(-1, 0, 0));  // the node's -z, turned about +y
-  EXPECT_EQ(sun.color, Color(2, 1, 0.5));       // color x intensity = C0 (F54)
+  EXPECT_EQ(sun.color, Color(2, 1, 0.5));       // color x intensity = C0 (7.3)
   const LightDesc& bulb = a.lights[1];
   EXPECT_EQ(bulb.type, LightType::Point);
   EXPECT_EQ(bulb.name, "bulb");

@@ -128,7 +128,7 @@ TEST(SceneLoader, FullSceneParsesEveryKey) {
   EXPECT_EQ(c.up, Vec3(0, 0, 1));
   EXPECT_EQ(c.nearPlane, 0.5);
   EXPECT_EQ(c.farPlane, 200.0);
-  // C5: beta = 2 atan(a / e), e = 1 / tan(alpha / 2), a = 480 / 640. Closed form for
+  // (5.28): beta = 2 atan(a / e), e = 1 / tan(alpha / 2), a = 480 / 640. Closed form for
   // beta = 45 degrees: tan(22.5 deg) = sqrt(2) - 1, so alpha = 2 atan((sqrt(2) - 1) / 0.75).
   EXPECT_NEAR(c.horizontalFov, 2.0 * std::atan((std::sqrt(2.0) - 1.0) / 0.75), kTol);
   const double e = 1.0 / std::tan(0.5 * c.horizontalFov);

@@ -16,7 +16,7 @@
 namespace crossray {
 namespace {
 
-// Unit vector from spherical coordinates (F89, C16): theta azimuth from +x, phi polar from +z.
+// Unit vector from spherical coordinates (C.13): theta azimuth from +x, phi polar from +z.
 Vec3 spherical(double theta, double phi) {
   return {std::sin(phi) * std::cos(theta), std::sin(phi) * std::sin(theta), std::cos(phi)};
 }
@@ -164,7 +164,7 @@ TEST(Fresnel, IndexFromSpecularColourRoundTrips) {
 TEST(Fresnel, FullSpecularColourIsClampedNotInfinite) {
   const double eta = brdf::eta_FromSpecular(1.0);
   ASSERT_TRUE(std::isfinite(eta));
-  // The clamp at S = 0.9999 (F73) survives the round trip.
+  // The clamp at S = 0.9999 (7.70 divides by zero at 1) survives the round trip.
   EXPECT_NEAR(brdf::F_Dielectric(1.0, eta), 0.9999, 1e-12);
   EXPECT_EQ(brdf::eta_FromSpecular(1.5), eta);
 }
@@ -172,7 +172,7 @@ TEST(Fresnel, FullSpecularColourIsClampedNotInfinite) {
 // --------------------------------------------------------------------------------- Beckmann
 
 TEST(Beckmann, PeakUsesTheBookConstant) {
-  // (7.71) at N.H = 1: 1/(4 m^2), not the normalized 1/(pi m^2) (E5).
+  // (7.71) at N.H = 1: 1/(4 m^2), not the normalized 1/(pi m^2).
   for (double m : {0.1, 0.25, 0.6, 1.0}) {
     EXPECT_LT(relativeError(brdf::D_Beckmann(1.0, m), 1.0 / (4.0 * m * m)), 1e-15) << m;
   }
@@ -370,7 +370,7 @@ TEST(CookTorrance, SpecularBrdfIsReciprocal) {
   }
 }
 
-// Integral over the hemisphere of f(L) dw, dw = sin(phi) dtheta dphi (F89, 7.44), by the
+// Integral over the hemisphere of f(L) dw, dw = sin(phi) dtheta dphi (7.44), by the
 // midpoint rule on an n x n grid; f must be even in L.y (V in the xz-plane), so theta runs
 // over [0, pi] and the result is doubled.
 template <typename F>
@@ -395,8 +395,8 @@ constexpr double kQuadratureTol = 2e-4;
 
 TEST(CookTorrance, QuadratureRecoversTheBeckmannNormalization) {
   // Integral of D_book (N.H) dw over the hemisphere of H is pi/4, since D_book = (pi/4) D_norm
-  // and the normalized Beckmann integrates to 1 (E5). Also checks the grid's accuracy.
-  EXPECT_NEAR(hemisphereIntegral(kGrid, [](const Vec3& L) { return L.z; }), kPi, 1e-5);  // F89
+  // and the normalized Beckmann integrates to 1. Also checks the grid's accuracy.
+  EXPECT_NEAR(hemisphereIntegral(kGrid, [](const Vec3& L) { return L.z; }), kPi, 1e-5);
   for (double m : {0.1, 0.25, 0.6, 1.0}) {
     const double integral =
         hemisphereIntegral(kGrid, [m](const Vec3& H) { return brdf::D_Beckmann(H.z, m) * H.z; });
@@ -453,7 +453,7 @@ TEST(Light, SpotFalloffIsAPowerOfTheAxisCosine) {
       EXPECT_NEAR(brdf::Attenuation_Spot(R, L, p), std::pow(std::cos(degrees(alpha)), p), 1e-14)
           << "p " << p << " alpha " << alpha;
     }
-    // No cutoff cone, but nothing at or past 90 degrees from the axis (E23).
+    // No cutoff cone, but nothing at or past 90 degrees from the axis (7.4).
     EXPECT_EQ(brdf::Attenuation_Spot(R, Vec3(1.0, 0.0, 0.0), p), 0.0);
     EXPECT_EQ(brdf::Attenuation_Spot(R, glm::normalize(Vec3(1.0, 0.0, -0.5)), p), 0.0);
   }
@@ -538,7 +538,7 @@ TEST(Refract, WaterToAirCriticalAngle) {
 }
 
 // The tangent frame of normal and bump mapping (7.37-7.40): T' = Gram-Schmidt(T) (7.38),
-// B' = sign (N x T') (7.40, E11) and N are orthonormal, and the tangent-space axes map onto them.
+// B' = sign (N x T') (7.40) and N are orthonormal, and the tangent-space axes map onto them.
 TEST(TangentFrame, IsOrthonormalWithTheGivenHandedness) {
   std::mt19937_64 rng(40);
   std::normal_distribution<double> g;

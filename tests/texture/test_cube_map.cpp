@@ -1,4 +1,4 @@
-// Cube maps (F65, Table 7.1), the tie rule, and the equirectangular conversion.
+// Cube maps (§7.5.3, Table 7.1), the tie rule, and the equirectangular conversion.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Bilinear and trilinear filtering, GL's wrap rules, the MIP chain and the LOD (F66, 7.17-7.21).
+// Bilinear and trilinear filtering, GL's wrap rules, the MIP chain and the LOD (7.17-7.21).
 // Texel values and weights below are small dyadic rationals, so the filters' results are exact
 // in double: those checks use EXPECT_EQ / EXPECT_DOUBLE_EQ. Values that pass through a float
 // texel store use EXPECT_FLOAT_EQ (4 float ulps).
@@ -52,7 +52,7 @@ TEST(Bilinear, MidpointsAverageTheirNeighbours) {
 }
 
 TEST(Bilinear, RowZeroIsTAtZero) {
-  // Row order (C11, E19): row j = 0 is sampled at small t.
+  // Row order (docs/textures.md): row j = 0 is sampled at small t.
   const MipChain t = columnsAndRows();
   EXPECT_EQ(t.bilinear(0, Vec2(0.125, 0.125), kClamp, kClamp).g, 0.0);
   EXPECT_EQ(t.bilinear(0, Vec2(0.125, 0.875), kClamp, kClamp).g, 3.0);
@@ -259,7 +259,7 @@ TEST(Trilinear, MagnificationAndClamping) {
   const Vec4 small = t.trilinear(st, 0.25, kClamp, kClamp);
   const Vec4 level1 = t.bilinear(1, st, kClamp, kClamp);
   EXPECT_DOUBLE_EQ(small.r, 0.75 * base.r + 0.25 * level1.r);
-  // Beyond the last level (16 x 8: levels 0 .. 4) lambda clamps to it (E18).
+  // Beyond the last level (16 x 8: levels 0 .. 4) lambda clamps to it (GL's rule).
   const Vec4 last = t.bilinear(4, st, kClamp, kClamp);
   EXPECT_EQ(t.trilinear(st, 4.0, kClamp, kClamp), last);
   EXPECT_EQ(t.trilinear(st, 4.5, kClamp, kClamp), last);
