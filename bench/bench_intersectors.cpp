@@ -96,7 +96,7 @@ void benchIntersector(benchmark::State& state, const IntersectorCase& intersecto
 struct PrimaryRayScene {
   const char* name;
   std::function<SceneGeometry()> build;
-  Vec3 eye;  // looking down -z (C1)
+  Vec3 eye;  // looking down -z (§5.3)
 };
 
 std::shared_ptr<const TriangleMesh> tessellatedSphere(int level) {
@@ -140,8 +140,8 @@ void benchPrimaryRays(benchmark::State& state, const PrimaryRayScene& sceneCase)
   const double buildSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  // Pinhole camera (C5): horizontal FOV 60 degrees, e = 1 / tan(30 deg), aspect a = h / w = 1,
-  // direction <x_ndc, a y_ndc, -e> through pixel centres, top row first (C4).
+  // Pinhole camera (§5.3.1): horizontal FOV 60 degrees, e = 1 / tan(30 deg), aspect a = h / w = 1,
+  // direction <x_ndc, a y_ndc, -e> through pixel centres, top row first.
   constexpr int kSize = 512;
   const double e = 1.0 / std::tan(kPi / 6.0);
   std::size_t hits = 0;
