@@ -1,5 +1,5 @@
 # An environment-lit mirror sphere: an equirectangular HDR sky (converted to a cube map,
-# F65) as the background and as what the mirror and the glass reflect. The ray tracer also
+# Table 7.1) as the background and as what the mirror and the glass reflect. The ray tracer also
 # sees the other objects in the mirror; the raster path reflects only the environment
 # (docs/pipelines.md).
 camera:

@@ -6,7 +6,7 @@ include:
 camera:
   eye: [0, 3, 7]
   look_at: [0, 0.5, 0]
-  vertical_fov: 40           # degrees; converted with the film aspect (C5)
+  vertical_fov: 40           # degrees; converted with the film aspect (5.28)
 
 film:
   width: 800
@@ -19,7 +19,7 @@ ambient: [0.02, 0.02, 0.03]
 lights:
   - type: spot
     position: [0, 6, 2]
-    direction: [0, -1, -0.3]   # the beam axis R (F54)
+    direction: [0, -1, -0.3]   # the beam axis R (7.4)
     spot_exponent: 12
     intensity: 1.5
   - type: directional

@@ -1,4 +1,4 @@
-# An orthographic view of ellipsoids (spheres under non-uniform scale, F45) over a textured
+# An orthographic view of ellipsoids (spheres under non-uniform scale, 6.70) over a textured
 # tile with per-vertex normals, shaded with the energy-normalized Lambert term.
 camera:
   projection: orthographic

@@ -1,4 +1,4 @@
-# Every analytic shape in its book object space (C13), placed by transforms, with one
+# Every analytic shape in its book object space (section 6.2), placed by transforms, with one
 # Blinn-Phong material each, under a directional and a point light. A mesh from a PLY file
 # and an inline mesh stand at the back.
 camera:

@@ -132,7 +132,7 @@ objects:
     radius: 0.4
     material: plastic
     transform:
-      - scale: [1, 1.4, 1]                        # an ellipsoid (F45)
+      - scale: [1, 1.4, 1]                        # an ellipsoid (6.70)
       - translate: [3.0, 0.56, 1.8]
   - name: disk
     shape: disk

@@ -1,4 +1,4 @@
-# The book's spot light (7.4): max(-R.L, 0)^p / (kc + kl d + kq d^2), no cutoff angle (E23).
+# The book's spot light (7.4): max(-R.L, 0)^p / (kc + kl d + kq d^2), no cutoff angle.
 # Three spots with exponents 2, 12 and 60 side by side, and a point light with linear and
 # quadratic attenuation (7.3) on the back wall.
 camera:

@@ -4,7 +4,7 @@ camera:
   eye: [0, 1.6, 6]
   look_at: [0, 0.8, 0]
   up: [0, 1, 0]
-  horizontal_fov: 50          # degrees (C5)
+  horizontal_fov: 50          # degrees (the book's alpha, 5.27)
 
 film:
   width: 640
