@@ -69,7 +69,7 @@ enum class LightType { Directional, Point, Spot };
 struct LightDesc {
   LightType type = LightType::Point;
   std::string name;
-  Color color{1.0};          // C0
+  Color color{1.0};          // C0 of (7.3)-(7.5)
   Vec3 position{0.0};        // point, spot
   Vec3 direction{0.0, 0.0, -1.0};  // directional: direction the light travels; spot: axis R (7.4)
   double constantAttenuation = 1.0;   // kc (7.3)
