@@ -63,7 +63,7 @@ Transform step(const Value& item) {
   }
   if (auto v = f.get("quaternion")) {
     if (!v->isSequence() || v->node().size() != 4) {
-      v->fail("must be 4 numbers [w, x, y, z] (scalar first, C14), got " + v->describe());
+      v->fail("must be 4 numbers [w, x, y, z] (scalar first, as the book writes it in (4.32)), got " + v->describe());
     }
     const std::vector<Value> e = v->elements();
     const Quaternion q{e[0].number(), e[1].number(), e[2].number(), e[3].number()};
