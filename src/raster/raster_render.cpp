@@ -220,7 +220,7 @@ GLint glWrap(TextureWrap wrap) {
   return GL_REPEAT;
 }
 
-// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first, C11).
+// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first).
 void uploadLevels(const gl::Functions& gl, GLenum target, const MipChain& chain) {
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (int level = 0; level < chain.levelCount(); ++level) {
@@ -258,7 +258,7 @@ gl::Object uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
 }
 
 // Single-sided materials (glTF doubleSided false) lose their back faces: front faces are
-// counter-clockwise (C7), clockwise in window space under a mirroring model matrix.
+// counter-clockwise (7.23), clockwise in window space under a mirroring model matrix.
 void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld) {
   if (m.doubleSided) {
     gl.Disable(GL_CULL_FACE);
@@ -420,8 +420,8 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
   }
   context.check("geometry upload");
 
-  // Shadow maps (F84): directional lights in layers of a 2D array, point and spot lights in
-  // a cube-map array (a spot light has no cone cutoff, E23: it lights a hemisphere).
+  // Shadow maps (§10.2): directional lights in layers of a 2D array, point and spot lights in
+  // a cube-map array (a spot light has no cone cutoff in (7.4): it lights a hemisphere).
   const bool shadows = scene.settings.shadows && !items.empty();
   const int mapSize = options.shadowMapSize;
   std::vector<int> shadowLayer(scene.lights.size(), -1);
@@ -443,7 +443,7 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
     gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // (F85)
+    gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // §10.2.2
     gl.TexParameteri(target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   };
   // Unused samplers still need complete textures of their type: 1x1 placeholders.
@@ -469,7 +469,7 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(1.0f, 1.0f);  // (F86)
+    gl.PolygonOffset(1.0f, 1.0f);  // §10.2.3
     auto renderLayer = [&](GLuint texture, int layer, const Mat4& lightProjection) {
       gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture, 0, layer);
       if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -510,7 +510,7 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
         const Mat4 view = glm::lookAt(center - 2.0 * radius * dir, center, up);
         const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
         const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
-        lightMatrix[l] = viewport * projection * view;  // (F85) (10.2)
+        lightMatrix[l] = viewport * projection * view;  // (10.2)
         renderLayer(shadowTextures[0].id(), shadowLayer[l], projection * view);
       } else {
         const double farthest = glm::length(glm::abs(light.position - center)) + radius;
@@ -650,7 +650,7 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
       const Transform& toWorld = item.object->objectToWorld;
       u.m4(ou.model, toWorld.matrix());
       u.m4(ou.modelViewProjection, viewProjection * toWorld.matrix());
-      u.m3(ou.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
+      u.m3(ou.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (section 4.5), in double
       u.f(ou.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
       bindMaterial(m, textures.material(item.object->material));
       cullFaces(gl, m, toWorld);
@@ -729,7 +729,8 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
     context.check("multisample pass");
   }
 
-  // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top (C4).
+  // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top
+  // (docs/conventions.md, "Image rows").
   result.frame = Frame(width, height);
   Frame& frame = result.frame;
   std::vector<float> rgba, depth, normal, albedo, id;

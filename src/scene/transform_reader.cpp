@@ -57,13 +57,13 @@ Transform step(const Value& item) {
     Fields r(*v, "rotate");
     const Vec3 axis = r.require("axis").vec3();
     const Value angleValue = r.require("angle");
-    const double radians = angleValue.number() * kPi / 180.0;  // files use degrees (C6)
+    const double radians = angleValue.number() * kPi / 180.0;  // files use degrees
     r.finish();
     return checked(*v, [&] { return Transform::rotate(axis, radians); });  // (4.22)
   }
   if (auto v = f.get("quaternion")) {
     if (!v->isSequence() || v->node().size() != 4) {
-      v->fail("must be 4 numbers [w, x, y, z] (scalar first, C14), got " + v->describe());
+      v->fail("must be 4 numbers [w, x, y, z] (scalar first, as the book writes it in (4.32)), got " + v->describe());
     }
     const std::vector<Value> e = v->elements();
     const Quaternion q{e[0].number(), e[1].number(), e[2].number(), e[3].number()};
@@ -83,7 +83,7 @@ Transform readTransform(const Value& value) {
                value.describe());
   }
   Transform m;
-  for (const Value& item : value.elements()) m = step(item) * m;  // later steps act after (C2)
+  for (const Value& item : value.elements()) m = step(item) * m;  // later steps act after
   // Each step was valid; the product can still lose its rank to rounding (scale 1e-200
   // twice), so check it as a whole.
   return checked(value, [&] { return Transform(m.matrix()); });

@@ -27,15 +27,15 @@ CROSSRAY_SHARED real Attenuation_Distance(real d, real3 k) {
 }
 
 // Spot falloff (7.4-7.5): max(-R.L, 0)^p, R the unit spot axis (the direction of emission),
-// L the unit vector from the surface point toward the light. No cone cutoff: the book has
-// none and the GL path sets GL_SPOT_CUTOFF = 90 (E23). Zero at and beyond 90 degrees from
+// L the unit vector from the surface point toward the light. No cone cutoff: (7.4) has none
+// (docs/conventions.md, "Spot light cutoff"). Zero at and beyond 90 degrees from
 // the axis for every p >= 0 (pow(0, 0) is undefined in GLSL).
 CROSSRAY_SHARED real Attenuation_Spot(real3 R, real3 L, real p) {
   real cosine = -dot(R, L);
   return cosine > 0.0 ? pow(cosine, p) : 0.0;
 }
 
-// Where a light reaches a surface point P (F54): L is unit, from P toward the light (C8);
+// Where a light reaches a surface point P (section 7.2): L is unit, from P toward the light;
 // distance < 0 means infinitely far (directional); color is C_i, the light's colour times the
 // attenuation (7.3) and the spot falloff (7.4), C0 itself for directional lights.
 struct LightSample {

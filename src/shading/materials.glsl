@@ -8,7 +8,7 @@ const int kModelCookTorrance = 1;             // isotropic Beckmann distribution
 const int kModelCookTorranceAnisotropic = 2;  // anisotropic one (7.72), m_x along the tangent
 const int kModelMetallicRoughness = 3;        // glTF's, mapped by MetallicRoughness_ToCookTorrance
 
-// The x axis of the tangent frame (C12): the tangent made orthogonal to the unit normal N by
+// The x axis of the tangent frame (7.37): the tangent made orthogonal to the unit normal N by
 // Gram-Schmidt (7.38) and normalized; a fixed axis made orthogonal to N when the tangent is
 // (nearly) parallel to it. `threshold` is the relative length below which that happens
 // (the precision of the caller's arithmetic).
@@ -68,7 +68,7 @@ CROSSRAY_SHARED real3 BumpMap_Normal(real hsPlus, real hsMinus, real htPlus, rea
 }
 
 // Tangent space to world (7.37): n.x T + n.y B + n.z N with the orthonormal frame
-// T' = TangentFrameX(tangent, N) (Gram-Schmidt, 7.38) and B' = sign (N x T') (7.40, E11).
+// T' = TangentFrameX(tangent, N) (Gram-Schmidt, 7.38) and B' = sign (N x T') (7.40, Listing 7.1).
 // `threshold` as in TangentFrameX.
 CROSSRAY_SHARED real3 TangentSpace_ToWorld(real3 n, real3 tangent, real sign, real3 N, real threshold) {
   real3 T = TangentFrameX(tangent, N, threshold);
