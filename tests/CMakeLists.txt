@@ -21,6 +21,9 @@ foreach(layer IN LISTS _layers)
   elseif(layer STREQUAL "raster")
     # The raster tests compare with the ray tracer and read the EXRs back.
     set(_link crossray_raster crossray_trace crossray_image)
+  elseif(layer STREQUAL "accel")
+    # The accelerator tests trace from several threads with TBB, as the tracer does.
+    set(_link crossray_accel TBB::tbb)
   elseif(layer STREQUAL "texture" OR layer STREQUAL "image")
     # The texture and image tests write fixture images (TIFF, BMP, TGA ...) with OIIO.
     set(_link crossray_${layer} OpenImageIO::OpenImageIO)
