@@ -62,7 +62,7 @@ CheckResult checkScene(const SceneDesc& original, const CheckOptions& options) {
   SceneDesc scene = original;
   scene.settings.maxDepth = 0;
   scene.settings.shadows = options.shadows;
-  scene.film.samplesPerPixel = 1;
+  scene.film.samplesPerPixel = 1;  // the tracer's; the raster path's is options.raster.samples
   TextureLibrary library;
   const SceneTextures textures(scene, library);
   const std::vector<bool> curved = curvedObjects(scene);

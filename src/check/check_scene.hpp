@@ -29,7 +29,7 @@ struct CheckOptions {
   std::vector<int> levels{4, 8, 16, 32, 64};  // stage 2: at least two, increasing
   bool shadows = false;                       // both pipelines' shadow setting
   TraceOptions trace;
-  RasterOptions raster;  // tessellationLevel is set per render
+  RasterOptions raster;  // tessellationLevel is set per render; samples 1: pixel centres
   // Called with every compared pair (to keep the images), after its comparison.
   std::function<void(const CheckFrames&)> onFrames;
 };

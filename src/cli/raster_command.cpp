@@ -84,8 +84,6 @@ int runRaster(int argc, char** argv) {
   refuseOverwritingInputs(*output, scene);
   for (const std::string& warning : scene.warnings) std::cerr << "crossray raster: warning: " << warning << "\n";
   if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
-  // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
-  scene.film.samplesPerPixel = spp.value_or(1);
   if (shadows) scene.settings.shadows = *shadows;
   if (maxDepth) scene.settings.maxDepth = *maxDepth;
 
@@ -94,6 +92,8 @@ int runRaster(int argc, char** argv) {
   options.threads = threads.value_or(0);
   options.tessellationLevel = tessellation;
   options.shadowMapSize = shadowMapSize.value_or(2048);
+  // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
+  options.samples = spp.value_or(1);
   const RasterResult result = rasterScene(scene, options);
   for (const std::string& w : result.warnings) std::cerr << "crossray raster: warning: " << w << "\n";
 
@@ -106,7 +106,7 @@ int runRaster(int argc, char** argv) {
   write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;
   write.display = args.value("display").value_or("");
   write.view = args.value("view").value_or("");
-  write.metadata = commonMetadata("raster", argc, argv, scene);
+  write.metadata = commonMetadata("raster", argc, argv, scene, options.samples);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
   write.metadata.insert(write.metadata.end(), {
       // The raster path does not recurse; with max depth > 0 mirrors reflect the environment.

@@ -58,7 +58,7 @@ std::string inputListing(const SceneDesc& scene) {
 }
 
 std::vector<Attribute> commonMetadata(const std::string& command, int argc, char** argv,
-                                      const SceneDesc& scene) {
+                                      const SceneDesc& scene, int samples) {
   const std::string& scenePath = scene.sourceFile;
   const FilmDesc& film = scene.film;
   const std::string inputs = inputListing(scene);
@@ -72,7 +72,7 @@ std::vector<Attribute> commonMetadata(const std::string& command, int argc, char
       {"inputsSha256", sha256Hex(inputs)},
       {"libm", libmVariant()},
       {"resolution", std::to_string(film.width) + "x" + std::to_string(film.height)},
-      {"samples", film.samplesPerPixel},
+      {"samples", samples},
       {"seed", std::to_string(film.seed)},
       {"pipeline", command},
   };

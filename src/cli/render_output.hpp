@@ -28,8 +28,9 @@ std::string inputListing(const SceneDesc& scene);
 
 // version, gitCommit, commandLine, sceneFile, sceneSha256 (the scene file alone), inputs
 // (inputListing), inputsSha256 (the SHA-256 of that listing: one digest over every input),
-// resolution, samples, seed, libm (math/libm_variant.hpp), pipeline = command.
+// resolution, samples (the pipeline's samples per pixel: the tracer's film spp, the raster
+// path's MSAA request), seed, libm (math/libm_variant.hpp), pipeline = command.
 std::vector<Attribute> commonMetadata(const std::string& command, int argc, char** argv,
-                                      const SceneDesc& scene);
+                                      const SceneDesc& scene, int samples);
 
 }  // namespace crossray::cli

@@ -140,7 +140,7 @@ int runTrace(int argc, char** argv) {
   write.view = args.value("view").value_or("");
   write.displayAlpha = args.has("png-alpha");
   const auto& film = scene.film;
-  write.metadata = commonMetadata("trace", argc, argv, scene);
+  write.metadata = commonMetadata("trace", argc, argv, scene, film.samplesPerPixel);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
   write.metadata.insert(write.metadata.end(), {
       {"embreeIsa", result.embreeIsa},

@@ -300,6 +300,9 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
     throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
                      " is outside [1, 256]");
   }
+  if (options.samples < 1) {
+    throw InputError("samples per pixel " + std::to_string(options.samples) + " is below 1");
+  }
   if (scene.lights.size() > std::size_t(kMaxLights)) {
     throw InputError("the raster path shades at most " + std::to_string(kMaxLights) +
                      " lights; the scene has " + std::to_string(scene.lights.size()));
@@ -325,7 +328,7 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
                      " is outside [1, " + std::to_string(limits.maxTextureSize) +
                      "] (GL_MAX_TEXTURE_SIZE)");
   }
-  const int requestedSamples = std::max(1, scene.film.samplesPerPixel);
+  const int requestedSamples = options.samples;
   if (requestedSamples > limits.maxSamples && requestedSamples > 1) {
     throw InputError("samples per pixel " + std::to_string(requestedSamples) +
                      " exceeds the driver's GL_MAX_SAMPLES " + std::to_string(limits.maxSamples));

@@ -22,6 +22,9 @@ struct RasterOptions {
   int threads = 0;                       // LP_NUM_THREADS; 0 = llvmpipe's default
   std::optional<int> tessellationLevel;  // overrides every object's level when set
   int shadowMapSize = 2048;              // side of each shadow map (cube faces too)
+  // Multisampling: 1 draws exactly at pixel centres; more redraws the beauty with the
+  // driver's sample pattern (the AOVs stay the pixel-centre values).
+  int samples = 1;
   // Test hook: replaces the main fragment shader's own code (after the shared BRDF), to
   // check that a broken shader is reported.
   std::optional<std::string> fragmentShaderOverride;
@@ -46,7 +49,7 @@ int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
 
 // Draws with `textures`, loaded from `scene` by the caller (several renders of one scene
 // share one set). Throws InputError for a size above the driver's limit, more lights than the
-// shader holds, a bad level or shadow-map size; RenderError for GL errors and shader failures.
+// shader holds, a bad level, shadow-map size or sample count; RenderError for GL errors and shader failures.
 RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
                          const RasterOptions& options);
 // The same for a single render: loads the scene's textures first (options.strictTextures),

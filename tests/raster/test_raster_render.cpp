@@ -261,7 +261,6 @@ TEST(RasterRender, EveryShippedSceneRendersWithoutNaN) {
     if (entry.path().extension() != ".yaml") continue;
     SceneDesc scene = loadScene(entry.path().string());
     resizeFilm(scene, 48, 36);
-    scene.film.samplesPerPixel = 1;
     RasterOptions options;
     options.shadowMapSize = 256;
     const RasterResult r = rasterScene(scene, options);
@@ -284,8 +283,9 @@ lights:
 objects:
   - shape: sphere
 )", "msaa.yaml");
-  scene.film.samplesPerPixel = 4;
-  const RasterResult r = rasterScene(scene, RasterOptions{});
+  RasterOptions options;
+  options.samples = 4;
+  const RasterResult r = rasterScene(scene, options);
   EXPECT_GE(r.samples, 4);
   int partial = 0;  // outline pixels covered by some samples only
   for (const Vec4f& c : r.frame.rgba) partial += c.a > 0.01f && c.a < 0.99f;
