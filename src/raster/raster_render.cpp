@@ -17,6 +17,7 @@
 #include "raster/gl_context.hpp"
 #include "raster/gl_handles.hpp"
 #include "raster/raster_shaders.hpp"
+#include "raster/raster_testing.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_textures.hpp"
 #include "scene/shading_inputs.hpp"
@@ -295,6 +296,14 @@ RasterResult rasterScene(const SceneDesc& scene, const RasterOptions& options) {
 
 RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
                          const RasterOptions& options) {
+  return raster_testing::rasterSceneWithMainFragment(scene, textures, options,
+                                                     raster_shaders::kMainFragment);
+}
+
+RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
+                                                         const SceneTextures& textures,
+                                                         const RasterOptions& options,
+                                                         const std::string& mainFragment) {
   const int width = scene.film.width, height = scene.film.height;
   if (options.tessellationLevel && (*options.tessellationLevel < 1 || *options.tessellationLevel > 256)) {
     throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
@@ -344,13 +353,11 @@ RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
   RasterResult result;
   result.renderer = context.renderer();
 
-  const std::string ownFragment =
-      options.fragmentShaderOverride.value_or(raster_shaders::kMainFragment);
   const auto program = [&](const std::string& name, const char* vertex, const std::string& fragment) {
     return gl::Object::adopt(gl, gl::ObjectKind::Program,
                              context.buildProgram(name, vertex, fragmentSource(fragment)));
   };
-  const gl::Object mainProgram = program("raster_main", raster_shaders::kMainVertex, ownFragment);
+  const gl::Object mainProgram = program("raster_main", raster_shaders::kMainVertex, mainFragment);
   const gl::Object shadowProgram =
       program("raster_shadow", raster_shaders::kShadowVertex, raster_shaders::kShadowFragment);
 

@@ -25,9 +25,6 @@ struct RasterOptions {
   // Multisampling: 1 draws exactly at pixel centres; more redraws the beauty with the
   // driver's sample pattern (the AOVs stay the pixel-centre values).
   int samples = 1;
-  // Test hook: replaces the main fragment shader's own code (after the shared BRDF), to
-  // check that a broken shader is reported.
-  std::optional<std::string> fragmentShaderOverride;
   // When rasterScene loads the textures: a texture that cannot be used is an error
   // (InputError) instead of a warning and the visible fallback (texture/texture_library.hpp).
   bool strictTextures = false;

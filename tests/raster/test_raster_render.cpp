@@ -9,7 +9,10 @@
 
 #include "math/errors.hpp"
 #include "raster/raster_render.hpp"
+#include "raster/raster_testing.hpp"
 #include "scene/scene_loader.hpp"
+#include "scene/scene_textures.hpp"
+#include "texture/texture_library.hpp"
 #include "trace/render.hpp"
 
 namespace crossray {
@@ -306,10 +309,11 @@ TEST(RasterRender, RefusesASizeAboveTheDriverLimit) {
 
 TEST(RasterRender, BrokenShaderIsARenderErrorWithItsNameAndLog) {
   const SceneDesc scene = loadSceneFromString(kHeader + "objects:\n  - shape: sphere\n", "s.yaml");
-  RasterOptions options;
-  options.fragmentShaderOverride = "void main() { undeclaredThing = 1.0; }\n";
+  TextureLibrary library;
+  const SceneTextures textures(scene, library);
   try {
-    rasterScene(scene, options);
+    raster_testing::rasterSceneWithMainFragment(scene, textures, RasterOptions{},
+                                                "void main() { undeclaredThing = 1.0; }\n");
     FAIL() << "no RenderError";
   } catch (const RenderError& e) {
     const std::string m = e.what();
