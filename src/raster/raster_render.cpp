@@ -1,23 +1,19 @@
 #include "raster/raster_render.hpp"
 
-#include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
-#include <utility>
 
-#include <glm/gtc/matrix_transform.hpp>
-
-#include "geometry/tangents.hpp"
 #include "math/errors.hpp"
 #include "math/memory_budget.hpp"
 #include "raster/gl_context.hpp"
 #include "raster/gl_handles.hpp"
+#include "raster/gl_uniforms.hpp"
+#include "raster/gpu_scene.hpp"
 #include "raster/raster_shaders.hpp"
 #include "raster/raster_testing.hpp"
+#include "raster/shadow_maps.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_textures.hpp"
 #include "scene/shading_inputs.hpp"
@@ -33,138 +29,6 @@ std::string fragmentSource(const std::string& own) {
   return "#version 450 core\n" + sharedShadingGlsl() + raster_shaders::kFragmentCommon + own;
 }
 
-// Vertex layout (floats): object-space position, normal, tangent with its handedness w
-// (7.40), uv.
-constexpr int kFloatsPerVertex = 12;
-struct GpuMesh {
-  gl::Object vao, vertexBuffer, indexBuffer;
-  GLsizei indexCount = 0;
-  Bounds3 bounds;
-};
-
-// Tangents by the rule both pipelines share (geometry/tangents.hpp): a smooth mesh's vertex
-// tangents (its own, or the sums of its triangles' s directions), a faceted mesh's per-triangle
-// ones; the shader orthogonalizes them with the shared TangentFrameX.
-// Tangent handedness likewise (Listing 7.1 per vertex, or the triangle's own). Uvs: the
-// mesh's; a faceted mesh without uvs gets its triangles' barycentric corners, the (w1, w2)
-// the tracer reports there; a smooth one without uvs has none (0, 0).
-std::vector<float> vertexData(const TriangleMesh& mesh, std::vector<std::uint32_t>& indices) {
-  std::vector<float> data;
-  const bool smooth = !mesh.normals.empty();
-  const std::vector<Vec3> tangents =
-      !smooth ? std::vector<Vec3>{} : (mesh.tangents.empty() ? vertexTangents(mesh) : mesh.tangents);
-  const std::vector<double> signs =
-      !smooth ? std::vector<double>{} : (mesh.tangentSigns.empty() ? vertexTangentSigns(mesh, tangents) : mesh.tangentSigns);
-  auto push = [&](const Vec3& p, const Vec3& n, const Vec3& t, double sign, const Vec2& uv) {
-    for (const Vec3& v : {p, n, t}) {
-      data.push_back(float(v.x));
-      data.push_back(float(v.y));
-      data.push_back(float(v.z));
-    }
-    data.push_back(float(sign));
-    data.push_back(float(uv.x));
-    data.push_back(float(uv.y));
-  };
-  if (smooth) {
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      push(mesh.positions[i], mesh.normals[i], tangents[i], signs[i], mesh.uvs.empty() ? Vec2(0.0) : mesh.uvs[i]);
-    }
-    for (const auto& tri : mesh.triangles) indices.insert(indices.end(), tri.begin(), tri.end());
-    return data;
-  }
-  // No vertex normals: the ray tracer shades with the face normal (6.52), so each triangle
-  // gets its own three vertices.
-  const Vec2 corners[3] = {Vec2(0.0, 0.0), Vec2(1.0, 0.0), Vec2(0.0, 1.0)};
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& [i0, i1, i2] = mesh.triangles[t];
-    const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0],
-                              mesh.positions[i2] - mesh.positions[i0]);
-    const Vec3 faceTangent = triangleTangent(mesh, t);
-    const double sign = tangentSign(n, faceTangent, triangleUvDerivatives(mesh, t).dpdt);
-    int corner = 0;
-    for (std::uint32_t i : {i0, i1, i2}) {
-      push(mesh.positions[i], n, faceTangent, sign, mesh.uvs.empty() ? corners[corner] : mesh.uvs[i]);
-      ++corner;
-      indices.push_back(std::uint32_t(indices.size()));
-    }
-  }
-  return data;
-}
-
-GpuMesh upload(const gl::Functions& gl, const TriangleMesh& mesh) {
-  GpuMesh g;
-  std::vector<std::uint32_t> indices;
-  const std::vector<float> data = vertexData(mesh, indices);
-  g.bounds = mesh.bounds();
-  g.indexCount = GLsizei(indices.size());
-  g.vao = gl::Object(gl, gl::ObjectKind::VertexArray);
-  gl.BindVertexArray(g.vao.id());
-  g.vertexBuffer = gl::Object(gl, gl::ObjectKind::Buffer);
-  gl.BindBuffer(GL_ARRAY_BUFFER, g.vertexBuffer.id());
-  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-  g.indexBuffer = gl::Object(gl, gl::ObjectKind::Buffer);
-  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indexBuffer.id());
-  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-                indices.data(), GL_STATIC_DRAW);
-  const GLsizei stride = kFloatsPerVertex * sizeof(float);
-  // position 3, normal 3, tangent 4, uv 2 floats
-  const GLint sizes[4] = {3, 3, 4, 2};
-  std::uintptr_t offset = 0;
-  for (GLuint a = 0; a < 4; ++a) {
-    gl.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
-    gl.EnableVertexAttribArray(a);
-    offset += std::uintptr_t(sizes[a]) * sizeof(float);
-  }
-  gl.BindVertexArray(0);
-  return g;
-}
-
-Mat4f toFloat(const Mat4& m) { return Mat4f(m); }
-
-// Uniform setters by name on the current program (a missing name is -1, ignored by GL).
-// Setters by location or by name (a location looked up each time).
-struct Uniforms {
-  const gl::Functions& gl;
-  GLuint program;
-  GLint at(const std::string& name) const { return gl.GetUniformLocation(program, name.c_str()); }
-  void i(GLint at, int v) const { gl.Uniform1i(at, v); }
-  void f(GLint at, double v) const { gl.Uniform1f(at, float(v)); }
-  void v2(GLint at, const Vec2& v) const { gl.Uniform2f(at, float(v.x), float(v.y)); }
-  void v3(GLint at, const Vec3& v) const { gl.Uniform3f(at, float(v.x), float(v.y), float(v.z)); }
-  void m4(GLint at, const Mat4& m) const {
-    const Mat4f f = toFloat(m);
-    gl.UniformMatrix4fv(at, 1, GL_FALSE, &f[0][0]);
-  }
-  void m3(GLint at, const Mat3& m) const {
-    const glm::mat3 f(m);
-    gl.UniformMatrix3fv(at, 1, GL_FALSE, &f[0][0]);
-  }
-  void i(const std::string& n, int v) const { i(at(n), v); }
-  void f(const std::string& n, double v) const { f(at(n), v); }
-  void v3(const std::string& n, const Vec3& v) const { v3(at(n), v); }
-  void m4(const std::string& n, const Mat4& m) const { m4(at(n), m); }
-  void m3(const std::string& n, const Mat3& m) const { m3(at(n), m); }
-};
-
-struct DrawItem {
-  const GpuMesh* mesh;
-  const ObjectDesc* object;
-  std::uint32_t id;
-};
-
-// The six cube faces in GL's order (+x, -x, +y, -y, +z, -z) with the up vectors that match
-// the cube-map face selection and (s, t) orientation of the GL specification (8.13).
-const std::array<std::pair<Vec3, Vec3>, 6> kCubeFaces = {{
-    {{1, 0, 0}, {0, -1, 0}}, {{-1, 0, 0}, {0, -1, 0}}, {{0, 1, 0}, {0, 0, 1}},
-    {{0, -1, 0}, {0, 0, -1}}, {{0, 0, 1}, {0, -1, 0}}, {{0, 0, -1}, {0, -1, 0}},
-}};
-
-// Texture units: 0 and 1 the shadow maps, then the seven material maps, then the environment.
-// Every sampler has its own unit at all times (GL refuses two sampler types on one unit),
-// with a 1 x 1 placeholder bound where a material has no map.
-constexpr GLint kFirstMapUnit = 2;
-constexpr int kMapCount = 7;
-constexpr GLint kEnvironmentUnit = kFirstMapUnit + kMapCount;
 const char* const kMapSamplers[kMapCount] = {"uDiffuseMap", "uGlossMap", "uEmissionMap", "uRoughnessMap",
                                              "uOcclusionMap", "uNormalMap", "uHeightMap"};
 
@@ -212,70 +76,370 @@ struct ObjectUniforms {
   GLint hasMap[kMapCount], mapOffset[kMapCount], mapRotation[kMapCount], mapScale[kMapCount];
 };
 
-GLint glWrap(TextureWrap wrap) {
-  switch (wrap) {
-    case TextureWrap::Repeat: return GL_REPEAT;
-    case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
-    case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+// The options a render can be refused for before a GL context exists.
+void checkOptions(const SceneDesc& scene, const RasterOptions& options) {
+  if (options.tessellationLevel &&
+      (*options.tessellationLevel < 1 || *options.tessellationLevel > 256)) {
+    throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
+                     " is outside [1, 256]");
   }
-  return GL_REPEAT;
-}
-
-// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first, C11).
-void uploadLevels(const gl::Functions& gl, GLenum target, const MipChain& chain) {
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  for (int level = 0; level < chain.levelCount(); ++level) {
-    gl.TexImage2D(target, level, GL_RGBA32F, chain.width(level), chain.height(level), 0, GL_RGBA, GL_FLOAT,
-                  chain.texels(level).data());
+  if (options.samples < 1) {
+    throw InputError("samples per pixel " + std::to_string(options.samples) + " is below 1");
+  }
+  if (scene.lights.size() > std::size_t(kMaxLights)) {
+    throw InputError("the raster path shades at most " + std::to_string(kMaxLights) +
+                     " lights; the scene has " + std::to_string(scene.lights.size()));
   }
 }
 
-gl::Object uploadTexture(const gl::Functions& gl, const MipChain& chain) {
-  gl::Object texture(gl, gl::ObjectKind::Texture);
-  gl.BindTexture(GL_TEXTURE_2D, texture.id());
-  uploadLevels(gl, GL_TEXTURE_2D, chain);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, chain.levelCount() - 1);
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // (7.21)
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  return texture;
-}
-
-// The cube map's faces in GL order; seamless filtering stays off (GL's default), as the
-// tracer clamps each face to its edge (texture/texture.hpp).
-gl::Object uploadCubeMap(const gl::Functions& gl, const CubeMap& cube) {
-  gl::Object texture(gl, gl::ObjectKind::Texture);
-  gl.BindTexture(GL_TEXTURE_CUBE_MAP, texture.id());
-  for (int face = 0; face < 6; ++face) {
-    uploadLevels(gl, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), cube.face(face));
+// The driver's limits (OSMesa draws nothing, without an error, into buffers larger than
+// them) and the memory budget of the frame.
+void checkLimits(const GlLimits& limits, int width, int height, const RasterOptions& options) {
+  const int maxSide = limits.maxImageSide();
+  if (width > maxSide || height > maxSide) {
+    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " exceeds the OpenGL driver's limit of " + std::to_string(maxSide) +
+                     " pixels per side (GL_MAX_RENDERBUFFER_SIZE " +
+                     std::to_string(limits.maxRenderbufferSize) + ", GL_MAX_TEXTURE_SIZE " +
+                     std::to_string(limits.maxTextureSize) + ", GL_MAX_VIEWPORT_DIMS " +
+                     std::to_string(limits.maxViewportWidth) + "x" +
+                     std::to_string(limits.maxViewportHeight) + ")");
   }
-  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, 0);
-  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, cube.face(0).levelCount() - 1);
-  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return texture;
-}
-
-// Single-sided materials (glTF doubleSided false) lose their back faces: front faces are
-// counter-clockwise (C7), clockwise in window space under a mirroring model matrix.
-void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld) {
-  if (m.doubleSided) {
-    gl.Disable(GL_CULL_FACE);
-    return;
+  if (options.shadowMapSize < 1 || options.shadowMapSize > limits.maxTextureSize) {
+    throw InputError("shadow-map size " + std::to_string(options.shadowMapSize) +
+                     " is outside [1, " + std::to_string(limits.maxTextureSize) +
+                     "] (GL_MAX_TEXTURE_SIZE)");
   }
-  gl.Enable(GL_CULL_FACE);
-  gl.CullFace(GL_BACK);
-  gl.FrontFace(toWorld.flipsHandedness() ? GL_CW : GL_CCW);
+  const int samples = options.samples;
+  if (samples > limits.maxSamples && samples > 1) {
+    throw InputError("samples per pixel " + std::to_string(samples) +
+                     " exceeds the driver's GL_MAX_SAMPLES " + std::to_string(limits.maxSamples));
+  }
+  // Per pixel and sample: the colour, depth and AOV attachments (56 bytes); per pixel the
+  // resolved copy, the read-back frame, the output image and the writer's copy (48 each).
+  checkMemoryBudget((56.0 * samples + 4.0 * 48.0) * double(width) * double(height),
+                    "the " + std::to_string(width) + "x" + std::to_string(height) + " frame at " +
+                        std::to_string(samples) + " samples (GL buffers, AOVs, output image)");
 }
 
-void readLayer(const gl::Functions& gl, GLenum attachment, GLenum format, int components,
-               int width, int height, std::vector<float>& out) {
+// The programs of the passes; the background's only with an environment.
+struct Programs {
+  gl::Object main, shadow, background;
+};
+
+Programs buildPrograms(const GlContext& context, const std::string& mainFragment,
+                       bool environment) {
+  const auto program = [&](const std::string& name, const char* vertex,
+                           const std::string& fragment) {
+    return gl::Object::adopt(context.gl(), gl::ObjectKind::Program,
+                             context.buildProgram(name, vertex, fragmentSource(fragment)));
+  };
+  Programs programs;
+  programs.main = program("raster_main", raster_shaders::kMainVertex, mainFragment);
+  programs.shadow =
+      program("raster_shadow", raster_shaders::kShadowVertex, raster_shaders::kShadowFragment);
+  if (environment) {
+    programs.background = program("raster_background", raster_shaders::kProbeVertex,
+                                  raster_shaders::kBackgroundFragment);
+  }
+  return programs;
+}
+
+// The frame's layers as the main program's render targets: beauty, depth, normal, albedo, id.
+constexpr int kLayerCount = 5;
+const GLenum kAttachments[kLayerCount] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
+                                          GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3,
+                                          GL_COLOR_ATTACHMENT4};
+
+// Main framebuffer: RGBA32F beauty and the AOVs as multiple render targets, and its depth.
+struct FrameTargets {
+  std::vector<gl::Object> renderbuffers;  // the five layers, then depth
+  gl::Object fbo;
+};
+
+FrameTargets makeFrameTargets(const GlContext& context, int width, int height) {
+  const gl::Functions& gl = context.gl();
+  const GLenum formats[kLayerCount] = {GL_RGBA32F, GL_R32F, GL_RGBA32F, GL_RGBA32F, GL_R32F};
+  FrameTargets targets;
+  for (int a = 0; a < kLayerCount + 1; ++a)
+    targets.renderbuffers.emplace_back(gl, gl::ObjectKind::Renderbuffer);
+  targets.fbo = gl::Object(gl, gl::ObjectKind::Framebuffer);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo.id());
+  for (int a = 0; a < kLayerCount + 1; ++a) {
+    const GLuint buffer = targets.renderbuffers[std::size_t(a)].id();
+    gl.BindRenderbuffer(GL_RENDERBUFFER, buffer);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, a < kLayerCount ? formats[a] : GL_DEPTH_COMPONENT32F,
+                           width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER,
+                               a < kLayerCount ? kAttachments[a] : GL_DEPTH_ATTACHMENT,
+                               GL_RENDERBUFFER, buffer);
+  }
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError("main framebuffer is incomplete");
+  }
+  context.check("framebuffer setup");
+  return targets;
+}
+
+// The draws of a frame with the main and background programs, set up once (lights, camera,
+// shadow maps and environment on their units) for the pixel-centre pass and the multisampled
+// one.
+class ScenePasses {
+ public:
+  ScenePasses(const GlContext& context, const Programs& programs, const SceneDesc& scene,
+              const SceneTextures& textures, const GpuTextures& gpuTextures,
+              const GpuGeometry& geometry, const ShadowMaps& shadows, const Camera& camera)
+      : gl_(context.gl()),
+        programs_(programs),
+        scene_(scene),
+        textures_(textures),
+        gpuTextures_(gpuTextures),
+        geometry_(geometry),
+        u_{gl_, programs.main.id()} {
+    const gl::Functions& gl = gl_;
+    const Uniforms& u = u_;
+    const CubeMap* environment = textures.environment();
+    gl.UseProgram(programs.main.id());
+    u.i("uDirectionalShadows", kDirectionalShadowUnit);
+    u.i("uCubeShadows", kCubeShadowUnit);
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + kDirectionalShadowUnit));
+    gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadows.directional.id());
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + kCubeShadowUnit));
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadows.cube.id());
+    u.i("uLightCount", int(scene.lights.size()));
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+      const LightDesc& light = scene.lights[l];
+      // Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
+      auto name = [l](const char* base, const char* member = "") {
+        char text[64];
+        std::snprintf(text, sizeof text, "%s[%zu]%s", base, l, member);
+        return std::string(text);
+      };
+      const brdf::Light shaded = shadingLight(light);
+      u.i(name("uLights", ".type"), shaded.type);
+      u.v3(name("uLights", ".position"), shaded.position);
+      u.v3(name("uLights", ".direction"), shaded.direction);
+      u.v3(name("uLights", ".color"), shaded.color);
+      u.v3(name("uLights", ".attenuation"), shaded.attenuation);
+      u.f(name("uLights", ".spotExponent"), shaded.spotExponent);
+      u.i(name("uLightShadowLayer"), shadows.layer[l]);
+      u.m4(name("uLightMatrix"), shadows.lightMatrix[l]);
+      gl.Uniform2f(u.at(name("uLightNearFar")), float(shadows.lightNearFar[l].x),
+                   float(shadows.lightNearFar[l].y));
+    }
+    u.v3("uEye", scene.camera.eye);
+    u.i("uOrthographic", scene.camera.projection == Projection::Orthographic ? 1 : 0);
+    u.v3("uCameraBack", camera.back());
+    u.v3("uAmbient", scene.ambient);
+    u.i("uNormalizedLambert", scene.settings.lambert == LambertNormalization::Normalized ? 1 : 0);
+    for (int k = 0; k < kMapCount; ++k) u.i(kMapSamplers[k], kFirstMapUnit + k);
+    u.i("uEnvironment", kEnvironmentUnit);
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + kEnvironmentUnit));
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, gpuTextures.environment());
+    // Mirrors see the environment when the scene has one and recursion is on (max depth 0 is
+    // the direct-lighting image, as the tracer's).
+    u.i("uReflectEnvironment", environment && scene.settings.maxDepth > 0 ? 1 : 0);
+    if (environment) {
+      u.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
+      u.f("uEnvironmentIntensity", scene.environment->intensity);
+    }
+    context.check("lighting uniforms");
+
+    viewProjection_ = camera.projectionMatrix() * camera.viewMatrix();
+    // The full-screen triangle has no attributes.
+    backgroundVao_ = gl::Object(gl, gl::ObjectKind::VertexArray);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer (cullFaces per material)
+    gl.Viewport(0, 0, scene.film.width, scene.film.height);
+    inverseViewProjection_ = glm::inverse(viewProjection_);
+  }
+
+  // The first `buffers` draw buffers to the background colour (beauty) and the AOVs' empty
+  // values (depth infinity, the rest zero), and the depth buffer to 1.
+  void clear(int buffers) const {
+    const Vec3& bg = scene_.settings.background;
+    const float background[4] = {float(bg.x), float(bg.y), float(bg.z), 0.0f};
+    const float inf[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
+    const float zero[4] = {0, 0, 0, 0};
+    const float one = 1.0f;
+    gl_.ClearBufferfv(GL_COLOR, 0, background);
+    if (buffers > 1) {
+      gl_.ClearBufferfv(GL_COLOR, 1, inf);
+      for (GLint b = 2; b < kLayerCount; ++b) gl_.ClearBufferfv(GL_COLOR, b, zero);
+    }
+    gl_.ClearBufferfv(GL_DEPTH, 0, &one);
+  }
+
+  // The environment behind the scene (depth test off: it neither tests nor writes depth).
+  void background() const {
+    if (!textures_.environment()) return;
+    const GLuint program = programs_.background.id();
+    gl_.UseProgram(program);
+    const Uniforms b{gl_, program};
+    b.i("uEnvironment", kEnvironmentUnit);
+    b.m3("uWorldToEnvironment", Mat3(scene_.environment->worldToEnvironment.matrix()));
+    b.f("uEnvironmentIntensity", scene_.environment->intensity);
+    b.m4("uInverseViewProjection", inverseViewProjection_);
+    gl_.Uniform2f(b.at("uViewport"), float(scene_.film.width), float(scene_.film.height));
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.BindVertexArray(backgroundVao_.id());
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.UseProgram(programs_.main.id());
+  }
+
+  // Every object with its transform and material.
+  void objects() const {
+    for (const DrawItem& item : geometry_.items) {
+      const MaterialDesc& m = scene_.materials[item.object->material];
+      const Transform& toWorld = item.object->objectToWorld;
+      u_.m4(ou_.model, toWorld.matrix());
+      u_.m4(ou_.modelViewProjection, viewProjection_ * toWorld.matrix());
+      u_.m3(ou_.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
+      u_.f(ou_.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
+      bindMaterial(m, textures_.material(item.object->material));
+      cullFaces(gl_, m, toWorld);
+      u_.f(ou_.objectId, double(item.id));  // exact in float up to 2^24
+      gl_.BindVertexArray(item.mesh->vao.id());
+      gl_.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    gl_.Disable(GL_CULL_FACE);
+  }
+
+ private:
+  // A material's factors (the shared source's MaterialFactors) and maps on their units.
+  void bindMaterial(const MaterialDesc& m, const MaterialTextures& t) const {
+    const Uniforms& u = u_;
+    const ObjectUniforms& ou = ou_;
+    const brdf::MaterialFactors factors = shadingFactors(m);
+    u.i(ou.brdfModel, factors.model);
+    u.v3(ou.emission, factors.emission);
+    u.v3(ou.diffuse, factors.diffuse);
+    u.v3(ou.specular, factors.specular);
+    u.f(ou.shininess, factors.shininess);
+    u.f(ou.mx, factors.mx);
+    u.f(ou.my, factors.my);
+    u.f(ou.diffuseFraction, factors.k);
+    u.f(ou.metallic, factors.metallic);
+    u.f(ou.roughness, factors.roughness);
+    u.f(ou.normalScale, m.normalScale);
+    u.f(ou.bumpScale, m.bumpScale);
+    u.v3(ou.mirror, m.mirror);
+    u.i(ou.alphaMask, m.alphaMode == AlphaMode::Mask ? 1 : 0);
+    u.f(ou.alpha, m.alpha);
+    u.f(ou.alphaCutoff, m.alphaCutoff);
+    const std::optional<TextureBinding>* bindings[kMapCount] = {
+        &m.diffuseMap,   &m.glossMap,  &m.emissionMap, &m.roughnessMap,
+        &m.occlusionMap, &m.normalMap, &m.heightMap};
+    const std::shared_ptr<const MipChain>* chains[kMapCount] = {
+        &t.diffuse, &t.gloss, &t.emission, &t.roughness, &t.occlusion, &t.normal, &t.height};
+    for (int k = 0; k < kMapCount; ++k) {
+      gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit + k));
+      const bool has = bool(*chains[k]);
+      u.i(ou.hasMap[k], has ? 1 : 0);
+      if (!has) {
+        gl_.BindTexture(GL_TEXTURE_2D, gpuTextures_.placeholder());
+        continue;
+      }
+      const TextureBinding& b = **bindings[k];
+      bindMap(gl_, gpuTextures_.texture(*chains[k]), b);
+      u.v2(ou.mapOffset[k], b.offset);
+      u.f(ou.mapRotation[k], b.rotation);
+      u.v2(ou.mapScale[k], b.scale);
+    }
+  }
+
+  const gl::Functions& gl_;
+  const Programs& programs_;
+  const SceneDesc& scene_;
+  const SceneTextures& textures_;
+  const GpuTextures& gpuTextures_;
+  const GpuGeometry& geometry_;
+  const Uniforms u_;
+  const ObjectUniforms ou_{u_};
+  gl::Object backgroundVao_;
+  Mat4 viewProjection_{1.0}, inverseViewProjection_{1.0};
+};
+
+// Every layer at pixel centres into the frame targets (bound).
+void mainPass(const GlContext& context, const ScenePasses& passes) {
+  context.gl().DrawBuffers(kLayerCount, kAttachments);
+  passes.clear(kLayerCount);
+  passes.background();
+  passes.objects();
+  context.check("main pass");
+}
+
+// Antialiasing: the beauty again into a multisampled buffer, resolved into the targets'
+// beauty. The AOVs stay the single-sample, pixel-centre values. Returns the samples GL used.
+int multisamplePass(const GlContext& context, const ScenePasses& passes,
+                    const FrameTargets& targets, int samples, int width, int height) {
+  const gl::Functions& gl = context.gl();
+  const gl::Object msFbo(gl, gl::ObjectKind::Framebuffer);
+  const gl::Object msBuffers[2] = {gl::Object(gl, gl::ObjectKind::Renderbuffer),
+                                   gl::Object(gl, gl::ObjectKind::Renderbuffer)};
+  gl.BindFramebuffer(GL_FRAMEBUFFER, msFbo.id());
+  gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[0].id());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA32F, width, height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                             msBuffers[0].id());
+  gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[1].id());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, width, height);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                             msBuffers[1].id());
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError("multisampled framebuffer is incomplete");
+  }
+  GLint used = 0;
+  gl.GetIntegerv(GL_SAMPLES, &used);
+  gl.DrawBuffers(1, kAttachments);
+  passes.clear(1);
+  passes.background();
+  passes.objects();
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo.id());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, targets.fbo.id());
+  gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl.DrawBuffers(1, kAttachments);
+  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, targets.fbo.id());
+  context.check("multisample pass");
+  return used;
+}
+
+void readLayer(const gl::Functions& gl, GLenum attachment, GLenum format, int components, int width,
+               int height, std::vector<float>& out) {
   out.assign(std::size_t(width) * std::size_t(height) * std::size_t(components), 0.0f);
   gl.ReadBuffer(attachment);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl.ReadPixels(0, 0, width, height, format, GL_FLOAT, out.data());
+}
+
+// The frame targets (bound) into a Frame, flipping rows: GL's row 0 is the bottom, the EXR's
+// the top (C4).
+Frame readBack(const GlContext& context, int width, int height) {
+  const gl::Functions& gl = context.gl();
+  Frame frame(width, height);
+  std::vector<float> rgba, depth, normal, albedo, id;
+  readLayer(gl, kAttachments[0], GL_RGBA, 4, width, height, rgba);
+  readLayer(gl, kAttachments[1], GL_RED, 1, width, height, depth);
+  readLayer(gl, kAttachments[2], GL_RGBA, 4, width, height, normal);
+  readLayer(gl, kAttachments[3], GL_RGBA, 4, width, height, albedo);
+  readLayer(gl, kAttachments[4], GL_RED, 1, width, height, id);
+  context.check("read back");
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t src = std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x);
+      const std::size_t dst = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      frame.rgba[dst] =
+          Vec4f(rgba[4 * src], rgba[4 * src + 1], rgba[4 * src + 2], rgba[4 * src + 3]);
+      frame.depth[dst] = depth[src];
+      frame.normal[dst] = Vec3f(normal[4 * src], normal[4 * src + 1], normal[4 * src + 2]);
+      frame.albedo[dst] = Vec3f(albedo[4 * src], albedo[4 * src + 1], albedo[4 * src + 2]);
+      frame.objectId[dst] = std::uint32_t(std::lround(id[src]));
+    }
+  }
+  return frame;
 }
 
 }  // namespace
@@ -305,461 +469,30 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
                                                          const RasterOptions& options,
                                                          const std::string& mainFragment) {
   const int width = scene.film.width, height = scene.film.height;
-  if (options.tessellationLevel && (*options.tessellationLevel < 1 || *options.tessellationLevel > 256)) {
-    throw InputError("tessellation level " + std::to_string(*options.tessellationLevel) +
-                     " is outside [1, 256]");
-  }
-  if (options.samples < 1) {
-    throw InputError("samples per pixel " + std::to_string(options.samples) + " is below 1");
-  }
-  if (scene.lights.size() > std::size_t(kMaxLights)) {
-    throw InputError("the raster path shades at most " + std::to_string(kMaxLights) +
-                     " lights; the scene has " + std::to_string(scene.lights.size()));
-  }
+  checkOptions(scene, options);
   const Camera camera(scene.camera, width, height);
-
   GlContext context(options.threads);
-  const gl::Functions& gl = context.gl();
-  const GlLimits& limits = context.limits();
-  // OSMesa draws nothing, without an error, into buffers larger than its limits.
-  const int maxSide = limits.maxImageSide();
-  if (width > maxSide || height > maxSide) {
-    throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                     " exceeds the OpenGL driver's limit of " + std::to_string(maxSide) +
-                     " pixels per side (GL_MAX_RENDERBUFFER_SIZE " +
-                     std::to_string(limits.maxRenderbufferSize) + ", GL_MAX_TEXTURE_SIZE " +
-                     std::to_string(limits.maxTextureSize) + ", GL_MAX_VIEWPORT_DIMS " +
-                     std::to_string(limits.maxViewportWidth) + "x" +
-                     std::to_string(limits.maxViewportHeight) + ")");
-  }
-  if (options.shadowMapSize < 1 || options.shadowMapSize > limits.maxTextureSize) {
-    throw InputError("shadow-map size " + std::to_string(options.shadowMapSize) +
-                     " is outside [1, " + std::to_string(limits.maxTextureSize) +
-                     "] (GL_MAX_TEXTURE_SIZE)");
-  }
-  const int requestedSamples = options.samples;
-  if (requestedSamples > limits.maxSamples && requestedSamples > 1) {
-    throw InputError("samples per pixel " + std::to_string(requestedSamples) +
-                     " exceeds the driver's GL_MAX_SAMPLES " + std::to_string(limits.maxSamples));
-  }
-
-  // Per pixel and sample: the colour, depth and AOV attachments (56 bytes); per pixel the
-  // resolved copy, the read-back frame, the output image and the writer's copy (48 each).
-  checkMemoryBudget((56.0 * requestedSamples + 4.0 * 48.0) * double(width) * double(height),
-                    "the " + std::to_string(width) + "x" + std::to_string(height) + " frame at " +
-                        std::to_string(requestedSamples) + " samples (GL buffers, AOVs, output image)");
-
+  checkLimits(context.limits(), width, height, options);
   const auto start = std::chrono::steady_clock::now();
   RasterResult result;
   result.renderer = context.renderer();
 
-  const auto program = [&](const std::string& name, const char* vertex, const std::string& fragment) {
-    return gl::Object::adopt(gl, gl::ObjectKind::Program,
-                             context.buildProgram(name, vertex, fragmentSource(fragment)));
-  };
-  const gl::Object mainProgram = program("raster_main", raster_shaders::kMainVertex, mainFragment);
-  const gl::Object shadowProgram =
-      program("raster_shadow", raster_shaders::kShadowVertex, raster_shaders::kShadowFragment);
-
-  // Textures: the MIP chains the tracer samples (scene/scene_textures.hpp), one GL texture
-  // per distinct chain, and 1 x 1 white placeholders for the units of absent maps.
-  std::map<const MipChain*, gl::Object> glTextures;
-  auto textureFor = [&](const std::shared_ptr<const MipChain>& chain) {
-    auto [it, inserted] = glTextures.try_emplace(chain.get());
-    if (inserted) it->second = uploadTexture(gl, *chain);
-    return it->second.id();
-  };
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
-    const MaterialTextures& t = textures.material(std::uint32_t(m));
-    for (const auto& chain : {t.diffuse, t.gloss, t.emission, t.roughness, t.occlusion, t.normal, t.height}) {
-      if (chain) textureFor(chain);
-    }
-  }
-  const MipChain white = MipChain::build(1, 1, {1.0f, 1.0f, 1.0f, 1.0f});
-  const gl::Object placeholder2D = uploadTexture(gl, white);
-  const CubeMap* environment = textures.environment();
-  const gl::Object environmentTexture =
-      uploadCubeMap(gl, environment ? *environment : CubeMap({white, white, white, white, white, white}));
-  const gl::Object backgroundProgram =
-      environment
-          ? program("raster_background", raster_shaders::kProbeVertex, raster_shaders::kBackgroundFragment)
-          : gl::Object();
+  const Programs programs = buildPrograms(context, mainFragment, textures.environment() != nullptr);
+  const GpuTextures gpuTextures(context.gl(), scene, textures);
   context.check("texture upload");
-
-  // Geometry: one upload per distinct shape (and level) or mesh; instances share it.
-  std::map<std::pair<const void*, int>, GpuMesh> meshes;
-  std::size_t uploadedTriangles = 0;
-  double uploadedBytes = 0.0;
-  std::vector<DrawItem> items;
-  Bounds3 worldBounds;
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const ObjectDesc& object = scene.objects[i];
-    const void* key = object.shape ? static_cast<const void*>(object.shape.get())
-                                   : static_cast<const void*>(object.mesh.get());
-    const int level = object.shape ? tessellationLevelFor(scene, object, options.tessellationLevel) : 0;
-    if (object.shape && level < 1) {
-      throw InputError("object '" + object.name + "' (" + object.where.str() +
-                       "): tessellation level " + std::to_string(level) + " is below 1");
-    }
-    auto [it, inserted] = meshes.try_emplace({key, level});
-    if (inserted) {
-      const TriangleMesh tessellated = object.shape ? object.shape->tessellate(level) : TriangleMesh{};
-      const TriangleMesh& mesh = object.shape ? tessellated : *object.mesh;
-      // Each distinct mesh is held in double precision (positions, normals, tangents, uvs:
-      // 88 bytes a vertex) while its float copy (48) goes to GL; indices 12 bytes a triangle.
-      uploadedTriangles += mesh.triangles.size();
-      uploadedBytes += 136.0 * double(mesh.positions.size()) + 12.0 * double(mesh.triangles.size());
-      if (uploadedTriangles > kMaxRasterTriangles) {
-        throw InputError("object '" + object.name + "' (" + object.where.str() + ") brings the " +
-                         "raster path to " + std::to_string(uploadedTriangles) + " triangles, more " +
-                         "than its limit of " + std::to_string(kMaxRasterTriangles) +
-                         " (lower the tessellation level)");
-      }
-      checkMemoryBudget(uploadedBytes, "the tessellated geometry up to object '" + object.name + "' (" +
-                                           object.where.str() + ")");
-      it->second = upload(gl, mesh);
-    }
-    items.push_back({&it->second, &object, std::uint32_t(i + 1)});
-    result.triangles += std::size_t(it->second.indexCount / 3);
-    const Bounds3& b = it->second.bounds;
-    for (int c = 0; c < 8; ++c) {
-      const Vec3 corner((c & 1) ? b.upper.x : b.lower.x, (c & 2) ? b.upper.y : b.lower.y,
-                        (c & 4) ? b.upper.z : b.lower.z);
-      worldBounds.extend(object.objectToWorld.point(corner));
-    }
-  }
+  const GpuGeometry geometry = uploadGeometry(context.gl(), scene, options.tessellationLevel);
   context.check("geometry upload");
-
-  // Shadow maps (F84): directional lights in layers of a 2D array, point and spot lights in
-  // a cube-map array (a spot light has no cone cutoff, E23: it lights a hemisphere).
-  const bool shadows = scene.settings.shadows && !items.empty();
-  const int mapSize = options.shadowMapSize;
-  std::vector<int> shadowLayer(scene.lights.size(), -1);
-  std::vector<Mat4> lightMatrix(scene.lights.size(), Mat4(1.0));
-  std::vector<Vec2> lightNearFar(scene.lights.size(), Vec2(0.0));
-  int directionalCount = 0, cubeCount = 0;
-  if (shadows) {
-    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-      shadowLayer[l] = scene.lights[l].type == LightType::Directional ? directionalCount++ : cubeCount++;
-    }
+  result.triangles = geometry.triangles;
+  const ShadowMaps shadows = renderShadowMaps(context, programs.shadow.id(), scene, textures,
+                                              gpuTextures, geometry, options.shadowMapSize);
+  const FrameTargets targets = makeFrameTargets(context, width, height);
+  const ScenePasses passes(context, programs, scene, textures, gpuTextures, geometry, shadows,
+                           camera);
+  mainPass(context, passes);
+  if (options.samples > 1) {
+    result.samples = multisamplePass(context, passes, targets, options.samples, width, height);
   }
-  const gl::Object shadowTextures[2] = {gl::Object(gl, gl::ObjectKind::Texture),
-                                        gl::Object(gl, gl::ObjectKind::Texture)};
-  auto setupDepthTexture = [&](GLenum target, GLuint texture, int layers, int size) {
-    gl.BindTexture(target, texture);
-    gl.TexImage3D(target, 0, GL_DEPTH_COMPONENT32F, size, size, layers, 0, GL_DEPTH_COMPONENT,
-                  GL_FLOAT, nullptr);
-    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // one exact comparison
-    gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // (F85)
-    gl.TexParameteri(target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  };
-  // Unused samplers still need complete textures of their type: 1x1 placeholders.
-  setupDepthTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0].id(), std::max(directionalCount, 1),
-                    directionalCount > 0 ? mapSize : 1);
-  setupDepthTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1].id(), 6 * std::max(cubeCount, 1),
-                    cubeCount > 0 ? mapSize : 1);
-  context.check("shadow-map allocation");
-
-  const Vec3 center = worldBounds.empty() ? Vec3(0.0) : 0.5 * (worldBounds.lower + worldBounds.upper);
-  const double radius =
-      worldBounds.empty() ? 1.0 : std::max(0.5 * glm::length(worldBounds.upper - worldBounds.lower), 1e-6);
-  if (directionalCount + cubeCount > 0) {
-    const gl::Object shadowFbo(gl, gl::ObjectKind::Framebuffer);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo.id());
-    const GLenum none = GL_NONE;
-    gl.DrawBuffers(1, &none);
-    gl.ReadBuffer(GL_NONE);
-    gl.UseProgram(shadowProgram.id());
-    const Uniforms u{gl, shadowProgram.id()};
-    u.i("uDiffuseMap", kFirstMapUnit);
-    gl.Viewport(0, 0, mapSize, mapSize);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.Enable(GL_POLYGON_OFFSET_FILL);
-    gl.PolygonOffset(1.0f, 1.0f);  // (F86)
-    auto renderLayer = [&](GLuint texture, int layer, const Mat4& lightProjection) {
-      gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture, 0, layer);
-      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        throw RenderError("shadow-map framebuffer is incomplete");
-      }
-      const float one = 1.0f;
-      gl.ClearBufferfv(GL_DEPTH, 0, &one);
-      for (const DrawItem& item : items) {
-        const MaterialDesc& m = scene.materials[item.object->material];
-        u.m4("uModelLightProjection", lightProjection * item.object->objectToWorld.matrix());
-        cullFaces(gl, m, item.object->objectToWorld);
-        const std::shared_ptr<const MipChain>& diffuse = textures.material(item.object->material).diffuse;
-        u.i("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
-        u.f("uAlpha", m.alpha);
-        u.f("uAlphaCutoff", m.alphaCutoff);
-        u.i("uHasDiffuseMap", diffuse ? 1 : 0);
-        gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit));
-        gl.BindTexture(GL_TEXTURE_2D, diffuse ? textureFor(diffuse) : placeholder2D.id());
-        if (diffuse) {
-          const TextureBinding& b = *m.diffuseMap;
-          gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
-          gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(b.wrapT));
-          gl.Uniform2f(u.at("uMapOffset"), float(b.offset.x), float(b.offset.y));
-          u.f("uMapRotation", b.rotation);
-          gl.Uniform2f(u.at("uMapScale"), float(b.scale.x), float(b.scale.y));
-        }
-        gl.BindVertexArray(item.mesh->vao.id());
-        gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-      }
-      gl.Disable(GL_CULL_FACE);
-    };
-    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-      const LightDesc& light = scene.lights[l];
-      if (light.type == LightType::Directional) {
-        // Light frame with -z along the light's direction; a box around the whole scene.
-        const Vec3& dir = light.direction;  // unit (unitLightDirection)
-        const Vec3 up = std::abs(dir.y) < 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
-        const Mat4 view = glm::lookAt(center - 2.0 * radius * dir, center, up);
-        const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
-        const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
-        lightMatrix[l] = viewport * projection * view;  // (F85) (10.2)
-        renderLayer(shadowTextures[0].id(), shadowLayer[l], projection * view);
-      } else {
-        const double farthest = glm::length(glm::abs(light.position - center)) + radius;
-        const double nearPlane = std::max(1e-4 * farthest, 1e-6);
-        const double farPlane = farthest * 1.01;
-        lightNearFar[l] = Vec2(nearPlane, farPlane);
-        const Mat4 projection = glm::perspective(0.5 * kPi, 1.0, nearPlane, farPlane);  // (5.52)
-        for (int face = 0; face < 6; ++face) {
-          const Mat4 view = glm::lookAt(light.position, light.position + kCubeFaces[std::size_t(face)].first,
-                                        kCubeFaces[std::size_t(face)].second);
-          renderLayer(shadowTextures[1].id(), 6 * shadowLayer[l] + face, projection * view);
-        }
-      }
-    }
-    gl.Disable(GL_POLYGON_OFFSET_FILL);
-    context.check("shadow-map pass");
-  }
-
-  // Main framebuffer: RGBA32F beauty and the AOVs as multiple render targets.
-  const GLenum formats[5] = {GL_RGBA32F, GL_R32F, GL_RGBA32F, GL_RGBA32F, GL_R32F};
-  const GLenum attachments[5] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
-                                 GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4};
-  std::vector<gl::Object> renderbuffers;
-  for (int a = 0; a < 6; ++a) renderbuffers.emplace_back(gl, gl::ObjectKind::Renderbuffer);
-  const gl::Object fbo(gl, gl::ObjectKind::Framebuffer);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-  for (int a = 0; a < 6; ++a) {
-    gl.BindRenderbuffer(GL_RENDERBUFFER, renderbuffers[std::size_t(a)].id());
-    gl.RenderbufferStorage(GL_RENDERBUFFER, a < 5 ? formats[a] : GL_DEPTH_COMPONENT32F, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, a < 5 ? attachments[a] : GL_DEPTH_ATTACHMENT,
-                               GL_RENDERBUFFER, renderbuffers[std::size_t(a)].id());
-  }
-  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw RenderError("main framebuffer is incomplete");
-  }
-  context.check("framebuffer setup");
-
-  gl.UseProgram(mainProgram.id());
-  const Uniforms u{gl, mainProgram.id()};
-  u.i("uDirectionalShadows", 0);
-  u.i("uCubeShadows", 1);
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadowTextures[0].id());
-  gl.ActiveTexture(GL_TEXTURE1);
-  gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadowTextures[1].id());
-  u.i("uLightCount", int(scene.lights.size()));
-  for (std::size_t l = 0; l < scene.lights.size(); ++l) {
-    const LightDesc& light = scene.lights[l];
-    // Names built with snprintf: GCC 12 warns falsely (-Wrestrict) on "[" + std::string.
-    auto name = [l](const char* base, const char* member = "") {
-      char text[64];
-      std::snprintf(text, sizeof text, "%s[%zu]%s", base, l, member);
-      return std::string(text);
-    };
-    const brdf::Light shaded = shadingLight(light);
-    u.i(name("uLights", ".type"), shaded.type);
-    u.v3(name("uLights", ".position"), shaded.position);
-    u.v3(name("uLights", ".direction"), shaded.direction);
-    u.v3(name("uLights", ".color"), shaded.color);
-    u.v3(name("uLights", ".attenuation"), shaded.attenuation);
-    u.f(name("uLights", ".spotExponent"), shaded.spotExponent);
-    u.i(name("uLightShadowLayer"), shadowLayer[l]);
-    u.m4(name("uLightMatrix"), lightMatrix[l]);
-    gl.Uniform2f(u.at(name("uLightNearFar")), float(lightNearFar[l].x), float(lightNearFar[l].y));
-  }
-  u.v3("uEye", scene.camera.eye);
-  u.i("uOrthographic", scene.camera.projection == Projection::Orthographic ? 1 : 0);
-  u.v3("uCameraBack", camera.back());
-  u.v3("uAmbient", scene.ambient);
-  u.i("uNormalizedLambert", scene.settings.lambert == LambertNormalization::Normalized ? 1 : 0);
-  for (int k = 0; k < kMapCount; ++k) u.i(kMapSamplers[k], kFirstMapUnit + k);
-  u.i("uEnvironment", kEnvironmentUnit);
-  gl.ActiveTexture(GLenum(GL_TEXTURE0 + kEnvironmentUnit));
-  gl.BindTexture(GL_TEXTURE_CUBE_MAP, environmentTexture.id());
-  // Mirrors see the environment when the scene has one and recursion is on (max depth 0 is
-  // the direct-lighting image, as the tracer's).
-  u.i("uReflectEnvironment", environment && scene.settings.maxDepth > 0 ? 1 : 0);
-  if (environment) {
-    u.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
-    u.f("uEnvironmentIntensity", scene.environment->intensity);
-  }
-  context.check("lighting uniforms");
-
-  const Mat4 viewProjection = camera.projectionMatrix() * camera.viewMatrix();
-  // The full-screen triangle has no attributes.
-  const gl::Object backgroundVao(gl, gl::ObjectKind::VertexArray);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LESS);
-  gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer (cullFaces per material)
-  gl.Viewport(0, 0, width, height);
-  const ObjectUniforms ou(u);
-  // A material's factors (the shared source's MaterialFactors) and maps on their units.
-  auto bindMaterial = [&](const MaterialDesc& m, const MaterialTextures& t) {
-    const brdf::MaterialFactors factors = shadingFactors(m);
-    u.i(ou.brdfModel, factors.model);
-    u.v3(ou.emission, factors.emission);
-    u.v3(ou.diffuse, factors.diffuse);
-    u.v3(ou.specular, factors.specular);
-    u.f(ou.shininess, factors.shininess);
-    u.f(ou.mx, factors.mx);
-    u.f(ou.my, factors.my);
-    u.f(ou.diffuseFraction, factors.k);
-    u.f(ou.metallic, factors.metallic);
-    u.f(ou.roughness, factors.roughness);
-    u.f(ou.normalScale, m.normalScale);
-    u.f(ou.bumpScale, m.bumpScale);
-    u.v3(ou.mirror, m.mirror);
-    u.i(ou.alphaMask, m.alphaMode == AlphaMode::Mask ? 1 : 0);
-    u.f(ou.alpha, m.alpha);
-    u.f(ou.alphaCutoff, m.alphaCutoff);
-    const std::optional<TextureBinding>* bindings[kMapCount] = {&m.diffuseMap, &m.glossMap, &m.emissionMap,
-                                                                &m.roughnessMap, &m.occlusionMap, &m.normalMap,
-                                                                &m.heightMap};
-    const std::shared_ptr<const MipChain>* chains[kMapCount] = {&t.diffuse, &t.gloss, &t.emission, &t.roughness,
-                                                                &t.occlusion, &t.normal, &t.height};
-    for (int k = 0; k < kMapCount; ++k) {
-      gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit + k));
-      const bool has = bool(*chains[k]);
-      u.i(ou.hasMap[k], has ? 1 : 0);
-      if (!has) {
-        gl.BindTexture(GL_TEXTURE_2D, placeholder2D.id());
-        continue;
-      }
-      const TextureBinding& b = **bindings[k];
-      gl.BindTexture(GL_TEXTURE_2D, textureFor(*chains[k]));
-      // Wrap modes are the binding's (one image may be bound with different ones).
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(b.wrapS));
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(b.wrapT));
-      u.v2(ou.mapOffset[k], b.offset);
-      u.f(ou.mapRotation[k], b.rotation);
-      u.v2(ou.mapScale[k], b.scale);
-    }
-  };
-  auto drawScene = [&] {
-    for (const DrawItem& item : items) {
-      const MaterialDesc& m = scene.materials[item.object->material];
-      const Transform& toWorld = item.object->objectToWorld;
-      u.m4(ou.model, toWorld.matrix());
-      u.m4(ou.modelViewProjection, viewProjection * toWorld.matrix());
-      u.m3(ou.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (F16), in double
-      u.f(ou.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
-      bindMaterial(m, textures.material(item.object->material));
-      cullFaces(gl, m, toWorld);
-      u.f(ou.objectId, double(item.id));  // exact in float up to 2^24
-      gl.BindVertexArray(item.mesh->vao.id());
-      gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-    }
-    gl.Disable(GL_CULL_FACE);
-  };
-  auto clear = [&](int buffers) {
-    const Vec3& bg = scene.settings.background;
-    const float background[4] = {float(bg.x), float(bg.y), float(bg.z), 0.0f};
-    const float inf[4] = {std::numeric_limits<float>::infinity(), 0, 0, 0};
-    const float zero[4] = {0, 0, 0, 0};
-    const float one = 1.0f;
-    gl.ClearBufferfv(GL_COLOR, 0, background);
-    if (buffers > 1) {
-      gl.ClearBufferfv(GL_COLOR, 1, inf);
-      for (GLint b = 2; b < 5; ++b) gl.ClearBufferfv(GL_COLOR, b, zero);
-    }
-    gl.ClearBufferfv(GL_DEPTH, 0, &one);
-  };
-  // The environment behind the scene (depth test off: it neither tests nor writes depth).
-  const Mat4 inverseViewProjection = glm::inverse(viewProjection);
-  auto drawBackground = [&] {
-    if (!environment) return;
-    gl.UseProgram(backgroundProgram.id());
-    const Uniforms b{gl, backgroundProgram.id()};
-    b.i("uEnvironment", kEnvironmentUnit);
-    b.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
-    b.f("uEnvironmentIntensity", scene.environment->intensity);
-    b.m4("uInverseViewProjection", inverseViewProjection);
-    gl.Uniform2f(b.at("uViewport"), float(width), float(height));
-    gl.Disable(GL_DEPTH_TEST);
-    gl.BindVertexArray(backgroundVao.id());
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.UseProgram(mainProgram.id());
-  };
-  gl.DrawBuffers(5, attachments);
-  clear(5);
-  drawBackground();
-  drawScene();
-  context.check("main pass");
-
-  // Antialiasing: the beauty again into a multisampled buffer, resolved into attachment 0.
-  // The AOVs stay the single-sample, pixel-centre values.
-  if (requestedSamples > 1) {
-    const gl::Object msFbo(gl, gl::ObjectKind::Framebuffer);
-    const gl::Object msBuffers[2] = {gl::Object(gl, gl::ObjectKind::Renderbuffer),
-                                     gl::Object(gl, gl::ObjectKind::Renderbuffer)};
-    gl.BindFramebuffer(GL_FRAMEBUFFER, msFbo.id());
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[0].id());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, requestedSamples, GL_RGBA32F, width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msBuffers[0].id());
-    gl.BindRenderbuffer(GL_RENDERBUFFER, msBuffers[1].id());
-    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, requestedSamples, GL_DEPTH_COMPONENT32F,
-                                      width, height);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msBuffers[1].id());
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw RenderError("multisampled framebuffer is incomplete");
-    }
-    GLint samples = 0;
-    gl.GetIntegerv(GL_SAMPLES, &samples);
-    result.samples = samples;
-    gl.DrawBuffers(1, attachments);
-    clear(1);
-    drawBackground();
-    drawScene();
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo.id());
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo.id());
-    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl.DrawBuffers(1, attachments);
-    gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-    context.check("multisample pass");
-  }
-
-  // Read back, flipping rows: GL's row 0 is the bottom, the EXR's the top (C4).
-  result.frame = Frame(width, height);
-  Frame& frame = result.frame;
-  std::vector<float> rgba, depth, normal, albedo, id;
-  readLayer(gl, attachments[0], GL_RGBA, 4, width, height, rgba);
-  readLayer(gl, attachments[1], GL_RED, 1, width, height, depth);
-  readLayer(gl, attachments[2], GL_RGBA, 4, width, height, normal);
-  readLayer(gl, attachments[3], GL_RGBA, 4, width, height, albedo);
-  readLayer(gl, attachments[4], GL_RED, 1, width, height, id);
-  context.check("read back");
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const std::size_t src = std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x);
-      const std::size_t dst = std::size_t(y) * std::size_t(width) + std::size_t(x);
-      frame.rgba[dst] = Vec4f(rgba[4 * src], rgba[4 * src + 1], rgba[4 * src + 2], rgba[4 * src + 3]);
-      frame.depth[dst] = depth[src];
-      frame.normal[dst] = Vec3f(normal[4 * src], normal[4 * src + 1], normal[4 * src + 2]);
-      frame.albedo[dst] = Vec3f(albedo[4 * src], albedo[4 * src + 1], albedo[4 * src + 2]);
-      frame.objectId[dst] = std::uint32_t(std::lround(id[src]));
-    }
-  }
+  result.frame = readBack(context, width, height);
 
   result.renderSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

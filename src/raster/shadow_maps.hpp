@@ -1,0 +1,29 @@
+#pragma once
+// Shadow maps (F84): directional lights in layers of a 2D depth array, point and spot lights
+// in a cube-map depth array (a spot light has no cone cutoff, E23: it lights a hemisphere).
+// The main fragment shader compares against them (F85) instead of tracing shadow rays.
+#include <vector>
+
+#include "raster/gl_context.hpp"
+#include "raster/gl_handles.hpp"
+#include "raster/gpu_scene.hpp"
+
+namespace crossray {
+
+struct ShadowMaps {
+  // GL_TEXTURE_2D_ARRAY and GL_TEXTURE_CUBE_MAP_ARRAY of depth; 1 x 1 placeholders when no
+  // light of the kind casts shadows (unused samplers still need complete textures).
+  gl::Object directional, cube;
+  std::vector<int> layer;          // per light: its layer (cube) in its array; -1 without shadows
+  std::vector<Mat4> lightMatrix;   // per directional light: world to shadow-map coordinates
+  std::vector<Vec2> lightNearFar;  // per point and spot light: its cube's near and far planes
+};
+
+// Allocates the maps and renders every light's with `program` (raster_shaders::kShadowVertex
+// and kShadowFragment: depth only, alpha-masked texels discarded) when the scene has shadows
+// and objects; `mapSize` is the side of each map and cube face.
+ShadowMaps renderShadowMaps(const GlContext& context, GLuint program, const SceneDesc& scene,
+                            const SceneTextures& textures, const GpuTextures& gpuTextures,
+                            const GpuGeometry& geometry, int mapSize);
+
+}  // namespace crossray
