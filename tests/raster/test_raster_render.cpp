@@ -9,7 +9,10 @@
 
 #include "math/errors.hpp"
 #include "raster/raster_render.hpp"
+#include "raster/raster_testing.hpp"
 #include "scene/scene_loader.hpp"
+#include "scene/scene_textures.hpp"
+#include "texture/texture_library.hpp"
 #include "trace/render.hpp"
 
 namespace crossray {
@@ -261,7 +264,6 @@ TEST(RasterRender, EveryShippedSceneRendersWithoutNaN) {
     if (entry.path().extension() != ".yaml") continue;
     SceneDesc scene = loadScene(entry.path().string());
     resizeFilm(scene, 48, 36);
-    scene.film.samplesPerPixel = 1;
     RasterOptions options;
     options.shadowMapSize = 256;
     const RasterResult r = rasterScene(scene, options);
@@ -284,8 +286,9 @@ lights:
 objects:
   - shape: sphere
 )", "msaa.yaml");
-  scene.film.samplesPerPixel = 4;
-  const RasterResult r = rasterScene(scene, RasterOptions{});
+  RasterOptions options;
+  options.samples = 4;
+  const RasterResult r = rasterScene(scene, options);
   EXPECT_GE(r.samples, 4);
   int partial = 0;  // outline pixels covered by some samples only
   for (const Vec4f& c : r.frame.rgba) partial += c.a > 0.01f && c.a < 0.99f;
@@ -306,10 +309,11 @@ TEST(RasterRender, RefusesASizeAboveTheDriverLimit) {
 
 TEST(RasterRender, BrokenShaderIsARenderErrorWithItsNameAndLog) {
   const SceneDesc scene = loadSceneFromString(kHeader + "objects:\n  - shape: sphere\n", "s.yaml");
-  RasterOptions options;
-  options.fragmentShaderOverride = "void main() { undeclaredThing = 1.0; }\n";
+  TextureLibrary library;
+  const SceneTextures textures(scene, library);
   try {
-    rasterScene(scene, options);
+    raster_testing::rasterSceneWithMainFragment(scene, textures, RasterOptions{},
+                                                "void main() { undeclaredThing = 1.0; }\n");
     FAIL() << "no RenderError";
   } catch (const RenderError& e) {
     const std::string m = e.what();
