@@ -108,7 +108,8 @@ const PrimaryRayScene kPrimaryRayScenes[] = {
        geometry.meshes = {tessellatedSphere(64)};
        for (int i = 0; i < 4; ++i) {
          const Vec3 at(-1.5 + i, 0.0, -2.0);
-         geometry.meshInstances.push_back({0, Transform::translate(at) * Transform::scale(Vec3(0.9)),
+         geometry.meshInstances.push_back({0,
+                                           Transform::translate(at) * Transform::scale(Vec3(0.9)),
                                            static_cast<std::uint32_t>(100 + i), 1});
        }
        return geometry;

@@ -22,9 +22,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "accel/embree_accelerator.hpp"
 #include "geometry/shapes/sphere.hpp"
 #include "scene/camera.hpp"
-#include "accel/embree_accelerator.hpp"
 #include "trace/render.hpp"
 
 namespace {
@@ -63,17 +63,18 @@ struct BareEmbree {
     scene = rtcNewScene(device);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-        mesh.positions.size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), mesh.positions.size()));
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       for (int c = 0; c < 3; ++c) vertices[3 * i + std::size_t(c)] = float(mesh.positions[i][c]);
     }
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-        mesh.triangles.size()));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-      for (int c = 0; c < 3; ++c) indices[3 * i + std::size_t(c)] = mesh.triangles[i][std::size_t(c)];
+      for (int c = 0; c < 3; ++c)
+        indices[3 * i + std::size_t(c)] = mesh.triangles[i][std::size_t(c)];
     }
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
     rtcCommitGeometry(geometry);
@@ -127,7 +128,8 @@ Measurement timeTiledRays(const SceneDesc& scene, int threads, int repetitions,
           [&](const tbb::blocked_range2d<int>& tile) {
             std::uint64_t local = 0;
             for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-              for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) local += castPixel(x, y);
+              for (int x = tile.cols().begin(); x < tile.cols().end(); ++x)
+                local += castPixel(x, y);
             }
             rays += local;
           });
@@ -164,7 +166,8 @@ Measurement runAccelerator(const SceneDesc& scene, int threads, int repetitions)
   });
 }
 
-Measurement runBare(const SceneDesc& scene, const TriangleMesh& mesh, int threads, int repetitions) {
+Measurement runBare(const SceneDesc& scene, const TriangleMesh& mesh, int threads,
+                    int repetitions) {
   const BareEmbree embree(mesh, threads);
   const Camera camera(scene.camera, scene.film.width, scene.film.height);
   const Vec3 L = -glm::normalize(scene.lights[0].direction);
@@ -223,17 +226,18 @@ int main(int argc, char** argv) {
     renderer[threads] = runRenderer(scene, threads, repetitions);
     bare[threads] = runBare(scene, *mesh, threads, repetitions);
     wrapper[threads] = runAccelerator(scene, threads, repetitions);
-    std::printf("  %d thread%s: renderer %7.2f Mrays/s (%llu rays, %.3f s)   bare Embree %7.2f "
-                "Mrays/s (%llu rays, %.3f s)   ratio %.3f\n",
-                threads, threads == 1 ? " " : "s", renderer[threads].mraysPerSecond(),
-                static_cast<unsigned long long>(renderer[threads].rays), renderer[threads].seconds,
-                bare[threads].mraysPerSecond(), static_cast<unsigned long long>(bare[threads].rays),
-                bare[threads].seconds,
-                renderer[threads].mraysPerSecond() / bare[threads].mraysPerSecond());
-    std::printf("             accelerator alone (no shading) %7.2f Mrays/s (%llu rays)   ratio to bare %.3f\n",
-                wrapper[threads].mraysPerSecond(),
-                static_cast<unsigned long long>(wrapper[threads].rays),
-                wrapper[threads].mraysPerSecond() / bare[threads].mraysPerSecond());
+    std::printf(
+        "  %d thread%s: renderer %7.2f Mrays/s (%llu rays, %.3f s)   bare Embree %7.2f "
+        "Mrays/s (%llu rays, %.3f s)   ratio %.3f\n",
+        threads, threads == 1 ? " " : "s", renderer[threads].mraysPerSecond(),
+        static_cast<unsigned long long>(renderer[threads].rays), renderer[threads].seconds,
+        bare[threads].mraysPerSecond(), static_cast<unsigned long long>(bare[threads].rays),
+        bare[threads].seconds, renderer[threads].mraysPerSecond() / bare[threads].mraysPerSecond());
+    std::printf(
+        "             accelerator alone (no shading) %7.2f Mrays/s (%llu rays)   ratio to bare "
+        "%.3f\n",
+        wrapper[threads].mraysPerSecond(), static_cast<unsigned long long>(wrapper[threads].rays),
+        wrapper[threads].mraysPerSecond() / bare[threads].mraysPerSecond());
   }
   std::printf("  speed-up 2 threads / 1 thread: renderer %.3fx, bare Embree %.3fx\n",
               renderer[2].mraysPerSecond() / renderer[1].mraysPerSecond(),

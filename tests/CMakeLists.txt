@@ -65,6 +65,16 @@ add_test(NAME architecture/layers
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture/layers PROPERTIES LABELS unit)
+# Every C++ source in the style of .clang-format (clang-format-14, tools/install-deps).
+find_program(CROSSRAY_CLANG_FORMAT NAMES clang-format-14)
+if(CROSSRAY_CLANG_FORMAT)
+  add_test(NAME architecture/format
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_format.sh ${PROJECT_SOURCE_DIR}
+                   ${CROSSRAY_CLANG_FORMAT})
+  set_tests_properties(architecture/format PROPERTIES LABELS unit)
+else()
+  message(STATUS "clang-format-14 not found (tools/install-deps installs it): no architecture/format test")
+endif()
 
 # The EXR regression suite against reference/ (label "regression"; docs/references.md).
 add_subdirectory(regression)

@@ -39,15 +39,15 @@ inline std::string missingMessage(const std::filesystem::path& missing) {
 
 // Skips the current test (fails it under CROSSRAY_REQUIRE_TEST_DATA=1) when the corpus path
 // `relative` is missing. Use it at the top of a TEST body: both branches return from it.
-#define CROSSRAY_NEED_TEST_DATA(relative)                                                  \
-  do {                                                                                     \
-    const std::filesystem::path crossrayNeeded_ = ::crossray::test_data::path(relative);   \
-    if (!std::filesystem::exists(crossrayNeeded_)) {                                       \
-      if (::crossray::test_data::required()) {                                             \
-        FAIL() << ::crossray::test_data::missingMessage(crossrayNeeded_)                   \
-               << ", and CROSSRAY_REQUIRE_TEST_DATA=1 makes that a failure";               \
-      } else {                                                                             \
-        GTEST_SKIP() << ::crossray::test_data::missingMessage(crossrayNeeded_);            \
-      }                                                                                    \
-    }                                                                                      \
+#define CROSSRAY_NEED_TEST_DATA(relative)                                                \
+  do {                                                                                   \
+    const std::filesystem::path crossrayNeeded_ = ::crossray::test_data::path(relative); \
+    if (!std::filesystem::exists(crossrayNeeded_)) {                                     \
+      if (::crossray::test_data::required()) {                                           \
+        FAIL() << ::crossray::test_data::missingMessage(crossrayNeeded_)                 \
+               << ", and CROSSRAY_REQUIRE_TEST_DATA=1 makes that a failure";             \
+      } else {                                                                           \
+        GTEST_SKIP() << ::crossray::test_data::missingMessage(crossrayNeeded_);          \
+      }                                                                                  \
+    }                                                                                    \
   } while (0)

@@ -53,7 +53,9 @@ bool BruteForceAccelerator::intersect(const Ray& worldRay, double tMin, double t
       if (intersectTriangle(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2], objectRay,
                             tMin, nearest, t, w1, w2)) {
         const SceneHit candidate = meshHit(i, k, t, w1, w2);
-        if (geometry_.meshHitFilter && !geometry_.meshHitFilter(geometry_, candidate, worldRay, false)) continue;
+        if (geometry_.meshHitFilter &&
+            !geometry_.meshHitFilter(geometry_, candidate, worldRay, false))
+          continue;
         nearest = t;
         found = true;
         hit = candidate;
@@ -79,7 +81,9 @@ bool BruteForceAccelerator::occluded(const Ray& worldRay, double tMin, double tM
       if (intersectTriangle(mesh.positions[i0], mesh.positions[i1], mesh.positions[i2], objectRay,
                             tMin, tMax, t, w1, w2)) {
         const SceneHit candidate = meshHit(i, k, t, w1, w2);
-        if (!geometry_.meshHitFilter || geometry_.meshHitFilter(geometry_, candidate, worldRay, true)) return true;
+        if (!geometry_.meshHitFilter ||
+            geometry_.meshHitFilter(geometry_, candidate, worldRay, true))
+          return true;
       }
     }
   }

@@ -70,9 +70,8 @@ bool embreeCanTrace(const Ray& ray, double tMin, double tMax) {
 
 Bounds3 padded(const Bounds3& b) {
   const Vec3 magnitude = glm::max(glm::abs(b.lower), glm::abs(b.upper));
-  const double scale = std::max({magnitude.x, magnitude.y, magnitude.z,
-                                 b.upper.x - b.lower.x, b.upper.y - b.lower.y,
-                                 b.upper.z - b.lower.z});
+  const double scale = std::max({magnitude.x, magnitude.y, magnitude.z, b.upper.x - b.lower.x,
+                                 b.upper.y - b.lower.y, b.upper.z - b.lower.z});
   const Vec3 pad(kBoundsPadding * scale);
   return {b.lower - pad, b.upper + pad};
 }
@@ -96,7 +95,7 @@ struct PreparedMesh {
   std::vector<std::uint32_t> originalIndex;  // Embree primID -> mesh triangle; empty if identical
   Bounds3 objectBounds;                      // of the kept triangles
   std::size_t useCount = 0;
-  RTCScene subScene = nullptr;               // built only when the mesh is instanced
+  RTCScene subScene = nullptr;  // built only when the mesh is instanced
 
   std::uint32_t originalTriangle(unsigned primID) const {
     return originalIndex.empty() ? primID : originalIndex[primID];
@@ -120,7 +119,7 @@ struct EmbreeAccelerator::Impl {
 
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<PreparedMesh> meshes;  // parallel to geometry.meshes
+  std::vector<PreparedMesh> meshes;        // parallel to geometry.meshes
   std::vector<TopLevelGeometry> topLevel;  // by geometry ID
   unsigned shapesGeometryId = kInvalidId;
   std::vector<std::uint32_t> shapeOfPrimitive;  // user primID -> index into geometry.shapes
@@ -151,7 +150,8 @@ struct EmbreeAccelerator::Impl {
   // inside the callback would unwind through Embree's C API.
   void throwIfEmbreeFailed(const char* during) {
     std::lock_guard<std::mutex> lock(errorMutex);
-    if (!firstError.empty()) throw RenderError("Embree error " + std::string(during) + ": " + firstError);
+    if (!firstError.empty())
+      throw RenderError("Embree error " + std::string(during) + ": " + firstError);
   }
 
   void createDevice();
@@ -225,9 +225,8 @@ void shapeIntersect(const RTCIntersectFunctionNArguments* args) {
   // Only nearer hits count: the nearest analytic hit is known in double, a triangle's in float.
   const bool nearestIsShape =
       rayHit.hit.geomID == args->geomID && rayHit.hit.instID[0] == kInvalidId;
-  const double tMax = nearestIsShape
-                          ? context.shapeT
-                          : std::min(context.tMax, static_cast<double>(rayHit.ray.tfar));
+  const double tMax = nearestIsShape ? context.shapeT
+                                     : std::min(context.tMax, static_cast<double>(rayHit.ray.tfar));
   ShapeHit hit;
   if (!instance.shape->intersect(toObjectSpace(instance.objectToWorld, *context.worldRay),
                                  context.tMin, tMax, hit)) {
@@ -277,7 +276,8 @@ void meshFilter(const RTCFilterFunctionNArguments* args, bool occlusion) {
   hit.instanceIndex = top.meshInstanceIndex;
   hit.triangleIndex = impl.meshes[instance.meshIndex].originalTriangle(candidate.primID);
   hit.barycentric = Vec2(candidate.u, candidate.v);
-  if (!impl.geometry.meshHitFilter(impl.geometry, hit, *context.worldRay, occlusion)) args->valid[0] = 0;
+  if (!impl.geometry.meshHitFilter(impl.geometry, hit, *context.worldRay, occlusion))
+    args->valid[0] = 0;
 }
 
 void meshIntersectFilter(const RTCFilterFunctionNArguments* args) { meshFilter(args, false); }
@@ -362,7 +362,8 @@ void EmbreeAccelerator::Impl::prepareMeshes() {
     if (dropped > 0) {
       warn("Embree: " + geometry.describeMesh(m) + ": dropped " + std::to_string(dropped) + " of " +
            std::to_string(mesh.triangles.size()) +
-           " triangles with a non-finite vertex or a coordinate beyond +-1.844e18 (first: triangle " +
+           " triangles with a non-finite vertex or a coordinate beyond +-1.844e18 (first: "
+           "triangle " +
            std::to_string(firstDropped) + ")");
     }
   }
@@ -371,12 +372,12 @@ void EmbreeAccelerator::Impl::prepareMeshes() {
 RTCGeometry EmbreeAccelerator::Impl::newTriangleGeometry(const PreparedMesh& prepared,
                                                          const TriangleMesh& mesh) {
   RTCGeometry triangles = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      triangles, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-      mesh.positions.size()));
-  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-      triangles, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t),
-      prepared.triangles.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(triangles, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                               mesh.positions.size()));
+  auto* indices = static_cast<std::uint32_t*>(
+      rtcSetNewGeometryBuffer(triangles, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(std::uint32_t), prepared.triangles.size()));
   if (vertices && indices) {
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
       // Vertices only dropped triangles use may be unrepresentable; Embree never reads them.
@@ -459,7 +460,8 @@ void EmbreeAccelerator::Impl::buildMeshInstance(RTCScene target, unsigned geomet
   const Mat4& m = instance.objectToWorld.matrix();
   float transform[12];
   for (int column = 0; column < 4; ++column) {
-    for (int row = 0; row < 3; ++row) transform[3 * column + row] = static_cast<float>(m[column][row]);
+    for (int row = 0; row < 3; ++row)
+      transform[3 * column + row] = static_cast<float>(m[column][row]);
   }
   RTCGeometry placed = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
   rtcSetGeometryInstancedScene(placed, prepared.subScene);
@@ -527,7 +529,8 @@ bool EmbreeAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
     if (rayHit.hit.geomID == kInvalidId) return false;
 
     const bool instanced = rayHit.hit.instID[0] != kInvalidId;
-    const TopLevelGeometry& top = impl_->topLevel[instanced ? rayHit.hit.instID[0] : rayHit.hit.geomID];
+    const TopLevelGeometry& top =
+        impl_->topLevel[instanced ? rayHit.hit.instID[0] : rayHit.hit.geomID];
     if (top.kind == TopLevelKind::Shapes) {
       hit = SceneHit{};
       hit.t = context.shapeT;

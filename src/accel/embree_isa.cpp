@@ -55,7 +55,8 @@ std::string checkedEmbreeIsaConfig(const std::string& config, const std::string&
   const std::string key = config.substr(0, eq);
   const std::string value = eq == std::string::npos ? "" : config.substr(eq + 1);
   if (eq == std::string::npos || (key != "isa" && key != "max_isa")) {
-    throw InputError(source + " is '" + config + "': expected isa=NAME or max_isa=NAME with NAME one of " +
+    throw InputError(source + " is '" + config +
+                     "': expected isa=NAME or max_isa=NAME with NAME one of " +
                      joined(embreeIsaNames()));
   }
   const auto& names = embreeIsaNames();
@@ -77,8 +78,10 @@ std::string embreeIsaConfigFromEnvironment() {
 
 std::string effectiveEmbreeIsa(const std::string& checkedConfig) {
   const std::size_t eq = checkedConfig.find('=');
-  if (eq != std::string::npos && checkedConfig.substr(0, eq) == "isa") return checkedConfig.substr(eq + 1);
-  const std::string cap = eq == std::string::npos ? embreeIsaNames().back() : checkedConfig.substr(eq + 1);
+  if (eq != std::string::npos && checkedConfig.substr(0, eq) == "isa")
+    return checkedConfig.substr(eq + 1);
+  const std::string cap =
+      eq == std::string::npos ? embreeIsaNames().back() : checkedConfig.substr(eq + 1);
   std::string best = "sse2";
   for (const std::string& isa : embreeIsaNames()) {
     if (cpuRuns(isa)) best = isa;

@@ -24,8 +24,8 @@ void validateSceneGeometry(const SceneGeometry& geometry) {
     }
   }
   if (!geometry.meshNames.empty() && geometry.meshNames.size() != geometry.meshes.size()) {
-    throw InputError("scene has " + std::to_string(geometry.meshNames.size()) +
-                     " mesh names for " + std::to_string(geometry.meshes.size()) + " meshes");
+    throw InputError("scene has " + std::to_string(geometry.meshNames.size()) + " mesh names for " +
+                     std::to_string(geometry.meshes.size()) + " meshes");
   }
   for (std::size_t m = 0; m < geometry.meshes.size(); ++m) {
     const TriangleMesh* mesh = geometry.meshes[m].get();
@@ -44,8 +44,9 @@ void validateSceneGeometry(const SceneGeometry& geometry) {
                        " tangents for " + std::to_string(vertices) + " vertices");
     }
     if (!mesh->tangentSigns.empty() && mesh->tangentSigns.size() != vertices) {
-      throw InputError(geometry.describeMesh(m) + " has " + std::to_string(mesh->tangentSigns.size()) +
-                       " tangent signs for " + std::to_string(vertices) + " vertices");
+      throw InputError(geometry.describeMesh(m) + " has " +
+                       std::to_string(mesh->tangentSigns.size()) + " tangent signs for " +
+                       std::to_string(vertices) + " vertices");
     }
     for (std::size_t k = 0; k < mesh->triangles.size(); ++k) {
       for (std::uint32_t index : mesh->triangles[k]) {
@@ -75,8 +76,8 @@ Vec3 normalizedOr(const Vec3& v, const Vec3& fallback) {
   return (length > 0.0 && std::isfinite(length)) ? v / length : fallback;
 }
 
-
-SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, const SceneHit& hit) {
+SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay,
+                           const SceneHit& hit) {
   const ShapeInstance& instance = geometry.shapes[hit.instanceIndex];
   const Transform& toWorld = instance.objectToWorld;
   const SurfaceGeometry local =
@@ -123,7 +124,8 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
     record.shadingNormal = normalizedOr(identity ? interpolated : toWorld.normal(interpolated),
                                         record.geometricNormal);
   }
-  record.uv = mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+  record.uv =
+      mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
   // Interpolated vertex tangents where the mesh has them (smooth meshes), else the
   // triangle's own s direction (7.36): the same rule as the raster path.
   const Vec3 objectTangent =
@@ -139,7 +141,10 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
   const double objectSign =
       mesh.tangentSigns.empty()
           ? tangentSign(objectNormal, objectTangent, d.dpdt)
-          : (w0 * mesh.tangentSigns[i0] + w1 * mesh.tangentSigns[i1] + w2 * mesh.tangentSigns[i2] < 0.0 ? -1.0 : 1.0);
+          : (w0 * mesh.tangentSigns[i0] + w1 * mesh.tangentSigns[i1] + w2 * mesh.tangentSigns[i2] <
+                     0.0
+                 ? -1.0
+                 : 1.0);
   record.tangentSign = toWorld.flipsHandedness() ? -objectSign : objectSign;
   record.floatPrecision = true;
   record.objectId = instance.objectId;
@@ -167,7 +172,8 @@ std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, con
   const Vec3 e2 = mesh.positions[i2] - mesh.positions[i0];
   const Vec3 n = glm::cross(e1, e2);
   const double denominator = glm::dot(r.direction, n);
-  if (!(std::abs(denominator) > 1e-12 * glm::length(r.direction) * glm::length(n))) return std::nullopt;
+  if (!(std::abs(denominator) > 1e-12 * glm::length(r.direction) * glm::length(n)))
+    return std::nullopt;
   const double t = glm::dot(mesh.positions[i0] - r.origin, n) / denominator;
   // Barycentrics of the plane point, unclamped (6.60): the attributes extrapolate linearly.
   const Vec3 q = r.at(t) - mesh.positions[i0];

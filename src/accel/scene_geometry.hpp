@@ -56,7 +56,8 @@ struct SceneGeometry {
   // geometry the accelerator holds (its own copy of this one), the hit's t, instance,
   // triangle and barycentrics, the ray, and whether the query is `occluded` (a shadow ray).
   // Analytic shapes are never filtered (no scene gives them such materials).
-  std::function<bool(const SceneGeometry& geometry, const SceneHit& hit, const Ray& worldRay, bool occlusion)>
+  std::function<bool(const SceneGeometry& geometry, const SceneHit& hit, const Ray& worldRay,
+                     bool occlusion)>
       meshHitFilter;
 };
 

@@ -95,8 +95,10 @@ std::string Args::helpText() const {
   out << "usage: " << usage_ << "\n\n" << description_ << "\n\noptions:\n";
   for (const OptionSpec& o : options_) {
     std::string left = "  --" + o.name + (o.valueName.empty() ? "" : " " + o.valueName);
-    if (left.size() < 28) left.resize(28, ' ');
-    else left += "  ";
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "  ";
     out << left << o.help << "\n";
   }
   return out.str();

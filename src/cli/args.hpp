@@ -12,9 +12,9 @@ namespace crossray::cli {
 // Exit codes of every crossray command.
 enum ExitCode : int {
   kExitSuccess = 0,
-  kExitUsage = 1,      // bad command line
-  kExitBadInput = 2,   // bad scene, file or value
-  kExitFailure = 3,    // failure while rendering or writing
+  kExitUsage = 1,     // bad command line
+  kExitBadInput = 2,  // bad scene, file or value
+  kExitFailure = 3,   // failure while rendering or writing
 };
 
 class UsageError : public std::runtime_error {

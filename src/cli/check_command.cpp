@@ -40,14 +40,16 @@ std::vector<int> parseLevels(const std::string& text) {
     char* end = nullptr;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || v < 1 || v > 256) {
-      throw UsageError("check: --levels needs integers in [1, 256], got '" + item + "' in '" + text + "'");
+      throw UsageError("check: --levels needs integers in [1, 256], got '" + item + "' in '" +
+                       text + "'");
     }
     if (!levels.empty() && v <= levels.back()) {
       throw UsageError("check: --levels must increase, got '" + text + "'");
     }
     levels.push_back(int(v));
   }
-  if (levels.size() < 2) throw UsageError("check: --levels needs at least two levels, got '" + text + "'");
+  if (levels.size() < 2)
+    throw UsageError("check: --levels needs at least two levels, got '" + text + "'");
   return levels;
 }
 
@@ -71,8 +73,9 @@ Image heatMap(const Image& trace, const Image& raster) {
 
 // Keeps the images of one comparison: in the -o folder (EXRs and the heat map) and as the
 // report's thumbnails.
-void keepImages(const std::optional<std::filesystem::path>& dir, bool forReport, const std::string& stem,
-                const std::string& caption, const Image& trace, const Image& raster, SceneReport& report) {
+void keepImages(const std::optional<std::filesystem::path>& dir, bool forReport,
+                const std::string& stem, const std::string& caption, const Image& trace,
+                const Image& raster, SceneReport& report) {
   if (!dir && !forReport) return;
   const Image heat = heatMap(trace, raster);
   if (dir) {
@@ -83,8 +86,9 @@ void keepImages(const std::optional<std::filesystem::path>& dir, bool forReport,
     writeImage((*dir / (stem + "-heat.png")).string(), heat, write);
   }
   if (forReport) {
-    report.thumbnails = {renderThumbnail(trace, "trace, " + caption), renderThumbnail(raster, "raster, " + caption),
-                         displayValuesThumbnail(heat, "|trace - raster| (max channel), " + caption)};
+    report.thumbnails = {
+        renderThumbnail(trace, "trace, " + caption), renderThumbnail(raster, "raster, " + caption),
+        displayValuesThumbnail(heat, "|trace - raster| (max channel), " + caption)};
   }
 }
 
@@ -96,7 +100,8 @@ const std::vector<Aov> kAovs = {Aov::ObjectId};
 void keepFrames(const CheckFrames& f, const std::optional<std::filesystem::path>& dir,
                 const std::optional<std::string>& reportPath, const CheckOptions& options,
                 const std::string& stem, SceneReport& report) {
-  const bool forReport = reportPath && (f.stage == 1 || (!options.stage1 && f.level == options.levels.back()));
+  const bool forReport =
+      reportPath && (f.stage == 1 || (!options.stage1 && f.level == options.levels.back()));
   if (!dir && !forReport) return;
   const std::string level = std::to_string(f.level);
   keepImages(dir, forReport, f.stage == 1 ? stem + "-stage1" : stem + "-stage2-level" + level,
@@ -106,26 +111,31 @@ void keepFrames(const CheckFrames& f, const std::optional<std::filesystem::path>
 
 void printStage1(const SceneReport& s) {
   const Stage1Result& r = s.check.stage1;
-  std::printf("  stage 1 (pipeline agreement, tessellation %s%d, %zu triangles): %s\n",
-              "level ", s.check.stage1Level, r.triangles, r.pass ? "PASS" : "FAILURE");
+  std::printf("  stage 1 (pipeline agreement, tessellation %s%d, %zu triangles): %s\n", "level ",
+              s.check.stage1Level, r.triangles, r.pass ? "PASS" : "FAILURE");
   std::printf("    mean abs off silhouettes %s = %s of the image mean %s (limit %s)%s\n",
               formatNumber(r.meanAbs).c_str(), formatNumber(r.meanRelative).c_str(),
               formatNumber(r.imageMean).c_str(), formatNumber(kStage1MeanRelative).c_str(),
               r.meanOk ? "" : "  <- over");
-  std::printf("    (every pixel: mean abs %s = %s of the mean; %llu of %llu silhouette pixels over %s)\n",
-              formatNumber(r.meanAbsAll).c_str(), formatNumber(r.meanRelativeAll).c_str(),
-              static_cast<unsigned long long>(r.silhouetteOver), static_cast<unsigned long long>(r.silhouettePixels),
-              formatNumber(kStage1PixelTolerance).c_str());
-  std::printf("    %llu of %llu pixels off silhouettes (%s%%) within %s (limit %s%%)%s; max abs %s at (%d, %d)\n",
-              static_cast<unsigned long long>(r.withinPixels), static_cast<unsigned long long>(r.interiorPixels),
-              formatNumber(r.withinPercent).c_str(), formatNumber(kStage1PixelTolerance).c_str(),
-              formatNumber(kStage1WithinPercent).c_str(), r.pixelsOk ? "" : "  <- under",
-              formatNumber(r.interiorMaxAbs).c_str(), r.maxX, r.maxY);
+  std::printf(
+      "    (every pixel: mean abs %s = %s of the mean; %llu of %llu silhouette pixels over %s)\n",
+      formatNumber(r.meanAbsAll).c_str(), formatNumber(r.meanRelativeAll).c_str(),
+      static_cast<unsigned long long>(r.silhouetteOver),
+      static_cast<unsigned long long>(r.silhouettePixels),
+      formatNumber(kStage1PixelTolerance).c_str());
+  std::printf(
+      "    %llu of %llu pixels off silhouettes (%s%%) within %s (limit %s%%)%s; max abs %s at (%d, "
+      "%d)\n",
+      static_cast<unsigned long long>(r.withinPixels),
+      static_cast<unsigned long long>(r.interiorPixels), formatNumber(r.withinPercent).c_str(),
+      formatNumber(kStage1PixelTolerance).c_str(), formatNumber(kStage1WithinPercent).c_str(),
+      r.pixelsOk ? "" : "  <- under", formatNumber(r.interiorMaxAbs).c_str(), r.maxX, r.maxY);
   if (r.textured) {
     std::printf("    (textured: differences counted beyond %s x each channel's local detail)\n",
                 formatNumber(kTextureDetail).c_str());
   }
-  if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
+  if (r.nonFinite)
+    std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
 }
 
 void printStage2(const SceneReport& s) {
@@ -134,18 +144,25 @@ void printStage2(const SceneReport& s) {
     std::printf("  stage 2 (analytic agreement): skipped, no untextured curved analytic shape\n");
     return;
   }
-  std::printf("  stage 2 (analytic agreement: every step falls >= %sx, the finest >= %sx, while the error is "
-              "over %s: %s of the image mean %s or 3x stage 1's mean difference there): %s\n",
-              formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(), formatNumber(r.floor).c_str(),
-              formatNumber(kStage2Floor).c_str(), formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
-  std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs", "max abs", "ratio");
+  std::printf(
+      "  stage 2 (analytic agreement: every step falls >= %sx, the finest >= %sx, while the error "
+      "is "
+      "over %s: %s of the image mean %s or 3x stage 1's mean difference there): %s\n",
+      formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(),
+      formatNumber(r.floor).c_str(), formatNumber(kStage2Floor).c_str(),
+      formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
+  std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs",
+              "max abs", "ratio");
   for (const Stage2Level& row : r.levels) {
     std::printf("    %6d %10zu %9llu %13s %13s %8s%s\n", row.level, row.triangles,
                 static_cast<unsigned long long>(row.pixels), formatNumber(row.meanAbs).c_str(),
-                formatNumber(row.maxAbs).c_str(), row.ratio > 0.0 ? formatNumber(row.ratio, 4).c_str() : "-",
-                !row.judged ? (row.ratio > 0.0 ? "  (at the floor)" : "") : (row.pass ? "" : "  <- too slow"));
+                formatNumber(row.maxAbs).c_str(),
+                row.ratio > 0.0 ? formatNumber(row.ratio, 4).c_str() : "-",
+                !row.judged ? (row.ratio > 0.0 ? "  (at the floor)" : "")
+                            : (row.pass ? "" : "  <- too slow"));
   }
-  if (r.nonFinite) std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
+  if (r.nonFinite)
+    std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
 }
 
 // Numbers go in as doubles: nlohmann-json writes the shortest decimal that reads back as the
@@ -230,17 +247,19 @@ ReportEntry reportEntry(const SceneReport& s) {
   e.metrics.push_back({"shadows", s.shadows ? "on" : "off", false});
   if (s.runStage1) {
     const Stage1Result& r = s.check.stage1;
-    e.metrics.push_back({"stage 1", std::string(r.pass ? "pass" : "FAILURE") + " (level " +
-                                        std::to_string(s.check.stage1Level) + ", " + std::to_string(r.triangles) +
-                                        " triangles)",
+    e.metrics.push_back({"stage 1",
+                         std::string(r.pass ? "pass" : "FAILURE") + " (level " +
+                             std::to_string(s.check.stage1Level) + ", " +
+                             std::to_string(r.triangles) + " triangles)",
                          !r.pass});
     e.metrics.push_back({"mean abs / image mean (limit " + formatNumber(kStage1MeanRelative) + ")",
                          formatNumber(r.meanRelative), !r.meanOk});
-    e.metrics.push_back({"% off silhouettes within " + formatNumber(kStage1PixelTolerance) + " (limit " +
-                             formatNumber(kStage1WithinPercent) + ")",
+    e.metrics.push_back({"% off silhouettes within " + formatNumber(kStage1PixelTolerance) +
+                             " (limit " + formatNumber(kStage1WithinPercent) + ")",
                          formatNumber(r.withinPercent), !r.pixelsOk});
-    e.metrics.push_back({"max abs off silhouettes", formatNumber(r.interiorMaxAbs) + " at (" +
-                                                        std::to_string(r.maxX) + ", " + std::to_string(r.maxY) + ")",
+    e.metrics.push_back({"max abs off silhouettes",
+                         formatNumber(r.interiorMaxAbs) + " at (" + std::to_string(r.maxX) + ", " +
+                             std::to_string(r.maxY) + ")",
                          false});
     if (r.nonFinite) e.metrics.push_back({"NaN or Inf pixels", std::to_string(r.nonFinite), true});
     e.severity = std::max({e.severity, r.meanRelative / kStage1MeanRelative,
@@ -248,16 +267,23 @@ ReportEntry reportEntry(const SceneReport& s) {
   }
   if (s.runStage2) {
     const Stage2Result& r = s.check.stage2;
-    e.metrics.push_back({"stage 2", r.skipped ? "skipped (no untextured curved analytic shape)" : (r.pass ? "pass" : "FAILURE"),
+    e.metrics.push_back({"stage 2",
+                         r.skipped ? "skipped (no untextured curved analytic shape)"
+                                   : (r.pass ? "pass" : "FAILURE"),
                          !r.pass});
     if (!r.skipped) {
-      ReportTable t{"stage 2: analytic shapes against the tessellation", {"level", "triangles", "pixels", "mean abs", "max abs", "ratio", ""}, {}};
+      ReportTable t{"stage 2: analytic shapes against the tessellation",
+                    {"level", "triangles", "pixels", "mean abs", "max abs", "ratio", ""},
+                    {}};
       for (const Stage2Level& row : r.levels) {
-        t.rows.push_back({std::to_string(row.level), std::to_string(row.triangles), std::to_string(row.pixels),
-                          formatNumber(row.meanAbs), formatNumber(row.maxAbs),
+        t.rows.push_back({std::to_string(row.level), std::to_string(row.triangles),
+                          std::to_string(row.pixels), formatNumber(row.meanAbs),
+                          formatNumber(row.maxAbs),
                           row.ratio > 0.0 ? formatNumber(row.ratio, 4) : "-",
-                          !row.judged ? (row.ratio > 0.0 ? "at the floor" : "") : (row.pass ? "ok" : "too slow")});
-        if (row.judged && row.ratio > 0.0) e.severity = std::max(e.severity, kStage2MinFall / row.ratio);
+                          !row.judged ? (row.ratio > 0.0 ? "at the floor" : "")
+                                      : (row.pass ? "ok" : "too slow")});
+        if (row.judged && row.ratio > 0.0)
+          e.severity = std::max(e.severity, kStage2MinFall / row.ratio);
       }
       e.tables.push_back(std::move(t));
     }
@@ -281,19 +307,22 @@ int runCheck(int argc, char** argv) {
             "4 file error (a scene that cannot be read or is invalid, an unwritable -o).",
             {
                 {"stage", "1|2|all", "which stages to run (default all)"},
-                {"tessellation", "N", "stage 1: tessellation level of every analytic shape "
-                                      "(default: the scene's levels)"},
+                {"tessellation", "N",
+                 "stage 1: tessellation level of every analytic shape "
+                 "(default: the scene's levels)"},
                 {"levels", "LIST", "stage 2: increasing levels (default 4,8,16,32,64)"},
                 {"width", "N", "override the film width (check at reduced size)"},
                 {"height", "N", "override the film height"},
-                {"shadows", "on|off", "shadow setting of both pipelines (default off: shadow "
-                                      "maps and shadow rays differ at shadow edges)"},
+                {"shadows", "on|off",
+                 "shadow setting of both pipelines (default off: shadow "
+                 "maps and shadow rays differ at shadow edges)"},
                 {"shadow-map-size", "N", "raster shadow-map side with --shadows on (default 2048)"},
                 {"threads", "N", "threads of both pipelines; the images do not change"},
                 {"output", "DIR", "-o: keep the images and heat maps in this folder"},
                 {"json", "", "print the results as JSON on stdout instead of the table"},
-                {"report", "FILE.html", "write one self-contained HTML page: per scene the trace and "
-                                        "raster images, the heat map, the metrics, worst first"},
+                {"report", "FILE.html",
+                 "write one self-contained HTML page: per scene the trace and "
+                 "raster images, the heat map, the metrics, worst first"},
             });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().empty()) throw UsageError("check: expected at least one scene file");
@@ -310,7 +339,8 @@ int runCheck(int argc, char** argv) {
   const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
   bool shadows = false;
   if (const auto s = args.value("shadows")) {
-    if (*s != "on" && *s != "off") throw UsageError("check: --shadows must be on or off, got '" + *s + "'");
+    if (*s != "on" && *s != "off")
+      throw UsageError("check: --shadows must be on or off, got '" + *s + "'");
     shadows = *s == "on";
   }
   const bool json = args.has("json");
@@ -331,8 +361,8 @@ int runCheck(int argc, char** argv) {
     const std::filesystem::path folder = std::filesystem::path(*reportPath).parent_path();
     std::error_code ec;
     if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) {
-      std::cerr << "crossray check: file error: --report " << *reportPath << ": the folder " << folder.string()
-                << " does not exist\n";
+      std::cerr << "crossray check: file error: --report " << *reportPath << ": the folder "
+                << folder.string() << " does not exist\n";
       return kExitFileError;
     }
   }
@@ -358,7 +388,8 @@ int runCheck(int argc, char** argv) {
     SceneDesc scene;
     try {
       scene = loadScene(path);
-      if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
+      if (width || height)
+        resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
     } catch (const InputError& e) {
       report.error = e.what();
       report.exitCode = kExitFileError;
@@ -372,7 +403,9 @@ int runCheck(int argc, char** argv) {
     report.height = scene.film.height;
     report.shadows = shadows;
     const std::string stem = std::filesystem::path(path).stem().string();
-    options.onFrames = [&](const CheckFrames& f) { keepFrames(f, outDir, reportPath, options, stem, report); };
+    options.onFrames = [&](const CheckFrames& f) {
+      keepFrames(f, outDir, reportPath, options, stem, report);
+    };
     try {
       report.check = checkScene(scene, options);
     } catch (const InputError& e) {
@@ -389,8 +422,8 @@ int runCheck(int argc, char** argv) {
     report.exitCode = failed ? int(CompareStatus::Failure) : 0;
     exitCode = std::max(exitCode, report.exitCode);
     if (!json) {
-      std::printf("crossray check: %s: %dx%d, shadows %s\n", path.c_str(), report.width, report.height,
-                  shadows ? "on" : "off");
+      std::printf("crossray check: %s: %dx%d, shadows %s\n", path.c_str(), report.width,
+                  report.height, shadows ? "on" : "off");
       if (stage1) printStage1(report);
       if (stage2) printStage2(report);
       std::printf("  %s\n", failed ? "FAILURE" : "PASS");
@@ -410,10 +443,11 @@ int runCheck(int argc, char** argv) {
     if (!json) std::printf("report: %s\n", reportPath->c_str());
   }
   if (json) {
-    nlohmann::ordered_json out = {
-        {"status", exitCode == 0 ? "pass" : exitCode == kExitFileError ? "error" : "failure"},
-        {"exitCode", exitCode},
-        {"scenes", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json out = {{"status", exitCode == 0                ? "pass"
+                                             : exitCode == kExitFileError ? "error"
+                                                                          : "failure"},
+                                  {"exitCode", exitCode},
+                                  {"scenes", nlohmann::ordered_json::array()}};
     for (const SceneReport& r : reports) out["scenes"].push_back(sceneJson(r));
     // A path that is not UTF-8 gets U+FFFD for its invalid bytes: JSON text is UTF-8.
     std::cout << out.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";

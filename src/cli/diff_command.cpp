@@ -27,7 +27,8 @@ double doubleValue(const Args& args, const std::string& name, double fallback) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
   if (ec != std::errc() || end != text->data() + text->size() || !(v >= 0.0)) {
-    throw UsageError("diff: --" + name + " must be a number >= 0 (inf allowed), got '" + *text + "'");
+    throw UsageError("diff: --" + name + " must be a number >= 0 (inf allowed), got '" + *text +
+                     "'");
   }
   return v;
 }
@@ -45,8 +46,10 @@ std::vector<std::string> splitList(const std::string& text) {
 }
 
 bool endsWith(std::string text, const std::string& suffix) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string location(const NonFinite& n, const char* image) {
@@ -83,32 +86,35 @@ void printHuman(const CompareResult& r, const std::string& pathA, const std::str
 }  // namespace
 
 int runDiff(int argc, char** argv) {
-  Args args("diff", "crossray diff A B [options]",
-            "Compares image B against image A (OpenEXR, PNG, JPEG, HDR, TIFF, BMP or TGA) channel by\n"
-            "channel in linear values: mean absolute error, RMS, maximum with its pixel, PSNR\n"
-            "(peak 1.0), and the pixels over the fail and warn thresholds, as OpenImageIO's idiff.\n"
-            "A pixel fails when any compared channel's |A - B| exceeds --fail (and, with\n"
-            "--failrelative R, also exceeds R times the larger of |A| and |B|). A NaN or Inf in\n"
-            "either image is always a failure.\n\n"
-            "Exit codes (idiff's, unlike the other crossray commands): 0 pass, 1 warning (or a\n"
-            "usage error), 2 failure, 3 size or channel mismatch, 4 file error.",
-            {
-                {"fail", "X", "failure threshold on |A - B| (default 1e-6)"},
-                {"failrelative", "R", "relative failure threshold (default 0: absolute only)"},
-                {"failpercent", "P", "fail only if more than P% of the pixels fail (default 0)"},
-                {"hardfail", "X", "fail if any |A - B| exceeds X (default inf)"},
-                {"allowfailures", "N", "fail only if more than N pixels fail (default 0)"},
-                {"warn", "X", "warning threshold on |A - B| (default 1e-6)"},
-                {"warnrelative", "R", "relative warning threshold (default 0)"},
-                {"warnpercent", "P", "warn only if more than P% of the pixels warn (default 0)"},
-                {"hardwarn", "X", "warn if any |A - B| exceeds X (default inf)"},
-                {"channels", "LIST", "channels or layers to compare, e.g. R,G,B or N (default: "
-                                     "all of A's)"},
-                {"output", "FILE", "-o: diff.exr = |A - B| per channel, diff.png = heat map of the "
-                                   "per-pixel max with a legend"},
-                {"json", "", "print the metrics as JSON on stdout instead of the table"},
-                {"quiet", "", "print only the verdict line (errors still go to stderr)"},
-            });
+  Args args(
+      "diff", "crossray diff A B [options]",
+      "Compares image B against image A (OpenEXR, PNG, JPEG, HDR, TIFF, BMP or TGA) channel by\n"
+      "channel in linear values: mean absolute error, RMS, maximum with its pixel, PSNR\n"
+      "(peak 1.0), and the pixels over the fail and warn thresholds, as OpenImageIO's idiff.\n"
+      "A pixel fails when any compared channel's |A - B| exceeds --fail (and, with\n"
+      "--failrelative R, also exceeds R times the larger of |A| and |B|). A NaN or Inf in\n"
+      "either image is always a failure.\n\n"
+      "Exit codes (idiff's, unlike the other crossray commands): 0 pass, 1 warning (or a\n"
+      "usage error), 2 failure, 3 size or channel mismatch, 4 file error.",
+      {
+          {"fail", "X", "failure threshold on |A - B| (default 1e-6)"},
+          {"failrelative", "R", "relative failure threshold (default 0: absolute only)"},
+          {"failpercent", "P", "fail only if more than P% of the pixels fail (default 0)"},
+          {"hardfail", "X", "fail if any |A - B| exceeds X (default inf)"},
+          {"allowfailures", "N", "fail only if more than N pixels fail (default 0)"},
+          {"warn", "X", "warning threshold on |A - B| (default 1e-6)"},
+          {"warnrelative", "R", "relative warning threshold (default 0)"},
+          {"warnpercent", "P", "warn only if more than P% of the pixels warn (default 0)"},
+          {"hardwarn", "X", "warn if any |A - B| exceeds X (default inf)"},
+          {"channels", "LIST",
+           "channels or layers to compare, e.g. R,G,B or N (default: "
+           "all of A's)"},
+          {"output", "FILE",
+           "-o: diff.exr = |A - B| per channel, diff.png = heat map of the "
+           "per-pixel max with a legend"},
+          {"json", "", "print the metrics as JSON on stdout instead of the table"},
+          {"quiet", "", "print only the verdict line (errors still go to stderr)"},
+      });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 2) {
     throw UsageError("diff: expected two images A and B, got " +

@@ -26,10 +26,10 @@ const Subcommand kSubcommands[] = {
     {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
     {"raster", "render a scene's direct lighting through OpenGL 4.5 on OSMesa", runRaster},
     {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
-    {"check", "render a scene through both pipelines and compare them (diff's exit codes)", runCheck},
+    {"check", "render a scene through both pipelines and compare them (diff's exit codes)",
+     runCheck},
     {"report", "gather regression-test results into one self-contained HTML page", runReport},
 };
-
 
 void printHelp() {
   std::cout << "usage: crossray <command> [options]\n"
@@ -44,7 +44,8 @@ void printHelp() {
   std::cout << "\nRun 'crossray <command> --help' for a command's options.\n"
                "Exit codes: 0 success, 1 usage error, 2 bad input, 3 failure while rendering or "
                "writing\n"
-               "(diff and check use idiff's codes instead: 0 pass, 1 warning, 2 failure, 3 mismatch, 4 file "
+               "(diff and check use idiff's codes instead: 0 pass, 1 warning, 2 failure, 3 "
+               "mismatch, 4 file "
                "error).\n";
 }
 

@@ -21,37 +21,43 @@ constexpr int kMaxSide = 32768;  // the scene loader's; the GL driver's limit is
 }  // namespace
 
 int runRaster(int argc, char** argv) {
-  Args args("raster", "crossray raster SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
-            "Renders a scene file through OpenGL 4.5 core on OSMesa (llvmpipe): tessellated\n"
-            "shapes, per-pixel shading with the ray tracer's BRDF source, shadow maps. The\n"
-            "image is the direct-lighting image (no reflection or refraction of other objects;\n"
-            "mirrors reflect the scene's environment unless --max-depth 0), to compare with\n"
-            "'crossray trace --max-depth 0'. A .gltf/.glb file renders directly. See\n"
-            "docs/pipelines.md.",
-            {
-                {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
-                {"width", "N", "override the film width"},
-                {"height", "N", "override the film height"},
-                {"spp", "N", "samples per pixel (default 1: exactly at pixel centres; more = "
-                             "multisampling with the driver's sample pattern)"},
-                {"threads", "N", "llvmpipe threads (LP_NUM_THREADS); the image does not change"},
-                {"tessellation", "N", "tessellation level of every analytic shape (overrides "
-                                      "the scene's render.tessellation and per-object levels)"},
-                {"shadows", "on|off", "override the scene's shadow setting"},
-                {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
-                {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
-                {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
-                                "(default all)"},
-                {"half", "", "write EXR beauty, normal and albedo as half floats"},
-                {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
-                {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
-                {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
-                {"max-depth", "N", "0: mirrors do not reflect the environment (the tracer's "
-                                   "direct-lighting image); default: the scene's render.max_depth"},
-                {"strict", "", "a texture that cannot be used is an error (exit 2), not a "
-                               "warning and the magenta-black fallback"},
-                {"quiet", "", "no summary line"},
-            });
+  Args args(
+      "raster", "crossray raster SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
+      "Renders a scene file through OpenGL 4.5 core on OSMesa (llvmpipe): tessellated\n"
+      "shapes, per-pixel shading with the ray tracer's BRDF source, shadow maps. The\n"
+      "image is the direct-lighting image (no reflection or refraction of other objects;\n"
+      "mirrors reflect the scene's environment unless --max-depth 0), to compare with\n"
+      "'crossray trace --max-depth 0'. A .gltf/.glb file renders directly. See\n"
+      "docs/pipelines.md.",
+      {
+          {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
+          {"width", "N", "override the film width"},
+          {"height", "N", "override the film height"},
+          {"spp", "N",
+           "samples per pixel (default 1: exactly at pixel centres; more = "
+           "multisampling with the driver's sample pattern)"},
+          {"threads", "N", "llvmpipe threads (LP_NUM_THREADS); the image does not change"},
+          {"tessellation", "N",
+           "tessellation level of every analytic shape (overrides "
+           "the scene's render.tessellation and per-object levels)"},
+          {"shadows", "on|off", "override the scene's shadow setting"},
+          {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
+          {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
+          {"aov", "LIST",
+           "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
+           "(default all)"},
+          {"half", "", "write EXR beauty, normal and albedo as half floats"},
+          {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
+          {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
+          {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+          {"max-depth", "N",
+           "0: mirrors do not reflect the environment (the tracer's "
+           "direct-lighting image); default: the scene's render.max_depth"},
+          {"strict", "",
+           "a texture that cannot be used is an error (exit 2), not a "
+           "warning and the magenta-black fallback"},
+          {"quiet", "", "no summary line"},
+      });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) {
     throw UsageError("raster: expected exactly one scene file, got " +
@@ -72,7 +78,8 @@ int runRaster(int argc, char** argv) {
   const std::vector<Aov> aovs = parseAovs("raster", args.value("aov").value_or("all"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
-    if (*s != "on" && *s != "off") throw UsageError("raster: --shadows must be on or off, got '" + *s + "'");
+    if (*s != "on" && *s != "off")
+      throw UsageError("raster: --shadows must be on or off, got '" + *s + "'");
     shadows = *s == "on";
   }
 
@@ -80,10 +87,13 @@ int runRaster(int argc, char** argv) {
   if (gltfScene && !isGltfPath(scenePath)) {
     throw UsageError("raster: --gltf-scene applies only to .gltf and .glb files");
   }
-  SceneDesc scene = gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  SceneDesc scene =
+      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
   refuseOverwritingInputs(*output, scene);
-  for (const std::string& warning : scene.warnings) std::cerr << "crossray raster: warning: " << warning << "\n";
-  if (width || height) resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
+  for (const std::string& warning : scene.warnings)
+    std::cerr << "crossray raster: warning: " << warning << "\n";
+  if (width || height)
+    resizeFilm(scene, width.value_or(scene.film.width), height.value_or(scene.film.height));
   if (shadows) scene.settings.shadows = *shadows;
   if (maxDepth) scene.settings.maxDepth = *maxDepth;
 
@@ -95,11 +105,13 @@ int runRaster(int argc, char** argv) {
   // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
   options.samples = spp.value_or(1);
   const RasterResult result = rasterScene(scene, options);
-  for (const std::string& w : result.warnings) std::cerr << "crossray raster: warning: " << w << "\n";
+  for (const std::string& w : result.warnings)
+    std::cerr << "crossray raster: warning: " << w << "\n";
 
   std::uint64_t nonFinite = 0;
   for (const Vec4f& c : result.frame.rgba) {
-    if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a)) ++nonFinite;
+    if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a))
+      ++nonFinite;
   }
 
   WriteOptions write;
@@ -108,29 +120,33 @@ int runRaster(int argc, char** argv) {
   write.view = args.value("view").value_or("");
   write.metadata = commonMetadata("raster", argc, argv, scene, options.samples);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
-  write.metadata.insert(write.metadata.end(), {
-      // The raster path does not recurse; with max depth > 0 mirrors reflect the environment.
-      {"maxDepth", scene.settings.maxDepth > 0 && scene.environment ? 1 : 0},
-      {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
-      {"renderTime", float(result.renderSeconds)},
-      {"nonFiniteSamples", std::to_string(nonFinite)},
-      {"tessellation", tessellation ? "override " + std::to_string(*tessellation)
-                                    : "default " + std::to_string(scene.settings.tessellationLevel) +
-                                          ", per-object levels from the scene"},
-      {"shadowMapSize", options.shadowMapSize},
-      {"msaaSamples", result.samples},
-      {"glRenderer", result.renderer},
-  });
+  write.metadata.insert(
+      write.metadata.end(),
+      {
+          // The raster path does not recurse; with max depth > 0 mirrors reflect the environment.
+          {"maxDepth", scene.settings.maxDepth > 0 && scene.environment ? 1 : 0},
+          {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
+          {"renderTime", float(result.renderSeconds)},
+          {"nonFiniteSamples", std::to_string(nonFinite)},
+          {"tessellation", tessellation
+                               ? "override " + std::to_string(*tessellation)
+                               : "default " + std::to_string(scene.settings.tessellationLevel) +
+                                     ", per-object levels from the scene"},
+          {"shadowMapSize", options.shadowMapSize},
+          {"msaaSamples", result.samples},
+          {"glRenderer", result.renderer},
+      });
   writeImage(*output, toImage(result.frame, aovs), write);
   if (nonFinite > 0) {
     std::cerr << "crossray raster: warning: " << nonFinite << " pixels are NaN or Inf\n";
   }
   if (!args.has("quiet")) {
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "crossray raster: %s -> %s: %dx%d, %d samples, %zu triangles, render %.3f s (%s)\n",
-                  scenePath.c_str(), output->c_str(), result.frame.width(), result.frame.height(),
-                  result.samples, result.triangles, result.renderSeconds, result.renderer.c_str());
+    std::snprintf(
+        line, sizeof line,
+        "crossray raster: %s -> %s: %dx%d, %d samples, %zu triangles, render %.3f s (%s)\n",
+        scenePath.c_str(), output->c_str(), result.frame.width(), result.frame.height(),
+        result.samples, result.triangles, result.renderSeconds, result.renderer.c_str());
     std::cerr << line;
   }
   return kExitSuccess;

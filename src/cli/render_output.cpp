@@ -19,11 +19,17 @@ std::vector<Aov> parseAovs(const std::string& command, const std::string& text) 
   std::istringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name == "depth") aovs.push_back(Aov::Depth);
-    else if (name == "normal") aovs.push_back(Aov::Normal);
-    else if (name == "albedo") aovs.push_back(Aov::Albedo);
-    else if (name == "id") aovs.push_back(Aov::ObjectId);
-    else throw UsageError(command + ": unknown AOV '" + name + "' (depth, normal, albedo, id, all, none)");
+    if (name == "depth")
+      aovs.push_back(Aov::Depth);
+    else if (name == "normal")
+      aovs.push_back(Aov::Normal);
+    else if (name == "albedo")
+      aovs.push_back(Aov::Albedo);
+    else if (name == "id")
+      aovs.push_back(Aov::ObjectId);
+    else
+      throw UsageError(command + ": unknown AOV '" + name +
+                       "' (depth, normal, albedo, id, all, none)");
   }
   return aovs;
 }

@@ -51,19 +51,22 @@ ReportEntry readEntry(const fs::path& file) {
     entry.severity = j.value("severity", 0.0);
     entry.message = j.value("message", std::string());
     for (const auto& m : j.value("metrics", nlohmann::json::array())) {
-      entry.metrics.push_back({m.at("name").get<std::string>(), m.at("value").get<std::string>(), m.value("bad", false)});
+      entry.metrics.push_back({m.at("name").get<std::string>(), m.at("value").get<std::string>(),
+                               m.value("bad", false)});
     }
     for (const auto& im : j.value("images", nlohmann::json::array())) {
       const std::string label = im.at("label").get<std::string>();
       const std::string kind = im.value("kind", std::string("render"));
       if (kind != "render" && kind != "display") {
-        throw InputError(file.string() + ": image '" + label + "': kind must be render or display, got '" + kind + "'");
+        throw InputError(file.string() + ": image '" + label +
+                         "': kind must be render or display, got '" + kind + "'");
       }
       fs::path path = im.at("path").get<std::string>();
       if (path.is_relative()) path = file.parent_path() / path;
       try {
         const Image image = readImage(path.string());
-        entry.images.push_back(kind == "render" ? renderThumbnail(image, label) : displayValuesThumbnail(image, label));
+        entry.images.push_back(kind == "render" ? renderThumbnail(image, label)
+                                                : displayValuesThumbnail(image, label));
       } catch (const InputError& e) {
         entry.message += (entry.message.empty() ? "" : "\n") + label + ": " + e.what();
       }
@@ -82,9 +85,11 @@ std::vector<fs::path> entryFiles(const std::vector<std::string>& arguments) {
     std::error_code ec;
     if (fs::is_directory(a, ec)) {
       std::vector<fs::path> found;
-      for (auto it = fs::recursive_directory_iterator(a, fs::directory_options::skip_permission_denied, ec);
+      for (auto it = fs::recursive_directory_iterator(
+               a, fs::directory_options::skip_permission_denied, ec);
            !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-        if (it->is_regular_file() && it->path().filename() == kEntryName) found.push_back(it->path());
+        if (it->is_regular_file() && it->path().filename() == kEntryName)
+          found.push_back(it->path());
       }
       if (ec) throw InputError(a + ": cannot list the folder: " + ec.message());
       std::sort(found.begin(), found.end());
@@ -119,11 +124,13 @@ int runReport(int argc, char** argv) {
   if (!output) throw UsageError("report: -o PAGE.html is required");
   if (args.positionals().empty()) throw UsageError("report: expected report entries or folders");
   const std::vector<fs::path> files = entryFiles(args.positionals());
-  if (files.empty()) throw InputError("report: no " + std::string(kEntryName) + " in the folders given");
+  if (files.empty())
+    throw InputError("report: no " + std::string(kEntryName) + " in the folders given");
   std::vector<ReportEntry> entries;
   for (const fs::path& f : files) entries.push_back(readEntry(f));
   const std::size_t count = entries.size();
-  writeHtmlReport(*output, args.value("title").value_or("crossray regression run"), std::move(entries));
+  writeHtmlReport(*output, args.value("title").value_or("crossray regression run"),
+                  std::move(entries));
   std::cout << "report: " << *output << " (" << count << " entries)\n";
   return kExitSuccess;
 }

@@ -37,43 +37,49 @@ PixelWindow parseCrop(const std::string& text) {
 
 std::string millions(std::uint64_t n) {
   char text[32];
-  if (n >= 10'000'000) std::snprintf(text, sizeof text, "%.1fM", double(n) * 1e-6);
-  else std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(n));
+  if (n >= 10'000'000)
+    std::snprintf(text, sizeof text, "%.1fM", double(n) * 1e-6);
+  else
+    std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(n));
   return text;
 }
 
 }  // namespace
 
 int runTrace(int argc, char** argv) {
-  Args args("trace", "crossray trace SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
-            "Renders a scene file with the Whitted ray tracer (analytic shapes, Embree meshes,\n"
-            "Blinn-Phong and Cook-Torrance, texture maps, environments, shadows, reflection,\n"
-            "refraction); a .gltf/.glb file renders directly (docs/gltf.md). EXR output is\n"
-            "scene-linear Rec.709 with AOV layers; PNG/JPEG go through an OCIO display transform.",
-            {
-                {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
-                {"width", "N", "override the film width"},
-                {"height", "N", "override the film height"},
-                {"spp", "N", "override the samples per pixel"},
-                {"seed", "N", "override the sampling seed"},
-                {"max-depth", "N", "override the reflection/refraction depth (0 = direct light)"},
-                {"shadows", "on|off", "override the scene's shadow setting"},
-                {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
-                {"threads", "N", "worker threads (default: all cores); the image does not change"},
-                {"tile-size", "N", "tile side in pixels (default 32); the image does not change"},
-                {"crop", "x0,y0,x1,y1", "render only these pixels (x1, y1 exclusive), exactly as "
-                                        "the full render would"},
-                {"aov", "LIST", "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
-                                "(default all)"},
-                {"half", "", "write EXR beauty, normal and albedo as half floats"},
-                {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
-                {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
-                {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
-                {"png-alpha", "", "keep the alpha channel in PNG output (default: opaque)"},
-                {"strict", "", "a texture that cannot be used is an error (exit 2), not a "
-                               "warning and the magenta-black fallback"},
-                {"quiet", "", "no progress bar and no summary line"},
-            });
+  Args args(
+      "trace", "crossray trace SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
+      "Renders a scene file with the Whitted ray tracer (analytic shapes, Embree meshes,\n"
+      "Blinn-Phong and Cook-Torrance, texture maps, environments, shadows, reflection,\n"
+      "refraction); a .gltf/.glb file renders directly (docs/gltf.md). EXR output is\n"
+      "scene-linear Rec.709 with AOV layers; PNG/JPEG go through an OCIO display transform.",
+      {
+          {"output", "FILE", "output image (-o); .exr, .png, .jpg or .jpeg"},
+          {"width", "N", "override the film width"},
+          {"height", "N", "override the film height"},
+          {"spp", "N", "override the samples per pixel"},
+          {"seed", "N", "override the sampling seed"},
+          {"max-depth", "N", "override the reflection/refraction depth (0 = direct light)"},
+          {"shadows", "on|off", "override the scene's shadow setting"},
+          {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
+          {"threads", "N", "worker threads (default: all cores); the image does not change"},
+          {"tile-size", "N", "tile side in pixels (default 32); the image does not change"},
+          {"crop", "x0,y0,x1,y1",
+           "render only these pixels (x1, y1 exclusive), exactly as "
+           "the full render would"},
+          {"aov", "LIST",
+           "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
+           "(default all)"},
+          {"half", "", "write EXR beauty, normal and albedo as half floats"},
+          {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
+          {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
+          {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+          {"png-alpha", "", "keep the alpha channel in PNG output (default: opaque)"},
+          {"strict", "",
+           "a texture that cannot be used is an error (exit 2), not a "
+           "warning and the magenta-black fallback"},
+          {"quiet", "", "no progress bar and no summary line"},
+      });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) {
     throw UsageError("trace: expected exactly one scene file, got " +
@@ -97,7 +103,8 @@ int runTrace(int argc, char** argv) {
   const std::vector<Aov> aovs = parseAovs("trace", args.value("aov").value_or("all"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
-    if (*s != "on" && *s != "off") throw UsageError("trace: --shadows must be on or off, got '" + *s + "'");
+    if (*s != "on" && *s != "off")
+      throw UsageError("trace: --shadows must be on or off, got '" + *s + "'");
     shadows = *s == "on";
   }
 
@@ -108,9 +115,11 @@ int runTrace(int argc, char** argv) {
   if (gltfScene && !isGltfPath(scenePath)) {
     throw UsageError("trace: --gltf-scene applies only to .gltf and .glb files");
   }
-  SceneDesc scene = gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  SceneDesc scene =
+      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
   refuseOverwritingInputs(*output, scene);
-  for (const std::string& warning : scene.warnings) std::cerr << "crossray trace: warning: " << warning << "\n";
+  for (const std::string& warning : scene.warnings)
+    std::cerr << "crossray trace: warning: " << warning << "\n";
   if (width || height) {
     const int w = width.value_or(scene.film.width), h = height.value_or(scene.film.height);
     if (std::uint64_t(w) * std::uint64_t(h) > (std::uint64_t{1} << 28)) {
@@ -132,7 +141,8 @@ int runTrace(int argc, char** argv) {
   options.embreeIsaConfig = embreeIsaConfigFromEnvironment();
 
   const TraceResult result = traceScene(scene, options);
-  for (const std::string& w : result.warnings) std::cerr << "crossray trace: warning: " << w << "\n";
+  for (const std::string& w : result.warnings)
+    std::cerr << "crossray trace: warning: " << w << "\n";
 
   WriteOptions write;
   write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;
@@ -142,13 +152,14 @@ int runTrace(int argc, char** argv) {
   const auto& film = scene.film;
   write.metadata = commonMetadata("trace", argc, argv, scene, film.samplesPerPixel);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
-  write.metadata.insert(write.metadata.end(), {
-      {"embreeIsa", result.embreeIsa},
-      {"maxDepth", scene.settings.maxDepth},
-      {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
-      {"renderTime", float(result.renderSeconds)},
-      {"nonFiniteSamples", std::to_string(result.nonFiniteSamples)},
-  });
+  write.metadata.insert(write.metadata.end(),
+                        {
+                            {"embreeIsa", result.embreeIsa},
+                            {"maxDepth", scene.settings.maxDepth},
+                            {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
+                            {"renderTime", float(result.renderSeconds)},
+                            {"nonFiniteSamples", std::to_string(result.nonFiniteSamples)},
+                        });
   writeImage(*output, toImage(result.frame, aovs), write);
 
   if (result.nonFiniteSamples > 0) {

@@ -25,7 +25,7 @@ struct SurfaceGeometry {
   Vec3 point{0.0};   // on the surface (re-projected by the shape where that is cheap)
   Vec3 normal{0.0};  // unit, outward for closed shapes; (P1-P0)x(P2-P0) side for flat ones
   Vec2 uv{0.0};
-  Vec3 dpdu{0.0};    // tangent along u, unit length (tangent frames for bump mapping)
+  Vec3 dpdu{0.0};  // tangent along u, unit length (tangent frames for bump mapping)
   // The partial derivatives of the point with respect to the texture coordinates (s, t) =
   // uv, not normalized: ray differentials turn them into texture footprints (the LOD of
   // 7.20), and sign((N x dpds) . dpdt) is the tangent frame's handedness (7.40). Zero where

@@ -24,7 +24,7 @@ TriangleUvDerivatives triangleUvDerivatives(const TriangleMesh& mesh, std::size_
   const Vec3 e2 = mesh.positions[i2] - mesh.positions[i0];  // Q2
   if (!mesh.uvs.empty()) {
     const Vec2 d1 = mesh.uvs[i1] - mesh.uvs[i0], d2 = mesh.uvs[i2] - mesh.uvs[i0];  // (7.33)
-    const double det = d1.x * d2.y - d2.x * d1.y;  // s1 t2 - s2 t1
+    const double det = d1.x * d2.y - d2.x * d1.y;                                   // s1 t2 - s2 t1
     if (det != 0.0 && std::isfinite(det)) {
       // (7.36): [T; B] = 1/det [t2 -t1; -s2 s1] [Q1; Q2]
       return {(d2.y * e1 - d1.y * e2) / det, (d1.x * e2 - d2.x * e1) / det};
@@ -46,7 +46,8 @@ std::vector<Vec3> vertexTangents(const TriangleMesh& mesh) {
   return tangents;
 }
 
-std::vector<double> vertexTangentSigns(const TriangleMesh& mesh, const std::vector<Vec3>& tangents) {
+std::vector<double> vertexTangentSigns(const TriangleMesh& mesh,
+                                       const std::vector<Vec3>& tangents) {
   std::vector<Vec3> bitangents(mesh.positions.size(), Vec3(0.0));  // tan2 of Listing 7.1
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const Vec3 dpdt = triangleUvDerivatives(mesh, t).dpdt;

@@ -25,8 +25,8 @@ TriangleUvDerivatives triangleUvDerivatives(const TriangleMesh& mesh, std::size_
 double tangentSign(const Vec3& N, const Vec3& tangent, const Vec3& dpdt);
 
 // Per-vertex tangents: the sum of triangleTangent over the triangles sharing each vertex
-// (the accumulation of Listing 7.1, section 7.8.3), not normalized. Shading makes them orthogonal to
-// the normal and unit (TangentFrameX in shading/materials.glsl).
+// (the accumulation of Listing 7.1, section 7.8.3), not normalized. Shading makes them orthogonal
+// to the normal and unit (TangentFrameX in shading/materials.glsl).
 std::vector<Vec3> vertexTangents(const TriangleMesh& mesh);
 
 // Per-vertex handedness by Listing 7.1: tangentSign of the vertex normal, its tangent and

@@ -2,8 +2,8 @@
 
 namespace crossray {
 
-bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
-                       double tMin, double tMax, double& t, double& w1, double& w2) {
+bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray, double tMin,
+                       double tMax, double& t, double& w1, double& w2) {
   const Vec3 q1 = p1 - p0;  // (6.56)
   const Vec3 q2 = p2 - p0;
   const Vec3 n = glm::cross(q1, q2);  // (6.52)

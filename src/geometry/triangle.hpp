@@ -10,7 +10,7 @@ namespace crossray {
 // tMin < t < tMax writes t and the barycentric coordinates w1, w2 of p1 and p2 (w0 = 1 - w1 -
 // w2; Embree's u, v) and returns true; on a miss returns false and leaves t, w1, w2 untouched.
 // Edges and vertices count as inside (all w_i >= 0). A zero-area triangle never hits.
-bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray,
-                       double tMin, double tMax, double& t, double& w1, double& w2);
+bool intersectTriangle(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Ray& ray, double tMin,
+                       double tMax, double& t, double& w1, double& w2);
 
 }  // namespace crossray

@@ -89,8 +89,8 @@ struct Accumulator {
       const double mse = sumSq / n;
       stats.rms = std::sqrt(mse);
       // Peak 1.0: PSNR = 10 log10(peak^2 / MSE).
-      stats.psnr = mse > 0.0 ? 10.0 * std::log10(1.0 / mse)
-                             : std::numeric_limits<double>::infinity();
+      stats.psnr =
+          mse > 0.0 ? 10.0 * std::log10(1.0 / mse) : std::numeric_limits<double>::infinity();
     }
     return stats;
   }
@@ -180,7 +180,8 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   }
   if (options.channels.empty()) {
     for (const ImageChannel& c : b.channels()) {
-      if (!a.findChannel(c.name)) r.notes.push_back("channel '" + c.name + "' of B is not in A: not compared");
+      if (!a.findChannel(c.name))
+        r.notes.push_back("channel '" + c.name + "' of B is not in A: not compared");
     }
   }
   r.status = CompareStatus::Pass;
@@ -225,11 +226,13 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   r.failPercent = 100.0 * double(r.failPixels) / double(r.pixels);
   r.warnPercent = 100.0 * double(r.warnPixels) / double(r.pixels);
 
-  const bool failed = (r.failPixels > options.allowFailures && r.failPercent > options.failPercent) ||
-                      r.overall.maxAbs > options.hardFail || r.nonFiniteA.count > 0 ||
-                      r.nonFiniteB.count > 0;
+  const bool failed =
+      (r.failPixels > options.allowFailures && r.failPercent > options.failPercent) ||
+      r.overall.maxAbs > options.hardFail || r.nonFiniteA.count > 0 || r.nonFiniteB.count > 0;
   const bool warned = r.warnPercent > options.warnPercent || r.overall.maxAbs > options.hardWarn;
-  r.status = failed ? CompareStatus::Failure : warned ? CompareStatus::Warning : CompareStatus::Pass;
+  r.status = failed   ? CompareStatus::Failure
+             : warned ? CompareStatus::Warning
+                      : CompareStatus::Pass;
   return r;
 }
 
@@ -270,8 +273,10 @@ Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string
       bool bad = false;
       for (const ImageChannel& c : diff.channels()) {
         const float v = c.values[i];
-        if (!std::isfinite(v)) bad = true;
-        else m = std::max(m, double(v));
+        if (!std::isfinite(v))
+          bad = true;
+        else
+          m = std::max(m, double(v));
       }
       const Vec3f colour = bad ? Vec3f(1, 0, 1) : ramp(m / scale);
       map.setBeauty(x, y, Vec4f(colour, 1.0f));
@@ -307,8 +312,8 @@ namespace {
 // Numbers go in as doubles: nlohmann-json writes the shortest decimal that reads back as the
 // same double, and NaN or an infinity as null.
 nlohmann::ordered_json jsonStats(const ErrorStats& s) {
-  return {{"channel", s.channel}, {"values", s.values},     {"meanAbsError", s.meanAbs},
-          {"rmsError", s.rms},    {"maxAbsError", s.maxAbs}, {"maxX", s.maxX},
+  return {{"channel", s.channel}, {"values", s.values},         {"meanAbsError", s.meanAbs},
+          {"rmsError", s.rms},    {"maxAbsError", s.maxAbs},    {"maxX", s.maxX},
           {"maxY", s.maxY},       {"maxChannel", s.maxChannel}, {"psnr", s.psnr}};
 }
 
@@ -334,7 +339,8 @@ const char* statusName(CompareStatus s) {
 
 }  // namespace
 
-std::string compareJson(const CompareResult& r, const std::string& pathA, const std::string& pathB) {
+std::string compareJson(const CompareResult& r, const std::string& pathA,
+                        const std::string& pathB) {
   nlohmann::ordered_json j = {{"imageA", pathA},
                               {"imageB", pathB},
                               {"status", statusName(r.status)},

@@ -22,7 +22,7 @@ struct CompareOptions {
   double failRelative = 0.0;
   double warn = 1e-6;
   double warnRelative = 0.0;
-  double failPercent = 0.0;  // fail when more than this % of the pixels fail ...
+  double failPercent = 0.0;         // fail when more than this % of the pixels fail ...
   std::uint64_t allowFailures = 0;  // ... and more than this many pixels
   double warnPercent = 0.0;
   double hardFail = std::numeric_limits<double>::infinity();  // fail if any |a - b| exceeds it
@@ -32,7 +32,7 @@ struct CompareOptions {
 // PSNR takes the peak as 1.0 (linear HDR has no natural maximum; 1.0 is display white):
 // PSNR = 10 log10(1 / MSE) = -20 log10(RMS), +infinity for identical images.
 struct ErrorStats {
-  std::string channel;  // the channel's name; "overall" for all compared channels together
+  std::string channel;       // the channel's name; "overall" for all compared channels together
   std::uint64_t values = 0;  // finite value pairs the statistics cover
   double meanAbs = 0.0;
   double rms = 0.0;
@@ -52,7 +52,7 @@ enum class CompareStatus { Pass = 0, Warning = 1, Failure = 2, Mismatch = 3 };
 
 struct CompareResult {
   CompareStatus status = CompareStatus::Pass;
-  std::string mismatch;  // why, for CompareStatus::Mismatch (no statistics then)
+  std::string mismatch;               // why, for CompareStatus::Mismatch (no statistics then)
   std::vector<std::string> channels;  // the compared channels, A's order
   std::vector<std::string> notes;     // e.g. channels of B that were not compared
   std::vector<ErrorStats> perChannel;

@@ -72,8 +72,8 @@ DisplayView resolve(const OCIO::ConstConfigRcPtr& config, const std::string& dis
   if (result.view.empty()) result.view = config->getDefaultView(result.display.c_str());
   const std::vector<std::string> views = viewsOf(config, result.display);
   if (!contains(views, result.view)) {
-    throw InputError("unknown view '" + result.view + "' for display '" + result.display +
-                     "' in " + ocioConfigSource() + " (valid: " + joined(views) + ")");
+    throw InputError("unknown view '" + result.view + "' for display '" + result.display + "' in " +
+                     ocioConfigSource() + " (valid: " + joined(views) + ")");
   }
   return result;
 }

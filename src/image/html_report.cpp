@@ -18,9 +18,10 @@ namespace {
 // at most maxWidth: every output pixel averages a whole block (clipped at the right and
 // bottom edges), so a thumbnail never aliases the render it stands for.
 Image shrinkBeauty(const Image& image, int maxWidth) {
-  const ImageChannel* channels[4] = {image.findChannel("R"), image.findChannel("G"), image.findChannel("B"),
-                                     image.findChannel("A")};
-  if (!channels[0] || !channels[1] || !channels[2]) throw InputError("report: an image without R, G and B channels");
+  const ImageChannel* channels[4] = {image.findChannel("R"), image.findChannel("G"),
+                                     image.findChannel("B"), image.findChannel("A")};
+  if (!channels[0] || !channels[1] || !channels[2])
+    throw InputError("report: an image without R, G and B channels");
   const int factor = std::max(1, (image.width() + maxWidth - 1) / std::max(1, maxWidth));
   const int w = (image.width() + factor - 1) / factor, h = (image.height() + factor - 1) / factor;
   Image small(w, h);
@@ -41,7 +42,8 @@ Image shrinkBeauty(const Image& image, int maxWidth) {
   return small;
 }
 
-ReportImage thumbnail(const Image& image, const std::string& label, int maxWidth, const char* view) {
+ReportImage thumbnail(const Image& image, const std::string& label, int maxWidth,
+                      const char* view) {
   const Image small = shrinkBeauty(image, maxWidth);
   WriteOptions options;
   options.view = view;
@@ -73,7 +75,8 @@ int statusRank(ReportStatus s) {
   return 3;
 }
 
-constexpr const char* kStyle = R"(body{font-family:sans-serif;margin:1.5em;background:#fafafa;color:#222}
+constexpr const char* kStyle =
+    R"(body{font-family:sans-serif;margin:1.5em;background:#fafafa;color:#222}
 h1{font-size:1.4em}h2{font-size:1.1em;margin:0 0 .4em 0}
 section{background:#fff;border:1px solid #ccc;border-left:6px solid #888;padding:.8em 1em;margin:1em 0}
 section.pass{border-left-color:#2a2}section.warning{border-left-color:#d90}
@@ -126,27 +129,30 @@ std::string htmlReport(const std::string& title, std::vector<ReportEntry> entrie
   for (const ReportEntry& e : entries) ++counts[3 - statusRank(e.status)];
 
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" << escapeHtml(title)
-    << "</title>\n<style>" << kStyle << "</style>\n<script>" << kImageCheck << "</script></head>\n<body>\n<h1>"
-    << escapeHtml(title) << "</h1>\n<p>" << entries.size() << " entries: " << counts[3] << " errors, " << counts[2]
-    << " failures, " << counts[1] << " warnings, " << counts[0]
-    << " passes; worst first. Thumbnails: linear renders through the OCIO display transform; heat maps as "
+  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>"
+    << escapeHtml(title) << "</title>\n<style>" << kStyle << "</style>\n<script>" << kImageCheck
+    << "</script></head>\n<body>\n<h1>" << escapeHtml(title) << "</h1>\n<p>" << entries.size()
+    << " entries: " << counts[3] << " errors, " << counts[2] << " failures, " << counts[1]
+    << " warnings, " << counts[0]
+    << " passes; worst first. Thumbnails: linear renders through the OCIO display transform; heat "
+       "maps as "
        "computed.</p>\n<p id=\"image-check\">images not checked yet</p>\n";
   for (const ReportEntry& e : entries) {
     const char* status = reportStatusName(e.status);
-    o << "<section class=\"" << status << "\"><h2>" << escapeHtml(e.title) << "<span class=\"status\">" << status
-      << "</span></h2>\n";
+    o << "<section class=\"" << status << "\"><h2>" << escapeHtml(e.title)
+      << "<span class=\"status\">" << status << "</span></h2>\n";
     if (!e.message.empty()) o << "<pre>" << escapeHtml(e.message) << "</pre>\n";
     for (const ReportImage& image : e.images) {
-      o << "<figure><img alt=\"" << escapeHtml(image.label) << "\" width=\"" << image.width << "\" height=\""
-        << image.height << "\" src=\"data:image/png;base64," << encodeBase64(image.png) << "\"><figcaption>"
-        << escapeHtml(image.label) << "</figcaption></figure>\n";
+      o << "<figure><img alt=\"" << escapeHtml(image.label) << "\" width=\"" << image.width
+        << "\" height=\"" << image.height << "\" src=\"data:image/png;base64,"
+        << encodeBase64(image.png) << "\"><figcaption>" << escapeHtml(image.label)
+        << "</figcaption></figure>\n";
     }
     if (!e.metrics.empty()) {
       o << "<div><table><tr><th>metric</th><th>value</th></tr>\n";
       for (const ReportMetric& m : e.metrics) {
-        o << "<tr><td class=\"name\">" << escapeHtml(m.name) << "</td><td" << (m.bad ? " class=\"bad\"" : "") << ">"
-          << escapeHtml(m.value) << "</td></tr>\n";
+        o << "<tr><td class=\"name\">" << escapeHtml(m.name) << "</td><td"
+          << (m.bad ? " class=\"bad\"" : "") << ">" << escapeHtml(m.value) << "</td></tr>\n";
       }
       o << "</table>";
     } else {
@@ -169,11 +175,14 @@ std::string htmlReport(const std::string& title, std::vector<ReportEntry> entrie
   return o.str();
 }
 
-void writeHtmlReport(const std::string& path, const std::string& title, std::vector<ReportEntry> entries) {
+void writeHtmlReport(const std::string& path, const std::string& title,
+                     std::vector<ReportEntry> entries) {
   namespace fs = std::filesystem;
-  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  const fs::path folder =
+      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw InputError("report '" + path + "': the folder '" + folder.string() + "' does not exist");
+  if (!fs::is_directory(folder, ec))
+    throw InputError("report '" + path + "': the folder '" + folder.string() + "' does not exist");
   if (fs::is_directory(path, ec)) throw InputError("report '" + path + "' is a folder");
   const std::string html = htmlReport(title, std::move(entries));
   writeFileAtomically(path, std::vector<unsigned char>(html.begin(), html.end()));

@@ -24,7 +24,8 @@ struct ReportImage {
 // display PNGs get), box-filtered down to at most maxWidth pixels wide.
 ReportImage renderThumbnail(const Image& image, const std::string& label, int maxWidth = 320);
 // The same for an image whose values are display values already (a heat map): the Raw view.
-ReportImage displayValuesThumbnail(const Image& image, const std::string& label, int maxWidth = 320);
+ReportImage displayValuesThumbnail(const Image& image, const std::string& label,
+                                   int maxWidth = 320);
 
 struct ReportMetric {
   std::string name;

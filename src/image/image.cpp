@@ -179,7 +179,8 @@ Vec3f Image::albedo(int x, int y) const {
 void Image::setObjectId(int x, int y, std::uint32_t id) {
   if (id > kMaxObjectId) {
     throw InputError("object id " + std::to_string(id) + " exceeds " +
-                     std::to_string(kMaxObjectId) + ", the largest integer a float id "
+                     std::to_string(kMaxObjectId) +
+                     ", the largest integer a float id "
                      "channel holds exactly");
   }
   value(layerOf(Aov::ObjectId), 0, x, y) = static_cast<float>(id);
@@ -189,8 +190,8 @@ std::uint32_t Image::objectId(int x, int y) const {
   const float v = value(layerOf(Aov::ObjectId), 0, x, y);
   // A read file may hold anything here; only non-negative integers are ids.
   if (!(v >= 0.0f) || v > static_cast<float>(kMaxObjectId) || v != std::floor(v)) {
-    throw InputError("id channel value " + std::to_string(v) + " at (" + std::to_string(x) +
-                     ", " + std::to_string(y) + ") is not an object id");
+    throw InputError("id channel value " + std::to_string(v) + " at (" + std::to_string(x) + ", " +
+                     std::to_string(y) + ") is not an object id");
   }
   return static_cast<std::uint32_t>(v);
 }

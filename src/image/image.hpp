@@ -126,8 +126,8 @@ class Image {
   int fullWidth_ = 0;  // 0: the image's own size
   int fullHeight_ = 0;
   std::vector<ImageChannel> channels_;
-  int layerChannels_[kLayers][4] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1},
-                                    {-1, -1, -1, -1}, {-1, -1, -1, -1}};
+  int layerChannels_[kLayers][4] = {
+      {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}, {-1, -1, -1, -1}};
 };
 
 // A rendered frame as an image: the beauty layer, then the `aovs` layers in that order, in

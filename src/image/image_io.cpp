@@ -81,8 +81,8 @@ void checkMetadata(const std::vector<Attribute>& metadata) {
       throw InputError("metadata name '" + name + "' must be letters, digits and '_' only");
     }
     if (name == "colorSpace" || name == "display" || name == "view") {
-      throw InputError("metadata name '" + name + "' is reserved (the writer sets crossray:" +
-                       name + ")");
+      throw InputError("metadata name '" + name +
+                       "' is reserved (the writer sets crossray:" + name + ")");
     }
     for (std::size_t k = 0; k < i; ++k) {
       if (metadata[k].name == name) throw InputError("metadata name '" + name + "' is repeated");
@@ -123,8 +123,9 @@ Encoded encodeExr(const Image& image, const WriteOptions& options) {
     if (name == "A") e.spec.alpha_channel = c;
     if (name == "Z") e.spec.z_channel = c;
     // Z and id stay float in half files (see ExrPrecision::Half).
-    if (half) e.spec.channelformats.push_back(name == "Z" || name == "id" ? OIIO::TypeFloat
-                                                                          : OIIO::TypeHalf);
+    if (half)
+      e.spec.channelformats.push_back(name == "Z" || name == "id" ? OIIO::TypeFloat
+                                                                  : OIIO::TypeHalf);
   }
   e.spec.attribute("compression", half ? "piz" : "zip");
   e.spec.attribute("oiio:ColorSpace", "lin_rec709");
@@ -230,9 +231,7 @@ std::vector<unsigned char> encodeFile(const std::string& path, const Encoded& en
       throw failure(why);
     }
     if (!out->close()) throw failure(out->geterror());
-  } catch (const std::bad_alloc&) {
-    throw failure("out of memory");
-  }
+  } catch (const std::bad_alloc&) { throw failure("out of memory"); }
   return bytes;
 }
 
@@ -312,8 +311,7 @@ Image readPixels(const std::string& path, ImageDecoder& decoder) {
   decoder.read(h.channels, SampleType::Float, pixelsRead.data());
 
   Image image = Image::withoutChannels(h.width, h.height);
-  image.setFrame(static_cast<int>(originX), static_cast<int>(originY), h.fullWidth,
-                 h.fullHeight);
+  image.setFrame(static_cast<int>(originX), static_cast<int>(originY), h.fullWidth, h.fullHeight);
   for (std::size_t c = 0; c < channels; ++c) {
     std::string name = c < h.channelNames.size() ? h.channelNames[c] : std::string();
     if (name.empty()) name = "channel" + std::to_string(c);
@@ -340,14 +338,14 @@ void validateOutputPath(const std::string& path) {
   }
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError("output file '" + path + "' is a folder");
-  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".")
-                                                               : fs::path(path).parent_path();
+  const fs::path folder =
+      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   if (!fs::is_directory(folder, ec)) {
     throw InputError("output folder '" + folder.string() + "' does not exist");
   }
   if (::access(folder.c_str(), W_OK | X_OK) != 0) {
-    throw InputError("output folder '" + folder.string() + "' is not writable: " +
-                     std::strerror(errno));
+    throw InputError("output folder '" + folder.string() +
+                     "' is not writable: " + std::strerror(errno));
   }
 }
 
@@ -355,9 +353,10 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
   validateOutputPath(path);
   checkMetadata(options.metadata);
   const OutputKind kind = outputKind(path);
-  const Encoded encoded = kind == OutputKind::Exr
-                              ? encodeExr(image, options)
-                              : encodeDisplay(image, options, kind == OutputKind::Png && options.displayAlpha);
+  const Encoded encoded =
+      kind == OutputKind::Exr
+          ? encodeExr(image, options)
+          : encodeDisplay(image, options, kind == OutputKind::Png && options.displayAlpha);
   writeAtomically(path, encoded);
 }
 

@@ -26,8 +26,8 @@ inline std::uint16_t le16(Span b, std::uint64_t at) {
   return static_cast<std::uint16_t>(b[at] | (b[at + 1] << 8));
 }
 inline std::uint32_t le32(Span b, std::uint64_t at) {
-  return std::uint32_t{b[at]} | (std::uint32_t{b[at + 1]} << 8) |
-         (std::uint32_t{b[at + 2]} << 16) | (std::uint32_t{b[at + 3]} << 24);
+  return std::uint32_t{b[at]} | (std::uint32_t{b[at + 1]} << 8) | (std::uint32_t{b[at + 2]} << 16) |
+         (std::uint32_t{b[at + 3]} << 24);
 }
 inline std::uint16_t be16(Span b, std::uint64_t at) {
   return static_cast<std::uint16_t>((b[at] << 8) | b[at + 1]);

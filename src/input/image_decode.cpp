@@ -48,8 +48,7 @@ std::variant<std::string, int, float> attributeValue(const OIIO::ParamValue& p) 
 }  // namespace
 
 struct ImageDecoder::Reader {
-  Reader(std::span<const std::uint8_t> bytes, const std::string& fileLabel,
-         std::string formatName)
+  Reader(std::span<const std::uint8_t> bytes, const std::string& fileLabel, std::string formatName)
       : memory(bytes.data(), bytes.size()), label(fileLabel), format(std::move(formatName)) {}
 
   InputError failure(const std::string& what) const {
@@ -100,10 +99,9 @@ ImageDecoder::ImageDecoder(std::span<const std::uint8_t> input, const CheckedIma
   }
   if (checked.width != 0 &&
       (checked.width != dim(spec.width) || checked.height != dim(spec.height))) {
-    throw InputError(label + ": " + r.format + " header declares " +
-                     std::to_string(checked.width) + " x " + std::to_string(checked.height) +
-                     " but decodes as " + std::to_string(spec.width) + " x " +
-                     std::to_string(spec.height));
+    throw InputError(label + ": " + r.format + " header declares " + std::to_string(checked.width) +
+                     " x " + std::to_string(checked.height) + " but decodes as " +
+                     std::to_string(spec.width) + " x " + std::to_string(spec.height));
   }
   header_.width = spec.width;
   header_.height = spec.height;
@@ -152,9 +150,7 @@ void ImageDecoder::read(int channels, SampleType type, void* out) {
 void guardDecoding(const std::string& label, const std::function<void()>& decode) {
   try {
     decode();
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::bad_alloc&) {
+  } catch (const InputError&) { throw; } catch (const std::bad_alloc&) {
     OIIO::geterror();  // leave no stale message for the next read
     throw InputError(label + ": out of memory while decoding");
   } catch (const std::exception& e) {

@@ -93,10 +93,9 @@ CheckedImageBytes checkPng(Span b, const std::string& label, ImageMetadata metad
       colourType = b[at + 17];
       // Allowed bit depths per colour type (ISO/IEC 15948 Table 11.1).
       const bool lowDepth = depth == 1 || depth == 2 || depth == 4 || depth == 8;
-      const bool valid = (colourType == 0 && (lowDepth || depth == 16)) ||
-                         (colourType == 3 && lowDepth) ||
-                         ((colourType == 2 || colourType == 4 || colourType == 6) &&
-                          (depth == 8 || depth == 16));
+      const bool valid =
+          (colourType == 0 && (lowDepth || depth == 16)) || (colourType == 3 && lowDepth) ||
+          ((colourType == 2 || colourType == 4 || colourType == 6) && (depth == 8 || depth == 16));
       if (!valid) {
         fail(label, "PNG colour type " + std::to_string(colourType) + " with bit depth " +
                         std::to_string(depth) + " is invalid");
@@ -105,21 +104,22 @@ CheckedImageBytes checkPng(Span b, const std::string& label, ImageMetadata metad
         fail(label, "PNG IHDR declares an unknown compression, filter or interlace method");
       }
       if (width == 0 || height == 0 || width > 0x7fffffffu || height > 0x7fffffffu) {
-        fail(label, "PNG declares a size of " + std::to_string(width) + " x " +
-                        std::to_string(height));
+        fail(label,
+             "PNG declares a size of " + std::to_string(width) + " x " + std::to_string(height));
       }
       out.width = width;
       out.height = height;
     }
-    const bool keep = type == "IHDR" || type == "PLTE" || type == "tRNS" || type == "IDAT" ||
-                      type == "IEND";
+    const bool keep =
+        type == "IHDR" || type == "PLTE" || type == "tRNS" || type == "IDAT" || type == "IEND";
     if (!keep && type[0] >= 'A' && type[0] <= 'Z') {
       fail(label, "PNG has an unknown critical chunk '" + type + "'");
     }
     if (type == "tRNS") transparency = true;
     if (type == "IEND") sawIend = true;
-    if (keep && strip) out.rewritten.insert(out.rewritten.end(), b.begin() + static_cast<std::ptrdiff_t>(at),
-                                   b.begin() + static_cast<std::ptrdiff_t>(at + 12 + length));
+    if (keep && strip)
+      out.rewritten.insert(out.rewritten.end(), b.begin() + static_cast<std::ptrdiff_t>(at),
+                           b.begin() + static_cast<std::ptrdiff_t>(at + 12 + length));
     at += 12 + length;
   }
   static constexpr std::uint64_t kChannels[7] = {1, 0, 3, 3, 2, 0, 4};
@@ -153,8 +153,8 @@ class JpegMetadata {
       // them to offsets it trusts, so a gap or a duplicate is rejected here.
       if (count == 0 || sequence == 0 || sequence > count ||
           (iccChunkCount_ >= 0 && count != iccChunkCount_) || iccChunks_.count(sequence) != 0) {
-        fail(label_, "JPEG ICC profile chunks are inconsistent (chunk " +
-                         std::to_string(sequence) + " of " + std::to_string(count) + ")");
+        fail(label_, "JPEG ICC profile chunks are inconsistent (chunk " + std::to_string(sequence) +
+                         " of " + std::to_string(count) + ")");
       }
       iccChunkCount_ = count;
       iccChunks_[sequence].assign(segment.begin() + 14, segment.end());
@@ -236,8 +236,8 @@ CheckedImageBytes checkJpeg(Span b, const std::string& label, ImageMetadata meta
     const std::uint64_t start = at - 2;  // one 0xFF and the marker
     at += length;
     bool keep = false;
-    const bool isFrame = marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 &&
-                         marker != 0xcc;
+    const bool isFrame =
+        marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
     if (isFrame) {
       if (haveFrame) fail(label, "JPEG has two frame headers");
       // Baseline, extended, progressive, and their arithmetic-coded forms; lossless and
@@ -454,7 +454,8 @@ CheckedImageBytes identify(Span b, const std::string& label, const ImageLimits& 
   }
   if (looksLikeTga(b)) return checkTga(b, label);
   if (looksLikeText(b)) {
-    fail(label, "is a text file, not an image (accepted: " + std::string(kReadableImageFormats) + ")");
+    fail(label,
+         "is a text file, not an image (accepted: " + std::string(kReadableImageFormats) + ")");
   }
   fail(label, "is not an image in a supported format (first bytes " + hexBytes(b, 8) +
                   "; accepted: " + std::string(kReadableImageFormats) + ")");

@@ -49,8 +49,7 @@ CheckedImageBytes checkBmp(Span b, const std::string& label) {
   }
   // Each compression goes with its bit depths (RLE only bottom-up); OIIO 2.4.7 decodes RLE8
   // data in a 32-bit image past its buffer (palette32bit-corrupt.bmp).
-  const bool validCompression = compression == 0 ||
-                                (compression == 1 && bpp == 8 && !topDown) ||
+  const bool validCompression = compression == 0 || (compression == 1 && bpp == 8 && !topDown) ||
                                 (compression == 2 && bpp == 4 && !topDown) ||
                                 (compression == 3 && (bpp == 16 || bpp == 32));
   if (!validCompression) {
@@ -135,8 +134,9 @@ CheckedImageBytes checkBmp(Span b, const std::string& label) {
         if (!inside(b, at, bytes)) fail(label, "BMP run-length data is truncated");
         for (std::uint64_t k = 0; k < value; ++k) {
           const std::uint64_t nibbles = b[at + k / 2];
-          const std::uint64_t index =
-              bpp == 8 ? b[at + k] : k % 2 == 0 ? nibbles >> 4 : nibbles & 15;
+          const std::uint64_t index = bpp == 8     ? b[at + k]
+                                      : k % 2 == 0 ? nibbles >> 4
+                                                   : nibbles & 15;
           if (index >= paletteCount) badIndex(index);
         }
         at += bytes + (bytes % 2);
@@ -173,11 +173,11 @@ bool looksLikeTga(Span b) {
   const bool validType =
       type == 1 || type == 2 || type == 3 || type == 9 || type == 10 || type == 11;
   const bool validDepth = bpp == 8 || bpp == 15 || bpp == 16 || bpp == 24 || bpp == 32;
-  const bool validMap = cmapType == 0 || (cmapType == 1 && (cmapSize == 15 || cmapSize == 16 ||
-                                                            cmapSize == 24 || cmapSize == 32));
-  return hasTgaFooter(b) ||
-         (validType && validDepth && validMap && le16(b, 12) > 0 && le16(b, 14) > 0 &&
-          (b[17] & 0xc0) == 0);
+  const bool validMap =
+      cmapType == 0 ||
+      (cmapType == 1 && (cmapSize == 15 || cmapSize == 16 || cmapSize == 24 || cmapSize == 32));
+  return hasTgaFooter(b) || (validType && validDepth && validMap && le16(b, 12) > 0 &&
+                             le16(b, 14) > 0 && (b[17] & 0xc0) == 0);
 }
 
 CheckedImageBytes checkTga(Span b, const std::string& label) {
@@ -212,10 +212,11 @@ CheckedImageBytes checkTga(Span b, const std::string& label) {
   // Colour-mapped pixels are 8-bit indices into a map that starts at entry 0 (OIIO 2.4.7
   // indexes its palette with wider pixels unchecked: crash-20250423.tga).
   if (mapped && (cmapType != 1 || bpp != 8 || cmapFirst != 0 || cmapLength == 0)) {
-    fail(label, "TGA colour-mapped image needs 8-bit indices into a colour map starting at entry 0"
-                " (has " + std::to_string(bpp) + "-bit pixels, map of " +
-                    std::to_string(cmapLength) + " entries from " +
-                    std::to_string(cmapFirst) + ")");
+    fail(label,
+         "TGA colour-mapped image needs 8-bit indices into a colour map starting at entry 0"
+         " (has " +
+             std::to_string(bpp) + "-bit pixels, map of " + std::to_string(cmapLength) +
+             " entries from " + std::to_string(cmapFirst) + ")");
   }
   if (rgb && bpp != 15 && bpp != 16 && bpp != 24 && bpp != 32) {
     fail(label, "TGA true-colour pixels of " + std::to_string(bpp) + " bits are invalid");

@@ -110,10 +110,22 @@ class TiffReader {
  private:
   static std::uint64_t typeSize(std::uint16_t type) {
     switch (type) {
-      case 1: case 2: case 6: case 7: return 1;
-      case 3: case 8: return 2;
-      case 4: case 9: case 11: case 13: return 4;
-      case 5: case 10: case 12: case 16: case 17: case 18: return 8;
+      case 1:
+      case 2:
+      case 6:
+      case 7: return 1;
+      case 3:
+      case 8: return 2;
+      case 4:
+      case 9:
+      case 11:
+      case 13: return 4;
+      case 5:
+      case 10:
+      case 12:
+      case 16:
+      case 17:
+      case 18: return 8;
       default: return 1;
     }
   }
@@ -126,14 +138,18 @@ class TiffReader {
 
 std::string_view tiffCompressionName(std::uint64_t c) {
   switch (c) {
-    case 2: case 3: case 4: return "CCITT fax";
-    case 6: case 7: return "JPEG";
+    case 2:
+    case 3:
+    case 4: return "CCITT fax";
+    case 6:
+    case 7: return "JPEG";
     case 34712: return "JPEG 2000";
     case 34887: return "LERC";
     case 34925: return "LZMA";
     case 50000: return "Zstandard";
     case 50001: return "WebP";
-    case 34676: case 34677: return "SGI LogLuv";
+    case 34676:
+    case 34677: return "SGI LogLuv";
     default: return "unknown";
   }
 }
@@ -143,8 +159,11 @@ std::string_view tiffPhotometricName(std::uint64_t p) {
     case 4: return "transparency mask";
     case 5: return "separated (CMYK)";
     case 6: return "YCbCr";
-    case 8: case 9: case 10: return "CIE L*a*b*";
-    case 32844: case 32845: return "LogL/LogLuv";
+    case 8:
+    case 9:
+    case 10: return "CIE L*a*b*";
+    case 32844:
+    case 32845: return "LogL/LogLuv";
     default: return "unknown";
   }
 }
@@ -163,8 +182,8 @@ CheckedImageBytes checkTiff(Span b, const std::string& label, const ImageLimits&
   const std::uint64_t width = tiff.value(256, 0);
   const std::uint64_t height = tiff.value(257, 0);
   if (width == 0 || height == 0) {
-    fail(label, "TIFF declares a size of " + std::to_string(width) + " x " +
-                    std::to_string(height));
+    fail(label,
+         "TIFF declares a size of " + std::to_string(width) + " x " + std::to_string(height));
   }
   const std::uint64_t samples = tiff.value(277, 1);
   if (samples < 1 || samples > 16) {
@@ -237,8 +256,8 @@ CheckedImageBytes checkTiff(Span b, const std::string& label, const ImageLimits&
     }
     checkDeclaredSize(label, "TIFF tile", blockWidth, blockHeight, samples,
                       std::max<std::uint64_t>(bits / 8, 1), limits);
-    blocks = ((width + blockWidth - 1) / blockWidth) *
-             ((height + blockHeight - 1) / blockHeight) * planes;
+    blocks = ((width + blockWidth - 1) / blockWidth) * ((height + blockHeight - 1) / blockHeight) *
+             planes;
     offsetsTag = 324;
     countsTag = 325;
   } else {
@@ -258,8 +277,8 @@ CheckedImageBytes checkTiff(Span b, const std::string& label, const ImageLimits&
   const std::vector<std::uint64_t> offsets = tiff.values(offsetsTag);
   const std::vector<std::uint64_t> counts = tiff.values(countsTag);
   const std::uint64_t rowBytes = (blockWidth * bits * samplesPerBlock + 7) / 8;
-  const std::uint64_t blocksDown = tiled ? (height + blockHeight - 1) / blockHeight
-                                         : (height + blockHeight - 1) / blockHeight;
+  const std::uint64_t blocksDown =
+      tiled ? (height + blockHeight - 1) / blockHeight : (height + blockHeight - 1) / blockHeight;
   const std::uint64_t blocksAcross = tiled ? (width + blockWidth - 1) / blockWidth : 1;
   for (std::uint64_t k = 0; k < blocks; ++k) {
     if (counts[k] == 0 || offsets[k] < 8 || !inside(b, offsets[k], counts[k])) {
@@ -295,7 +314,6 @@ CheckedImageBytes checkTiff(Span b, const std::string& label, const ImageLimits&
   out.channels = photometric == 3 ? 3 : samples;
   return out;
 }
-
 
 }  // namespace format_detail
 }  // namespace crossray

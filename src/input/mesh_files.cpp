@@ -172,8 +172,8 @@ class ObjParser {
   void arity(const std::vector<Token>& t, std::size_t lo, std::size_t hi, const char* what) {
     const std::size_t n = t.size() - 1;
     if (n < lo || n > hi) {
-      fail(name_, t[0].line, t[0].column, std::string(what) + ", got " + std::to_string(n) +
-                                              " value" + (n == 1 ? "" : "s"));
+      fail(name_, t[0].line, t[0].column,
+           std::string(what) + ", got " + std::to_string(n) + " value" + (n == 1 ? "" : "s"));
     }
   }
 
@@ -187,9 +187,11 @@ class ObjParser {
   std::int64_t index(std::string_view part, long column, long line, std::size_t count,
                      const char* what) {
     const auto value = parseInteger(part);
-    if (!value) fail(name_, line, column, std::string("expected a ") + what + " index, got " +
-                                              inQuotes(part));
-    if (*value == 0) fail(name_, line, column, std::string(what) + " index 0: OBJ indices start at 1");
+    if (!value)
+      fail(name_, line, column,
+           std::string("expected a ") + what + " index, got " + inQuotes(part));
+    if (*value == 0)
+      fail(name_, line, column, std::string(what) + " index 0: OBJ indices start at 1");
     const auto n = static_cast<long long>(count);
     const long long resolved = *value > 0 ? *value - 1 : n + *value;
     if (resolved < 0 || resolved >= n) {
@@ -303,9 +305,13 @@ std::optional<PlyType> plyType(std::string_view s) {
 
 std::size_t sizeOf(PlyType t) {
   switch (t) {
-    case PlyType::Int8: case PlyType::UInt8: return 1;
-    case PlyType::Int16: case PlyType::UInt16: return 2;
-    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
+    case PlyType::Int8:
+    case PlyType::UInt8: return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16: return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32: return 4;
     case PlyType::Float64: return 8;
   }
   return 1;
@@ -503,7 +509,8 @@ class PlyParser {
       }
       i = end + 1;
       if (line == 1) {
-        if (t.size() != 1 || t[0].text != "ply") fail(name_, 1, 1, "not a PLY file (no 'ply' line)");
+        if (t.size() != 1 || t[0].text != "ply")
+          fail(name_, 1, 1, "not a PLY file (no 'ply' line)");
         continue;
       }
       if (t.empty()) continue;
@@ -516,7 +523,8 @@ class PlyParser {
       }
       if (key == "comment" || key == "obj_info") continue;
       if (key == "format") {
-        if (t.size() != 3 || t[2].text != "1.0") fail(name_, line, 1, "expected 'format <type> 1.0'");
+        if (t.size() != 3 || t[2].text != "1.0")
+          fail(name_, line, 1, "expected 'format <type> 1.0'");
         if (t[1].text == "ascii") {
           binary_ = false;
         } else if (t[1].text == "binary_little_endian") {
@@ -536,7 +544,8 @@ class PlyParser {
           fail(name_, line, t[2].column, "bad element count " + inQuotes(t[2].text));
         }
         for (const PlyElement& e : elements_) {
-          if (e.name == t[1].text) fail(name_, line, t[1].column, "duplicate element " + inQuotes(e.name));
+          if (e.name == t[1].text)
+            fail(name_, line, t[1].column, "duplicate element " + inQuotes(e.name));
         }
         elements_.push_back({std::string(t[1].text), std::uint64_t(*count), {}, line});
       } else if (key == "property") {
@@ -559,14 +568,16 @@ class PlyParser {
     if (t.size() == 5 && t[1].text == "list") {
       p.isList = true;
       p.countType = typeAt(2);
-      if (!isInteger(p.countType)) fail(name_, line, t[2].column, "a list count must be an integer type");
+      if (!isInteger(p.countType))
+        fail(name_, line, t[2].column, "a list count must be an integer type");
       p.type = typeAt(3);
       p.name = std::string(t[4].text);
     } else if (t.size() == 3 && t[1].text != "list") {
       p.type = typeAt(1);
       p.name = std::string(t[2].text);
     } else {
-      fail(name_, line, 1, "expected 'property <type> <name>' or 'property list <type> <type> <name>'");
+      fail(name_, line, 1,
+           "expected 'property <type> <name>' or 'property list <type> <type> <name>'");
     }
     if (elements_.back().find(p.name) >= 0) {
       fail(name_, line, t.back().column, "duplicate property " + inQuotes(p.name));
@@ -577,7 +588,8 @@ class PlyParser {
   void checkLayout(const PlyElement& vertex, const PlyElement& face) {
     for (const char* axis : {"x", "y", "z"}) {
       if (vertex.find(axis) < 0) {
-        fail(name_, vertex.line, 1, std::string("the vertex element has no property '") + axis + "'");
+        fail(name_, vertex.line, 1,
+             std::string("the vertex element has no property '") + axis + "'");
       }
     }
     const int n[3] = {vertex.find("nx"), vertex.find("ny"), vertex.find("nz")};
@@ -658,13 +670,14 @@ class PlyParser {
       }
       mesh.positions.push_back(position);
       if (nx >= 0) {
-        mesh.normals.push_back(unitNormal(Vec3(at(nx), at(ny), at(nz)), name_,
-                                          binary_ ? e.line : line, 1));
+        mesh.normals.push_back(
+            unitNormal(Vec3(at(nx), at(ny), at(nz)), name_, binary_ ? e.line : line, 1));
       }
       if (uIndex_ >= 0) {
         const Vec2 uv(at(uIndex_), at(vIndex_));
         if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
-          fail(name_, binary_ ? e.line : line, 1, "vertex " + std::to_string(k) + " has a non-finite uv");
+          fail(name_, binary_ ? e.line : line, 1,
+               "vertex " + std::to_string(k) + " has a non-finite uv");
         }
         mesh.uvs.push_back(uv);
       }
@@ -680,7 +693,8 @@ class PlyParser {
     return n;
   }
 
-  void readFaces(PlyData& data, const PlyElement& e, std::uint64_t vertexCount, TriangleMesh& mesh) {
+  void readFaces(PlyData& data, const PlyElement& e, std::uint64_t vertexCount,
+                 TriangleMesh& mesh) {
     std::vector<std::uint32_t> polygon;
     for (std::uint64_t k = 0; k < e.count; ++k) {
       for (std::size_t p = 0; p < e.properties.size(); ++p) {

@@ -13,8 +13,9 @@ void requireRegularFile(const std::string& path, const std::string& label) {
   if (ec || !fs::exists(status)) throw InputError(label + " not found");
   if (fs::is_directory(status)) throw InputError(label + " is a folder, not a file");
   if (!fs::is_regular_file(status)) {
-    throw InputError(label + " is not a regular file (a FIFO, socket or device would block "
-                             "or never end)");
+    throw InputError(label +
+                     " is not a regular file (a FIFO, socket or device would block "
+                     "or never end)");
   }
 }
 

@@ -16,11 +16,16 @@ std::uint64_t memoryBudgetBytes() {
   while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
   const std::string suffix = text.substr(digits);
   int shift = -1;
-  if (suffix.empty()) shift = 0;
-  else if (suffix == "K" || suffix == "k") shift = 10;
-  else if (suffix == "M" || suffix == "m") shift = 20;
-  else if (suffix == "G" || suffix == "g") shift = 30;
-  else if (suffix == "T" || suffix == "t") shift = 40;
+  if (suffix.empty())
+    shift = 0;
+  else if (suffix == "K" || suffix == "k")
+    shift = 10;
+  else if (suffix == "M" || suffix == "m")
+    shift = 20;
+  else if (suffix == "G" || suffix == "g")
+    shift = 30;
+  else if (suffix == "T" || suffix == "t")
+    shift = 40;
   if (digits == 0 || digits > 12 || shift < 0) {
     throw InputError("CROSSRAY_MEMORY_LIMIT is '" + text +
                      "': expected a whole number of bytes, optionally with K, M, G or T");
@@ -32,9 +37,12 @@ std::uint64_t memoryBudgetBytes() {
 
 std::string formatBytes(double bytes) {
   char text[64];
-  if (bytes >= double(std::uint64_t(1) << 30)) std::snprintf(text, sizeof text, "%.1f GiB", bytes / double(1 << 30));
-  else if (bytes >= double(1 << 20)) std::snprintf(text, sizeof text, "%.1f MiB", bytes / double(1 << 20));
-  else std::snprintf(text, sizeof text, "%.0f bytes", bytes);
+  if (bytes >= double(std::uint64_t(1) << 30))
+    std::snprintf(text, sizeof text, "%.1f GiB", bytes / double(1 << 30));
+  else if (bytes >= double(1 << 20))
+    std::snprintf(text, sizeof text, "%.1f MiB", bytes / double(1 << 20));
+  else
+    std::snprintf(text, sizeof text, "%.0f bytes", bytes);
   return text;
 }
 

@@ -31,10 +31,10 @@ constexpr double kClosedFormResolution = 1e-6;
 constexpr int kPolishSteps = 4;
 
 struct Evaluation {
-  double value;   // p(t)
-  double d1;      // p'(t)
-  double d2;      // p''(t)
-  double bound;   // sum |c_k| |t|^k: Horner's rounding error is at most ~ n eps times this
+  double value;  // p(t)
+  double d1;     // p'(t)
+  double d2;     // p''(t)
+  double bound;  // sum |c_k| |t|^k: Horner's rounding error is at most ~ n eps times this
 };
 
 // Horner's rule for p, p' and p'' together.
@@ -92,8 +92,8 @@ bool verified(const double* c, int degree, double t) {
 // it stays inside the cluster (vertex within `radius`, roots within `window`, half the
 // distance to the neighbouring candidates); otherwise each candidate is polished on its own
 // and kept only if it then verifies as a root.
-int resolveCluster(const double* c, int degree, double t0, double t1, double radius,
-                   double window, double* out) {
+int resolveCluster(const double* c, int degree, double t0, double t1, double radius, double window,
+                   double* out) {
   const double mid = 0.5 * (t0 + t1);
   double m = mid;
   Evaluation e = evaluate(c, degree, m);
@@ -152,10 +152,9 @@ int finishRoots(const double* c, int degree, double* candidates, int n, double* 
     const double g = gap(i);
     // A cluster: two candidates within 1e-4 of their own magnitude or within the
     // resolution, and four times closer to each other than to any other candidate.
-    const double radius =
-        (i + 1 < n)
-            ? std::max(1e-4 * std::max(-candidates[i], candidates[i + 1]), resolution * scale)
-            : 0.0;
+    const double radius = (i + 1 < n) ? std::max(1e-4 * std::max(-candidates[i], candidates[i + 1]),
+                                                 resolution * scale)
+                                      : 0.0;
     if (g <= radius && g <= 0.25 * gap(i - 1) && g <= 0.25 * gap(i + 1)) {
       count += resolveCluster(c, degree, candidates[i], candidates[i + 1], radius + g,
                               0.5 * std::min(gap(i - 1), gap(i + 1)), out + count);
@@ -339,8 +338,8 @@ int solveCubicCandidates(const double* c, double* candidates) {
     n = monicCubic(c[1] / c[0], c[2] / c[0], c[3] / c[0], candidates, false);  // (6.7)
   }
   double roots[4];
-  const int count =
-      deflateIfDominant(c, 3, roots, finishRoots(c, 3, candidates, n, roots, kClosedFormResolution));
+  const int count = deflateIfDominant(
+      c, 3, roots, finishRoots(c, 3, candidates, n, roots, kClosedFormResolution));
   std::copy(roots, roots + count, candidates);
   return count;
 }
@@ -486,10 +485,9 @@ bool smallestQuarticRootAbove(double b, double c, double d, double e, double low
   };
   for (int i = 0; i < n; ++i) {
     const double g = gap(i);
-    const double radius =
-        (i + 1 < n) ? std::max(1e-4 * std::max(-candidates[i], candidates[i + 1]),
-                               kClosedFormResolution * scale)
-                    : 0.0;
+    const double radius = (i + 1 < n) ? std::max(1e-4 * std::max(-candidates[i], candidates[i + 1]),
+                                                 kClosedFormResolution * scale)
+                                      : 0.0;
     const bool cluster = g <= radius && g <= 0.25 * gap(i - 1) && g <= 0.25 * gap(i + 1);
     const double last = cluster ? candidates[i + 1] : candidates[i];
     if (last < low - 1e-6 * scale) {  // far enough below that no polish can lift it above
@@ -503,8 +501,8 @@ bool smallestQuarticRootAbove(double b, double c, double d, double e, double low
                          0.5 * std::min(gap(i - 1), gap(i + 1)), found);
       ++i;
     } else {
-      found[m++] = polish(coefficients, 4, candidates[i], kPolishSteps,
-                          0.5 * std::min(g, gap(i - 1)));
+      found[m++] =
+          polish(coefficients, 4, candidates[i], kPolishSteps, 0.5 * std::min(g, gap(i - 1)));
     }
     for (int k = 0; k < m; ++k) {
       if (found[k] > low) {

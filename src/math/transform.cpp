@@ -40,10 +40,8 @@ Quaternion Quaternion::fromAxisAngle(const Vec3& axis, double radians) {
 }
 
 Quaternion Quaternion::operator*(const Quaternion& q) const {
-  return {w * q.w - x * q.x - y * q.y - z * q.z,
-          w * q.x + x * q.w + y * q.z - z * q.y,
-          w * q.y - x * q.z + y * q.w + z * q.x,
-          w * q.z + x * q.y - y * q.x + z * q.w};
+  return {w * q.w - x * q.x - y * q.y - z * q.z, w * q.x + x * q.w + y * q.z - z * q.y,
+          w * q.y - x * q.z + y * q.w + z * q.x, w * q.z + x * q.y - y * q.x + z * q.w};
 }
 
 Vec3 Quaternion::rotate(const Vec3& p) const {

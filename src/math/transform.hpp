@@ -24,9 +24,9 @@ class Transform {
   explicit Transform(const Mat4& m);
 
   static Transform translate(const Vec3& t);
-  static Transform scale(const Vec3& s);                             // (4.10)
-  static Transform rotate(const Vec3& axis, double radians);         // (4.22)
-  static Transform rotate(const Quaternion& q);                      // (4.60)
+  static Transform scale(const Vec3& s);                      // (4.10)
+  static Transform rotate(const Vec3& axis, double radians);  // (4.22)
+  static Transform rotate(const Quaternion& q);               // (4.60)
 
   Transform operator*(const Transform& rhs) const;  // rhs applied first
 

@@ -20,8 +20,8 @@ struct GlContext::Impl {
 GlContext::GlContext(int threads) : impl_(std::make_unique<Impl>()) {
   impl_->context = osmesa::create(threads);
   std::string missing;
-#define CROSSRAY_GL_LOAD(type, name)                                                       \
-  gl_.name = reinterpret_cast<type>(osmesa::procAddress("gl" #name));                      \
+#define CROSSRAY_GL_LOAD(type, name)                                  \
+  gl_.name = reinterpret_cast<type>(osmesa::procAddress("gl" #name)); \
   if (!gl_.name) missing += " gl" #name;
   CROSSRAY_GL_FUNCTIONS(CROSSRAY_GL_LOAD)
 #undef CROSSRAY_GL_LOAD

@@ -101,17 +101,15 @@ GpuMesh upload(const gl::Functions& gl, const TriangleMesh& mesh) {
 
 GLint glWrap(TextureWrap wrap) {
   switch (wrap) {
-    case TextureWrap::Repeat:
-      return GL_REPEAT;
-    case TextureWrap::ClampToEdge:
-      return GL_CLAMP_TO_EDGE;
-    case TextureWrap::MirroredRepeat:
-      return GL_MIRRORED_REPEAT;
+    case TextureWrap::Repeat: return GL_REPEAT;
+    case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
   }
   return GL_REPEAT;
 }
 
-// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first, docs/textures.md).
+// Every level of a MIP chain as the tracer samples it, rows in file order (t = 0 first,
+// docs/textures.md).
 void uploadLevels(const gl::Functions& gl, GLenum target, const MipChain& chain) {
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (int level = 0; level < chain.levelCount(); ++level) {

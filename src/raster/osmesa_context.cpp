@@ -18,11 +18,16 @@ struct Context {
 
 Context* create(int threads) {
   if (threads > 0) setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                            OSMESA_CONTEXT_MINOR_VERSION, 5,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            4,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            5,
                             0};
   auto* c = new Context;
   c->context = OSMesaCreateContextAttribs(attributes, nullptr);
@@ -45,9 +50,7 @@ void destroy(Context* c) {
   delete c;
 }
 
-void* procAddress(const char* name) {
-  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
-}
+void* procAddress(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
 
 }  // namespace crossray::osmesa
 

@@ -29,8 +29,9 @@ std::string fragmentSource(const std::string& own) {
   return "#version 450 core\n" + sharedShadingGlsl() + raster_shaders::kFragmentCommon + own;
 }
 
-const char* const kMapSamplers[kMapCount] = {"uDiffuseMap", "uGlossMap", "uEmissionMap", "uRoughnessMap",
-                                             "uOcclusionMap", "uNormalMap", "uHeightMap"};
+const char* const kMapSamplers[kMapCount] = {"uDiffuseMap",   "uGlossMap",     "uEmissionMap",
+                                             "uRoughnessMap", "uOcclusionMap", "uNormalMap",
+                                             "uHeightMap"};
 
 std::string indexed(const char* base, int k) {
   char text[64];
@@ -71,7 +72,8 @@ struct ObjectUniforms {
     }
   }
   GLint model, modelViewProjection, normalMatrix, handedness, objectId;
-  GLint brdfModel, emission, diffuse, specular, shininess, mx, my, diffuseFraction, metallic, roughness;
+  GLint brdfModel, emission, diffuse, specular, shininess, mx, my, diffuseFraction, metallic,
+      roughness;
   GLint normalScale, bumpScale, mirror, alphaMask, alpha, alphaCutoff;
   GLint hasMap[kMapCount], mapOffset[kMapCount], mapRotation[kMapCount], mapScale[kMapCount];
 };
@@ -501,7 +503,8 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
 
 std::vector<float> evaluateGlslProbe(const std::string& body, int paramsPerCase,
                                      const std::vector<float>& params, int cases) {
-  if (paramsPerCase < 1 || cases < 1 || params.size() != std::size_t(paramsPerCase) * std::size_t(cases)) {
+  if (paramsPerCase < 1 || cases < 1 ||
+      params.size() != std::size_t(paramsPerCase) * std::size_t(cases)) {
     throw InputError("GLSL probe: params must hold paramsPerCase x cases values");
   }
   GlContext context;
@@ -509,19 +512,24 @@ std::vector<float> evaluateGlslProbe(const std::string& body, int paramsPerCase,
   const std::string fragment = fragmentSource(
       "uniform sampler2D uParams;\n"
       "layout(location = 0) out vec4 oResult;\n"
-      "float param(int caseIndex, int i) { return texelFetch(uParams, ivec2(i, caseIndex), 0).r; }\n"
+      "float param(int caseIndex, int i) { return texelFetch(uParams, ivec2(i, caseIndex), 0).r; "
+      "}\n"
       "void main() {\n"
       "  int caseIndex = int(gl_FragCoord.x);\n"
-      "  vec4 result = vec4(0.0);\n" + body + "\n"
+      "  vec4 result = vec4(0.0);\n" +
+      body +
+      "\n"
       "  oResult = result;\n"
       "}\n");
-  const gl::Object program = gl::Object::adopt(
-      gl, gl::ObjectKind::Program, context.buildProgram("brdf_probe", raster_shaders::kProbeVertex, fragment));
+  const gl::Object program =
+      gl::Object::adopt(gl, gl::ObjectKind::Program,
+                        context.buildProgram("brdf_probe", raster_shaders::kProbeVertex, fragment));
   const gl::Object texture(gl, gl::ObjectKind::Texture);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, texture.id());
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, paramsPerCase, cases, 0, GL_RED, GL_FLOAT, params.data());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, paramsPerCase, cases, 0, GL_RED, GL_FLOAT,
+                params.data());
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   const gl::Object fbo(gl, gl::ObjectKind::Framebuffer);

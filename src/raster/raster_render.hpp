@@ -31,11 +31,11 @@ struct RasterOptions {
 };
 
 struct RasterResult {
-  Frame frame;  // the full image
-  int samples = 1;              // MSAA samples actually used (the driver may round up)
-  std::size_t triangles = 0;    // drawn per pass
+  Frame frame;                // the full image
+  int samples = 1;            // MSAA samples actually used (the driver may round up)
+  std::size_t triangles = 0;  // drawn per pass
   double renderSeconds = 0.0;
-  std::string renderer;         // GL_RENDERER
+  std::string renderer;  // GL_RENDERER
   // When rasterScene loads the textures: those replaced by the fallback, NaN texels.
   std::vector<std::string> warnings;
 };
@@ -46,7 +46,8 @@ int tessellationLevelFor(const SceneDesc& scene, const ObjectDesc& object,
 
 // Draws with `textures`, loaded from `scene` by the caller (several renders of one scene
 // share one set). Throws InputError for a size above the driver's limit, more lights than the
-// shader holds, a bad level, shadow-map size or sample count; RenderError for GL errors and shader failures.
+// shader holds, a bad level, shadow-map size or sample count; RenderError for GL errors and shader
+// failures.
 RasterResult rasterScene(const SceneDesc& scene, const SceneTextures& textures,
                          const RasterOptions& options);
 // The same for a single render: loads the scene's textures first (options.strictTextures),

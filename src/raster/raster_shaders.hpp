@@ -7,7 +7,7 @@ extern const char* const kMainVertex;
 // The raster path's own fragment functions, after the shared BRDF and before every fragment
 // shader's own code.
 extern const char* const kFragmentCommon;
-extern const char* const kMainFragment;  // placed after the shared BRDF and kFragmentCommon
+extern const char* const kMainFragment;        // placed after the shared BRDF and kFragmentCommon
 extern const char* const kBackgroundFragment;  // after the shared BRDF, with kProbeVertex
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;  // after the shared BRDF (its uv transform)

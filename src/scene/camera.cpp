@@ -11,7 +11,9 @@
 namespace crossray {
 
 namespace {
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // Every primary ray's origin and direction stay below this in each coordinate: under the
 // +-1.844e18 Embree accepts in a float ray (beyond it Embree asserts), with room for the
@@ -42,7 +44,8 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   if (!finite(desc.eye) || !finite(desc.lookAt) || !finite(desc.up)) {
     throw InputError("camera: eye, look_at and up must be finite");
   }
-  for (const auto& [name, point] : {std::pair{"eye", desc.eye}, std::pair{"look_at", desc.lookAt}}) {
+  for (const auto& [name, point] :
+       {std::pair{"eye", desc.eye}, std::pair{"look_at", desc.lookAt}}) {
     if (!withinRayRange(point)) {
       throw InputError(std::string("camera: ") + name + " " + shown(point) +
                        " is beyond the largest coordinate a ray can start from, 1e18");
@@ -87,10 +90,11 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
     for (const double y : {0.0, double(height)}) {
       const Ray corner = generateRay(x, y);
       if (!withinRayRange(corner.origin) || !withinRayRange(corner.direction)) {
-        throw InputError("camera: the ray through the image corner (" + std::to_string(int(x)) +
-                         ", " + std::to_string(int(y)) + ") starts at " + shown(corner.origin) +
-                         " with direction " + shown(corner.direction) +
-                         ", beyond the largest ray coordinate, 1e18 (orthographic width or eye too large)");
+        throw InputError(
+            "camera: the ray through the image corner (" + std::to_string(int(x)) + ", " +
+            std::to_string(int(y)) + ") starts at " + shown(corner.origin) + " with direction " +
+            shown(corner.direction) +
+            ", beyond the largest ray coordinate, 1e18 (orthographic width or eye too large)");
       }
     }
   }

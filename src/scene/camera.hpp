@@ -26,12 +26,12 @@ class Camera {
   // rectangle; maps to GL clip space (§5.5).
   Mat4 projectionMatrix() const;
 
-  double focalLength() const { return e_; }   // e = 1 / tan(alpha/2) (5.27)
-  double aspect() const { return a_; }        // a = height / width (5.28)
+  double focalLength() const { return e_; }  // e = 1 / tan(alpha/2) (5.27)
+  double aspect() const { return a_; }       // a = height / width (5.28)
   const CameraDesc& desc() const { return desc_; }
   Vec3 right() const { return u_; }
   Vec3 upVector() const { return v_; }
-  Vec3 back() const { return w_; }            // camera +z in world space
+  Vec3 back() const { return w_; }  // camera +z in world space
 
  private:
   CameraDesc desc_;

@@ -104,7 +104,8 @@ inline void readElement(const unsigned char* p, const tinygltf::Accessor& a, dou
   const std::size_t bytes = componentBytes(a.componentType), column = columnStride(a);
   for (std::size_t c = 0; c < s.columns; ++c) {
     for (std::size_t r = 0; r < s.rows; ++r) {
-      out[c * s.rows + r] = readComponent(p + c * column + r * bytes, a.componentType, a.normalized);
+      out[c * s.rows + r] =
+          readComponent(p + c * column + r * bytes, a.componentType, a.normalized);
     }
   }
 }
@@ -143,7 +144,8 @@ void forEachElement(const tinygltf::Model& m, int index, F&& f) {
     for (std::size_t i = 0; i < a.count; ++i) f(i, static_cast<const double*>(values));
   }
   if (a.sparse.isSparse) {
-    const unsigned char* data = viewData(m, a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset));
+    const unsigned char* data =
+        viewData(m, a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset));
     const std::size_t element = elementBytes(a);
     forEachSparseIndex(m, a, [&](std::size_t k, std::uint32_t target) {
       readElement(data + k * element, a, values);

@@ -48,7 +48,8 @@ Mat4 fromColumnMajor(const std::vector<double>& m) {
 Mat4 localMatrix(const tinygltf::Node& node) {
   if (!node.matrix.empty()) return fromColumnMajor(node.matrix);
   Mat4 t(1.0), r(1.0), s(1.0);
-  if (!node.translation.empty()) t[3] = Vec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
+  if (!node.translation.empty())
+    t[3] = Vec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
   if (!node.rotation.empty()) {
     const auto& q = node.rotation;
     Quaternion rotation{q[3], q[0], q[1], q[2]};
@@ -92,7 +93,8 @@ struct Primitive {
 
 class Converter {
  public:
-  Converter(const Model& m, const PreparedAsset& prep, const GltfOptions& options, ConvertedGltf& out)
+  Converter(const Model& m, const PreparedAsset& prep, const GltfOptions& options,
+            ConvertedGltf& out)
       : m_(m), prep_(prep), options_(options), out_(out), shown_(prep.shown) {}
 
   void run() {
@@ -104,10 +106,12 @@ class Converter {
                    " animation(s) ignored: the scene is shown as its nodes place it");
     }
     if (!m_.skins.empty()) {
-      warn("", std::to_string(m_.skins.size()) + " skin(s) ignored: skinned meshes are shown in their bind pose");
+      warn("", std::to_string(m_.skins.size()) +
+                   " skin(s) ignored: skinned meshes are shown in their bind pose");
     }
     if (morphed_ > 0) {
-      warn("", "morph targets of " + std::to_string(morphed_) + " primitive(s) ignored: the base shape is used");
+      warn("", "morph targets of " + std::to_string(morphed_) +
+                   " primitive(s) ignored: the base shape is used");
     }
   }
 
@@ -131,7 +135,8 @@ class Converter {
       s.mimeType = img.mimeType;
       return s;
     }
-    s.label = shown_ + ": image " + std::to_string(image) + (img.name.empty() ? "" : " (" + img.name + ")");
+    s.label = shown_ + ": image " + std::to_string(image) +
+              (img.name.empty() ? "" : " (" + img.name + ")");
     if (ref.bytes) {
       s.bytes = ref.bytes;
       s.mimeType = ref.mimeType.empty() ? img.mimeType : ref.mimeType;
@@ -149,7 +154,8 @@ class Converter {
     return s;
   }
 
-  std::optional<TextureBinding> binding(int texture, int texCoord, const tinygltf::ExtensionMap& extensions,
+  std::optional<TextureBinding> binding(int texture, int texCoord,
+                                        const tinygltf::ExtensionMap& extensions,
                                         TextureEncoding encoding, const std::string& where) {
     if (texture < 0) return std::nullopt;
     TextureBinding b;
@@ -158,29 +164,37 @@ class Converter {
     if (const auto it = extensions.find("KHR_texture_transform"); it != extensions.end()) {
       // glTF's order, kept by TextureBinding: st = T(offset) R(rotation) S(scale) uv.
       const tinygltf::Value& t = it->second;
-      if (t.Has("offset")) b.offset = Vec2(t.Get("offset").Get(0).GetNumberAsDouble(), t.Get("offset").Get(1).GetNumberAsDouble());
+      if (t.Has("offset"))
+        b.offset = Vec2(t.Get("offset").Get(0).GetNumberAsDouble(),
+                        t.Get("offset").Get(1).GetNumberAsDouble());
       if (t.Has("rotation")) b.rotation = t.Get("rotation").GetNumberAsDouble();
-      if (t.Has("scale")) b.scale = Vec2(t.Get("scale").Get(0).GetNumberAsDouble(), t.Get("scale").Get(1).GetNumberAsDouble());
+      if (t.Has("scale"))
+        b.scale = Vec2(t.Get("scale").Get(0).GetNumberAsDouble(),
+                       t.Get("scale").Get(1).GetNumberAsDouble());
       if (t.Has("texCoord")) {
         const int override = t.Get("texCoord").GetNumberAsInt();
         if (override != texCoord) {
-          warn(where, "KHR_texture_transform texCoord " + std::to_string(override) + " replaces texCoord " +
-                          std::to_string(texCoord));
+          warn(where, "KHR_texture_transform texCoord " + std::to_string(override) +
+                          " replaces texCoord " + std::to_string(texCoord));
         }
         texCoord = override;
       }
     }
     if (texCoord != 0) {
-      warn(where, "uses TEXCOORD_" + std::to_string(texCoord) + "; only TEXCOORD_0 is read, the map is dropped");
+      warn(where, "uses TEXCOORD_" + std::to_string(texCoord) +
+                      "; only TEXCOORD_0 is read, the map is dropped");
       return std::nullopt;
     }
     const tinygltf::Texture& tex = m_.textures[std::size_t(texture)];
     if (tex.source < 0) {
-      warn(where, "texture " + std::to_string(texture) + " has no source image (only an extension's); the map is dropped");
+      warn(where, "texture " + std::to_string(texture) +
+                      " has no source image (only an extension's); the map is dropped");
       return std::nullopt;
     }
-    if (const std::string& missing = prep_.images[std::size_t(tex.source)].missing; !missing.empty()) {
-      warn(where, "image " + std::to_string(tex.source) + " has no data (" + missing + "); the map is dropped");
+    if (const std::string& missing = prep_.images[std::size_t(tex.source)].missing;
+        !missing.empty()) {
+      warn(where, "image " + std::to_string(tex.source) + " has no data (" + missing +
+                      "); the map is dropped");
       return std::nullopt;
     }
     if (tex.sampler >= 0) {
@@ -205,10 +219,13 @@ class Converter {
       d.metallic = pbr.metallicFactor;
       d.roughness = pbr.roughnessFactor;
       double strength = 1.0;
-      if (const auto it = mat.extensions.find("KHR_materials_emissive_strength"); it != mat.extensions.end()) {
-        if (it->second.Has("emissiveStrength")) strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
+      if (const auto it = mat.extensions.find("KHR_materials_emissive_strength");
+          it != mat.extensions.end()) {
+        if (it->second.Has("emissiveStrength"))
+          strength = it->second.Get("emissiveStrength").GetNumberAsDouble();
       }
-      d.emission = strength * Color(mat.emissiveFactor[0], mat.emissiveFactor[1], mat.emissiveFactor[2]);
+      d.emission =
+          strength * Color(mat.emissiveFactor[0], mat.emissiveFactor[1], mat.emissiveFactor[2]);
       for (int k = 0; k < 3; ++k) {
         if (!(d.emission[k] >= 0.0 && d.emission[k] <= kMaxRadiance)) {
           fail(owner, "emissiveStrength x emissiveFactor = " + std::to_string(d.emission[k]) +
@@ -216,28 +233,34 @@ class Converter {
         }
       }
       d.diffuseMap = binding(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                             pbr.baseColorTexture.extensions, TextureEncoding::SRGB, owner + " baseColorTexture");
-      d.roughnessMap = binding(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                               pbr.metallicRoughnessTexture.extensions, TextureEncoding::Linear,
-                               owner + " metallicRoughnessTexture");
-      d.normalMap = binding(mat.normalTexture.index, mat.normalTexture.texCoord, mat.normalTexture.extensions,
-                            TextureEncoding::Linear, owner + " normalTexture");
+                             pbr.baseColorTexture.extensions, TextureEncoding::SRGB,
+                             owner + " baseColorTexture");
+      d.roughnessMap =
+          binding(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                  pbr.metallicRoughnessTexture.extensions, TextureEncoding::Linear,
+                  owner + " metallicRoughnessTexture");
+      d.normalMap =
+          binding(mat.normalTexture.index, mat.normalTexture.texCoord, mat.normalTexture.extensions,
+                  TextureEncoding::Linear, owner + " normalTexture");
       d.normalScale = mat.normalTexture.scale;
       d.occlusionMap = binding(mat.occlusionTexture.index, mat.occlusionTexture.texCoord,
-                               mat.occlusionTexture.extensions, TextureEncoding::Linear, owner + " occlusionTexture");
+                               mat.occlusionTexture.extensions, TextureEncoding::Linear,
+                               owner + " occlusionTexture");
       if (d.occlusionMap && mat.occlusionTexture.strength != 1.0) {
         warn(owner, "occlusionTexture strength " + number(mat.occlusionTexture.strength) +
                         " is not supported; the map is applied at strength 1");
       }
-      d.emissionMap = binding(mat.emissiveTexture.index, mat.emissiveTexture.texCoord, mat.emissiveTexture.extensions,
-                              TextureEncoding::SRGB, owner + " emissiveTexture");
+      d.emissionMap = binding(mat.emissiveTexture.index, mat.emissiveTexture.texCoord,
+                              mat.emissiveTexture.extensions, TextureEncoding::SRGB,
+                              owner + " emissiveTexture");
       if (mat.alphaMode == "MASK") {
         d.alphaMode = AlphaMode::Mask;
         d.alphaCutoff = mat.alphaCutoff;
       } else if (mat.alphaMode == "BLEND") {
         d.alphaMode = AlphaMode::Mask;
         d.alphaCutoff = 0.5;
-        warn(owner, "alphaMode BLEND is rendered as MASK with alphaCutoff 0.5 (crossray does not blend)");
+        warn(owner,
+             "alphaMode BLEND is rendered as MASK with alphaCutoff 0.5 (crossray does not blend)");
       }
       d.alpha = pbr.baseColorFactor[3];
       d.doubleSided = mat.doubleSided;
@@ -267,8 +290,8 @@ class Converter {
   void spendMeshBytes(std::uintmax_t bytes, const std::string& owner) {
     const std::uintmax_t limit = options_.maxTotalBytes * kMeshBytesPerBudgetByte;
     if (bytes > limit - meshBytes_) {
-      fail(owner, "the meshes built would take more than " + std::to_string(limit) +
-                      " bytes (" + std::to_string(kMeshBytesPerBudgetByte) + " x the byte budget)");
+      fail(owner, "the meshes built would take more than " + std::to_string(limit) + " bytes (" +
+                      std::to_string(kMeshBytesPerBudgetByte) + " x the byte budget)");
     }
     meshBytes_ += bytes;
   }
@@ -282,7 +305,8 @@ class Converter {
     }
     out.resize(m_.accessors[std::size_t(p.indices)].count);
     // Validated: every index is below the vertex count.
-    forEachElement(m_, p.indices, [&](std::size_t i, const double* v) { out[i] = std::uint32_t(v[0]); });
+    forEachElement(m_, p.indices,
+                   [&](std::size_t i, const double* v) { out[i] = std::uint32_t(v[0]); });
     return out;
   }
 
@@ -293,13 +317,17 @@ class Converter {
                    const std::string& owner) {
     const std::size_t n = v.size();
     if (mode == TINYGLTF_MODE_TRIANGLES) {
-      if (n % 3 != 0) warn(owner, std::to_string(n) + " indices are not a multiple of 3; the last " +
-                                      std::to_string(n % 3) + " are ignored");
-      for (std::size_t i = 0; i + 2 < n; i += 3) mesh.triangles.push_back({v[i], v[i + 1], v[i + 2]});
+      if (n % 3 != 0)
+        warn(owner, std::to_string(n) + " indices are not a multiple of 3; the last " +
+                        std::to_string(n % 3) + " are ignored");
+      for (std::size_t i = 0; i + 2 < n; i += 3)
+        mesh.triangles.push_back({v[i], v[i + 1], v[i + 2]});
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
       for (std::size_t i = 0; i + 2 < n; ++i) {
-        if (i % 2 == 0) mesh.triangles.push_back({v[i], v[i + 1], v[i + 2]});
-        else mesh.triangles.push_back({v[i], v[i + 2], v[i + 1]});
+        if (i % 2 == 0)
+          mesh.triangles.push_back({v[i], v[i + 1], v[i + 2]});
+        else
+          mesh.triangles.push_back({v[i], v[i + 2], v[i + 1]});
       }
     } else {  // TRIANGLE_FAN
       for (std::size_t i = 0; i + 2 < n; ++i) mesh.triangles.push_back({v[0], v[i + 1], v[i + 2]});
@@ -327,21 +355,28 @@ class Converter {
     }
     if (!p.targets.empty()) ++morphed_;
     const std::size_t vertices = m_.accessors[std::size_t(position)].count;
-    const std::size_t indexCount = p.indices >= 0 ? m_.accessors[std::size_t(p.indices)].count : vertices;
+    const std::size_t indexCount =
+        p.indices >= 0 ? m_.accessors[std::size_t(p.indices)].count : vertices;
     const bool tangents = tangent >= 0 && normal >= 0;
     if (tangent >= 0 && normal < 0) {
-      warn(owner, "has TANGENT but no NORMAL; glTF then asks for flat normals, and the tangents are ignored");
+      warn(owner,
+           "has TANGENT but no NORMAL; glTF then asks for flat normals, and the tangents are "
+           "ignored");
     }
-    spendMeshBytes(vertices * (sizeof(Vec3) * (1 + (normal >= 0) + tangents) + sizeof(Vec2) * (uv >= 0) +
-                               sizeof(double) * tangents) +
+    spendMeshBytes(vertices * (sizeof(Vec3) * (1 + (normal >= 0) + tangents) +
+                               sizeof(Vec2) * (uv >= 0) + sizeof(double) * tangents) +
                        indexCount * (sizeof(std::uint32_t) + sizeof(std::array<std::uint32_t, 3>)),
                    owner);
     auto mesh = std::make_shared<TriangleMesh>();
     mesh->positions.resize(vertices);
-    forEachElement(m_, position, [&](std::size_t i, const double* v) { mesh->positions[i] = Vec3(v[0], v[1], v[2]); });
+    forEachElement(m_, position, [&](std::size_t i, const double* v) {
+      mesh->positions[i] = Vec3(v[0], v[1], v[2]);
+    });
     if (normal >= 0) {
       mesh->normals.resize(vertices);
-      forEachElement(m_, normal, [&](std::size_t i, const double* v) { mesh->normals[i] = Vec3(v[0], v[1], v[2]); });
+      forEachElement(m_, normal, [&](std::size_t i, const double* v) {
+        mesh->normals[i] = Vec3(v[0], v[1], v[2]);
+      });
     }
     if (tangents) {
       mesh->tangents.resize(vertices);
@@ -359,7 +394,8 @@ class Converter {
     if (uv >= 0) {
       // glTF's uv is used as (s, t) unchanged (texture/texture_desc.hpp, 7.17).
       mesh->uvs.resize(vertices);
-      forEachElement(m_, uv, [&](std::size_t i, const double* v) { mesh->uvs[i] = Vec2(v[0], v[1]); });
+      forEachElement(m_, uv,
+                     [&](std::size_t i, const double* v) { mesh->uvs[i] = Vec2(v[0], v[1]); });
     }
     triangulate(p.mode, indices(p, vertices), *mesh, owner);
     if (!tangents) addVertexTangents(*mesh);  // smooth meshes: the rule both pipelines share
@@ -375,8 +411,9 @@ class Converter {
           primitives_[i].push_back({});  // warned by the validator
           continue;
         }
-        primitives_[i].push_back(primitive(m_.meshes[i].primitives[k],
-                                           "mesh " + std::to_string(i) + " primitive " + std::to_string(k)));
+        primitives_[i].push_back(
+            primitive(m_.meshes[i].primitives[k],
+                      "mesh " + std::to_string(i) + " primitive " + std::to_string(k)));
       }
     }
   }
@@ -393,7 +430,8 @@ class Converter {
       }
       return m_.scenes[std::size_t(scene)].nodes;
     }
-    if (options_.scene > 0) fail("", "scene " + std::to_string(options_.scene) + " does not exist (the file has none)");
+    if (options_.scene > 0)
+      fail("", "scene " + std::to_string(options_.scene) + " does not exist (the file has none)");
     std::vector<char> child(m_.nodes.size(), 0);
     for (const tinygltf::Node& n : m_.nodes) {
       for (int c : n.children) child[std::size_t(c)] = 1;
@@ -429,14 +467,18 @@ class Converter {
         cameraWorld = world;
       }
       if (const int light = nodeLight(node); light >= 0) placeLight(light, world, owner);
-      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back({*it, world});
+      for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+        stack.push_back({*it, world});
     }
-    if (cameraNode >= 0) placeCamera(m_.nodes[std::size_t(cameraNode)].camera, cameraWorld, cameraNode);
+    if (cameraNode >= 0)
+      placeCamera(m_.nodes[std::size_t(cameraNode)].camera, cameraWorld, cameraNode);
     std::size_t cameras = 0;
     for (const tinygltf::Node& n : m_.nodes) cameras += n.camera >= 0;
     if (cameras > 1) {
-      warn("", std::to_string(cameras) + " nodes have cameras; the scene's camera node with the lowest "
-                                         "index is used (node " + std::to_string(cameraNode) + ")");
+      warn("", std::to_string(cameras) +
+                   " nodes have cameras; the scene's camera node with the lowest "
+                   "index is used (node " +
+                   std::to_string(cameraNode) + ")");
     }
   }
 
@@ -487,14 +529,16 @@ class Converter {
     d.color = color * l.intensity;  // C0 (7.3-7.5); photometric units are not converted
     for (int k = 0; k < 3; ++k) {
       if (!(d.color[k] >= 0.0 && d.color[k] <= kMaxRadiance)) {
-        fail(owner, "light " + std::to_string(index) + ": intensity x colour = " +
-                        std::to_string(d.color[k]) + " is outside [0, 1e15], the radiance crossray renders");
+        fail(owner, "light " + std::to_string(index) +
+                        ": intensity x colour = " + std::to_string(d.color[k]) +
+                        " is outside [0, 1e15], the radiance crossray renders");
       }
     }
     if (l.type != "point") {
       const double length = glm::length(f.forward);
       if (!(length > 0.0) || !std::isfinite(length)) {
-        warn(owner, "light " + std::to_string(index) + " is skipped: its node's transform has no -z direction");
+        warn(owner, "light " + std::to_string(index) +
+                        " is skipped: its node's transform has no -z direction");
         return;
       }
       d.direction = unitLightDirection(f.forward / length);
@@ -507,10 +551,12 @@ class Converter {
       // glTF's inverse-square falloff: 1 / d^2 is (7.3) with kc = kl = 0, kq = 1.
       d.attenuation = Vec3(0.0, 0.0, 1.0);
       if (l.range > 0.0) {
-        warn(owner, "light " + std::to_string(index) + ": range " + number(l.range) + " is ignored (no cutoff)");
+        warn(owner, "light " + std::to_string(index) + ": range " + number(l.range) +
+                        " is ignored (no cutoff)");
       }
     }
-    if (d.type == LightType::Spot) d.spotExponent = spotExponent(l.spot.innerConeAngle, l.spot.outerConeAngle);
+    if (d.type == LightType::Spot)
+      d.spotExponent = spotExponent(l.spot.innerConeAngle, l.spot.outerConeAngle);
     out_.asset.lights.push_back(std::move(d));
   }
 
@@ -523,7 +569,8 @@ class Converter {
     }
     const Frame f = frame(world);
     const double forward = glm::length(f.forward), up = glm::length(f.up);
-    if (!(forward > 0.0 && up > 0.0) || !(glm::length(glm::cross(f.forward, f.up)) > 1e-9 * forward * up)) {
+    if (!(forward > 0.0 && up > 0.0) ||
+        !(glm::length(glm::cross(f.forward, f.up)) > 1e-9 * forward * up)) {
       warn(owner, "is skipped: its node's transform has no proper -z and +y directions");
       return;
     }
@@ -536,7 +583,8 @@ class Converter {
       const auto& p = c.perspective;
       d.projection = Projection::Perspective;
       // (5.27-5.28): tan(beta / 2) = a tan(alpha / 2), a = height / width.
-      const double aspect = p.aspectRatio > 0.0 ? p.aspectRatio : kDefaultFilmAspect;  // width / height
+      const double aspect =
+          p.aspectRatio > 0.0 ? p.aspectRatio : kDefaultFilmAspect;  // width / height
       d.verticalFov = p.yfov;
       d.horizontalFov = 2.0 * std::atan(std::tan(0.5 * p.yfov) * aspect);
       if (p.aspectRatio > 0.0) out_.filmAspect = p.aspectRatio;
@@ -561,7 +609,8 @@ class Converter {
     CameraDesc& d = *out_.asset.camera;
     double farthest = 0.0;
     if (!out_.bounds.empty()) {
-      for (int i = 0; i < 8; ++i) farthest = std::max(farthest, glm::length(out_.bounds.corner(i) - d.eye));
+      for (int i = 0; i < 8; ++i)
+        farthest = std::max(farthest, glm::length(out_.bounds.corner(i) - d.eye));
     }
     d.farPlane = std::max(kInfiniteFarPerNear * d.nearPlane, 1.01 * farthest);
   }
@@ -587,8 +636,8 @@ class Converter {
 
 // tinygltf calls this for images in buffer views (data-URI and file images never reach it).
 // It keeps nothing: the converter copies the bytes once the view is validated.
-bool keepNoPixels(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
-                  int, void*) {
+bool keepNoPixels(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                  const unsigned char*, int, void*) {
   return true;
 }
 
@@ -601,10 +650,11 @@ std::string trimmed(std::string s) {
 }
 
 // Parses the prepared asset; appends to `readFiles` the buffer files tinygltf read.
-Model parse(const PreparedAsset& prep, const GltfOptions& options, std::vector<std::string>& warnings,
-            std::vector<std::string>& readFiles) {
+Model parse(const PreparedAsset& prep, const GltfOptions& options,
+            std::vector<std::string>& warnings, std::vector<std::string>& readFiles) {
   const std::size_t size = prep.binary ? prep.glb.size() : prep.json.size();
-  if (size > std::numeric_limits<unsigned int>::max()) throw InputError(prep.shown + ": larger than 4 GiB");
+  if (size > std::numeric_limits<unsigned int>::max())
+    throw InputError(prep.shown + ": larger than 4 GiB");
   FileGuard guard;
   guard.dir = prep.dir;
   guard.maxFileBytes = options.maxFileBytes;
@@ -614,15 +664,16 @@ Model parse(const PreparedAsset& prep, const GltfOptions& options, std::vector<s
   loader.SetImageLoader(&keepNoPixels, nullptr);
   Model model;
   std::string err, warn;
-  const bool ok = prep.binary
-                      ? loader.LoadBinaryFromMemory(&model, &err, &warn, prep.glb.data(), unsigned(size),
-                                                    prep.dir.string())
-                      : loader.LoadASCIIFromString(&model, &err, &warn, prep.json.data(), unsigned(size),
-                                                   prep.dir.string());
+  const bool ok = prep.binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, prep.glb.data(),
+                                                            unsigned(size), prep.dir.string())
+                              : loader.LoadASCIIFromString(&model, &err, &warn, prep.json.data(),
+                                                           unsigned(size), prep.dir.string());
   if (!ok || !err.empty()) {
     std::string reason = trimmed(err);
-    if (!guard.refusal.empty()) reason = "refused to read " + guard.refusal + (reason.empty() ? "" : " (" + reason + ")");
-    throw InputError(prep.shown + ": " + (reason.empty() ? "tinygltf refused the file without saying why" : reason));
+    if (!guard.refusal.empty())
+      reason = "refused to read " + guard.refusal + (reason.empty() ? "" : " (" + reason + ")");
+    throw InputError(prep.shown + ": " +
+                     (reason.empty() ? "tinygltf refused the file without saying why" : reason));
   }
   if (!warn.empty()) warnings.push_back(prep.shown + ": tinygltf: " + trimmed(warn));
   readFiles.insert(readFiles.end(), guard.readFiles.begin(), guard.readFiles.end());
@@ -645,13 +696,9 @@ ConvertedGltf loadAndConvert(const std::string& path, const GltfOptions& options
     converter.run();
     converter.finishCamera();
     return out;
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::bad_alloc&) {
+  } catch (const InputError&) { throw; } catch (const std::bad_alloc&) {
     throw InputError(path + ": out of memory while loading the glTF file");
-  } catch (const std::exception& e) {
-    throw InputError(path + ": " + e.what());
-  }
+  } catch (const std::exception& e) { throw InputError(path + ": " + e.what()); }
 }
 
 }  // namespace crossray::gltf_detail

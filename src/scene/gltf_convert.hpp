@@ -11,7 +11,7 @@ namespace crossray::gltf_detail {
 
 struct ConvertedGltf {
   GltfAsset asset;
-  Bounds3 bounds;                   // of every placed object, in world space
+  Bounds3 bounds;                    // of every placed object, in world space
   std::optional<double> filmAspect;  // width / height the file's camera asks for
 };
 

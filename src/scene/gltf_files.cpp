@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-constexpr std::uint32_t kGlbMagic = 0x46546C67;  // "glTF"
+constexpr std::uint32_t kGlbMagic = 0x46546C67;   // "glTF"
 constexpr std::uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 // Deeper JSON is refused before any parser sees it: tinygltf turns extras and extensions
@@ -104,8 +104,10 @@ void checkDepth(std::string_view text, const std::string& shown) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (inString) {
-      if (c == '\\') ++i;
-      else if (c == '"') inString = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
     } else if (c == '"') {
       inString = true;
     } else if (c == '[' || c == '{') {
@@ -145,9 +147,11 @@ GlbChunks splitGlb(const std::string& file, const std::string& shown,
     throw InputError(glb + "the header says " + std::to_string(length) + " bytes, the file has " +
                      std::to_string(size));
   }
-  if (length < 12) throw InputError(glb + "the header's length " + std::to_string(length) + " is less than 12");
+  if (length < 12)
+    throw InputError(glb + "the header's length " + std::to_string(length) + " is less than 12");
   if (length < size) {
-    warnings.push_back(glb + std::to_string(size - length) + " bytes after the GLB's length ignored");
+    warnings.push_back(glb + std::to_string(size - length) +
+                       " bytes after the GLB's length ignored");
   }
   GlbChunks chunks;
   bool hasJson = false;
@@ -222,11 +226,13 @@ std::string imageFormat(const unsigned char* head, std::size_t headSize, const u
   static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   static const unsigned char kIend[8] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
   if (headSize >= 8 && std::memcmp(head, kPng, 8) == 0) {
-    return tailSize >= 8 && std::memcmp(tail + tailSize - 8, kIend, 8) == 0 ? "image/png" : "truncated PNG";
+    return tailSize >= 8 && std::memcmp(tail + tailSize - 8, kIend, 8) == 0 ? "image/png"
+                                                                            : "truncated PNG";
   }
   if (headSize >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF) {
-    return tailSize >= 2 && tail[tailSize - 2] == 0xFF && tail[tailSize - 1] == 0xD9 ? "image/jpeg"
-                                                                                   : "truncated JPEG";
+    return tailSize >= 2 && tail[tailSize - 2] == 0xFF && tail[tailSize - 1] == 0xD9
+               ? "image/jpeg"
+               : "truncated JPEG";
   }
   return "";
 }
@@ -312,9 +318,7 @@ class Preparer {
     json root;
     try {
       root = json::parse(text.begin(), text.end());
-    } catch (const json::exception& e) {
-      throw InputError(shown + ": invalid JSON: " + e.what());
-    }
+    } catch (const json::exception& e) { throw InputError(shown + ": invalid JSON: " + e.what()); }
     if (!root.is_object()) throw InputError(shown + ": the JSON is not an object");
     values(root);
     collections(root);
@@ -334,7 +338,8 @@ class Preparer {
 
   static bool isGlbName(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     return ext == ".glb";
   }
 
@@ -352,7 +357,8 @@ class Preparer {
         for (auto it = value->begin(); it != value->end(); ++it) {
           if (it.key() == "extras") continue;
           if (it.key() == "extensions" && it.value().is_object()) {
-            for (auto e = it.value().begin(); e != it.value().end(); ++e) used_.emplace_back(pointer, e.key());
+            for (auto e = it.value().begin(); e != it.value().end(); ++e)
+              used_.emplace_back(pointer, e.key());
           }
           stack.emplace_back(&it.value(), pointer + "/" + it.key());
         }
@@ -368,13 +374,16 @@ class Preparer {
         }
       } else if (value->is_number_integer()) {
         if (value->get<std::int64_t>() < std::numeric_limits<std::int32_t>::min()) {
-          throw InputError(out_.shown + ": " + pointer + ": integer " + value->dump() + " is too small");
+          throw InputError(out_.shown + ": " + pointer + ": integer " + value->dump() +
+                           " is too small");
         }
       } else if (value->is_number_float()) {
         const double v = value->get<double>();
         if (v == std::floor(v) && std::abs(v) <= double(std::numeric_limits<std::int32_t>::max())) {
-          if (v >= 0.0) *value = static_cast<std::uint64_t>(v);
-          else *value = static_cast<std::int64_t>(v);
+          if (v >= 0.0)
+            *value = static_cast<std::uint64_t>(v);
+          else
+            *value = static_cast<std::int64_t>(v);
         }
       }
     }
@@ -382,8 +391,9 @@ class Preparer {
 
   // The top-level collections are arrays of objects (tinygltf skips what is not).
   void collections(const json& root) {
-    for (const char* key : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images",
-                            "materials", "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
+    for (const char* key :
+         {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
+          "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
       arrayOfObjects(root, key, out_.shown);
     }
     for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
@@ -406,7 +416,8 @@ class Preparer {
       if (!declared.count(name) && reported.insert(name).second) {
         warn(where + ": extension " + name + " is not declared in extensionsUsed");
       }
-      if (!expectedLocation(name, owner)) warn(where + ": extension " + name + " does not belong here; ignored");
+      if (!expectedLocation(name, owner))
+        warn(where + ": extension " + name + " does not belong here; ignored");
     }
   }
 
@@ -415,14 +426,17 @@ class Preparer {
     const std::string& shown = out_.shown;
     for (std::size_t i = 0; i < root.value("nodes", json::array()).size(); ++i) {
       const json& node = root["nodes"][i];
-      if (node.contains("matrix") && (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
-        throw InputError(shown + ": node " + std::to_string(i) + ": has both matrix and translation/rotation/scale");
+      if (node.contains("matrix") &&
+          (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
+        throw InputError(shown + ": node " + std::to_string(i) +
+                         ": has both matrix and translation/rotation/scale");
       }
     }
     for (std::size_t i = 0; i < root.value("cameras", json::array()).size(); ++i) {
       const json& camera = root["cameras"][i];
       if (camera.contains("perspective") && camera.contains("orthographic")) {
-        warn("camera " + std::to_string(i) + ": has both perspective and orthographic; its type decides");
+        warn("camera " + std::to_string(i) +
+             ": has both perspective and orthographic; its type decides");
       }
     }
     // tinygltf requires a skin's inverseBindMatrices and a channel target's node, both
@@ -430,7 +444,8 @@ class Preparer {
     if (root.contains("skins")) {
       for (std::size_t i = 0; i < root["skins"].size(); ++i) {
         json& skin = root["skins"][i];
-        if (!skin.contains("joints")) throw InputError(shown + ": skin " + std::to_string(i) + ": has no joints");
+        if (!skin.contains("joints"))
+          throw InputError(shown + ": skin " + std::to_string(i) + ": has no joints");
         if (!skin.contains("inverseBindMatrices")) skin["inverseBindMatrices"] = -1;
       }
     }
@@ -447,7 +462,8 @@ class Preparer {
     }
     // tinygltf refuses accessor types it does not know and indices without a buffer view
     // (all zeros, or sparse): both are valid glTF.
-    static const std::set<std::string> kTypes = {"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
+    static const std::set<std::string> kTypes = {"SCALAR", "VEC2", "VEC3", "VEC4",
+                                                 "MAT2",   "MAT3", "MAT4"};
     std::vector<char> viewless;
     if (root.contains("accessors")) {
       for (std::size_t i = 0; i < root["accessors"].size(); ++i) {
@@ -458,7 +474,8 @@ class Preparer {
         }
         const json* type = member(accessor, "type");
         if (type && type->is_string() && !kTypes.count(type->get<std::string>())) {
-          warn("accessor " + std::to_string(i) + ": type " + type->dump() + " is not a glTF 2.0 type; "
+          warn("accessor " + std::to_string(i) + ": type " + type->dump() +
+               " is not a glTF 2.0 type; "
                "the accessor cannot be used");
           out_.unknownTypeAccessors.push_back(int(i));
           accessor["type"] = "SCALAR";
@@ -470,13 +487,15 @@ class Preparer {
     for (std::size_t i = 0; i < viewCount; ++i) {
       const json& view = root["bufferViews"][i];
       const std::string what = shown + ": bufferView " + std::to_string(i);
-      for (const char* key : {"byteOffset", "byteLength", "byteStride"}) sizeMember(view, key, 0, what);
+      for (const char* key : {"byteOffset", "byteLength", "byteStride"})
+        sizeMember(view, key, 0, what);
     }
     for (std::size_t i = 0; i < viewless.size(); ++i) {
       const json* view = member(root["accessors"][i], "bufferView");
       if (view && (!view->is_number_unsigned() || view->get<std::size_t>() >= viewCount)) {
-        throw InputError(shown + ": accessor " + std::to_string(i) + ": bufferView " + view->dump() +
-                         " does not exist (the file has " + plural(viewCount, "buffer view") + ")");
+        throw InputError(shown + ": accessor " + std::to_string(i) + ": bufferView " +
+                         view->dump() + " does not exist (the file has " +
+                         plural(viewCount, "buffer view") + ")");
       }
     }
     if (root.contains("meshes")) {
@@ -488,11 +507,13 @@ class Preparer {
           const json* indices = primitive.is_object() ? member(primitive, "indices") : nullptr;
           if (indices && (!indices->is_number_integer() || indices->get<std::int64_t>() < -1 ||
                           indices->get<std::int64_t>() >= std::int64_t(viewless.size()))) {
-            throw InputError(shown + ": mesh " + std::to_string(m) + " primitive " + std::to_string(p) +
-                             ": indices " + indices->dump() + " does not exist (the file has " +
+            throw InputError(shown + ": mesh " + std::to_string(m) + " primitive " +
+                             std::to_string(p) + ": indices " + indices->dump() +
+                             " does not exist (the file has " +
                              plural(viewless.size(), "accessor") + ")");
           }
-          if (indices && indices->is_number_unsigned() && indices->get<std::size_t>() < viewless.size() &&
+          if (indices && indices->is_number_unsigned() &&
+              indices->get<std::size_t>() < viewless.size() &&
               viewless[indices->get<std::size_t>()]) {
             out_.detachedIndices.push_back({int(m), int(p), indices->get<int>()});
             primitive.erase("indices");
@@ -505,7 +526,8 @@ class Preparer {
   // A buffer crossray will not read gets a one-byte placeholder; the validator refuses any
   // accessor or image that needs it.
   void missingBuffer(json& buffer, std::size_t i, const std::string& reason) {
-    warn("buffer " + std::to_string(i) + ": " + reason + "; anything that needs its data is refused");
+    warn("buffer " + std::to_string(i) + ": " + reason +
+         "; anything that needs its data is refused");
     out_.bufferMissing[i] = reason;
     buffer["byteLength"] = 1;
     buffer["uri"] = "data:application/octet-stream;base64,AA==";
@@ -530,7 +552,8 @@ class Preparer {
         if (!chunks.hasBin) throw InputError(what + ": no uri, and the GLB has no BIN chunk");
         if (byteLength > chunks.binSize) {
           throw InputError(what + ": byteLength " + std::to_string(byteLength) +
-                           " is more than the BIN chunk's " + std::to_string(chunks.binSize) + " bytes");
+                           " is more than the BIN chunk's " + std::to_string(chunks.binSize) +
+                           " bytes");
         }
         if (chunks.binSize - byteLength > 3) {
           warn("buffer 0: the BIN chunk has " + std::to_string(chunks.binSize - byteLength) +
@@ -549,23 +572,29 @@ class Preparer {
         }
         // tinygltf decodes buffer data URIs itself, and knows only these two media types.
         if (d->mimeType != "application/octet-stream" && d->mimeType != "application/gltf-buffer") {
-          throw InputError(what + ": data URI " + quoted(text) + " must be "
-                           "data:application/octet-stream;base64 or data:application/gltf-buffer;base64");
+          throw InputError(
+              what + ": data URI " + quoted(text) +
+              " must be "
+              "data:application/octet-stream;base64 or data:application/gltf-buffer;base64");
         }
         const std::int64_t decoded = base64DecodedSize(d->payload);
-        if (decoded < 0) throw InputError(what + ": data URI " + quoted(text) + " is not valid base64");
+        if (decoded < 0)
+          throw InputError(what + ": data URI " + quoted(text) + " is not valid base64");
         if (std::uint64_t(decoded) != byteLength) {
           throw InputError(what + ": data URI decodes to " + std::to_string(decoded) +
                            " bytes, byteLength says " + std::to_string(byteLength));
         }
         budget_.spend(byteLength, what + ": byteLength " + std::to_string(byteLength));
         if (text.compare(5, d->mimeType.size() + 8, d->mimeType + ";base64,") != 0) {
-          buffer["uri"] = "data:" + d->mimeType + ";base64," + std::string(d->payload);  // drops parameters
+          buffer["uri"] =
+              "data:" + d->mimeType + ";base64," + std::string(d->payload);  // drops parameters
         }
         continue;
       }
       if (const std::size_t scheme = schemeLength(text); scheme > 0) {
-        missingBuffer(buffer, i, "uri " + quoted(text) + " is not read (only relative file names and data URIs are)");
+        missingBuffer(
+            buffer, i,
+            "uri " + quoted(text) + " is not read (only relative file names and data URIs are)");
         continue;
       }
       const std::string relative = decodeRelativeUri(text, what);
@@ -591,16 +620,21 @@ class Preparer {
   bool allowedMime(const json& root, const std::string& mime) const {
     if (mime == "image/png" || mime == "image/jpeg") return true;
     const json* used = member(root, "extensionsUsed");
-    const auto uses = [&](const char* name) { return used && std::find(used->begin(), used->end(), name) != used->end(); };
-    return (mime == "image/webp" && uses("EXT_texture_webp")) || (mime == "image/ktx2" && uses("KHR_texture_basisu")) ||
+    const auto uses = [&](const char* name) {
+      return used && std::find(used->begin(), used->end(), name) != used->end();
+    };
+    return (mime == "image/webp" && uses("EXT_texture_webp")) ||
+           (mime == "image/ktx2" && uses("KHR_texture_basisu")) ||
            (mime == "image/avif" && uses("EXT_texture_avif"));
   }
 
-  void checkImageBytes(const std::string& owner, const std::string& declared, const unsigned char* head,
-                       std::size_t headSize, const unsigned char* tail, std::size_t tailSize) {
+  void checkImageBytes(const std::string& owner, const std::string& declared,
+                       const unsigned char* head, std::size_t headSize, const unsigned char* tail,
+                       std::size_t tailSize) {
     const std::string format = imageFormat(head, headSize, tail, tailSize);
     if (format.rfind("truncated", 0) == 0) {
-      warn(owner + ": the image looks like a " + format.substr(10) + " but does not end like one (cut off?)");
+      warn(owner + ": the image looks like a " + format.substr(10) +
+           " but does not end like one (cut off?)");
     } else if (!format.empty() && !declared.empty() && format != declared) {
       warn(owner + ": declared " + declared + " but the bytes are " + format);
     }
@@ -616,7 +650,8 @@ class Preparer {
       std::string declared;
       if (const json* mime = member(image, "mimeType"); mime && mime->is_string()) {
         declared = mime->get<std::string>();
-        if (!allowedMime(root, declared)) warn(owner + ": mimeType " + declared + " is not an image format glTF allows here");
+        if (!allowedMime(root, declared))
+          warn(owner + ": mimeType " + declared + " is not an image format glTF allows here");
       }
       ImageRef ref;
       if (const json* uri = member(image, "uri")) {
@@ -630,18 +665,22 @@ class Preparer {
             ref.missing = "data URI " + quoted(text) + " is not non-empty base64";
             warn(owner + ": " + ref.missing + "; textures using it are dropped");
           } else {
-            budget_.spend(std::uintmax_t(decoded), what + ": the data URI's " + std::to_string(decoded) + " bytes");
+            budget_.spend(std::uintmax_t(decoded),
+                          what + ": the data URI's " + std::to_string(decoded) + " bytes");
             auto bytes = std::make_shared<std::vector<std::uint8_t>>();
             decodeBase64(d->payload, *bytes);
             if (!allowedMime(root, d->mimeType)) {
-              warn(owner + ": data URI media type " + d->mimeType + " is not an image format glTF allows here");
+              warn(owner + ": data URI media type " + d->mimeType +
+                   " is not an image format glTF allows here");
             }
-            checkImageBytes(owner, d->mimeType, bytes->data(), bytes->size(), bytes->data(), bytes->size());
+            checkImageBytes(owner, d->mimeType, bytes->data(), bytes->size(), bytes->data(),
+                            bytes->size());
             ref.bytes = std::move(bytes);
             ref.mimeType = d->mimeType;
           }
         } else if (schemeLength(text) > 0) {
-          ref.missing = "uri " + quoted(text) + " is not read (only relative file names and data URIs are)";
+          ref.missing =
+              "uri " + quoted(text) + " is not read (only relative file names and data URIs are)";
           warn(owner + ": " + ref.missing + "; textures using it are dropped");
         } else {
           ref.path = resolveInside(out_.dir, decodeRelativeUri(text, what), text, what).string();
@@ -654,7 +693,8 @@ class Preparer {
     }
   }
 
-  void checkImageFile(const std::string& owner, const std::string& declared, const std::string& path) {
+  void checkImageFile(const std::string& owner, const std::string& declared,
+                      const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     unsigned char head[8] = {}, tail[8] = {};
     in.read(reinterpret_cast<char*>(head), sizeof head);
@@ -684,12 +724,14 @@ class Preparer {
     const json& bv = views[v];
     const std::string viewWhat = out_.shown + ": bufferView " + std::to_string(v);
     const json* buffer = member(bv, "buffer");
-    if (!buffer || !buffer->is_number_unsigned() || buffer->get<std::uint64_t>() >= out_.bufferBytes.size()) {
+    if (!buffer || !buffer->is_number_unsigned() ||
+        buffer->get<std::uint64_t>() >= out_.bufferBytes.size()) {
       throw InputError(viewWhat + ": buffer " + (buffer ? buffer->dump() : std::string("(none)")) +
                        " does not exist");
     }
     const std::size_t b = buffer->get<std::size_t>();
-    if (!out_.bufferMissing[b].empty()) return;  // the placeholder is one byte; the validator refuses
+    if (!out_.bufferMissing[b].empty())
+      return;  // the placeholder is one byte; the validator refuses
     const std::uint64_t offset = sizeMember(bv, "byteOffset", 0, viewWhat);
     const std::uint64_t length = sizeMember(bv, "byteLength", 0, viewWhat);
     const std::uint64_t available = out_.bufferBytes[b];
@@ -772,9 +814,7 @@ bool guardReadWholeFile(std::vector<unsigned char>* out, std::string* err, const
         guard->read += out->size();
         guard->readFiles.push_back(resolved.string());
         return true;
-      } catch (const InputError& e) {
-        refusal = e.what();
-      }
+      } catch (const InputError& e) { refusal = e.what(); }
     }
   }
   if (guard->refusal.empty()) guard->refusal = refusal;
@@ -793,7 +833,8 @@ bool guardWriteWholeFile(std::string* err, const std::string&, const std::vector
 
 void ByteBudget::spend(std::uintmax_t bytes, const std::string& what) {
   if (bytes > limit_ - used_) {
-    const std::uintmax_t total = used_ + std::min(bytes, std::numeric_limits<std::uintmax_t>::max() - used_);
+    const std::uintmax_t total =
+        used_ + std::min(bytes, std::numeric_limits<std::uintmax_t>::max() - used_);
     throw InputError(what + " would bring the bytes read to " + std::to_string(total) +
                      ", more than the budget of " + std::to_string(limit_) + " bytes");
   }
@@ -842,14 +883,14 @@ std::string decodeRelativeUri(const std::string& uri, const std::string& what) {
 fs::path resolveInside(const fs::path& dir, const std::string& relative, const std::string& uri,
                        const std::string& what) {
   fs::path resolved;
-  const std::string refusal =
-      refuseFile(dir, (dir / fs::path(relative)).string(), std::numeric_limits<std::uintmax_t>::max(),
-                 &resolved);
+  const std::string refusal = refuseFile(dir, (dir / fs::path(relative)).string(),
+                                         std::numeric_limits<std::uintmax_t>::max(), &resolved);
   if (!refusal.empty()) throw InputError(what + ": uri " + quoted(uri) + ": " + refusal);
   return resolved;
 }
 
-PreparedAsset prepareAsset(const std::string& path, const GltfOptions& options, ByteBudget& budget) {
+PreparedAsset prepareAsset(const std::string& path, const GltfOptions& options,
+                           ByteBudget& budget) {
   return Preparer(path, options, budget).run();
 }
 
@@ -865,7 +906,8 @@ void restoreModel(const PreparedAsset& prep, tinygltf::Model& model) {
     }
   }
   for (int accessor : prep.unknownTypeAccessors) {
-    if (std::size_t(accessor) < model.accessors.size()) model.accessors[std::size_t(accessor)].type = -1;
+    if (std::size_t(accessor) < model.accessors.size())
+      model.accessors[std::size_t(accessor)].type = -1;
   }
 }
 

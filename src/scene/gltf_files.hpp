@@ -51,7 +51,7 @@ struct PreparedAsset {
   // or a GLB rebuilt from that JSON and the BIN chunk.
   std::string json;
   std::vector<unsigned char> glb;
-  std::vector<ImageRef> images;        // one per entry of "images"
+  std::vector<ImageRef> images;            // one per entry of "images"
   std::uintmax_t externalBufferBytes = 0;  // what the file callbacks may read in all
   std::vector<std::string> warnings;
 

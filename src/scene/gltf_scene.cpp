@@ -17,7 +17,7 @@ namespace {
 constexpr double kDefaultVerticalFov = 45.0 * kPi / 180.0;
 constexpr double kDefaultAmbient = 0.1;
 const Vec3 kDefaultViewFrom(0.0, 0.5, 1.0);  // from the centre toward the default eye
-constexpr int kMaxFilmSide = 32768;  // the scene loader's kMaxImageSide
+constexpr int kMaxFilmSide = 32768;          // the scene loader's kMaxImageSide
 
 // A camera in front of the bounding sphere (centre c, radius r) and above it, looking at its
 // centre along -kDefaultViewFrom (26.6 degrees down from -z: a model lying flat in the
@@ -56,7 +56,8 @@ LightDesc defaultLight(const std::string& path) {
 
 bool isGltfPath(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -91,9 +92,7 @@ SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options) {
   resizeFilm(scene, scene.film.width, height);  // the horizontal field of view for this film
   try {
     Camera(scene.camera, scene.film.width, scene.film.height);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
+  } catch (const InputError& e) { throw InputError(path + ": " + e.what()); }
   return scene;
 }
 

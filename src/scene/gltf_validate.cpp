@@ -143,7 +143,8 @@ class Validator {
       if (!isSupportedExtension(name)) {
         fail("", "requires the extension " + name + ", which crossray does not support");
       }
-      if (!used.count(name)) warn("", "extension " + name + " is required but not in extensionsUsed");
+      if (!used.count(name))
+        warn("", "extension " + name + " is required but not in extensionsUsed");
     }
     for (const std::string& name : used) {
       if (!isSupportedExtension(name)) warn("", "extension " + name + " is not supported; ignored");
@@ -159,7 +160,8 @@ class Validator {
       // A buffer crossray does not read holds the views its byteLength allows, without data.
       const bool missing = b < prep_.bufferMissing.size() && !prep_.bufferMissing[b].empty();
       if (missing) viewMissing_[i] = "buffer " + std::to_string(b) + " " + prep_.bufferMissing[b];
-      const std::size_t size = missing ? std::size_t(prep_.bufferBytes[b]) : m_.buffers[b].data.size();
+      const std::size_t size =
+          missing ? std::size_t(prep_.bufferBytes[b]) : m_.buffers[b].data.size();
       if (v.byteLength < 1) fail(owner, "byteLength must be at least 1");
       if (v.byteOffset > size || v.byteLength > size - v.byteOffset) {
         fail(owner, "bytes [" + std::to_string(v.byteOffset) + ", " +
@@ -167,8 +169,8 @@ class Validator {
                         std::to_string(v.buffer) + " (" + std::to_string(size) + " bytes)");
       }
       if (v.byteStride != 0 && (v.byteStride < 4 || v.byteStride > 252 || v.byteStride % 4 != 0)) {
-        fail(owner, "byteStride " + std::to_string(v.byteStride) +
-                        " must be a multiple of 4 in [4, 252]");
+        fail(owner,
+             "byteStride " + std::to_string(v.byteStride) + " must be a multiple of 4 in [4, 252]");
       }
       if (v.byteStride != 0 && v.target == TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER) {
         fail(owner, "byteStride on a buffer view of indices (target ELEMENT_ARRAY_BUFFER)");
@@ -194,8 +196,8 @@ class Validator {
   void aligned(std::uint64_t offset, std::size_t bytes, const std::string& owner,
                const std::string& what) const {
     if (offset % bytes != 0) {
-      fail(owner, what + " " + std::to_string(offset) + " is not a multiple of the component size " +
-                      std::to_string(bytes));
+      fail(owner, what + " " + std::to_string(offset) +
+                      " is not a multiple of the component size " + std::to_string(bytes));
     }
   }
 
@@ -211,7 +213,8 @@ class Validator {
       fail(owner, "componentType " + std::to_string(a.componentType) + " (" +
                       componentName(a.componentType) + ") is not allowed in glTF 2.0");
     }
-    if (elementShape(a.type).components() == 0) fail(owner, "unknown type " + std::to_string(a.type));
+    if (elementShape(a.type).components() == 0)
+      fail(owner, "unknown type " + std::to_string(a.type));
     if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
                          a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
       fail(owner, std::string("normalized applies only to 8- and 16-bit integers, not ") +
@@ -223,7 +226,8 @@ class Validator {
     // (sparse or zero-filled accessors need almost none).
     if (a.count > options_.maxTotalBytes / element) {
       fail(owner, "count " + std::to_string(a.count) + " x " + std::to_string(element) +
-                      " bytes is more than the byte budget of " + std::to_string(options_.maxTotalBytes));
+                      " bytes is more than the byte budget of " +
+                      std::to_string(options_.maxTotalBytes));
     }
     reference(a.bufferView, m_.bufferViews.size(), owner, "bufferView", "buffer view");
     if (a.bufferView >= 0) {
@@ -268,26 +272,32 @@ class Validator {
     const auto& s = a.sparse;
     const std::string where = owner + " sparse";
     if (s.count < 1 || std::size_t(s.count) > a.count) {
-      fail(where, "count " + std::to_string(s.count) + " must be in [1, " + std::to_string(a.count) + "]");
+      fail(where,
+           "count " + std::to_string(s.count) + " must be in [1, " + std::to_string(a.count) + "]");
     }
-    reference(s.indices.bufferView, m_.bufferViews.size(), where, "indices.bufferView", "buffer view", false);
-    reference(s.values.bufferView, m_.bufferViews.size(), where, "values.bufferView", "buffer view", false);
+    reference(s.indices.bufferView, m_.bufferViews.size(), where, "indices.bufferView",
+              "buffer view", false);
+    reference(s.values.bufferView, m_.bufferViews.size(), where, "values.bufferView", "buffer view",
+              false);
     const std::size_t indexBytes = componentBytes(s.indices.componentType);
     if (s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
         s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
       fail(where, std::string("indices.componentType must be UNSIGNED_BYTE, UNSIGNED_SHORT or "
-                              "UNSIGNED_INT, got ") + componentName(s.indices.componentType));
+                              "UNSIGNED_INT, got ") +
+                      componentName(s.indices.componentType));
     }
     if (s.indices.byteOffset < 0 || s.values.byteOffset < 0) fail(where, "byteOffset is negative");
     aligned(std::uint64_t(s.indices.byteOffset), indexBytes, where, "indices.byteOffset");
-    aligned(std::uint64_t(s.values.byteOffset), componentBytes(a.componentType), where, "values.byteOffset");
+    aligned(std::uint64_t(s.values.byteOffset), componentBytes(a.componentType), where,
+            "values.byteOffset");
     inView(s.indices.bufferView, std::uint64_t(s.indices.byteOffset),
            std::uint64_t(s.count) * indexBytes, where, "indices");
     inView(s.values.bufferView, std::uint64_t(s.values.byteOffset),
            std::uint64_t(s.count - 1) * elementBytes(a) + lastElementBytes(a), where, "values");
     for (int view : {s.indices.bufferView, s.values.bufferView}) {
-      if (!viewMissing_[std::size_t(view)].empty()) accessorMissing_[i] = viewMissing_[std::size_t(view)];
+      if (!viewMissing_[std::size_t(view)].empty())
+        accessorMissing_[i] = viewMissing_[std::size_t(view)];
     }
     if (!accessorMissing_[i].empty()) return;
     std::int64_t previous = -1;
@@ -310,7 +320,8 @@ class Validator {
   void bounds(const Accessor& a, const std::string& owner) {
     if ((a.minValues.empty() && a.maxValues.empty()) || a.bufferView < 0) return;
     const std::size_t n = elementShape(a.type).components();
-    if ((!a.minValues.empty() && a.minValues.size() != n) || (!a.maxValues.empty() && a.maxValues.size() != n)) {
+    if ((!a.minValues.empty() && a.minValues.size() != n) ||
+        (!a.maxValues.empty() && a.maxValues.size() != n)) {
       fail(owner, "min and max must have " + std::to_string(n) + " entries");
     }
     std::vector<double> lo(n, kInfinity), hi(n, -kInfinity);
@@ -330,8 +341,9 @@ class Validator {
       const bool badMax = !a.maxValues.empty() && differs(a.maxValues[k], hi[k]);
       if (badMin || badMax) {
         warn(owner, "declared " + std::string(badMin ? "min" : "max") + " of component " +
-                        std::to_string(k) + " is " + number(badMin ? a.minValues[k] : a.maxValues[k]) +
-                        ", the data's is " + number(badMin ? lo[k] : hi[k]) + "; the data is used");
+                        std::to_string(k) + " is " +
+                        number(badMin ? a.minValues[k] : a.maxValues[k]) + ", the data's is " +
+                        number(badMin ? lo[k] : hi[k]) + "; the data is used");
         return;
       }
     }
@@ -360,10 +372,14 @@ class Validator {
     for (std::size_t i = 0; i < m_.samplers.size(); ++i) {
       const tinygltf::Sampler& s = m_.samplers[i];
       const std::string owner = "sampler " + std::to_string(i);
-      if (!wrap(s.wrapS)) fail(owner, "wrapS " + std::to_string(s.wrapS) + " is not 10497, 33071 or 33648");
-      if (!wrap(s.wrapT)) fail(owner, "wrapT " + std::to_string(s.wrapT) + " is not 10497, 33071 or 33648");
-      if (!mag(s.magFilter)) fail(owner, "magFilter " + std::to_string(s.magFilter) + " is not 9728 or 9729");
-      if (!min(s.minFilter)) fail(owner, "minFilter " + std::to_string(s.minFilter) + " is not a GL filter");
+      if (!wrap(s.wrapS))
+        fail(owner, "wrapS " + std::to_string(s.wrapS) + " is not 10497, 33071 or 33648");
+      if (!wrap(s.wrapT))
+        fail(owner, "wrapT " + std::to_string(s.wrapT) + " is not 10497, 33071 or 33648");
+      if (!mag(s.magFilter))
+        fail(owner, "magFilter " + std::to_string(s.magFilter) + " is not 9728 or 9729");
+      if (!min(s.minFilter))
+        fail(owner, "minFilter " + std::to_string(s.minFilter) + " is not a GL filter");
     }
   }
 
@@ -395,7 +411,8 @@ class Validator {
     if (t.Has("rotation") && !t.Get("rotation").IsNumber()) {
       fail(owner, "KHR_texture_transform rotation must be a number");
     }
-    if (t.Has("texCoord") && !(t.Get("texCoord").IsInt() && t.Get("texCoord").GetNumberAsInt() >= 0)) {
+    if (t.Has("texCoord") &&
+        !(t.Get("texCoord").IsInt() && t.Get("texCoord").GetNumberAsInt() >= 0)) {
       fail(owner, "KHR_texture_transform texCoord must be a non-negative integer");
     }
   }
@@ -418,7 +435,8 @@ class Validator {
       if (mat.alphaMode != "OPAQUE" && mat.alphaMode != "MASK" && mat.alphaMode != "BLEND") {
         fail(owner, "alphaMode '" + mat.alphaMode + "' is not OPAQUE, MASK or BLEND");
       }
-      if (!(mat.alphaCutoff >= 0.0)) fail(owner, "alphaCutoff " + number(mat.alphaCutoff) + " is negative");
+      if (!(mat.alphaCutoff >= 0.0))
+        fail(owner, "alphaCutoff " + number(mat.alphaCutoff) + " is negative");
       factor(mat.occlusionTexture.strength, owner, "occlusionTexture strength");
       textureInfo(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                   pbr.baseColorTexture.extensions, owner + " baseColorTexture");
@@ -430,13 +448,15 @@ class Validator {
                   mat.occlusionTexture.extensions, owner + " occlusionTexture");
       textureInfo(mat.emissiveTexture.index, mat.emissiveTexture.texCoord,
                   mat.emissiveTexture.extensions, owner + " emissiveTexture");
-      if (const auto it = mat.extensions.find("KHR_materials_emissive_strength"); it != mat.extensions.end()) {
+      if (const auto it = mat.extensions.find("KHR_materials_emissive_strength");
+          it != mat.extensions.end()) {
         const tinygltf::Value& e = it->second;
         if (!e.IsObject()) fail(owner, "KHR_materials_emissive_strength must be an object");
         if (e.Has("emissiveStrength")) {
           const tinygltf::Value& s = e.Get("emissiveStrength");
           if (!s.IsNumber() || !(s.GetNumberAsDouble() >= 0.0)) {
-            fail(owner, "KHR_materials_emissive_strength emissiveStrength must be a non-negative number");
+            fail(owner,
+                 "KHR_materials_emissive_strength emissiveStrength must be a non-negative number");
           }
         }
       }
@@ -460,11 +480,13 @@ class Validator {
       ok = a.type == TINYGLTF_TYPE_VEC2 && (isFloat || normalizedSmall);
       expected = "VEC2 FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT";
     } else if (semanticIndex(name, "COLOR") >= 0) {
-      ok = (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4) && (isFloat || normalizedSmall);
+      ok = (a.type == TINYGLTF_TYPE_VEC3 || a.type == TINYGLTF_TYPE_VEC4) &&
+           (isFloat || normalizedSmall);
       expected = "VEC3/VEC4 FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT";
     } else if (semanticIndex(name, "JOINTS") >= 0) {
       ok = a.type == TINYGLTF_TYPE_VEC4 && !a.normalized &&
-           (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+           (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+            ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
       expected = "VEC4 UNSIGNED_BYTE/UNSIGNED_SHORT";
     } else if (semanticIndex(name, "WEIGHTS") >= 0) {
       ok = a.type == TINYGLTF_TYPE_VEC4 && (isFloat || normalizedSmall);
@@ -475,7 +497,8 @@ class Validator {
     } else {
       // Application-specific: any type but 32-bit integers, which vertex data may not use.
       if (ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-        warn(owner, "attribute " + name + " is UNSIGNED_INT, which vertex attributes may not be; ignored");
+        warn(owner,
+             "attribute " + name + " is UNSIGNED_INT, which vertex attributes may not be; ignored");
       }
       return;
     }
@@ -502,7 +525,8 @@ class Validator {
     reference(p.material, m_.materials.size(), owner, "material", "material");
     // Geometry in a buffer crossray does not read (valid glTF: "provided by other means").
     for (const auto& [name, accessor] : p.attributes) {
-      reference(accessor, m_.accessors.size(), owner, "attribute " + name + ": accessor", "accessor", false);
+      reference(accessor, m_.accessors.size(), owner, "attribute " + name + ": accessor",
+                "accessor", false);
     }
     reference(p.indices, m_.accessors.size(), owner, "indices", "accessor");
     std::vector<std::pair<std::string, int>> used(p.attributes.begin(), p.attributes.end());
@@ -523,21 +547,24 @@ class Validator {
     std::string first;
     std::set<std::string> names;
     for (const auto& [name, index] : p.attributes) {
-      reference(index, m_.accessors.size(), owner, "attribute " + name + ": accessor", "accessor", false);
+      reference(index, m_.accessors.size(), owner, "attribute " + name + ": accessor", "accessor",
+                false);
       const Accessor& a = m_.accessors[std::size_t(index)];
       attributeFormat(owner, name, a);
       if (name == "POSITION" && (a.minValues.empty() || a.maxValues.empty())) {
-        warn(owner, "POSITION (accessor " + std::to_string(index) + ") has no min and max, which glTF requires");
+        warn(owner, "POSITION (accessor " + std::to_string(index) +
+                        ") has no min and max, which glTF requires");
       }
       if (first.empty()) {
         first = name;
         vertices = a.count;
       } else if (a.count != vertices) {
-        fail(owner, "attribute " + name + " has " + std::to_string(a.count) + " elements, " + first +
-                        " has " + std::to_string(vertices));
+        fail(owner, "attribute " + name + " has " + std::to_string(a.count) + " elements, " +
+                        first + " has " + std::to_string(vertices));
       }
       if (a.bufferView >= 0) {
-        const std::uint64_t offset = m_.bufferViews[std::size_t(a.bufferView)].byteOffset + a.byteOffset;
+        const std::uint64_t offset =
+            m_.bufferViews[std::size_t(a.bufferView)].byteOffset + a.byteOffset;
         const std::size_t stride = strideBytes(a, m_.bufferViews[std::size_t(a.bufferView)]);
         if (offset % 4 != 0 || stride % 4 != 0) {
           warn(owner, "attribute " + name + " is not 4-byte aligned as glTF requires; read anyway");
@@ -550,10 +577,12 @@ class Validator {
     for (const std::string& name : names) {
       joints += semanticIndex(name, "JOINTS") >= 0;
       weights += semanticIndex(name, "WEIGHTS") >= 0;
-      if (semanticIndex(name, "COLOR") >= 0) warn(owner, "attribute " + name + " (vertex colours) is not rendered");
+      if (semanticIndex(name, "COLOR") >= 0)
+        warn(owner, "attribute " + name + " (vertex colours) is not rendered");
     }
     if (joints != weights) {
-      warn(owner, "has " + std::to_string(joints) + " JOINTS and " + std::to_string(weights) + " WEIGHTS attributes");
+      warn(owner, "has " + std::to_string(joints) + " JOINTS and " + std::to_string(weights) +
+                      " WEIGHTS attributes");
     }
     for (const std::string& name : names) {
       for (const char* prefix : {"TEXCOORD", "COLOR", "JOINTS", "WEIGHTS"}) {
@@ -568,22 +597,26 @@ class Validator {
       const Accessor& a = m_.accessors[std::size_t(p.indices)];
       const int ct = a.componentType;
       if (a.type != TINYGLTF_TYPE_SCALAR || a.normalized ||
-          (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+           ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
            ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
         fail(owner, "indices (accessor " + std::to_string(p.indices) +
-                        ") must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, got " + describe(a));
+                        ") must be SCALAR UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT, got " +
+                        describe(a));
       }
       if (a.bufferView >= 0 && m_.bufferViews[std::size_t(a.bufferView)].byteStride != 0) {
-        fail(owner, "indices (accessor " + std::to_string(p.indices) + ") lie in a buffer view with a byteStride");
+        fail(owner, "indices (accessor " + std::to_string(p.indices) +
+                        ") lie in a buffer view with a byteStride");
       }
       const double restart = ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 255.0
                              : ct == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 65535.0
-                                                                             : 4294967295.0;
+                                                                            : 4294967295.0;
       if (p.attributes.count("POSITION")) {
         forEachElement(m_, p.indices, [&](std::size_t i, const double* v) {
           if (v[0] >= double(vertices) || v[0] == restart) {
-            fail(owner, "index " + std::to_string(i) + " (accessor " + std::to_string(p.indices) + ") is " +
-                            number(v[0]) + (v[0] == restart ? ", the primitive restart value" : "") +
+            fail(owner, "index " + std::to_string(i) + " (accessor " + std::to_string(p.indices) +
+                            ") is " + number(v[0]) +
+                            (v[0] == restart ? ", the primitive restart value" : "") +
                             "; the primitive has " + std::to_string(vertices) + " vertices");
           }
         });
@@ -591,8 +624,8 @@ class Validator {
     }
     for (std::size_t t = 0; t < p.targets.size(); ++t) {
       for (const auto& [name, index] : p.targets[t]) {
-        reference(index, m_.accessors.size(), owner, "morph target " + std::to_string(t) + " " + name,
-                  "accessor", false);
+        reference(index, m_.accessors.size(), owner,
+                  "morph target " + std::to_string(t) + " " + name, "accessor", false);
       }
     }
   }
@@ -611,7 +644,8 @@ class Validator {
       }
       if (!mesh.weights.empty() && mesh.weights.size() != targets) {
         warn("mesh " + std::to_string(i), "has " + std::to_string(mesh.weights.size()) +
-                                              " weights for " + std::to_string(targets) + " morph targets");
+                                              " weights for " + std::to_string(targets) +
+                                              " morph targets");
       }
     }
   }
@@ -623,16 +657,19 @@ class Validator {
       if (c.type == "perspective") {
         const auto& p = c.perspective;
         if (!(p.yfov > 0.0)) fail(owner, "yfov " + number(p.yfov) + " must be positive");
-        if (!(p.yfov < kPi)) warn(owner, "yfov " + number(p.yfov) + " is not less than pi; the camera cannot be used");
+        if (!(p.yfov < kPi))
+          warn(owner, "yfov " + number(p.yfov) + " is not less than pi; the camera cannot be used");
         if (!(p.znear > 0.0)) fail(owner, "znear " + number(p.znear) + " must be positive");
         if (p.zfar != 0.0 && !(p.zfar > p.znear)) {
           fail(owner, "zfar " + number(p.zfar) + " must be greater than znear " + number(p.znear));
         }
-        if (p.aspectRatio < 0.0) fail(owner, "aspectRatio " + number(p.aspectRatio) + " must be positive");
+        if (p.aspectRatio < 0.0)
+          fail(owner, "aspectRatio " + number(p.aspectRatio) + " must be positive");
       } else if (c.type == "orthographic") {
         const auto& o = c.orthographic;
         if (o.xmag == 0.0 || o.ymag == 0.0) fail(owner, "xmag and ymag must not be zero");
-        if (o.xmag < 0.0 || o.ymag < 0.0) warn(owner, "negative xmag or ymag; its magnitude is used");
+        if (o.xmag < 0.0 || o.ymag < 0.0)
+          warn(owner, "negative xmag or ymag; its magnitude is used");
         if (!(o.znear >= 0.0)) fail(owner, "znear " + number(o.znear) + " must not be negative");
         if (!(o.zfar > o.znear)) {
           fail(owner, "zfar " + number(o.zfar) + " must be greater than znear " + number(o.znear));
@@ -645,13 +682,15 @@ class Validator {
 
   void lights() {
     if (const auto it = m_.extensions.find("KHR_lights_punctual"); it != m_.extensions.end()) {
-      if (!it->second.IsObject() || !it->second.Has("lights")) warn("KHR_lights_punctual", "has no 'lights'");
+      if (!it->second.IsObject() || !it->second.Has("lights"))
+        warn("KHR_lights_punctual", "has no 'lights'");
     }
     for (std::size_t i = 0; i < m_.lights.size(); ++i) {
       const tinygltf::Light& l = m_.lights[i];
       const std::string owner = "KHR_lights_punctual light " + std::to_string(i);
       if (l.type != "directional" && l.type != "point" && l.type != "spot") {
-        warn(owner, "type '" + l.type + "' is not directional, point or spot; the light is ignored");
+        warn(owner,
+             "type '" + l.type + "' is not directional, point or spot; the light is ignored");
         continue;
       }
       if (!l.color.empty() && l.color.size() != 3) fail(owner, "color must have 3 entries");
@@ -672,7 +711,8 @@ class Validator {
     for (std::size_t i = 0; i < m_.skins.size(); ++i) {
       const tinygltf::Skin& s = m_.skins[i];
       const std::string owner = "skin " + std::to_string(i);
-      reference(s.inverseBindMatrices, m_.accessors.size(), owner, "inverseBindMatrices", "accessor");
+      reference(s.inverseBindMatrices, m_.accessors.size(), owner, "inverseBindMatrices",
+                "accessor");
       reference(s.skeleton, m_.nodes.size(), owner, "skeleton", "node");
       if (s.joints.empty()) fail(owner, "has no joints");
       for (int j : s.joints) reference(j, m_.nodes.size(), owner, "joint", "node", false);
@@ -693,8 +733,8 @@ class Validator {
         if (!e.IsObject() || !e.Get("light").IsInt()) {
           fail(owner, "KHR_lights_punctual must be an object with an integer 'light'");
         }
-        reference(e.Get("light").GetNumberAsInt(), m_.lights.size(), owner, "KHR_lights_punctual light",
-                  "light", false);
+        reference(e.Get("light").GetNumberAsInt(), m_.lights.size(), owner,
+                  "KHR_lights_punctual light", "light", false);
       }
       if (!node.matrix.empty()) {
         if (node.matrix.size() != 16) fail(owner, "matrix must have 16 entries");
@@ -704,12 +744,14 @@ class Validator {
           fail(owner, "matrix is not affine (its bottom row must be 0 0 0 1)");
         }
       }
-      if (!node.translation.empty() && node.translation.size() != 3) fail(owner, "translation must have 3 entries");
+      if (!node.translation.empty() && node.translation.size() != 3)
+        fail(owner, "translation must have 3 entries");
       if (!node.scale.empty() && node.scale.size() != 3) fail(owner, "scale must have 3 entries");
       if (!node.rotation.empty()) {
         if (node.rotation.size() != 4) fail(owner, "rotation must have 4 entries");
-        const double length = std::sqrt(node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
-                                        node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3]);
+        const double length =
+            std::sqrt(node.rotation[0] * node.rotation[0] + node.rotation[1] * node.rotation[1] +
+                      node.rotation[2] * node.rotation[2] + node.rotation[3] * node.rotation[3]);
         if (!(length > 0.0)) fail(owner, "rotation is the zero quaternion");
         // glTF asks for unit quaternions; the validator allows float rounding (about 1e-6).
         if (std::abs(length - 1.0) > 1e-5) {

@@ -74,8 +74,8 @@ inline Vec3 unitLightDirection(const Vec3& direction) { return glm::normalize(di
 struct LightDesc {
   LightType type = LightType::Point;
   std::string name;
-  Color color{1.0};          // C0 of (7.3)-(7.5)
-  Vec3 position{0.0};        // point, spot
+  Color color{1.0};    // C0 of (7.3)-(7.5)
+  Vec3 position{0.0};  // point, spot
   // Unit (unitLightDirection). Directional: the direction the light travels; spot: axis R (7.4).
   Vec3 direction{0.0, 0.0, -1.0};
   Vec3 attenuation{1.0, 0.0, 0.0};  // (kc, kl, kq) of (7.3), point and spot
@@ -98,13 +98,13 @@ struct MaterialDesc {
   // Blinn-Phong: the specular colour S (7.8). Cook-Torrance: the normal-incidence
   // reflectance from which eta is derived per channel (7.70).
   Color specular{0.0};
-  double shininess = 32.0;    // Blinn-Phong exponent m (7.8)
-  double roughnessX = 0.3;    // Beckmann RMS slope m, or m_x when anisotropic (7.71, 7.72)
-  double roughnessY = 0.3;    // m_y; equal to roughnessX for the isotropic distribution
+  double shininess = 32.0;       // Blinn-Phong exponent m (7.8)
+  double roughnessX = 0.3;       // Beckmann RMS slope m, or m_x when anisotropic (7.71, 7.72)
+  double roughnessY = 0.3;       // m_y; equal to roughnessX for the isotropic distribution
   double diffuseFraction = 0.5;  // k (7.53, 7.81), Cook-Torrance only
-  Color mirror{0.0};          // weight of the mirror ray (6.90) in Whitted transport
-  Color transmission{0.0};    // weight of the refracted ray (6.96)
-  double ior = 1.5;           // index of refraction of the interior; air outside = 1.0
+  Color mirror{0.0};             // weight of the mirror ray (6.90) in Whitted transport
+  Color transmission{0.0};       // weight of the refracted ray (6.96)
+  double ior = 1.5;              // index of refraction of the interior; air outside = 1.0
   // glTF metallic-roughness factors (model MetallicRoughness); `diffuse` is the base colour.
   double metallic = 1.0;
   double roughness = 1.0;  // glTF's perceptual roughness, in [0, 1]
@@ -128,15 +128,17 @@ struct MaterialDesc {
   double alpha = 1.0;        // glTF baseColorFactor's alpha: times the diffuse map's alpha
   double alphaCutoff = 0.5;  // Mask: points whose alpha (factor x map) is below it are not there
   bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
-  SourceLocation where;       // of its name in the scene file; empty for the built-in default
+  SourceLocation where;      // of its name in the scene file; empty for the built-in default
 
   // Every map slot, for code that treats them alike.
   std::array<const std::optional<TextureBinding>*, 7> mapSlots() const {
-    return {&diffuseMap, &glossMap, &emissionMap, &roughnessMap, &occlusionMap, &normalMap, &heightMap};
+    return {&diffuseMap,   &glossMap,  &emissionMap, &roughnessMap,
+            &occlusionMap, &normalMap, &heightMap};
   }
   bool hasMaps() const {
     const auto slots = mapSlots();
-    return std::any_of(slots.begin(), slots.end(), [](const auto* map) { return map->has_value(); });
+    return std::any_of(slots.begin(), slots.end(),
+                       [](const auto* map) { return map->has_value(); });
   }
 };
 
@@ -147,7 +149,7 @@ struct ObjectDesc {
   ShapePtr shape;
   std::shared_ptr<const TriangleMesh> mesh;
   Transform objectToWorld;
-  std::uint32_t material = 0;  // index into SceneDesc::materials
+  std::uint32_t material = 0;            // index into SceneDesc::materials
   std::optional<int> tessellationLevel;  // raster path; default from RenderSettings
   SourceLocation where;
   // The scene file's definition this object instances (`instance: name`), empty for an
@@ -161,7 +163,7 @@ enum class LambertNormalization {
 };
 
 struct RenderSettings {
-  int maxDepth = 5;        // recursion depth of reflection/refraction; 0 = direct lighting only
+  int maxDepth = 5;  // recursion depth of reflection/refraction; 0 = direct lighting only
   // A reflected or refracted ray whose weight (the product of the mirror, transmission and
   // Fresnel factors on its way to the pixel) is below this in every channel is not traced
   // (POV-Ray's adc_bailout): it bounds the Whitted tree at any depth. 0 traces every branch.
@@ -171,7 +173,7 @@ struct RenderSettings {
   // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude.
   double rayEpsilon = 1e-7;
   LambertNormalization lambert = LambertNormalization::Book;
-  Color background{0.0};  // seen where no object is hit, unless an environment is given
+  Color background{0.0};       // seen where no object is hit, unless an environment is given
   int tessellationLevel = 16;  // raster path default (level semantics: Shape::tessellate)
 };
 
@@ -182,7 +184,7 @@ struct RenderSettings {
 struct EnvironmentDesc {
   std::vector<TextureSource> cubeFaces;  // six, or empty
   std::optional<TextureSource> equirect;
-  Transform worldToEnvironment;          // rotates the environment
+  Transform worldToEnvironment;  // rotates the environment
   double intensity = 1.0;
   std::string where;
 };

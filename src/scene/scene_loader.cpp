@@ -2,16 +2,16 @@
 
 #include <cmath>
 #include <deque>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "input/file_read.hpp"
 #include "math/errors.hpp"
 #include "scene/camera.hpp"
 #include "scene/gltf_loader.hpp"
-#include "input/file_read.hpp"
 #include "scene/shape_factory.hpp"
 #include "scene/transform_reader.hpp"
 #include "scene/yaml_value.hpp"
@@ -24,10 +24,10 @@ namespace crossray {
 namespace {
 
 namespace fs = std::filesystem;
+using scene_detail::fail;
 using scene_detail::Fields;
 using scene_detail::FileContext;
 using scene_detail::Value;
-using scene_detail::fail;
 
 // A setting with where it was given; files loaded later override earlier ones key by key.
 template <class T>
@@ -105,7 +105,8 @@ class Loader {
  private:
   void loadText(const std::string& path, const std::string& text, int depth) {
     totalBytes_ += text.size();
-    budget_.limit = scene_detail::kBaseValueBudget + scene_detail::kValueBudgetPerByte * totalBytes_;
+    budget_.limit =
+        scene_detail::kBaseValueBudget + scene_detail::kValueBudgetPerByte * totalBytes_;
     files_.push_back({path, fs::path(path).parent_path(), &budget_});
     const FileContext& file = files_.back();
     YAML::Node document;
@@ -136,7 +137,8 @@ class Loader {
       void OnDocumentEnd() override {}
       void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
       void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+      void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    const std::string&) override {}
       void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                            YAML::EmitterStyle::value) override {}
       void OnSequenceEnd() override {}
@@ -150,11 +152,12 @@ class Loader {
     const YAML::Mark second = starts.marks.size() > 1 ? starts.marks[1] : YAML::Mark();
     const std::size_t at = second.pos >= 0 ? std::size_t(second.pos) : 0;
     if (text.compare(at, 3, "---") == 0) {
-      fail(scene_detail::locate(file, second), "a scene file holds one YAML document; this is a second one");
+      fail(scene_detail::locate(file, second),
+           "a scene file holds one YAML document; this is a second one");
     }
     std::string unexpected = at < text.size() ? text.substr(at, 1) : "end of file";
-    fail(scene_detail::locate(file, second), "YAML syntax error: unexpected '" + unexpected +
-                                                 "' after the end of the document");
+    fail(scene_detail::locate(file, second),
+         "YAML syntax error: unexpected '" + unexpected + "' after the end of the document");
   }
 
   // Includes first, so that this file's own settings override theirs.
@@ -199,9 +202,7 @@ class Loader {
       std::string text;
       try {
         text = readFileLimited(shown, kMaxSceneFileBytes, "scene file");
-      } catch (const InputError& e) {
-        entry.fail(std::string("cannot be included: ") + e.what());
-      }
+      } catch (const InputError& e) { entry.fail(std::string("cannot be included: ") + e.what()); }
       if (totalBytes_ + text.size() > kMaxSceneTotalBytes) {
         entry.fail("brings the scene's YAML to more than " + std::to_string(kMaxSceneTotalBytes) +
                    " bytes; put big meshes in OBJ or PLY files");
@@ -230,8 +231,9 @@ class Loader {
     const auto horizontal = f.get("horizontal_fov");
     const auto vertical = f.get("vertical_fov");
     if (horizontal && vertical) {
-      fail(vertical->location(), "'vertical_fov' and 'horizontal_fov' are both given; the "
-                                 "camera takes one of them");
+      fail(vertical->location(),
+           "'vertical_fov' and 'horizontal_fov' are both given; the "
+           "camera takes one of them");
     }
     // Either one replaces whichever an earlier file gave.
     if (horizontal) {
@@ -252,8 +254,10 @@ class Loader {
     Fields f(v, "film");
     if (auto x = f.get("width")) width_.assign(int(x->integer(1, kMaxImageSide)), *x);
     if (auto x = f.get("height")) height_.assign(int(x->integer(1, kMaxImageSide)), *x);
-    if (auto x = f.get("spp")) scene_.film.samplesPerPixel = int(x->integer(1, kMaxSamplesPerPixel));
-    if (auto x = f.get("filter")) scene_.film.filter = x->choice<PixelFilter>({{"box", PixelFilter::Box}});
+    if (auto x = f.get("spp"))
+      scene_.film.samplesPerPixel = int(x->integer(1, kMaxSamplesPerPixel));
+    if (auto x = f.get("filter"))
+      scene_.film.filter = x->choice<PixelFilter>({{"box", PixelFilter::Box}});
     if (auto x = f.get("seed")) scene_.film.seed = x->unsignedInteger();
     f.finish();
   }
@@ -264,7 +268,8 @@ class Loader {
     if (auto x = f.get("max_depth")) r.maxDepth = int(x->integer(0, kMaxRecursionDepth));
     if (auto x = f.get("ray_weight_cutoff")) {
       r.rayWeightCutoff = x->nonNegative();
-      if (r.rayWeightCutoff > 1.0) x->fail("must be in [0, 1], got " + scene_detail::formatNumber(r.rayWeightCutoff));
+      if (r.rayWeightCutoff > 1.0)
+        x->fail("must be in [0, 1], got " + scene_detail::formatNumber(r.rayWeightCutoff));
     }
     r.shadows = f.boolean("shadows", r.shadows);
     if (auto x = f.get("ray_epsilon")) {
@@ -276,7 +281,8 @@ class Loader {
           {{"book", LambertNormalization::Book}, {"normalized", LambertNormalization::Normalized}});
     }
     r.background = f.color("background", r.background);
-    if (auto x = f.get("tessellation")) r.tessellationLevel = int(x->integer(1, kMaxTessellationLevel));
+    if (auto x = f.get("tessellation"))
+      r.tessellationLevel = int(x->integer(1, kMaxTessellationLevel));
     f.finish();
   }
 
@@ -344,7 +350,8 @@ class Loader {
   }
 
   // A map: a file name, or {file, encoding, wrap, uv_scale, uv_offset, uv_rotation}.
-  std::optional<TextureBinding> textureMap(Fields& material, std::string_view key, TextureEncoding encoding) {
+  std::optional<TextureBinding> textureMap(Fields& material, std::string_view key,
+                                           TextureEncoding encoding) {
     auto v = material.get(key);
     if (!v) return std::nullopt;
     TextureBinding b;
@@ -355,10 +362,13 @@ class Loader {
       return b;
     }
     Fields f(*v, std::string(key));
-    if (auto x = f.get("file")) b.source = textureSource(*x);
-    else fail(f.location(), std::string(key) + " needs the key 'file'");
+    if (auto x = f.get("file"))
+      b.source = textureSource(*x);
+    else
+      fail(f.location(), std::string(key) + " needs the key 'file'");
     if (auto x = f.get("encoding")) {
-      b.encoding = x->choice<TextureEncoding>({{"srgb", TextureEncoding::SRGB}, {"linear", TextureEncoding::Linear}});
+      b.encoding = x->choice<TextureEncoding>(
+          {{"srgb", TextureEncoding::SRGB}, {"linear", TextureEncoding::Linear}});
     }
     if (auto x = f.get("wrap")) {
       const auto wrap = [](const Value& w) {
@@ -377,7 +387,8 @@ class Loader {
     }
     const auto pair = [](const Value& x) {
       if (x.isScalar()) return Vec2(x.number());
-      if (!x.isSequence() || x.node().size() != 2) x.fail("must be a number or [s, t], got " + x.describe());
+      if (!x.isSequence() || x.node().size() != 2)
+        x.fail("must be a number or [s, t], got " + x.describe());
       const std::vector<Value> e = x.elements();
       return Vec2(e[0].number(), e[1].number());
     };
@@ -395,8 +406,10 @@ class Loader {
     e.where = v.location().str();
     auto equirect = f.get("equirect");
     auto cube = f.get("cube");
-    if (equirect && cube) fail(cube->location(), "environment has either 'equirect' or 'cube', not both");
-    if (!equirect && !cube) fail(f.location(), "environment needs 'equirect' (one image) or 'cube' (six images)");
+    if (equirect && cube)
+      fail(cube->location(), "environment has either 'equirect' or 'cube', not both");
+    if (!equirect && !cube)
+      fail(f.location(), "environment needs 'equirect' (one image) or 'cube' (six images)");
     if (equirect) e.equirect = textureSource(*equirect);
     if (cube) {
       if (!cube->isSequence() || cube->node().size() != 6) {
@@ -407,11 +420,13 @@ class Loader {
     if (auto x = f.get("intensity")) {
       e.intensity = x->nonNegative();
       if (!(e.intensity <= kMaxRadiance)) {
-        x->fail("must be at most " + scene_detail::formatNumber(kMaxRadiance) + " (the largest radiance crossray renders), got " +
+        x->fail("must be at most " + scene_detail::formatNumber(kMaxRadiance) +
+                " (the largest radiance crossray renders), got " +
                 scene_detail::formatNumber(e.intensity));
       }
     }
-    if (auto x = f.get("transform")) e.worldToEnvironment = scene_detail::readTransform(*x).inverted();
+    if (auto x = f.get("transform"))
+      e.worldToEnvironment = scene_detail::readTransform(*x).inverted();
     f.finish();
     scene_.environment = e;
   }
@@ -448,7 +463,8 @@ class Loader {
         if (auto x = f.get("roughness")) {
           if (x->isSequence()) {
             // Anisotropic Beckmann (7.72): [m_x, m_y].
-            if (x->node().size() != 2) x->fail("must be a number or [m_x, m_y], got " + x->describe());
+            if (x->node().size() != 2)
+              x->fail("must be a number or [m_x, m_y], got " + x->describe());
             const std::vector<Value> e = x->elements();
             m.roughnessX = e[0].positive();
             m.roughnessY = e[1].positive();
@@ -456,7 +472,8 @@ class Loader {
             m.roughnessX = m.roughnessY = x->positive();  // isotropic (7.71)
           }
         }
-        if (auto x = f.get("diffuse_fraction")) m.diffuseFraction = x->inRange(0.0, 1.0);  // k (7.53)
+        if (auto x = f.get("diffuse_fraction"))
+          m.diffuseFraction = x->inRange(0.0, 1.0);  // k (7.53)
       }
       // Maps (docs/scene-format.md, "Textures"): colour maps are sRGB-encoded by default.
       m.diffuseMap = textureMap(f, "diffuse_map", TextureEncoding::SRGB);
@@ -467,7 +484,8 @@ class Loader {
       m.normalMap = textureMap(f, "normal_map", TextureEncoding::Linear);
       m.heightMap = textureMap(f, "height_map", TextureEncoding::Linear);
       if (m.normalMap && m.heightMap) {
-        fail(f.keyLocation("height_map"), "material '" + name + "' has both normal_map and height_map; give one");
+        fail(f.keyLocation("height_map"),
+             "material '" + name + "' has both normal_map and height_map; give one");
       }
       if (auto x = f.get("normal_scale")) m.normalScale = x->number();
       if (auto x = f.get("bump_scale")) m.bumpScale = x->number();  // a of (7.29)
@@ -478,7 +496,8 @@ class Loader {
         if (!phong && key == "shininess") {
           return "applies only to model blinn_phong (this material is cook_torrance)";
         }
-        if (phong && key == "roughness_map") return "applies only to model cook_torrance (this material is blinn_phong)";
+        if (phong && key == "roughness_map")
+          return "applies only to model cook_torrance (this material is blinn_phong)";
         return "";
       });
       materialIndex_.emplace(name, scene_.materials.size());
@@ -562,7 +581,8 @@ class Loader {
     fs::path target(file.string());
     if (target.is_relative()) target = file.file().dir / target;
     GltfOptions options;
-    if (auto x = f.get("scene")) options.scene = int(x->integer(0, std::numeric_limits<int>::max()));
+    if (auto x = f.get("scene"))
+      options.scene = int(x->integer(0, std::numeric_limits<int>::max()));
     Transform placement;
     if (auto x = f.get("transform")) placement = scene_detail::readTransform(*x);
     std::string name;
@@ -576,9 +596,7 @@ class Loader {
     GltfAsset asset;
     try {
       asset = loadGltf(target.lexically_normal().string(), options);
-    } catch (const InputError& e) {
-      file.fail(std::string("cannot be loaded: ") + e.what());
-    }
+    } catch (const InputError& e) { file.fail(std::string("cannot be loaded: ") + e.what()); }
     const auto base = static_cast<std::uint32_t>(scene_.materials.size());
     scene_.materials.insert(scene_.materials.end(), asset.materials.begin(), asset.materials.end());
     for (ObjectDesc& object : asset.objects) {
@@ -592,16 +610,19 @@ class Loader {
       pending_.push_back(std::move(o));
     }
     scene_.warnings.insert(scene_.warnings.end(), asset.warnings.begin(), asset.warnings.end());
-    scene_.inputFiles.insert(scene_.inputFiles.end(), asset.inputFiles.begin(), asset.inputFiles.end());
+    scene_.inputFiles.insert(scene_.inputFiles.end(), asset.inputFiles.begin(),
+                             asset.inputFiles.end());
     if (asset.camera || !asset.lights.empty()) {
-      scene_.warnings.push_back(file.location().str() + ": the glTF file's camera and lights are not "
-                                                        "used (the scene file gives them)");
+      scene_.warnings.push_back(file.location().str() +
+                                ": the glTF file's camera and lights are not "
+                                "used (the scene file gives them)");
     }
   }
 
   SceneDesc finish(const std::string& path) {
     scene_.sourceFile = path;
-    scene_.inputFiles.insert(scene_.inputFiles.end(), meshes_.files().begin(), meshes_.files().end());
+    scene_.inputFiles.insert(scene_.inputFiles.end(), meshes_.files().begin(),
+                             meshes_.files().end());
     if (ambient_.set) scene_.ambient = ambient_.value;
     if (width_.set) scene_.film.width = width_.value;
     if (height_.set) scene_.film.height = height_.value;
@@ -630,8 +651,9 @@ class Loader {
     const Setting<double>& fov = s.verticalFov.set ? s.verticalFov : s.horizontalFov;
     if (c.projection == Projection::Perspective) {
       if (s.orthoWidth.set) {
-        fail(s.orthoWidth.where, "'ortho_width' applies only to orthographic cameras (the "
-                                 "projection is perspective)");
+        fail(s.orthoWidth.where,
+             "'ortho_width' applies only to orthographic cameras (the "
+             "projection is perspective)");
       }
       if (s.horizontalFov.set) c.horizontalFov = s.horizontalFov.value * kPi / 180.0;
       if (s.verticalFov.set) {
@@ -652,7 +674,8 @@ class Loader {
     }
     const SourceLocation cameraAt =
         s.section.line > 0 ? s.section : SourceLocation{scene_.sourceFile, 0, 0};
-    const SourceLocation eyeAt = s.eye.set ? s.eye.where : (s.lookAt.set ? s.lookAt.where : cameraAt);
+    const SourceLocation eyeAt =
+        s.eye.set ? s.eye.where : (s.lookAt.set ? s.lookAt.where : cameraAt);
     if (c.eye == c.lookAt) {
       fail(eyeAt, "camera 'eye' and 'look_at' are the same point, so there is no view direction");
     }
@@ -666,8 +689,10 @@ class Loader {
     }
     if (!(c.farPlane > c.nearPlane)) {
       fail(s.farPlane.set ? s.farPlane.where : s.nearPlane.where,
-           "camera 'far' (" + scene_detail::formatNumber(c.farPlane) + ") must be greater than "
-           "'near' (" + scene_detail::formatNumber(c.nearPlane) + ")");
+           "camera 'far' (" + scene_detail::formatNumber(c.farPlane) +
+               ") must be greater than "
+               "'near' (" +
+               scene_detail::formatNumber(c.nearPlane) + ")");
     }
     // The camera itself is the final judge of what the pipelines can use.
     try {
@@ -676,9 +701,13 @@ class Loader {
       // Point at the key that decides: the field of view, the orthographic width or the eye.
       const std::string message = e.what();
       SourceLocation at = cameraAt;
-      if (message.find("field of view") != std::string::npos && fov.set) at = fov.where;
-      else if (message.find("corner") != std::string::npos && s.orthoWidth.set) at = s.orthoWidth.where;
-      else if (message.find("eye") != std::string::npos || message.find("look_at") != std::string::npos) at = eyeAt;
+      if (message.find("field of view") != std::string::npos && fov.set)
+        at = fov.where;
+      else if (message.find("corner") != std::string::npos && s.orthoWidth.set)
+        at = s.orthoWidth.where;
+      else if (message.find("eye") != std::string::npos ||
+               message.find("look_at") != std::string::npos)
+        at = eyeAt;
       fail(at, message);
     }
   }

@@ -13,8 +13,8 @@ namespace crossray {
 // file from exhausting memory or time, and are far above what a real scene needs.
 inline constexpr std::uintmax_t kMaxSceneFileBytes = 8ull << 20;    // one YAML file
 inline constexpr std::uintmax_t kMaxSceneTotalBytes = 16ull << 20;  // all YAML files of a load
-inline constexpr int kMaxIncludeDepth = 16;        // the scene file itself is depth 0
-inline constexpr int kMaxImageSide = 32768;        // film width and height
+inline constexpr int kMaxIncludeDepth = 16;  // the scene file itself is depth 0
+inline constexpr int kMaxImageSide = 32768;  // film width and height
 inline constexpr long long kMaxImagePixels = 1ll << 28;
 inline constexpr int kMaxSamplesPerPixel = 65536;
 inline constexpr int kMaxRecursionDepth = 64;      // render.max_depth

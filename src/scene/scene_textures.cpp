@@ -4,7 +4,8 @@ namespace crossray {
 
 namespace {
 
-std::shared_ptr<const MipChain> load(TextureLibrary& library, const std::optional<TextureBinding>& binding) {
+std::shared_ptr<const MipChain> load(TextureLibrary& library,
+                                     const std::optional<TextureBinding>& binding) {
   return binding ? library.get(*binding) : nullptr;
 }
 
@@ -13,8 +14,9 @@ std::shared_ptr<const MipChain> load(TextureLibrary& library, const std::optiona
 SceneTextures::SceneTextures(const SceneDesc& scene, TextureLibrary& library) {
   materials_.reserve(scene.materials.size());
   for (const MaterialDesc& m : scene.materials) {
-    materials_.push_back({load(library, m.diffuseMap), load(library, m.glossMap), load(library, m.emissionMap),
-                          load(library, m.roughnessMap), load(library, m.occlusionMap), load(library, m.normalMap),
+    materials_.push_back({load(library, m.diffuseMap), load(library, m.glossMap),
+                          load(library, m.emissionMap), load(library, m.roughnessMap),
+                          load(library, m.occlusionMap), load(library, m.normalMap),
                           load(library, m.heightMap)});
   }
   if (scene.environment) {

@@ -8,9 +8,9 @@
 
 #include "geometry/shape_catalog.hpp"
 #include "geometry/tangents.hpp"
-#include "math/errors.hpp"
 #include "input/file_read.hpp"
 #include "input/mesh_files.hpp"
+#include "math/errors.hpp"
 
 namespace crossray::scene_detail {
 
@@ -43,9 +43,7 @@ const std::vector<GeometryKind>& geometryKinds() {
 ShapePtr construct(const Value& type, const std::function<ShapePtr()>& make) {
   try {
     return make();
-  } catch (const InputError& e) {
-    fail(type.location(), e.what());
-  }
+  } catch (const InputError& e) { fail(type.location(), e.what()); }
 }
 
 // Reads one parameter as its kind says; an absent optional one takes its default.
@@ -53,10 +51,8 @@ ParameterValue readParameter(Fields& f, const ShapeParameter& p) {
   const std::optional<Value> v = p.fallback ? f.get(p.name) : f.require(p.name);
   if (!v) return *p.fallback;
   switch (p.kind) {
-    case ParameterKind::PositiveNumber:
-      return v->positive();
-    case ParameterKind::Boolean:
-      return v->boolean();
+    case ParameterKind::PositiveNumber: return v->positive();
+    case ParameterKind::Boolean: return v->boolean();
     case ParameterKind::PositiveVector: {
       const Vec3 x = v->vec3();
       if (!(x.x > 0.0 && x.y > 0.0 && x.z > 0.0)) {
@@ -65,8 +61,7 @@ ParameterValue readParameter(Fields& f, const ShapeParameter& p) {
       }
       return x;
     }
-    case ParameterKind::Point:
-      return v->vec3();
+    case ParameterKind::Point: return v->vec3();
   }
   v->fail("has a parameter kind the loader does not read");  // unreachable: every kind is above
 }
@@ -99,7 +94,8 @@ std::shared_ptr<const TriangleMesh> inlineMesh(Fields& f) {
   auto mesh = std::make_shared<TriangleMesh>();
   const std::vector<Value> p = tuples(f.require("positions"), 3, "[x, y, z] positions");
   const std::size_t count = p.size() / 3;
-  if (count > std::numeric_limits<std::uint32_t>::max()) f.require("positions").fail("has too many vertices");
+  if (count > std::numeric_limits<std::uint32_t>::max())
+    f.require("positions").fail("has too many vertices");
   for (std::size_t k = 0; k < count; ++k) {
     mesh->positions.emplace_back(p[3 * k].number(), p[3 * k + 1].number(), p[3 * k + 2].number());
   }
@@ -174,9 +170,7 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
   std::string bytes;
   try {
     bytes = readFileLimited(shown, kMaxMeshFileBytes, "mesh file");
-  } catch (const InputError& e) {
-    fileValue.fail(std::string("cannot be loaded: ") + e.what());
-  }
+  } catch (const InputError& e) { fileValue.fail(std::string("cannot be loaded: ") + e.what()); }
   std::shared_ptr<const TriangleMesh> mesh;
   try {
     TriangleMesh parsed = parseMesh(*format, bytes, shown);
@@ -184,8 +178,8 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
     mesh = std::make_shared<const TriangleMesh>(std::move(parsed));
   } catch (const InputError& e) {
     // The mesh file's own location comes first: that is where the mistake is.
-    throw InputError(std::string(e.what()) + " (mesh file named at " +
-                     fileValue.location().str() + ")");
+    throw InputError(std::string(e.what()) + " (mesh file named at " + fileValue.location().str() +
+                     ")");
   }
   meshes_.emplace(key, mesh);
   files_.push_back(shown);
@@ -213,8 +207,8 @@ std::string explainShapeKey(std::string_view shape, const std::string& key) {
   std::vector<std::string_view> takers;
   std::string own;
   for (const GeometryKind& kind : geometryKinds()) {
-    const bool takes = std::find(kind.parameters.begin(), kind.parameters.end(), key) !=
-                       kind.parameters.end();
+    const bool takes =
+        std::find(kind.parameters.begin(), kind.parameters.end(), key) != kind.parameters.end();
     if (takes) takers.push_back(kind.name);
     if (kind.name == shape) {
       for (std::string_view p : kind.parameters) own += (own.empty() ? "" : ", ") + std::string(p);

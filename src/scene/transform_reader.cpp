@@ -12,9 +12,7 @@ namespace {
 Transform checked(const Value& v, const std::function<Transform()>& make) {
   try {
     return make();
-  } catch (const InputError& e) {
-    v.fail(std::string("gives an invalid transform: ") + e.what());
-  }
+  } catch (const InputError& e) { v.fail(std::string("gives an invalid transform: ") + e.what()); }
 }
 
 Transform matrixStep(const Value& v) {
@@ -40,9 +38,10 @@ Transform matrixStep(const Value& v) {
 
 Transform step(const Value& item) {
   if (!item.isMap() || item.node().size() != 1) {
-    item.fail("must be a map with exactly one of translate, scale, rotate, quaternion, matrix "
-              "(one step per list item keeps the order explicit), got " +
-              (item.isMap() ? std::to_string(item.node().size()) + " keys" : item.describe()));
+    item.fail(
+        "must be a map with exactly one of translate, scale, rotate, quaternion, matrix "
+        "(one step per list item keeps the order explicit), got " +
+        (item.isMap() ? std::to_string(item.node().size()) + " keys" : item.describe()));
   }
   Fields f(item, "transform step");
   if (auto v = f.get("translate")) {
@@ -63,7 +62,9 @@ Transform step(const Value& item) {
   }
   if (auto v = f.get("quaternion")) {
     if (!v->isSequence() || v->node().size() != 4) {
-      v->fail("must be 4 numbers [w, x, y, z] (scalar first, as the book writes it in (4.32)), got " + v->describe());
+      v->fail(
+          "must be 4 numbers [w, x, y, z] (scalar first, as the book writes it in (4.32)), got " +
+          v->describe());
     }
     const std::vector<Value> e = v->elements();
     const Quaternion q{e[0].number(), e[1].number(), e[2].number(), e[3].number()};

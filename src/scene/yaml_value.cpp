@@ -96,8 +96,10 @@ std::string formatNumber(double value) {
 // ---------------------------------------------------------------------------------------
 
 Value::Value(YAML::Node node, std::string name, const YAML::Mark& keyMark, const FileContext& file)
-    : node_(std::move(node)), base_(std::make_shared<const std::string>(std::move(name))),
-      keyMark_(keyMark), file_(&file) {
+    : node_(std::move(node)),
+      base_(std::make_shared<const std::string>(std::move(name))),
+      keyMark_(keyMark),
+      file_(&file) {
   spend();
 }
 
@@ -186,7 +188,8 @@ double Value::number() const {
   if ((whole && ec == std::errc()) || bare == ".nan" || bare == ".inf") {
     fail("must be a finite number, got " + s);
   }
-  if (whole && ec == std::errc::result_out_of_range) fail("is out of the range of a double: " + shorten(s));
+  if (whole && ec == std::errc::result_out_of_range)
+    fail("is out of the range of a double: " + shorten(s));
   fail("must be a number, got " + describe());
 }
 
@@ -221,13 +224,14 @@ long long Value::integer(long long lo, long long hi) const {
     const double d = number();
     if (d != std::floor(d)) fail("must be an integer, got " + s);
     if (!(d >= double(lo) && d <= double(hi))) {
-      fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-           "], got " + s);
+      fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+           s);
     }
     return static_cast<long long>(d);
   }
   if (value < lo || value > hi) {
-    fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + s);
+    fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+         s);
   }
   return value;
 }

@@ -80,9 +80,9 @@ class Value {
   long long integer(long long lo, long long hi) const;
   std::uint64_t unsignedInteger() const;  // any value that fits in 64 bits
   bool boolean() const;
-  std::string string() const;   // a non-empty scalar, plain or quoted
-  Vec3 vec3() const;            // [x, y, z]
-  Vec3 direction() const;       // a non-zero [x, y, z], normalized
+  std::string string() const;  // a non-empty scalar, plain or quoted
+  Vec3 vec3() const;           // [x, y, z]
+  Vec3 direction() const;      // a non-zero [x, y, z], normalized
   // A grey level c or [r, g, b]; components in [0, maxComponent].
   Color color(double maxComponent = kMaxRadiance) const;
 

@@ -17,11 +17,11 @@ using real4 = glm::dvec4;
 // scalar ones need these.
 using glm::abs;
 using glm::clamp;
-using glm::cross;
-using glm::length;
-using glm::dot;
 using glm::cos;
+using glm::cross;
+using glm::dot;
 using glm::exp;
+using glm::length;
 using glm::max;
 using glm::min;
 using glm::normalize;

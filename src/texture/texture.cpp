@@ -47,8 +47,7 @@ int wrapIndex(std::int64_t i, int size, TextureWrap wrap) {
       const std::int64_t m = i % n;
       return static_cast<int>(m < 0 ? m + n : m);
     }
-    case TextureWrap::ClampToEdge:
-      return static_cast<int>(std::clamp<std::int64_t>(i, 0, n - 1));
+    case TextureWrap::ClampToEdge: return static_cast<int>(std::clamp<std::int64_t>(i, 0, n - 1));
     case TextureWrap::MirroredRepeat: {
       std::int64_t m = i % (2 * n);
       if (m < 0) m += 2 * n;
@@ -77,7 +76,8 @@ double texelCoordinate(double s, int size, TextureWrap wrap) {
 
 Vec4 load(const std::vector<float>& rgba, int width, int i, int j) {
   const std::size_t k = (static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
-                         static_cast<std::size_t>(i)) * 4;
+                         static_cast<std::size_t>(i)) *
+                        4;
   return Vec4(rgba[k], rgba[k + 1], rgba[k + 2], rgba[k + 3]);
 }
 
@@ -123,7 +123,8 @@ MipChain MipChain::build(int width, int height, std::vector<float> rgba) {
           }
         }
         const std::size_t k = (static_cast<std::size_t>(j) * static_cast<std::size_t>(child.width) +
-                               static_cast<std::size_t>(i)) * 4;
+                               static_cast<std::size_t>(i)) *
+                              4;
         for (int c = 0; c < 4; ++c) {
           child.rgba[k + static_cast<std::size_t>(c)] = static_cast<float>(sum[c]);
         }
@@ -218,7 +219,8 @@ CubeFaceCoords CubeMap::faceCoords(Vec3 dir) {
       std::max({ax, ay, az}) == 0.0) {
     return {0, Vec2(0.5)};
   }
-  const int face = ax >= ay && ax >= az ? (x > 0.0 ? 0 : 1) : (ay >= az ? (y > 0.0 ? 2 : 3) : (z > 0.0 ? 4 : 5));
+  const int face =
+      ax >= ay && ax >= az ? (x > 0.0 ? 0 : 1) : (ay >= az ? (y > 0.0 ? 2 : 3) : (z > 0.0 ? 4 : 5));
   return {face, faceCoordsOn(face, dir)};
 }
 
@@ -257,7 +259,7 @@ Vec3 CubeMap::direction(int face, Vec2 st) {
 Vec4 CubeMap::sample(Vec3 dir, double lambda) const {
   const CubeFaceCoords c = faceCoords(dir);
   return faces_[static_cast<std::size_t>(c.face)].trilinear(c.st, lambda, TextureWrap::ClampToEdge,
-                                                             TextureWrap::ClampToEdge);
+                                                            TextureWrap::ClampToEdge);
 }
 
 Vec2 CubeMap::equirectCoords(Vec3 dir) {

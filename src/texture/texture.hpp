@@ -67,8 +67,8 @@ double lodFromDerivatives(Vec2 dstdx, Vec2 dstdy, int width, int height);
 
 // Which cube face a direction selects and where on it (Table 7.1, §7.5.3).
 struct CubeFaceCoords {
-  int face = 0;    // GL order: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
-  Vec2 st{0.5};    // (s', t') in [0, 1] on that face, t' = 0 the face image's first row
+  int face = 0;  // GL order: 0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z
+  Vec2 st{0.5};  // (s', t') in [0, 1] on that face, t' = 0 the face image's first row
 };
 
 // Six square MIP chains of one size, in GL order +x -x +y -y +z -z.

@@ -82,8 +82,7 @@ DecodedTexture decodeBytes(std::span<const std::uint8_t> input, const std::strin
         return srgb && colour ? srgb16()[raw16[k]] : static_cast<float>(raw16[k] / 65535.0);
       case StoredSamples::OtherInteger:
         return srgb && colour ? static_cast<float>(srgbToLinear(rawFloat[k])) : rawFloat[k];
-      case StoredSamples::Float:
-        return rawFloat[k];
+      case StoredSamples::Float: return rawFloat[k];
     }
     return 0.0f;
   };
@@ -110,8 +109,10 @@ DecodedTexture decodeBytes(std::span<const std::uint8_t> input, const std::strin
       nan = nan || std::isnan(rgba[c]);
       inf = inf || std::isinf(rgba[c]);
     }
-    if (nan) ++out.nanTexels;
-    else if (inf) ++out.infTexels;
+    if (nan)
+      ++out.nanTexels;
+    else if (inf)
+      ++out.infTexels;
     if ((nan || inf) && out.firstNonFiniteX < 0) {
       out.firstNonFiniteX = static_cast<int>(p % width);
       out.firstNonFiniteY = static_cast<int>(p / width);

@@ -61,7 +61,7 @@ std::shared_ptr<const MipChain> TextureLibrary::load(const TextureSource& source
   // Throws InputError (message "<label>: ...") for anything unusable.
   DecodedTexture decoded = decodeTexture(source, encoding, limits_);
   if (decoded.nanTexels > 0 || decoded.infTexels > 0) {
-    const std::string label = !source.label.empty() ? source.label
+    const std::string label = !source.label.empty()  ? source.label
                               : !source.path.empty() ? source.path
                                                      : std::string("embedded image");
     throw InputError(label + ": " + std::to_string(decoded.nanTexels) + " NaN and " +
@@ -101,9 +101,10 @@ std::shared_ptr<const CubeMap> TextureLibrary::environment(
         prefixed(where, "environment has both cube faces and an equirectangular image"));
   }
   if (!equirect && faces.size() != 6) {
-    throw InputError(prefixed(where, "environment needs 6 cube faces (+x -x +y -y +z -z) or an "
-                                     "equirectangular image, got " +
-                                         std::to_string(faces.size()) + " faces"));
+    throw InputError(prefixed(where,
+                              "environment needs 6 cube faces (+x -x +y -y +z -z) or an "
+                              "equirectangular image, got " +
+                                  std::to_string(faces.size()) + " faces"));
   }
   const std::lock_guard<std::mutex> lock(mutex_);
   std::string key = equirect ? "equirect" : "cube";

@@ -24,8 +24,8 @@ SceneGeometry buildSceneGeometry(const SceneDesc& scene) {
       geometry.shapes.push_back({object.shape, object.objectToWorld, id, object.material});
       continue;
     }
-    auto [it, inserted] = meshIndex.try_emplace(
-        object.mesh.get(), static_cast<std::uint32_t>(geometry.meshes.size()));
+    auto [it, inserted] = meshIndex.try_emplace(object.mesh.get(),
+                                                static_cast<std::uint32_t>(geometry.meshes.size()));
     if (inserted) {
       geometry.meshes.push_back(object.mesh);
       geometry.meshNames.push_back(object.name + " (" + object.where.str() + ")");
@@ -57,7 +57,8 @@ TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options) {
   return result;
 }
 
-TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, const TraceOptions& options) {
+TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
+                       const TraceOptions& options) {
   const int width = scene.film.width, height = scene.film.height;
   const PixelWindow window = options.crop.value_or(PixelWindow{0, 0, width, height});
   if (window.x0 < 0 || window.y0 < 0 || window.x1 > width || window.y1 > height ||
@@ -71,22 +72,32 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, co
   // Per pixel: the frame (RGBA, Z, N, albedo, id: 48 bytes), the output image of the
   // same layers and the writer's copy of it.
   checkMemoryBudget(48.0 * 3.0 * double(window.width()) * double(window.height()),
-                    "the " + std::to_string(window.width()) + "x" + std::to_string(window.height()) +
+                    "the " + std::to_string(window.width()) + "x" +
+                        std::to_string(window.height()) +
                         " frame (buffers, AOVs and output image)");
 
   const auto buildStart = std::chrono::steady_clock::now();
   EmbreeOptions embreeOptions;
-  if (options.threads > 0) embreeOptions.deviceConfig = "threads=" + std::to_string(options.threads);
-  embreeOptions.isaConfig = checkedEmbreeIsaConfig(options.embreeIsaConfig, "the Embree ISA setting");
+  if (options.threads > 0)
+    embreeOptions.deviceConfig = "threads=" + std::to_string(options.threads);
+  embreeOptions.isaConfig =
+      checkedEmbreeIsaConfig(options.embreeIsaConfig, "the Embree ISA setting");
   SceneGeometry geometry = buildSceneGeometry(scene);
-  geometry.meshHitFilter = makeMeshHitFilter(scene, textures);  // alpha masks, single-sided materials
+  geometry.meshHitFilter =
+      makeMeshHitFilter(scene, textures);  // alpha masks, single-sided materials
   const EmbreeAccelerator accelerator(std::move(geometry), embreeOptions);
   const EmbreeBuildStats& stats = accelerator.stats();
 
-  TraceResult result{Frame(width, height, window), {}, 0, 0, secondsSince(buildStart), 0.0,
-                     stats.droppedTriangles + stats.droppedShapeInstances +
-                         stats.droppedMeshInstances, {},
-                     effectiveEmbreeIsa(embreeOptions.isaConfig)};
+  TraceResult result{
+      Frame(width, height, window),
+      {},
+      0,
+      0,
+      secondsSince(buildStart),
+      0.0,
+      stats.droppedTriangles + stats.droppedShapeInstances + stats.droppedMeshInstances,
+      {},
+      effectiveEmbreeIsa(embreeOptions.isaConfig)};
   const WhittedIntegrator integrator(scene, accelerator, textures);
   // Footprints cost three auxiliary rays' surface points per hit: only for scenes that sample
   // textures.
@@ -107,8 +118,8 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, co
   tiles.progress = options.progress;
 
   const auto renderStart = std::chrono::steady_clock::now();
-  const TileStats tileStats =
-      renderTiles(result.frame, tiles, [&](int px, int py, int, double x, double y, RayCounts& rays) {
+  const TileStats tileStats = renderTiles(
+      result.frame, tiles, [&](int px, int py, int, double x, double y, RayCounts& rays) {
         RayDifferentials differentials;
         if (footprints) {
           // GL's fine derivatives as llvmpipe takes them (docs/textures.md): differences across
@@ -120,9 +131,11 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, co
           const double fx = x - px, fy = y - py;
           const int x0 = px - (px & 1);
           const int glY = height - 1 - py;
-          const int y0 = height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
+          const int y0 =
+              height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
           differentials = {camera.generateRay(x0 + fx, y), camera.generateRay(x0 + 1 + fx, y),
-                           camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy), true};
+                           camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy),
+                           true};
         }
         return integrator.tracePrimary(camera.generateRay(x, y), differentials, tMin, tMax, rays);
       });

@@ -7,15 +7,15 @@
 #include <vector>
 
 #include "accel/scene_geometry.hpp"
+#include "frame/frame.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_textures.hpp"
-#include "frame/frame.hpp"
 #include "trace/whitted.hpp"
 
 namespace crossray {
 
 struct TraceOptions {
-  int threads = 0;       // 0 = all hardware threads
+  int threads = 0;  // 0 = all hardware threads
   int tileSize = 32;
   bool progress = false;
   std::optional<PixelWindow> crop;  // full-image pixel window; the whole image when unset
@@ -49,7 +49,8 @@ bool sceneSamplesTextures(const SceneDesc& scene);
 // Traces with `textures`, loaded from `scene` by the caller (several renders of one scene
 // share one set). Throws InputError for a crop outside the image, RenderError if the
 // accelerator fails.
-TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures, const TraceOptions& options);
+TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
+                       const TraceOptions& options);
 // The same for a single render: loads the scene's textures first (options.strictTextures),
 // with their warnings in the result.
 TraceResult traceScene(const SceneDesc& scene, const TraceOptions& options);

@@ -23,10 +23,10 @@ struct RayCounts {
 // Per-sample output of the integrator for the primary ray.
 struct SampleResult {
   Vec3 radiance{0.0};
-  double alpha = 0.0;       // 1 where the primary ray hit something
-  double depth = kInfinity;  // distance from the eye (or the ortho image plane) to the hit
-  Vec3 normal{0.0};         // world shading normal at the primary hit
-  Vec3 albedo{0.0};         // diffuse colour at the primary hit
+  double alpha = 0.0;          // 1 where the primary ray hit something
+  double depth = kInfinity;    // distance from the eye (or the ortho image plane) to the hit
+  Vec3 normal{0.0};            // world shading normal at the primary hit
+  Vec3 albedo{0.0};            // diffuse colour at the primary hit
   std::uint32_t objectId = 0;  // 0 = background; objects are numbered from 1
 };
 

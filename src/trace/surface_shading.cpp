@@ -11,19 +11,22 @@ Vec3 rgb(const Vec4& v) { return Vec3(v.x, v.y, v.z); }
 
 }  // namespace
 
-Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv, const UvFootprint& footprint,
-               Vec2 offset) {
+Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv,
+               const UvFootprint& footprint, Vec2 offset) {
   const Vec2 st = brdf::TexCoord_Transform(uv, binding.offset, binding.rotation, binding.scale) +
                   offset * Vec2(1.0 / texture.width(0), 1.0 / texture.height(0));
-  const Vec2 dstdx = brdf::TexCoord_TransformDerivative(footprint.dx, binding.rotation, binding.scale);
-  const Vec2 dstdy = brdf::TexCoord_TransformDerivative(footprint.dy, binding.rotation, binding.scale);
+  const Vec2 dstdx =
+      brdf::TexCoord_TransformDerivative(footprint.dx, binding.rotation, binding.scale);
+  const Vec2 dstdy =
+      brdf::TexCoord_TransformDerivative(footprint.dy, binding.rotation, binding.scale);
   const double lambda = lodFromDerivatives(dstdx, dstdy, texture.width(0), texture.height(0));
   return texture.trilinear(st, lambda, binding.wrapS, binding.wrapT);
 }
 
-ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps, const SurfaceRecord& surface,
-                       const Vec3& N, const UvFootprint& footprint) {
-  const auto texel = [&](const std::optional<TextureBinding>& binding, const std::shared_ptr<const MipChain>& map) {
+ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps,
+                       const SurfaceRecord& surface, const Vec3& N, const UvFootprint& footprint) {
+  const auto texel = [&](const std::optional<TextureBinding>& binding,
+                         const std::shared_ptr<const MipChain>& map) {
     return map ? sampleMap(*binding, *map, surface.uv, footprint) : Vec4(1.0);
   };
   brdf::MaterialTexels t;
@@ -58,20 +61,22 @@ bool alphaAdmits(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv) {
   double texelAlpha = 1.0;
   if (maps.diffuse) {
     const TextureBinding& b = *m.diffuseMap;
-    texelAlpha =
-        maps.diffuse->bilinear(0, brdf::TexCoord_Transform(uv, b.offset, b.rotation, b.scale), b.wrapS, b.wrapT).w;
+    texelAlpha = maps.diffuse
+                     ->bilinear(0, brdf::TexCoord_Transform(uv, b.offset, b.rotation, b.scale),
+                                b.wrapS, b.wrapT)
+                     .w;
   }
   return brdf::AlphaMask_Admits(m.alpha, texelAlpha, m.alphaCutoff);
 }
 
 std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> makeMeshHitFilter(
     const SceneDesc& scene, const SceneTextures& textures) {
-  const bool needed = std::any_of(scene.materials.begin(), scene.materials.end(), [](const MaterialDesc& m) {
-    return m.alphaMode == AlphaMode::Mask || !m.doubleSided;
-  });
+  const bool needed = std::any_of(
+      scene.materials.begin(), scene.materials.end(),
+      [](const MaterialDesc& m) { return m.alphaMode == AlphaMode::Mask || !m.doubleSided; });
   if (!needed) return {};
-  return [&scene, &textures](const SceneGeometry& geometry, const SceneHit& hit, const Ray& worldRay,
-                             bool occlusion) {
+  return [&scene, &textures](const SceneGeometry& geometry, const SceneHit& hit,
+                             const Ray& worldRay, bool occlusion) {
     const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
     const MaterialDesc& m = scene.materials[instance.materialId];
     if (m.doubleSided && m.alphaMode != AlphaMode::Mask) return true;
@@ -79,7 +84,8 @@ std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> mak
     const auto& [i0, i1, i2] = mesh.triangles[hit.triangleIndex];
     if (!m.doubleSided) {
       // The front is where (P1 - P0) x (P2 - P0) points (6.52), in world space (§4.5).
-      const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
+      const Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0],
+                                mesh.positions[i2] - mesh.positions[i0]);
       // Seen from the ray's origin a front face has n.D < 0; a shadow ray runs toward the
       // light, which sees the front when n.D > 0.
       const double facing = glm::dot(instance.objectToWorld.normal(n), worldRay.direction);
@@ -87,14 +93,15 @@ std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> mak
     }
     if (m.alphaMode != AlphaMode::Mask) return true;
     const double w1 = hit.barycentric.x, w2 = hit.barycentric.y;
-    const Vec2 uv = mesh.uvs.empty() ? Vec2(w1, w2)
-                                     : (1.0 - w1 - w2) * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+    const Vec2 uv = mesh.uvs.empty()
+                        ? Vec2(w1, w2)
+                        : (1.0 - w1 - w2) * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
     return alphaAdmits(m, textures.material(instance.materialId), uv);
   };
 }
 
-Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc, const Vec3& direction,
-                        const Vec3& ddx, const Vec3& ddy) {
+Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc,
+                        const Vec3& direction, const Vec3& ddx, const Vec3& ddy) {
   const Transform& toEnvironment = desc.worldToEnvironment;
   const Vec3 d = toEnvironment.vector(direction);
   // lambda (7.20) from the change of the face coordinates on the face the direction selects,

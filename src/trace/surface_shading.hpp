@@ -54,7 +54,7 @@ std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> mak
 
 // The environment radiance seen along `direction`, with the change of the direction from
 // one pixel to the next (zero: level 0) choosing the cube face's level (7.20).
-Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc, const Vec3& direction,
-                        const Vec3& ddx, const Vec3& ddy);
+Color sampleEnvironment(const CubeMap& environment, const EnvironmentDesc& desc,
+                        const Vec3& direction, const Vec3& ddx, const Vec3& ddy);
 
 }  // namespace crossray

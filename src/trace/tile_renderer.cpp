@@ -114,7 +114,8 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFu
     progress.advance();
   };
 
-  const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  const int threads =
+      settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tileCount, 1),

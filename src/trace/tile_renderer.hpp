@@ -13,15 +13,15 @@ namespace crossray {
 struct TileSettings {
   int samplesPerPixel = 1;
   std::uint64_t seed = 0;
-  int threads = 0;    // 0 = all hardware threads
-  int tileSize = 32;  // pixels per tile side
+  int threads = 0;        // 0 = all hardware threads
+  int tileSize = 32;      // pixels per tile side
   bool progress = false;  // a progress bar on stderr
 };
 
 struct TileStats {
-  std::uint64_t nonFiniteSamples = 0;  // dropped samples (NaN or Inf radiance)
+  std::uint64_t nonFiniteSamples = 0;      // dropped samples (NaN or Inf radiance)
   std::uint64_t pixelsWithoutSamples = 0;  // every sample was non-finite: written black
-  RayCounts rays;                      // summed over the tiles' counters
+  RayCounts rays;                          // summed over the tiles' counters
 };
 
 // Computes one sample at raster position (x, y) of pixel (px, py), sample index s, counting

@@ -20,14 +20,17 @@ struct AuxiliaryPoint {
   Vec2 uv;
 };
 
-AuxiliaryPoint auxiliaryPoint(const SceneGeometry& geometry, const SceneHit& hit, const SurfaceRecord& s,
-                              const Ray& aux) {
-  if (const auto r = auxiliarySurface(geometry, hit, aux, 0.5 * hit.t)) return {r->point, r->shadingNormal, r->uv};
+AuxiliaryPoint auxiliaryPoint(const SceneGeometry& geometry, const SceneHit& hit,
+                              const SurfaceRecord& s, const Ray& aux) {
+  if (const auto r = auxiliarySurface(geometry, hit, aux, 0.5 * hit.t))
+    return {r->point, r->shadingNormal, r->uv};
   const double denominator = glm::dot(aux.direction, s.geometricNormal);
-  if (!(std::abs(denominator) > 1e-12 * glm::length(aux.direction))) return {s.point, s.shadingNormal, s.uv};
+  if (!(std::abs(denominator) > 1e-12 * glm::length(aux.direction)))
+    return {s.point, s.shadingNormal, s.uv};
   const Vec3 p = aux.at(glm::dot(s.point - aux.origin, s.geometricNormal) / denominator);
   const Vec3 dp = p - s.point;
-  const double a = glm::dot(s.dpds, s.dpds), b = glm::dot(s.dpds, s.dpdt), c = glm::dot(s.dpdt, s.dpdt);
+  const double a = glm::dot(s.dpds, s.dpds), b = glm::dot(s.dpds, s.dpdt),
+               c = glm::dot(s.dpdt, s.dpdt);
   const double det = a * c - b * b;
   if (!(det > 1e-300)) return {p, s.shadingNormal, s.uv};
   const double e = glm::dot(dp, s.dpds), f = glm::dot(dp, s.dpdt);
@@ -50,10 +53,10 @@ Vec3 facing(const Vec3& n, const Vec3& V) { return glm::dot(n, V) < 0.0 ? -n : n
 
 struct WhittedIntegrator::Shading {
   SurfaceRecord surface;
-  Vec3 V{0.0};   // unit, toward where the ray came from
+  Vec3 V{0.0};           // unit, toward where the ray came from
   bool entering = true;  // by the sign of N.V on the geometric normal
-  Vec3 Ng{0.0};  // geometric normal on the viewer's side
-  Vec3 N{0.0};   // shading normal on the viewer's side after the normal or height map
+  Vec3 Ng{0.0};          // geometric normal on the viewer's side
+  Vec3 N{0.0};           // shading normal on the viewer's side after the normal or height map
   ShadedPoint point;
   // The auxiliary rays' points, normals (viewer's side) and view vectors, for the bounces,
   // in RayDifferentials' order.
@@ -66,8 +69,8 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
                                      const SceneTextures& textures)
     : scene_(scene), accelerator_(accelerator), textures_(textures) {}
 
-WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
-                                                         const RayDifferentials& differentials) const {
+WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
+    const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials) const {
   Shading s;
   s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
   s.V = -glm::normalize(ray.direction);
@@ -83,7 +86,8 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const Sc
       s.aux[k] = auxiliaryPoint(accelerator_.geometry(), hit, s.surface, r);
       s.auxV[k] = -glm::normalize(r.direction);
       // The auxiliary normal on the side the main normal was turned to.
-      s.aux[k].normal = glm::dot(s.surface.shadingNormal, N) < 0.0 ? -s.aux[k].normal : s.aux[k].normal;
+      s.aux[k].normal =
+          glm::dot(s.surface.shadingNormal, N) < 0.0 ? -s.aux[k].normal : s.aux[k].normal;
     }
     footprint.dx = uvChange(s.aux[1].uv, s.aux[0].uv, periodic);
     footprint.dy = uvChange(s.aux[3].uv, s.aux[2].uv, periodic);
@@ -94,8 +98,8 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(const Ray& ray, const Sc
   return s;
 }
 
-SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferentials& differentials, double tMin,
-                                             double tMax, RayCounts& counts) const {
+SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferentials& differentials,
+                                             double tMin, double tMax, RayCounts& counts) const {
   SampleResult result;
   ++counts.primary;
   SceneHit hit;
@@ -123,15 +127,14 @@ Color WhittedIntegrator::escaped(const Ray& ray, const RayDifferentials& differe
     ddx = glm::normalize(differentials.x1.direction) - glm::normalize(differentials.x0.direction);
     ddy = glm::normalize(differentials.y1.direction) - glm::normalize(differentials.y0.direction);
   }
-  return sampleEnvironment(*environment, *scene_.environment, glm::normalize(ray.direction), ddx, ddy);
+  return sampleEnvironment(*environment, *scene_.environment, glm::normalize(ray.direction), ddx,
+                           ddy);
 }
 
 Color WhittedIntegrator::radiance(const Ray& ray, const RayDifferentials& differentials, int depth,
                                   const Color& weight, RayCounts& counts) const {
   SceneHit hit;
-  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) {
-    return escaped(ray, differentials);
-  }
+  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) { return escaped(ray, differentials); }
   return shade(shadingAt(ray, hit, differentials), depth, weight, counts);
 }
 
@@ -174,7 +177,8 @@ Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const 
   return sum;
 }
 
-Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight, RayCounts& counts) const {
+Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
+                               RayCounts& counts) const {
   const MaterialDesc& material = scene_.materials[s.surface.materialId];
   const brdf::MaterialPoint& m = s.point.material;
   // (7.28): E M + D T A (times the occlusion map) + the sum over the lights.
@@ -196,9 +200,10 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
 
   if (material.mirror != Color(0.0) && traced(weight * material.mirror)) {
     ++counts.reflection;
-    const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));  // (6.90), L = -D
-    color += material.mirror *
-             radiance(reflected, reflectedDifferentials(), depth - 1, weight * material.mirror, counts);
+    const Ray reflected =
+        spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));  // (6.90), L = -D
+    color += material.mirror * radiance(reflected, reflectedDifferentials(), depth - 1,
+                                        weight * material.mirror, counts);
   }
 
   if (material.transmission != Color(0.0)) {
@@ -217,7 +222,8 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
     if (traced(reflectedWeight)) {
       ++counts.reflection;
       const Ray reflected = spawnRay(s.surface, s.Ng, brdf::Reflect_Mirror(N, s.V));
-      reflectedLight = radiance(reflected, reflectedDifferentials(), depth - 1, reflectedWeight, counts);
+      reflectedLight =
+          radiance(reflected, reflectedDifferentials(), depth - 1, reflectedWeight, counts);
     }
     const Color refractedWeight = weight * material.transmission * (1.0 - F);
     if (refraction.totalInternalReflection) {

@@ -38,21 +38,23 @@ class WhittedIntegrator {
  public:
   // The scene, accelerator and textures must outlive the integrator. Object ids in the AOV
   // are SurfaceRecord::objectId.
-  WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator, const SceneTextures& textures);
+  WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator,
+                    const SceneTextures& textures);
 
   // Radiance and primary-hit AOVs along a camera ray, clipped to [tMin, tMax] as the
   // rasterizer's near and far planes clip. The depth AOV is the distance from the eye.
-  SampleResult tracePrimary(const Ray& ray, const RayDifferentials& differentials, double tMin, double tMax,
-                            RayCounts& counts) const;
+  SampleResult tracePrimary(const Ray& ray, const RayDifferentials& differentials, double tMin,
+                            double tMax, RayCounts& counts) const;
 
  private:
   struct Shading;  // the hit with its footprint, maps applied
-  Shading shadingAt(const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials) const;
+  Shading shadingAt(const Ray& ray, const SceneHit& hit,
+                    const RayDifferentials& differentials) const;
   // `weight` is what the radiance is multiplied by on its way to the pixel (the product of the
   // mirror, transmission and Fresnel factors above it): a branch whose weight falls below
   // render.ray_weight_cutoff is not traced (docs/ray-tracer.md, "Bounded work").
-  Color radiance(const Ray& ray, const RayDifferentials& differentials, int depth, const Color& weight,
-                 RayCounts& counts) const;
+  Color radiance(const Ray& ray, const RayDifferentials& differentials, int depth,
+                 const Color& weight, RayCounts& counts) const;
   Color escaped(const Ray& ray, const RayDifferentials& differentials) const;
   Color shade(const Shading& s, int depth, const Color& weight, RayCounts& counts) const;
   // Whether a branch of this weight is worth tracing.

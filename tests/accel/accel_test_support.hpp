@@ -64,7 +64,8 @@ inline std::vector<Bounds3> instanceBounds(const SceneGeometry& geometry) {
 inline QueryRay randomQueryRay(std::mt19937_64& rng, const std::vector<Bounds3>& targets) {
   QueryRay query;
   query.ray.origin = uniformInBox(rng, 7.0);
-  const Bounds3& box = targets[std::uniform_int_distribution<std::size_t>(0, targets.size() - 1)(rng)];
+  const Bounds3& box =
+      targets[std::uniform_int_distribution<std::size_t>(0, targets.size() - 1)(rng)];
   const Vec3 target(uniform(rng, box.lower.x, box.upper.x), uniform(rng, box.lower.y, box.upper.y),
                     uniform(rng, box.lower.z, box.upper.z));
   Vec3 direction = target - query.ray.origin;
@@ -95,8 +96,8 @@ inline double cosineToNormal(const std::array<Vec3, 3>& p, const Ray& ray) {
 // The triangle's smallest height: converts a distance in its plane to a barycentric change.
 inline double smallestAltitude(const std::array<Vec3, 3>& p) {
   const double twiceArea = glm::length(glm::cross(p[1] - p[0], p[2] - p[0]));
-  const double longestEdge = std::max({glm::length(p[1] - p[0]), glm::length(p[2] - p[1]),
-                                       glm::length(p[0] - p[2])});
+  const double longestEdge =
+      std::max({glm::length(p[1] - p[0]), glm::length(p[2] - p[1]), glm::length(p[0] - p[2])});
   return twiceArea / longestEdge;
 }
 
@@ -127,7 +128,8 @@ inline double distanceInsideTriangle(const std::array<Vec3, 3>& p, const Ray& ra
 inline constexpr double kFloatSlack = 16.0;
 
 inline double floatPointError(const Ray& ray, double t, double sceneMagnitude, double cosine) {
-  const double magnitude = glm::length(ray.origin) + t * glm::length(ray.direction) + sceneMagnitude;
+  const double magnitude =
+      glm::length(ray.origin) + t * glm::length(ray.direction) + sceneMagnitude;
   return kFloatSlack * kFloatRoundoff * magnitude / std::max(cosine, 1e-6);
 }
 
@@ -137,7 +139,8 @@ inline double floatTTolerance(const Ray& ray, double t, double sceneMagnitude, d
 
 inline double sceneMagnitude(const SceneGeometry& geometry) {
   Bounds3 all;
-  for (const ShapeInstance& s : geometry.shapes) all.extend(s.shape->bounds().transformed(s.objectToWorld));
+  for (const ShapeInstance& s : geometry.shapes)
+    all.extend(s.shape->bounds().transformed(s.objectToWorld));
   for (const MeshInstance& m : geometry.meshInstances) {
     all.extend(geometry.meshes[m.meshIndex]->bounds().transformed(m.objectToWorld));
   }

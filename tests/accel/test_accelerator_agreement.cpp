@@ -43,17 +43,17 @@ SceneCase shapeCase(std::string name, ShapePtr shape) {
 // One mesh placed `placements` times at random, or once with the identity (which Embree puts
 // straight into the top-level scene instead of instancing it).
 SceneCase meshCase(std::string name, std::function<TriangleMesh()> makeMesh, int placements) {
-  return {std::move(name), [makeMesh, placements](std::mt19937_64& rng) {
-            SceneGeometry geometry;
-            geometry.meshes.push_back(std::make_shared<const TriangleMesh>(makeMesh()));
-            geometry.meshNames.push_back("test mesh");
-            for (int i = 0; i < std::max(placements, 1); ++i) {
-              const Transform placement = placements == 0 ? Transform() : randomPlacement(rng);
-              geometry.meshInstances.push_back(
-                  {0, placement, 200 + static_cast<std::uint32_t>(i), 7});
-            }
-            return geometry;
-          }};
+  return {
+      std::move(name), [makeMesh, placements](std::mt19937_64& rng) {
+        SceneGeometry geometry;
+        geometry.meshes.push_back(std::make_shared<const TriangleMesh>(makeMesh()));
+        geometry.meshNames.push_back("test mesh");
+        for (int i = 0; i < std::max(placements, 1); ++i) {
+          const Transform placement = placements == 0 ? Transform() : randomPlacement(rng);
+          geometry.meshInstances.push_back({0, placement, 200 + static_cast<std::uint32_t>(i), 7});
+        }
+        return geometry;
+      }};
 }
 
 TriangleMesh tessellatedSphere() { return Sphere(1.0).tessellate(4); }  // 16 x 8 segments
@@ -154,8 +154,7 @@ TEST_P(AcceleratorAgreement, EmbreeMatchesBruteForceOnRandomRays) {
                 std::abs(actual.barycentric.y - expected.barycentric.y) <= baryTolerance;
       }
       // Two surfaces within the tolerance of each other are a tie: either may be nearest.
-      if (agree && objectIdOf(geometry, actual) != objectIdOf(geometry, expected) &&
-          analyticOnly) {
+      if (agree && objectIdOf(geometry, actual) != objectIdOf(geometry, expected) && analyticOnly) {
         agree = false;
       }
     }

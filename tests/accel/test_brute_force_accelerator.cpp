@@ -62,8 +62,10 @@ TEST(BruteForceAccelerator, NearestHitWinsWhateverTheOrder) {
   // Spheres of radius 1 at z = -4 and z = -8, and a triangle at z = -2: from the origin
   // along -z the triangle (t = 2) comes first, then the near sphere (t = 3).
   SceneGeometry geometry;
-  geometry.shapes.push_back({std::make_shared<Sphere>(1.0), Transform::translate({0, 0, -8}), 1, 0});
-  geometry.shapes.push_back({std::make_shared<Sphere>(1.0), Transform::translate({0, 0, -4}), 2, 0});
+  geometry.shapes.push_back(
+      {std::make_shared<Sphere>(1.0), Transform::translate({0, 0, -8}), 1, 0});
+  geometry.shapes.push_back(
+      {std::make_shared<Sphere>(1.0), Transform::translate({0, 0, -4}), 2, 0});
   geometry.meshes = {unitRightTriangle()};
   geometry.meshInstances = {{0, Transform::translate({-0.25, -0.25, -2}), 3, 0},
                             {0, Transform::translate({-0.25, -0.25, -12}), 4, 0}};

@@ -75,7 +75,8 @@ TEST(EmbreeAccelerator, MeshInstanceMatchesTheMeshTransformedByHand) {
 
   SceneGeometry instanced;  // placed twice so it must go through an Embree instance
   instanced.meshes = {share(mesh)};
-  instanced.meshInstances = {{0, placement, 1, 0}, {0, Transform::translate({50, 0, 0}) * placement, 2, 0}};
+  instanced.meshInstances = {{0, placement, 1, 0},
+                             {0, Transform::translate({50, 0, 0}) * placement, 2, 0}};
   SceneGeometry byHand;  // identity: straight into the top-level scene
   byHand.meshes = {share(transformed)};
   byHand.meshInstances = {{0, Transform(), 1, 0}};
@@ -115,10 +116,10 @@ TEST(EmbreeAccelerator, MeshInstanceMatchesTheMeshTransformedByHand) {
 TriangleMesh meshWithBadVertices() {
   TriangleMesh mesh;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},            // 0-2: good
-                    {nan, 0, 0},                                // 3: NaN
-                    {2e18, 0, 0},                               // 4: beyond 1.844e18
-                    {3, 0, 0}, {4, 0, 0}, {3, 1, 0}};           // 5-7: good
+  mesh.positions = {{0, 0, 0},    {1, 0, 0}, {0, 1, 0},   // 0-2: good
+                    {nan, 0, 0},                          // 3: NaN
+                    {2e18, 0, 0},                         // 4: beyond 1.844e18
+                    {3, 0, 0},    {4, 0, 0}, {3, 1, 0}};  // 5-7: good
   mesh.triangles = {{3, 1, 2}, {0, 1, 2}, {0, 4, 2}, {5, 6, 7}};
   return mesh;
 }

@@ -18,9 +18,7 @@ namespace {
 std::string errorOf(const std::string& config) {
   try {
     checkedEmbreeIsaConfig(config, "CROSSRAY_EMBREE_CONFIG");
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "";
 }
 
@@ -40,7 +38,8 @@ TEST(EmbreeIsa, BadSettingsNameTheVariableAndTheValue) {
   EXPECT_EQ(errorOf(""), "");
   EXPECT_NE(errorOf("threads=1").find("CROSSRAY_EMBREE_CONFIG is 'threads=1': expected isa=NAME"),
             std::string::npos);
-  EXPECT_NE(errorOf("isa=avx3").find("unknown instruction set 'avx3' (one of sse2, sse4.2, avx, avx2, avx512)"),
+  EXPECT_NE(errorOf("isa=avx3")
+                .find("unknown instruction set 'avx3' (one of sse2, sse4.2, avx, avx2, avx512)"),
             std::string::npos);
   EXPECT_NE(errorOf("isa").find("expected isa=NAME or max_isa=NAME"), std::string::npos);
   const std::vector<std::string> isas = supportedEmbreeIsas();
@@ -86,7 +85,8 @@ TEST(EmbreeIsa, RaysBeyondEmbreesRangeHitNothing) {
   EXPECT_FALSE(embree.intersect(Ray(Vec3(0, 0, 1e20), Vec3(0, 0, -1)), 0.0, kInfinity, hit));
   EXPECT_FALSE(embree.intersect(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1e22)), 0.0, kInfinity, hit));
   EXPECT_FALSE(embree.occluded(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1e22)), 0.0, kInfinity));
-  EXPECT_TRUE(embree.intersect(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1)), 0.0, kInfinity, hit));  // control
+  EXPECT_TRUE(
+      embree.intersect(Ray(Vec3(0, 0, 5), Vec3(0, 0, -1)), 0.0, kInfinity, hit));  // control
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ TEST(SurfaceRecord, ShapeNormalsAreUnitAndPerpendicularUnderNonUniformScale) {
 TEST(SurfaceRecord, MirroredSphereNormalStaysOutward) {
   SceneGeometry geometry;
   geometry.shapes.push_back({std::make_shared<Sphere>(1.0),
-                             Transform::translate({0, 0, -5}) * Transform::scale({-1, 2, 1}), 0, 0});
+                             Transform::translate({0, 0, -5}) * Transform::scale({-1, 2, 1}), 0,
+                             0});
   ASSERT_TRUE(geometry.shapes[0].objectToWorld.flipsHandedness());
   const BruteForceAccelerator oracle(geometry);
   const Ray ray{Vec3(0.3, 0.2, 0), Vec3(0, 0, -1)};
@@ -112,8 +113,9 @@ TEST(SurfaceRecord, MeshRecordInterpolatesNormalsAndUvs) {
   for (const bool useEmbree : {false, true}) {
     SCOPED_TRACE(useEmbree ? "embree" : "brute force");
     SceneHit hit;
-    const bool found = useEmbree ? EmbreeAccelerator(geometry).intersect(ray, 0.0, kInfinity, hit)
-                                 : BruteForceAccelerator(geometry).intersect(ray, 0.0, kInfinity, hit);
+    const bool found = useEmbree
+                           ? EmbreeAccelerator(geometry).intersect(ray, 0.0, kInfinity, hit)
+                           : BruteForceAccelerator(geometry).intersect(ray, 0.0, kInfinity, hit);
     ASSERT_TRUE(found);
     // Embree's barycentrics are float: ~1e-7 of the unit-sized triangle.
     const double tolerance = useEmbree ? 1e-6 : kDoubleTolerance;
@@ -122,17 +124,19 @@ TEST(SurfaceRecord, MeshRecordInterpolatesNormalsAndUvs) {
     const Vec3 expectedPoint = toWorld.point(objectPoint);
     EXPECT_NEAR(glm::length(record.point - expectedPoint), 0.0, 4 * tolerance);
 
-    const Vec3 expectedShading = glm::normalize(glm::transpose(Mat3(toWorld.inverse())) *
-                                                (0.5 * mesh->normals[0] + 0.2 * mesh->normals[1] +
-                                                 0.3 * mesh->normals[2]));
+    const Vec3 expectedShading =
+        glm::normalize(glm::transpose(Mat3(toWorld.inverse())) *
+                       (0.5 * mesh->normals[0] + 0.2 * mesh->normals[1] + 0.3 * mesh->normals[2]));
     EXPECT_NEAR(glm::length(record.shadingNormal - expectedShading), 0.0, 4 * tolerance);
     EXPECT_NEAR(glm::length(record.shadingNormal), 1.0, kDoubleTolerance);
 
     // The geometric normal is unit and perpendicular to the world-space edges.
     const Vec3 n = record.geometricNormal;
     EXPECT_NEAR(glm::length(n), 1.0, kDoubleTolerance);
-    const Vec3 e1 = glm::normalize(toWorld.point(mesh->positions[1]) - toWorld.point(mesh->positions[0]));
-    const Vec3 e2 = glm::normalize(toWorld.point(mesh->positions[2]) - toWorld.point(mesh->positions[0]));
+    const Vec3 e1 =
+        glm::normalize(toWorld.point(mesh->positions[1]) - toWorld.point(mesh->positions[0]));
+    const Vec3 e2 =
+        glm::normalize(toWorld.point(mesh->positions[2]) - toWorld.point(mesh->positions[0]));
     EXPECT_NEAR(glm::dot(n, e1), 0.0, kDoubleTolerance);
     EXPECT_NEAR(glm::dot(n, e2), 0.0, kDoubleTolerance);
     EXPECT_LT(glm::dot(n, ray.direction), 0.0);  // (P1-P0)x(P2-P0) faces the ray's origin
@@ -167,7 +171,8 @@ TEST(SurfaceRecord, TessellatedSphereShadingNormalsAreUnitUnderNonUniformScale) 
   std::mt19937_64 rng(5);
   SceneGeometry geometry;
   geometry.meshes = {std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(8))};
-  geometry.meshInstances = {{0, randomPlacement(rng, 1.0), 0, 0}, {0, randomPlacement(rng, 1.0), 1, 0}};
+  geometry.meshInstances = {{0, randomPlacement(rng, 1.0), 0, 0},
+                            {0, randomPlacement(rng, 1.0), 1, 0}};
   const EmbreeAccelerator embree(geometry);
   int checked = 0;
   for (int i = 0; i < 2000; ++i) {

@@ -57,8 +57,9 @@ std::vector<std::string> keys(const nlohmann::ordered_json& object) {
 // The JSON scripts read: its keys in order, and the stage 1 verdicts.
 TEST(CheckCli, StageOneJsonOnShippedScenes) {
   const fs::path dir = outputDir("StageOnePasses");
-  const CommandResult r =
-      crossray(scene("three_spheres.yaml") + " " + scene("spot_lights.yaml") + kSmall + " --stage 1 --json", dir);
+  const CommandResult r = crossray(
+      scene("three_spheres.yaml") + " " + scene("spot_lights.yaml") + kSmall + " --stage 1 --json",
+      dir);
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto json = nlohmann::ordered_json::parse(r.out);
   EXPECT_EQ(keys(json), (std::vector<std::string>{"status", "exitCode", "scenes"}));
@@ -66,16 +67,33 @@ TEST(CheckCli, StageOneJsonOnShippedScenes) {
   ASSERT_EQ(json["scenes"].size(), 2u);
   for (const auto& scene : json["scenes"]) {
     // --stage 1 only: no stage2.
-    EXPECT_EQ(keys(scene), (std::vector<std::string>{"scene", "width", "height", "shadows", "stage1", "exitCode"}));
+    EXPECT_EQ(keys(scene), (std::vector<std::string>{"scene", "width", "height", "shadows",
+                                                     "stage1", "exitCode"}));
     EXPECT_EQ(scene["width"], 96);
     const auto& stage1 = scene["stage1"];
-    EXPECT_EQ(keys(stage1),
-              (std::vector<std::string>{"pass", "level", "triangles", "imageMean", "meanAbsError", "meanRelative",
-                                        "meanAbsErrorAllPixels", "meanRelativeAllPixels", "silhouettePixelsOver",
-                                        "meanRelativeLimit", "pixels", "silhouettePixels", "interiorPixels",
-                                        "withinPixels", "withinPercent", "pixelTolerance", "withinPercentLimit",
-                                        "interiorMaxAbsError", "maxX", "maxY", "textured",
-                                        "textureDetailAllowance", "nonFinite"}));
+    EXPECT_EQ(keys(stage1), (std::vector<std::string>{"pass",
+                                                      "level",
+                                                      "triangles",
+                                                      "imageMean",
+                                                      "meanAbsError",
+                                                      "meanRelative",
+                                                      "meanAbsErrorAllPixels",
+                                                      "meanRelativeAllPixels",
+                                                      "silhouettePixelsOver",
+                                                      "meanRelativeLimit",
+                                                      "pixels",
+                                                      "silhouettePixels",
+                                                      "interiorPixels",
+                                                      "withinPixels",
+                                                      "withinPercent",
+                                                      "pixelTolerance",
+                                                      "withinPercentLimit",
+                                                      "interiorMaxAbsError",
+                                                      "maxX",
+                                                      "maxY",
+                                                      "textured",
+                                                      "textureDetailAllowance",
+                                                      "nonFinite"}));
     EXPECT_EQ(stage1["pass"], true);
     EXPECT_EQ(stage1["meanRelativeLimit"].get<double>(), 1e-4);
     EXPECT_EQ(stage1["pixels"], 96 * 72);
@@ -88,25 +106,30 @@ TEST(CheckCli, StageOneJsonOnShippedScenes) {
 
 TEST(CheckCli, StageTwoJson) {
   const fs::path dir = outputDir("StageTwo");
-  const CommandResult r = crossray(scene("three_spheres.yaml") + " --width 48 --height 36 --stage 2 --levels 4,8 --json", dir);
+  const CommandResult r = crossray(
+      scene("three_spheres.yaml") + " --width 48 --height 36 --stage 2 --levels 4,8 --json", dir);
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto json = nlohmann::ordered_json::parse(r.out);
   const auto& stage2 = json["scenes"][0]["stage2"];
-  EXPECT_EQ(keys(stage2), (std::vector<std::string>{"pass", "skipped", "imageMean", "minRatio", "minFall", "floor",
-                                                     "floorRelative", "nonFinite", "levels"}));
+  EXPECT_EQ(keys(stage2),
+            (std::vector<std::string>{"pass", "skipped", "imageMean", "minRatio", "minFall",
+                                      "floor", "floorRelative", "nonFinite", "levels"}));
   ASSERT_EQ(stage2["levels"].size(), 2u);
-  EXPECT_EQ(keys(stage2["levels"][0]), (std::vector<std::string>{"level", "triangles", "pixels", "meanAbsError",
-                                                                  "maxAbsError", "ratio", "judged", "pass"}));
+  EXPECT_EQ(keys(stage2["levels"][0]),
+            (std::vector<std::string>{"level", "triangles", "pixels", "meanAbsError", "maxAbsError",
+                                      "ratio", "judged", "pass"}));
   EXPECT_TRUE(stage2["levels"][0]["ratio"].is_null());  // no previous level
   EXPECT_EQ(stage2["levels"][1]["level"], 8);
   // The ratio reads back as the very quotient of the two errors it is printed from.
   EXPECT_EQ(stage2["levels"][1]["ratio"].get<double>(),
-            stage2["levels"][0]["meanAbsError"].get<double>() / stage2["levels"][1]["meanAbsError"].get<double>());
+            stage2["levels"][0]["meanAbsError"].get<double>() /
+                stage2["levels"][1]["meanAbsError"].get<double>());
 }
 
 TEST(CheckCli, TableAndKeptImages) {
   const fs::path dir = outputDir("Table");
-  const CommandResult r = crossray(scene("three_spheres.yaml") + " --width 48 --height 36 --levels 4,8 -o kept", dir);
+  const CommandResult r =
+      crossray(scene("three_spheres.yaml") + " --width 48 --height 36 --levels 4,8 -o kept", dir);
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("stage 1 (pipeline agreement"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("level  triangles"), std::string::npos) << r.out;

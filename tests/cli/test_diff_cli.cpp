@@ -55,7 +55,6 @@ std::string testImage(const std::string& name) {
   return quoted;
 }
 
-
 TEST(DiffCli, IdenticalImagesPass) {
   const fs::path dir = outputDir("Identical");
   writeImage((dir / "a.exr").string(), gradient());
@@ -67,8 +66,11 @@ TEST(DiffCli, IdenticalImagesPass) {
 TEST(DiffCli, IdenticalOpenExrTestImagesPass) {
   CROSSRAY_NEED_TEST_DATA("exr-test-images/TestImages");
   const fs::path dir = outputDir("IdenticalTestImages");
-  EXPECT_EQ(crossray(testImage("SquaresSwirls.exr") + " " + testImage("SquaresSwirls.exr") +
-                         " --quiet", dir).exitCode, 0);
+  EXPECT_EQ(
+      crossray(testImage("SquaresSwirls.exr") + " " + testImage("SquaresSwirls.exr") + " --quiet",
+               dir)
+          .exitCode,
+      0);
 }
 
 TEST(DiffCli, FailWarnAndHardFailThresholds) {
@@ -105,7 +107,8 @@ TEST(DiffCli, NanAndInfFailWithTheirLocation) {
   CommandResult r = crossray("a.exr b.exr --fail 1e30 --hardfail inf --failpercent 100", dir);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("2 NaN/Inf values in image B, the first at (1, 2) channel B"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
 }
 
 TEST(DiffCli, NanAndInfInOpenExrTestImagesFail) {
@@ -201,17 +204,17 @@ std::vector<unsigned char> tiff(const Rgb2& p) {
       append32(out, value);
     }
   };
-  entry(256, 3, 1, 2);          // ImageWidth
-  entry(257, 3, 1, 1);          // ImageLength
-  entry(258, 3, 3, bitsAt);     // BitsPerSample: 8, 8, 8
-  entry(259, 3, 1, 1);          // Compression: none
-  entry(262, 3, 1, 2);          // PhotometricInterpretation: RGB
-  entry(273, 4, 1, pixelsAt);   // StripOffsets
-  entry(277, 3, 1, 3);          // SamplesPerPixel
-  entry(278, 3, 1, 1);          // RowsPerStrip
-  entry(279, 4, 1, 6);          // StripByteCounts
-  entry(284, 3, 1, 1);          // PlanarConfiguration: chunky
-  append32(out, 0);             // no next IFD
+  entry(256, 3, 1, 2);         // ImageWidth
+  entry(257, 3, 1, 1);         // ImageLength
+  entry(258, 3, 3, bitsAt);    // BitsPerSample: 8, 8, 8
+  entry(259, 3, 1, 1);         // Compression: none
+  entry(262, 3, 1, 2);         // PhotometricInterpretation: RGB
+  entry(273, 4, 1, pixelsAt);  // StripOffsets
+  entry(277, 3, 1, 3);         // SamplesPerPixel
+  entry(278, 3, 1, 1);         // RowsPerStrip
+  entry(279, 4, 1, 6);         // StripByteCounts
+  entry(284, 3, 1, 1);         // PlanarConfiguration: chunky
+  append32(out, 0);            // no next IFD
   for (int k = 0; k < 3; ++k) append16(out, 8);
   out.insert(out.end(), p.begin(), p.end());
   return out;

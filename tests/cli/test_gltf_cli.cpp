@@ -52,11 +52,13 @@ TEST(GltfCli, PrintsLoaderWarningsAndChoosesScenes) {
   }
   r = crossray("trace " + model + " -o third.exr --gltf-scene 7" + size, dir);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("scene 7 does not exist (the file has 2 scene(s))"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("scene 7 does not exist (the file has 2 scene(s))"), std::string::npos)
+      << r.err;
   gltf_test::writeFile(dir / "scene.yaml", "objects: []\n");
   r = crossray("trace scene.yaml -o fourth.exr --gltf-scene 0" + size, dir);
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.err.find("--gltf-scene applies only to .gltf and .glb files"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--gltf-scene applies only to .gltf and .glb files"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir / "third.exr"));
 }
 

@@ -31,7 +31,9 @@ CommandResult crossray(const std::string& args, const fs::path& dir, const std::
   return cli_test::runCrossray(args, dir, dir, env + " timeout 30");
 }
 
-void write(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -68,7 +70,8 @@ TEST(Hardening, ExtremeCamerasAreRefusedWhereTheFileGivesThem) {
        "narrower than the smallest"},
       {"vfov", std::string("camera:\n  vertical_fov: 1e-6\n") + kSphere, "s.yaml:2:17",
        "vertical field of view is 1e-06 degrees"},
-      {"ortho", std::string("camera:\n  projection: orthographic\n  ortho_width: 1e300\n") + kSphere,
+      {"ortho",
+       std::string("camera:\n  projection: orthographic\n  ortho_width: 1e300\n") + kSphere,
        "s.yaml:3:16", "beyond the largest ray coordinate"},
   };
   for (const Case& c : cases) {
@@ -99,8 +102,9 @@ TEST(Hardening, FramesOverTheMemoryBudgetAreRefusedBeforeAllocating) {
   write(dir / "big.yaml", "film: {width: 16384, height: 16384}\n");  // 2^28 pixels, nothing in it
   CommandResult r = crossray("trace big.yaml -o out.exr --quiet", dir);
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "the 16384x16384 frame (buffers, AOVs and output image) needs 36.0 GiB, "
-                              "more than the memory budget of 16.0 GiB (CROSSRAY_MEMORY_LIMIT raises it)"))
+  EXPECT_TRUE(contains(r.err,
+                       "the 16384x16384 frame (buffers, AOVs and output image) needs 36.0 GiB, "
+                       "more than the memory budget of 16.0 GiB (CROSSRAY_MEMORY_LIMIT raises it)"))
       << r.err;
   write(dir / "small.yaml", std::string("film: {width: 200, height: 200}\n") + kSphere);
   r = crossray("trace small.yaml -o out.exr --quiet", dir, "CROSSRAY_MEMORY_LIMIT=1M");
@@ -112,7 +116,9 @@ TEST(Hardening, FramesOverTheMemoryBudgetAreRefusedBeforeAllocating) {
   r = crossray("trace small.yaml -o out.exr --quiet", dir, "CROSSRAY_MEMORY_LIMIT=lots");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "CROSSRAY_MEMORY_LIMIT is 'lots'")) << r.err;
-  EXPECT_EQ(crossray("trace small.yaml -o out.exr --quiet", dir, "CROSSRAY_MEMORY_LIMIT=64M").exitCode, 0);
+  EXPECT_EQ(
+      crossray("trace small.yaml -o out.exr --quiet", dir, "CROSSRAY_MEMORY_LIMIT=64M").exitCode,
+      0);
 }
 
 // yaml-cpp 0.7's LoadAll allocates without end on text its parser cannot consume.
@@ -120,7 +126,8 @@ TEST(Hardening, OneCharacterTyposAreSyntaxErrorsWithTheirPlace) {
   const fs::path dir = outputDir("Typos");
   const Case cases[] = {
       {"lone comma", ",", "s.yaml:1:1", "unexpected ','"},
-      {"comma after JSON", R"({"film": {"width": 16, "height": 16}},)", "s.yaml:1:38", "unexpected ','"},
+      {"comma after JSON", R"({"film": {"width": 16, "height": 16}},)", "s.yaml:1:38",
+       "unexpected ','"},
       {"list then comma", "objects:\n  - shape: sphere\n,\n", "s.yaml:3:1", "YAML syntax error"},
       {"second document", "film: {width: 8}\n---\nfilm: {width: 9}\n", "s.yaml:2:1",
        "holds one YAML document"},
@@ -142,7 +149,8 @@ TEST(Hardening, TaggedStringsAndNulBytesAreNotTakenAtFaceValue) {
   EXPECT_TRUE(contains(r.err, "s.yaml:2:10: ")) << r.err;
   EXPECT_TRUE(contains(r.err, "tagged tag:yaml.org,2002:str")) << r.err;
   write(dir / "part.yaml", kSphere);
-  write(dir / "s.yaml", "include: \"part.yaml\\0.txt\"\n");  // the NUL would cut the name to part.yaml
+  write(dir / "s.yaml",
+        "include: \"part.yaml\\0.txt\"\n");  // the NUL would cut the name to part.yaml
   r = crossray("trace s.yaml -o out.exr --quiet", dir);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "s.yaml:1:10: ")) << r.err;
@@ -152,11 +160,14 @@ TEST(Hardening, TaggedStringsAndNulBytesAreNotTakenAtFaceValue) {
 TEST(Hardening, RadianceThatWouldOverflowIsRefusedWithItsPlace) {
   const fs::path dir = outputDir("Radiance");
   const Case cases[] = {
-      {"light", std::string("lights:\n  - type: point\n    position: [0, 2, 2]\n    intensity: 1e308\n") + kSphere,
+      {"light",
+       std::string("lights:\n  - type: point\n    position: [0, 2, 2]\n    intensity: 1e308\n") +
+           kSphere,
        "s.yaml:2:5", "light colour x intensity = 1e+308"},
       {"emission", std::string("materials:\n  hot: {emission: 1e39}\n") + kSphere, "s.yaml:2:19",
        "components must be in [0, 1e+15], got 1e+39"},
-      {"ambient", std::string("ambient: 1e300\n") + kSphere, "s.yaml:1:10", "components must be in [0, 1e+15]"},
+      {"ambient", std::string("ambient: 1e300\n") + kSphere, "s.yaml:1:10",
+       "components must be in [0, 1e+15]"},
   };
   for (const Case& c : cases) {
     write(dir / "s.yaml", c.scene);
@@ -203,11 +214,13 @@ TEST(Hardening, NanChecksFollowTheDataNotTheName) {
   CommandResult r = crossray("diff nan.jpg nan.jpg", dir);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "NaN/Inf values in image A, the first at (1, 2) channel R")) << r.err;
-  write(dir / "tex.yaml", "materials:\n  t: {diffuse_map: {file: nan.jpg}}\nobjects:\n"
-                          "  - {shape: sphere, material: t}\n");
+  write(dir / "tex.yaml",
+        "materials:\n  t: {diffuse_map: {file: nan.jpg}}\nobjects:\n"
+        "  - {shape: sphere, material: t}\n");
   r = crossray("trace tex.yaml -o out.exr --quiet --strict", dir);
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "texture nan.jpg: 1 NaN and 0 infinite texels, the first at (1, 2)")) << r.err;
+  EXPECT_TRUE(contains(r.err, "texture nan.jpg: 1 NaN and 0 infinite texels, the first at (1, 2)"))
+      << r.err;
 }
 
 TEST(Hardening, OutputsNeverOverwriteAnInput) {
@@ -229,8 +242,9 @@ TEST(Hardening, OutputsNeverOverwriteAnInput) {
   }
   EXPECT_EQ(slurp(dir / "a.exr"), before);
   // A render's output may not be one of the files the render reads (here its texture).
-  write(dir / "tex.yaml", "materials:\n  t: {diffuse_map: {file: a.exr}}\nobjects:\n"
-                          "  - {shape: sphere, material: t}\n");
+  write(dir / "tex.yaml",
+        "materials:\n  t: {diffuse_map: {file: a.exr}}\nobjects:\n"
+        "  - {shape: sphere, material: t}\n");
   const CommandResult r = crossray("trace tex.yaml -o a.exr --quiet", dir);
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "-o a.exr is the input file")) << r.err;
@@ -249,7 +263,8 @@ TEST(Hardening, DeepGlassRecursionIsBoundedByTheRayWeight) {
       "objects:\n";
   for (int k = 0; k < 4; ++k) {
     scene += "  - {shape: sphere, material: glass, transform: [scale: 0.55, translate: [" +
-             std::to_string(k % 2 ? 0.6 : -0.6) + ", " + std::to_string(k / 2 ? 0.6 : -0.6) + ", 0]]}\n";
+             std::to_string(k % 2 ? 0.6 : -0.6) + ", " + std::to_string(k / 2 ? 0.6 : -0.6) +
+             ", 0]]}\n";
   }
   write(dir / "s.yaml", scene);
   // Under the 30 s timeout (exit 124 otherwise): without the cutoff this does not finish.
@@ -263,7 +278,8 @@ TEST(Hardening, DidYouMeanOverMegabytesOfNamesStaysFast) {
   const fs::path dir = outputDir("DidYouMean");
   std::string scene = "materials:\n";
   for (int k = 0; k < 20000; ++k) {
-    scene += "  material_with_a_long_name_number_" + std::to_string(k) + "_" + std::string(20, 'x') + ": {}\n";
+    scene += "  material_with_a_long_name_number_" + std::to_string(k) + "_" +
+             std::string(20, 'x') + ": {}\n";
   }
   scene += "objects:\n  - {shape: sphere, material: " + std::string(1000, 'm') + "}\n";
   ASSERT_GT(scene.size(), std::size_t(1) << 20);
@@ -293,7 +309,8 @@ TEST(Hardening, RasterBudgetsTrianglesAndEnvironmentTextures) {
   Image strip(16384, 1);
   writeImage((dir / "strip.exr").string(), strip);
   write(dir / "env.yaml", std::string("film: {width: 32, height: 24}\nrender: {max_depth: 1}\n"
-                                      "environment: {equirect: strip.exr}\n") + kSphere);
+                                      "environment: {equirect: strip.exr}\n") +
+                              kSphere);
   r = crossray("raster env.yaml -o env.exr --quiet", dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
@@ -312,18 +329,21 @@ TEST(Hardening, InterruptsCancelAtOnceAndLeaveNothingBehind) {
   const fs::path dir = outputDir("Interrupts");
   write(dir / "slow.yaml", std::string("film: {width: 1024, height: 768, spp: 64}\n"
                                        "camera: {eye: [0, 0, 4], look_at: [0, 0, 0]}\n"
-                                       "lights: [{type: point, position: [2, 4, 5]}]\n") + kSphere);
+                                       "lights: [{type: point, position: [2, 4, 5]}]\n") +
+                               kSphere);
   write(dir / "out.exr", "the existing output\n");
   for (const auto& [signal, code] : {std::pair{"INT", 130}, std::pair{"TERM", 143}}) {
     const std::string script =
         std::string("cd '") + dir.string() + "' && ('" + CROSSRAY_EXECUTABLE +
         "' trace slow.yaml -o out.exr --quiet & pid=$!; " + kWaitForHandlers +
-        "sleep 1.5; start=$(date +%s%N); kill -" +
-        signal + " $pid; wait $pid; echo $? > code.txt; echo $(( ($(date +%s%N) - start) / 1000000 )) > ms.txt)";
+        "sleep 1.5; start=$(date +%s%N); kill -" + signal +
+        " $pid; wait $pid; echo $? > code.txt; echo $(( ($(date +%s%N) - start) / 1000000 )) > "
+        "ms.txt)";
     ASSERT_EQ(std::system(script.c_str()), 0);
     EXPECT_EQ(std::stoi(slurp(dir / "code.txt")), code) << signal;
     EXPECT_LT(std::stoi(slurp(dir / "ms.txt")), 1000) << signal << ": milliseconds to stop";
-    EXPECT_TRUE(slurp(dir / "out.exr") == "the existing output\n") << signal << ": the output was replaced";
+    EXPECT_TRUE(slurp(dir / "out.exr") == "the existing output\n")
+        << signal << ": the output was replaced";
     write(dir / "out.exr", "the existing output\n");
     EXPECT_TRUE(hiddenFiles(dir).empty()) << signal << ": " << hiddenFiles(dir).front();
   }

@@ -47,7 +47,8 @@ TEST(RasterCli, Help) {
   EXPECT_EQ(r.out.find("not in this version yet)\n  diff"), std::string::npos);
   r = crossray("raster --help", dir);
   EXPECT_EQ(r.exitCode, 0);
-  for (const char* option : {"--tessellation", "--shadow-map-size", "--shadows", "--threads", "--spp"}) {
+  for (const char* option :
+       {"--tessellation", "--shadow-map-size", "--shadows", "--threads", "--spp"}) {
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
   }
 }
@@ -68,8 +69,8 @@ TEST(RasterCli, EverySceneRendersWithAovsAndMetadata) {
     const Image image = readImage(exr.string());
     EXPECT_EQ(image.width(), 48);
     EXPECT_EQ(image.height(), 30);
-    for (const char* channel : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R",
-                                "albedo.G", "albedo.B", "id"}) {
+    for (const char* channel :
+         {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"}) {
       EXPECT_NE(image.findChannel(channel), nullptr) << name << " lacks " << channel;
     }
     for (const char* channel : {"R", "G", "B", "A"}) {
@@ -82,7 +83,8 @@ TEST(RasterCli, EverySceneRendersWithAovsAndMetadata) {
               sha256File((fs::path(CROSSRAY_SOURCE_DIR) / "scenes" / (name + ".yaml")).string()));
     const int level = loadScene(entry.path().string()).settings.tessellationLevel;
     EXPECT_EQ(stringAttribute(image, "crossray:tessellation"),
-              "default " + std::to_string(level) + ", per-object levels from the scene") << name;
+              "default " + std::to_string(level) + ", per-object levels from the scene")
+        << name;
     EXPECT_NE(image.findAttribute("crossray:shadowMapSize"), nullptr);
     EXPECT_NE(image.findAttribute("crossray:renderTime"), nullptr);
     EXPECT_EQ(stringAttribute(image, "crossray:shadows"), "on") << name;
@@ -93,9 +95,10 @@ TEST(RasterCli, EverySceneRendersWithAovsAndMetadata) {
 TEST(RasterCli, TessellationOverrideIsRecorded) {
   const fs::path dir = outputDir("Tessellation");
   const fs::path exr = dir / "t.exr";
-  const CommandResult r = crossray("raster scenes/three_spheres.yaml -o '" + exr.string() +
-                                       "' --width 32 --height 24 --tessellation 5 --shadows off --quiet",
-                                   dir);
+  const CommandResult r =
+      crossray("raster scenes/three_spheres.yaml -o '" + exr.string() +
+                   "' --width 32 --height 24 --tessellation 5 --shadows off --quiet",
+               dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Image image = readImage(exr.string());
   EXPECT_EQ(stringAttribute(image, "crossray:tessellation"), "override 5");
@@ -115,8 +118,10 @@ TEST(RasterCli, SizeAboveTheDriverLimitIsExit2) {
 TEST(RasterCli, BadOptionsAreUsageErrors) {
   const fs::path dir = outputDir("Usage");
   const std::string out = " -o '" + (dir / "x.exr").string() + "'";
-  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml" + out + " --shadows maybe", dir).exitCode, 1);
-  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml" + out + " --tessellation 0", dir).exitCode, 1);
+  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml" + out + " --shadows maybe", dir).exitCode,
+            1);
+  EXPECT_EQ(crossray("raster scenes/three_spheres.yaml" + out + " --tessellation 0", dir).exitCode,
+            1);
   EXPECT_EQ(crossray("raster scenes/three_spheres.yaml", dir).exitCode, 1);  // no -o
   EXPECT_EQ(crossray("raster scenes/missing.yaml" + out, dir).exitCode, 2);
 }

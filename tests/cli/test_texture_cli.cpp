@@ -25,9 +25,13 @@ fs::path writeScene(const fs::path& dir, const std::string& name, const std::str
   return path;
 }
 
-CommandResult crossray(const std::string& args, const fs::path& dir) { return cli_test::runCrossray(args, dir, dir); }
+CommandResult crossray(const std::string& args, const fs::path& dir) {
+  return cli_test::runCrossray(args, dir, dir);
+}
 
-double srgbToLinear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+double srgbToLinear(double v) {
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
 
 // An emissive unit square filling an orthographic 256 x 256 view of scenes/textures/checker.png:
 // every pixel centre is a texel centre (7.17), so both pipelines return the texel itself, sRGB
@@ -41,18 +45,22 @@ std::string checkerQuad(const std::string& mapExtra) {
          "  screen:\n"
          "    diffuse: 0\n"
          "    emission: 1\n"
-         "    emission_map: {file: '" + (kSource / "scenes/textures/checker.png").string() + "'" + mapExtra + "}\n"
+         "    emission_map: {file: '" +
+         (kSource / "scenes/textures/checker.png").string() + "'" + mapExtra +
+         "}\n"
          "objects:\n"
          "  - {shape: rectangle, width: 1, height: 1, material: screen}\n";
 }
 
 TEST(TextureCli, TexelCentresReturnTheTexelInBothPipelines) {
   const fs::path dir = cli_test::freshOutputDir("texture_cli", "texel_centres");
-  const fs::path scene = writeScene(dir, "quad.yaml", checkerQuad(", uv_scale: [1, -1], uv_offset: [0, 1]"));
+  const fs::path scene =
+      writeScene(dir, "quad.yaml", checkerQuad(", uv_scale: [1, -1], uv_offset: [0, 1]"));
   const double light = srgbToLinear(230.0 / 255.0), dark = srgbToLinear(40.0 / 255.0);
   for (const char* pipeline : kPipelines) {
     const fs::path out = dir / (std::string(pipeline) + ".exr");
-    const CommandResult r = crossray(std::string(pipeline) + " quad.yaml -o " + out.string() + " --quiet", dir);
+    const CommandResult r =
+        crossray(std::string(pipeline) + " quad.yaml -o " + out.string() + " --quiet", dir);
     ASSERT_EQ(r.exitCode, 0) << pipeline << ": " << r.err;
     const Image image = readImage(out.string());
     // Float texels and a bilinear weight of exactly 0 at texel centres: 2e-6 covers the float
@@ -76,10 +84,12 @@ TEST(TextureCli, TheFirstRowOfTheFileIsTZero) {
   writeScene(dir, "quad.yaml", checkerQuad(""));
   for (const char* pipeline : kPipelines) {
     const fs::path out = dir / (std::string(pipeline) + ".exr");
-    const CommandResult r = crossray(std::string(pipeline) + " quad.yaml -o " + out.string() + " --quiet", dir);
+    const CommandResult r =
+        crossray(std::string(pipeline) + " quad.yaml -o " + out.string() + " --quiet", dir);
     ASSERT_EQ(r.exitCode, 0) << pipeline << ": " << r.err;
     const Image image = readImage(out.string());
-    EXPECT_NEAR(image.beauty(5, 250).r, srgbToLinear(230.0 / 255.0), 2e-6) << pipeline;  // red: bottom-left
+    EXPECT_NEAR(image.beauty(5, 250).r, srgbToLinear(230.0 / 255.0), 2e-6)
+        << pipeline;  // red: bottom-left
     EXPECT_NEAR(image.beauty(5, 250).g, srgbToLinear(40.0 / 255.0), 2e-6) << pipeline;
   }
 }
@@ -91,15 +101,18 @@ TEST(TextureCli, TheFirstRowOfTheFileIsTZero) {
 TEST(TextureCli, NormalMapsFollowMirroredUvs) {
   const fs::path dir = cli_test::freshOutputDir("texture_cli", "mirrored_normals");
   writeScene(dir, "tiles.yaml",
-             "camera: {projection: orthographic, ortho_width: 4.4, eye: [0, 5, 0], look_at: [0, 0, 0], up: [0, 0, -1]}\n"
+             "camera: {projection: orthographic, ortho_width: 4.4, eye: [0, 5, 0], look_at: [0, 0, "
+             "0], up: [0, 0, -1]}\n"
              "film: {width: 220, height: 100, spp: 1}\n"
              "render: {shadows: false}\n"
              "lights: [{type: directional, direction: [0, -1, 0]}]\n"
              "objects:\n"
-             "  - gltf: '" + (kSource / "scenes/models/normal_tiles.gltf").string() + "'\n");
+             "  - gltf: '" +
+                 (kSource / "scenes/models/normal_tiles.gltf").string() + "'\n");
   for (const char* pipeline : kPipelines) {
     const fs::path out = dir / (std::string(pipeline) + ".exr");
-    const CommandResult r = crossray(std::string(pipeline) + " tiles.yaml -o " + out.string() + " --quiet", dir);
+    const CommandResult r =
+        crossray(std::string(pipeline) + " tiles.yaml -o " + out.string() + " --quiet", dir);
     ASSERT_EQ(r.exitCode, 0) << pipeline << ": " << r.err;
     const Image image = readImage(out.string());
     int compared = 0;
@@ -134,19 +147,23 @@ TEST(TextureCli, AFlatHeightMapChangesNothing) {
       "ambient: 0.05\n"
       "objects:\n"
       "  - {shape: sphere, material: m}\n"
-      "  - {shape: torus, major_radius: 1.2, minor_radius: 0.2, material: m, transform: [{rotate: {axis: [1, 0, 0], angle: 70}}]}\n"
+      "  - {shape: torus, major_radius: 1.2, minor_radius: 0.2, material: m, transform: [{rotate: "
+      "{axis: [1, 0, 0], angle: 70}}]}\n"
       "materials:\n"
       "  m:\n"
       "    diffuse: [0.7, 0.4, 0.2]\n"
       "    specular: 0.5\n"
       "    shininess: 40\n";
   writeScene(dir, "plain.yaml", base);
-  writeScene(dir, "flat.yaml", base + "    height_map: '" + (kSource / "scenes/textures/flat_height.png").string() + "'\n    bump_scale: 3\n");
+  writeScene(dir, "flat.yaml",
+             base + "    height_map: '" + (kSource / "scenes/textures/flat_height.png").string() +
+                 "'\n    bump_scale: 3\n");
   for (const char* pipeline : kPipelines) {
     const std::string p = pipeline;
     ASSERT_EQ(crossray(p + " plain.yaml -o " + p + "-plain.exr --quiet", dir).exitCode, 0);
     ASSERT_EQ(crossray(p + " flat.yaml -o " + p + "-flat.exr --quiet", dir).exitCode, 0);
-    const Image a = readImage((dir / (p + "-plain.exr")).string()), b = readImage((dir / (p + "-flat.exr")).string());
+    const Image a = readImage((dir / (p + "-plain.exr")).string()),
+                b = readImage((dir / (p + "-flat.exr")).string());
     double largest = 0.0;
     for (int y = 0; y < a.height(); ++y) {
       for (int x = 0; x < a.width(); ++x) {
@@ -165,11 +182,12 @@ TEST(TextureCli, AFlatHeightMapChangesNothing) {
 TEST(TextureCli, BadTexturesWarnOrFailUnderStrict) {
   const fs::path dir = cli_test::freshOutputDir("texture_cli", "bad_texture");
   std::ofstream(dir / "broken.png") << "not a png at all";
-  writeScene(dir, "bad.yaml",
-             "camera: {projection: orthographic, ortho_width: 1, eye: [0, 0, 2], look_at: [0, 0, 0]}\n"
-             "film: {width: 8, height: 8}\n"
-             "materials: {m: {diffuse: 0, emission: 1, emission_map: broken.png}}\n"
-             "objects: [{shape: rectangle, material: m}]\n");
+  writeScene(
+      dir, "bad.yaml",
+      "camera: {projection: orthographic, ortho_width: 1, eye: [0, 0, 2], look_at: [0, 0, 0]}\n"
+      "film: {width: 8, height: 8}\n"
+      "materials: {m: {diffuse: 0, emission: 1, emission_map: broken.png}}\n"
+      "objects: [{shape: rectangle, material: m}]\n");
   for (const char* pipeline : kPipelines) {
     const std::string p = pipeline;
     const CommandResult lenient = crossray(p + " bad.yaml -o " + p + ".exr --quiet", dir);
@@ -202,24 +220,31 @@ std::string quadGltf(double alpha, const std::string& mode, bool doubleSided) {
   const std::size_t positions = b.add(std::vector<float>{-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0});
   const std::size_t indices = b.add(std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
   return R"({"asset": {"version": "2.0"}, "buffers": [)" + b.embedded() + R"(],
-    "bufferViews": [{"buffer": 0, "byteOffset": )" + std::to_string(positions) + R"(, "byteLength": 48},
-                    {"buffer": 0, "byteOffset": )" + std::to_string(indices) + R"(, "byteLength": 12}],
+    "bufferViews": [{"buffer": 0, "byteOffset": )" +
+         std::to_string(positions) + R"(, "byteLength": 48},
+                    {"buffer": 0, "byteOffset": )" +
+         std::to_string(indices) + R"(, "byteLength": 12}],
     "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": 4, "min": [-1, -1, 0], "max": [1, 1, 0]},
                   {"bufferView": 1, "componentType": 5123, "type": "SCALAR", "count": 6}],
-    "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, )" + std::to_string(alpha) + R"(]},
-                   "alphaMode": ")" + mode + R"(", "doubleSided": )" + (doubleSided ? "true" : "false") + R"(}],
+    "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, )" +
+         std::to_string(alpha) + R"(]},
+                   "alphaMode": ")" +
+         mode + R"(", "doubleSided": )" + (doubleSided ? "true" : "false") + R"(}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
     "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0})";
 }
 
 // The quad seen from +z (its front) or -z: which pixels of a 9 x 9 view hit it (the id AOV).
-int coveredPixels(const fs::path& dir, const std::string& pipeline, const std::string& model, double eyeZ) {
+int coveredPixels(const fs::path& dir, const std::string& pipeline, const std::string& model,
+                  double eyeZ) {
   writeScene(dir, "view.yaml",
-             "camera: {projection: orthographic, ortho_width: 3.3, eye: [0, 0, " + std::to_string(eyeZ) +
+             "camera: {projection: orthographic, ortho_width: 3.3, eye: [0, 0, " +
+                 std::to_string(eyeZ) +
                  "], look_at: [0, 0, 0]}\n"
-             "film: {width: 9, height: 9, spp: 1}\n"
-             "lights: [{type: directional, direction: [0, 0, -1]}]\n"
-             "objects: [{gltf: " + model + "}]\n");
+                 "film: {width: 9, height: 9, spp: 1}\n"
+                 "lights: [{type: directional, direction: [0, 0, -1]}]\n"
+                 "objects: [{gltf: " +
+                 model + "}]\n");
   const CommandResult r = crossray(pipeline + " view.yaml -o view.exr --quiet", dir);
   EXPECT_EQ(r.exitCode, 0) << pipeline << ": " << r.err;
   if (r.exitCode != 0) return -1;

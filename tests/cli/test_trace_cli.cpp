@@ -87,15 +87,15 @@ TEST(Cli, EverySceneRendersWithAovsAndMetadata) {
     const std::string name = entry.path().stem().string();
     const fs::path exr = dir / (name + ".exr");
     const CommandResult r = crossray("trace scenes/" + name + ".yaml -o '" + exr.string() +
-                               "' --width 48 --height 30 --spp 1 --quiet",
-                           dir);
+                                         "' --width 48 --height 30 --spp 1 --quiet",
+                                     dir);
     ASSERT_EQ(r.exitCode, 0) << name << ": " << r.err;
     EXPECT_EQ(r.err, "") << name;  // no warnings: in particular no NaN samples
     const Image image = readImage(exr.string());
     EXPECT_EQ(image.width(), 48);
     EXPECT_EQ(image.height(), 30);
-    for (const char* channel : {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R",
-                                "albedo.G", "albedo.B", "id"}) {
+    for (const char* channel :
+         {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B", "id"}) {
       EXPECT_NE(image.findChannel(channel), nullptr) << name << " lacks " << channel;
     }
     for (const char* channel : {"R", "G", "B", "A"}) {
@@ -127,19 +127,26 @@ bool sameChannels(const Image& a, const Image& b) {
 
 TEST(Cli, ThreadCountAndTileSizeDoNotChangeTheImage) {
   const fs::path dir = outputDir("Determinism");
-  const std::string common = "trace scenes/three_spheres.yaml --width 80 --height 60 --spp 4 --quiet";
-  ASSERT_EQ(crossray(common + " --threads 1 -o '" + (dir / "one.exr").string() + "'", dir).exitCode, 0);
-  ASSERT_EQ(crossray(common + " --threads 2 --tile-size 5 -o '" + (dir / "two.exr").string() + "'", dir)
-                .exitCode, 0);
-  EXPECT_TRUE(sameChannels(readImage((dir / "one.exr").string()), readImage((dir / "two.exr").string())));
+  const std::string common =
+      "trace scenes/three_spheres.yaml --width 80 --height 60 --spp 4 --quiet";
+  ASSERT_EQ(crossray(common + " --threads 1 -o '" + (dir / "one.exr").string() + "'", dir).exitCode,
+            0);
+  ASSERT_EQ(
+      crossray(common + " --threads 2 --tile-size 5 -o '" + (dir / "two.exr").string() + "'", dir)
+          .exitCode,
+      0);
+  EXPECT_TRUE(
+      sameChannels(readImage((dir / "one.exr").string()), readImage((dir / "two.exr").string())));
 }
 
 TEST(Cli, CropIsTheSameRegionOfTheFullRenderInItsDataWindow) {
   const fs::path dir = outputDir("Crop");
-  const std::string common = "trace scenes/three_spheres.yaml --width 80 --height 60 --spp 4 --quiet";
+  const std::string common =
+      "trace scenes/three_spheres.yaml --width 80 --height 60 --spp 4 --quiet";
   ASSERT_EQ(crossray(common + " -o '" + (dir / "full.exr").string() + "'", dir).exitCode, 0);
   ASSERT_EQ(crossray(common + " --crop 10,20,50,45 -o '" + (dir / "crop.exr").string() + "'", dir)
-                .exitCode, 0);
+                .exitCode,
+            0);
   const Image full = readImage((dir / "full.exr").string());
   const Image crop = readImage((dir / "crop.exr").string());
   ASSERT_EQ(crop.width(), 40);
@@ -167,7 +174,8 @@ TEST(Cli, BadScenesExitWithTwoAndLeaveTheOutputAlone) {
       {"unknown_key", "camera:\n  eyes: [0, 0, 5]\n", ":2:3"},
       {"negative_radius", "objects:\n  - shape: sphere\n    radius: -1\n", ":3:13"},
       {"missing_material", "objects:\n  - shape: sphere\n    material: glas\n", ":3:15"},
-      {"nan_transform", "objects:\n  - shape: sphere\n    transform:\n      - translate: [0, .nan, 0]\n", ":4:"},
+      {"nan_transform",
+       "objects:\n  - shape: sphere\n    transform:\n      - translate: [0, .nan, 0]\n", ":4:"},
       {"eye_is_look_at", "camera:\n  eye: [1, 2, 3]\n  look_at: [1, 2, 3]\n", ":2:"},
       {"missing_mesh", "objects:\n  - shape: mesh\n    file: nowhere.obj\n", ":3:11"},
   };
@@ -175,9 +183,11 @@ TEST(Cli, BadScenesExitWithTwoAndLeaveTheOutputAlone) {
     const fs::path scene = dir / (std::string(c.name) + ".yaml");
     std::ofstream(scene) << c.text;
     const fs::path fresh = dir / (std::string(c.name) + ".exr");
-    CommandResult r = crossray("trace '" + scene.string() + "' -o '" + fresh.string() + "' --quiet", dir);
+    CommandResult r =
+        crossray("trace '" + scene.string() + "' -o '" + fresh.string() + "' --quiet", dir);
     EXPECT_EQ(r.exitCode, 2) << c.name << ": " << r.err;
-    EXPECT_NE(r.err.find(scene.string() + c.location), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(scene.string() + c.location), std::string::npos)
+        << c.name << ": " << r.err;
     EXPECT_FALSE(fs::exists(fresh)) << c.name;
 
     const fs::path existing = dir / (std::string(c.name) + "-existing.exr");
@@ -189,18 +199,21 @@ TEST(Cli, BadScenesExitWithTwoAndLeaveTheOutputAlone) {
   // Nothing but the scenes, the outputs we created and the captured streams is left behind.
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string file = entry.path().filename().string();
-    EXPECT_TRUE(entry.path().extension() == ".yaml" || file.find("-existing") != std::string::npos ||
-                file == "stdout.txt" || file == "stderr.txt")
+    EXPECT_TRUE(entry.path().extension() == ".yaml" ||
+                file.find("-existing") != std::string::npos || file == "stdout.txt" ||
+                file == "stderr.txt")
         << "left behind: " << file;
   }
 }
 
 TEST(Cli, BadOutputPathIsRefusedBeforeRendering) {
   const fs::path dir = outputDir("BadOutput");
-  CommandResult r = crossray("trace scenes/showcase.yaml -o '" + (dir / "image.txt").string() + "'", dir);
+  CommandResult r =
+      crossray("trace scenes/showcase.yaml -o '" + (dir / "image.txt").string() + "'", dir);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("image.txt"), std::string::npos);
-  r = crossray("trace scenes/showcase.yaml -o '" + (dir / "no" / "such" / "folder.exr").string() + "'", dir);
+  r = crossray(
+      "trace scenes/showcase.yaml -o '" + (dir / "no" / "such" / "folder.exr").string() + "'", dir);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err.find("render"), std::string::npos) << "rendered before refusing: " << r.err;
 }
@@ -208,8 +221,9 @@ TEST(Cli, BadOutputPathIsRefusedBeforeRendering) {
 TEST(Cli, PngIsWrittenThroughTheDisplayTransform) {
   const fs::path dir = outputDir("Png");
   const fs::path png = dir / "small.png";
-  const CommandResult r = crossray("trace scenes/three_spheres.yaml --width 32 --height 24 --quiet -o '" +
-                             png.string() + "'", dir);
+  const CommandResult r = crossray(
+      "trace scenes/three_spheres.yaml --width 32 --height 24 --quiet -o '" + png.string() + "'",
+      dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Image image = readImage(png.string());
   EXPECT_EQ(image.width(), 32);

@@ -15,7 +15,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       crossray::fuzz::writeInputFile(json ? "input.gltf" : "input.glb", data, size);
   try {
     crossray::loadGltf(path);
-  } catch (const crossray::InputError&) {
-  }
+  } catch (const crossray::InputError&) {}
   return 0;
 }

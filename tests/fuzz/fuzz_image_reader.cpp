@@ -12,7 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = crossray::fuzz::writeInputFile("input", data, size);
   try {
     crossray::readImage(path);
-  } catch (const crossray::InputError&) {
-  }
+  } catch (const crossray::InputError&) {}
   return 0;
 }

@@ -13,7 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     crossray::loadSceneFromString(text, "fuzz.yaml");
-  } catch (const crossray::InputError&) {
-  }
+  } catch (const crossray::InputError&) {}
   return 0;
 }

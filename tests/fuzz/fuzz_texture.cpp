@@ -19,9 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const crossray::TextureLimits limits;
   try {
     crossray::checkImageBytes(std::span<const std::uint8_t>(data, size), "fuzz", limits);
-  } catch (const crossray::InputError&) {
-    return 0;
-  }
+  } catch (const crossray::InputError&) { return 0; }
   crossray::TextureSource source;
   source.bytes = std::make_shared<const std::vector<std::uint8_t>>(data, data + size);
   source.label = "fuzz";
@@ -35,7 +33,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                    decoded.height, decoded.rgba.size());
       std::abort();
     }
-  } catch (const crossray::InputError&) {
-  }
+  } catch (const crossray::InputError&) {}
   return 0;
 }

@@ -44,7 +44,11 @@ void expectInputErrorNaming(F make, const std::string& parameter) {
 
 // Every way a positive length can be bad.
 inline std::vector<double> badLengths() {
-  return {0.0, -1.0, -0.0, std::nan(""), std::numeric_limits<double>::infinity(),
+  return {0.0,
+          -1.0,
+          -0.0,
+          std::nan(""),
+          std::numeric_limits<double>::infinity(),
           -std::numeric_limits<double>::infinity()};
 }
 

@@ -75,7 +75,7 @@ TEST(Box, DirectionLengthScalesT) {
 TEST(Box, Misses) {
   ShapeHit hit;
   EXPECT_FALSE(kBox.intersect({Vec3(-1, 3.5, 1), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));  // beside
-  EXPECT_FALSE(kBox.intersect({Vec3(-1, 1, 1), Vec3(-1, 0, 0)}, 1e-9, kInfinity, hit));  // away
+  EXPECT_FALSE(kBox.intersect({Vec3(-1, 1, 1), Vec3(-1, 0, 0)}, 1e-9, kInfinity, hit));   // away
   EXPECT_FALSE(kBox.intersect({Vec3(-1, 1, 1), Vec3(1, 0, 0)}, 1e-9, 0.5, hit));  // beyond tMax
   EXPECT_FALSE(kBox.intersect({Vec3(1, 1, 1), Vec3(0, 0, 0)}, 1e-9, kInfinity, hit));  // V = 0
 }

@@ -39,7 +39,7 @@ TEST(Disk, Misses) {
   ShapeHit hit;
   EXPECT_FALSE(kDisk.intersect({Vec3(2.5, 0, 3), Vec3(0, 0, -1)}, 1e-9, kInfinity, hit));
   EXPECT_FALSE(kDisk.intersect({Vec3(1, 0, 3), Vec3(0, 0, 1)}, 1e-9, kInfinity, hit));  // away
-  EXPECT_FALSE(kDisk.intersect({Vec3(1, 0, 3), Vec3(0, 0, -1)}, 1e-9, 2.9, hit));      // tMax
+  EXPECT_FALSE(kDisk.intersect({Vec3(1, 0, 3), Vec3(0, 0, -1)}, 1e-9, 2.9, hit));       // tMax
   // In the plane itself: L . V = 0, no hit (6.53).
   EXPECT_FALSE(kDisk.intersect({Vec3(-5, 0, 0), Vec3(1, 0, 0)}, 1e-9, kInfinity, hit));
 }

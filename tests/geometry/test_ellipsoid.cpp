@@ -80,7 +80,7 @@ TEST(Ellipsoid, ScaledSphereSolvesTheBookEllipsoidQuadratic) {
       continue;
     }
     const double sqrtD = std::sqrt(q.discriminant());
-    double expected = (-q.b - sqrtD) / (2 * q.a);           // (6.69)
+    double expected = (-q.b - sqrtD) / (2 * q.a);                 // (6.69)
     if (expected <= 1e-9) expected = (-q.b + sqrtD) / (2 * q.a);  // origin inside
     if (expected <= 1e-9) {
       EXPECT_FALSE(found);

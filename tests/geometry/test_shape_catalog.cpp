@@ -100,15 +100,13 @@ TEST(ShapeCatalog, SceneFormatDocumentsEveryShapeParameterAndDefault) {
       if (line.rfind(start, 0) == 0) row = line;
     }
     ASSERT_FALSE(row.empty()) << "docs/scene-format.md has no row starting " << start;
-    const std::string parameters = row.substr(start.size(), row.find(" | ", start.size()) -
-                                                                start.size());
+    const std::string parameters =
+        row.substr(start.size(), row.find(" | ", start.size()) - start.size());
     for (const ShapeParameter& p : spec->parameters) {
       EXPECT_NE(parameters.find(documented(p)), std::string::npos)
-          << spec->name << ": the row's parameters '" << parameters << "' lack '"
-          << documented(p) << "'";
-      if (!p.fallback) {
-        EXPECT_NE(parameters.find("required"), std::string::npos) << spec->name;
-      }
+          << spec->name << ": the row's parameters '" << parameters << "' lack '" << documented(p)
+          << "'";
+      if (!p.fallback) { EXPECT_NE(parameters.find("required"), std::string::npos) << spec->name; }
     }
   }
 }

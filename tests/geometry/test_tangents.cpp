@@ -76,7 +76,8 @@ TEST(Tangents, HandednessFollowsMirroredUvs) {
   addVertexTangents(mirrored);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(mirrored.tangentSigns[i], -1.0);
-    const Vec3 B = mirrored.tangentSigns[i] * glm::cross(mirrored.normals[i], glm::normalize(mirrored.tangents[i]));
+    const Vec3 B = mirrored.tangentSigns[i] *
+                   glm::cross(mirrored.normals[i], glm::normalize(mirrored.tangents[i]));
     EXPECT_NEAR(glm::length(B - Vec3(-1, 0, 0)), 0.0, 1e-15);
   }
   // A file's signs (glTF TANGENT.w) are kept.

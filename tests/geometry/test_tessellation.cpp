@@ -95,29 +95,26 @@ const S& as(const Shape& shape) {
 // By ShapeSpec::name.
 const std::map<std::string_view, ImplicitSurface>& implicitSurfaces() {
   static const std::map<std::string_view, ImplicitSurface> surfaces = {
-      {"sphere",
-       {[](const Shape& s) {
-          const double r = as<Sphere>(s).radius();
-          return std::vector<Piece>{{[=](const Vec3& p) { return glm::dot(p, p) - r * r; }}};
-        }}},
+      {"sphere", {[](const Shape& s) {
+         const double r = as<Sphere>(s).radius();
+         return std::vector<Piece>{{[=](const Vec3& p) { return glm::dot(p, p) - r * r; }}};
+       }}},
       {"box", {[](const Shape& s) { return boxFaces(as<Box>(s).size()); }}},
-      {"cylinder",
-       {[](const Shape& s) {
-          const Cylinder& c = as<Cylinder>(s);
-          std::vector<Piece> pieces{cylinderLateral(c.radius(), c.height())};
-          if (c.capped()) {
-            pieces.push_back(disk(c.radius(), 0, -1));
-            pieces.push_back(disk(c.radius(), c.height(), 1));
-          }
-          return pieces;
-        }}},
-      {"cone",
-       {[](const Shape& s) {
-          const Cone& c = as<Cone>(s);
-          std::vector<Piece> pieces{coneLateral(c.radius(), c.height())};
-          if (c.capped()) pieces.push_back(disk(c.radius(), 0, -1));
-          return pieces;
-        }}},
+      {"cylinder", {[](const Shape& s) {
+         const Cylinder& c = as<Cylinder>(s);
+         std::vector<Piece> pieces{cylinderLateral(c.radius(), c.height())};
+         if (c.capped()) {
+           pieces.push_back(disk(c.radius(), 0, -1));
+           pieces.push_back(disk(c.radius(), c.height(), 1));
+         }
+         return pieces;
+       }}},
+      {"cone", {[](const Shape& s) {
+         const Cone& c = as<Cone>(s);
+         std::vector<Piece> pieces{coneLateral(c.radius(), c.height())};
+         if (c.capped()) pieces.push_back(disk(c.radius(), 0, -1));
+         return pieces;
+       }}},
       // (6.78) scaled by 1/r1^2 so the residual bound stays relative.
       {"torus",
        {[](const Shape& s) {
@@ -131,19 +128,17 @@ const std::map<std::string_view, ImplicitSurface>& implicitSurfaces() {
         true}},
       {"disk",
        {[](const Shape& s) { return std::vector<Piece>{disk(as<Disk>(s).radius(), 0, 1)}; }}},
-      {"rectangle",
-       {[](const Shape& s) {
-          const double w = as<Rectangle>(s).width() / 2, h = as<Rectangle>(s).height() / 2;
-          return std::vector<Piece>{{[](const Vec3& p) { return p.z; },
-                                     [=](const Vec3& p, double tol) {
-                                       return between(p.x, -w, w, tol) && between(p.y, -h, h, tol);
-                                     }}};
-        }}},
-      {"triangle",
-       {[](const Shape& s) {
-          const Triangle& t = as<Triangle>(s);
-          return std::vector<Piece>{triangle(t.vertex(0), t.vertex(1), t.vertex(2))};
-        }}},
+      {"rectangle", {[](const Shape& s) {
+         const double w = as<Rectangle>(s).width() / 2, h = as<Rectangle>(s).height() / 2;
+         return std::vector<Piece>{{[](const Vec3& p) { return p.z; },
+                                    [=](const Vec3& p, double tol) {
+                                      return between(p.x, -w, w, tol) && between(p.y, -h, h, tol);
+                                    }}};
+       }}},
+      {"triangle", {[](const Shape& s) {
+         const Triangle& t = as<Triangle>(s);
+         return std::vector<Piece>{triangle(t.vertex(0), t.vertex(1), t.vertex(2))};
+       }}},
   };
   return surfaces;
 }
@@ -259,9 +254,7 @@ TEST_P(Tessellation, VertexNormalsAndUvsAreWhatSurfaceGivesThere) {
     EXPECT_LE(vWraps_ ? std::min(dv, 1.0 - dv) : dv, 1e-9) << "vertex " << v << " v";
   }
   // At level 1 an open cone has vertices only on its rim and at its apex, all skippable.
-  if (std::get<1>(GetParam()) >= 4) {
-    EXPECT_GE(compared, int(mesh_.positions.size() / 4));
-  }
+  if (std::get<1>(GetParam()) >= 4) { EXPECT_GE(compared, int(mesh_.positions.size() / 4)); }
 }
 
 TEST_P(Tessellation, TrianglesWindCounterClockwiseSeenFromTheirNormals) {
@@ -269,8 +262,7 @@ TEST_P(Tessellation, TrianglesWindCounterClockwiseSeenFromTheirNormals) {
   for (std::size_t k = 0; k < mesh_.triangleCount(); ++k) {
     const auto& tri = mesh_.triangles[k];
     const Vec3& p0 = mesh_.positions[tri[0]];
-    const Vec3 geometric =
-        glm::cross(mesh_.positions[tri[1]] - p0, mesh_.positions[tri[2]] - p0);
+    const Vec3 geometric = glm::cross(mesh_.positions[tri[1]] - p0, mesh_.positions[tri[2]] - p0);
     ASSERT_GT(glm::length(geometric), 0.0) << "degenerate triangle " << k;
     for (const auto index : tri) {
       EXPECT_GT(glm::dot(geometric, mesh_.normals[index]), 0.0) << "triangle " << k;

@@ -219,7 +219,7 @@ struct TorusGeometry {
 // below the solver's.
 struct Crossing {
   bool hit = false;
-  LD s = 0;              // along the unit direction
+  LD s = 0;  // along the unit direction
   bool unresolved = false;
 };
 
@@ -237,7 +237,7 @@ class Oracle {
     // is heading into (its own root is excluded by tMin).
     const auto first = geo_.at(S + s * D);
     bool outside = std::fabs(first.signedDistance) > contact ? first.signedDistance > 0
-                                                              : dot(first.gradient, D) > 0;
+                                                             : dot(first.gradient, D) > 0;
     for (int iteration = 0; iteration < 200000; ++iteration) {
       if (!(s < sEnd)) return out;
       const auto d = geo_.at(S + s * D);
@@ -259,8 +259,7 @@ class Oracle {
       LD step = side;  // the ball of radius |sd| lies on our side
       if (outside && d.rho > 0) {
         const LD K = 1 / geo_.r + 2 / d.rho;
-        const LD quadratic =
-            (slope + std::sqrt(slope * slope + 2 * K * side)) / K * (1 - 1e-12L);
+        const LD quadratic = (slope + std::sqrt(slope * slope + 2 * K * side)) / K * (1 - 1e-12L);
         step = std::max(step, std::min(quadratic, d.rho / 2));
       }
       s += step;
@@ -395,7 +394,8 @@ class RayCheck {
       } else {
         ++stats_.misclassified;
         report(ray, tMin, family, solverHit ? "solver hit, oracle miss" : "solver miss, oracle hit",
-               static_cast<double>(margin / scale), hit.t, static_cast<double>(crossing.s / length));
+               static_cast<double>(margin / scale), hit.t,
+               static_cast<double>(crossing.s / length));
       }
       return;
     }
@@ -481,7 +481,9 @@ class RandomRays {
   RandomRays(const Torus& torus, std::uint64_t seed)
       : R_(torus.majorRadius()), r_(torus.minorRadius()), rng_(seed) {}
 
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   Vec3 unitVector() {
     const double z = uniform(-1, 1), phi = uniform(0, 2 * kPi), s = std::sqrt(1 - z * z);
     return {s * std::cos(phi), s * std::sin(phi), z};
@@ -711,8 +713,7 @@ TEST(Torus, TessellationLiesOnTheSurfaceAndIsWatertight) {
       for (const auto& tri : mesh.triangles) {
         for (int e = 0; e < 3; ++e) ++edges[{key(tri[e]), key(tri[(e + 1) % 3])}];
         const Vec3& p0 = mesh.positions[tri[0]];
-        const Vec3 geometric =
-            glm::cross(mesh.positions[tri[1]] - p0, mesh.positions[tri[2]] - p0);
+        const Vec3 geometric = glm::cross(mesh.positions[tri[1]] - p0, mesh.positions[tri[2]] - p0);
         const Vec3 shading = mesh.normals[tri[0]] + mesh.normals[tri[1]] + mesh.normals[tri[2]];
         EXPECT_GT(glm::dot(geometric, shading), 0.0);  // counter-clockwise from outside
       }

@@ -195,7 +195,7 @@ TEST(Triangle, RejectsNonFiniteVertices) {
 }
 
 TEST(Triangle, RejectsZeroAreaRelativeToItsEdges) {
-  EXPECT_THROW(Triangle(Vec3(0.0), Vec3(1.0), Vec3(2.0)), InputError);        // collinear
+  EXPECT_THROW(Triangle(Vec3(0.0), Vec3(1.0), Vec3(2.0)), InputError);          // collinear
   EXPECT_THROW(Triangle(Vec3(1, 2, 3), Vec3(1, 2, 3), Vec3(0.0)), InputError);  // coincident
   EXPECT_THROW(Triangle(Vec3(5.0), Vec3(5.0), Vec3(5.0)), InputError);
   // A needle 1 long and 1e-7 wide (|N| / longest^2 = 1e-7 < 1e-6): rejected; at any scale,

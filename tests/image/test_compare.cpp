@@ -36,8 +36,8 @@ TEST(Compare, ClosedFormMetrics) {
   const ErrorStats& red = r.perChannel[0];
   EXPECT_EQ(red.channel, "R");
   EXPECT_EQ(red.values, 4u);
-  EXPECT_DOUBLE_EQ(red.meanAbs, 0.25);                  // (0.25 + 0 + 0.25 + 0.5) / 4
-  EXPECT_DOUBLE_EQ(red.rms, std::sqrt(0.375 / 4.0));    // (1/16 + 1/16 + 1/4) / 4
+  EXPECT_DOUBLE_EQ(red.meanAbs, 0.25);                // (0.25 + 0 + 0.25 + 0.5) / 4
+  EXPECT_DOUBLE_EQ(red.rms, std::sqrt(0.375 / 4.0));  // (1/16 + 1/16 + 1/4) / 4
   EXPECT_DOUBLE_EQ(red.psnr, 10.0 * std::log10(4.0 / 0.375));
   EXPECT_DOUBLE_EQ(red.maxAbs, 0.5);
   EXPECT_EQ(red.maxX, 1);
@@ -106,7 +106,7 @@ TEST(Compare, RelativeThresholdScalesWithTheLargerValue) {
   CompareOptions o;
   o.fail = o.warn = 0.1;
   EXPECT_EQ(compareImages(a, b, o).status, CompareStatus::Failure);  // absolute only
-  o.failRelative = o.warnRelative = 0.01;  // 0.5 <= 0.01 * 100.5
+  o.failRelative = o.warnRelative = 0.01;                            // 0.5 <= 0.01 * 100.5
   EXPECT_EQ(compareImages(a, b, o).status, CompareStatus::Pass);
   o.failRelative = 0.004;  // 0.5 > 0.4020: both tests exceeded
   EXPECT_EQ(compareImages(a, b, o).status, CompareStatus::Failure);
@@ -175,7 +175,9 @@ TEST(Compare, JsonEscapesStringsAndRoundTripsNumbers) {
   EXPECT_EQ(json["overall"]["psnr"].get<double>(), r.overall.psnr);
   EXPECT_EQ(json["failPercent"].get<double>(), r.failPercent);
   options.channels = {"G"};
-  EXPECT_TRUE(nlohmann::json::parse(compareJson(compareImages(a, b, options), "a", "b"))["overall"]["psnr"].is_null());
+  EXPECT_TRUE(
+      nlohmann::json::parse(compareJson(compareImages(a, b, options), "a", "b"))["overall"]["psnr"]
+          .is_null());
   EXPECT_EQ(formatNumber(std::numeric_limits<double>::infinity()), "inf");
   EXPECT_EQ(formatNumber(0.125), "0.125");
 }

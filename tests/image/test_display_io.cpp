@@ -63,8 +63,8 @@ TEST(Display, PngThroughTheSrgbViewGivesTheSrgbCodes) {
   EXPECT_EQ(code(back, "R", 2), 255);
   EXPECT_EQ(code(back, "R", 3), 255);  // above 1 clips
   EXPECT_EQ(code(back, "R", 4), 255);
-  EXPECT_EQ(code(back, "R", 5), 0);    // negative clips to 0
-  EXPECT_EQ(code(back, "R", 6), 0);    // NaN maps to 0
+  EXPECT_EQ(code(back, "R", 5), 0);  // negative clips to 0
+  EXPECT_EQ(code(back, "R", 6), 0);  // NaN maps to 0
 }
 
 TEST(Display, EveryCodeMatchesTheSrgbFormula) {
@@ -147,9 +147,7 @@ TEST(Display, UnknownDisplayOrViewListsTheValidOnes) {
     options.view = view;
     try {
       writeImage((dir / "x.png").string(), Image(1, 1), options);
-    } catch (const InputError& e) {
-      return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return "(accepted)";
   };
   const std::string badDisplay = message("P3", "");

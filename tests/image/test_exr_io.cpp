@@ -12,9 +12,9 @@
 
 #include "image/image.hpp"
 #include "image/image_io.hpp"
-#include "version.hpp"
 #include "math/errors.hpp"
 #include "output_dir.hpp"
+#include "version.hpp"
 
 namespace crossray {
 namespace {
@@ -53,8 +53,8 @@ WriteOptions withPrecision(ExrPrecision precision) {
 
 bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-const std::vector<std::string> kReadOrder = {"R", "G", "B", "A", "Z", "id", "N.X", "N.Y", "N.Z",
-                                             "albedo.R", "albedo.G", "albedo.B"};
+const std::vector<std::string> kReadOrder = {
+    "R", "G", "B", "A", "Z", "id", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"};
 
 std::vector<std::string> names(const Image& image) {
   std::vector<std::string> result;
@@ -186,8 +186,10 @@ TEST(ExrIo, MetadataIsWrittenWithItsTypes) {
   ASSERT_EQ(when.size(), 19u) << when;
   for (std::size_t i = 0; i < when.size(); ++i) {
     const char expected = (i == 4 || i == 7 || i == 13 || i == 16) ? ':' : (i == 10 ? ' ' : '0');
-    if (expected == '0') EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(when[i]))) << when;
-    else EXPECT_EQ(when[i], expected) << when;
+    if (expected == '0')
+      EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(when[i]))) << when;
+    else
+      EXPECT_EQ(when[i], expected) << when;
   }
   // float[8] comes back as its text form: Rec.709 primaries and the D65 white point.
   expectString("chromaticities", "0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329");
@@ -250,9 +252,7 @@ TEST(OutputPath, RejectsUnknownExtensionsMissingFoldersAndFolders) {
   auto message = [](const std::string& path) -> std::string {
     try {
       validateOutputPath(path);
-    } catch (const InputError& e) {
-      return e.what();
-    }
+    } catch (const InputError& e) { return e.what(); }
     return "(accepted)";
   };
   EXPECT_NE(message((dir / "a.tif").string()).find("unknown extension '.tif'"), std::string::npos);

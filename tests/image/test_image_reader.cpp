@@ -31,9 +31,7 @@ using test_data::path;
 std::string readError(const std::string& path) {
   try {
     readImage(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(read)";
 }
 
@@ -123,8 +121,7 @@ TEST(ImageReader, ReadsForeignExrFilesWithTheirChannels) {
   ASSERT_EQ(image.channels().size(), 1u);
   EXPECT_EQ(image.channels()[0].name, "Y");
   EXPECT_FALSE(image.hasBeauty());
-  const Image rings =
-      readImage(path("exr-test-images/TestImages/BrightRingsNanInf.exr").string());
+  const Image rings = readImage(path("exr-test-images/TestImages/BrightRingsNanInf.exr").string());
   bool sawNan = false;
   bool sawInf = false;
   for (float v : rings.findChannel("R")->values) {
@@ -141,7 +138,7 @@ TEST(ImageReader, MissingAndNonImageFilesAreInputErrorsNamingTheFile) {
   const std::string text = (dir / "notes.exr").string();
   std::ofstream(text) << "not an image at all";
   EXPECT_NE(readError(text).find(text + ": is a text file, not an image (accepted: PNG, JPEG, "
-                                 "OpenEXR, Radiance HDR, TIFF, BMP, TGA)"),
+                                        "OpenEXR, Radiance HDR, TIFF, BMP, TGA)"),
             std::string::npos)
       << readError(text);
   const std::string empty = (dir / "empty.png").string();
@@ -162,10 +159,10 @@ TEST(ImageReader, BudgetIsCheckedOnTheDeclaredSize) {
   // A PNG header declaring 65536 x 8192 RGBA (2^31 values) and no pixel data at all: refused
   // from the header alone (the data would be needed for anything else).
   const std::string path = (dir / "huge.png").string();
-  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13,
-                               'I', 'H', 'D', 'R', 0, 1, 0, 0, 0, 0, 0x20, 0, 8, 6, 0, 0, 0,
-                               'C', 'R', 'C', '!', 0, 0, 0, 0, 'I', 'E', 'N', 'D',
-                               'C', 'R', 'C', '!'};
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,   0, 0,    13,
+                               'I',  'H', 'D', 'R', 0,    1,    0,    0,    0,   0, 0x20, 0,
+                               8,    6,   0,   0,   0,    'C',  'R',  'C',  '!', 0, 0,    0,
+                               0,    'I', 'E', 'N', 'D',  'C',  'R',  'C',  '!'};
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
   EXPECT_NE(readError(path).find("PNG header of 65536 x 8192 x 4 needs 8589934592 bytes, over "
                                  "the limit of 1073741824"),

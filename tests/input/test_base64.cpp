@@ -13,9 +13,13 @@ std::vector<std::uint8_t> bytesOf(const std::string& text) { return {text.begin(
 
 // RFC 4648 section 10.
 TEST(Base64, Rfc4648TestVectorsBothWays) {
-  const std::pair<const char*, const char*> vectors[] = {
-      {"", ""},         {"f", "Zg=="},         {"fo", "Zm8="},        {"foo", "Zm9v"},
-      {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  const std::pair<const char*, const char*> vectors[] = {{"", ""},
+                                                         {"f", "Zg=="},
+                                                         {"fo", "Zm8="},
+                                                         {"foo", "Zm9v"},
+                                                         {"foob", "Zm9vYg=="},
+                                                         {"fooba", "Zm9vYmE="},
+                                                         {"foobar", "Zm9vYmFy"}};
   for (const auto& [plain, encoded] : vectors) {
     EXPECT_EQ(encodeBase64(bytesOf(plain)), encoded) << plain;
     EXPECT_EQ(base64DecodedSize(encoded), std::int64_t(std::string(plain).size())) << encoded;

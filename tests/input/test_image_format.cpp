@@ -20,9 +20,7 @@ std::span<const std::uint8_t> asBytes(std::string_view text) {
 std::string checkError(std::string_view bytes, ImageMetadata metadata = ImageMetadata::Strip) {
   try {
     checkImageBytes(asBytes(bytes), "f", {}, metadata);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(accepted)";
 }
 
@@ -77,7 +75,10 @@ std::string jpegWith(std::string_view app) {
 
 TEST(ImageFormat, KeptJpegMetadataIsValidated) {
   // An IPTC block declaring 0x0100 bytes in a 26-byte Photoshop segment.
-  std::string photoshop("Photoshop 3.0\0" "8BIM\x04\x04\0\0\0\0\x01\x00", 26);
+  std::string photoshop(
+      "Photoshop 3.0\0"
+      "8BIM\x04\x04\0\0\0\0\x01\x00",
+      26);
   std::string app13("\xff\xed\0\x1c", 4);
   app13 += photoshop;
   EXPECT_EQ(checkError(jpegWith(app13), ImageMetadata::Keep),
@@ -85,7 +86,8 @@ TEST(ImageFormat, KeptJpegMetadataIsValidated) {
   EXPECT_EQ(checkError(jpegWith(app13)), "(accepted)");  // removed, so harmless
   // ICC chunk 2 of 2 without chunk 1.
   const std::string app2 = std::string("\xff\xe2\0\x10ICC_PROFILE\0\x02\x02", 18);
-  EXPECT_EQ(checkError(jpegWith(app2), ImageMetadata::Keep), "f: JPEG ICC profile is missing chunks");
+  EXPECT_EQ(checkError(jpegWith(app2), ImageMetadata::Keep),
+            "f: JPEG ICC profile is missing chunks");
   EXPECT_EQ(checkError(jpegWith(app2)), "(accepted)");
 }
 

@@ -4,9 +4,9 @@
 #include <random>
 #include <string>
 
-#include "math/errors.hpp"
 #include "input/file_read.hpp"
 #include "input/mesh_files.hpp"
+#include "math/errors.hpp"
 
 namespace crossray {
 namespace {
@@ -18,9 +18,7 @@ template <class F>
 std::string errorOf(F f) {
   try {
     f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "<no error>";
 }
 
@@ -57,31 +55,30 @@ TEST(ObjReader, PositionsOnlyKeepTheFileOrder) {
 }
 
 TEST(ObjReader, ReportsBadIndexWithLineAndColumn) {
-  expectError(errorOf([] { readMeshFile(kData + "bad_index.obj"); }), kData + "bad_index.obj:4:7: ",
-              "vertex index 9 is out of range (3 defined so far)");
+  expectError(errorOf([] { readMeshFile(kData + "bad_index.obj"); }),
+              kData + "bad_index.obj:4:7: ", "vertex index 9 is out of range (3 defined so far)");
 }
 
 TEST(ObjReader, ReportsBadTokens) {
-  expectError(errorOf([] { parseObj("v 1 2 x3\n", "a.obj"); }), "a.obj:1:7: ",
-              "expected a finite number, got 'x3'");
+  expectError(errorOf([] { parseObj("v 1 2 x3\n", "a.obj"); }),
+              "a.obj:1:7: ", "expected a finite number, got 'x3'");
   expectError(errorOf([] { parseObj("v 1 2 nan\n", "a.obj"); }), "a.obj:1:7: ", "'nan'");
   expectError(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 0 2\n", "a.obj"); }),
               "a.obj:4:5: ", "OBJ indices start at 1");
   expectError(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "a.obj"); }),
               "a.obj:4:7: ", "vertex index -4 is out of range");
-  expectError(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nf 1 2\n", "a.obj"); }), "a.obj:3:1: ",
-              "at least 3 vertices, got 2");
+  expectError(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nf 1 2\n", "a.obj"); }),
+              "a.obj:3:1: ", "at least 3 vertices, got 2");
   expectError(errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/x 2 3\n", "a.obj"); }),
               "a.obj:4:5: ", "expected a texture coordinate index, got 'x'");
   expectError(errorOf([] { parseObj("vn 0 0 0\n", "a.obj"); }), "a.obj:1:1: ", "zero length");
-  expectError(errorOf([] { parseObj("cstype bspline\n", "a.obj"); }), "a.obj:1:1: ",
-              "unsupported OBJ statement 'cstype'");
+  expectError(errorOf([] { parseObj("cstype bspline\n", "a.obj"); }),
+              "a.obj:1:1: ", "unsupported OBJ statement 'cstype'");
   expectError(errorOf([] { parseObj("v 0 0 0\n", "a.obj"); }), "a.obj:2:1: ", "no faces");
   // One corner with a normal commits every corner of the mesh to have one.
-  expectError(errorOf([] {
-                parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3\n", "a.obj");
-              }),
-              "a.obj:5:13: ", "every corner needs the same ones");
+  expectError(
+      errorOf([] { parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3\n", "a.obj"); }),
+      "a.obj:5:13: ", "every corner needs the same ones");
 }
 
 // --- PLY ---------------------------------------------------------------------------------
@@ -136,33 +133,36 @@ TEST(PlyReader, ReadsAsciiWithNormalsUvsAndSkippedElements) {
 
 TEST(PlyReader, ReportsTruncationAndBadData) {
   // Ascii: the reader runs out of tokens inside the fourth vertex (index 3).
-  expectError(errorOf([] { readMeshFile(kData + "truncated.ply"); }), kData + "truncated.ply:14:1: ",
-              "it ends inside vertex 3 of 4 (element declared at line 4)");
+  expectError(
+      errorOf([] { readMeshFile(kData + "truncated.ply"); }),
+      kData + "truncated.ply:14:1: ", "it ends inside vertex 3 of 4 (element declared at line 4)");
   // Binary, header check: the vertices alone need 39 bytes, and 32 follow the header.
   std::string cut = binaryTriangle(2);
   cut.resize(cut.size() - 20);
-  expectError(errorOf([&] { parsePly(cut, "t.ply"); }), "t.ply:3:1: ",
-              "element 'vertex' declares 3 entries, more than the 32 bytes");
+  expectError(errorOf([&] { parsePly(cut, "t.ply"); }),
+              "t.ply:3:1: ", "element 'vertex' declares 3 entries, more than the 32 bytes");
   // Binary, while reading: the face's count byte is there, its indices are not.
   cut = binaryTriangle(2);
   cut.resize(cut.size() - 10);
-  expectError(errorOf([&] { parsePly(cut, "t.ply"); }), "t.ply:8:1: ",
-              "it ends inside face 0 of 1 (element declared at line 8)");
-  expectError(errorOf([] { parsePly(binaryTriangle(3), "t.ply"); }), "t.ply:8:1: ",
-              "face 0 has vertex index 3, out of range (3 vertices)");
+  expectError(errorOf([&] { parsePly(cut, "t.ply"); }),
+              "t.ply:8:1: ", "it ends inside face 0 of 1 (element declared at line 8)");
+  expectError(errorOf([] { parsePly(binaryTriangle(3), "t.ply"); }),
+              "t.ply:8:1: ", "face 0 has vertex index 3, out of range (3 vertices)");
   // A count in the billions cannot make the reader allocate: the header check comes first.
   expectError(errorOf([] {
-                parsePly("ply\nformat ascii 1.0\nelement vertex 5000000000\nproperty float x\n"
-                         "property float y\nproperty float z\nelement face 1\n"
-                         "property list uchar int vertex_indices\nend_header\n0 0 0\n",
-                         "t.ply");
+                parsePly(
+                    "ply\nformat ascii 1.0\nelement vertex 5000000000\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n0 0 0\n",
+                    "t.ply");
               }),
               "t.ply:3:16: ", "bad element count");
   expectError(errorOf([] {
-                parsePly("ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\n"
-                         "property float y\nproperty float z\nelement face 1\n"
-                         "property list uchar int vertex_indices\nend_header\n0 0 0\n",
-                         "t.ply");
+                parsePly(
+                    "ply\nformat ascii 1.0\nelement vertex 1000000\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n0 0 0\n",
+                    "t.ply");
               }),
               "t.ply:3:1: ", "declares 1000000 entries");
   expectError(errorOf([] { parsePly("ply\nformat binary_big_endian 1.0\nend_header\n", "t.ply"); }),
@@ -171,19 +171,21 @@ TEST(PlyReader, ReportsTruncationAndBadData) {
               "t.ply:3:1: ", "no end_header");
   expectError(errorOf([] { parsePly("PLY?\n", "t.ply"); }), "t.ply:1:1: ", "not a PLY file");
   expectError(errorOf([] {
-                parsePly("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                         "property float y\nproperty float z\nelement face 1\n"
-                         "property list uchar int vertex_indices\nend_header\n"
-                         "0 0 0\n1 0 0\n0 1 0\n3 0 1 zwei\n",
-                         "t.ply");
+                parsePly(
+                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n3 0 1 zwei\n",
+                    "t.ply");
               }),
               "t.ply:13:7: ", "expected an integer, got 'zwei'");
   expectError(errorOf([] {
-                parsePly("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                         "property float y\nproperty float z\nelement face 1\n"
-                         "property list uchar int vertex_indices\nend_header\n"
-                         "0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
-                         "t.ply");
+                parsePly(
+                    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n300 0 1 2\n",
+                    "t.ply");
               }),
               "t.ply:13:1: ", "'300' is out of the range of its type");
 }
@@ -191,8 +193,8 @@ TEST(PlyReader, ReportsTruncationAndBadData) {
 TEST(MeshFiles, RejectMissingNonRegularAndUnknownFiles) {
   expectError(errorOf([] { readMeshFile(kData + "nope.obj"); }), kData + "nope.obj: ", "not found");
   expectError(errorOf([] { readMeshFile(kData); }), kData, "must end in .obj or .ply");
-  expectError(errorOf([] { readFileLimited("/dev/zero", 100, "mesh file"); }), "/dev/zero: ",
-              "not a regular file");
+  expectError(errorOf([] { readFileLimited("/dev/zero", 100, "mesh file"); }),
+              "/dev/zero: ", "not a regular file");
   expectError(errorOf([] { readFileLimited(kData + "tetra.obj", 10, "mesh file"); }),
               kData + "tetra.obj: ", "more than the limit of 10");
 }

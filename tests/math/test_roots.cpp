@@ -81,7 +81,7 @@ TEST(SolveQuadratic, DegenerateAndNonFiniteCoefficients) {
 TEST(SolveCubic, ThreeDistinctRealRootsTrigonometricBranch) {
   expectRoots(cubic(1, -6, 11, -6), {1, 2, 3}, kFewUlps);
   expectRoots(cubic(2, -12, 22, -12), {1, 2, 3}, kFewUlps);  // divided by the leading coefficient
-  expectRoots(cubic(1, 0, -7, 6), {-3, 1, 2}, kFewUlps);       // p' < 0 without a shift
+  expectRoots(cubic(1, 0, -7, 6), {-3, 1, 2}, kFewUlps);     // p' < 0 without a shift
 }
 
 TEST(SolveCubic, DoubleRootWhereDPrimeIsNotExactlyZero) {
@@ -105,7 +105,7 @@ TEST(SolveCubic, OneRealRootUsesTheRealCubeRoot) {
   expectRoots(cubic(1, 0, 0, 8), {-2}, kFewUlps);
   expectRoots(cubic(1, 2, 1, 2), {-2}, kFewUlps);  // (t+2)(t^2+1)
   expectRoots(cubic(-1, 0, 0, -27), {-3}, kFewUlps);
-  expectRoots(cubic(1, -3, 3, -1), {1}, 1e-5);      // triple root (t-1)^3, reported once
+  expectRoots(cubic(1, -3, 3, -1), {1}, 1e-5);  // triple root (t-1)^3, reported once
 }
 
 TEST(SolveCubic, DegenerateLeadingCoefficient) {
@@ -154,15 +154,15 @@ TEST(SolveQuartic, BiquadraticQIsZero) {
   expectRoots(quartic(1, 0, -5, 0, 4), {-2, -1, 1, 2}, kFewUlps);
   // (t-1)(t-2)(t-4)(t-5): symmetric about 3, so q = 0 only after the shift (6.28).
   expectRoots(quartic(1, -12, 49, -78, 40), {1, 2, 4, 5}, kFewUlps);
-  expectRoots(quartic(1, 0, 3, 0, 2), {}, 0.0);         // (t^2 + 1)(t^2 + 2)
-  expectRoots(quartic(1, 0, 5, 0, 4), {}, 0.0);         // (t^2 + 1)(t^2 + 4)
-  expectRoots(quartic(1, 0, -2, 0, 1), {-1, 1}, 1e-7);  // (t^2 - 1)^2: two double roots
+  expectRoots(quartic(1, 0, 3, 0, 2), {}, 0.0);            // (t^2 + 1)(t^2 + 2)
+  expectRoots(quartic(1, 0, 5, 0, 4), {}, 0.0);            // (t^2 + 1)(t^2 + 4)
+  expectRoots(quartic(1, 0, -2, 0, 1), {-1, 1}, 1e-7);     // (t^2 - 1)^2: two double roots
   expectRoots(quartic(1, 0, -1, 0, 0), {-1, 0, 1}, 1e-7);  // t^2 (t^2 - 1)
 }
 
 TEST(SolveQuartic, TwoOrNoRealRoots) {
   expectRoots(quartic(1, 0, 0, 0, -1), {-1, 1}, kFewUlps);  // (t^2 - 1)(t^2 + 1)
-  expectRoots(quartic(1, 0, 0, 0, 1), {}, 0.0);              // t^4 + 1
+  expectRoots(quartic(1, 0, 0, 0, 1), {}, 0.0);             // t^4 + 1
   // (t - 1)(t - 3)(t^2 + 2t + 5): two real roots and the pair -1 +- 2i.
   expectRoots(quartic(1, -2, 0, -14, 15), {1, 3}, kFewUlps);
 }
@@ -321,8 +321,8 @@ void allowMergeIfUnresolvable(KnownRoots& k, double t0, double t1) {
   if (std::fabs(p) > 4.0L * n * kEps * bound) return;
   KnownRoots merged = k;
   merged.alternative.clear();
-  const auto i0 = std::find(merged.roots.begin(), merged.roots.end(), std::min(t0, t1)) -
-                  merged.roots.begin();
+  const auto i0 =
+      std::find(merged.roots.begin(), merged.roots.end(), std::min(t0, t1)) - merged.roots.begin();
   merged.roots[i0] = static_cast<double>(mid);
   merged.multiplicity[i0] = 2;
   merged.slack[i0] = 0.5L * std::fabs(static_cast<long double>(t1) - t0);
@@ -347,11 +347,10 @@ double errorRatio(const KnownRoots& k, std::string* why) {
   double worst = 0.0;
   for (std::size_t i = 0; i < k.roots.size(); ++i) {
     const Conditioning q = conditioning(k.c, k.roots[i]);
-    const long double allowed =
-        k.multiplicity[i] == 1 ? 8.0L * kEps * q.bound / std::fabs(q.d1)
-                               : std::sqrt(2.0L * 8.0L * kEps * q.bound / std::fabs(q.d2));
-    const long double err =
-        std::fabs(static_cast<long double>(got[i]) - k.roots[i]) - k.slack[i];
+    const long double allowed = k.multiplicity[i] == 1
+                                    ? 8.0L * kEps * q.bound / std::fabs(q.d1)
+                                    : std::sqrt(2.0L * 8.0L * kEps * q.bound / std::fabs(q.d2));
+    const long double err = std::fabs(static_cast<long double>(got[i]) - k.roots[i]) - k.slack[i];
     const double ratio = static_cast<double>(err / allowed);
     if (ratio > worst) {
       worst = ratio;
@@ -379,7 +378,9 @@ class RandomPolynomial {
  public:
   explicit RandomPolynomial(std::uint64_t seed) : rng_(seed) {}
 
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   double sign() { return uniform(0, 1) < 0.5 ? -1.0 : 1.0; }
   double moderate() { return uniform(-10, 10); }
   double magnitude() { return sign() * std::pow(10.0, uniform(-3, 3)); }
@@ -390,7 +391,8 @@ class RandomPolynomial {
     while (count > 0) {
       const double r = wide ? magnitude() : moderate();
       bool ok = true;
-      for (double s : roots) ok = ok && std::abs(r - s) >= 1e-3 * std::max(std::abs(r), std::abs(s));
+      for (double s : roots)
+        ok = ok && std::abs(r - s) >= 1e-3 * std::max(std::abs(r), std::abs(s));
       if (!ok) continue;
       roots.push_back(r);
       --count;
@@ -455,9 +457,10 @@ void runFamily(int degree, Family family) {
     }
   }
   EXPECT_EQ(failures, 0) << name(family) << ", degree " << degree;
-  std::printf("[   stats  ] degree %d, %s: worst error = %.3g x the bound (%d of %d pairs "
-              "unresolvable in double)\n",
-              degree, name(family), worst, unresolvable, kCount);
+  std::printf(
+      "[   stats  ] degree %d, %s: worst error = %.3g x the bound (%d of %d pairs "
+      "unresolvable in double)\n",
+      degree, name(family), worst, unresolvable, kCount);
 }
 
 TEST(SolveCubic, RandomPolynomialsFromKnownRoots) {
@@ -506,9 +509,9 @@ TEST(SmallestQuarticRootAbove, IsTheFirstRootAboveTheBound) {
         // errorRatio, for the monic polynomial.
         const Conditioning q = conditioning(monic, *next);
         const int multiplicity = k.multiplicity[next - k.roots.begin()];
-        const long double allowed =
-            multiplicity == 1 ? 8.0L * kEps * q.bound / std::fabs(q.d1)
-                              : std::sqrt(2.0L * 8.0L * kEps * q.bound / std::fabs(q.d2));
+        const long double allowed = multiplicity == 1
+                                        ? 8.0L * kEps * q.bound / std::fabs(q.d1)
+                                        : std::sqrt(2.0L * 8.0L * kEps * q.bound / std::fabs(q.d2));
         if (!found || !(std::fabs(root - static_cast<long double>(*next)) <= allowed)) {
           if (++failures <= 5) {
             ADD_FAILURE() << name(family) << ": low " << low << " expected " << *next

@@ -24,7 +24,8 @@ void expectNear(const Vec3& a, const Vec3& b, double tolerance, const char* what
 
 void expectNear(const Mat4& a, const Mat4& b, double tolerance, const char* what = "") {
   for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[c][r], b[c][r], tolerance) << what << " (" << r << "," << c << ")";
+    for (int r = 0; r < 4; ++r)
+      EXPECT_NEAR(a[c][r], b[c][r], tolerance) << what << " (" << r << "," << c << ")";
   }
 }
 
@@ -36,8 +37,12 @@ Mat3 rows(const Vec3& r0, const Vec3& r1, const Vec3& r2) {
 class Random {
  public:
   explicit Random(std::uint64_t seed) : rng_(seed) {}
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
-  Vec3 vector(double range = 1.0) { return {uniform(-range, range), uniform(-range, range), uniform(-range, range)}; }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
+  Vec3 vector(double range = 1.0) {
+    return {uniform(-range, range), uniform(-range, range), uniform(-range, range)};
+  }
   Vec3 unit() {
     const double z = uniform(-1, 1), phi = uniform(0, 2 * kPi), s = std::sqrt(1 - z * z);
     return {s * std::cos(phi), s * std::sin(phi), z};
@@ -62,7 +67,8 @@ TEST(Transform, NonUniformScale) {
   const Transform s = Transform::scale(Vec3(2, 4, 0.5));  // (4.10)
   EXPECT_EQ(s.point(Vec3(1, 1, 1)), Vec3(2, 4, 0.5));
   EXPECT_EQ(s.inversePoint(Vec3(2, 4, 0.5)), Vec3(1, 1, 1));  // powers of two: exact
-  EXPECT_EQ(s.inverse(), Mat4(Vec4(0.5, 0, 0, 0), Vec4(0, 0.25, 0, 0), Vec4(0, 0, 2, 0), Vec4(0, 0, 0, 1)));
+  EXPECT_EQ(s.inverse(),
+            Mat4(Vec4(0.5, 0, 0, 0), Vec4(0, 0.25, 0, 0), Vec4(0, 0, 2, 0), Vec4(0, 0, 0, 1)));
 }
 
 // (4.15) and (4.16), positive angles counter-clockwise looking down the axis.
@@ -73,9 +79,9 @@ TEST(Transform, RotationsAboutTheAxesMatchTheBook) {
   Random random(41);
   for (int i = 0; i < 100; ++i) {
     const double a = random.uniform(-2 * kPi, 2 * kPi), c = std::cos(a), s = std::sin(a);
-    const Mat3 rz = rows(Vec3(c, -s, 0), Vec3(s, c, 0), Vec3(0, 0, 1));   // (4.15)
-    const Mat3 rx = rows(Vec3(1, 0, 0), Vec3(0, c, -s), Vec3(0, s, c));   // (4.16)
-    const Mat3 ry = rows(Vec3(c, 0, s), Vec3(0, 1, 0), Vec3(-s, 0, c));   // (4.16)
+    const Mat3 rz = rows(Vec3(c, -s, 0), Vec3(s, c, 0), Vec3(0, 0, 1));  // (4.15)
+    const Mat3 rx = rows(Vec3(1, 0, 0), Vec3(0, c, -s), Vec3(0, s, c));  // (4.16)
+    const Mat3 ry = rows(Vec3(c, 0, s), Vec3(0, 1, 0), Vec3(-s, 0, c));  // (4.16)
     expectNear(Transform::rotate(Vec3(0, 0, 1), a).matrix(), Mat4(rz), kTight, "Rz");
     expectNear(Transform::rotate(Vec3(1, 0, 0), a).matrix(), Mat4(rx), kTight, "Rx");
     expectNear(Transform::rotate(Vec3(0, 1, 0), a).matrix(), Mat4(ry), kTight, "Ry");
@@ -215,8 +221,10 @@ TEST(Transform, FlipsHandednessForMirrors) {
   EXPECT_TRUE(Transform::scale(Vec3(-1, -1, -1)).flipsHandedness());
   EXPECT_FALSE(Transform::scale(Vec3(-1, -1, 1)).flipsHandedness());
   EXPECT_FALSE(Transform::rotate(Vec3(1, 2, 3), 2.0).flipsHandedness());
-  EXPECT_FALSE((Transform::scale(Vec3(1, 1, -1)) * Transform::scale(Vec3(-1, 1, 1))).flipsHandedness());
-  EXPECT_TRUE((Transform::rotate(Vec3(0, 1, 0), 1.0) * Transform::scale(Vec3(-2, 1, 1))).flipsHandedness());
+  EXPECT_FALSE(
+      (Transform::scale(Vec3(1, 1, -1)) * Transform::scale(Vec3(-1, 1, 1))).flipsHandedness());
+  EXPECT_TRUE(
+      (Transform::rotate(Vec3(0, 1, 0), 1.0) * Transform::scale(Vec3(-2, 1, 1))).flipsHandedness());
 }
 
 void expectInputError(const Mat4& m, const std::string& fragment) {
@@ -252,7 +260,8 @@ TEST(Transform, RejectsSingularNonFiniteAndNonAffineMatrices) {
   expectInputError(homogeneousScale, "affine");
   EXPECT_THROW(Transform::scale(Vec3(1, 0, 1)), InputError);
   EXPECT_THROW(Transform::scale(Vec3(1, std::nan(""), 1)), InputError);
-  EXPECT_THROW(Transform::translate(Vec3(0, std::numeric_limits<double>::infinity(), 0)), InputError);
+  EXPECT_THROW(Transform::translate(Vec3(0, std::numeric_limits<double>::infinity(), 0)),
+               InputError);
   EXPECT_THROW(Transform::rotate(Vec3(0, 0, 0), 1.0), InputError);
   EXPECT_THROW(Transform::rotate(Vec3(0, 0, 1), std::nan("")), InputError);
   EXPECT_THROW(Transform::rotate(Quaternion{0, 0, 0, 0}), InputError);

@@ -73,21 +73,30 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
     const Vec3 D = f3(Vec3(u01(rng), u01(rng), u01(rng)));
     const Vec3 S = f3(Vec3(u01(rng), u01(rng), u01(rng)) * 0.9);
     double m = 0, my = 0;
-    if (f == 0) m = f1(1.0 + 63.0 * u01(rng));          // Blinn exponent
-    else if (f == 3) m = f1(u01(rng)), my = f1(0.5 + 2.5 * u01(rng));  // L.H, eta
-    else m = f1(0.05 + 0.6 * u01(rng)), my = f1(0.05 + 0.6 * u01(rng));  // Beckmann slopes
+    if (f == 0)
+      m = f1(1.0 + 63.0 * u01(rng));  // Blinn exponent
+    else if (f == 3)
+      m = f1(u01(rng)), my = f1(0.5 + 2.5 * u01(rng));  // L.H, eta
+    else
+      m = f1(0.05 + 0.6 * u01(rng)), my = f1(0.05 + 0.6 * u01(rng));  // Beckmann slopes
     const double k = f1(u01(rng));
-    const float row[kParams] = {float(f), float(N.x), float(N.y), float(N.z), float(L.x),
+    const float row[kParams] = {float(f),   float(N.x), float(N.y), float(N.z), float(L.x),
                                 float(L.y), float(L.z), float(V.x), float(V.y), float(V.z),
                                 float(T.x), float(T.y), float(T.z), float(D.x), float(D.y),
                                 float(D.z), float(S.x), float(S.y), float(S.z), float(m),
-                                float(my), float(k)};
+                                float(my),  float(k)};
     params.insert(params.end(), row, row + kParams);
     Vec3 e(0.0);
-    if (f == 0) e = brdf::BlinnPhong_PerLight(N, L, V, D, S, m, normalized);
-    else if (f == 1) e = brdf::CookTorrance_PerLight(N, L, V, D, Vec3(1.0), brdf::eta_FromSpecular(S), m, k, normalized);
-    else if (f == 2) e = brdf::CookTorranceAnisotropic_PerLight(N, T, L, V, D, Vec3(1.0), brdf::eta_FromSpecular(S), m, my, k, normalized);
-    else e = Vec3(brdf::F_Dielectric(m, my), 0.0, 0.0);
+    if (f == 0)
+      e = brdf::BlinnPhong_PerLight(N, L, V, D, S, m, normalized);
+    else if (f == 1)
+      e = brdf::CookTorrance_PerLight(N, L, V, D, Vec3(1.0), brdf::eta_FromSpecular(S), m, k,
+                                      normalized);
+    else if (f == 2)
+      e = brdf::CookTorranceAnisotropic_PerLight(N, T, L, V, D, Vec3(1.0),
+                                                 brdf::eta_FromSpecular(S), m, my, k, normalized);
+    else
+      e = Vec3(brdf::F_Dielectric(m, my), 0.0, 0.0);
     expected.push_back(e);
     // Condition number of the case: how much a relative error of the inputs is amplified.
     // pow(N.H, m) turns d(N.H)/N.H into m times that; the Beckmann exponential
@@ -115,7 +124,8 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
       const double reference = std::max(std::abs(e[i]), 1e-4 * scale);
       const double tolerance = relative * reference + 1e-30;
       if (reference > 0.0) worst = std::max(worst, std::abs(g - e[i]) / (relative * reference));
-      EXPECT_NEAR(g, e[i], tolerance) << "case " << c << " function " << c % kFunctions << " channel " << i;
+      EXPECT_NEAR(g, e[i], tolerance)
+          << "case " << c << " function " << c % kFunctions << " channel " << i;
       ++compared;
     }
   }
@@ -176,7 +186,7 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
     std::vector<double> p(27);
     for (double& v : p) v = f1(u01(rng));
     if (f == 0) {
-      p[4] = f1(6.0 * p[4] - 3.0);                        // rotation
+      p[4] = f1(6.0 * p[4] - 3.0);                               // rotation
       p[5] = f1(8.0 * p[5] - 4.0), p[6] = f1(8.0 * p[6] - 4.0);  // scale, either sign
     } else if (f == 2) {
       p[4] = f1(8.0 * p[4]);  // bump scale a
@@ -185,25 +195,28 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
       Vec3 T = randomUnit(rng);
       while (glm::length(glm::cross(N, T)) < 0.2) T = randomUnit(rng);  // not near parallel
       const Vec3 n = f3(randomUnit(rng));
-      const double values[10] = {n.x, n.y, n.z, T.x, T.y, T.z, p[6] < 0.5 ? -1.0 : 1.0, N.x, N.y, N.z};
+      const double values[10] = {n.x, n.y, n.z, T.x, T.y, T.z, p[6] < 0.5 ? -1.0 : 1.0,
+                                 N.x, N.y, N.z};
       for (int i = 0; i < 10; ++i) p[std::size_t(i)] = f1(values[i]);
     } else if (f >= 4) {
       p[0] = double(c / kMapFunctions % 4);  // the four kModel* constants
-      p[10] = f1(1.0 + 60.0 * p[10]);         // shininess
+      p[10] = f1(1.0 + 60.0 * p[10]);        // shininess
     }
     std::vector<float> row = {float(f)};
     for (double v : p) row.push_back(float(v));
     params.insert(params.end(), row.begin(), row.end());
     Vec4 e(0.0);
     if (f == 0) {
-      e = Vec4(brdf::TexCoord_Transform(Vec2(p[0], p[1]), Vec2(p[2], p[3]), p[4], Vec2(p[5], p[6])), 0.0, 0.0);
+      e = Vec4(brdf::TexCoord_Transform(Vec2(p[0], p[1]), Vec2(p[2], p[3]), p[4], Vec2(p[5], p[6])),
+               0.0, 0.0);
     } else if (f == 1) {
       e = Vec4(brdf::NormalMap_Decode(Vec3(p[0], p[1], p[2]), p[3]), 0.0);
     } else if (f == 2) {
       e = Vec4(brdf::BumpMap_Normal(p[0], p[1], p[2], p[3], p[4]), 0.0);
     } else if (f == 3) {
       e = Vec4(brdf::TangentSpace_ToWorld(Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5]), p[6],
-                                          Vec3(p[7], p[8], p[9]), 1e-5), 0.0);
+                                          Vec3(p[7], p[8], p[9]), 1e-5),
+               0.0);
     } else {
       brdf::MaterialFactors factors;
       factors.model = int(p[0]);
@@ -223,7 +236,8 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
       texels.roughness = Vec3(p[25], p[26], 0.5);
       texels.occlusion = 0.75;
       const brdf::MaterialPoint m = brdf::Material_Apply(factors, texels);
-      e = f == 4 ? Vec4(m.diffuse * m.occlusion + m.emission, m.mx) : Vec4(m.specular * m.gloss, m.k + m.model);
+      e = f == 4 ? Vec4(m.diffuse * m.occlusion + m.emission, m.mx)
+                 : Vec4(m.specular * m.gloss, m.k + m.model);
     }
     expected.push_back(e);
   }
@@ -233,10 +247,11 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
   // cos/sin within a few ulps of arguments up to 3): 2e-6 relative to the case's scale.
   for (int c = 0; c < cases; ++c) {
     const Vec4& e = expected[std::size_t(c)];
-    const double scale = std::max({1.0, std::abs(e.x), std::abs(e.y), std::abs(e.z), std::abs(e.w)});
+    const double scale =
+        std::max({1.0, std::abs(e.x), std::abs(e.y), std::abs(e.z), std::abs(e.w)});
     for (int i = 0; i < 4; ++i) {
-      EXPECT_NEAR(got[std::size_t(4 * c + i)], e[i], 2e-6 * scale) << "case " << c << " function " << c % kMapFunctions
-                                                                   << " component " << i;
+      EXPECT_NEAR(got[std::size_t(4 * c + i)], e[i], 2e-6 * scale)
+          << "case " << c << " function " << c % kMapFunctions << " component " << i;
     }
   }
 }

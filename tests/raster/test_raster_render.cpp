@@ -49,7 +49,8 @@ materials:
 objects:
   - shape: sphere
     material: matte
-)", "diffuse_sphere.yaml");
+)",
+                                              "diffuse_sphere.yaml");
   RasterOptions options;
   options.tessellationLevel = 64;
   const RasterResult r = rasterScene(scene, options);
@@ -98,10 +99,12 @@ lights:
     direction: [0, -1, -1]
 objects:
 )";
-  const double positions[][3] = {{0, 0, 0}, {-2, 1, -1}, {1.5, -0.5, 1}, {2, 1.4, -2}, {-1.2, -0.8, 1.5}};
+  const double positions[][3] = {
+      {0, 0, 0}, {-2, 1, -1}, {1.5, -0.5, 1}, {2, 1.4, -2}, {-1.2, -0.8, 1.5}};
   for (const auto& p : positions) {
     text += "  - shape: sphere\n    radius: 0.12\n    transform:\n      - translate: [" +
-            std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + "]\n";
+            std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+            "]\n";
   }
   const SceneDesc scene = loadSceneFromString(text, "camera_spheres.yaml");
   RasterOptions options;
@@ -158,7 +161,8 @@ objects:
   - {shape: sphere, material: plastic, transform: [{translate: [-2.2, 0, 0]}]}
   - {shape: sphere, material: metal}
   - {shape: sphere, material: brushed, transform: [{translate: [2.2, 0, 0]}]}
-)", "agreement.yaml");
+)",
+                                        "agreement.yaml");
   RasterOptions options;
   options.tessellationLevel = 64;
   const RasterResult raster = rasterScene(scene, options);
@@ -185,7 +189,8 @@ objects:
         // the float evaluation (1e-5). 2e-2 relative to the pixel, or 2e-3 absolute.
         const double diff = std::abs(t - r) / (2e-2 * std::max(t, 0.1));
         worst = std::max(worst, diff);
-        EXPECT_LE(diff, 1.0) << "pixel " << x << "," << y << " channel " << k << ": trace " << t << " raster " << r;
+        EXPECT_LE(diff, 1.0) << "pixel " << x << "," << y << " channel " << k << ": trace " << t
+                             << " raster " << r;
       }
       ++compared;
     }
@@ -225,7 +230,8 @@ objects:
     material: matte
     transform:
       - translate: [0, 2, 0]
-)", "shadow.yaml");
+)",
+                                        "shadow.yaml");
   // The floor point (0, 0, 0) is the centre pixel (the camera looks at it); the sphere
   // does not hide it (the line of sight passes sqrt(2) from the sphere's centre) but lies
   // between it and the light: shadowed, ambient only, 0.5 x 0.1.
@@ -255,12 +261,14 @@ TEST(RasterRender, PointLightCubeShadowMap) {
 }
 
 TEST(RasterRender, SpotLightCubeShadowMap) {
-  checkShadow("  - type: spot\n    position: [0, 5, 0]\n    direction: [0, -1, 0]\n    spot_exponent: 2\n");
+  checkShadow(
+      "  - type: spot\n    position: [0, 5, 0]\n    direction: [0, -1, 0]\n    spot_exponent: 2\n");
 }
 
 TEST(RasterRender, EveryShippedSceneRendersWithoutNaN) {
   int scenes = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(CROSSRAY_SOURCE_DIR) + "/scenes")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(CROSSRAY_SOURCE_DIR) + "/scenes")) {
     if (entry.path().extension() != ".yaml") continue;
     SceneDesc scene = loadScene(entry.path().string());
     resizeFilm(scene, 48, 36);
@@ -285,7 +293,8 @@ lights:
     direction: [0, 0, -1]
 objects:
   - shape: sphere
-)", "msaa.yaml");
+)",
+                                        "msaa.yaml");
   RasterOptions options;
   options.samples = 4;
   const RasterResult r = rasterScene(scene, options);
@@ -302,8 +311,11 @@ TEST(RasterRender, RefusesASizeAboveTheDriverLimit) {
     rasterScene(scene, RasterOptions{});
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("20000x8 exceeds the OpenGL driver's limit"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("GL_MAX_RENDERBUFFER_SIZE"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("20000x8 exceeds the OpenGL driver's limit"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("GL_MAX_RENDERBUFFER_SIZE"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -51,13 +51,15 @@ struct Buffer {
     while (bytes.size() % 4 != 0) bytes.push_back(0);
     const std::size_t offset = bytes.size();
     bytes.resize(offset + values.size() * sizeof(T));
-    if (!values.empty()) std::memcpy(bytes.data() + offset, values.data(), values.size() * sizeof(T));
+    if (!values.empty())
+      std::memcpy(bytes.data() + offset, values.data(), values.size() * sizeof(T));
     return offset;
   }
   std::string dataUri() const { return "data:application/octet-stream;base64," + base64(bytes); }
   // The "buffers" entry with the data embedded.
   std::string embedded() const {
-    return R"({"byteLength": )" + std::to_string(bytes.size()) + R"(, "uri": ")" + dataUri() + R"("})";
+    return R"({"byteLength": )" + std::to_string(bytes.size()) + R"(, "uri": ")" + dataUri() +
+           R"("})";
   }
 };
 
@@ -89,9 +91,7 @@ template <class F>
 std::string errorOf(F f) {
   try {
     f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "<no error>";
 }
 

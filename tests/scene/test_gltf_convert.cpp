@@ -50,20 +50,21 @@ struct Model {
   template <class T>
   int view(const std::vector<T>& values, const std::string& extra = "") {
     const std::size_t offset = buffer.add(values);
-    views.push_back(R"({"buffer": 0, "byteOffset": )" + std::to_string(offset) + R"(, "byteLength": )" +
-                    std::to_string(values.size() * sizeof(T)) + extra + "}");
+    views.push_back(R"({"buffer": 0, "byteOffset": )" + std::to_string(offset) +
+                    R"(, "byteLength": )" + std::to_string(values.size() * sizeof(T)) + extra +
+                    "}");
     return int(views.size()) - 1;
   }
   int accessor(int view, int componentType, const std::string& type, std::size_t count,
                const std::string& extra = "") {
     accessors.push_back(R"({"bufferView": )" + std::to_string(view) + R"(, "componentType": )" +
-                        std::to_string(componentType) + R"(, "type": ")" + type + R"(", "count": )" +
-                        std::to_string(count) + extra + "}");
+                        std::to_string(componentType) + R"(, "type": ")" + type +
+                        R"(", "count": )" + std::to_string(count) + extra + "}");
     return int(accessors.size()) - 1;
   }
   template <class T>
-  int data(const std::vector<T>& values, int componentType, const std::string& type, std::size_t count,
-           const std::string& extra = "") {
+  int data(const std::vector<T>& values, int componentType, const std::string& type,
+           std::size_t count, const std::string& extra = "") {
     return accessor(view(values), componentType, type, count, extra);
   }
   std::string json(const std::string& rest) const {
@@ -78,7 +79,8 @@ struct Model {
     return out + (rest.empty() ? "" : ", " + rest) + "}";
   }
   // Writes the model into a fresh folder and loads it.
-  GltfAsset load(const std::string& name, const std::string& rest, const GltfOptions& options = {}) const {
+  GltfAsset load(const std::string& name, const std::string& rest,
+                 const GltfOptions& options = {}) const {
     const fs::path path = freshDir(name) / "model.gltf";
     writeFile(path, json(rest));
     return loadGltf(path.string(), options);
@@ -88,7 +90,8 @@ struct Model {
 constexpr int kFloat = 5126, kU8 = 5121, kU16 = 5123, kU32 = 5125;
 
 std::string oneMesh(const std::string& primitives) {
-  return R"("scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}], "meshes": [{"primitives": [)" + primitives + "]}]";
+  return R"("scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}], "meshes": [{"primitives": [)" +
+         primitives + "]}]";
 }
 
 bool said(const GltfAsset& a, const std::string& part) {
@@ -107,9 +110,10 @@ TEST(GltfGeometry, ReadsEveryIndexTypeAndNonIndexedPrimitives) {
   const int u16 = m.data(std::vector<std::uint16_t>{1, 2, 0}, kU16, "SCALAR", 3);
   const int u32 = m.data(std::vector<std::uint32_t>{0, 1, 2}, kU32, "SCALAR", 3);
   const std::string attr = R"({"attributes": {"POSITION": )" + std::to_string(p) + "}";
-  const GltfAsset a = m.load("index-types", oneMesh(attr + R"(, "indices": )" + std::to_string(u8) + "}, " + attr +
-                                                    R"(, "indices": )" + std::to_string(u16) + "}, " + attr +
-                                                    R"(, "indices": )" + std::to_string(u32) + "}, " + attr + "}"));
+  const GltfAsset a =
+      m.load("index-types", oneMesh(attr + R"(, "indices": )" + std::to_string(u8) + "}, " + attr +
+                                    R"(, "indices": )" + std::to_string(u16) + "}, " + attr +
+                                    R"(, "indices": )" + std::to_string(u32) + "}, " + attr + "}"));
   ASSERT_EQ(a.objects.size(), 4u);
   EXPECT_EQ(a.objects[0].mesh->triangles, (std::vector<Tri>{{2, 0, 1}}));
   EXPECT_EQ(a.objects[1].mesh->triangles, (std::vector<Tri>{{1, 2, 0}}));
@@ -123,7 +127,8 @@ TEST(GltfGeometry, ReadsEveryIndexTypeAndNonIndexedPrimitives) {
 // Every triangle's normal (P1 - P0) x (P2 - P0) (6.52) points to +z: counter-clockwise from +z.
 void expectFacingPlusZ(const TriangleMesh& mesh) {
   for (const Tri& t : mesh.triangles) {
-    const Vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]], mesh.positions[t[2]] - mesh.positions[t[0]]);
+    const Vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                              mesh.positions[t[2]] - mesh.positions[t[0]]);
     EXPECT_GT(n.z, 0.0) << t[0] << " " << t[1] << " " << t[2];
   }
 }
@@ -132,11 +137,14 @@ TEST(GltfGeometry, StripsAndFansBecomeCounterClockwiseTriangles) {
   Model m;
   // A strip zig-zagging along +x (top, bottom, top, ...) and a fan around the origin, both
   // counter-clockwise seen from +z as glTF (and GL) define them.
-  const int strip = m.data(std::vector<float>{0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 2, 1, 0}, kFloat, "VEC3", 5);
-  const int fan = m.data(std::vector<float>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 1, 0}, kFloat, "VEC3", 5);
-  const GltfAsset a = m.load("strip-fan", oneMesh(R"({"attributes": {"POSITION": )" + std::to_string(strip) +
-                                                  R"(}, "mode": 5}, {"attributes": {"POSITION": )" +
-                                                  std::to_string(fan) + R"(}, "mode": 6})"));
+  const int strip =
+      m.data(std::vector<float>{0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 2, 1, 0}, kFloat, "VEC3", 5);
+  const int fan =
+      m.data(std::vector<float>{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 1, 0}, kFloat, "VEC3", 5);
+  const GltfAsset a =
+      m.load("strip-fan", oneMesh(R"({"attributes": {"POSITION": )" + std::to_string(strip) +
+                                  R"(}, "mode": 5}, {"attributes": {"POSITION": )" +
+                                  std::to_string(fan) + R"(}, "mode": 6})"));
   ASSERT_EQ(a.objects.size(), 2u);
   // glTF 2.0, 3.7.2.1: strip triangle i is (i, i+1, i+2) for even i, (i, i+2, i+1) for odd i.
   EXPECT_EQ(a.objects[0].mesh->triangles, (std::vector<Tri>{{0, 1, 2}, {1, 3, 2}, {2, 3, 4}}));
@@ -149,12 +157,14 @@ TEST(GltfGeometry, StripsAndFansBecomeCounterClockwiseTriangles) {
 TEST(GltfGeometry, ReadsNormalizedTexcoordsUnflipped) {
   Model m;
   const int p = m.data(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, kFloat, "VEC3", 3);
-  const int u16 = m.data(std::vector<std::uint16_t>{0, 32768, 65535, 0, 13107, 65535}, kU16, "VEC2", 3,
-                         R"(, "normalized": true)");
-  const int u8 = m.data(std::vector<std::uint8_t>{0, 51, 255, 0, 128, 255}, kU8, "VEC2", 3, R"(, "normalized": true)");
+  const int u16 = m.data(std::vector<std::uint16_t>{0, 32768, 65535, 0, 13107, 65535}, kU16, "VEC2",
+                         3, R"(, "normalized": true)");
+  const int u8 = m.data(std::vector<std::uint8_t>{0, 51, 255, 0, 128, 255}, kU8, "VEC2", 3,
+                        R"(, "normalized": true)");
   const int f = m.data(std::vector<float>{0.25f, 0.75f, 1, 0, 0, 1}, kFloat, "VEC2", 3);
   auto prim = [&](int uv) {
-    return R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(, "TEXCOORD_0": )" + std::to_string(uv) + "}}";
+    return R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(, "TEXCOORD_0": )" +
+           std::to_string(uv) + "}}";
   };
   const GltfAsset a = m.load("texcoords", oneMesh(prim(u16) + ", " + prim(u8) + ", " + prim(f)));
   ASSERT_EQ(a.objects.size(), 3u);
@@ -175,15 +185,17 @@ TEST(GltfGeometry, SparseAccessorsOverrideElements) {
   const int base = m.view(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0});
   const int indices = m.view(std::vector<std::uint16_t>{1, 3});
   const int values = m.view(std::vector<float>{5, 5, 5, 7, 7, 7});
-  const std::string sparse = R"(, "sparse": {"count": 2, "indices": {"bufferView": )" + std::to_string(indices) +
-                             R"(, "componentType": 5123}, "values": {"bufferView": )" + std::to_string(values) + "}}";
+  const std::string sparse =
+      R"(, "sparse": {"count": 2, "indices": {"bufferView": )" + std::to_string(indices) +
+      R"(, "componentType": 5123}, "values": {"bufferView": )" + std::to_string(values) + "}}";
   const int withBase = m.accessor(base, kFloat, "VEC3", 4, sparse);
   // Without a buffer view the base is zeros (glTF 2.0, 3.6.2.3).
   m.accessors.push_back(R"({"componentType": 5126, "type": "VEC3", "count": 4)" + sparse + "}");
   const int zeros = int(m.accessors.size()) - 1;
   const int tri = m.data(std::vector<std::uint8_t>{0, 1, 2, 1, 3, 2}, kU8, "SCALAR", 6);
   auto mesh = [&](int p) {
-    return R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(}, "indices": )" + std::to_string(tri) + "}";
+    return R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(}, "indices": )" +
+           std::to_string(tri) + "}";
   };
   const GltfAsset a = m.load("sparse", oneMesh(mesh(withBase) + ", " + mesh(zeros)));
   ASSERT_EQ(a.objects.size(), 2u);
@@ -199,18 +211,22 @@ TEST(GltfGeometry, InterleavedAttributesAndTangents) {
   const int inter = m.view(std::vector<float>{0, 0, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1},
                            R"(, "byteStride": 24)");
   const int p = m.accessor(inter, kFloat, "VEC3", 3);
-  m.accessors.push_back(R"({"bufferView": )" + std::to_string(inter) +
-                        R"(, "byteOffset": 12, "componentType": 5126, "type": "VEC3", "count": 3})");
+  m.accessors.push_back(
+      R"({"bufferView": )" + std::to_string(inter) +
+      R"(, "byteOffset": 12, "componentType": 5126, "type": "VEC3", "count": 3})");
   const int n = int(m.accessors.size()) - 1;
   const int t = m.data(std::vector<float>{1, 0, 0, 1, 1, 0, 0, -1, 0, 1, 0, 1}, kFloat, "VEC4", 3);
-  const std::string base = R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(, "NORMAL": )" + std::to_string(n);
-  const GltfAsset a = m.load("interleaved", oneMesh(base + R"(, "TANGENT": )" + std::to_string(t) + "}}, " + base + "}}"));
+  const std::string base =
+      R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(, "NORMAL": )" + std::to_string(n);
+  const GltfAsset a = m.load(
+      "interleaved", oneMesh(base + R"(, "TANGENT": )" + std::to_string(t) + "}}, " + base + "}}"));
   ASSERT_EQ(a.objects.size(), 2u);
   const TriangleMesh& withTangents = *a.objects[0].mesh;
   EXPECT_EQ(withTangents.positions, (std::vector<Vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
   EXPECT_EQ(withTangents.normals, (std::vector<Vec3>{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}));
   EXPECT_EQ(withTangents.tangents, (std::vector<Vec3>{{1, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
-  EXPECT_EQ(withTangents.tangentSigns, (std::vector<double>{-1, 1, -1}));  // -w (7.40, docs/gltf.md)
+  EXPECT_EQ(withTangents.tangentSigns,
+            (std::vector<double>{-1, 1, -1}));  // -w (7.40, docs/gltf.md)
   // Without TANGENT a smooth mesh gets the shared vertex tangents and Listing 7.1's signs:
   // without uvs the triangle's own (w1, w2) frame, e1 = +x, e2 = +y, right-handed about +z.
   const TriangleMesh& generated = *a.objects[1].mesh;
@@ -222,8 +238,9 @@ TEST(GltfGeometry, SkipsPointsLinesAndMorphTargetsWithWarnings) {
   Model m;
   const int p = m.data(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, kFloat, "VEC3", 3);
   const std::string attr = R"({"attributes": {"POSITION": )" + std::to_string(p) + "}";
-  const GltfAsset a = m.load("modes", oneMesh(attr + R"(, "mode": 0}, )" + attr + R"(, "mode": 1}, )" + attr +
-                                              R"(, "targets": [{"POSITION": )" + std::to_string(p) + "}]}"));
+  const GltfAsset a =
+      m.load("modes", oneMesh(attr + R"(, "mode": 0}, )" + attr + R"(, "mode": 1}, )" + attr +
+                              R"(, "targets": [{"POSITION": )" + std::to_string(p) + "}]}"));
   ASSERT_EQ(a.objects.size(), 1u);  // only the triangles
   EXPECT_EQ(a.objects[0].name, "node 0 primitive 2");
   EXPECT_TRUE(said(a, "mesh 0 primitive 0: mode POINTS is not rendered; skipped"));
@@ -234,19 +251,22 @@ TEST(GltfGeometry, SkipsPointsLinesAndMorphTargetsWithWarnings) {
 // ---- nodes ----
 
 // One triangle mesh and the given nodes and scenes.
-GltfAsset withNodes(const std::string& name, const std::string& nodes, const std::string& extra = "",
-                    const GltfOptions& options = {}) {
+GltfAsset withNodes(const std::string& name, const std::string& nodes,
+                    const std::string& extra = "", const GltfOptions& options = {}) {
   Model m;
   const int p = m.data(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, kFloat, "VEC3", 3);
-  return m.load(name, R"("meshes": [{"primitives": [{"attributes": {"POSITION": )" + std::to_string(p) +
-                          R"(}}]}], "nodes": )" + nodes + extra,
+  return m.load(name,
+                R"("meshes": [{"primitives": [{"attributes": {"POSITION": )" + std::to_string(p) +
+                    R"(}}]}], "nodes": )" + nodes + extra,
                 options);
 }
 
-const std::string kQuarterTurnY = "[0, " + num(std::sqrt(0.5)) + ", 0, " + num(std::sqrt(0.5)) + "]";  // (x, y, z, w)
+const std::string kQuarterTurnY =
+    "[0, " + num(std::sqrt(0.5)) + ", 0, " + num(std::sqrt(0.5)) + "]";  // (x, y, z, w)
 
 TEST(GltfNodes, QuaternionsAreXyzw) {
-  const GltfAsset a = withNodes("quaternion", R"([{"mesh": 0, "rotation": )" + kQuarterTurnY + "}]");
+  const GltfAsset a =
+      withNodes("quaternion", R"([{"mesh": 0, "rotation": )" + kQuarterTurnY + "}]");
   ASSERT_EQ(a.objects.size(), 1u);
   // 90 degrees about +y, counter-clockwise looking down the axis (right-hand rule): +x goes to -z.
   expectNear(a.objects[0].objectToWorld.point(Vec3(1, 0, 0)), Vec3(0, 0, -1));
@@ -255,8 +275,9 @@ TEST(GltfNodes, QuaternionsAreXyzw) {
 
 TEST(GltfNodes, TrsIsTranslateRotateScaleAndParentsApplyLast) {
   const GltfAsset a = withNodes(
-      "trs", R"([{"mesh": 0, "translation": [1, 2, 3], "rotation": )" + kQuarterTurnY +
-                 R"(, "scale": [2, 2, 2]}, {"translation": [10, 0, 0], "children": [2]}, {"mesh": 0, "scale": [2, 2, 2]},
+      "trs",
+      R"([{"mesh": 0, "translation": [1, 2, 3], "rotation": )" + kQuarterTurnY +
+          R"(, "scale": [2, 2, 2]}, {"translation": [10, 0, 0], "children": [2]}, {"mesh": 0, "scale": [2, 2, 2]},
                     {"mesh": 0, "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1]}])",
       R"(, "scenes": [{"nodes": [0, 1, 3]}])");
   ASSERT_EQ(a.objects.size(), 3u);
@@ -274,11 +295,13 @@ TEST(GltfNodes, TrsIsTranslateRotateScaleAndParentsApplyLast) {
 TEST(GltfNodes, ChoosesTheScene) {
   const std::string nodes = R"([{"mesh": 0, "name": "first"}, {"mesh": 0, "name": "second"}])";
   const std::string scenes = R"(, "scenes": [{"nodes": [0]}, {"nodes": [1]}])";
-  EXPECT_EQ(withNodes("scene-default", nodes, scenes + R"(, "scene": 1)").objects.at(0).name, "second");
+  EXPECT_EQ(withNodes("scene-default", nodes, scenes + R"(, "scene": 1)").objects.at(0).name,
+            "second");
   EXPECT_EQ(withNodes("scene-none", nodes, scenes).objects.at(0).name, "first");  // scene 0
   GltfOptions first;
   first.scene = 0;
-  EXPECT_EQ(withNodes("scene-option", nodes, scenes + R"(, "scene": 1)", first).objects.at(0).name, "first");
+  EXPECT_EQ(withNodes("scene-option", nodes, scenes + R"(, "scene": 1)", first).objects.at(0).name,
+            "first");
   GltfOptions missing;
   missing.scene = 5;
   EXPECT_TRUE(contains(errorOf([&] { withNodes("scene-missing", nodes, scenes, missing); }),
@@ -292,11 +315,14 @@ TEST(GltfNodes, ChoosesTheScene) {
 // ---- cameras ----
 
 TEST(GltfCameras, PerspectiveFromANodeLookingDownItsMinusZ) {
-  const std::string cameras = R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "aspectRatio": 1.5,
+  const std::string cameras =
+      R"(, "cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "aspectRatio": 1.5,
       "znear": 0.1, "zfar": 100}}, {"type": "perspective", "perspective": {"yfov": 0.5, "znear": 0.1}}])";
-  const std::string nodes = R"([{"mesh": 0}, {"camera": 0, "translation": [1, 2, 3], "rotation": )" + kQuarterTurnY +
-                            R"(}, {"camera": 1}])";
-  const GltfAsset a = withNodes("perspective", nodes, cameras + R"(, "scenes": [{"nodes": [2, 0, 1]}])");
+  const std::string nodes =
+      R"([{"mesh": 0}, {"camera": 0, "translation": [1, 2, 3], "rotation": )" + kQuarterTurnY +
+      R"(}, {"camera": 1}])";
+  const GltfAsset a =
+      withNodes("perspective", nodes, cameras + R"(, "scenes": [{"nodes": [2, 0, 1]}])");
   ASSERT_TRUE(a.camera);
   const CameraDesc& c = *a.camera;  // node 1's: the lowest node index with a camera
   EXPECT_EQ(c.projection, Projection::Perspective);
@@ -313,7 +339,8 @@ TEST(GltfCameras, PerspectiveFromANodeLookingDownItsMinusZ) {
   EXPECT_TRUE(said(a, "2 nodes have cameras"));
 
   // The whole scene: the film takes the camera's aspect (640 / 1.5 = 426.7 -> 427 rows).
-  const SceneDesc s = loadGltfScene((fs::path(CROSSRAY_BINARY_DIR) / "test-output/gltf/perspective/model.gltf").string());
+  const SceneDesc s = loadGltfScene(
+      (fs::path(CROSSRAY_BINARY_DIR) / "test-output/gltf/perspective/model.gltf").string());
   EXPECT_EQ(s.film.width, 640);
   EXPECT_EQ(s.film.height, 427);
   EXPECT_NEAR(s.camera.horizontalFov, 2.0 * std::atan(std::tan(0.4) * 640.0 / 427.0), kTol);
@@ -327,7 +354,8 @@ TEST(GltfCameras, InfiniteFarPlaneAndOrthographic) {
   // The larger of 1e5 near = 1e4 and 1.01 x the farthest bounds corner (about 5.1 away).
   EXPECT_EQ(infinite.camera->farPlane, 1e4);
   // Without aspectRatio the horizontal field of view is for the default 640 x 480 film.
-  EXPECT_NEAR(infinite.camera->horizontalFov, 2.0 * std::atan(std::tan(0.25) * 640.0 / 480.0), kTol);
+  EXPECT_NEAR(infinite.camera->horizontalFov, 2.0 * std::atan(std::tan(0.25) * 640.0 / 480.0),
+              kTol);
 
   const GltfAsset ortho = withNodes(
       "ortho", R"([{"mesh": 0}, {"camera": 0, "translation": [0, 0, 5]}])",
@@ -338,27 +366,30 @@ TEST(GltfCameras, InfiniteFarPlaneAndOrthographic) {
   EXPECT_EQ(ortho.camera->orthoHalfWidth, 2.0);  // xmag is already half the width
   EXPECT_EQ(ortho.camera->farPlane, 50.0);
   EXPECT_EQ(ortho.camera->nearPlane, 50.0 * 1e-6);  // glTF allows znear 0, the camera does not
-  const SceneDesc s = loadGltfScene((fs::path(CROSSRAY_BINARY_DIR) / "test-output/gltf/ortho/model.gltf").string());
+  const SceneDesc s =
+      loadGltfScene((fs::path(CROSSRAY_BINARY_DIR) / "test-output/gltf/ortho/model.gltf").string());
   EXPECT_EQ(s.film.height, 320);  // 640 * ymag / xmag: half height a * xmag = ymag
 }
 
 // ---- lights ----
 
 TEST(GltfLights, PunctualLightsFromTheirNodes) {
-  const std::string lights = R"(, "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual":
+  const std::string lights =
+      R"(, "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual":
       {"lights": [{"type": "directional", "color": [1, 0.5, 0.25], "intensity": 2},
                   {"type": "point", "intensity": 3, "range": 10, "name": "bulb"},
                   {"type": "spot", "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}}]}})";
-  const std::string nodes =
-      R"([{"mesh": 0}, {"rotation": )" + kQuarterTurnY + R"(, "extensions": {"KHR_lights_punctual": {"light": 0}}},
+  const std::string nodes = R"([{"mesh": 0}, {"rotation": )" + kQuarterTurnY +
+                            R"(, "extensions": {"KHR_lights_punctual": {"light": 0}}},
           {"translation": [1, 2, 3], "extensions": {"KHR_lights_punctual": {"light": 1}}},
           {"translation": [0, 4, 0], "extensions": {"KHR_lights_punctual": {"light": 2}}}])";
-  const GltfAsset a = withNodes("lights", nodes, lights + R"(, "scenes": [{"nodes": [0, 1, 2, 3]}])");
+  const GltfAsset a =
+      withNodes("lights", nodes, lights + R"(, "scenes": [{"nodes": [0, 1, 2, 3]}])");
   ASSERT_EQ(a.lights.size(), 3u);
   const LightDesc& sun = a.lights[0];
   EXPECT_EQ(sun.type, LightType::Directional);
   expectNear(sun.direction, Vec3(-1, 0, 0));  // the node's -z, turned about +y
-  EXPECT_EQ(sun.color, Color(2, 1, 0.5));       // color x intensity = C0 (7.3)
+  EXPECT_EQ(sun.color, Color(2, 1, 0.5));     // color x intensity = C0 (7.3)
   const LightDesc& bulb = a.lights[1];
   EXPECT_EQ(bulb.type, LightType::Point);
   EXPECT_EQ(bulb.name, "bulb");
@@ -383,9 +414,13 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   const int p = m.data(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0}, kFloat, "VEC3", 3);
   const int logo = m.view(std::vector<std::uint8_t>{0x89, 'P', 'N', 'G', 1, 2, 3, 4});
   const std::string png = base64({0x89, 'P', 'N', 'G', 9, 9});
-  const std::string rest = oneMesh(R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(}, "material": 0},
-      {"attributes": {"POSITION": )" + std::to_string(p) + R"(}, "material": 1},
-      {"attributes": {"POSITION": )" + std::to_string(p) + "}}") + R"(,
+  const std::string rest =
+      oneMesh(R"({"attributes": {"POSITION": )" + std::to_string(p) + R"(}, "material": 0},
+      {"attributes": {"POSITION": )" +
+              std::to_string(p) + R"(}, "material": 1},
+      {"attributes": {"POSITION": )" +
+              std::to_string(p) + "}}") +
+      R"(,
     "extensionsUsed": ["KHR_texture_transform", "KHR_materials_emissive_strength"],
     "materials": [{"name": "painted",
         "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.25, 0.125, 1], "metallicFactor": 0.3, "roughnessFactor": 0.6,
@@ -399,8 +434,10 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
       {"alphaMode": "BLEND"}],
     "samplers": [{"wrapS": 33071, "wrapT": 33648}],
     "textures": [{"source": 0, "sampler": 0}, {"source": 1}, {"source": 2}],
-    "images": [{"uri": "data:image/png;base64,)" + png + R"(", "name": "logo"},
-               {"bufferView": )" + std::to_string(logo) + R"(, "mimeType": "image/png"},
+    "images": [{"uri": "data:image/png;base64,)" +
+      png + R"(", "name": "logo"},
+               {"bufferView": )" +
+      std::to_string(logo) + R"(, "mimeType": "image/png"},
                {"uri": "tex%20file.png"}])";
   const fs::path dir = freshDir("materials");
   writeFile(dir / "tex file.png", "not decoded here");
@@ -447,15 +484,20 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   EXPECT_EQ(d.roughnessMap->encoding, TextureEncoding::Linear);
   EXPECT_EQ(d.roughnessMap->wrapS, TextureWrap::Repeat);  // no sampler: REPEAT
   ASSERT_TRUE(d.roughnessMap->source.bytes);
-  EXPECT_EQ(*d.roughnessMap->source.bytes, (std::vector<std::uint8_t>{0x89, 'P', 'N', 'G', 1, 2, 3, 4}));
+  EXPECT_EQ(*d.roughnessMap->source.bytes,
+            (std::vector<std::uint8_t>{0x89, 'P', 'N', 'G', 1, 2, 3, 4}));
   EXPECT_EQ(d.roughnessMap->source.label, path + ": image 1");
   ASSERT_TRUE(d.normalMap);
-  EXPECT_EQ(d.normalMap->source.bytes.get(), d.roughnessMap->source.bytes.get());  // one copy per image
+  EXPECT_EQ(d.normalMap->source.bytes.get(),
+            d.roughnessMap->source.bytes.get());  // one copy per image
   EXPECT_EQ(d.normalScale, 0.7);
   ASSERT_TRUE(d.occlusionMap);
-  EXPECT_EQ(d.occlusionMap->source.path, fs::weakly_canonical(dir / "tex file.png").string());  // %20 decoded
-  EXPECT_FALSE(d.emissionMap);  // TEXCOORD_1 is not read
-  EXPECT_TRUE(said(a, "material 0 emissiveTexture: uses TEXCOORD_1; only TEXCOORD_0 is read, the map is dropped"));
+  EXPECT_EQ(d.occlusionMap->source.path,
+            fs::weakly_canonical(dir / "tex file.png").string());  // %20 decoded
+  EXPECT_FALSE(d.emissionMap);                                     // TEXCOORD_1 is not read
+  EXPECT_TRUE(said(
+      a,
+      "material 0 emissiveTexture: uses TEXCOORD_1; only TEXCOORD_0 is read, the map is dropped"));
 
   const MaterialDesc& blend = a.materials[1];
   EXPECT_EQ(blend.alphaMode, AlphaMode::Mask);
@@ -480,7 +522,8 @@ TEST(GltfScene, DefaultCameraFramesTheBoundingSphere) {
   Model m;
   const int p = m.data(std::vector<float>{-1, -1, -1, 1, -1, -1, 1, 1, 1}, kFloat, "VEC3", 3);
   const fs::path path = freshDir("default-camera") / "model.glb";
-  writeFile(path, glb(m.json(oneMesh(R"({"attributes": {"POSITION": )" + std::to_string(p) + "}}")), {}));
+  writeFile(path,
+            glb(m.json(oneMesh(R"({"attributes": {"POSITION": )" + std::to_string(p) + "}}")), {}));
   const SceneDesc s = loadGltfScene(path.string());
   // The box [-1, 1]^3: centre 0, radius sqrt 3; at d = r / sin(22.5 deg) the sphere fills the
   // 45-degree vertical field of view.

@@ -76,7 +76,8 @@ const std::map<std::string, std::string> kRefusedOnPurpose = {
     // glTF 2.0, 3.2: a loader that does not support minVersion must not load the file.
     {"base/data/asset/min_version_valid.gltf", "minVersion '2.1'"},
     // glTF 2.0, 3.12: a required extension the loader does not support must refuse the file.
-    {"ext/KHR_mesh_quantization/data/primitive/valid.gltf", "requires the extension KHR_mesh_quantization"},
+    {"ext/KHR_mesh_quantization/data/primitive/valid.gltf",
+     "requires the extension KHR_mesh_quantization"},
 };
 
 // The extensions the loader reads; errors inside any other extension's objects need only a
@@ -136,9 +137,7 @@ TEST(GltfCorpus, ValidatorTestFiles) {
     std::size_t warnings = 0;
     try {
       warnings = loadGltf(file.string()).warnings.size();
-    } catch (const InputError& e) {
-      refusal = e.what();
-    }
+    } catch (const InputError& e) { refusal = e.what(); }
     // Every message names the file it is about.
     if (!refusal.empty()) {
       EXPECT_NE(refusal.find(file.filename().string()), std::string::npos) << refusal;
@@ -151,7 +150,9 @@ TEST(GltfCorpus, ValidatorTestFiles) {
     }
     if (report.errors == 0) {
       EXPECT_FALSE(refused) << name << " is valid but was refused: " << refusal;
-      ++outcomes[refused ? "valid, refused (wrong)" : warnings ? "valid, loaded with warnings" : "valid, loaded"];
+      ++outcomes[refused    ? "valid, refused (wrong)"
+                 : warnings ? "valid, loaded with warnings"
+                            : "valid, loaded"];
       continue;
     }
     std::string mustRefuse;
@@ -164,9 +165,12 @@ TEST(GltfCorpus, ValidatorTestFiles) {
       EXPECT_TRUE(refused) << name << " has " << mustRefuse << " but loaded";
       if (refused) ++refusedByCode[mustRefuse];
     } else {
-      EXPECT_TRUE(refused || warnings > 0) << name << " has validator errors but loaded without a warning";
+      EXPECT_TRUE(refused || warnings > 0)
+          << name << " has validator errors but loaded without a warning";
     }
-    ++outcomes[refused ? "invalid, refused" : warnings ? "invalid, loaded with warnings" : "invalid, loaded silently (wrong)"];
+    ++outcomes[refused    ? "invalid, refused"
+               : warnings ? "invalid, loaded with warnings"
+                          : "invalid, loaded silently (wrong)"];
   }
   std::cout << "glTF-Validator corpus: " << files.size() << " files\n";
   for (const auto& [outcome, n] : outcomes) std::cout << "  " << n << " " << outcome << "\n";

@@ -28,7 +28,8 @@ std::string tinygltf(const std::string& relative) {
 
 std::string boxTextured(const std::string& form, const std::string& file) {
   const fs::path p = kAssimp / ("BoxTextured-glTF" + form) / file;
-  EXPECT_TRUE(fs::exists(p)) << "missing " << p << ": tools/install-deps installs the Debian package "
+  EXPECT_TRUE(fs::exists(p)) << "missing " << p
+                             << ": tools/install-deps installs the Debian package "
                              << "assimp-testmodels, which puts the Khronos sample models there";
   return p.string();
 }
@@ -83,9 +84,11 @@ TEST(GltfModels, TinygltfBoundsCheckingFilesAreRefused) {
     const std::string message = errorOf([&] { loadGltf(path); });
     EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
   }
-  EXPECT_TRUE(contains(errorOf([&] { loadGltf(tinygltf("models/BoundsChecking/invalid-buffer-index.gltf")); }),
-                       "bufferView 1: buffer 1 does not exist"));
-  EXPECT_TRUE(contains(errorOf([&] { loadGltf(tinygltf("tests/issue-416.gltf")); }), "bad percent escape"));
+  EXPECT_TRUE(contains(
+      errorOf([&] { loadGltf(tinygltf("models/BoundsChecking/invalid-buffer-index.gltf")); }),
+      "bufferView 1: buffer 1 does not exist"));
+  EXPECT_TRUE(
+      contains(errorOf([&] { loadGltf(tinygltf("tests/issue-416.gltf")); }), "bad percent escape"));
 }
 
 TEST(GltfModels, TinygltfRegressionFilesAreValid) {
@@ -100,7 +103,8 @@ TEST(GltfModels, TinygltfRegressionFilesAreValid) {
   EXPECT_EQ(skinned.objects[0].mesh->positions.size(), 10u);
   EXPECT_EQ(skinned.objects[0].mesh->triangles.size(), 8u);
   bool skinWarning = false;
-  for (const std::string& w : skinned.warnings) skinWarning = skinWarning || contains(w, "1 skin(s) ignored");
+  for (const std::string& w : skinned.warnings)
+    skinWarning = skinWarning || contains(w, "1 skin(s) ignored");
   EXPECT_TRUE(skinWarning);
 }
 
@@ -121,7 +125,8 @@ TEST(GltfModels, BoxTexturedIsTheSameInAllThreeForms) {
     ASSERT_TRUE(d.diffuseMap);
     EXPECT_EQ(d.diffuseMap->encoding, TextureEncoding::SRGB);
     // The separate form's sampler says 33648 and 33071, the other two 10497.
-    EXPECT_EQ(d.diffuseMap->wrapS, a == &separate ? TextureWrap::MirroredRepeat : TextureWrap::Repeat);
+    EXPECT_EQ(d.diffuseMap->wrapS,
+              a == &separate ? TextureWrap::MirroredRepeat : TextureWrap::Repeat);
     EXPECT_EQ(d.diffuseMap->wrapT, a == &separate ? TextureWrap::ClampToEdge : TextureWrap::Repeat);
     // Its root node's matrix turns +y to -z (column-major: column 1 is (0, 0, -1)).
     const Vec3 up = a->objects[0].objectToWorld.vector(Vec3(0, 1, 0));
@@ -134,7 +139,8 @@ TEST(GltfModels, BoxTexturedIsTheSameInAllThreeForms) {
     EXPECT_EQ(m.uvs, s.uvs);
     EXPECT_EQ(m.triangles, s.triangles);
   }
-  EXPECT_EQ(fs::path(separate.materials[0].diffuseMap->source.path).filename(), "CesiumLogoFlat.png");
+  EXPECT_EQ(fs::path(separate.materials[0].diffuseMap->source.path).filename(),
+            "CesiumLogoFlat.png");
   for (const GltfAsset* a : {&binary, &embedded}) {
     const TextureSource& src = a->materials[0].diffuseMap->source;
     ASSERT_TRUE(src.bytes);

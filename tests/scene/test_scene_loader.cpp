@@ -152,7 +152,7 @@ TEST(SceneLoader, FullSceneParsesEveryKey) {
   EXPECT_EQ(s.lights[0].type, LightType::Directional);
   EXPECT_EQ(s.lights[0].name, "sun");
   EXPECT_EQ(s.lights[0].direction, Vec3(0, 0, -1));  // normalized
-  EXPECT_EQ(s.lights[0].color, Color(2, 1, 0.5));     // colour x intensity
+  EXPECT_EQ(s.lights[0].color, Color(2, 1, 0.5));    // colour x intensity
   EXPECT_EQ(s.lights[1].type, LightType::Point);
   EXPECT_EQ(s.lights[1].position, Vec3(1, 2, 3));
   EXPECT_EQ(s.lights[1].attenuation, Vec3(1.0, 0.1, 0.01));
@@ -268,15 +268,16 @@ TEST(SceneLoader, EmptyFileAndEmptySectionsAreAnEmptyScene) {
 
 TEST(SceneLoader, FileMaterialNamedDefaultIsUsedForObjectsWithout) {
   const SceneDesc s = loadSceneFromString(
-      "materials:\n  other: {}\n  default: {diffuse: 0.25}\nobjects:\n  - shape: sphere\n", "d.yaml");
+      "materials:\n  other: {}\n  default: {diffuse: 0.25}\nobjects:\n  - shape: sphere\n",
+      "d.yaml");
   ASSERT_EQ(s.materials.size(), 2u);
   EXPECT_EQ(s.objects[0].material, 1u);
   EXPECT_EQ(s.materials[1].diffuse, Color(0.25));
 }
 
 TEST(SceneLoader, OrthographicWidthIsHalvedIntoTheDescription) {
-  const SceneDesc s = loadSceneFromString(
-      "camera:\n  projection: orthographic\n  ortho_width: 6\n", "o.yaml");
+  const SceneDesc s =
+      loadSceneFromString("camera:\n  projection: orthographic\n  ortho_width: 6\n", "o.yaml");
   EXPECT_EQ(s.camera.projection, Projection::Orthographic);
   EXPECT_EQ(s.camera.orthoHalfWidth, 3.0);
 }
@@ -286,9 +287,9 @@ TEST(SceneLoader, OrthographicWidthIsHalvedIntoTheDescription) {
 TEST(SceneLoader, InputFilesListEveryFileReadOnce) {
   const SceneDesc s = loadScene(kData + "/variant.yaml");
   const std::vector<std::string> expected = {
-      kData + "/meshes/tetra.obj",          kData + "/parts/base.yaml",
-      kData + "/parts/common.yaml",         kData + "/parts/diamond_left.yaml",
-      kData + "/parts/diamond_right.yaml",  kData + "/variant.yaml"};
+      kData + "/meshes/tetra.obj",         kData + "/parts/base.yaml",
+      kData + "/parts/common.yaml",        kData + "/parts/diamond_left.yaml",
+      kData + "/parts/diamond_right.yaml", kData + "/variant.yaml"};
   EXPECT_EQ(sceneInputFiles(s), expected);
 
   SceneDesc textured = s;
@@ -340,18 +341,14 @@ TEST(SceneLoader, ExampleScenesLoad) {
 std::string errorOf(const std::string& yaml, const std::string& name) {
   try {
     loadSceneFromString(yaml, name);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "<no error>";
 }
 
 std::string fileErrorOf(const std::string& path) {
   try {
     loadScene(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "<no error>";
 }
 
@@ -405,26 +402,31 @@ const Broken kBroken[] = {
     {"ShapeAndInstance", "objects:\n  - shape: sphere\n    instance: gem\n", "3:15",
      "either 'shape' or 'instance'"},
     {"ObjectsNotAList", "objects: {shape: sphere}\n", "1:10", "'objects' must be a list"},
-    {"UnknownMaterial", "materials:\n  glass: {}\nobjects:\n  - shape: sphere\n    material: glas\n",
-     "5:15", "unknown material 'glas'; did you mean 'glass'?"},
+    {"UnknownMaterial",
+     "materials:\n  glass: {}\nobjects:\n  - shape: sphere\n    material: glas\n", "5:15",
+     "unknown material 'glas'; did you mean 'glass'?"},
     {"DuplicateMaterialAcrossFiles",
      "include: [parts/base.yaml]\nmaterials:\n  shared: {diffuse: 0.1}\n", "3:3",
      "material 'shared' is defined twice"},
     {"UnknownDefinition", "definitions:\n  gem: {shape: sphere}\nobjects:\n  - instance: gme\n",
      "4:15", "unknown definition 'gme'; did you mean 'gem'?"},
-    {"ShapeKeyOnInstance", "definitions:\n  gem: {shape: sphere}\nobjects:\n  - instance: gem\n"
-     "    radius: 2\n", "5:5", "key 'radius' cannot be used with 'instance'"},
+    {"ShapeKeyOnInstance",
+     "definitions:\n  gem: {shape: sphere}\nobjects:\n  - instance: gem\n"
+     "    radius: 2\n",
+     "5:5", "key 'radius' cannot be used with 'instance'"},
     {"MaterialOnDefinition", "definitions:\n  gem:\n    shape: sphere\n    material: red\n", "4:5",
      "key 'material' belongs on the objects"},
-    {"NanInTransform", "objects:\n  - shape: sphere\n    transform:\n      - translate: [0, .nan, 0]\n",
-     "4:24", "'translate[1]' must be a finite number, got .nan"},
+    {"NanInTransform",
+     "objects:\n  - shape: sphere\n    transform:\n      - translate: [0, .nan, 0]\n", "4:24",
+     "'translate[1]' must be a finite number, got .nan"},
     {"ZeroScale", "objects:\n  - shape: sphere\n    transform:\n      - scale: 0\n", "4:16",
      "'scale' gives an invalid transform: transform is singular"},
     {"ZeroRotationAxis",
      "objects:\n  - shape: sphere\n    transform:\n      - rotate: {axis: [0, 0, 0], angle: 30}\n",
      "4:17", "'rotate' gives an invalid transform"},
-    {"ZeroQuaternion", "objects:\n  - shape: sphere\n    transform:\n      - quaternion: [0, 0, 0, 0]\n",
-     "4:21", "'quaternion' gives an invalid transform"},
+    {"ZeroQuaternion",
+     "objects:\n  - shape: sphere\n    transform:\n      - quaternion: [0, 0, 0, 0]\n", "4:21",
+     "'quaternion' gives an invalid transform"},
     {"NonAffineMatrix",
      "objects:\n  - shape: sphere\n    transform:\n"
      "      - matrix: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  1, 0, 0, 1]\n",
@@ -434,8 +436,9 @@ const Broken kBroken[] = {
      "4:9", "'transform[0]' must be a map with exactly one of"},
     {"TransformAsMap", "objects:\n  - shape: sphere\n    transform: {scale: 2}\n", "3:16",
      "'transform' must be a list of steps"},
-    {"MisspelledStep", "objects:\n  - shape: sphere\n    transform:\n      - transalte: [1, 0, 0]\n",
-     "4:9", "did you mean 'translate'?"},
+    {"MisspelledStep",
+     "objects:\n  - shape: sphere\n    transform:\n      - transalte: [1, 0, 0]\n", "4:9",
+     "did you mean 'translate'?"},
     {"EyeFarFromLookAt", "camera:\n  eye: [1e308, 0, 0]\n  look_at: [-1e308, 0, 0]\n", "2:8",
      "camera 'eye' and 'look_at' are too far apart"},
     {"EyeEqualsLookAt", "camera:\n  eye: [1, 2, 3]\n  look_at: [1, 2, 3]\n", "2:8",
@@ -453,13 +456,15 @@ const Broken kBroken[] = {
     {"UnknownProjection", "camera:\n  projection: fisheye\n", "2:15",
      "'projection' must be one of perspective, orthographic"},
     {"ZeroWidth", "film:\n  width: 0\n", "2:10", "'width' must be an integer in [1, 32768], got 0"},
-    {"AbsurdHeight", "film:\n  height: 100000\n", "2:11", "'height' must be an integer in [1, 32768]"},
+    {"AbsurdHeight", "film:\n  height: 100000\n", "2:11",
+     "'height' must be an integer in [1, 32768]"},
     {"TooManyPixels", "film:\n  width: 30000\n  height: 30000\n", "3:11",
      "film 'width' x 'height' = 30000 x 30000"},
     {"ZeroSpp", "film:\n  spp: 0\n", "2:8", "'spp' must be an integer in [1, 65536]"},
     {"FractionalSpp", "film:\n  spp: 2.5\n", "2:8", "'spp' must be an integer, got 2.5"},
     {"NegativeSeed", "film:\n  seed: -1\n", "2:9", "'seed' must be an integer in [0, 2^64 - 1]"},
-    {"MaxDepthTooLarge", "render:\n  max_depth: 1000\n", "2:14", "'max_depth' must be an integer in [0, 64]"},
+    {"MaxDepthTooLarge", "render:\n  max_depth: 1000\n", "2:14",
+     "'max_depth' must be an integer in [0, 64]"},
     {"UnknownLightType", "lights:\n  - type: sport\n", "2:11", "did you mean 'spot'?"},
     {"LightWithoutPosition", "lights:\n  - type: point\n", "2:5", "light needs the key 'position'"},
     {"PositionOnDirectional",
@@ -467,10 +472,12 @@ const Broken kBroken[] = {
      "key 'position' does not apply to directional lights"},
     {"ZeroDirection", "lights:\n  - type: directional\n    direction: [0, 0, 0]\n", "3:16",
      "'direction' must be a non-zero vector"},
-    {"ZeroAttenuation", "lights:\n  - type: point\n    position: [0, 0, 0]\n    attenuation: [0, 0, 0]\n",
-     "4:18", "'attenuation' must be [kc, kl, kq]"},
-    {"ShininessOnCookTorrance", "materials:\n  metal:\n    model: cook_torrance\n    shininess: 20\n",
-     "4:5", "key 'shininess' applies only to model blinn_phong"},
+    {"ZeroAttenuation",
+     "lights:\n  - type: point\n    position: [0, 0, 0]\n    attenuation: [0, 0, 0]\n", "4:18",
+     "'attenuation' must be [kc, kl, kq]"},
+    {"ShininessOnCookTorrance",
+     "materials:\n  metal:\n    model: cook_torrance\n    shininess: 20\n", "4:5",
+     "key 'shininess' applies only to model blinn_phong"},
     {"DiffuseAboveOne", "materials:\n  hot:\n    diffuse: [0.5, 1.5, 0.5]\n", "3:14",
      "'diffuse' components must be in [0, 1], got 1.5"},
     {"ZeroRoughness", "materials:\n  m:\n    model: cook_torrance\n    roughness: [0.2, 0]\n",
@@ -480,11 +487,13 @@ const Broken kBroken[] = {
      "    indices: [[0, 1, 3]]\n",
      "4:22", "'indices[0][2]' must be an integer in [0, 2], got 3"},
     {"InlineNormalsCount",
-     "objects:\n  - shape: mesh\n    positions: [0, 0, 0, 1, 0, 0, 0, 1, 0]\n    indices: [0, 1, 2]\n"
+     "objects:\n  - shape: mesh\n    positions: [0, 0, 0, 1, 0, 0, 0, 1, 0]\n    indices: [0, 1, "
+     "2]\n"
      "    normals: [0, 0, 1, 0, 0, 1]\n",
      "5:14", "'normals' has 2 normals for 3 positions"},
-    {"InlinePositionsNotTriples", "objects:\n  - shape: mesh\n    positions: [0, 0, 0, 1]\n    indices: [0, 1, 2]\n",
-     "3:16", "'positions' holds 4 numbers, not a multiple of 3"},
+    {"InlinePositionsNotTriples",
+     "objects:\n  - shape: mesh\n    positions: [0, 0, 0, 1]\n    indices: [0, 1, 2]\n", "3:16",
+     "'positions' holds 4 numbers, not a multiple of 3"},
     {"MeshFileAndPositions",
      "objects:\n  - shape: mesh\n    file: meshes/tetra.obj\n    positions: [0, 0, 0]\n", "4:5",
      "'positions' cannot be combined with 'file'"},
@@ -492,8 +501,7 @@ const Broken kBroken[] = {
      "'file' cannot be loaded"},
     {"MeshFileOfUnknownType", "objects:\n  - shape: mesh\n    file: meshes/tetra.stl\n", "3:11",
      "'file' must name an .obj or .ply file"},
-    {"MissingInclude", "include: [no_such_file.yaml]\n", "1:11",
-     "'include[0]' cannot be included"},
+    {"MissingInclude", "include: [no_such_file.yaml]\n", "1:11", "'include[0]' cannot be included"},
     {"TessellationZero", "objects:\n  - shape: sphere\n    tessellation: 0\n", "3:19",
      "'tessellation' must be an integer in [1, 256]"},
 };
@@ -503,12 +511,14 @@ INSTANTIATE_TEST_SUITE_P(SceneLoader, BrokenScene, testing::ValuesIn(kBroken),
 
 TEST(SceneLoader, MeshFileErrorsComeWithTheMeshFileLocationFirst) {
   const std::string file = kData + "/broken.yaml";
-  std::string message = errorOf("objects:\n  - shape: mesh\n    file: meshes/bad_index.obj\n", file);
+  std::string message =
+      errorOf("objects:\n  - shape: mesh\n    file: meshes/bad_index.obj\n", file);
   std::string prefix = kData + "/meshes/bad_index.obj:4:7: vertex index 9 is out of range";
   EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
   EXPECT_NE(message.find("(mesh file named at " + file + ":3:11)"), std::string::npos) << message;
 
-  message = errorOf("definitions:\n  part:\n    shape: mesh\n    file: meshes/truncated.ply\n", file);
+  message =
+      errorOf("definitions:\n  part:\n    shape: mesh\n    file: meshes/truncated.ply\n", file);
   prefix = kData + "/meshes/truncated.ply:14:1: file is truncated";
   EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
   EXPECT_NE(message.find("(mesh file named at " + file + ":4:11)"), std::string::npos) << message;
@@ -526,9 +536,12 @@ TEST(SceneLoader, IncludeCycleIsReportedWithTheChain) {
 
 TEST(SceneLoader, IncludeDepthIsLimited) {
   // A chain level_00 -> level_01 -> ... written at test time; level_00 is depth 0.
-  const std::filesystem::path dir = std::filesystem::path(CROSSRAY_BINARY_DIR) / "scene_include_depth";
+  const std::filesystem::path dir =
+      std::filesystem::path(CROSSRAY_BINARY_DIR) / "scene_include_depth";
   std::filesystem::create_directories(dir);
-  const auto levelName = [](int k) { return "level_" + std::string(k < 10 ? "0" : "") + std::to_string(k) + ".yaml"; };
+  const auto levelName = [](int k) {
+    return "level_" + std::string(k < 10 ? "0" : "") + std::to_string(k) + ".yaml";
+  };
   const auto writeChain = [&](int deepest) {
     for (int k = 0; k <= deepest; ++k) {
       std::ofstream out(dir / levelName(k));
@@ -576,7 +589,8 @@ TEST(SceneLoader, AliasExpansionIsBounded) {
 // exception (the sanitizer build runs this too). Fixed seed: deterministic.
 TEST(SceneLoader, DamagedScenesFailCleanly) {
   std::ifstream in(kScenes + "/instanced_gems.yaml");
-  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string original((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
   ASSERT_FALSE(original.empty());
   static const char kBytes[] = "0123456789-.:[]{},&*!|>'\"# \n\t";
   std::mt19937_64 rng(2024);

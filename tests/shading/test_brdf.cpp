@@ -144,9 +144,7 @@ TEST(Fresnel, TotalInternalReflectionGivesOne) {
 TEST(Fresnel, PerChannelMatchesScalar) {
   const Vec3 eta(1.2, 1.5, 2.0);
   const Vec3 F = brdf::F_Dielectric(0.4, eta);
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_EQ(F[c], brdf::F_Dielectric(0.4, eta[c]));
-  }
+  for (int c = 0; c < 3; ++c) { EXPECT_EQ(F[c], brdf::F_Dielectric(0.4, eta[c])); }
 }
 
 TEST(Fresnel, IndexFromSpecularColourRoundTrips) {
@@ -212,8 +210,7 @@ TEST(BeckmannAnisotropic, EqualSlopesGiveTheIsotropicDistribution) {
     const double m = 0.05 + unit(rng);
     const double NoH = glm::dot(N, H);
     const double iso = brdf::D_Beckmann(NoH, m);
-    const double aniso =
-        brdf::D_BeckmannAnisotropic(NoH, brdf::ToP2_FromHalfVector(N, T, H), m, m);
+    const double aniso = brdf::D_BeckmannAnisotropic(NoH, brdf::ToP2_FromHalfVector(N, T, H), m, m);
     if (iso < 1e-280) continue;
     EXPECT_LT(relativeError(aniso, iso), kRelTol) << "m " << m << " N.H " << NoH;
   }
@@ -228,12 +225,12 @@ TEST(BeckmannAnisotropic, MatchesTheClosedFormInAnyFrame) {
   const double mx = 0.15, my = 0.45;
   for (double alpha : {0.1, 0.3, 0.6}) {
     for (double beta : {0.0, 0.4, 1.2, 2.5, 4.0}) {
-      const Vec3 H = std::sin(alpha) * (std::cos(beta) * T + std::sin(beta) * B) +
-                     std::cos(alpha) * N;
+      const Vec3 H =
+          std::sin(alpha) * (std::cos(beta) * T + std::sin(beta) * B) + std::cos(alpha) * N;
       const double t2 = std::tan(alpha) * std::tan(alpha);
       const double c = std::cos(alpha);
-      const double slope2 = std::cos(beta) * std::cos(beta) / (mx * mx) +
-                            std::sin(beta) * std::sin(beta) / (my * my);
+      const double slope2 =
+          std::cos(beta) * std::cos(beta) / (mx * mx) + std::sin(beta) * std::sin(beta) / (my * my);
       const double expected = std::exp(-t2 * slope2) / (4.0 * mx * my * c * c * c * c);
       const double ToP2 = brdf::ToP2_FromHalfVector(N, T, H);
       EXPECT_NEAR(ToP2, std::cos(beta) * std::cos(beta), 1e-14);
@@ -339,9 +336,7 @@ TEST(CookTorrance, AnisotropicWithEqualSlopesIsIsotropic) {
       brdf::CookTorrance_PerLight(N, L, V, Vec3(0.5), Vec3(1.0), Vec3(1.5), 0.3, 0.2, false);
   const Vec3 aniso = brdf::CookTorranceAnisotropic_PerLight(N, T, L, V, Vec3(0.5), Vec3(1.0),
                                                             Vec3(1.5), 0.3, 0.3, 0.2, false);
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_LT(relativeError(aniso[c], iso[c]), kRelTol);
-  }
+  for (int c = 0; c < 3; ++c) { EXPECT_LT(relativeError(aniso[c], iso[c]), kRelTol); }
 }
 
 // rho_s(V, L) of (7.54) from the shared specular term, which is rho_s (N.L).
@@ -433,8 +428,8 @@ TEST(CookTorrance, SpecularLobeDoesNotCreateEnergy) {
 
 TEST(Light, AttenuationFollowsTheInverseQuadratic) {
   // (7.3): the ratio of intensities at two distances is the inverse ratio of the denominators.
-  const double atTwo = brdf::Attenuation_Distance(2.0, Vec3(1.0, 0.5, 0.25));  // 1 + 1 + 1 = 3
-  const double atFour = brdf::Attenuation_Distance(4.0, Vec3(1.0, 0.5, 0.25));   // 1 + 2 + 4 = 7
+  const double atTwo = brdf::Attenuation_Distance(2.0, Vec3(1.0, 0.5, 0.25));   // 1 + 1 + 1 = 3
+  const double atFour = brdf::Attenuation_Distance(4.0, Vec3(1.0, 0.5, 0.25));  // 1 + 2 + 4 = 7
   EXPECT_NEAR(atTwo / atFour, 7.0 / 3.0, 1e-15);
   EXPECT_NEAR(brdf::Attenuation_Distance(1.0, Vec3(0.0, 0.0, 1.0)) /
                   brdf::Attenuation_Distance(3.0, Vec3(0.0, 0.0, 1.0)),
@@ -506,8 +501,8 @@ TEST(Refract, ObeysSnellAndStaysUnit) {
     EXPECT_NEAR(glm::length(T), 1.0, 1e-14);
     // Snell (6.91); 1e-13 since sin from a cross product loses digits near the normal.
     EXPECT_NEAR(etaL * sinToNormal(N, L), etaT * sinToNormal(N, T), 1e-13);
-    EXPECT_LT(glm::dot(N, T), 0.0);                             // into the other medium
-    EXPECT_NEAR(glm::dot(T, glm::cross(N, L)), 0.0, 1e-14);     // in the plane of N and L
+    EXPECT_LT(glm::dot(N, T), 0.0);                          // into the other medium
+    EXPECT_NEAR(glm::dot(T, glm::cross(N, L)), 0.0, 1e-14);  // in the plane of N and L
     EXPECT_LE(glm::dot(T - glm::dot(N, T) * N, L - glm::dot(N, L) * N), 1e-15);  // goes on
   }
   // About 71%: the two pairs leaving the denser medium pass below 42 and 34 degrees only.

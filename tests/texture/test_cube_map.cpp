@@ -51,10 +51,10 @@ TEST(CubeMap, NegativeZEdgeMidpoints) {
   EXPECT_EQ(nearEdge.face, 5);
   EXPECT_NEAR(nearEdge.st.x, 0.0005, 1e-15);  // rounding of 0.999 / 2
   // Every other face once, off-axis.
-  expectFace(Vec3(-2, 0.5, 1), 1, 0.75, 0.375);   // -x: s' = 1/2 - p/2s, t' = 1/2 + t/2s
-  expectFace(Vec3(0.5, 2, 1), 2, 0.625, 0.75);    // +y: s' = 1/2 + s/2t, t' = 1/2 + p/2t
-  expectFace(Vec3(0.5, -2, 1), 3, 0.625, 0.25);   // -y: s' = 1/2 - s/2t, t' = 1/2 + p/2t
-  expectFace(Vec3(0.5, 1, 2), 4, 0.625, 0.25);    // +z: s' = 1/2 + s/2p, t' = 1/2 - t/2p
+  expectFace(Vec3(-2, 0.5, 1), 1, 0.75, 0.375);  // -x: s' = 1/2 - p/2s, t' = 1/2 + t/2s
+  expectFace(Vec3(0.5, 2, 1), 2, 0.625, 0.75);   // +y: s' = 1/2 + s/2t, t' = 1/2 + p/2t
+  expectFace(Vec3(0.5, -2, 1), 3, 0.625, 0.25);  // -y: s' = 1/2 - s/2t, t' = 1/2 + p/2t
+  expectFace(Vec3(0.5, 1, 2), 4, 0.625, 0.25);   // +z: s' = 1/2 + s/2p, t' = 1/2 - t/2p
 }
 
 TEST(CubeMap, TiesPreferXThenYThenZ) {
@@ -79,8 +79,8 @@ TEST(CubeMap, DegenerateDirectionsGiveTheDocumentedResult) {
 CubeMap numberedCube(int n) {
   std::array<MipChain, 6> faces;
   for (int f = 0; f < 6; ++f) {
-    faces[static_cast<std::size_t>(f)] =
-        makeTexture(n, n, [&](int i, int j) { return 100.0 * f + n * j + i; }, constant(0.0));
+    faces[static_cast<std::size_t>(f)] = makeTexture(
+        n, n, [&](int i, int j) { return 100.0 * f + n * j + i; }, constant(0.0));
   }
   return CubeMap(std::move(faces));
 }
@@ -120,8 +120,8 @@ TEST(CubeMap, TexelCentreDirectionsReturnThatTexel) {
 TEST(CubeMap, SampleClampsAtFaceEdgesAndUsesLevels) {
   const CubeMap cube = numberedCube(4);
   // Direction to the +x face's corner texel side: ClampToEdge keeps the face's own texels.
-  EXPECT_EQ(cube.sample(Vec3(1, 1, 1), 0.0).r, 0.0);       // s' = 0, t' = 0: texel (0, 0)
-  EXPECT_EQ(cube.sample(Vec3(1, -1, -1), 0.0).r, 15.0);    // s' = 1, t' = 1: texel (3, 3)
+  EXPECT_EQ(cube.sample(Vec3(1, 1, 1), 0.0).r, 0.0);     // s' = 0, t' = 0: texel (0, 0)
+  EXPECT_EQ(cube.sample(Vec3(1, -1, -1), 0.0).r, 15.0);  // s' = 1, t' = 1: texel (3, 3)
   // lambda = 2: the 1 x 1 level of the -z face, the mean of 500 .. 515.
   EXPECT_FLOAT_EQ(static_cast<float>(cube.sample(Vec3(0.2, 0.1, -1), 2.0).r), 507.5f);
 }
@@ -156,8 +156,8 @@ TEST(Equirect, CoordinatesOfTheAxes) {
 
 TEST(Equirect, PlusYIsTheTopRow) {
   // 8 x 4: row 0 red 1, every other row red 0.
-  const MipChain image =
-      makeTexture(8, 4, [](int, int j) { return j == 0 ? 1.0 : 0.0; }, constant(0.0));
+  const MipChain image = makeTexture(
+      8, 4, [](int, int j) { return j == 0 ? 1.0 : 0.0; }, constant(0.0));
   // Odd face size: the +y face's centre texel looks exactly along +y, v = 0, which
   // ClampToEdge reads from row 0 alone.
   const CubeMap cube = CubeMap::fromEquirect(image, 3);
@@ -167,8 +167,8 @@ TEST(Equirect, PlusYIsTheTopRow) {
 
 TEST(Equirect, MinusZIsTheImageCentre) {
   // red = column, green = row of an 8 x 4 image.
-  const MipChain image = makeTexture(8, 4, [](int i, int) { return double(i); },
-                                     [](int, int j) { return double(j); });
+  const MipChain image = makeTexture(
+      8, 4, [](int i, int) { return double(i); }, [](int, int j) { return double(j); });
   const CubeMap cube = CubeMap::fromEquirect(image, 3);
   // The -z face's centre texel looks along -z: (u, v) = (1/2, 1/2), between columns 3 and 4
   // and rows 1 and 2.
@@ -204,9 +204,9 @@ TEST(Equirect, CubeLookupReproducesTheImage) {
   // resamplings on a 256 x 128 image with 64-texel faces, a few 1e-3 of the unit range.
   const int w = 256;
   const int h = 128;
-  const MipChain image =
-      makeTexture(w, h, [&](int i, int) { return std::sin(2 * kPi * (i + 0.5) / w); },
-                  [&](int, int j) { return (j + 0.5) / h; });
+  const MipChain image = makeTexture(
+      w, h, [&](int i, int) { return std::sin(2 * kPi * (i + 0.5) / w); },
+      [&](int, int j) { return (j + 0.5) / h; });
   const CubeMap cube = CubeMap::fromEquirect(image);
   for (const Vec3 d :
        {Vec3(0.3, 0.2, -1), Vec3(1, -0.4, 0.2), Vec3(-0.5, 0.5, 0.7), Vec3(0.1, -1, 0.3)}) {

@@ -22,13 +22,14 @@ constexpr TextureWrap kMirror = TextureWrap::MirroredRepeat;
 
 // 2x2: texel (i, j) has red 1, 2, 4, 8 for (0,0), (1,0), (0,1), (1,1).
 MipChain twoByTwo() {
-  return makeTexture(2, 2, [](int i, int j) { return double(1 << (i + 2 * j)); }, constant(0.0));
+  return makeTexture(
+      2, 2, [](int i, int j) { return double(1 << (i + 2 * j)); }, constant(0.0));
 }
 
 // 4x4: red = column i, green = row j.
 MipChain columnsAndRows() {
-  return makeTexture(4, 4, [](int i, int) { return double(i); },
-                     [](int, int j) { return double(j); });
+  return makeTexture(
+      4, 4, [](int i, int) { return double(i); }, [](int, int j) { return double(j); });
 }
 
 TEST(Bilinear, TexelCentresReturnTheTexel) {
@@ -111,7 +112,8 @@ TEST(Bilinear, NonFiniteAndHugeCoordinatesStayDefined) {
 }
 
 TEST(Texel, IntegerWrapRules) {
-  const MipChain t = makeTexture(4, 1, [](int i, int) { return double(i); }, constant(0.0));
+  const MipChain t = makeTexture(
+      4, 1, [](int i, int) { return double(i); }, constant(0.0));
   // i = -8 .. 11; mirrored repeat has period 2w = 8: -1 -> 0 (mirrored about the edge), -4 -> 3.
   const int repeat[] = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
   const int clamp[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3};
@@ -126,8 +128,8 @@ TEST(Texel, IntegerWrapRules) {
 
 TEST(MipChain, FourByFourBoxAverages) {
   // red = i + 4 j
-  const MipChain t =
-      makeTexture(4, 4, [](int i, int j) { return double(i + 4 * j); }, constant(0.5));
+  const MipChain t = makeTexture(
+      4, 4, [](int i, int j) { return double(i + 4 * j); }, constant(0.5));
   ASSERT_EQ(t.levelCount(), 3);
   EXPECT_EQ(t.width(1), 2);
   EXPECT_EQ(t.height(1), 2);
@@ -143,8 +145,8 @@ TEST(MipChain, FourByFourBoxAverages) {
 TEST(MipChain, OddSizesUseThreeTapWeights) {
   // 5 x 3, red = column i: level 1 is 2 x 1. Along x, child 0 weighs columns 0, 1, 2 by
   // (2, 2, 1)/5 and child 1 columns 2, 3, 4 by (1, 2, 2)/5; along y all three rows by 1/3.
-  const MipChain t = makeTexture(5, 3, [](int i, int) { return double(i); },
-                                 [](int, int j) { return double(j); });
+  const MipChain t = makeTexture(
+      5, 3, [](int i, int) { return double(i); }, [](int, int j) { return double(j); });
   ASSERT_EQ(t.levelCount(), 3);
   EXPECT_EQ(t.width(1), 2);
   EXPECT_EQ(t.height(1), 1);

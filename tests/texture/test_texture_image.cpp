@@ -8,10 +8,10 @@
 #include <cmath>
 #include <string>
 
-#include "math/errors.hpp"
 #include "input/image_format.hpp"
-#include "texture/texture_image.hpp"
+#include "math/errors.hpp"
 #include "test_data.hpp"
+#include "texture/texture_image.hpp"
 #include "texture_test_support.hpp"
 
 namespace crossray {
@@ -35,9 +35,7 @@ template <typename F>
 std::string inputError(F f) {
   try {
     f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "";
 }
 
@@ -196,10 +194,9 @@ TEST(DecodeTexture, JpegAndHdr) {
   const fs::path dir = freshTextureDir("jpeg_hdr");
   std::vector<std::uint8_t> grey(16 * 16 * 3, 128);
   // EXIF and a description: metadata the checker removes before OIIO decodes.
-  writeTestImage(dir / "a.jpg", 16, 16, 3, OIIO::TypeUInt8, grey.data(),
-                 {{"compression", "jpeg:100"},
-                  {"ImageDescription", "crossray test"},
-                  {"Make", "crossray"}});
+  writeTestImage(
+      dir / "a.jpg", 16, 16, 3, OIIO::TypeUInt8, grey.data(),
+      {{"compression", "jpeg:100"}, {"ImageDescription", "crossray test"}, {"Make", "crossray"}});
   const DecodedTexture j = decodeTexture(fileSource(dir / "a.jpg"), TextureEncoding::Linear);
   ASSERT_EQ(j.width, 16);
   // Quality 100 on a flat image: within 2 levels of 128 (JPEG's colour transform rounding).
@@ -257,8 +254,9 @@ std::vector<std::uint8_t> pngHeaderOnly(std::uint32_t width, std::uint32_t heigh
   for (const std::uint32_t v : {width, height}) {
     for (int shift = 24; shift >= 0; shift -= 8) b.push_back(static_cast<std::uint8_t>(v >> shift));
   }
-  const std::uint8_t rest[] = {8, 2, 0, 0, 0, 0, 0, 0, 0,  // IHDR: depth, type, methods, CRC
-                               0, 0, 0, 0, 'I', 'E', 'N', 'D', 0, 0, 0, 0};
+  const std::uint8_t rest[] = {
+      8, 2, 0, 0, 0,   0,   0,   0,   0,  // IHDR: depth, type, methods, CRC
+      0, 0, 0, 0, 'I', 'E', 'N', 'D', 0, 0, 0, 0};
   b.insert(b.end(), std::begin(rest), std::end(rest));
   return b;
 }
@@ -292,13 +290,15 @@ TEST(DecodeTexture, UnsupportedFormatsAreNamed) {
   writeBytes(dir / "a.png", {'G', 'I', 'F', '8', '9', 'a', 1, 0, 1, 0, 0, 0, 0});
   const std::string gif = decodeError(dir / "a.png");
   EXPECT_EQ(gif.rfind("a.png: GIF is not a supported image format (accepted: PNG, JPEG, OpenEXR, "
-                      "Radiance HDR, TIFF, BMP, TGA)", 0), 0u) << gif;
+                      "Radiance HDR, TIFF, BMP, TGA)",
+                      0),
+            0u)
+      << gif;
   writeBytes(dir / "notes.jpg", {'h', 'e', 'l', 'l', 'o', '\n'});
   const std::string text = decodeError(dir / "notes.jpg");
   EXPECT_TRUE(contains(text, "notes.jpg: is a text file, not an image")) << text;
   writeBytes(dir / "empty.png", {});
-  EXPECT_EQ(decodeError(dir / "empty.png"),
-            "empty.png: is empty");
+  EXPECT_EQ(decodeError(dir / "empty.png"), "empty.png: is empty");
   const std::string missing = decodeError(dir / "none.png");
   EXPECT_EQ(missing.rfind("none.png not found", 0), 0u) << missing;
   const std::string folder = decodeError(dir);
@@ -317,12 +317,10 @@ TEST(DecodeTexture, LimitsAreRespected) {
             "a.png: PNG header of 64 x 64 x 4 needs 65536 bytes, over the limit of 4096");
   TextureLimits tiny;
   tiny.maxBytes = 50;
-  EXPECT_TRUE(contains(decodeError(dir / "a.png", tiny),
-                       "bytes, more than the limit of 50"));
+  EXPECT_TRUE(contains(decodeError(dir / "a.png", tiny), "bytes, more than the limit of 50"));
   TextureLimits narrow;
   narrow.maxDimension = 32;
-  EXPECT_TRUE(contains(decodeError(dir / "a.png", narrow),
-                       "over the limit of 32 per side"));
+  EXPECT_TRUE(contains(decodeError(dir / "a.png", narrow), "over the limit of 32 per side"));
   EXPECT_EQ(decodeTexture(fileSource(dir / "a.png"), TextureEncoding::SRGB).width, 64);
 }
 

@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "math/errors.hpp"
-#include "texture/texture_library.hpp"
 #include "test_data.hpp"
+#include "texture/texture_library.hpp"
 #include "texture_test_support.hpp"
 
 namespace crossray {

@@ -20,7 +20,9 @@ objects:
   - {name: tri, shape: mesh, positions: [[0, 0, -3], [1, 0, -3], [0, 1, -3]], indices: [0, 1, 2]}
 )";
 
-int levelFor(const SceneDesc& s, const ObjectDesc& o) { return o.tessellationLevel.value_or(s.settings.tessellationLevel); }
+int levelFor(const SceneDesc& s, const ObjectDesc& o) {
+  return o.tessellationLevel.value_or(s.settings.tessellationLevel);
+}
 
 TEST(TessellatedScene, ReplacesShapesByTheirMeshesKeepingEverythingElse) {
   const SceneDesc scene = loadSceneFromString(kScene, "tess.yaml");
@@ -41,7 +43,8 @@ TEST(TessellatedScene, ReplacesShapesByTheirMeshesKeepingEverythingElse) {
   EXPECT_EQ(meshes.objects[0].mesh->triangleCount(), expected.triangleCount());
   EXPECT_EQ(meshes.objects[0].mesh->positions, expected.positions);
   EXPECT_EQ(meshes.objects[0].mesh->normals, expected.normals);
-  EXPECT_EQ(meshes.objects[2].mesh->triangleCount(), scene.objects[2].shape->tessellate(8).triangleCount());
+  EXPECT_EQ(meshes.objects[2].mesh->triangleCount(),
+            scene.objects[2].shape->tessellate(8).triangleCount());
   // Instances of one shape at one level share one mesh; the mesh object keeps its own.
   EXPECT_EQ(meshes.objects[0].mesh, meshes.objects[1].mesh);
   EXPECT_EQ(meshes.objects[3].mesh, scene.objects[3].mesh);
@@ -50,7 +53,8 @@ TEST(TessellatedScene, ReplacesShapesByTheirMeshesKeepingEverythingElse) {
 }
 
 TEST(TessellatedScene, TracedIdsAreTheObjectIndices) {
-  const SceneDesc meshes = tessellateAnalyticShapes(loadSceneFromString(kScene, "tess.yaml"), levelFor);
+  const SceneDesc meshes =
+      tessellateAnalyticShapes(loadSceneFromString(kScene, "tess.yaml"), levelFor);
   TraceOptions oneThread;
   oneThread.threads = 1;
   const TraceResult r = traceScene(meshes, oneThread);

@@ -50,8 +50,8 @@ TEST(TileRenderer, CropEqualsTheSameRegionOfTheFullRender) {
   const Frame part = render(2, 9, crop);
   for (int y = crop.y0; y < crop.y1; ++y) {
     for (int x = crop.x0; x < crop.x1; ++x) {
-      ASSERT_EQ(std::memcmp(&full.rgba[full.index(x, y)], &part.rgba[part.index(x, y)],
-                            sizeof(Vec4f)), 0)
+      ASSERT_EQ(
+          std::memcmp(&full.rgba[full.index(x, y)], &part.rgba[part.index(x, y)], sizeof(Vec4f)), 0)
           << "pixel " << x << "," << y;
       ASSERT_EQ(full.objectId[full.index(x, y)], part.objectId[part.index(x, y)]);
     }
@@ -89,13 +89,14 @@ TEST(TileRenderer, NonFiniteSamplesAreDroppedAndCounted) {
   Frame frame(2, 1, {0, 0, 2, 1});
   TileSettings settings;
   settings.samplesPerPixel = 4;
-  const TileStats stats = renderTiles(frame, settings, [](int px, int, int s, double, double, RayCounts&) {
-    SampleResult r;
-    r.radiance = Vec3(1.0 + s);
-    if (px == 0 && s == 1) r.radiance.y = std::nan("");
-    if (px == 1 && s == 3) r.radiance.z = INFINITY;
-    return r;
-  });
+  const TileStats stats =
+      renderTiles(frame, settings, [](int px, int, int s, double, double, RayCounts&) {
+        SampleResult r;
+        r.radiance = Vec3(1.0 + s);
+        if (px == 0 && s == 1) r.radiance.y = std::nan("");
+        if (px == 1 && s == 3) r.radiance.z = INFINITY;
+        return r;
+      });
   EXPECT_EQ(stats.nonFiniteSamples, 2u);
   // Pixel 0 keeps samples 0, 2, 3 (values 1, 3, 4): mean 8/3. Pixel 1 keeps 1, 2, 3.
   EXPECT_FLOAT_EQ(frame.rgba[0].x, 8.0f / 3.0f);

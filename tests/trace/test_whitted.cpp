@@ -64,11 +64,13 @@ LightDesc directional(const Vec3& travel, const Color& color) {
 TEST(Whitted, DiffuseSphereUnderDirectionalLightIsDiffuseTimesColorTimesCosine) {
   SceneDesc scene = unitSphereScene();
   const double angle = 0.6;  // light 0.6 rad from the normal
-  scene.lights.push_back(directional(-Vec3(std::sin(angle), 0, std::cos(angle)), Color(1.0, 0.9, 0.7)));
+  scene.lights.push_back(
+      directional(-Vec3(std::sin(angle), 0, std::cos(angle)), Color(1.0, 0.9, 0.7)));
   scene.ambient = Color(0.1, 0.2, 0.3);
   const Color D = scene.materials[0].diffuse;
   // (7.28): D A + C D (N.L)
-  expectColorNear(centrePixel(scene), D * scene.ambient + Color(1.0, 0.9, 0.7) * D * std::cos(angle));
+  expectColorNear(centrePixel(scene),
+                  D * scene.ambient + Color(1.0, 0.9, 0.7) * D * std::cos(angle));
 }
 
 TEST(Whitted, BlinnPhongHighlightFollowsTheHalfVector) {
@@ -126,7 +128,7 @@ TEST(Whitted, ShadowRayBlocksTheLight) {
   blocker.objectToWorld = Transform::translate(Vec3(0, 0, 3));
   blocker.material = 0;
   scene.objects.push_back(blocker);
-  scene.camera.orthoHalfWidth = 0.01;  // the camera sees only the top of the big sphere...
+  scene.camera.orthoHalfWidth = 0.01;      // the camera sees only the top of the big sphere...
   scene.camera.eye = Vec3(0.0, 0.0, 2.5);  // ...from below the blocker
   EXPECT_EQ(centrePixel(scene), Vec3(0.0));
   scene.settings.shadows = false;
@@ -174,7 +176,9 @@ TEST(Whitted, OneAndTwoThreadsGiveBitIdenticalImages) {
   two.tileSize = 7;
   const TraceResult a = traceScene(scene, one), b = traceScene(scene, two);
   ASSERT_EQ(a.frame.rgba.size(), b.frame.rgba.size());
-  EXPECT_EQ(std::memcmp(a.frame.rgba.data(), b.frame.rgba.data(), a.frame.rgba.size() * sizeof(Vec4f)), 0);
+  EXPECT_EQ(
+      std::memcmp(a.frame.rgba.data(), b.frame.rgba.data(), a.frame.rgba.size() * sizeof(Vec4f)),
+      0);
   EXPECT_GT(a.rays.refraction, 0u);
   EXPECT_GT(a.rays.reflection, 0u);
 }
@@ -187,7 +191,8 @@ TEST(Whitted, CropEqualsTheSameRegionOfTheFullRender) {
   for (int y = 3; y < 22; ++y) {
     for (int x = 5; x < 31; ++x) {
       ASSERT_EQ(std::memcmp(&a.frame.rgba[a.frame.index(x, y)], &b.frame.rgba[b.frame.index(x, y)],
-                            sizeof(Vec4f)), 0);
+                            sizeof(Vec4f)),
+                0);
     }
   }
 }

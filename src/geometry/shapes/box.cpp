@@ -56,8 +56,8 @@ bool Box::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) con
   // the surface): then the hit is on an exit plane, the opposite ones (not in §6.2.2). The
   // containment test keeps an inside origin whose backward entry fell on an edge and failed
   // (6.64) by rounding from being reported as a miss.
-  if (entryFace < 0 && !(glm::all(glm::greaterThanEqual(S, Vec3(0.0))) &&
-                         glm::all(glm::lessThanEqual(S, size_)))) {
+  if (entryFace < 0 &&
+      !(glm::all(glm::greaterThanEqual(S, Vec3(0.0))) && glm::all(glm::lessThanEqual(S, size_)))) {
     return false;
   }
   for (int a = 0; a < 3; ++a) {

@@ -36,7 +36,7 @@ class Cone final : public Shape {
   double radius_;
   double height_;
   bool capped_;
-  double slope_;       // k = r / h, the radius lost per unit of height
+  double slope_;        // k = r / h, the radius lost per unit of height
   double normalScale_;  // 1 / sqrt(1 + k^2): normalizes <cos, sin, k>
 };
 

@@ -14,14 +14,8 @@ namespace crossray {
 const std::vector<const ShapeSpec*>& shapeCatalog() {
   // One line per shape.
   static const std::vector<const ShapeSpec*> catalog = {
-      &Sphere::spec(),
-      &Box::spec(),
-      &Cylinder::spec(),
-      &Cone::spec(),
-      &Torus::spec(),
-      &Disk::spec(),
-      &Rectangle::spec(),
-      &Triangle::spec(),
+      &Sphere::spec(), &Box::spec(),  &Cylinder::spec(),  &Cone::spec(),
+      &Torus::spec(),  &Disk::spec(), &Rectangle::spec(), &Triangle::spec(),
   };
   return catalog;
 }

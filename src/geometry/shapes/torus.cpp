@@ -30,9 +30,10 @@ double validMajor(double r1) { return requirePositive("torus", "majorRadius", r1
 double validMinor(double r1, double r2) {
   requirePositive("torus", "minorRadius", r2);
   if (!(r2 < r1)) {
-    throw InputError("torus: minorRadius must be smaller than majorRadius (horn and spindle "
-                     "tori are not supported), got minorRadius " +
-                     number(r2) + " and majorRadius " + number(r1));
+    throw InputError(
+        "torus: minorRadius must be smaller than majorRadius (horn and spindle "
+        "tori are not supported), got minorRadius " +
+        number(r2) + " and majorRadius " + number(r1));
   }
   return r2;
 }
@@ -105,9 +106,7 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
     const double g = w * w + P.z * P.z - r2;
     const double drho = (P.x * D.x + P.y * D.y) / rho;
     const double step = g / (2.0 * (w * drho + P.z * D.z));
-    if (std::abs(step) <= 1e-6 * outer) {
-      u -= step;
-    }
+    if (std::abs(step) <= 1e-6 * outer) { u -= step; }
     const double t = (s0 + u) * invLength;
     if (!(t > tMin)) {  // the polish moved it to tMin or below: the next root
       uLow = root;

@@ -30,12 +30,12 @@ Triangle::Triangle(const Vec3& p0, const Vec3& p1, const Vec3& p2) : p_{p0, p1, 
     }
   }
   const Vec3 n = glm::cross(p1 - p0, p2 - p0);  // (6.52)
-  const double longest2 = std::max({glm::dot(p1 - p0, p1 - p0), glm::dot(p2 - p1, p2 - p1),
-                                    glm::dot(p0 - p2, p0 - p2)});
+  const double longest2 = std::max(
+      {glm::dot(p1 - p0, p1 - p0), glm::dot(p2 - p1, p2 - p1), glm::dot(p0 - p2, p0 - p2)});
   const double area2 = glm::length(n);  // twice the area
   if (!(area2 > kMinimumAreaRatio * longest2) || !std::isfinite(area2)) {
-    throw InputError("triangle: vertices p0 " + describe(p0) + ", p1 " + describe(p1) +
-                     ", p2 " + describe(p2) + " are (nearly) collinear or coincident");
+    throw InputError("triangle: vertices p0 " + describe(p0) + ", p1 " + describe(p1) + ", p2 " +
+                     describe(p2) + " are (nearly) collinear or coincident");
   }
   normal_ = n / area2;
 }
