@@ -78,3 +78,10 @@ endif()
 
 # The EXR regression suite against reference/ (label "regression"; docs/references.md).
 add_subdirectory(regression)
+
+# The POV-Ray benchmark's two scene files cover the same pixels (bench/peers/): its coverage
+# check at a small size; skipped without POV-Ray (tools/install-peers).
+add_test(NAME peers/analytic_coverage
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
+                 --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
+set_tests_properties(peers/analytic_coverage PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
