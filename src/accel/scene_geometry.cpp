@@ -76,8 +76,8 @@ Vec3 normalizedOr(const Vec3& v, const Vec3& fallback) {
   return (length > 0.0 && std::isfinite(length)) ? v / length : fallback;
 }
 
-SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay,
-                           const SceneHit& hit) {
+SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, const SceneHit& hit,
+                           SurfaceDetail detail) {
   const ShapeInstance& instance = geometry.shapes[hit.instanceIndex];
   const Transform& toWorld = instance.objectToWorld;
   const SurfaceGeometry local =
@@ -87,17 +87,20 @@ SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay,
   record.geometricNormal = normalizedOr(toWorld.normal(local.normal), local.normal);  // §4.5
   record.shadingNormal = record.geometricNormal;
   record.uv = local.uv;
-  record.tangent = toWorld.vector(local.dpdu);
-  record.dpds = toWorld.vector(local.dpds);
-  record.dpdt = toWorld.vector(local.dpdt);
-  // In world space: a mirroring transform flips the frame's handedness (7.40).
-  record.tangentSign = tangentSign(record.geometricNormal, record.tangent, record.dpdt);
+  if (detail == SurfaceDetail::Full) {
+    record.tangent = toWorld.vector(local.dpdu);
+    record.dpds = toWorld.vector(local.dpds);
+    record.dpdt = toWorld.vector(local.dpdt);
+    // In world space: a mirroring transform flips the frame's handedness (7.40).
+    record.tangentSign = tangentSign(record.geometricNormal, record.tangent, record.dpdt);
+  }
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;
   return record;
 }
 
-SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
+SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit,
+                          SurfaceDetail detail) {
   const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
   const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
   const Transform& toWorld = instance.objectToWorld;
@@ -126,6 +129,10 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
   }
   record.uv =
       mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+  record.floatPrecision = true;
+  record.objectId = instance.objectId;
+  record.materialId = instance.materialId;
+  if (detail == SurfaceDetail::Shading) return record;
   // Interpolated vertex tangents where the mesh has them (smooth meshes), else the
   // triangle's own s direction (7.36): the same rule as the raster path.
   const Vec3 objectTangent =
@@ -146,9 +153,6 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit) {
                  ? -1.0
                  : 1.0);
   record.tangentSign = toWorld.flipsHandedness() ? -objectSign : objectSign;
-  record.floatPrecision = true;
-  record.objectId = instance.objectId;
-  record.materialId = instance.materialId;
   return record;
 }
 
@@ -162,7 +166,7 @@ std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, con
     const Ray objectRay = toObjectSpace(instance.objectToWorld, auxiliaryRay);
     if (!instance.shape->intersect(objectRay, tMin, kInfinity, aux.shapeHit)) return std::nullopt;
     aux.t = aux.shapeHit.t;
-    return shapeSurface(geometry, auxiliaryRay, aux);
+    return shapeSurface(geometry, auxiliaryRay, aux, SurfaceDetail::Full);
   }
   const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
   const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
@@ -183,13 +187,18 @@ std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, con
   aux.t = t;
   aux.barycentric = Vec2((d22 * glm::dot(q, e1) - d12 * glm::dot(q, e2)) / det,
                          (d11 * glm::dot(q, e2) - d12 * glm::dot(q, e1)) / det);
-  return meshSurface(geometry, aux);
+  return meshSurface(geometry, aux, SurfaceDetail::Full);
+}
+
+std::uint32_t hitMaterialId(const SceneGeometry& geometry, const SceneHit& hit) {
+  return hit.kind == HitKind::Shape ? geometry.shapes[hit.instanceIndex].materialId
+                                    : geometry.meshInstances[hit.instanceIndex].materialId;
 }
 
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
-                                    const SceneHit& hit) {
-  return hit.kind == HitKind::Shape ? shapeSurface(geometry, worldRay, hit)
-                                    : meshSurface(geometry, hit);
+                                    const SceneHit& hit, SurfaceDetail detail) {
+  return hit.kind == HitKind::Shape ? shapeSurface(geometry, worldRay, hit, detail)
+                                    : meshSurface(geometry, hit, detail);
 }
 
 }  // namespace crossray

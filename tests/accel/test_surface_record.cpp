@@ -192,5 +192,43 @@ TEST(SurfaceRecord, TessellatedSphereShadingNormalsAreUnitUnderNonUniformScale) 
   EXPECT_GT(checked, 500);
 }
 
+// SurfaceDetail::Shading fills what it promises with exactly the numbers Full gives, and leaves
+// the tangent frame at its defaults.
+TEST(SurfaceRecord, ShadingDetailIsFullRecordWithoutTheTangentFrame) {
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh->normals = {{0, 0, 2}, {1, 0, 1}, {0, -1, 1}};
+  mesh->uvs = {{0, 0}, {1, 0}, {0.5, 1}};
+  mesh->triangles = {{0, 1, 2}};
+  SceneGeometry geometry;
+  geometry.shapes.push_back({std::make_shared<Sphere>(1.0),
+                             Transform::translate({0, 0, -5}) * Transform::scale({1, 2, 1}), 3, 7});
+  geometry.meshes = {mesh};
+  geometry.meshInstances = {{0, Transform::translate({4, 0, -5}), 4, 9}};
+  const BruteForceAccelerator oracle(geometry);
+  const Ray rays[] = {{Vec3(0.3, 0.2, 0), Vec3(0, 0, -1)}, {Vec3(4.2, 0.3, 0), Vec3(0, 0, -1)}};
+  const std::uint32_t materials[] = {7, 9};
+  for (int i = 0; i < 2; ++i) {
+    SceneHit hit;
+    ASSERT_TRUE(oracle.intersect(rays[i], 0.0, kInfinity, hit));
+    EXPECT_EQ(hitMaterialId(geometry, hit), materials[i]);
+    const SurfaceRecord full = completeSurfaceRecord(geometry, rays[i], hit);
+    const SurfaceRecord shading =
+        completeSurfaceRecord(geometry, rays[i], hit, SurfaceDetail::Shading);
+    EXPECT_EQ(shading.point, full.point);
+    EXPECT_EQ(shading.geometricNormal, full.geometricNormal);
+    EXPECT_EQ(shading.shadingNormal, full.shadingNormal);
+    EXPECT_EQ(shading.uv, full.uv);
+    EXPECT_EQ(shading.floatPrecision, full.floatPrecision);
+    EXPECT_EQ(shading.objectId, full.objectId);
+    EXPECT_EQ(shading.materialId, full.materialId);
+    EXPECT_NE(full.dpds, Vec3(0.0));
+    EXPECT_EQ(shading.tangent, Vec3(1, 0, 0));
+    EXPECT_EQ(shading.dpds, Vec3(0.0));
+    EXPECT_EQ(shading.dpdt, Vec3(0.0));
+    EXPECT_EQ(shading.tangentSign, 1.0);
+  }
+}
+
 }  // namespace
 }  // namespace crossray
