@@ -23,8 +23,27 @@ Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv,
   return texture.trilinear(st, lambda, binding.wrapS, binding.wrapT);
 }
 
-ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps,
-                       const SurfaceRecord& surface, const Vec3& N, const UvFootprint& footprint) {
+PreparedMaterial prepareMaterial(const MaterialDesc& m, const MaterialTextures& maps) {
+  PreparedMaterial p;
+  p.factors = shadingFactors(m);
+  p.mapped = maps.diffuse || maps.gloss || maps.emission || maps.roughness || maps.occlusion ||
+             maps.normal || maps.height;
+  // The texels an absent map gives (shadePoint's texel: 1).
+  brdf::MaterialTexels ones;
+  ones.diffuse = ones.gloss = ones.emission = ones.roughness = Vec3(1.0);
+  ones.occlusion = 1.0;
+  p.unmapped = brdf::Material_Apply(p.factors, ones);
+  p.detail = p.mapped || p.unmapped.model == brdf::kModelCookTorranceAnisotropic
+                 ? SurfaceDetail::Full
+                 : SurfaceDetail::Shading;
+  return p;
+}
+
+ShadedPoint shadePoint(const MaterialDesc& m, const PreparedMaterial& prepared,
+                       const MaterialTextures& maps, const SurfaceRecord& surface, const Vec3& N,
+                       const UvFootprint& footprint) {
+  // No maps: the same material everywhere and N unchanged (NormalMaps_Apply without maps).
+  if (!prepared.mapped) return {prepared.unmapped, N};
   const auto texel = [&](const std::optional<TextureBinding>& binding,
                          const std::shared_ptr<const MipChain>& map) {
     return map ? sampleMap(*binding, *map, surface.uv, footprint) : Vec4(1.0);
@@ -36,7 +55,7 @@ ShadedPoint shadePoint(const MaterialDesc& m, const MaterialTextures& maps,
   t.roughness = rgb(texel(m.roughnessMap, maps.roughness));
   t.occlusion = texel(m.occlusionMap, maps.occlusion).x;
   ShadedPoint p;
-  p.material = brdf::Material_Apply(shadingFactors(m), t);
+  p.material = brdf::Material_Apply(prepared.factors, t);
   // Tangent space (7.37-7.40): the frame of the interpolated normal on the viewer's side. A
   // height map is sampled only where it is used, without a normal map.
   brdf::NormalMaps normalMaps{};

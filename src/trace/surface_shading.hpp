@@ -29,14 +29,28 @@ struct UvFootprint {
 Vec4 sampleMap(const TextureBinding& binding, const MipChain& texture, Vec2 uv,
                const UvFootprint& footprint, Vec2 offset = Vec2(0.0));
 
+// What of a material does not vary over its surface, prepared once per render: its factors,
+// and without maps the material point itself (Material_Apply of all-1 texels, what
+// shadePoint computes at every point of such a material), and how much of the surface record
+// its shading reads (maps need uv and the tangent frame; the anisotropic model the tangent).
+struct PreparedMaterial {
+  brdf::MaterialFactors factors{};
+  bool mapped = false;
+  brdf::MaterialPoint unmapped{};
+  SurfaceDetail detail = SurfaceDetail::Full;
+};
+PreparedMaterial prepareMaterial(const MaterialDesc& material, const MaterialTextures& textures);
+
 // The material at a surface point with its maps applied, and the shading normal after the
 // normal or height map (§7.8). N is the interpolated shading normal on the viewer's side.
+// `prepared` is prepareMaterial of the material and its textures.
 struct ShadedPoint {
   brdf::MaterialPoint material;
   Vec3 N{0.0, 0.0, 1.0};
 };
-ShadedPoint shadePoint(const MaterialDesc& material, const MaterialTextures& textures,
-                       const SurfaceRecord& surface, const Vec3& N, const UvFootprint& footprint);
+ShadedPoint shadePoint(const MaterialDesc& material, const PreparedMaterial& prepared,
+                       const MaterialTextures& textures, const SurfaceRecord& surface,
+                       const Vec3& N, const UvFootprint& footprint);
 
 // Whether a point of a material is there: an alpha-masked material's alpha (its `alpha` times
 // the diffuse map's alpha at level 0, bilinear: the raster path's alpha test reads the same

@@ -67,12 +67,23 @@ struct WhittedIntegrator::Shading {
 
 WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator,
                                      const SceneTextures& textures)
-    : scene_(scene), accelerator_(accelerator), textures_(textures) {}
+    : scene_(scene), accelerator_(accelerator), textures_(textures) {
+  lights_.reserve(scene.lights.size());
+  for (const LightDesc& light : scene.lights) lights_.push_back(shadingLight(light));
+  materials_.reserve(scene.materials.size());
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    materials_.push_back(
+        prepareMaterial(scene.materials[i], textures.material(static_cast<std::uint32_t>(i))));
+  }
+}
 
 WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
     const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials) const {
+  const PreparedMaterial& prepared = materials_[hitMaterialId(accelerator_.geometry(), hit)];
   Shading s;
-  s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit);
+  // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
+  s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit,
+                                    differentials.valid ? SurfaceDetail::Full : prepared.detail);
   s.V = -glm::normalize(ray.direction);
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
   s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
@@ -93,7 +104,8 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
     footprint.dy = uvChange(s.aux[3].uv, s.aux[2].uv, periodic);
   }
   const MaterialDesc& material = scene_.materials[s.surface.materialId];
-  s.point = shadePoint(material, textures_.material(s.surface.materialId), s.surface, N, footprint);
+  s.point = shadePoint(material, prepared, textures_.material(s.surface.materialId), s.surface, N,
+                       footprint);
   s.N = s.point.N;
   return s;
 }
@@ -162,9 +174,9 @@ Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const 
   frame.V = s.V;
   frame.tangent = s.surface.tangent;
   Color sum(0.0);
-  for (const LightDesc& light : scene_.lights) {
+  for (const brdf::Light& light : lights_) {
     // (7.3)-(7.5)
-    const brdf::LightSample ls = brdf::Light_At(shadingLight(light), s.surface.point);
+    const brdf::LightSample ls = brdf::Light_At(light, s.surface.point);
     if (brdf::Light_Skipped(s.N, ls)) continue;
     if (scene_.settings.shadows) {
       ++counts.shadow;

@@ -12,6 +12,7 @@
 // column (y0, y1), so uv(x1) - uv(x0) and uv(y1) - uv(y0) are the dFdx and dFdy the
 // rasterizer's texture lookups see (docs/textures.md).
 #include <cstdint>
+#include <vector>
 
 #include "accel/accelerator.hpp"
 #include "scene/scene.hpp"
@@ -66,6 +67,9 @@ class WhittedIntegrator {
   const SceneDesc& scene_;
   const Accelerator& accelerator_;
   const SceneTextures& textures_;
+  // Built once: the lights as the shading source takes them, and each material prepared.
+  std::vector<brdf::Light> lights_;
+  std::vector<PreparedMaterial> materials_;
 };
 
 }  // namespace crossray
