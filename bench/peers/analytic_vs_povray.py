@@ -94,7 +94,7 @@ def crossray_command(args, output, threads, extra=()):
 
 def povray_command(args, output, threads, extra=()):
     return [args.povray, "+I" + POV_SCENE, "+O" + output, f"+W{args.width}", f"+H{args.height}",
-            f"+WT{threads}", "-D", "-V", "-GS", "-GR", *extra]
+            f"+WT{threads}", "-D", "-V", "-GR", *extra]
 
 
 def coverage(args, work, log):
@@ -141,6 +141,16 @@ def rays_line(output):
     return m.group(1) if m else "?"
 
 
+def povray_rays_line(output):
+    """POV-Ray's own counts from its statistics (camera samples, shadow tests, secondary rays)."""
+    counts = {}
+    for key in ("Samples", "Shadow Ray Tests", "Reflected Rays", "Refracted Rays"):
+        m = re.search(key + r":\s+([0-9]+)", output)
+        counts[key] = m.group(1) if m else "?"
+    return (f"{counts['Samples']} samples + {counts['Shadow Ray Tests']} shadow tests + "
+            f"{counts['Reflected Rays']} reflected + {counts['Refracted Rays']} refracted")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--crossray", default=os.path.join(REPO, "build", "src", "crossray"))
@@ -180,19 +190,21 @@ def main():
         print(f"timing {args.width}x{args.height}, 9 spp, depth 5, cutoff 1/255, "
               f"{args.runs} runs each, interleaved")
         times = {}  # (renderer, threads) -> list of (wall, cpu)
-        rays = ""
+        rays = pov_rays = ""
         for _ in range(args.runs):
             for t in threads:
                 wall, cpu, out = run(crossray_command(args, os.path.join(work, "crossray.png"), t),
                                      log)
                 times.setdefault(("crossray", t), []).append((wall, cpu))
                 rays = rays_line(out)
-                wall, cpu, _ = run(povray_command(args, os.path.join(work, "povray.png"), t,
+                wall, cpu, out = run(povray_command(args, os.path.join(work, "povray.png"), t,
                                                   ["+A0.0", "+AM1", "+R3", "+FN"]), log)
                 times.setdefault(("povray", t), []).append((wall, cpu))
+                pov_rays = povray_rays_line(out)
         med = {k: (statistics.median(w for w, _ in v), statistics.median(c for _, c in v))
                for k, v in times.items()}
         print(f"crossray rays (one render): {rays}")
+        print(f"POV-Ray rays (one render): {pov_rays}")
         print(f"  {'threads':>7}  {'crossray wall':>13} {'POV-Ray wall':>12} {'crossray CPU':>12} "
               f"{'POV-Ray CPU':>11}  {'wall ratio':>10} {'CPU ratio':>9}")
         for t in threads:
