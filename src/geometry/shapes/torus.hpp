@@ -13,8 +13,10 @@ namespace crossray {
 //
 // The intersection is solved in double (§6.2.5): the ray is first clipped to a bounding slab
 // and sphere, the quartic (6.80-6.82) is formed from the entry point (so its coefficients
-// have the torus's scale however far away the origin is), and the chosen root is polished
-// by Newton on the implicit function along the ray.
+// have the torus's scale however far away the origin is), its first root in the clipped
+// interval is bracketed by Bernstein subdivision and found by safeguarded Newton (see
+// docs/conventions.md, "The torus's first root"), and polished by Newton on the implicit
+// function along the ray. occluded() stops at the bracket.
 class Torus final : public Shape {
  public:
   Torus(double majorRadius, double minorRadius);  // throws InputError (see above)
@@ -23,6 +25,7 @@ class Torus final : public Shape {
   static const ShapeSpec& spec();
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  bool occluded(const Ray& ray, double tMin, double tMax) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return true; }
