@@ -18,12 +18,13 @@ Cone::Cone(double radius, double height, bool capped)
       slope_(radius_ / height_),
       normalScale_(1.0 / std::sqrt(1.0 + slope_ * slope_)) {}
 
-bool Cone::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+template <bool kAnyHit>
+int Cone::firstHit(const Ray& ray, double tMin, double tMax, double& best) const {
   const Vec3& S = ray.origin;
   const Vec3& V = ray.direction;
   const double k = slope_;
   const double r = radius_;
-  double best = tMax;
+  best = tMax;
   int part = -1;
   // Exercise 6.7: the double cone x^2 + y^2 = (r - k z)^2 along the ray.
   const double a = V.x * V.x + V.y * V.y - k * k * V.z * V.z;
@@ -45,6 +46,7 @@ bool Cone::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
       break;
     }
   }
+  if (kAnyHit && part >= 0) return part;
   if (capped_ && V.z != 0.0) {
     const double t = -S.z / V.z;  // the base plane z = 0
     if (t > tMin && t < best) {
@@ -56,11 +58,22 @@ bool Cone::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
       }
     }
   }
+  return part;
+}
+
+bool Cone::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  double best = 0.0;
+  const int part = firstHit<false>(ray, tMin, tMax, best);
   if (part < 0) return false;
   hit.t = best;
   hit.uv = Vec2(0.0);  // computed by surface()
   hit.part = part;
   return true;
+}
+
+bool Cone::occluded(const Ray& ray, double tMin, double tMax) const {
+  double best = 0.0;
+  return firstHit<true>(ray, tMin, tMax, best) >= 0;
 }
 
 SurfaceGeometry Cone::surface(const Ray& ray, const ShapeHit& hit) const {

@@ -16,10 +16,11 @@ Cylinder::Cylinder(double radius, double height, bool capped)
       height_(requirePositive("cylinder", "height", height)),
       capped_(capped) {}
 
-bool Cylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+template <bool kAnyHit>
+int Cylinder::firstHit(const Ray& ray, double tMin, double tMax, double& best) const {
   const Vec3& S = ray.origin;
   const Vec3& V = ray.direction;
-  double best = tMax;
+  best = tMax;
   int part = -1;
   // (6.74) with m = 1 and b halved: a t^2 + 2 bh t + c = 0. a = 0 means the ray is parallel to
   // the axis: its line lies on the lateral surface or never meets it, and only caps count.
@@ -54,6 +55,7 @@ bool Cylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit
       }
     }
   }
+  if (kAnyHit && part >= 0) return part;
   if (capped_ && V.z != 0.0) {
     // The cap planes z = 0 and z = h; a cap point must satisfy x^2 + y^2 <= r^2.
     const double invVz = 1.0 / V.z;
@@ -66,14 +68,26 @@ bool Cylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit
       if (x * x + y * y <= r2) {
         best = t;
         part = cap;
+        if (kAnyHit) return part;
       }
     }
   }
+  return part;
+}
+
+bool Cylinder::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
+  double best = 0.0;
+  const int part = firstHit<false>(ray, tMin, tMax, best);
   if (part < 0) return false;
   hit.t = best;
   hit.uv = Vec2(0.0);  // computed by surface(): atan2 is too dear for every candidate hit
   hit.part = part;
   return true;
+}
+
+bool Cylinder::occluded(const Ray& ray, double tMin, double tMax) const {
+  double best = 0.0;
+  return firstHit<true>(ray, tMin, tMax, best) >= 0;
 }
 
 SurfaceGeometry Cylinder::surface(const Ray& ray, const ShapeHit& hit) const {

@@ -20,6 +20,8 @@ class Cylinder final : public Shape {
   static const ShapeSpec& spec();
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
+  // Stops at the first part hit in (tMin, tMax), nearest or not.
+  bool occluded(const Ray& ray, double tMin, double tMax) const override;
   SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return capped_; }
@@ -35,6 +37,10 @@ class Cylinder final : public Shape {
   static constexpr int kTopCap = 2;
 
  private:
+  // The part hit (or -1) and its t: the nearest, or with kAnyHit the first one found.
+  template <bool kAnyHit>
+  int firstHit(const Ray& ray, double tMin, double tMax, double& best) const;
+
   double radius_;
   double height_;
   bool capped_;
