@@ -1,8 +1,12 @@
-// Intersector speed. Two families:
+// Intersector speed. Three families:
 // - BM_<example>: ns per Shape::intersect call (object space, through the virtual interface as
 //   the accelerator calls it) on a fixed pool of rays, half hitting and half missing, for the
 //   reference instance (the first example) of every shape in the shape catalog
 //   (geometry/shape_catalog.hpp): a new shape is measured by being in the catalog.
+// - BM_<example>/InBounds and BM_<example>/OccludedInBounds: ns per Shape::intersect and per
+//   Shape::occluded (the shadow-ray query, tMax infinite) on rays that all enter the shape's
+//   bounding box: from the same sphere, aimed at uniform points inside the bounds themselves,
+//   so no ray is rejected by a bounds test alone.
 // - BM_EmbreePrimaryRays/<scene>: primary rays of a 512x512 pinhole camera through the
 //   EmbreeAccelerator, one thread, reported as rays/s.
 #include <benchmark/benchmark.h>
@@ -59,18 +63,49 @@ std::vector<Ray> halfHittingRays(const Shape& shape, std::size_t count) {
   return hits;
 }
 
-void benchIntersector(benchmark::State& state, const ShapePtr& shape) {
-  const std::vector<Ray> rays = halfHittingRays(*shape, 4096);  // 4096 rays: fits in L2
-  const Shape& target = *shape;
+// Rays from the same sphere as halfHittingRays, aimed at uniform points inside the bounds:
+// every one enters them.
+std::vector<Ray> inBoundsRays(const Shape& shape, std::size_t count) {
+  std::mt19937_64 rng(4321);
+  const Bounds3 bounds = shape.bounds();
+  const Vec3 centre = 0.5 * (bounds.lower + bounds.upper);
+  const Vec3 half = 0.5 * (bounds.upper - bounds.lower);
+  const double distance = 4.5 * glm::length(half);  // the sphere of halfHittingRays
+  std::vector<Ray> rays;
+  while (rays.size() < count) {
+    const Vec3 origin = centre + distance * unitVector(rng);
+    const Vec3 target = centre + Vec3(uniform(rng, -half.x, half.x), uniform(rng, -half.y, half.y),
+                                      uniform(rng, -half.z, half.z));
+    rays.push_back({origin, glm::normalize(target - origin)});
+  }
+  return rays;
+}
+
+enum class Query { Intersect, Occluded };
+
+void benchQuery(benchmark::State& state, const Shape& target, const std::vector<Ray>& rays,
+                Query query) {
   std::size_t i = 0;
+  std::size_t hits = 0;
   for (auto _ : state) {
     ShapeHit hit;
-    const bool found = target.intersect(rays[i], 1e-9, kInfinity, hit);
+    const bool found = query == Query::Intersect ? target.intersect(rays[i], 1e-9, kInfinity, hit)
+                                                 : target.occluded(rays[i], 1e-9, kInfinity);
     benchmark::DoNotOptimize(found);
     benchmark::DoNotOptimize(hit);
+    hits += found;
     i = (i + 1) & (rays.size() - 1);
   }
   state.SetItemsProcessed(state.iterations());
+  state.counters["hit_fraction"] = double(hits) / double(state.iterations());
+}
+
+void benchIntersector(benchmark::State& state, const ShapePtr& shape) {
+  benchQuery(state, *shape, halfHittingRays(*shape, 4096), Query::Intersect);  // fits in L2
+}
+
+void benchInBounds(benchmark::State& state, const ShapePtr& shape, Query query) {
+  benchQuery(state, *shape, inBoundsRays(*shape, 4096), query);
 }
 
 // --- Embree, primary rays --------------------------------------------------------------------
@@ -156,8 +191,13 @@ int main(int argc, char** argv) {
   using namespace crossray;
   for (const ShapeSpec* spec : shapeCatalog()) {
     const ShapeExample& reference = spec->examples.front();
-    benchmark::RegisterBenchmark(("BM_" + std::string(reference.name)).c_str(), benchIntersector,
-                                 spec->make(reference));
+    const ShapePtr shape = spec->make(reference);
+    const std::string name = "BM_" + std::string(reference.name);
+    benchmark::RegisterBenchmark(name.c_str(), benchIntersector, shape);
+    benchmark::RegisterBenchmark((name + "/InBounds").c_str(), benchInBounds, shape,
+                                 Query::Intersect);
+    benchmark::RegisterBenchmark((name + "/OccludedInBounds").c_str(), benchInBounds, shape,
+                                 Query::Occluded);
   }
   for (const PrimaryRayScene& scene : kPrimaryRayScenes) {
     benchmark::RegisterBenchmark((std::string("BM_EmbreePrimaryRays/") + scene.name).c_str(),
