@@ -19,12 +19,12 @@ Cone::Cone(double radius, double height, bool capped)
       normalScale_(1.0 / std::sqrt(1.0 + slope_ * slope_)) {}
 
 template <bool kAnyHit>
-int Cone::firstHit(const Ray& ray, double tMin, double tMax, double& best) const {
+int Cone::firstHit(const Ray& ray, double tMin, double tMax, double& tHit) const {
   const Vec3& S = ray.origin;
   const Vec3& V = ray.direction;
   const double k = slope_;
   const double r = radius_;
-  best = tMax;
+  double best = tMax;  // a local: writes through tHit could alias the ray
   int part = -1;
   // Exercise 6.7: the double cone x^2 + y^2 = (r - k z)^2 along the ray.
   const double a = V.x * V.x + V.y * V.y - k * k * V.z * V.z;
@@ -46,7 +46,10 @@ int Cone::firstHit(const Ray& ray, double tMin, double tMax, double& best) const
       break;
     }
   }
-  if (kAnyHit && part >= 0) return part;
+  if (kAnyHit && part >= 0) {
+    tHit = best;
+    return part;
+  }
   if (capped_ && V.z != 0.0) {
     const double t = -S.z / V.z;  // the base plane z = 0
     if (t > tMin && t < best) {
@@ -58,6 +61,7 @@ int Cone::firstHit(const Ray& ray, double tMin, double tMax, double& best) const
       }
     }
   }
+  tHit = best;
   return part;
 }
 

@@ -17,10 +17,10 @@ Cylinder::Cylinder(double radius, double height, bool capped)
       capped_(capped) {}
 
 template <bool kAnyHit>
-int Cylinder::firstHit(const Ray& ray, double tMin, double tMax, double& best) const {
+int Cylinder::firstHit(const Ray& ray, double tMin, double tMax, double& tHit) const {
   const Vec3& S = ray.origin;
   const Vec3& V = ray.direction;
-  best = tMax;
+  double best = tMax;  // a local: writes through tHit could alias the ray
   int part = -1;
   // (6.74) with m = 1 and b halved: a t^2 + 2 bh t + c = 0. a = 0 means the ray is parallel to
   // the axis: its line lies on the lateral surface or never meets it, and only caps count.
@@ -55,7 +55,10 @@ int Cylinder::firstHit(const Ray& ray, double tMin, double tMax, double& best) c
       }
     }
   }
-  if (kAnyHit && part >= 0) return part;
+  if (kAnyHit && part >= 0) {
+    tHit = best;
+    return part;
+  }
   if (capped_ && V.z != 0.0) {
     // The cap planes z = 0 and z = h; a cap point must satisfy x^2 + y^2 <= r^2.
     const double invVz = 1.0 / V.z;
@@ -68,10 +71,11 @@ int Cylinder::firstHit(const Ray& ray, double tMin, double tMax, double& best) c
       if (x * x + y * y <= r2) {
         best = t;
         part = cap;
-        if (kAnyHit) return part;
+        if (kAnyHit) break;
       }
     }
   }
+  tHit = best;
   return part;
 }
 

@@ -39,7 +39,7 @@ class Cylinder final : public Shape {
  private:
   // The part hit (or -1) and its t: the nearest, or with kAnyHit the first one found.
   template <bool kAnyHit>
-  int firstHit(const Ray& ray, double tMin, double tMax, double& best) const;
+  int firstHit(const Ray& ray, double tMin, double tMax, double& tHit) const;
 
   double radius_;
   double height_;
