@@ -80,8 +80,9 @@ endif()
 add_subdirectory(regression)
 
 # The POV-Ray benchmark's two scene files cover the same pixels (bench/peers/): its coverage
-# check at a small size; skipped without POV-Ray (tools/install-peers).
+# check at a small size (label "peers": tools/quickstart test installs the peers through
+# tools/install-peers; skipped without POV-Ray).
 add_test(NAME peers/analytic_coverage
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
-set_tests_properties(peers/analytic_coverage PROPERTIES LABELS regression SKIP_RETURN_CODE 77)
+set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)

@@ -29,8 +29,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENE = os.path.join(HERE, "analytic.yaml")
 POV_SCENE = os.path.join(HERE, "analytic.pov")
-INSTALL_HINT = ("POV-Ray 3.7 is not installed: run tools/install-peers as root "
-                "(it runs apt-get install -y povray), or pass --povray PATH")
+INSTALL_HINT = ("POV-Ray 3.7 not installed (tools/install-peers installs Debian's povray as root; "
+                "or pass --povray PATH)")
 
 
 def object_names(scene_path):
