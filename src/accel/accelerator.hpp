@@ -1,9 +1,21 @@
 #pragma once
 // The ray queries every accelerator answers. Implementations are immutable after
-// construction, and both queries may be called concurrently from any number of threads.
+// construction, and every query may be called concurrently from any number of threads.
 #include "accel/scene_geometry.hpp"
 
 namespace crossray {
+
+// Up to kPacketSize rays queried together: coherent rays (a block of camera rays, their shadow
+// rays toward one light) that an accelerator may trace as one packet. Lane i's answer is
+// exactly what the single-ray query gives for rays[i], tMin[i], tMax[i]; inactive lanes are
+// not traced.
+inline constexpr int kPacketSize = 8;
+struct RayPacket {
+  Ray rays[kPacketSize];
+  double tMin[kPacketSize] = {};
+  double tMax[kPacketSize] = {};
+  bool active[kPacketSize] = {};
+};
 
 class Accelerator {
  public:
@@ -17,8 +29,31 @@ class Accelerator {
   // Whether anything lies in (tMin, tMax): the shadow-ray query, free to stop at any hit.
   virtual bool occluded(const Ray& worldRay, double tMin, double tMax) const = 0;
 
+  // intersect for each active lane: found[i] is its result and hits[i] its hit (untouched on a
+  // miss). Inactive lanes get found[i] = false. The default asks intersect lane by lane.
+  virtual void intersectPacket(const RayPacket& packet, SceneHit (&hits)[kPacketSize],
+                               bool (&found)[kPacketSize]) const;
+
+  // occluded for each active lane; inactive lanes get false. The default asks lane by lane.
+  virtual void occludedPacket(const RayPacket& packet, bool (&blocked)[kPacketSize]) const;
+
   // The description this accelerator was built from (for completeSurfaceRecord).
   virtual const SceneGeometry& geometry() const = 0;
 };
+
+inline void Accelerator::intersectPacket(const RayPacket& packet, SceneHit (&hits)[kPacketSize],
+                                         bool (&found)[kPacketSize]) const {
+  for (int i = 0; i < kPacketSize; ++i) {
+    found[i] =
+        packet.active[i] && intersect(packet.rays[i], packet.tMin[i], packet.tMax[i], hits[i]);
+  }
+}
+
+inline void Accelerator::occludedPacket(const RayPacket& packet,
+                                        bool (&blocked)[kPacketSize]) const {
+  for (int i = 0; i < kPacketSize; ++i) {
+    blocked[i] = packet.active[i] && occluded(packet.rays[i], packet.tMin[i], packet.tMax[i]);
+  }
+}
 
 }  // namespace crossray

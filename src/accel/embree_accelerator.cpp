@@ -183,17 +183,19 @@ bool monitorMemory(void* userPtr, ssize_t bytes, bool /*post*/) {
   return true;
 }
 
-// The context every query passes to Embree: the original double-precision ray and the nearest
-// analytic hit so far. Embree hands `embree` back to the callbacks, which cast it back.
+// The context every query passes to Embree: the original double-precision rays and the
+// nearest analytic hit so far, one entry per lane of the query (one for rtcIntersect1, eight
+// for rtcIntersect8). Embree hands `embree` back to the callbacks, which cast it back; a
+// callback's lane i is entry i.
 struct DoubleRayContext {
   RTCIntersectContext embree;
   const EmbreeAccelerator::Impl* impl;
   const Ray* worldRay;
-  double tMin;
-  double tMax;
-  double shapeT;  // t of the nearest analytic hit so far (valid while it is Embree's nearest)
-  std::uint32_t shapeIndex;
-  ShapeHit shapeHit;
+  const double* tMin;
+  const double* tMax;
+  double* shapeT;  // t of the nearest analytic hit so far (valid while it is Embree's nearest)
+  std::uint32_t* shapeIndex;
+  ShapeHit* shapeHit;
 };
 static_assert(std::is_standard_layout_v<DoubleRayContext>);
 static_assert(offsetof(DoubleRayContext, embree) == 0);
@@ -201,6 +203,14 @@ static_assert(offsetof(DoubleRayContext, embree) == 0);
 DoubleRayContext* doubleRayContext(RTCIntersectContext* context) {
   return reinterpret_cast<DoubleRayContext*>(context);
 }
+
+// The per-lane state a query of `lanes` rays keeps: its analytic hits so far.
+template <int lanes>
+struct LaneState {
+  double shapeT[lanes];
+  std::uint32_t shapeIndex[lanes];
+  ShapeHit shapeHit[lanes];
+};
 
 void shapeBounds(const RTCBoundsFunctionArguments* args) {
   const auto* impl = static_cast<const EmbreeAccelerator::Impl*>(args->geometryUserPtr);
@@ -214,102 +224,170 @@ void shapeBounds(const RTCBoundsFunctionArguments* args) {
   out.upper_z = roundedUp(b.upper.z);
 }
 
-// Queries go through rtcIntersect1 / rtcOccluded1 only, so callbacks see one ray (N == 1),
-// laid out as RTCRayHit / RTCRay.
+// Callbacks see N lanes (1 for rtcIntersect1, 8 for rtcIntersect8, also when Embree traces
+// one lane of a packet alone), laid out as RTCRayHitN / RTCRayN; lane i of the packet is lane i
+// of the context.
 void shapeIntersect(const RTCIntersectFunctionNArguments* args) {
-  if (args->N != 1 || args->valid[0] == 0) return;
   DoubleRayContext& context = *doubleRayContext(args->context);
-  RTCRayHit& rayHit = *reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const unsigned N = args->N;
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, N);
+  RTCHitN* rayHit = RTCRayHitN_HitN(args->rayhit, N);
   const std::uint32_t shapeIndex = context.impl->shapeOfPrimitive[args->primID];
   const ShapeInstance& instance = context.impl->geometry.shapes[shapeIndex];
-  // Only nearer hits count: the nearest analytic hit is known in double, a triangle's in float.
-  const bool nearestIsShape =
-      rayHit.hit.geomID == args->geomID && rayHit.hit.instID[0] == kInvalidId;
-  const double tMax = nearestIsShape ? context.shapeT
-                                     : std::min(context.tMax, static_cast<double>(rayHit.ray.tfar));
-  ShapeHit hit;
-  if (!instance.shape->intersect(toObjectSpace(instance.objectToWorld, *context.worldRay),
-                                 context.tMin, tMax, hit)) {
-    return;
+  for (unsigned i = 0; i < N; ++i) {
+    if (args->valid[i] == 0) continue;
+    // Only nearer hits count: the nearest analytic hit is known in double, a triangle's in
+    // float.
+    const bool nearestIsShape = RTCHitN_geomID(rayHit, N, i) == args->geomID &&
+                                RTCHitN_instID(rayHit, N, i, 0) == kInvalidId;
+    const double tMax =
+        nearestIsShape ? context.shapeT[i]
+                       : std::min(context.tMax[i], static_cast<double>(RTCRayN_tfar(ray, N, i)));
+    ShapeHit hit;
+    if (!instance.shape->intersect(toObjectSpace(instance.objectToWorld, context.worldRay[i]),
+                                   context.tMin[i], tMax, hit)) {
+      continue;
+    }
+    context.shapeT[i] = hit.t;
+    context.shapeIndex[i] = shapeIndex;
+    context.shapeHit[i] = hit;
+    // Rounded up so that Embree culls nothing nearer than the double-precision t.
+    RTCRayN_tfar(ray, N, i) = roundedUp(hit.t);
+    RTCHitN_u(rayHit, N, i) = 0.0f;
+    RTCHitN_v(rayHit, N, i) = 0.0f;
+    RTCHitN_Ng_x(rayHit, N, i) = 0.0f;
+    RTCHitN_Ng_y(rayHit, N, i) = 0.0f;
+    RTCHitN_Ng_z(rayHit, N, i) = 0.0f;
+    RTCHitN_primID(rayHit, N, i) = args->primID;
+    RTCHitN_geomID(rayHit, N, i) = args->geomID;
+    RTCHitN_instID(rayHit, N, i, 0) = args->context->instID[0];
   }
-  context.shapeT = hit.t;
-  context.shapeIndex = shapeIndex;
-  context.shapeHit = hit;
-  // Rounded up so that Embree culls nothing nearer than the double-precision t.
-  rayHit.ray.tfar = roundedUp(hit.t);
-  rayHit.hit.u = 0.0f;
-  rayHit.hit.v = 0.0f;
-  rayHit.hit.Ng_x = 0.0f;
-  rayHit.hit.Ng_y = 0.0f;
-  rayHit.hit.Ng_z = 0.0f;
-  rayHit.hit.primID = args->primID;
-  rayHit.hit.geomID = args->geomID;
-  rayHit.hit.instID[0] = args->context->instID[0];
 }
 
 void shapeOccluded(const RTCOccludedFunctionNArguments* args) {
-  if (args->N != 1 || args->valid[0] == 0) return;
   const DoubleRayContext& context = *doubleRayContext(args->context);
-  RTCRay& ray = *reinterpret_cast<RTCRay*>(args->ray);
   const ShapeInstance& instance =
       context.impl->geometry.shapes[context.impl->shapeOfPrimitive[args->primID]];
-  if (instance.shape->occluded(toObjectSpace(instance.objectToWorld, *context.worldRay),
-                               context.tMin, context.tMax)) {
-    ray.tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" marker
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] == 0) continue;
+    if (instance.shape->occluded(toObjectSpace(instance.objectToWorld, context.worldRay[i]),
+                                 context.tMin[i], context.tMax[i])) {
+      // Embree's "occluded" marker
+      RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+    }
   }
 }
 
 // The scene's mesh hit filter on a candidate triangle hit (alpha masks, single-sided
 // materials): a rejected candidate is invisible to both queries.
 void meshFilter(const RTCFilterFunctionNArguments* args, bool occlusion) {
-  if (args->N != 1 || args->valid[0] == 0) return;
   const DoubleRayContext& context = *doubleRayContext(args->context);
   const EmbreeAccelerator::Impl& impl = *context.impl;
-  const RTCHit& candidate = *reinterpret_cast<const RTCHit*>(args->hit);
-  const RTCRay& ray = *reinterpret_cast<const RTCRay*>(args->ray);
-  const bool instanced = candidate.instID[0] != kInvalidId;
-  const TopLevelGeometry& top = impl.topLevel[instanced ? candidate.instID[0] : candidate.geomID];
-  const MeshInstance& instance = impl.geometry.meshInstances[top.meshInstanceIndex];
-  SceneHit hit;
-  hit.t = static_cast<double>(ray.tfar);  // the candidate's distance
-  hit.kind = HitKind::Mesh;
-  hit.instanceIndex = top.meshInstanceIndex;
-  hit.triangleIndex = impl.meshes[instance.meshIndex].originalTriangle(candidate.primID);
-  hit.barycentric = Vec2(candidate.u, candidate.v);
-  if (!impl.geometry.meshHitFilter(impl.geometry, hit, *context.worldRay, occlusion))
-    args->valid[0] = 0;
+  const unsigned N = args->N;
+  for (unsigned i = 0; i < N; ++i) {
+    if (args->valid[i] == 0) continue;
+    const unsigned instID = RTCHitN_instID(args->hit, N, i, 0);
+    const bool instanced = instID != kInvalidId;
+    const TopLevelGeometry& top =
+        impl.topLevel[instanced ? instID : RTCHitN_geomID(args->hit, N, i)];
+    const MeshInstance& instance = impl.geometry.meshInstances[top.meshInstanceIndex];
+    SceneHit hit;
+    hit.t = static_cast<double>(RTCRayN_tfar(args->ray, N, i));  // the candidate's distance
+    hit.kind = HitKind::Mesh;
+    hit.instanceIndex = top.meshInstanceIndex;
+    hit.triangleIndex =
+        impl.meshes[instance.meshIndex].originalTriangle(RTCHitN_primID(args->hit, N, i));
+    hit.barycentric = Vec2(RTCHitN_u(args->hit, N, i), RTCHitN_v(args->hit, N, i));
+    if (!impl.geometry.meshHitFilter(impl.geometry, hit, context.worldRay[i], occlusion))
+      args->valid[i] = 0;
+  }
 }
 
 void meshIntersectFilter(const RTCFilterFunctionNArguments* args) { meshFilter(args, false); }
 void meshOccludedFilter(const RTCFilterFunctionNArguments* args) { meshFilter(args, true); }
 
+// Points the context at `lanes` rays and their state; every lane starts without a shape hit.
+template <int lanes>
 void initializeContext(DoubleRayContext& context, const EmbreeAccelerator::Impl* impl,
-                       const Ray& worldRay, double tMin, double tMax) {
+                       const Ray* worldRay, const double* tMin, const double* tMax,
+                       LaneState<lanes>& state) {
   rtcInitIntersectContext(&context.embree);
+  if (lanes > 1) context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.impl = impl;
-  context.worldRay = &worldRay;
+  context.worldRay = worldRay;
   context.tMin = tMin;
   context.tMax = tMax;
-  context.shapeT = tMax;
-  context.shapeIndex = 0;
-  context.shapeHit = ShapeHit{};
+  context.shapeT = state.shapeT;
+  context.shapeIndex = state.shapeIndex;
+  context.shapeHit = state.shapeHit;
+  for (int i = 0; i < lanes; ++i) {
+    state.shapeT[i] = tMax[i];
+    state.shapeIndex[i] = 0;
+  }
 }
 
 // The float interval contains the double one, so Embree's culling never loses a hit; the
 // exact bounds are applied in double by the callbacks and to triangle hits afterwards.
-void initializeRay(RTCRay& ray, const Ray& worldRay, float tNear, double tMax) {
-  ray.org_x = static_cast<float>(worldRay.origin.x);
-  ray.org_y = static_cast<float>(worldRay.origin.y);
-  ray.org_z = static_cast<float>(worldRay.origin.z);
-  ray.dir_x = static_cast<float>(worldRay.direction.x);
-  ray.dir_y = static_cast<float>(worldRay.direction.y);
-  ray.dir_z = static_cast<float>(worldRay.direction.z);
-  ray.tnear = tNear;
-  ray.tfar = std::isinf(tMax) ? std::numeric_limits<float>::infinity() : roundedUp(tMax);
-  ray.time = 0.0f;
-  ray.mask = ~0u;
-  ray.id = 0;
-  ray.flags = 0;
+void initializeRay(RTCRayN* ray, unsigned N, unsigned i, const Ray& worldRay, float tNear,
+                   double tMax) {
+  RTCRayN_org_x(ray, N, i) = static_cast<float>(worldRay.origin.x);
+  RTCRayN_org_y(ray, N, i) = static_cast<float>(worldRay.origin.y);
+  RTCRayN_org_z(ray, N, i) = static_cast<float>(worldRay.origin.z);
+  RTCRayN_dir_x(ray, N, i) = static_cast<float>(worldRay.direction.x);
+  RTCRayN_dir_y(ray, N, i) = static_cast<float>(worldRay.direction.y);
+  RTCRayN_dir_z(ray, N, i) = static_cast<float>(worldRay.direction.z);
+  RTCRayN_tnear(ray, N, i) = tNear;
+  RTCRayN_tfar(ray, N, i) =
+      std::isinf(tMax) ? std::numeric_limits<float>::infinity() : roundedUp(tMax);
+  RTCRayN_time(ray, N, i) = 0.0f;
+  RTCRayN_mask(ray, N, i) = ~0u;
+  RTCRayN_id(ray, N, i) = 0;
+  RTCRayN_flags(ray, N, i) = 0;
+}
+
+void initializeHit(RTCHitN* hit, unsigned N, unsigned i) {
+  RTCHitN_geomID(hit, N, i) = kInvalidId;
+  RTCHitN_primID(hit, N, i) = kInvalidId;
+  RTCHitN_instID(hit, N, i, 0) = kInvalidId;
+}
+
+enum class Resolved : std::uint8_t { Miss, Hit, Again };
+
+// Lane i of Embree's answer as a SceneHit. Again: a float triangle hit at or below tMin, which
+// must not hide a real hit behind it; the caller looks again from tNear past it.
+Resolved resolveHit(const EmbreeAccelerator::Impl& impl, const DoubleRayContext& context,
+                    RTCRayHitN* rayHit, unsigned N, unsigned i, SceneHit& hit, float& tNear) {
+  RTCRayN* ray = RTCRayHitN_RayN(rayHit, N);
+  RTCHitN* embreeHit = RTCRayHitN_HitN(rayHit, N);
+  const unsigned geomID = RTCHitN_geomID(embreeHit, N, i);
+  if (geomID == kInvalidId) return Resolved::Miss;
+  const unsigned instID = RTCHitN_instID(embreeHit, N, i, 0);
+  const TopLevelGeometry& top = impl.topLevel[instID != kInvalidId ? instID : geomID];
+  if (top.kind == TopLevelKind::Shapes) {
+    hit = SceneHit{};
+    hit.t = context.shapeT[i];
+    hit.kind = HitKind::Shape;
+    hit.instanceIndex = context.shapeIndex[i];
+    hit.shapeHit = context.shapeHit[i];
+    return Resolved::Hit;
+  }
+  const float tfar = RTCRayN_tfar(ray, N, i);
+  const double t = static_cast<double>(tfar);
+  if (t >= context.tMax[i]) return Resolved::Miss;
+  if (t <= context.tMin[i]) {
+    tNear = std::nextafter(tfar, std::numeric_limits<float>::infinity());
+    return Resolved::Again;
+  }
+  const MeshInstance& instance = impl.geometry.meshInstances[top.meshInstanceIndex];
+  hit = SceneHit{};
+  hit.t = t;
+  hit.kind = HitKind::Mesh;
+  hit.instanceIndex = top.meshInstanceIndex;
+  hit.triangleIndex =
+      impl.meshes[instance.meshIndex].originalTriangle(RTCHitN_primID(embreeHit, N, i));
+  // Embree's (u, v) = (w1, w2) of (6.60)
+  hit.barycentric = Vec2(RTCHitN_u(embreeHit, N, i), RTCHitN_v(embreeHit, N, i));
+  return Resolved::Hit;
 }
 
 }  // namespace
@@ -519,40 +597,15 @@ bool EmbreeAccelerator::intersect(const Ray& worldRay, double tMin, double tMax,
   // must not hide a real hit behind it, so look again past it (a few times at most).
   for (int attempt = 0; attempt < 4; ++attempt) {
     DoubleRayContext context;
-    initializeContext(context, impl_.get(), worldRay, tMin, tMax);
+    LaneState<1> state;
+    initializeContext(context, impl_.get(), &worldRay, &tMin, &tMax, state);
     RTCRayHit rayHit;
-    initializeRay(rayHit.ray, worldRay, tNear, tMax);
-    rayHit.hit.geomID = kInvalidId;
-    rayHit.hit.primID = kInvalidId;
-    rayHit.hit.instID[0] = kInvalidId;
+    auto* rayHitN = reinterpret_cast<RTCRayHitN*>(&rayHit);
+    initializeRay(RTCRayHitN_RayN(rayHitN, 1), 1, 0, worldRay, tNear, tMax);
+    initializeHit(RTCRayHitN_HitN(rayHitN, 1), 1, 0);
     rtcIntersect1(impl_->scene, &context.embree, &rayHit);
-    if (rayHit.hit.geomID == kInvalidId) return false;
-
-    const bool instanced = rayHit.hit.instID[0] != kInvalidId;
-    const TopLevelGeometry& top =
-        impl_->topLevel[instanced ? rayHit.hit.instID[0] : rayHit.hit.geomID];
-    if (top.kind == TopLevelKind::Shapes) {
-      hit = SceneHit{};
-      hit.t = context.shapeT;
-      hit.kind = HitKind::Shape;
-      hit.instanceIndex = context.shapeIndex;
-      hit.shapeHit = context.shapeHit;
-      return true;
-    }
-    const double t = static_cast<double>(rayHit.ray.tfar);
-    if (t >= tMax) return false;
-    if (t <= tMin) {
-      tNear = std::nextafter(rayHit.ray.tfar, std::numeric_limits<float>::infinity());
-      continue;
-    }
-    const MeshInstance& instance = impl_->geometry.meshInstances[top.meshInstanceIndex];
-    hit = SceneHit{};
-    hit.t = t;
-    hit.kind = HitKind::Mesh;
-    hit.instanceIndex = top.meshInstanceIndex;
-    hit.triangleIndex = impl_->meshes[instance.meshIndex].originalTriangle(rayHit.hit.primID);
-    hit.barycentric = Vec2(rayHit.hit.u, rayHit.hit.v);  // Embree's (u, v) = (w1, w2) of (6.60)
-    return true;
+    const Resolved resolved = resolveHit(*impl_, context, rayHitN, 1, 0, hit, tNear);
+    if (resolved != Resolved::Again) return resolved == Resolved::Hit;
   }
   return false;
 }
@@ -562,11 +615,76 @@ bool EmbreeAccelerator::occluded(const Ray& worldRay, double tMin, double tMax) 
   // whose intervals stop well short of the surfaces at either end.
   if (!embreeCanTrace(worldRay, tMin, tMax)) return false;
   DoubleRayContext context;
-  initializeContext(context, impl_.get(), worldRay, tMin, tMax);
+  LaneState<1> state;
+  initializeContext(context, impl_.get(), &worldRay, &tMin, &tMax, state);
   RTCRay ray;
-  initializeRay(ray, worldRay, std::max(0.0f, roundedDown(tMin)), tMax);
+  initializeRay(reinterpret_cast<RTCRayN*>(&ray), 1, 0, worldRay, std::max(0.0f, roundedDown(tMin)),
+                tMax);
   rtcOccluded1(impl_->scene, &context.embree, &ray);
   return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+// One rtcIntersect8 for the packet; a lane whose float hit lands at or below its tMin (rare:
+// rays leaving a surface) is asked again alone, so every lane gets the single-ray answer.
+void EmbreeAccelerator::intersectPacket(const RayPacket& packet, SceneHit (&hits)[kPacketSize],
+                                        bool (&found)[kPacketSize]) const {
+  static_assert(kPacketSize == 8, "the packet is traced with rtcIntersect8");
+  constexpr unsigned N = kPacketSize;
+  alignas(32) int valid[N];
+  DoubleRayContext context;
+  LaneState<N> state;
+  initializeContext(context, impl_.get(), packet.rays, packet.tMin, packet.tMax, state);
+  RTCRayHit8 rayHit;
+  auto* rayHitN = reinterpret_cast<RTCRayHitN*>(&rayHit);
+  bool any = false;
+  for (unsigned i = 0; i < N; ++i) {
+    found[i] = false;
+    const bool traced =
+        packet.active[i] && embreeCanTrace(packet.rays[i], packet.tMin[i], packet.tMax[i]);
+    valid[i] = traced ? -1 : 0;
+    any = any || traced;
+    initializeRay(RTCRayHitN_RayN(rayHitN, N), N, i, packet.rays[i],
+                  traced ? std::max(0.0f, roundedDown(packet.tMin[i])) : 0.0f,
+                  traced ? packet.tMax[i] : 0.0);
+    initializeHit(RTCRayHitN_HitN(rayHitN, N), N, i);
+  }
+  if (!any) return;
+  rtcIntersect8(valid, impl_->scene, &context.embree, &rayHit);
+  for (unsigned i = 0; i < N; ++i) {
+    if (valid[i] == 0) continue;
+    float tNear = 0.0f;
+    const Resolved resolved = resolveHit(*impl_, context, rayHitN, N, i, hits[i], tNear);
+    found[i] = resolved == Resolved::Again
+                   ? intersect(packet.rays[i], packet.tMin[i], packet.tMax[i], hits[i])
+                   : resolved == Resolved::Hit;
+  }
+}
+
+void EmbreeAccelerator::occludedPacket(const RayPacket& packet,
+                                       bool (&blocked)[kPacketSize]) const {
+  constexpr unsigned N = kPacketSize;
+  alignas(32) int valid[N];
+  DoubleRayContext context;
+  LaneState<N> state;
+  initializeContext(context, impl_.get(), packet.rays, packet.tMin, packet.tMax, state);
+  RTCRay8 ray;
+  auto* rayN = reinterpret_cast<RTCRayN*>(&ray);
+  bool any = false;
+  for (unsigned i = 0; i < N; ++i) {
+    blocked[i] = false;
+    const bool traced =
+        packet.active[i] && embreeCanTrace(packet.rays[i], packet.tMin[i], packet.tMax[i]);
+    valid[i] = traced ? -1 : 0;
+    any = any || traced;
+    initializeRay(rayN, N, i, packet.rays[i],
+                  traced ? std::max(0.0f, roundedDown(packet.tMin[i])) : 0.0f,
+                  traced ? packet.tMax[i] : 0.0);
+  }
+  if (!any) return;
+  rtcOccluded8(valid, impl_->scene, &context.embree, &ray);
+  for (unsigned i = 0; i < N; ++i) {
+    blocked[i] = valid[i] != 0 && ray.tfar[i] == -std::numeric_limits<float>::infinity();
+  }
 }
 
 }  // namespace crossray

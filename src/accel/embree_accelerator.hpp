@@ -53,6 +53,10 @@ class EmbreeAccelerator final : public Accelerator {
 
   bool intersect(const Ray& worldRay, double tMin, double tMax, SceneHit& hit) const override;
   bool occluded(const Ray& worldRay, double tMin, double tMax) const override;
+  // One rtcIntersect8 / rtcOccluded8 per packet, the same answers as the single-ray queries.
+  void intersectPacket(const RayPacket& packet, SceneHit (&hits)[kPacketSize],
+                       bool (&found)[kPacketSize]) const override;
+  void occludedPacket(const RayPacket& packet, bool (&blocked)[kPacketSize]) const override;
   const SceneGeometry& geometry() const override;
 
   const EmbreeBuildStats& stats() const;
