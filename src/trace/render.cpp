@@ -10,6 +10,7 @@
 #include "math/errors.hpp"
 #include "math/memory_budget.hpp"
 #include "scene/camera.hpp"
+#include "trace/primary_packet.hpp"
 #include "trace/tile_renderer.hpp"
 
 namespace crossray {
@@ -117,27 +118,38 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
   tiles.tileSize = options.tileSize;
   tiles.progress = options.progress;
 
+  // The camera ray through raster position (x, y) of pixel (px, py), with its differentials.
+  const auto cameraRay = [&](int px, int py, double x, double y, RayDifferentials& differentials) {
+    if (footprints) {
+      // GL's fine derivatives as llvmpipe takes them (docs/textures.md): differences across
+      // the pixel's 2 x 2 quad, along its own row and its own column; quads pair the
+      // columns (2k, 2k + 1) and the rows (2k, 2k + 1) of GL's bottom-up window y.
+      // Measured: the tracer's dFdx and dFdy of a texture coordinate then equal llvmpipe's
+      // to 1e-5 texels, for even and odd image heights. The sample's place in its pixel
+      // moves all four alike.
+      const double fx = x - px, fy = y - py;
+      const int x0 = px - (px & 1);
+      const int glY = height - 1 - py;
+      const int y0 = height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
+      differentials = {camera.generateRay(x0 + fx, y), camera.generateRay(x0 + 1 + fx, y),
+                       camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy), true};
+    }
+    return camera.generateRay(x, y);
+  };
+
+  static_assert(kBlockSize == kPacketSize, "a block's camera rays are one packet");
   const auto renderStart = std::chrono::steady_clock::now();
   const TileStats tileStats = renderTiles(
-      result.frame, tiles, [&](int px, int py, int, double x, double y, RayCounts& rays) {
-        RayDifferentials differentials;
-        if (footprints) {
-          // GL's fine derivatives as llvmpipe takes them (docs/textures.md): differences across
-          // the pixel's 2 x 2 quad, along its own row and its own column; quads pair the
-          // columns (2k, 2k + 1) and the rows (2k, 2k + 1) of GL's bottom-up window y.
-          // Measured: the tracer's dFdx and dFdy of a texture coordinate then equal llvmpipe's
-          // to 1e-5 texels, for even and odd image heights. The sample's place in its pixel
-          // moves all four alike.
-          const double fx = x - px, fy = y - py;
-          const int x0 = px - (px & 1);
-          const int glY = height - 1 - py;
-          const int y0 =
-              height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
-          differentials = {camera.generateRay(x0 + fx, y), camera.generateRay(x0 + 1 + fx, y),
-                           camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy),
-                           true};
+      result.frame, tiles,
+      [&](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts& rays) {
+        Ray primary[kPacketSize];
+        RayDifferentials differentials[kPacketSize];
+        for (int i = 0; i < block.count; ++i) {
+          primary[i] =
+              cameraRay(block.px[i], block.py[i], block.x[i], block.y[i], differentials[i]);
         }
-        return integrator.tracePrimary(camera.generateRay(x, y), differentials, tMin, tMax, rays);
+        tracePrimaryPacket(integrator, accelerator, primary, differentials, block.count, tMin, tMax,
+                           results, rays);
       });
   result.renderSeconds = secondsSince(renderStart);
   result.rays = tileStats.rays;

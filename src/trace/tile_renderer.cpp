@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <mutex>
 
 #include <tbb/blocked_range.h>
@@ -47,9 +48,55 @@ class ProgressBar {
   int shown_ = -1;
 };
 
+// One pixel's samples, summed in sample order.
+struct PixelSums {
+  Vec3 sum{0.0}, normalSum{0.0}, albedoSum{0.0};
+  double alphaSum = 0.0;
+  int kept = 0;
+  float depth = std::numeric_limits<float>::infinity();
+  std::uint32_t id = 0;
+
+  // Whether the sample was kept (finite).
+  bool add(const SampleResult& r, int s) {
+    if (s == 0) {  // depth and id are not averaged: they come from the first sample
+      depth = float(r.depth);
+      id = r.objectId;
+    }
+    if (!isFinite(r)) return false;  // dropped: the pixel is as it would be without this sample
+    ++kept;
+    sum += r.radiance;
+    alphaSum += r.alpha;
+    normalSum += r.normal;
+    albedoSum += r.albedo;
+    return true;
+  }
+
+  // Whether the pixel had a sample to average (otherwise its colour layers stay as they are).
+  bool write(Frame& frame, int px, int py) const {
+    const std::size_t i = frame.index(px, py);
+    frame.depth[i] = depth;
+    frame.objectId[i] = id;
+    if (kept == 0) return false;
+    const double inv = 1.0 / kept;
+    frame.rgba[i] = Vec4f(Vec3f(sum * inv), float(alphaSum * inv));
+    frame.normal[i] = Vec3f(normalSum * inv);
+    frame.albedo[i] = Vec3f(albedoSum * inv);
+    return true;
+  }
+};
+
 }  // namespace
 
 TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFunction& sample) {
+  return renderTiles(
+      frame, settings,
+      [&](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts& rays) {
+        for (int i = 0; i < block.count; ++i)
+          results[i] = sample(block.px[i], block.py[i], block.s, block.x[i], block.y[i], rays);
+      });
+}
+
+TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFunction& sample) {
   const PixelWindow w = frame.window;
   const int tile = std::max(1, settings.tileSize);
   const int tilesX = (w.width() + tile - 1) / tile;
@@ -68,41 +115,33 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFu
     const int x1 = std::min(x0 + tile, w.x1), y1 = std::min(y0 + tile, w.y1);
     std::uint64_t tileNonFinite = 0, tileEmpty = 0;
     RayCounts tileRays;
-    for (int py = y0; py < y1; ++py) {
-      for (int px = x0; px < x1; ++px) {
-        Vec3 sum(0.0), normalSum(0.0), albedoSum(0.0);
-        double alphaSum = 0.0;
-        int kept = 0;
-        float depth = std::numeric_limits<float>::infinity();
-        std::uint32_t id = 0;
+    for (int by = y0; by < y1; by += kBlockHeight) {
+      for (int bx = x0; bx < x1; bx += kBlockWidth) {
+        SampleBlock block;
+        for (int k = 0; k < kBlockSize; ++k) {
+          const int px = bx + k % kBlockWidth, py = by + k / kBlockWidth;
+          if (px >= x1 || py >= y1) continue;
+          block.px[block.count] = px;
+          block.py[block.count] = py;
+          ++block.count;
+        }
+        PixelSums sums[kBlockSize];
         for (int s = 0; s < spp; ++s) {
-          const Vec2 p = samplePosition(grid, spp, settings.seed, px, py, s);
-          const SampleResult r = sample(px, py, s, p.x, p.y, tileRays);
-          if (s == 0) {  // depth and id are not averaged: they come from the first sample
-            depth = float(r.depth);
-            id = r.objectId;
+          block.s = s;
+          for (int i = 0; i < block.count; ++i) {
+            const Vec2 p = samplePosition(grid, spp, settings.seed, block.px[i], block.py[i], s);
+            block.x[i] = p.x;
+            block.y[i] = p.y;
           }
-          if (!isFinite(r)) {  // dropped: the pixel is as it would be without this sample
-            ++tileNonFinite;
-            continue;
+          SampleResult results[kBlockSize];
+          sample(block, results, tileRays);
+          for (int i = 0; i < block.count; ++i) {
+            if (!sums[i].add(results[i], s)) ++tileNonFinite;
           }
-          ++kept;
-          sum += r.radiance;
-          alphaSum += r.alpha;
-          normalSum += r.normal;
-          albedoSum += r.albedo;
         }
-        const std::size_t i = frame.index(px, py);
-        if (kept == 0) {
-          ++tileEmpty;
-        } else {
-          const double inv = 1.0 / kept;
-          frame.rgba[i] = Vec4f(Vec3f(sum * inv), float(alphaSum * inv));
-          frame.normal[i] = Vec3f(normalSum * inv);
-          frame.albedo[i] = Vec3f(albedoSum * inv);
+        for (int i = 0; i < block.count; ++i) {
+          if (!sums[i].write(frame, block.px[i], block.py[i])) ++tileEmpty;
         }
-        frame.depth[i] = depth;
-        frame.objectId[i] = id;
       }
     }
     if (tileNonFinite) nonFinite += tileNonFinite;

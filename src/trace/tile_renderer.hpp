@@ -24,11 +24,31 @@ struct TileStats {
   RayCounts rays;                          // summed over the tiles' counters
 };
 
-// Computes one sample at raster position (x, y) of pixel (px, py), sample index s, counting
-// its rays into the tile's own counters (no shared state on the hot path).
+// Tiles are walked in blocks of kBlockWidth x kBlockHeight pixels (fewer at a tile's edge),
+// each sample index over the whole block at once, so that the block's camera rays can be
+// traced together (a packet). Each pixel still sums its own samples in sample order.
+inline constexpr int kBlockWidth = 4, kBlockHeight = 2, kBlockSize = kBlockWidth * kBlockHeight;
+
+// Sample s of `count` pixels: pixel (px[i], py[i]) at raster position (x[i], y[i]).
+struct SampleBlock {
+  int count = 0;
+  int s = 0;
+  int px[kBlockSize] = {}, py[kBlockSize] = {};
+  double x[kBlockSize] = {}, y[kBlockSize] = {};
+};
+
+// Computes the samples of a block (results[i] for pixel i < count), counting their rays into
+// the tile's own counters (no shared state on the hot path).
+using BlockFunction = std::function<void(const SampleBlock& block,
+                                         SampleResult (&results)[kBlockSize], RayCounts& rays)>;
+
+TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFunction& sample);
+
+// Computes one sample at raster position (x, y) of pixel (px, py), sample index s.
 using SampleFunction =
     std::function<SampleResult(int px, int py, int s, double x, double y, RayCounts& rays)>;
 
+// The same image from a function of one sample (each block's samples asked one by one).
 TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFunction& sample);
 
 }  // namespace crossray

@@ -100,13 +100,20 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
 
 SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferentials& differentials,
                                              double tMin, double tMax, RayCounts& counts) const {
+  SceneHit hit;
+  const bool found = accelerator_.intersect(ray, tMin, tMax, hit);
+  return shadePrimary(ray, differentials, found ? &hit : nullptr, counts);
+}
+
+SampleResult WhittedIntegrator::shadePrimary(const Ray& ray, const RayDifferentials& differentials,
+                                             const SceneHit* found, RayCounts& counts) const {
   SampleResult result;
   ++counts.primary;
-  SceneHit hit;
-  if (!accelerator_.intersect(ray, tMin, tMax, hit)) {
+  if (!found) {
     result.radiance = escaped(ray, differentials);
     return result;
   }
+  const SceneHit& hit = *found;
   const Shading s = shadingAt(ray, hit, differentials);
   result.alpha = 1.0;
   result.depth = hit.t * glm::length(ray.direction);

@@ -45,6 +45,10 @@ class WhittedIntegrator {
   // rasterizer's near and far planes clip. The depth AOV is the distance from the eye.
   SampleResult tracePrimary(const Ray& ray, const RayDifferentials& differentials, double tMin,
                             double tMax, RayCounts& counts) const;
+  // tracePrimary when the camera ray's nearest hit in [tMin, tMax] is already known (camera
+  // rays traced as a packet): `hit`, or nullptr when the ray missed.
+  SampleResult shadePrimary(const Ray& ray, const RayDifferentials& differentials,
+                            const SceneHit* hit, RayCounts& counts) const;
 
  private:
   struct Shading;  // the hit with its footprint, maps applied

@@ -1,0 +1,21 @@
+#pragma once
+// Camera rays traced as packets: a block of the tile renderer's pixels at one sample index
+// (trace/tile_renderer.hpp) goes to the accelerator as one packet query (accel/accelerator.hpp),
+// and each lane is then shaded on its own by the Whitted integrator, as tracePrimary would.
+// The packet query answers every lane exactly as the single-ray query does, so the image is
+// the same as with one tracePrimary per sample.
+#include "accel/accelerator.hpp"
+#include "trace/sample_result.hpp"
+#include "trace/whitted.hpp"
+
+namespace crossray {
+
+// The first `count` rays (count <= kPacketSize), each clipped to [tMin, tMax]; results[i] is
+// tracePrimary(rays[i], differentials[i], tMin, tMax).
+void tracePrimaryPacket(const WhittedIntegrator& integrator, const Accelerator& accelerator,
+                        const Ray (&rays)[kPacketSize],
+                        const RayDifferentials (&differentials)[kPacketSize], int count,
+                        double tMin, double tMax, SampleResult (&results)[kPacketSize],
+                        RayCounts& counts);
+
+}  // namespace crossray
