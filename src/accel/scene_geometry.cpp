@@ -186,6 +186,21 @@ std::optional<SurfaceRecord> auxiliarySurface(const SceneGeometry& geometry, con
   return meshSurface(geometry, aux);
 }
 
+void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit) {
+  if (hit.kind != HitKind::Mesh) return;
+  const TriangleMesh& mesh = *geometry.meshes[geometry.meshInstances[hit.instanceIndex].meshIndex];
+  const auto prefetch = [](const auto& attribute, std::uint32_t vertex) {
+    if (vertex < attribute.size()) __builtin_prefetch(&attribute[vertex]);
+  };
+  for (const std::uint32_t vertex : mesh.triangles[hit.triangleIndex]) {
+    prefetch(mesh.positions, vertex);
+    prefetch(mesh.normals, vertex);
+    prefetch(mesh.uvs, vertex);
+    prefetch(mesh.tangents, vertex);
+    prefetch(mesh.tangentSigns, vertex);
+  }
+}
+
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit) {
   return hit.kind == HitKind::Shape ? shapeSurface(geometry, worldRay, hit)

@@ -116,6 +116,11 @@ struct SurfaceRecord {
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit);
 
+// Asks the CPU to fetch what completeSurfaceRecord will read for a mesh hit (the triangle's
+// vertex attributes); nothing for a shape hit. Called for every hit of a packet before the
+// first record is completed, the packet's cache misses overlap instead of following each other.
+void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit);
+
 // Where an auxiliary ray of a ray differential (the ray through the neighbouring pixel, or
 // its reflection) meets the surface `hit` lies on, for texture footprints (7.20): the same
 // shape instance, or the plane of the same triangle with its vertex attributes extrapolated

@@ -19,6 +19,9 @@ void tracePrimaryPacket(const WhittedIntegrator& integrator, const Accelerator& 
   bool found[kPacketSize];
   accelerator.intersectPacket(packet, hits, found);
   for (int i = 0; i < count; ++i) {
+    if (found[i]) prefetchSurfaceRecord(accelerator.geometry(), hits[i]);
+  }
+  for (int i = 0; i < count; ++i) {
     results[i] =
         integrator.shadePrimary(rays[i], differentials[i], found[i] ? &hits[i] : nullptr, counts);
   }
