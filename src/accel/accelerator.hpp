@@ -7,8 +7,10 @@ namespace crossray {
 
 // Up to kPacketSize rays queried together: coherent rays (a block of camera rays, their shadow
 // rays toward one light) that an accelerator may trace as one packet. Lane i's answer is
-// exactly what the single-ray query gives for rays[i], tMin[i], tMax[i]; inactive lanes are
-// not traced.
+// the single-ray query's for rays[i], tMin[i], tMax[i] (analytic shapes exactly; Embree's
+// packet triangle kernels round differently, so a ray within float rounding of a triangle's
+// edge may hit the neighbouring triangle, or pass between the two); inactive lanes are not
+// traced.
 inline constexpr int kPacketSize = 8;
 struct RayPacket {
   Ray rays[kPacketSize];

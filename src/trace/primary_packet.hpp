@@ -2,8 +2,8 @@
 // Camera rays traced as packets: a block of the tile renderer's pixels at one sample index
 // (trace/tile_renderer.hpp) goes to the accelerator as one packet query (accel/accelerator.hpp),
 // and each lane is then shaded on its own by the Whitted integrator, as tracePrimary would.
-// The packet query answers every lane exactly as the single-ray query does, so the image is
-// the same as with one tracePrimary per sample.
+// The packet query answers every lane as the single-ray query does (up to rays through a
+// triangle's edge, accel/accelerator.hpp), so the image is that of one tracePrimary per sample.
 #include "accel/accelerator.hpp"
 #include "trace/sample_result.hpp"
 #include "trace/whitted.hpp"

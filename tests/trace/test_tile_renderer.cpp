@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "trace/sampling.hpp"
 #include "trace/tile_renderer.hpp"
@@ -101,6 +103,54 @@ TEST(TileRenderer, NonFiniteSamplesAreDroppedAndCounted) {
   // Pixel 0 keeps samples 0, 2, 3 (values 1, 3, 4): mean 8/3. Pixel 1 keeps 1, 2, 3.
   EXPECT_FLOAT_EQ(frame.rgba[0].x, 8.0f / 3.0f);
   EXPECT_FLOAT_EQ(frame.rgba[1].x, 2.0f);
+}
+
+// A 97 x 61 image in tiles of 7: blocks are 4 x 2 pixels of one tile, cut at the tile's edges,
+// every pixel in exactly one block, and each block sees the sample indices in order.
+TEST(TileRenderer, BlocksAreFourByTwoPixelsOfOneTileInSampleOrder) {
+  Frame frame(97, 61, {0, 0, 97, 61});
+  TileSettings settings;
+  settings.samplesPerPixel = 3;
+  settings.tileSize = 7;
+  settings.threads = 2;
+  std::vector<std::atomic<int>> visits(97 * 61);
+  std::atomic<bool> ok{true};
+  renderTiles(frame, settings,
+              [&](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts&) {
+                const int bx = block.px[0], by = block.py[0];
+                // Blocks start on the 4 x 2 grid of their tile (tiles start at multiples of 7).
+                if ((bx % 7) % 4 != 0 || (by % 7) % 2 != 0) ok = false;
+                for (int i = 0; i < block.count; ++i) {
+                  const int dx = block.px[i] - bx, dy = block.py[i] - by;
+                  if (dx < 0 || dx >= kBlockWidth || dy < 0 || dy >= kBlockHeight ||
+                      block.px[i] / 7 != bx / 7 || block.py[i] / 7 != by / 7)
+                    ok = false;
+                  if (block.s == 0) ++visits[std::size_t(block.py[i] * 97 + block.px[i])];
+                  results[i].radiance = Vec3(block.s);
+                }
+              });
+  EXPECT_TRUE(ok);
+  for (const auto& v : visits) EXPECT_EQ(v.load(), 1);
+  // Samples 0, 1, 2 averaged.
+  EXPECT_EQ(frame.rgba[0].x, 1.0f);
+}
+
+TEST(TileRenderer, ABlockFunctionGivesTheSameImageAsItsSamples) {
+  const PixelWindow full{0, 0, 97, 61};
+  Frame frame(97, 61, full);
+  TileSettings settings;
+  settings.samplesPerPixel = 4;
+  settings.seed = 42;
+  settings.threads = 2;
+  settings.tileSize = 9;
+  renderTiles(frame, settings,
+              [](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts& rays) {
+                for (int i = 0; i < block.count; ++i) {
+                  results[i] = syntheticSample(block.px[i], block.py[i], block.s, block.x[i],
+                                               block.y[i], rays);
+                }
+              });
+  EXPECT_TRUE(bitIdentical(render(1, 32, full).rgba, frame.rgba));
 }
 
 }  // namespace
