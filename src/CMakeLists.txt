@@ -4,10 +4,18 @@
 #   math -> geometry -> {input, accel}          shading (GLM only: the shared C++/GLSL source)
 #   math -> frame (the frame both renderers fill)
 #   input (every file crossray did not write) -> {texture, scene, image}
-#   {geometry, input, shading, texture} -> scene -> {trace, raster} -> check -> cli
+#   {geometry, input, shading, texture} -> scene -> {trace, raster} -> check
 #   {accel, frame, shading, texture} -> trace       {frame, shading} -> raster
 #   {frame, input} -> image -> cli
+# and a run-time module (a shared library opened when first needed: math/modules.hpp):
+#   {check, raster} -> raster_module, which the cli opens for raster and check
 # Each library takes every .cpp in its folder, so adding a file needs no CMake edit.
+
+# Position-independent code: the layers are linked into the command and into its run-time
+# modules. Without semantic interposition GCC still inlines and binds calls as it does for an
+# executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 function(crossray_library name dir)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${_sources})
@@ -17,6 +25,10 @@ endfunction()
 
 crossray_library(crossray_math math)
 target_link_libraries(crossray_math PUBLIC glm::glm)
+# Where math/modules.cpp looks for the run-time modules last: this build's folder of them, so
+# test and benchmark binaries elsewhere in the build tree find them.
+target_compile_definitions(crossray_math PRIVATE
+                           CROSSRAY_BUILD_MODULE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 # The frame both pipelines render into (frame/frame.hpp).
 crossray_library(crossray_frame frame)
@@ -118,6 +130,25 @@ crossray_embed_text(crossray_image crossray
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
 # report entries (cli/report_command.cpp) and check --json; found above for crossray_scene
-target_link_libraries(crossray PRIVATE crossray_accel crossray_check crossray_image crossray_input
-                      crossray_raster crossray_scene crossray_trace crossray_version
+target_link_libraries(crossray PRIVATE crossray_accel crossray_image crossray_input
+                      crossray_scene crossray_trace crossray_version
                       nlohmann_json::nlohmann_json)
+
+# A run-time module (math/modules.hpp): a shared library built from src/<dir>/ into the
+# command's folder, which the command opens when it needs it. It keeps its copies of the
+# static layers to itself (--exclude-libs) and exports only its entry; the command depends on
+# it (add_dependencies, which check_layers.py reads as a run-time link).
+function(crossray_module name dir)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(${name} MODULE ${_sources})
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+                        ${CMAKE_CURRENT_BINARY_DIR})
+  set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  target_link_libraries(${name} PRIVATE crossray_options)
+endfunction()
+
+# The raster pipeline and check: OSMesa loads LLVM, which only raster and check need.
+crossray_module(crossray_raster_module raster_module)
+target_link_libraries(crossray_raster_module PRIVATE crossray_check crossray_raster)
+add_dependencies(crossray crossray_raster_module)

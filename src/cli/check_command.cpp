@@ -18,6 +18,7 @@
 #include "check/check_scene.hpp"
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/modules.hpp"
 #include "cli/render_output.hpp"
 #include "image/compare.hpp"
 #include "image/html_report.hpp"
@@ -407,7 +408,7 @@ int runCheck(int argc, char** argv) {
       keepFrames(f, outDir, reportPath, options, stem, report);
     };
     try {
-      report.check = checkScene(scene, options);
+      report.check = rasterModule().checkScene(scene, options);
     } catch (const InputError& e) {
       // Invalid for these pipelines (too many lights for the raster path, a bad level, an
       // output that cannot be written): the scene cannot be checked.

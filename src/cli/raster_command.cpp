@@ -6,9 +6,9 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/modules.hpp"
 #include "cli/render_output.hpp"
 #include "image/image_io.hpp"
-#include "raster/raster_render.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -104,7 +104,7 @@ int runRaster(int argc, char** argv) {
   options.shadowMapSize = shadowMapSize.value_or(2048);
   // The scene's spp is the ray tracer's; the raster path defaults to 1 (pixel centres).
   options.samples = spp.value_or(1);
-  const RasterResult result = rasterScene(scene, options);
+  const RasterResult result = rasterModule().rasterScene(scene, options);
   for (const std::string& w : result.warnings)
     std::cerr << "crossray raster: warning: " << w << "\n";
 

@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """The build's layer links say what the includes do (docs/architecture.md, "Layers").
 
-For every library crossray_<layer> built from src/<layer>/ (and the crossray command, from
-src/cli/), compares the layers its sources include ('#include "<layer>/...') with the
+For every library crossray_<layer> built from src/<layer>/ (the crossray command, from src/cli/,
+and the run-time modules, crossray_module(NAME DIR) from src/DIR/), compares the layers its sources include ('#include "<layer>/...') with the
 crossray_* libraries src/CMakeLists.txt links it to:
   - no phantom link: every crossray_* library a layer links, it includes;
   - nothing used unlinked: every layer a layer includes is reachable through its links;
   - the links form no cycle.
+A module the command opens at run time counts as linked where CMake adds it as a dependency
+(add_dependencies(TARGET MODULE)): the target reaches the module's code through it. Such a
+run-time link needs no include (a lower layer may open a module that implements its interface:
+the OIIO module serves input and image through the command).
 Prints each violation and exits 1; exits 0 when the graph is clean.
 usage: check_layers.py SOURCE_DIR"""
 import os
@@ -21,6 +25,8 @@ NOT_LAYERS = {"crossray_options", "crossray_version"}
 layers = {}  # target -> folder
 for m in re.finditer(r"crossray_library\((crossray_\w+)\s+(\w+)\)", cmake):
     layers[m.group(1)] = m.group(2)
+for m in re.finditer(r"crossray_module\((crossray_\w+)\s+(\w+)\)", cmake):
+    layers[m.group(1)] = m.group(2)
 layers["crossray"] = "cli"
 folder_target = {folder: target for target, folder in layers.items()}
 
@@ -29,6 +35,11 @@ for m in re.finditer(r"target_link_libraries\((crossray\w*)\s([^)]*)\)", cmake):
     if m.group(1) in links:
         links[m.group(1)] |= {t for t in re.findall(r"\bcrossray_\w+", m.group(2))
                               if t not in NOT_LAYERS}
+
+runtime = {target: set() for target in layers}
+for m in re.finditer(r"add_dependencies\((crossray\w*)\s([^)]*)\)", cmake):
+    if m.group(1) in runtime:
+        runtime[m.group(1)] |= {t for t in re.findall(r"\bcrossray_\w+", m.group(2)) if t in layers}
 
 include = re.compile(r'^\s*#\s*include\s+"(\w+)/', re.M)
 includes = {}
@@ -44,12 +55,12 @@ for target, folder in layers.items():
 
 
 def reachable(target):
-    seen, todo = set(), list(links[target])
+    seen, todo = set(), list(links[target] | runtime[target])
     while todo:
         t = todo.pop()
         if t not in seen:
             seen.add(t)
-            todo.extend(links.get(t, ()))
+            todo.extend(links.get(t, ()) | runtime.get(t, set()))
     return seen
 
 
@@ -66,5 +77,6 @@ for target in sorted(layers):
 for p in problems:
     print("check_layers:", p)
 print(f"check_layers: {len(layers)} layers, {sum(map(len, links.values()))} links, "
+      f"{sum(map(len, runtime.values()))} run-time links, "
       f"{len(problems)} problem(s)")
 sys.exit(1 if problems else 0)
