@@ -7,8 +7,9 @@
 #   {geometry, input, shading, texture} -> scene -> {trace, raster} -> check
 #   {accel, frame, shading, texture} -> trace       {frame, shading} -> raster
 #   {frame, input} -> image -> cli
-# and a run-time module (a shared library opened when first needed: math/modules.hpp):
+# and two run-time modules (shared libraries opened when first needed: math/modules.hpp):
 #   {check, raster} -> raster_module, which the cli opens for raster and check
+#   {image, input} -> oiio_module, which input and image open for OIIO and OCIO
 # Each library takes every .cpp in its folder, so adding a file needs no CMake edit.
 
 # Position-independent code: the layers are linked into the command and into its run-time
@@ -56,9 +57,10 @@ foreach(_target OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
     endif()
   endforeach()
 endforeach()
-# Untrusted input: the one layer that reads files crossray did not write (see the top).
+# Untrusted input: the one layer that reads files crossray did not write (see the top). It
+# reads OpenEXR files through OpenEXR; its OIIO readers are in crossray_oiio_module (below).
 crossray_library(crossray_input input)
-target_link_libraries(crossray_input PUBLIC crossray_geometry PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(crossray_input PUBLIC crossray_geometry PRIVATE OpenEXR::OpenEXR)
 
 # Textures: decoding (through input), the MIP chains and cube maps both pipelines sample.
 crossray_library(crossray_texture texture)
@@ -115,11 +117,12 @@ target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crossray_version PUBLIC crossray_options)
 
 crossray_library(crossray_image image)
-# image reads files through input (the one pre-check and OIIO read of untrusted images) and
-# hashes them with OpenSSL's SHA-256.
+# image reads files through input (the one pre-check and OIIO read of untrusted images),
+# writes EXR through OpenEXR, and hashes files with OpenSSL's SHA-256. OIIO's display writers
+# and OCIO are in crossray_oiio_module (below).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(crossray_image PUBLIC crossray_frame PRIVATE crossray_input crossray_version OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO OpenSSL::Crypto
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(crossray_image PUBLIC crossray_frame PRIVATE crossray_input crossray_version OpenSSL::Crypto
+                      OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 # The shipped OCIO config is compiled in (a binary then needs no file beside it; $OCIO still
 # overrides it).
 crossray_embed_text(crossray_image crossray
@@ -152,3 +155,10 @@ endfunction()
 crossray_module(crossray_raster_module raster_module)
 target_link_libraries(crossray_raster_module PRIVATE crossray_check crossray_raster)
 add_dependencies(crossray crossray_raster_module)
+
+# OpenImageIO and OpenColorIO (which load some 260 libraries): input's readers of formats other
+# than crossray's own EXR, image's display transforms and PNG/JPEG writers.
+crossray_module(crossray_oiio_module oiio_module)
+target_link_libraries(crossray_oiio_module PRIVATE crossray_image crossray_input
+                      OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO)
+add_dependencies(crossray crossray_oiio_module)

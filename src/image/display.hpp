@@ -3,7 +3,9 @@
 // go through a display/view transform and are quantized to 8 bits. The config is $OCIO when
 // that is set, otherwise the one the project ships (ocio/config.ocio, compiled into the
 // library so an installed binary needs no file beside it): display "sRGB" with the views
-// "Standard" (the IEC 61966-2-1 sRGB curve) and "Raw" (values unchanged).
+// "Standard" (the IEC 61966-2-1 sRGB curve) and "Raw" (values unchanged). OCIO itself is
+// called in the run-time module (display_module.hpp); every function below but
+// ocioConfigSource loads it, and throws RenderError if it cannot.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -1,7 +1,5 @@
 #include "image/image_io.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -16,6 +14,8 @@
 #include <memory>
 
 #include "image/display.hpp"
+#include "image/display_module.hpp"
+#include "image/exr_file.hpp"
 #include "input/file_read.hpp"
 #include "input/image_decode.hpp"
 #include "math/errors.hpp"
@@ -58,20 +58,12 @@ bool validMetadataName(const std::string& name) {
   });
 }
 
-void setAttribute(OIIO::ImageSpec& spec, const std::string& name, const AttributeValue& value) {
-  if (const auto* s = std::get_if<std::string>(&value)) {
-    spec.attribute(name, *s);
-  } else if (const auto* i = std::get_if<int>(&value)) {
-    spec.attribute(name, *i);
-  } else {
-    spec.attribute(name, std::get<float>(value));
-  }
-}
-
-void addCommonAttributes(OIIO::ImageSpec& spec, const WriteOptions& options) {
-  spec.attribute("Software", std::string("crossray ") + kVersion);
-  spec.attribute("DateTime", localDateTime());
-  for (const Attribute& a : options.metadata) setAttribute(spec, "crossray:" + a.name, a.value);
+// Every file's attributes: Software, DateTime and the caller's metadata.
+std::vector<Attribute> commonAttributes(const WriteOptions& options) {
+  std::vector<Attribute> attributes{{"Software", std::string("crossray ") + kVersion},
+                                    {"DateTime", localDateTime()}};
+  for (const Attribute& a : options.metadata) attributes.push_back({"crossray:" + a.name, a.value});
+  return attributes;
 }
 
 void checkMetadata(const std::vector<Attribute>& metadata) {
@@ -90,79 +82,41 @@ void checkMetadata(const std::vector<Attribute>& metadata) {
   }
 }
 
-// What goes to OIIO: a spec and interleaved pixels in the spec's buffer format.
-struct Encoded {
-  OIIO::ImageSpec spec;
-  OIIO::TypeDesc bufferType;
-  std::vector<float> floats;
-  std::vector<std::uint8_t> bytes;
-  const void* data() const {
-    return floats.empty() ? static_cast<const void*>(bytes.data()) : floats.data();
-  }
-};
-
-Encoded encodeExr(const Image& image, const WriteOptions& options) {
-  const std::vector<ImageChannel>& channels = image.channels();
-  if (channels.empty()) throw InputError("cannot write an image without channels");
-  const int count = static_cast<int>(channels.size());
-  Encoded e;
-  e.spec = OIIO::ImageSpec(image.width(), image.height(), count, OIIO::TypeFloat);
-  e.bufferType = OIIO::TypeFloat;
-  e.spec.channelnames.clear();
-  // Data window at the image's origin inside a display window of the full frame.
-  e.spec.x = image.originX();
-  e.spec.y = image.originY();
-  e.spec.full_x = 0;
-  e.spec.full_y = 0;
-  e.spec.full_width = image.fullWidth();
-  e.spec.full_height = image.fullHeight();
+// The EXR file: half channels and compression by the precision, every file's attributes plus
+// crossray:colorSpace (OIIO 2.4 kept oiio:ColorSpace out of EXR headers).
+std::vector<unsigned char> encodeExrFile(const std::string& path, const Image& image,
+                                         const WriteOptions& options) {
   const bool half = options.precision == ExrPrecision::Half;
-  for (int c = 0; c < count; ++c) {
-    const std::string& name = channels[static_cast<std::size_t>(c)].name;
-    e.spec.channelnames.push_back(name);
-    if (name == "A") e.spec.alpha_channel = c;
-    if (name == "Z") e.spec.z_channel = c;
+  std::vector<std::string> halfChannels;
+  for (const ImageChannel& c : image.channels()) {
     // Z and id stay float in half files (see ExrPrecision::Half).
-    if (half)
-      e.spec.channelformats.push_back(name == "Z" || name == "id" ? OIIO::TypeFloat
-                                                                  : OIIO::TypeHalf);
+    if (half && c.name != "Z" && c.name != "id") halfChannels.push_back(c.name);
   }
-  e.spec.attribute("compression", half ? "piz" : "zip");
-  e.spec.attribute("oiio:ColorSpace", "lin_rec709");
-  e.spec.attribute("crossray:colorSpace", "lin_rec709");
-  // The EXR standard attribute for the primaries: Rec.709 red, green, blue, D65 white (x, y).
-  const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
-  e.spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), rec709);
-  addCommonAttributes(e.spec, options);
-
-  const std::size_t pixels =
-      static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
-  e.floats.resize(pixels * channels.size());
-  for (std::size_t c = 0; c < channels.size(); ++c) {
-    const std::vector<float>& values = channels[c].values;
-    for (std::size_t p = 0; p < pixels; ++p) e.floats[p * channels.size() + c] = values[p];
+  std::vector<Attribute> attributes = commonAttributes(options);
+  attributes.push_back({"crossray:colorSpace", std::string("lin_rec709")});
+  try {
+    return encodeExr(image, half ? ExrCompression::Piz : ExrCompression::Zip, halfChannels,
+                     attributes);
+  } catch (const InputError&) { throw; } catch (const std::bad_alloc&) {
+    throw RenderError(path + ": cannot write the image: out of memory");
+  } catch (const std::exception& e) {
+    throw RenderError(path + ": cannot write the image: " + e.what());
   }
-  return e;
 }
 
-Encoded encodeDisplay(const Image& image, const WriteOptions& options, bool withAlpha) {
+DisplayPixels encodeDisplay(const Image& image, const WriteOptions& options, bool withAlpha) {
   const DisplayView dv = resolveDisplayView(options.display, options.view);
-  Encoded e;
-  const int count = withAlpha ? 4 : 3;
-  e.spec = OIIO::ImageSpec(image.width(), image.height(), count, OIIO::TypeUInt8);
-  e.bufferType = OIIO::TypeUInt8;
-  e.spec.channelnames.assign({"R", "G", "B"});
-  if (withAlpha) {
-    e.spec.channelnames.push_back("A");
-    e.spec.alpha_channel = 3;
-    // toDisplay8 already un-premultiplied: OIIO must not divide by alpha a second time.
-    e.spec.attribute("oiio:UnassociatedAlpha", 1);
-  }
-  e.spec.attribute("oiio:ColorSpace", displayColorSpace(dv));
-  e.spec.attribute("crossray:display", dv.display);
-  e.spec.attribute("crossray:view", dv.view);
-  addCommonAttributes(e.spec, options);
-  e.bytes = toDisplay8(image, dv, withAlpha);
+  DisplayPixels e;
+  e.width = image.width();
+  e.height = image.height();
+  e.channels = withAlpha ? 4 : 3;
+  // toDisplay8 already un-premultiplied: OIIO must not divide by alpha a second time.
+  if (withAlpha) e.attributes.push_back({"oiio:UnassociatedAlpha", 1});
+  e.attributes.push_back({"oiio:ColorSpace", displayColorSpace(dv)});
+  e.attributes.push_back({"crossray:display", dv.display});
+  e.attributes.push_back({"crossray:view", dv.view});
+  for (Attribute& a : commonAttributes(options)) e.attributes.push_back(std::move(a));
+  e.values = toDisplay8(image, dv, withAlpha);
   return e;
 }
 
@@ -208,31 +162,6 @@ fs::path temporaryPathFor(const fs::path& target) {
   name += ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
   name += target.extension().string();
   return target.parent_path() / name;
-}
-
-// Encodes the file in memory. Writing through OIIO straight to disk is not safe: OIIO 2.4's
-// PNG writer ignores failed writes (a full disk leaves a truncated file and no error), so
-// OIIO only encodes and the bytes go to disk below, where every call is checked.
-std::vector<unsigned char> encodeFile(const std::string& path, const Encoded& encoded) {
-  auto failure = [&](const std::string& why) {
-    return RenderError(path + ": cannot write the image: " + why);
-  };
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  try {
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
-    if (!out) throw failure(OIIO::geterror());
-    if (!out->set_ioproxy(&memory) || !out->open(path, encoded.spec)) {
-      throw failure(out->geterror());
-    }
-    if (!out->write_image(encoded.bufferType, encoded.data())) {
-      const std::string why = out->geterror();
-      out->close();
-      throw failure(why);
-    }
-    if (!out->close()) throw failure(out->geterror());
-  } catch (const std::bad_alloc&) { throw failure("out of memory"); }
-  return bytes;
 }
 
 // Writes all of `bytes` to an open file and flushes it to the disk, so the rename cannot
@@ -285,10 +214,6 @@ void writeBytesAtomically(const std::string& path, const std::vector<unsigned ch
   if (ec) throw failure("renaming " + tmp.string() + " over it: " + ec.message());
   temporary.commit();
   syncFolder(target.parent_path().empty() ? fs::path(".") : target.parent_path());
-}
-
-void writeAtomically(const std::string& path, const Encoded& encoded) {
-  writeBytesAtomically(path, encodeFile(path, encoded), "image");
 }
 
 // The data window (ImageDecoder reads it) placed in the display window: the image's frame.
@@ -353,17 +278,20 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
   validateOutputPath(path);
   checkMetadata(options.metadata);
   const OutputKind kind = outputKind(path);
-  const Encoded encoded =
+  const std::vector<unsigned char> bytes =
       kind == OutputKind::Exr
-          ? encodeExr(image, options)
-          : encodeDisplay(image, options, kind == OutputKind::Png && options.displayAlpha);
-  writeAtomically(path, encoded);
+          ? encodeExrFile(path, image, options)
+          : displayModule().encode(
+                path,
+                encodeDisplay(image, options, kind == OutputKind::Png && options.displayAlpha));
+  writeBytesAtomically(path, bytes, "image");
 }
 
 std::vector<unsigned char> encodeDisplayPng(const Image& image, const WriteOptions& options) {
   checkMetadata(options.metadata);
   // The name only selects OIIO's PNG writer: the bytes stay in memory.
-  return encodeFile("embedded.png", encodeDisplay(image, options, options.displayAlpha));
+  return displayModule().encode("embedded.png",
+                                encodeDisplay(image, options, options.displayAlpha));
 }
 
 void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes) {

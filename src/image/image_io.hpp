@@ -1,9 +1,11 @@
 #pragma once
-// Writing what the pipelines render and reading images back, through OpenImageIO (which
-// stays out of this header). The output format follows the file name's extension:
+// Writing what the pipelines render and reading images back. The output format follows the
+// file name's extension:
 //   .exr               every channel of the image, scene-linear, lossless; the image's frame
-//                      (Image::setFrame) becomes the data window inside the display window
-//   .png .jpg .jpeg    the beauty through an OCIO display/view, 8 bits (display.hpp)
+//                      (Image::setFrame) becomes the data window inside the display window;
+//                      written through OpenEXR (exr_file.hpp)
+//   .png .jpg .jpeg    the beauty through an OCIO display/view, 8 bits (display.hpp), written
+//                      by OpenImageIO in the run-time module (display_module.hpp)
 // Writes are atomic: the file is written beside the target under a temporary name and
 // renamed over it only once complete, so a failed write leaves an existing file untouched.
 #include <cstdint>
@@ -46,10 +48,10 @@ void validateOutputPath(const std::string& path);
 // Writes `image` to `path` (see the top of this file). Besides options.metadata every file
 // gets Software = "crossray <version>" and DateTime (local time, "YYYY:MM:DD HH:MM:SS"); EXR
 // files also get chromaticities (Rec.709 primaries, D65) and crossray:colorSpace =
-// "lin_rec709" (OIIO 2.4 keeps oiio:ColorSpace out of EXR headers), display files
-// oiio:ColorSpace = the view's OCIO colour space. Throws InputError for a bad path,
-// extension, display/view or metadata name, RenderError (with the path and OIIO's message)
-// if writing fails.
+// "lin_rec709" (as OIIO 2.4 wrote them, keeping oiio:ColorSpace out of EXR headers), display
+// files oiio:ColorSpace = the view's OCIO colour space. Throws InputError for a bad path,
+// extension, display/view or metadata name, RenderError (with the path and OpenEXR's or OIIO's
+// message) if writing fails or the module for display files cannot be loaded.
 void writeImage(const std::string& path, const Image& image, const WriteOptions& options = {});
 
 // The display PNG writeImage would write for `image` (metadata, display/view and alpha as

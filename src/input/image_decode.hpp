@@ -1,9 +1,10 @@
 #pragma once
-// The one way crossray decodes an image it did not write through OpenImageIO (which stays out
-// of this header): from bytes checkImageBytes has accepted, through the reader of the format
-// those bytes are (never another one), with every size OIIO reports held against the same
-// ImageLimits before a pixel is decoded. Textures (texture/texture_image.hpp) and readImage
-// (image/image_io.hpp) both decode this way.
+// The one way crossray decodes an image it did not write, OpenEXR files through OpenEXR
+// (exr_decode.hpp), the other formats through OpenImageIO (which stays out of this layer: its
+// readers are in a run-time module, image_reader.hpp): from bytes
+// checkImageBytes has accepted, through the reader of the format those bytes are (never another
+// one), with every size OIIO reports held against the same ImageLimits before a pixel is decoded.
+// Textures (texture/texture_image.hpp) and readImage (image/image_io.hpp) both decode this way.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -16,6 +17,8 @@
 #include "input/image_format.hpp"
 
 namespace crossray {
+
+class ImageReader;  // image_reader.hpp
 
 // What the file's header says, as OIIO reads it (subimage 0, MIP level 0).
 struct ImageHeader {
@@ -47,7 +50,8 @@ class ImageDecoder {
   // checked.format. Throws InputError "<label>: ..." when OIIO cannot read the header, for a
   // deep or volume image, when the size OIIO reports (as RGBA float, and in the file's own
   // types; a tile likewise) exceeds `limits`, or when it differs from the size checkImageBytes
-  // found. The bytes must outlive the decoder.
+  // found, and RenderError when the module of OIIO readers cannot be loaded. The bytes must
+  // outlive the decoder.
   ImageDecoder(std::span<const std::uint8_t> input, const CheckedImageBytes& checked,
                const std::string& label, const ImageLimits& limits);
   ~ImageDecoder();
@@ -63,14 +67,14 @@ class ImageDecoder {
   void read(int channels, SampleType type, void* out);
 
  private:
-  struct Reader;
-  std::unique_ptr<Reader> reader_;
+  std::unique_ptr<ImageReader> reader_;
   ImageHeader header_;
 };
 
 // Runs `decode`, turning what OIIO and the libraries under it throw (std::bad_alloc,
 // std::length_error for absurd headers, OpenEXR's exceptions, anything else) into an
-// InputError "<label>: ..."; an InputError passes unchanged.
+// InputError "<label>: ..."; an InputError passes unchanged, and so does a RenderError (the
+// decoder module cannot be loaded).
 void guardDecoding(const std::string& label, const std::function<void()>& decode);
 
 }  // namespace crossray

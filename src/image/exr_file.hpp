@@ -1,0 +1,24 @@
+#pragma once
+// crossray's EXR files, written through OpenEXR itself (image_io.hpp decides what goes in):
+// one scanline part holding the image's channels under their names, the data window at the
+// image's frame inside a display window of the full frame, increasing-y line order, Rec.709
+// chromaticities, type "scanlineimage", and the given string, int and float attributes: the
+// header OpenImageIO wrote for the same image ("DateTime" is stored as OpenEXR's capDate, as
+// OIIO stores it and reads it back).
+#include <string>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace crossray {
+
+enum class ExrCompression { Zip, Piz };
+
+// The file's bytes. The channels named in `halfChannels` are stored as 16-bit half, the
+// others as 32-bit float. Throws InputError for an image without channels, and lets what
+// OpenEXR throws (a std::exception) through.
+std::vector<unsigned char> encodeExr(const Image& image, ExrCompression compression,
+                                     const std::vector<std::string>& halfChannels,
+                                     const std::vector<Attribute>& attributes);
+
+}  // namespace crossray
