@@ -36,8 +36,11 @@ void* moduleEntry(const std::string& file, const char* entry) {
         tried += "\n  " + path + ": not found";
         continue;
       }
-      // RTLD_LOCAL: the module's copies of crossray's code stay its own.
-      handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      // RTLD_LAZY: functions bind on first call, as for the libraries the command loads at
+      // start (binding all of OIIO's at once costs more than the call that needs them); the
+      // module is linked with --no-undefined. RTLD_LOCAL: its copies of crossray's code stay
+      // its own.
+      handle = ::dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
       if (handle != nullptr) break;
       const char* why = ::dlerror();
       tried += "\n  " + path + ": " + (why != nullptr ? why : "cannot be loaded");
