@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "math/errors.hpp"
 #include "math/memory_budget.hpp"
@@ -11,6 +12,7 @@
 #include "raster/gl_handles.hpp"
 #include "raster/gl_uniforms.hpp"
 #include "raster/gpu_scene.hpp"
+#include "raster/raster_session.hpp"
 #include "raster/raster_shaders.hpp"
 #include "raster/raster_testing.hpp"
 #include "raster/shadow_maps.hpp"
@@ -470,36 +472,99 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
                                                          const SceneTextures& textures,
                                                          const RasterOptions& options,
                                                          const std::string& mainFragment) {
-  const int width = scene.film.width, height = scene.film.height;
-  checkOptions(scene, options);
-  const Camera camera(scene.camera, width, height);
-  GlContext context(options.threads);
-  checkLimits(context.limits(), width, height, options);
+  RasterSession session(scene, textures, options, mainFragment);
   const auto start = std::chrono::steady_clock::now();
   RasterResult result;
-  result.renderer = context.renderer();
-
-  const Programs programs = buildPrograms(context, mainFragment, textures.environment() != nullptr);
-  const GpuTextures gpuTextures(context.gl(), scene, textures);
-  context.check("texture upload");
-  const GpuGeometry geometry = uploadGeometry(context.gl(), scene, options.tessellationLevel);
-  context.check("geometry upload");
-  result.triangles = geometry.triangles;
-  const ShadowMaps shadows = renderShadowMaps(context, programs.shadow.id(), scene, textures,
-                                              gpuTextures, geometry, options.shadowMapSize);
-  const FrameTargets targets = makeFrameTargets(context, width, height);
-  const ScenePasses passes(context, programs, scene, textures, gpuTextures, geometry, shadows,
-                           camera);
-  mainPass(context, passes);
-  if (options.samples > 1) {
-    result.samples = multisamplePass(context, passes, targets, options.samples, width, height);
-  }
-  result.frame = readBack(context, width, height);
-
+  result.renderer = session.renderer();
+  result.triangles = session.triangles();
+  session.drawShadowMaps();
+  result.samples = session.drawMain();
+  result.frame = session.readBack();
+  const RasterSession::SetupSeconds& setup = session.setupSeconds();
   result.renderSeconds =
+      setup.programs + setup.upload +
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point& start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - start).count();
+  start = now;
+  return seconds;
+}
+
+}  // namespace
+
+struct RasterSession::State {
+  State(const SceneDesc& s, const SceneTextures& t, const RasterOptions& o)
+      : scene(s), textures(t), options(o), camera(s.camera, s.film.width, s.film.height) {}
+  const SceneDesc& scene;
+  const SceneTextures& textures;
+  const RasterOptions options;
+  const Camera camera;
+  std::optional<GlContext> context;
+  std::optional<Programs> programs;
+  std::optional<GpuTextures> gpuTextures;
+  GpuGeometry geometry;
+  ShadowMaps shadows;
+  FrameTargets targets;
+  SetupSeconds setup;
+};
+
+RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textures,
+                             const RasterOptions& options, const std::string& mainFragment) {
+  const int width = scene.film.width, height = scene.film.height;
+  checkOptions(scene, options);
+  state_ = std::make_unique<State>(scene, textures, options);
+  State& s = *state_;
+  auto start = std::chrono::steady_clock::now();
+  const GlContext& context = s.context.emplace(options.threads);
+  checkLimits(context.limits(), width, height, options);
+  s.setup.context = secondsSince(start);
+  s.programs.emplace(buildPrograms(context, mainFragment, textures.environment() != nullptr));
+  s.setup.programs = secondsSince(start);
+  s.gpuTextures.emplace(context.gl(), scene, textures);
+  context.check("texture upload");
+  s.geometry = uploadGeometry(context.gl(), scene, options.tessellationLevel);
+  context.check("geometry upload");
+  s.shadows = allocateShadowMaps(context, scene, s.geometry, options.shadowMapSize);
+  s.targets = makeFrameTargets(context, width, height);
+  s.setup.upload = secondsSince(start);
+}
+
+RasterSession::~RasterSession() = default;
+
+const RasterSession::SetupSeconds& RasterSession::setupSeconds() const { return state_->setup; }
+std::size_t RasterSession::triangles() const { return state_->geometry.triangles; }
+std::size_t RasterSession::shadowPasses() const { return state_->shadows.passes.size(); }
+std::string RasterSession::renderer() const { return state_->context->renderer(); }
+
+void RasterSession::drawShadowMaps() {
+  const State& s = *state_;
+  renderShadowMaps(*s.context, s.programs->shadow.id(), s.scene, s.textures, *s.gpuTextures,
+                   s.geometry, s.shadows);
+}
+
+int RasterSession::drawMain() {
+  const State& s = *state_;
+  const GlContext& context = *s.context;
+  const int width = s.scene.film.width, height = s.scene.film.height;
+  context.gl().BindFramebuffer(GL_FRAMEBUFFER, s.targets.fbo.id());
+  const ScenePasses passes(context, *s.programs, s.scene, s.textures, *s.gpuTextures, s.geometry,
+                           s.shadows, s.camera);
+  mainPass(context, passes);
+  if (s.options.samples == 1) return 1;
+  return multisamplePass(context, passes, s.targets, s.options.samples, width, height);
+}
+
+Frame RasterSession::readBack() const {
+  return crossray::readBack(*state_->context, state_->scene.film.width, state_->scene.film.height);
+}
+
+void RasterSession::finish() const { state_->context->gl().Finish(); }
 
 std::vector<float> evaluateGlslProbe(const std::string& body, int paramsPerCase,
                                      const std::vector<float>& params, int cases) {

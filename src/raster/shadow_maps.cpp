@@ -84,12 +84,12 @@ struct ShadowPass {
 
 }  // namespace
 
-ShadowMaps renderShadowMaps(const GlContext& context, GLuint program, const SceneDesc& scene,
-                            const SceneTextures& textures, const GpuTextures& gpuTextures,
-                            const GpuGeometry& geometry, int mapSize) {
+ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
+                              const GpuGeometry& geometry, int mapSize) {
   const gl::Functions& gl = context.gl();
   const bool shadows = scene.settings.shadows && !geometry.items.empty();
   ShadowMaps maps;
+  maps.mapSize = mapSize;
   maps.layer.assign(scene.lights.size(), -1);
   maps.lightMatrix.assign(scene.lights.size(), Mat4(1.0));
   maps.lightNearFar.assign(scene.lights.size(), Vec2(0.0));
@@ -116,20 +116,6 @@ ShadowMaps renderShadowMaps(const GlContext& context, GLuint program, const Scen
       worldBounds.empty()
           ? 1.0
           : std::max(0.5 * glm::length(worldBounds.upper - worldBounds.lower), 1e-6);
-  const gl::Object shadowFbo(gl, gl::ObjectKind::Framebuffer);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo.id());
-  const GLenum none = GL_NONE;
-  gl.DrawBuffers(1, &none);
-  gl.ReadBuffer(GL_NONE);
-  gl.UseProgram(program);
-  const Uniforms u{gl, program};
-  u.i("uDiffuseMap", kFirstMapUnit);
-  gl.Viewport(0, 0, mapSize, mapSize);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(GL_LESS);
-  gl.Enable(GL_POLYGON_OFFSET_FILL);
-  gl.PolygonOffset(1.0f, 1.0f);  // §10.2.3
-  const ShadowPass pass{gl, u, scene, textures, gpuTextures, geometry};
   for (std::size_t l = 0; l < scene.lights.size(); ++l) {
     const LightDesc& light = scene.lights[l];
     if (light.type == LightType::Directional) {
@@ -140,7 +126,7 @@ ShadowMaps renderShadowMaps(const GlContext& context, GLuint program, const Scen
       const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
       const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
       maps.lightMatrix[l] = viewport * projection * view;  // (10.2)
-      pass.renderLayer(maps.directional.id(), maps.layer[l], projection * view);
+      maps.passes.push_back({maps.directional.id(), maps.layer[l], projection * view});
     } else {
       const double farthest = glm::length(glm::abs(light.position - center)) + radius;
       const double nearPlane = std::max(1e-4 * farthest, 1e-6);
@@ -151,13 +137,36 @@ ShadowMaps renderShadowMaps(const GlContext& context, GLuint program, const Scen
         const Mat4 view =
             glm::lookAt(light.position, light.position + kCubeFaces[std::size_t(face)].first,
                         kCubeFaces[std::size_t(face)].second);
-        pass.renderLayer(maps.cube.id(), 6 * maps.layer[l] + face, projection * view);
+        maps.passes.push_back({maps.cube.id(), 6 * maps.layer[l] + face, projection * view});
       }
     }
   }
+  return maps;
+}
+
+void renderShadowMaps(const GlContext& context, GLuint program, const SceneDesc& scene,
+                      const SceneTextures& textures, const GpuTextures& gpuTextures,
+                      const GpuGeometry& geometry, const ShadowMaps& maps) {
+  if (maps.passes.empty()) return;
+  const gl::Functions& gl = context.gl();
+  const gl::Object shadowFbo(gl, gl::ObjectKind::Framebuffer);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, shadowFbo.id());
+  const GLenum none = GL_NONE;
+  gl.DrawBuffers(1, &none);
+  gl.ReadBuffer(GL_NONE);
+  gl.UseProgram(program);
+  const Uniforms u{gl, program};
+  u.i("uDiffuseMap", kFirstMapUnit);
+  gl.Viewport(0, 0, maps.mapSize, maps.mapSize);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(1.0f, 1.0f);  // §10.2.3
+  const ShadowPass pass{gl, u, scene, textures, gpuTextures, geometry};
+  for (const ShadowMaps::Pass& p : maps.passes)
+    pass.renderLayer(p.texture, p.layer, p.lightProjection);
   gl.Disable(GL_POLYGON_OFFSET_FILL);
   context.check("shadow-map pass");
-  return maps;
 }
 
 }  // namespace crossray

@@ -17,13 +17,25 @@ struct ShadowMaps {
   std::vector<int> layer;          // per light: its layer (cube) in its array; -1 without shadows
   std::vector<Mat4> lightMatrix;   // per directional light: world to shadow-map coordinates
   std::vector<Vec2> lightNearFar;  // per point and spot light: its cube's near and far planes
+  // The depth passes of a frame: one per directional light, six per point and spot light.
+  struct Pass {
+    GLuint texture;
+    int layer;
+    Mat4 lightProjection;  // world to the layer's clip space
+  };
+  std::vector<Pass> passes;
+  int mapSize = 1;
 };
 
-// Allocates the maps and renders every light's with `program` (raster_shaders::kShadowVertex
-// and kShadowFragment: depth only, alpha-masked texels discarded) when the scene has shadows
-// and objects; `mapSize` is the side of each map and cube face.
-ShadowMaps renderShadowMaps(const GlContext& context, GLuint program, const SceneDesc& scene,
-                            const SceneTextures& textures, const GpuTextures& gpuTextures,
-                            const GpuGeometry& geometry, int mapSize);
+// Allocates the maps (the layers of every light when the scene has shadows and objects) and
+// sets up their passes; `mapSize` is the side of each map and cube face.
+ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
+                              const GpuGeometry& geometry, int mapSize);
+
+// Renders every pass of `maps` with `program` (raster_shaders::kShadowVertex and
+// kShadowFragment: depth only, alpha-masked texels discarded); once per frame.
+void renderShadowMaps(const GlContext& context, GLuint program, const SceneDesc& scene,
+                      const SceneTextures& textures, const GpuTextures& gpuTextures,
+                      const GpuGeometry& geometry, const ShadowMaps& maps);
 
 }  // namespace crossray
