@@ -8,3 +8,8 @@ target_link_libraries(bench_intersectors PRIVATE crossray_accel benchmark::bench
 # keeps every rtc* call in src/accel/embree_accelerator.cpp.
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE crossray_trace embree TBB::tbb)
+
+# bench_raster: a million triangles through the raster path (llvmpipe) with a shadow map; the
+# one-time costs apart from a frame's, 1 and 2 llvmpipe threads (one process each).
+add_executable(bench_raster bench_raster.cpp)
+target_link_libraries(bench_raster PRIVATE crossray_raster)
