@@ -126,22 +126,58 @@ void checkLimits(const GlLimits& limits, int width, int height, const RasterOpti
                         std::to_string(samples) + " samples (GL buffers, AOVs, output image)");
 }
 
+// What the scene's materials, lights and environment use, as GLSL constants before the main
+// and shadow fragment shaders' own code. llvmpipe runs both sides of a branch on a uniform,
+// masked, so every fragment would pay the texture lookups of map kinds no material has, the
+// alpha test no material asks for and shadow maps no light has; with these constants the
+// compiler drops the branches that are false for every object, and only those.
+std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures) {
+  bool hasMap[kMapCount] = {};
+  bool alphaMask = false;
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    const MaterialTextures& t = textures.material(std::uint32_t(m));
+    const std::shared_ptr<const MipChain>* chains[kMapCount] = {
+        &t.diffuse, &t.gloss, &t.emission, &t.roughness, &t.occlusion, &t.normal, &t.height};
+    for (int k = 0; k < kMapCount; ++k) hasMap[k] = hasMap[k] || bool(*chains[k]);
+    alphaMask = alphaMask || scene.materials[m].alphaMode == AlphaMode::Mask;
+  }
+  // As renderShadowMaps assigns the layers: every light when shadows are on and there are
+  // objects.
+  const bool shadows = scene.settings.shadows && !scene.objects.empty();
+  bool directionalShadows = false, cubeShadows = false;
+  for (const LightDesc& light : scene.lights) {
+    (light.type == LightType::Directional ? directionalShadows : cubeShadows) = shadows;
+  }
+  const bool reflectsEnvironment = textures.environment() && scene.settings.maxDepth > 0;
+  const auto text = [](bool b) { return b ? "true" : "false"; };
+  std::string constants = "const bool kSceneHasMap[" + std::to_string(kMapCount) + "] = bool[](";
+  for (int k = 0; k < kMapCount; ++k) constants += std::string(k ? ", " : "") + text(hasMap[k]);
+  constants += ");\n";
+  constants += std::string("const bool kSceneAlphaMask = ") + text(alphaMask) + ";\n";
+  constants +=
+      std::string("const bool kSceneDirectionalShadows = ") + text(directionalShadows) + ";\n";
+  constants += std::string("const bool kSceneCubeShadows = ") + text(cubeShadows) + ";\n";
+  constants +=
+      std::string("const bool kSceneReflectsEnvironment = ") + text(reflectsEnvironment) + ";\n";
+  return constants;
+}
+
 // The programs of the passes; the background's only with an environment.
 struct Programs {
   gl::Object main, shadow, background;
 };
 
-Programs buildPrograms(const GlContext& context, const std::string& mainFragment,
-                       bool environment) {
+Programs buildPrograms(const GlContext& context, const std::string& constants,
+                       const std::string& mainFragment, bool environment) {
   const auto program = [&](const std::string& name, const char* vertex,
                            const std::string& fragment) {
     return gl::Object::adopt(context.gl(), gl::ObjectKind::Program,
                              context.buildProgram(name, vertex, fragmentSource(fragment)));
   };
   Programs programs;
-  programs.main = program("raster_main", raster_shaders::kMainVertex, mainFragment);
-  programs.shadow =
-      program("raster_shadow", raster_shaders::kShadowVertex, raster_shaders::kShadowFragment);
+  programs.main = program("raster_main", raster_shaders::kMainVertex, constants + mainFragment);
+  programs.shadow = program("raster_shadow", raster_shaders::kShadowVertex,
+                            constants + raster_shaders::kShadowFragment);
   if (environment) {
     programs.background = program("raster_background", raster_shaders::kProbeVertex,
                                   raster_shaders::kBackgroundFragment);
@@ -524,7 +560,8 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   const GlContext& context = s.context.emplace(options.threads);
   checkLimits(context.limits(), width, height, options);
   s.setup.context = secondsSince(start);
-  s.programs.emplace(buildPrograms(context, mainFragment, textures.environment() != nullptr));
+  s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures), mainFragment,
+                                   textures.environment() != nullptr));
   s.setup.programs = secondsSince(start);
   s.gpuTextures.emplace(context.gl(), scene, textures);
   context.check("texture upload");

@@ -103,10 +103,12 @@ float shadowVisibility(int i, vec3 P) {
   int layer = uLightShadowLayer[i];
   if (layer < 0) return 1.0;
   if (uLights[i].type == kLightDirectional) {
+    if (!kSceneDirectionalShadows) return 1.0;
     vec4 s = uLightMatrix[i] * vec4(P, 1.0);  // q = 1 for the orthographic map
     if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
     return texture(uDirectionalShadows, vec4(s.xy, float(layer), s.z));
   }
+  if (!kSceneCubeShadows) return 1.0;
   vec3 d = P - uLights[i].position;
   float m = max(abs(d.x), max(abs(d.y), abs(d.z)));  // view depth in the face GL selects
   float n = uLightNearFar[i].x;
@@ -118,13 +120,13 @@ float shadowVisibility(int i, vec3 P) {
 // Map k at the fragment's uv moved by `texels` level-0 texels; 1 without the map. The
 // implicit derivatives of st choose the level (7.20), as the tracer's ray differentials do.
 vec4 mapTexel(int k, sampler2D map, vec2 texels) {
-  if (!uHasMap[k]) return vec4(1.0);
+  if (!kSceneHasMap[k] || !uHasMap[k]) return vec4(1.0);
   vec2 st = TexCoord_Transform(vTexCoord, uMapOffset[k], uMapRotation[k], uMapScale[k]);
   return texture(map, st + texels / vec2(textureSize(map, 0)));
 }
 
 void main() {
-  if (uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasMap[kMapDiffuse], uDiffuseMap, vTexCoord,
+  if (kSceneAlphaMask && uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasMap[kMapDiffuse], uDiffuseMap, vTexCoord,
                                                                uMapOffset[kMapDiffuse], uMapRotation[kMapDiffuse],
                                                                uMapScale[kMapDiffuse]),
                                        uAlphaCutoff)) {
@@ -144,10 +146,10 @@ void main() {
   texels.occlusion = mapTexel(kMapOcclusion, uOcclusionMap, vec2(0.0)).r;
   MaterialPoint m = Material_Apply(uMaterial, texels);
   NormalMaps maps;
-  maps.hasNormalMap = uHasMap[kMapNormal];
+  maps.hasNormalMap = kSceneHasMap[kMapNormal] && uHasMap[kMapNormal];
   maps.normalTexel = mapTexel(kMapNormal, uNormalMap, vec2(0.0)).rgb;
   maps.normalScale = uNormalScale;
-  maps.hasHeightMap = uHasMap[kMapHeight];
+  maps.hasHeightMap = kSceneHasMap[kMapHeight] && uHasMap[kMapHeight];
   maps.heights = vec4(mapTexel(kMapHeight, uHeightMap, vec2(1.0, 0.0)).r,
                       mapTexel(kMapHeight, uHeightMap, vec2(-1.0, 0.0)).r,
                       mapTexel(kMapHeight, uHeightMap, vec2(0.0, 1.0)).r,
@@ -169,7 +171,7 @@ void main() {
   }
   // One bounce off mirrors into the environment only (docs/pipelines.md): the raster path
   // does not see other objects in a mirror.
-  if (uReflectEnvironment && uMirror != vec3(0.0)) {
+  if (kSceneReflectsEnvironment && uReflectEnvironment && uMirror != vec3(0.0)) {
     vec3 R = Reflect_Mirror(N, V);  // (6.90)
     color += uMirror * uEnvironmentIntensity * texture(uEnvironment, uWorldToEnvironment * R).rgb;
   }
@@ -232,7 +234,7 @@ uniform vec2 uMapScale;
 uniform sampler2D uDiffuseMap;
 in vec2 vTexCoord;
 void main() {
-  if (uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
+  if (kSceneAlphaMask && uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
                                                                uMapRotation, uMapScale),
                                        uAlphaCutoff)) {
     discard;
