@@ -20,6 +20,16 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
+// The intersection tests run for both ways of finding the quartic's first root.
+class TorusMethod : public ::testing::TestWithParam<TorusRoots> {};
+
+INSTANTIATE_TEST_SUITE_P(Roots, TorusMethod,
+                         ::testing::Values(TorusRoots::ClosedForm, TorusRoots::Bracketed),
+                         [](const ::testing::TestParamInfo<TorusRoots>& roots) {
+                           return roots.param == TorusRoots::ClosedForm ? "ClosedForm"
+                                                                        : "Bracketed";
+                         });
+
 // --- Hand-computed cases -------------------------------------------------------------------
 
 TEST(Torus, RejectsBadParameters) {
@@ -50,8 +60,8 @@ TEST(Torus, RejectsBadParameters) {
 // Along the x axis from (10, 0, 0) towards the origin a torus with r1 = 3, r2 = 1 is crossed
 // at x = 4, 2, -2, -4: t = 10 - (r1 + r2), 10 - (r1 - r2), 10 + (r1 - r2), 10 + (r1 + r2).
 // These points are exact in binary and the roots come out within a few ulps of them.
-TEST(Torus, AlongTheXAxisHitsAllFourCrossingsInOrder) {
-  const Torus torus(3.0, 1.0);
+TEST_P(TorusMethod, AlongTheXAxisHitsAllFourCrossingsInOrder) {
+  const Torus torus(3.0, 1.0, GetParam());
   const Ray ray{Vec3(10, 0, 0), Vec3(-1, 0, 0)};
   const double expected[4] = {6.0, 8.0, 12.0, 14.0};
   const double normalX[4] = {1.0, -1.0, 1.0, -1.0};
@@ -72,9 +82,9 @@ TEST(Torus, AlongTheXAxisHitsAllFourCrossingsInOrder) {
   EXPECT_FALSE(torus.intersect(ray, 1e-9, 5.9, hit));
 }
 
-TEST(Torus, ParameterIsInTheRaysOwnUnits) {
+TEST_P(TorusMethod, ParameterIsInTheRaysOwnUnits) {
   // A non-unit direction (object-space rays are not renormalized, 6.51): t halves.
-  const Torus torus(3.0, 1.0);
+  const Torus torus(3.0, 1.0, GetParam());
   ShapeHit hit;
   ASSERT_TRUE(torus.intersect({Vec3(10, 0, 0), Vec3(-2, 0, 0)}, 1e-9, kInfinity, hit));
   EXPECT_NEAR(hit.t, 3.0, 8 * kEps * 3);
@@ -82,8 +92,8 @@ TEST(Torus, ParameterIsInTheRaysOwnUnits) {
   EXPECT_NEAR(hit.t, 6000.0, 8 * kEps * 6000);
 }
 
-TEST(Torus, FromAboveOntoTheTopAndThroughTheHole) {
-  const Torus torus(3.0, 1.0);
+TEST_P(TorusMethod, FromAboveOntoTheTopAndThroughTheHole) {
+  const Torus torus(3.0, 1.0, GetParam());
   ShapeHit hit;
   // Straight down onto the top circle (rho = r1, z = r2): t = 10 - r2, normal +z.
   const Ray down{Vec3(3, 0, 10), Vec3(0, 0, -1)};
@@ -111,8 +121,8 @@ TEST(Torus, FromAboveOntoTheTopAndThroughTheHole) {
 // rho = r1 + sqrt(2 delta - delta^2), t = 10 - sqrt(rho^2 - r1^2). The top circle is where
 // the torus's Gaussian curvature vanishes: the contact is of fourth order, so the quartic
 // has four clustered roots there, the hardest tangent case. At z = r2 + delta: a miss.
-TEST(Torus, GrazingTheTopCircleOfZeroCurvature) {
-  const Torus torus(3.0, 1.0);
+TEST_P(TorusMethod, GrazingTheTopCircleOfZeroCurvature) {
+  const Torus torus(3.0, 1.0, GetParam());
   for (double delta : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-11}) {
     const double z = 1.0 - delta;
     const Ray ray{Vec3(3, -10, z), Vec3(0, 1, 0)};
@@ -130,8 +140,8 @@ TEST(Torus, GrazingTheTopCircleOfZeroCurvature) {
   }
 }
 
-TEST(Torus, RayFromInsideTheTubeFindsTheExit) {
-  const Torus torus(3.0, 1.0);
+TEST_P(TorusMethod, RayFromInsideTheTubeFindsTheExit) {
+  const Torus torus(3.0, 1.0, GetParam());
   ShapeHit hit;
   // From the tube's centre circle every direction in the tube's cross-section exits at 1.
   for (const Vec3 d : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 0, 1), Vec3(0.6, 0, -0.8)}) {
@@ -146,8 +156,8 @@ TEST(Torus, RayFromInsideTheTubeFindsTheExit) {
   EXPECT_NEAR(hit.t, std::sqrt(7.0), 8 * kEps * 3);
 }
 
-TEST(Torus, RayStartingOnTheSurfaceDoesNotReHitItself) {
-  const Torus torus(3.0, 1.0);
+TEST_P(TorusMethod, RayStartingOnTheSurfaceDoesNotReHitItself) {
+  const Torus torus(3.0, 1.0, GetParam());
   ShapeHit hit;
   // From (4, 0, 0) into the tube: the exit at (2, 0, 0), not the origin's own root at 0.
   ASSERT_TRUE(torus.intersect({Vec3(4, 0, 0), Vec3(-1, 0, 0)}, 1e-9, kInfinity, hit));
@@ -550,12 +560,12 @@ class RandomRays {
   std::mt19937_64 rng_;
 };
 
-TEST(Torus, MillionRandomRaysAgreeWithTheOracle) {
+TEST_P(TorusMethod, MillionRandomRaysAgreeWithTheOracle) {
   // Two shapes: a fat torus and a thin ring. Each ray starts outside the bounding sphere.
   const std::pair<double, double> shapes[2] = {{3.0, 1.0}, {1.0, 0.05}};
   Stats all;
   for (const auto& [r1, r2] : shapes) {
-    const Torus torus(r1, r2);
+    const Torus torus(r1, r2, GetParam());
     RandomRays random(torus, 0x70125u + static_cast<std::uint64_t>(r2 * 1000));
     struct Family {
       const char* name;
@@ -587,9 +597,9 @@ TEST(Torus, MillionRandomRaysAgreeWithTheOracle) {
 // Rays from inside the tube (refraction) and from the surface (secondary rays, tMin > 0),
 // judged by the same oracle. From the surface the direction is kept at least 3 degrees off
 // the tangent plane: closer, the origin's own rounding (~eps r1) is ambiguous against tMin.
-TEST(Torus, RaysFromInsideAndFromTheSurfaceAgreeWithTheOracle) {
+TEST_P(TorusMethod, RaysFromInsideAndFromTheSurfaceAgreeWithTheOracle) {
   for (const auto& [r1, r2] : {std::pair{3.0, 1.0}, std::pair{1.0, 0.05}}) {
-    const Torus torus(r1, r2);
+    const Torus torus(r1, r2, GetParam());
     RandomRays random(torus, 0x1251deu + static_cast<std::uint64_t>(r2 * 1000));
     Stats inside, surface;
     RayCheck checkInside(torus, inside), checkSurface(torus, surface);
@@ -627,9 +637,9 @@ TEST(Torus, RaysFromInsideAndFromTheSurfaceAgreeWithTheOracle) {
 // Tolerances: the gradient 4 (|P|^2 + r1^2 - r2^2) P - 8 r1^2 (x, y, 0) cancels in its x and
 // y parts to 8 r1 (rho - r1) (x, y) / rho, so its rounding is ~eps r1 / r2 relative to its
 // length; 32 eps (1 + r1/r2) leaves room.
-TEST(Torus, NormalIsTheNormalizedGradient) {
+TEST_P(TorusMethod, NormalIsTheNormalizedGradient) {
   for (const auto& [r1, r2] : {std::pair{3.0, 1.0}, std::pair{1.0, 0.05}}) {
-    const Torus torus(r1, r2);
+    const Torus torus(r1, r2, GetParam());
     const TorusGeometry geo{r1, r2};
     RandomRays random(torus, 0x404a1u + static_cast<std::uint64_t>(r2 * 1000));
     int checked = 0;
@@ -728,11 +738,60 @@ TEST(Torus, TessellationLiesOnTheSurfaceAndIsWatertight) {
   EXPECT_EQ(Torus(3.0, 1.0).tessellate(0).triangleCount(), 32u);  // level clamps to 1
 }
 
-TEST(Torus, OccludedMatchesIntersect) {
-  const Torus torus(3.0, 1.0);
+TEST_P(TorusMethod, OccludedMatchesIntersect) {
+  const Torus torus(3.0, 1.0, GetParam());
   EXPECT_TRUE(torus.occluded({Vec3(10, 0, 0), Vec3(-1, 0, 0)}, 1e-9, kInfinity));
   EXPECT_FALSE(torus.occluded({Vec3(10, 0, 0), Vec3(-1, 0, 0)}, 1e-9, 5.0));
   EXPECT_FALSE(torus.occluded({Vec3(0, 0, 10), Vec3(0, 0, -1)}, 1e-9, kInfinity));
+}
+
+// The two ways of finding the first root give the same hit or miss on every ray of the
+// oracle test's families and from the surface, and the same t to within the tolerance of
+// docs/conventions.md ("The torus's first root"): 1e-8 (r1 + r2) along the unit direction.
+// occluded() agrees with intersect() for both.
+TEST(Torus, ClosedFormAndBracketedRootsAgree) {
+  for (const auto& [r1, r2] : {std::pair{3.0, 1.0}, std::pair{1.0, 0.05}}) {
+    const Torus closed(r1, r2, TorusRoots::ClosedForm), bracketed(r1, r2, TorusRoots::Bracketed);
+    RandomRays random(closed, 0xa9ee5u + static_cast<std::uint64_t>(r2 * 1000));
+    const std::function<Ray()> families[] = {
+        [&] { return random.towardsTheBox(random.uniform(2, 5)); },
+        [&] { return random.towardsTheBox(1000); },
+        [&] { return random.grazing(random.uniform(2, 5)); },
+        [&] { return random.grazing(1000); },
+        [&] { return random.throughTheHole(random.uniform(2, 1000)); },
+        [&] { return random.special(random.uniform(2, 1000)); },
+    };
+    int hits = 0, rays = 0, disagreements = 0;
+    double largest = 0.0;  // the largest |t difference| along the unit direction / (r1 + r2)
+    const auto compare = [&](const Ray& ray, double tMin) {
+      ShapeHit a, b;
+      const bool hitA = closed.intersect(ray, tMin, kInfinity, a);
+      const bool hitB = bracketed.intersect(ray, tMin, kInfinity, b);
+      ++rays;
+      disagreements += hitA != hitB;
+      disagreements += closed.occluded(ray, tMin, kInfinity) != hitA;
+      disagreements += bracketed.occluded(ray, tMin, kInfinity) != hitB;
+      if (hitA && hitB) {
+        ++hits;
+        largest = std::max(largest, std::abs(a.t - b.t) * glm::length(ray.direction) / (r1 + r2));
+      }
+    };
+    for (const auto& family : families) {
+      for (int i = 0; i < 20000; ++i) compare(family(), 0.0);
+    }
+    for (int i = 0; i < 20000; ++i) {
+      const auto [q, n] = random.onSurface();
+      const Vec3 d = random.unitVector();
+      if (std::abs(glm::dot(d, n)) < std::sin(3.0 * kPi / 180.0)) continue;
+      const Ray ray{q, random.scaled(d)};
+      compare(ray, 1e-9 * (r1 + r2) / glm::length(ray.direction));
+    }
+    std::printf("r1 %g r2 %g: %d rays, %d hits, largest t difference %.3g (r1 + r2)\n", r1, r2,
+                rays, hits, largest);
+    EXPECT_EQ(disagreements, 0);
+    EXPECT_GT(hits, rays / 4);
+    EXPECT_LE(largest, 1e-8);
+  }
 }
 
 }  // namespace

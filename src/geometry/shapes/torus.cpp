@@ -10,6 +10,7 @@
 #include "geometry/shape_params.hpp"
 #include "geometry/tessellate.hpp"
 #include "math/errors.hpp"
+#include "math/roots.hpp"
 
 namespace crossray {
 namespace {
@@ -265,10 +266,30 @@ bool setUp(double r1, double rMinor, const Ray& ray, double tMin, double tMax, S
   return true;
 }
 
+// The first root of the quartic above `previous` (a root the polish moved to tMin or below;
+// -infinity at first) that can be a hit, by the torus's method: the book's closed forms
+// (§6.2.5), which solve for all four roots, or the bracket of the first root in the clipped
+// interval (docs/conventions.md, "The torus's first root").
+bool nextRoot(TorusRoots roots, const Setup& setup, double outer, double previous, double& u) {
+  const Quartic& q = setup.q;
+  if (roots == TorusRoots::ClosedForm) {
+    // Roots at or below uLow are behind tMin (the origin's own root for a secondary ray).
+    return smallestQuarticRootAbove(q.b, q.c, q.d, q.e, std::max(setup.uLow, previous), u);
+  }
+  // Roots lie in the clipped interval [0, uHigh]; the origin's own root for a secondary ray
+  // is at or below uLow <= 0.
+  const double uStart = std::max(0.0, previous + 1e-6 * outer);
+  if (!(uStart <= setup.uHigh)) return false;
+  Bracket bracket;
+  if (!firstRoot(q, uStart, setup.uHigh - uStart, bracket)) return false;
+  u = solveInBracket(q, bracket, outer);
+  return true;
+}
+
 }  // namespace
 
-Torus::Torus(double majorRadius, double minorRadius)
-    : r1_(validMajor(majorRadius)), r2_(validMinor(majorRadius, minorRadius)) {}
+Torus::Torus(double majorRadius, double minorRadius, TorusRoots roots)
+    : r1_(validMajor(majorRadius)), r2_(validMinor(majorRadius, minorRadius)), roots_(roots) {}
 
 bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const {
   Setup setup;
@@ -277,13 +298,10 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
   const double r2 = r2_ * r2_;
   const Vec3& O = setup.O;
   const Vec3& D = setup.D;
-  // Roots lie in the clipped interval [0, uHigh]; the origin's own root for a secondary ray is
-  // at or below uLow <= 0.
-  double uStart = 0.0;
-  for (int attempt = 0; attempt < 4 && uStart <= setup.uHigh; ++attempt) {
-    Bracket bracket;
-    if (!firstRoot(setup.q, uStart, setup.uHigh - uStart, bracket)) return false;
-    double u = solveInBracket(setup.q, bracket, outer);
+  double previous = -std::numeric_limits<double>::infinity();
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    double u = 0.0;
+    if (!nextRoot(roots_, setup, outer, previous, u)) return false;
     const double root = u;
     // One Newton step on the implicit function along the ray, in the distance form
     // g = (rho - r1)^2 + z^2 - r2^2 (6.75-6.76), which is evaluated from the point itself
@@ -298,7 +316,7 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
     if (std::abs(step) <= 1e-6 * outer) { u -= step; }
     const double t = (setup.s0 + u) * setup.invLength;
     if (!(t > tMin)) {  // the polish moved it to tMin or below: the next root
-      uStart = root + 1e-6 * outer;
+      previous = root;
       continue;
     }
     if (!(t < tMax)) return false;
@@ -311,6 +329,9 @@ bool Torus::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) c
 }
 
 bool Torus::occluded(const Ray& ray, double tMin, double tMax) const {
+  ShapeHit hit;
+  // The closed forms give every root at once: nothing is saved by stopping early.
+  if (roots_ == TorusRoots::ClosedForm) return intersect(ray, tMin, tMax, hit);
   Setup setup;
   if (!setUp(r1_, r2_, ray, tMin, tMax, setup)) return false;
   Bracket bracket;
@@ -320,7 +341,6 @@ bool Torus::occluded(const Ray& ray, double tMin, double tMax) const {
   const double margin = 2e-6 * (r1_ + r2_);
   const double uMax = tMax / setup.invLength - setup.s0;
   if (bracket.lo - margin > setup.uLow && bracket.hi + margin < uMax) return true;
-  ShapeHit hit;
   return intersect(ray, tMin, tMax, hit);
 }
 

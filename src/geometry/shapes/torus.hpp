@@ -13,13 +13,21 @@ namespace crossray {
 //
 // The intersection is solved in double (§6.2.5): the ray is first clipped to a bounding slab
 // and sphere, the quartic (6.80-6.82) is formed from the entry point (so its coefficients
-// have the torus's scale however far away the origin is), its first root in the clipped
-// interval is bracketed by Bernstein subdivision and found by safeguarded Newton (see
-// docs/conventions.md, "The torus's first root"), and polished by Newton on the implicit
-// function along the ray. occluded() stops at the bracket.
+// have the torus's scale however far away the origin is), its first root is found as
+// TorusRoots says, and polished by Newton on the implicit function along the ray.
+//
+// How the first root of the quartic is found (the scene's `render.torus_roots`; see
+// docs/conventions.md, "The torus's first root"). The hit or miss is the same either way.
+enum class TorusRoots {
+  ClosedForm,  // the book's closed-form quartic solution (§6.2.5), the default
+  Bracketed,   // bracketed in the clipped interval by Bernstein subdivision: faster; occluded()
+               // stops at the bracket
+};
+
 class Torus final : public Shape {
  public:
-  Torus(double majorRadius, double minorRadius);  // throws InputError (see above)
+  // Throws InputError (see above).
+  Torus(double majorRadius, double minorRadius, TorusRoots roots = TorusRoots::ClosedForm);
 
   // `shape: torus` in a scene file: its parameters and defaults, and test examples.
   static const ShapeSpec& spec();
@@ -34,10 +42,12 @@ class Torus final : public Shape {
 
   double majorRadius() const { return r1_; }
   double minorRadius() const { return r2_; }
+  TorusRoots roots() const { return roots_; }
 
  private:
   double r1_;
   double r2_;
+  TorusRoots roots_;
 };
 
 }  // namespace crossray
