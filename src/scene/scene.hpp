@@ -13,6 +13,7 @@
 
 #include "geometry/mesh.hpp"
 #include "geometry/shape.hpp"
+#include "geometry/shapes/torus.hpp"
 #include "math/transform.hpp"
 #include "math/types.hpp"
 #include "texture/texture_desc.hpp"
@@ -173,6 +174,9 @@ struct RenderSettings {
   // rayEpsilon * max(1, |P|_inf): the offset scales with the hit's magnitude.
   double rayEpsilon = 1e-7;
   LambertNormalization lambert = LambertNormalization::Book;
+  // How every torus finds its first root: the book's closed forms unless a scene asks for the
+  // bracketed method (docs/conventions.md, "The torus's first root").
+  TorusRoots torusRoots = TorusRoots::ClosedForm;
   Color background{0.0};       // seen where no object is hit, unless an environment is given
   int tessellationLevel = 16;  // raster path default (level semantics: Shape::tessellate)
 };

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -279,6 +280,10 @@ class Loader {
     if (auto x = f.get("lambert")) {
       r.lambert = x->choice<LambertNormalization>(
           {{"book", LambertNormalization::Book}, {"normalized", LambertNormalization::Normalized}});
+    }
+    if (auto x = f.get("torus_roots")) {
+      r.torusRoots = x->choice<TorusRoots>(
+          {{"closed_form", TorusRoots::ClosedForm}, {"bracketed", TorusRoots::Bracketed}});
     }
     r.background = f.color("background", r.background);
     if (auto x = f.get("tessellation"))
@@ -635,6 +640,7 @@ class Loader {
     }
     finishCamera();
     resolveObjects();
+    applyTorusRoots();
     return std::move(scene_);
   }
 
@@ -746,6 +752,24 @@ class Loader {
       }
       o.desc.material = static_cast<std::uint32_t>(it->second);
       scene_.objects.push_back(std::move(o.desc));
+    }
+  }
+
+  // Tori are built as their objects are read, which can be before the `render` section that
+  // ends up deciding torus_roots (an including file's comes after its includes' objects): they
+  // take the scene's final setting here. Objects that shared a torus (a definition's
+  // instances) share its replacement.
+  void applyTorusRoots() {
+    const TorusRoots roots = scene_.settings.torusRoots;
+    std::map<const Shape*, ShapePtr> rebuilt;
+    for (ObjectDesc& o : scene_.objects) {
+      const auto* torus = dynamic_cast<const Torus*>(o.shape.get());
+      if (!torus || torus->roots() == roots) continue;
+      ShapePtr& replacement = rebuilt[torus];
+      if (!replacement) {
+        replacement = std::make_shared<Torus>(torus->majorRadius(), torus->minorRadius(), roots);
+      }
+      o.shape = replacement;
     }
   }
 

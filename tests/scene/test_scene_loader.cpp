@@ -10,6 +10,7 @@
 #include <string>
 
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/torus.hpp"
 #include "math/errors.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -465,6 +466,8 @@ const Broken kBroken[] = {
     {"NegativeSeed", "film:\n  seed: -1\n", "2:9", "'seed' must be an integer in [0, 2^64 - 1]"},
     {"MaxDepthTooLarge", "render:\n  max_depth: 1000\n", "2:14",
      "'max_depth' must be an integer in [0, 64]"},
+    {"UnknownTorusRoots", "render:\n  torus_roots: fast\n", "2:16",
+     "'torus_roots' must be one of closed_form, bracketed"},
     {"UnknownLightType", "lights:\n  - type: sport\n", "2:11", "did you mean 'spot'?"},
     {"LightWithoutPosition", "lights:\n  - type: point\n", "2:5", "light needs the key 'position'"},
     {"PositionOnDirectional",
@@ -560,6 +563,38 @@ TEST(SceneLoader, IncludeDepthIsLimited) {
   const std::string prefix = (dir / levelName(kMaxIncludeDepth)).string() +
                              ":1:11: 'include[0]' nests includes deeper than 16";
   EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+}
+
+// render.torus_roots: closed_form by default. Tori are built as their objects are read, and
+// an including file's `render` comes after its includes' objects: every torus, also an
+// included file's and a definition's instances (which keep sharing one shape), takes the
+// scene's final setting.
+TEST(SceneLoader, TorusRootsReachEveryTorus) {
+  const char* objects = "objects:\n  - shape: torus\n  - shape: sphere\n";
+  const auto rootsOf = [](const SceneDesc& s, std::size_t i) {
+    return dynamic_cast<const Torus&>(*s.objects.at(i).shape).roots();
+  };
+  SceneDesc s = loadSceneFromString(objects, "roots.yaml");
+  EXPECT_EQ(s.settings.torusRoots, TorusRoots::ClosedForm);
+  EXPECT_EQ(rootsOf(s, 0), TorusRoots::ClosedForm);
+  s = loadSceneFromString(std::string("render:\n  torus_roots: bracketed\n") + objects,
+                          "roots.yaml");
+  EXPECT_EQ(s.settings.torusRoots, TorusRoots::Bracketed);
+  EXPECT_EQ(rootsOf(s, 0), TorusRoots::Bracketed);
+
+  const std::filesystem::path dir =
+      std::filesystem::path(CROSSRAY_BINARY_DIR) / "scene_torus_roots";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "part.yaml") << "render:\n  torus_roots: closed_form\n"
+                                      "definitions:\n  ring: {shape: torus, major_radius: 2}\n"
+                                      "objects:\n  - instance: ring\n  - instance: ring\n"
+                                      "  - shape: torus\n";
+  std::ofstream(dir / "main.yaml") << "include: [part.yaml]\nrender:\n  torus_roots: bracketed\n";
+  s = loadScene((dir / "main.yaml").string());
+  ASSERT_EQ(s.objects.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(rootsOf(s, i), TorusRoots::Bracketed) << i;
+  EXPECT_EQ(s.objects[0].shape, s.objects[1].shape);
+  EXPECT_EQ(dynamic_cast<const Torus&>(*s.objects[0].shape).majorRadius(), 2.0);
 }
 
 TEST(SceneLoader, MissingSceneFileNamesThePath) {
