@@ -9,6 +9,8 @@
 //   so no ray is rejected by a bounds test alone.
 // - BM_EmbreePrimaryRays/<scene>: primary rays of a 512x512 pinhole camera through the
 //   EmbreeAccelerator, one thread, reported as rays/s.
+// The torus finds its first root by the book's closed forms (the default, BM_Torus...) and,
+// as BM_TorusBracketed..., by the bracketed method (render.torus_roots), on the same rays.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include "accel/embree_accelerator.hpp"
 #include "geometry/shape_catalog.hpp"
 #include "geometry/shapes/sphere.hpp"
+#include "geometry/shapes/torus.hpp"
 
 namespace crossray {
 namespace {
@@ -189,15 +192,23 @@ void benchPrimaryRays(benchmark::State& state, const PrimaryRayScene& sceneCase)
 
 int main(int argc, char** argv) {
   using namespace crossray;
-  for (const ShapeSpec* spec : shapeCatalog()) {
-    const ShapeExample& reference = spec->examples.front();
-    const ShapePtr shape = spec->make(reference);
-    const std::string name = "BM_" + std::string(reference.name);
+  const auto registerShape = [](const std::string& name, const ShapePtr& shape) {
     benchmark::RegisterBenchmark(name.c_str(), benchIntersector, shape);
     benchmark::RegisterBenchmark((name + "/InBounds").c_str(), benchInBounds, shape,
                                  Query::Intersect);
     benchmark::RegisterBenchmark((name + "/OccludedInBounds").c_str(), benchInBounds, shape,
                                  Query::Occluded);
+  };
+  for (const ShapeSpec* spec : shapeCatalog()) {
+    const ShapeExample& reference = spec->examples.front();
+    const ShapePtr shape = spec->make(reference);
+    const std::string name = "BM_" + std::string(reference.name);
+    registerShape(name, shape);
+    if (const auto* torus = dynamic_cast<const Torus*>(shape.get())) {
+      registerShape(name + "Bracketed",
+                    std::make_shared<Torus>(torus->majorRadius(), torus->minorRadius(),
+                                            TorusRoots::Bracketed));
+    }
   }
   for (const PrimaryRayScene& scene : kPrimaryRayScenes) {
     benchmark::RegisterBenchmark((std::string("BM_EmbreePrimaryRays/") + scene.name).c_str(),

@@ -16,6 +16,9 @@ render:
   max_depth: 5
   # POV-Ray's adc_bailout in analytic.pov: 1/255.
   ray_weight_cutoff: 0.00392156862745098
+  # The faster way to the torus's first root (POV-Ray's own torus solver is not the book's
+  # either); this scene's image is bit-identical to the closed forms'.
+  torus_roots: bracketed
 
 ambient: 0.05
 
