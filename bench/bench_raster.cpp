@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_scene.hpp"
 #include "geometry/shapes/sphere.hpp"
 #include "raster/raster_session.hpp"
 #include "raster/raster_shaders.hpp"
@@ -41,23 +42,11 @@ namespace {
 
 using namespace crossray;
 
-constexpr int kLevel = 250;
 constexpr int kWidth = 1024, kHeight = 768;
 
 SceneDesc benchScene() {
-  SceneDesc scene;
-  scene.camera.eye = Vec3(0.0, 0.0, 3.2);
-  scene.camera.horizontalFov = 50.0 * kPi / 180.0;
-  scene.film.width = kWidth;
-  scene.film.height = kHeight;
-  scene.settings.maxDepth = 0;
-  scene.settings.shadows = true;
-  scene.settings.tessellationLevel = kLevel;
-  LightDesc sun;
-  sun.type = LightType::Directional;
-  sun.direction = unitLightDirection(Vec3(-0.4, -0.6, -0.7));
-  scene.lights.push_back(sun);
-  scene.materials.push_back(MaterialDesc{});
+  SceneDesc scene = bench::sunlitSphereScene(kWidth, kHeight);
+  scene.settings.tessellationLevel = bench::kSphereLevel;
   ObjectDesc object;
   object.name = "sphere";
   object.shape = std::make_shared<const Sphere>(1.0);

@@ -31,6 +31,7 @@
 #include <tbb/task_arena.h>
 
 #include "accel/embree_accelerator.hpp"
+#include "bench_scene.hpp"
 #include "geometry/shapes/sphere.hpp"
 #include "scene/camera.hpp"
 #include "trace/render.hpp"
@@ -39,21 +40,8 @@ namespace {
 
 using namespace crossray;
 
-constexpr int kLevel = 250;
-
 SceneDesc benchScene(int width, int height, const std::shared_ptr<const TriangleMesh>& mesh) {
-  SceneDesc scene;
-  scene.camera.eye = Vec3(0.0, 0.0, 3.2);
-  scene.camera.horizontalFov = 50.0 * kPi / 180.0;
-  scene.film.width = width;
-  scene.film.height = height;
-  scene.settings.maxDepth = 0;
-  scene.settings.shadows = true;
-  LightDesc sun;
-  sun.type = LightType::Directional;
-  sun.direction = unitLightDirection(Vec3(-0.4, -0.6, -0.7));
-  scene.lights.push_back(sun);
-  scene.materials.push_back(MaterialDesc{});
+  SceneDesc scene = bench::sunlitSphereScene(width, height);
   ObjectDesc object;
   object.name = "tessellated sphere";
   object.mesh = mesh;
@@ -386,7 +374,8 @@ int main(int argc, char** argv) {
   const int height = argc > 2 ? std::atoi(argv[2]) : 768;
   const int repetitions = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
   const std::string only = argc > 4 ? argv[4] : "";
-  const auto mesh = std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(kLevel));
+  const auto mesh =
+      std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(bench::kSphereLevel));
   const SceneDesc scene = benchScene(width, height, mesh);
   std::printf("bench_render: %dx%d, %zu triangles, primary + shadow rays, median of %d\n", width,
               height, mesh->triangleCount(), repetitions);
