@@ -186,7 +186,7 @@ bool monitorMemory(void* userPtr, ssize_t bytes, bool /*post*/) {
 // The context every query passes to Embree: the original double-precision rays and the
 // nearest analytic hit so far, one entry per lane of the query (one for rtcIntersect1, eight
 // for rtcIntersect8). Embree hands `embree` back to the callbacks, which cast it back; a
-// callback's lane i is entry i.
+// ray's id is its entry.
 struct DoubleRayContext {
   RTCIntersectContext embree;
   const EmbreeAccelerator::Impl* impl;
@@ -225,8 +225,8 @@ void shapeBounds(const RTCBoundsFunctionArguments* args) {
 }
 
 // Callbacks see N lanes (1 for rtcIntersect1, 8 for rtcIntersect8, also when Embree traces
-// one lane of a packet alone), laid out as RTCRayHitN / RTCRayN; lane i of the packet is lane i
-// of the context.
+// one lane of a packet alone; 1 for each ray of an emulated packet), laid out as RTCRayHitN /
+// RTCRayN; a ray's id is its lane in the context (initializeRay).
 void shapeIntersect(const RTCIntersectFunctionNArguments* args) {
   DoubleRayContext& context = *doubleRayContext(args->context);
   const unsigned N = args->N;
@@ -236,21 +236,22 @@ void shapeIntersect(const RTCIntersectFunctionNArguments* args) {
   const ShapeInstance& instance = context.impl->geometry.shapes[shapeIndex];
   for (unsigned i = 0; i < N; ++i) {
     if (args->valid[i] == 0) continue;
+    const unsigned lane = RTCRayN_id(ray, N, i);
     // Only nearer hits count: the nearest analytic hit is known in double, a triangle's in
     // float.
     const bool nearestIsShape = RTCHitN_geomID(rayHit, N, i) == args->geomID &&
                                 RTCHitN_instID(rayHit, N, i, 0) == kInvalidId;
     const double tMax =
-        nearestIsShape ? context.shapeT[i]
-                       : std::min(context.tMax[i], static_cast<double>(RTCRayN_tfar(ray, N, i)));
+        nearestIsShape ? context.shapeT[lane]
+                       : std::min(context.tMax[lane], static_cast<double>(RTCRayN_tfar(ray, N, i)));
     ShapeHit hit;
-    if (!instance.shape->intersect(toObjectSpace(instance.objectToWorld, context.worldRay[i]),
-                                   context.tMin[i], tMax, hit)) {
+    if (!instance.shape->intersect(toObjectSpace(instance.objectToWorld, context.worldRay[lane]),
+                                   context.tMin[lane], tMax, hit)) {
       continue;
     }
-    context.shapeT[i] = hit.t;
-    context.shapeIndex[i] = shapeIndex;
-    context.shapeHit[i] = hit;
+    context.shapeT[lane] = hit.t;
+    context.shapeIndex[lane] = shapeIndex;
+    context.shapeHit[lane] = hit;
     // Rounded up so that Embree culls nothing nearer than the double-precision t.
     RTCRayN_tfar(ray, N, i) = roundedUp(hit.t);
     RTCHitN_u(rayHit, N, i) = 0.0f;
@@ -270,8 +271,9 @@ void shapeOccluded(const RTCOccludedFunctionNArguments* args) {
       context.impl->geometry.shapes[context.impl->shapeOfPrimitive[args->primID]];
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] == 0) continue;
-    if (instance.shape->occluded(toObjectSpace(instance.objectToWorld, context.worldRay[i]),
-                                 context.tMin[i], context.tMax[i])) {
+    const unsigned lane = RTCRayN_id(args->ray, args->N, i);
+    if (instance.shape->occluded(toObjectSpace(instance.objectToWorld, context.worldRay[lane]),
+                                 context.tMin[lane], context.tMax[lane])) {
       // Embree's "occluded" marker
       RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
     }
@@ -298,7 +300,8 @@ void meshFilter(const RTCFilterFunctionNArguments* args, bool occlusion) {
     hit.triangleIndex =
         impl.meshes[instance.meshIndex].originalTriangle(RTCHitN_primID(args->hit, N, i));
     hit.barycentric = Vec2(RTCHitN_u(args->hit, N, i), RTCHitN_v(args->hit, N, i));
-    if (!impl.geometry.meshHitFilter(impl.geometry, hit, context.worldRay[i], occlusion))
+    const unsigned lane = RTCRayN_id(args->ray, N, i);
+    if (!impl.geometry.meshHitFilter(impl.geometry, hit, context.worldRay[lane], occlusion))
       args->valid[i] = 0;
   }
 }
@@ -341,7 +344,10 @@ void initializeRay(RTCRayN* ray, unsigned N, unsigned i, const Ray& worldRay, fl
       std::isinf(tMax) ? std::numeric_limits<float>::infinity() : roundedUp(tMax);
   RTCRayN_time(ray, N, i) = 0.0f;
   RTCRayN_mask(ray, N, i) = ~0u;
-  RTCRayN_id(ray, N, i) = 0;
+  // The ray's lane in the query's context. Callbacks index the context by it, not by their
+  // own lane: on ISAs without native 8-wide packets (SSE) Embree emulates rtcIntersect8 and
+  // rtcOccluded8 one ray at a time, and its callbacks then see each ray as lane 0 of N = 1.
+  RTCRayN_id(ray, N, i) = i;
   RTCRayN_flags(ray, N, i) = 0;
 }
 

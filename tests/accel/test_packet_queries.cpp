@@ -118,6 +118,20 @@ TEST(PacketQueries, EmbreePacketsEqualSingleRaysWithAMeshHitFilter) {
   EXPECT_GT(hits, 40000);
 }
 
+// SSE has no native 8-wide packets: Embree emulates rtcIntersect8 / rtcOccluded8 one ray at a
+// time, and its callbacks see each ray as lane 0 of one. Every x86-64 CPU runs the SSE2 kernels.
+TEST(PacketQueries, EmulatedPacketsOnSse2EqualSingleRays) {
+  std::mt19937_64 rng(15);
+  SceneGeometry geometry = mixedScene(rng);
+  geometry.meshHitFilter = testFilter;
+  EmbreeOptions options;
+  options.isaConfig = "isa=sse2";
+  const EmbreeAccelerator accelerator(std::move(geometry), options);
+  int hits = 0;
+  expectPacketsEqualSingleRays(accelerator, 3, hits);
+  EXPECT_GT(hits, 40000);
+}
+
 TEST(PacketQueries, TheDefaultPacketQueriesAskLaneByLane) {
   std::mt19937_64 rng(14);
   SceneGeometry geometry;
