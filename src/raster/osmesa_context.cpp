@@ -58,7 +58,8 @@ void* procAddress(const char* name) { return reinterpret_cast<void*>(OSMesaGetPr
 // never frees (about 500 bytes per context; releasing the context first does not help).
 // LeakSanitizer would fail every sanitizer run of the raster path, the crossray executable
 // included, on memory that is not ours: suppress leaks whose stack is inside libOSMesa only.
-// The hook is LSan's documented default-suppressions callback; without a sanitizer it is an
+// The hook is LSan's documented default-suppressions callback (the crossray command, which
+// opens this layer as a module, declares its own: cli/modules.cpp); without a sanitizer it is an
 // unused function.
 extern "C" const char* __lsan_default_suppressions();
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
