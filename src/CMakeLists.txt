@@ -147,7 +147,13 @@ function(crossray_module name dir)
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
                         ${CMAKE_CURRENT_BINARY_DIR})
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden)
-  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL)
+  # Every symbol resolved at link time, except under clang's sanitizers (the fuzz build): their
+  # runtime is linked into executables only, and the module binds to the executable's copy
+  # when it is opened.
+  if(NOT CROSSRAY_FUZZ)
+    target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  endif()
   target_link_libraries(${name} PRIVATE crossray_options)
 endfunction()
 

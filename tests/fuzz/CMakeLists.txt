@@ -23,3 +23,13 @@ while(_fuzz_targets)
     set_tests_properties(fuzz/replay/${target} PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 endwhile()
+
+# Images other than EXR are decoded by the run-time OIIO module (math/modules.hpp): the image
+# fuzzers need it built beside them.
+foreach(target fuzz_texture fuzz_image_reader)
+  if(CROSSRAY_FUZZ)
+    add_dependencies(${target} crossray_oiio_module)
+  else()
+    add_dependencies(${target}_replay crossray_oiio_module)
+  endif()
+endforeach()
