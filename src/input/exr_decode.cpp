@@ -214,6 +214,12 @@ class ExrImageReader : public ImageReader {
       throw InputError(label_ + ": deep images are not supported");
     }
     part_ = std::make_unique<Imf::InputPart>(*multi_, 0);
+    // A file whose chunk table lacks tiles or scan lines cannot be read whole: refused here,
+    // before the caller allocates the pixels its header declares.
+    if (!part_->isComplete()) {
+      throw InputError(label_ + ": OpenEXR file is incomplete: some of its " +
+                       (h.hasTileDescription() ? "tiles" : "scan lines") + " are missing");
+    }
     const Imath::Box2i& data = h.dataWindow();
     const Imath::Box2i& display = h.displayWindow();
     const std::int64_t width = std::int64_t{data.max.x} - data.min.x + 1;

@@ -154,6 +154,14 @@ TEST(ImageReader, MissingAndNonImageFilesAreInputErrorsNamingTheFile) {
   EXPECT_EQ(readError(cut).rfind(cut + ": ", 0), 0u) << readError(cut);
 }
 
+// A tiled EXR whose chunk table lacks its tiles (a fuzzer's find, 47 KB declaring a large data
+// window): refused from the header, before the pixels it declares are allocated.
+TEST(ImageReader, IncompleteExrIsRefusedBeforeItsPixelsAreAllocated) {
+  const std::string path = std::string(CROSSRAY_SOURCE_DIR) +
+                           "/tests/fuzz/regressions/fuzz_image_reader/incomplete_tiles.exr";
+  EXPECT_EQ(readError(path), path + ": OpenEXR file is incomplete: some of its tiles are missing");
+}
+
 TEST(ImageReader, BudgetIsCheckedOnTheDeclaredSize) {
   const auto dir = test::freshOutputDir("ReaderBudget");
   // A PNG header declaring 65536 x 8192 RGBA (2^31 values) and no pixel data at all: refused
