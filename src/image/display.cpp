@@ -20,16 +20,8 @@ std::uint8_t quantize(float v) {
 }  // namespace
 
 const DisplayModule& displayModule() {
-  static const DisplayModule& module = []() -> const DisplayModule& {
-    using Entry = const DisplayModule* (*)();
-    const auto entry = reinterpret_cast<Entry>(moduleEntry(kOiioModuleFile, kDisplayModuleEntry));
-    const DisplayModule* m = entry();
-    if (m == nullptr || m->abiVersion != DisplayModule::kAbiVersion) {
-      throw RenderError(std::string("the module ") + kOiioModuleFile +
-                        " was built from other sources than this program (reinstall crossray)");
-    }
-    return *m;
-  }();
+  static const DisplayModule& module =
+      moduleTable<DisplayModule>(kOiioModuleFile, kDisplayModuleEntry);
   return module;
 }
 

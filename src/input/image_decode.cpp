@@ -16,16 +16,10 @@ std::atomic<const OiioReaderModule*> loadedOiio{nullptr};  // once the module is
 // The OIIO readers, from the module opened on the first call (image_reader.hpp).
 const OiioReaderModule& oiioReaderModule() {
   static const OiioReaderModule& module = []() -> const OiioReaderModule& {
-    using Entry = const OiioReaderModule* (*)();
-    const auto entry =
-        reinterpret_cast<Entry>(moduleEntry(kOiioModuleFile, kOiioReaderModuleEntry));
-    const OiioReaderModule* m = entry();
-    if (m == nullptr || m->abiVersion != OiioReaderModule::kAbiVersion) {
-      throw RenderError(std::string("the module ") + kOiioModuleFile +
-                        " was built from other sources than this program (reinstall crossray)");
-    }
-    loadedOiio.store(m);
-    return *m;
+    const OiioReaderModule& m =
+        moduleTable<OiioReaderModule>(kOiioModuleFile, kOiioReaderModuleEntry);
+    loadedOiio.store(&m);
+    return m;
   }();
   return module;
 }

@@ -60,4 +60,9 @@ void* moduleEntry(const std::string& file, const char* entry) {
   return symbol;
 }
 
+void throwForeignModule(const std::string& file) {
+  throw RenderError("the module " + file +
+                    " was built from other sources than this program (reinstall crossray)");
+}
+
 }  // namespace crossray

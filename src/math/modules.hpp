@@ -19,4 +19,18 @@ std::vector<std::string> moduleFolders();
 // cannot be loaded, or lacks the entry.
 void* moduleEntry(const std::string& file, const char* entry);
 
+// Throws the RenderError for a module whose table is not this build's layout.
+[[noreturn]] void throwForeignModule(const std::string& file);
+
+// The function table the module's `entry` returns (a `const Table* ()`), checked to have this
+// build's layout: Table::kAbiVersion against the table's abiVersion. Throws as moduleEntry does,
+// or through throwForeignModule.
+template <class Table>
+const Table& moduleTable(const std::string& file, const char* entry) {
+  using Entry = const Table* (*)();
+  const Table* table = reinterpret_cast<Entry>(moduleEntry(file, entry))();
+  if (table == nullptr || table->abiVersion != Table::kAbiVersion) throwForeignModule(file);
+  return *table;
+}
+
 }  // namespace crossray
