@@ -87,15 +87,6 @@ struct PixelSums {
 
 }  // namespace
 
-TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFunction& sample) {
-  return renderTiles(
-      frame, settings,
-      [&](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts& rays) {
-        for (int i = 0; i < block.count; ++i)
-          results[i] = sample(block.px[i], block.py[i], block.s, block.x[i], block.y[i], rays);
-      });
-}
-
 TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFunction& sample) {
   const PixelWindow w = frame.window;
   const int tile = std::max(1, settings.tileSize);

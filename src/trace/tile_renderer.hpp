@@ -44,11 +44,4 @@ using BlockFunction = std::function<void(const SampleBlock& block,
 
 TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFunction& sample);
 
-// Computes one sample at raster position (x, y) of pixel (px, py), sample index s.
-using SampleFunction =
-    std::function<SampleResult(int px, int py, int s, double x, double y, RayCounts& rays)>;
-
-// The same image from a function of one sample (each block's samples asked one by one).
-TileStats renderTiles(Frame& frame, const TileSettings& settings, const SampleFunction& sample);
-
 }  // namespace crossray

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 #include "trace/sampling.hpp"
@@ -23,6 +24,20 @@ SampleResult syntheticSample(int px, int py, int s, double x, double y, RayCount
   return r;
 }
 
+// Computes one sample at raster position (x, y) of pixel (px, py), sample index s.
+using SampleFunction =
+    std::function<SampleResult(int px, int py, int s, double x, double y, RayCounts& rays)>;
+
+// renderTiles with each block's samples asked one by one.
+TileStats renderSamples(Frame& frame, const TileSettings& settings, const SampleFunction& sample) {
+  return renderTiles(
+      frame, settings,
+      [&](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts& rays) {
+        for (int i = 0; i < block.count; ++i)
+          results[i] = sample(block.px[i], block.py[i], block.s, block.x[i], block.y[i], rays);
+      });
+}
+
 Frame render(int threads, int tile, PixelWindow window, int spp = 4) {
   Frame frame(97, 61, window);
   TileSettings settings;
@@ -30,7 +45,7 @@ Frame render(int threads, int tile, PixelWindow window, int spp = 4) {
   settings.seed = 42;
   settings.threads = threads;
   settings.tileSize = tile;
-  renderTiles(frame, settings, syntheticSample);
+  renderSamples(frame, settings, syntheticSample);
   return frame;
 }
 
@@ -63,7 +78,7 @@ TEST(TileRenderer, CropEqualsTheSameRegionOfTheFullRender) {
 TEST(TileRenderer, OneSampleIsExactlyThePixelCentre) {
   Frame frame(4, 3, {0, 0, 4, 3});
   TileSettings settings;
-  renderTiles(frame, settings, [](int px, int py, int, double x, double y, RayCounts&) {
+  renderSamples(frame, settings, [](int px, int py, int, double x, double y, RayCounts&) {
     SampleResult r;
     r.radiance = Vec3(x - px, y - py, 0.0);
     return r;
@@ -92,7 +107,7 @@ TEST(TileRenderer, NonFiniteSamplesAreDroppedAndCounted) {
   TileSettings settings;
   settings.samplesPerPixel = 4;
   const TileStats stats =
-      renderTiles(frame, settings, [](int px, int, int s, double, double, RayCounts&) {
+      renderSamples(frame, settings, [](int px, int, int s, double, double, RayCounts&) {
         SampleResult r;
         r.radiance = Vec3(1.0 + s);
         if (px == 0 && s == 1) r.radiance.y = std::nan("");
