@@ -630,6 +630,28 @@ bool EmbreeAccelerator::occluded(const Ray& worldRay, double tMin, double tMax) 
   return ray.tfar == -std::numeric_limits<float>::infinity();
 }
 
+namespace {
+
+// The packet's rays in Embree's layout, with the valid mask: a lane is traced when it is active
+// and Embree can trace it (embreeCanTrace); the others get an empty interval. False when no lane
+// is traced.
+bool initializePacketRays(const RayPacket& packet, RTCRayN* rays, int (&valid)[kPacketSize]) {
+  constexpr unsigned N = kPacketSize;
+  bool any = false;
+  for (unsigned i = 0; i < N; ++i) {
+    const bool traced =
+        packet.active[i] && embreeCanTrace(packet.rays[i], packet.tMin[i], packet.tMax[i]);
+    valid[i] = traced ? -1 : 0;
+    any = any || traced;
+    initializeRay(rays, N, i, packet.rays[i],
+                  traced ? std::max(0.0f, roundedDown(packet.tMin[i])) : 0.0f,
+                  traced ? packet.tMax[i] : 0.0);
+  }
+  return any;
+}
+
+}  // namespace
+
 // One rtcIntersect8 for the packet; a lane whose float hit lands at or below its tMin (rare:
 // rays leaving a surface) is asked again alone, so every lane gets the single-ray answer.
 void EmbreeAccelerator::intersectPacket(const RayPacket& packet, SceneHit (&hits)[kPacketSize],
@@ -642,19 +664,11 @@ void EmbreeAccelerator::intersectPacket(const RayPacket& packet, SceneHit (&hits
   initializeContext(context, impl_.get(), packet.rays, packet.tMin, packet.tMax, state);
   RTCRayHit8 rayHit;
   auto* rayHitN = reinterpret_cast<RTCRayHitN*>(&rayHit);
-  bool any = false;
   for (unsigned i = 0; i < N; ++i) {
     found[i] = false;
-    const bool traced =
-        packet.active[i] && embreeCanTrace(packet.rays[i], packet.tMin[i], packet.tMax[i]);
-    valid[i] = traced ? -1 : 0;
-    any = any || traced;
-    initializeRay(RTCRayHitN_RayN(rayHitN, N), N, i, packet.rays[i],
-                  traced ? std::max(0.0f, roundedDown(packet.tMin[i])) : 0.0f,
-                  traced ? packet.tMax[i] : 0.0);
     initializeHit(RTCRayHitN_HitN(rayHitN, N), N, i);
   }
-  if (!any) return;
+  if (!initializePacketRays(packet, RTCRayHitN_RayN(rayHitN, N), valid)) return;
   rtcIntersect8(valid, impl_->scene, &context.embree, &rayHit);
   for (unsigned i = 0; i < N; ++i) {
     if (valid[i] == 0) continue;
@@ -674,19 +688,8 @@ void EmbreeAccelerator::occludedPacket(const RayPacket& packet,
   LaneState<N> state;
   initializeContext(context, impl_.get(), packet.rays, packet.tMin, packet.tMax, state);
   RTCRay8 ray;
-  auto* rayN = reinterpret_cast<RTCRayN*>(&ray);
-  bool any = false;
-  for (unsigned i = 0; i < N; ++i) {
-    blocked[i] = false;
-    const bool traced =
-        packet.active[i] && embreeCanTrace(packet.rays[i], packet.tMin[i], packet.tMax[i]);
-    valid[i] = traced ? -1 : 0;
-    any = any || traced;
-    initializeRay(rayN, N, i, packet.rays[i],
-                  traced ? std::max(0.0f, roundedDown(packet.tMin[i])) : 0.0f,
-                  traced ? packet.tMax[i] : 0.0);
-  }
-  if (!any) return;
+  for (unsigned i = 0; i < N; ++i) blocked[i] = false;
+  if (!initializePacketRays(packet, reinterpret_cast<RTCRayN*>(&ray), valid)) return;
   rtcOccluded8(valid, impl_->scene, &context.embree, &ray);
   for (unsigned i = 0; i < N; ++i) {
     blocked[i] = valid[i] != 0 && ray.tfar[i] == -std::numeric_limits<float>::infinity();
