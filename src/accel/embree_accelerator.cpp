@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "math/errors.hpp"
+#include "math/float_steps.hpp"
 
 namespace crossray {
 namespace {
@@ -33,18 +34,6 @@ constexpr float kEmbreeLargestCoordinate = 1.844e18f;
 constexpr double kBoundsPadding = 1e-5;
 
 constexpr unsigned kInvalidId = RTC_INVALID_GEOMETRY_ID;
-
-float roundedDown(double x) {
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
-float roundedUp(double x) {
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  return f;
-}
 
 bool representable(double x) {
   // Test the double first: converting a double beyond the float range is undefined.
@@ -381,7 +370,7 @@ Resolved resolveHit(const EmbreeAccelerator::Impl& impl, const DoubleRayContext&
   const double t = static_cast<double>(tfar);
   if (t >= context.tMax[i]) return Resolved::Miss;
   if (t <= context.tMin[i]) {
-    tNear = std::nextafter(tfar, std::numeric_limits<float>::infinity());
+    tNear = nextFloatUp(tfar);
     return Resolved::Again;
   }
   const MeshInstance& instance = impl.geometry.meshInstances[top.meshInstanceIndex];
@@ -638,12 +627,15 @@ namespace {
 bool initializePacketRays(const RayPacket& packet, RTCRayN* rays, int (&valid)[kPacketSize]) {
   constexpr unsigned N = kPacketSize;
   bool any = false;
+  // An untraced lane holds this ray: its own may be unset or beyond Embree's range, and
+  // Embree's SSE kernels check every lane of a 4-wide half they trace.
+  const Ray idle{Vec3(0.0), Vec3(0.0, 0.0, 1.0)};
   for (unsigned i = 0; i < N; ++i) {
     const bool traced =
         packet.active[i] && embreeCanTrace(packet.rays[i], packet.tMin[i], packet.tMax[i]);
     valid[i] = traced ? -1 : 0;
     any = any || traced;
-    initializeRay(rays, N, i, packet.rays[i],
+    initializeRay(rays, N, i, traced ? packet.rays[i] : idle,
                   traced ? std::max(0.0f, roundedDown(packet.tMin[i])) : 0.0f,
                   traced ? packet.tMax[i] : 0.0);
   }

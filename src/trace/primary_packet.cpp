@@ -21,10 +21,7 @@ void tracePrimaryPacket(const WhittedIntegrator& integrator, const Accelerator& 
   for (int i = 0; i < count; ++i) {
     if (found[i]) prefetchSurfaceRecord(accelerator.geometry(), hits[i]);
   }
-  for (int i = 0; i < count; ++i) {
-    results[i] =
-        integrator.shadePrimary(rays[i], differentials[i], found[i] ? &hits[i] : nullptr, counts);
-  }
+  integrator.shadePrimaryPacket(rays, differentials, hits, found, count, results, counts);
 }
 
 }  // namespace crossray

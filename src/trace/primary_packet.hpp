@@ -1,7 +1,8 @@
 #pragma once
 // Camera rays traced as packets: a block of the tile renderer's pixels at one sample index
 // (trace/tile_renderer.hpp) goes to the accelerator as one packet query (accel/accelerator.hpp),
-// and each lane is then shaded on its own by the Whitted integrator, as tracePrimary would.
+// and the Whitted integrator shades the lanes as tracePrimary would, their shadow rays toward
+// each light as one more packet (WhittedIntegrator::shadePrimaryPacket).
 // The packet query answers every lane as the single-ray query does (up to rays through a
 // triangle's edge, accel/accelerator.hpp), so the image is that of one tracePrimary per sample.
 #include "accel/accelerator.hpp"

@@ -77,10 +77,9 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
   }
 }
 
-WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
-    const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials) const {
+void WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
+                                  const RayDifferentials& differentials, Shading& s) const {
   const PreparedMaterial& prepared = materials_[hitMaterialId(accelerator_.geometry(), hit)];
-  Shading s;
   // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
   s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit,
                                     differentials.valid ? SurfaceDetail::Full : prepared.detail);
@@ -88,6 +87,7 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
   s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
   const Vec3 N = facing(s.surface.shadingNormal, s.V);  // two-sided surfaces
+  s.differentials = false;
   UvFootprint footprint;
   if (differentials.valid) {
     s.differentials = true;
@@ -107,7 +107,6 @@ WhittedIntegrator::Shading WhittedIntegrator::shadingAt(
   s.point = shadePoint(material, prepared, textures_.material(s.surface.materialId), s.surface, N,
                        footprint);
   s.N = s.point.N;
-  return s;
 }
 
 SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferentials& differentials,
@@ -126,14 +125,72 @@ SampleResult WhittedIntegrator::shadePrimary(const Ray& ray, const RayDifferenti
     return result;
   }
   const SceneHit& hit = *found;
-  const Shading s = shadingAt(ray, hit, differentials);
+  Shading s;
+  shadingAt(ray, hit, differentials, s);
+  fillPrimaryAovs(ray, hit, s, result);
+  result.radiance = shade(s, scene_.settings.maxDepth, Color(1.0), counts);
+  return result;
+}
+
+void WhittedIntegrator::shadePrimaryPacket(const Ray (&rays)[kPacketSize],
+                                           const RayDifferentials (&differentials)[kPacketSize],
+                                           const SceneHit (&hits)[kPacketSize],
+                                           const bool (&found)[kPacketSize], int count,
+                                           SampleResult (&results)[kPacketSize],
+                                           RayCounts& counts) const {
+  Shading shading[kPacketSize];
+  bool lit[kPacketSize] = {};  // the lanes that hit: shaded, with direct light
+  Color color[kPacketSize], sum[kPacketSize];
+  for (int i = 0; i < count; ++i) {
+    results[i] = SampleResult{};
+    ++counts.primary;
+    if (!found[i]) {
+      results[i].radiance = escaped(rays[i], differentials[i]);
+      continue;
+    }
+    lit[i] = true;
+    shadingAt(rays[i], hits[i], differentials[i], shading[i]);
+    fillPrimaryAovs(rays[i], hits[i], shading[i], results[i]);
+    color[i] = brdf::ShadingEquation_Unlit(shading[i].point.material, scene_.ambient);
+    sum[i] = Color(0.0);
+  }
+  // directLight's loop, light by light across the lanes.
+  for (const brdf::Light& light : lights_) {
+    brdf::LightSample ls[kPacketSize];
+    bool adds[kPacketSize] = {};
+    RayPacket shadow;
+    bool anyShadowRay = false;
+    for (int i = 0; i < count; ++i) {
+      if (!lit[i]) continue;
+      ls[i] = brdf::Light_At(light, shading[i].surface.point);  // (7.3)-(7.5)
+      if (brdf::Light_Skipped(shading[i].N, ls[i])) continue;
+      adds[i] = true;
+      if (!scene_.settings.shadows) continue;
+      ++counts.shadow;
+      shadow.rays[i] = shadowRay(shading[i], ls[i], shadow.tMax[i]);
+      shadow.active[i] = anyShadowRay = true;
+    }
+    bool blocked[kPacketSize] = {};
+    if (anyShadowRay) accelerator_.occludedPacket(shadow, blocked);
+    for (int i = 0; i < count; ++i) {
+      if (adds[i] && !blocked[i]) sum[i] = addLight(sum[i], shading[i], ls[i]);
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    if (!lit[i]) continue;
+    color[i] += sum[i];
+    addBounces(shading[i], scene_.settings.maxDepth, Color(1.0), color[i], counts);
+    results[i].radiance = color[i];
+  }
+}
+
+void WhittedIntegrator::fillPrimaryAovs(const Ray& ray, const SceneHit& hit, const Shading& s,
+                                        SampleResult& result) const {
   result.alpha = 1.0;
   result.depth = hit.t * glm::length(ray.direction);
   result.normal = s.N;
   result.albedo = s.point.material.diffuse;  // D T (7.10)
   result.objectId = s.surface.objectId;
-  result.radiance = shade(s, scene_.settings.maxDepth, Color(1.0), counts);
-  return result;
 }
 
 // The environment along the ray, its level from the auxiliary directions: GL's coarse
@@ -154,7 +211,9 @@ Color WhittedIntegrator::radiance(const Ray& ray, const RayDifferentials& differ
                                   const Color& weight, RayCounts& counts) const {
   SceneHit hit;
   if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) { return escaped(ray, differentials); }
-  return shade(shadingAt(ray, hit, differentials), depth, weight, counts);
+  Shading s;
+  shadingAt(ray, hit, differentials, s);
+  return shade(s, depth, weight, counts);
 }
 
 bool WhittedIntegrator::traced(const Color& weight) const {
@@ -173,13 +232,25 @@ Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
   return {p + (epsilon * magnitude) * side, direction};
 }
 
-// The sum over the lights of (7.28), from the shared source; the shadow rays are the tracer's.
-Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const {
+Ray WhittedIntegrator::shadowRay(const Shading& s, const brdf::LightSample& ls,
+                                 double& tMax) const {
+  tMax = ls.distance < 0.0 ? kInfinity : ls.distance;
+  // Shadow rays leave from the viewer's side of the geometric normal.
+  return spawnRay(s.surface, s.Ng, ls.L);
+}
+
+Color WhittedIntegrator::addLight(const Color& sum, const Shading& s,
+                                  const brdf::LightSample& ls) const {
   const bool normalized = scene_.settings.lambert == LambertNormalization::Normalized;
   brdf::SurfaceFrame frame;
   frame.N = s.N;
   frame.V = s.V;
   frame.tangent = s.surface.tangent;
+  return brdf::ShadingEquation_AddLight(sum, s.point.material, frame, ls, normalized);
+}
+
+// The sum over the lights of (7.28), from the shared source; the shadow rays are the tracer's.
+Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const {
   Color sum(0.0);
   for (const brdf::Light& light : lights_) {
     // (7.3)-(7.5)
@@ -187,24 +258,28 @@ Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const 
     if (brdf::Light_Skipped(s.N, ls)) continue;
     if (scene_.settings.shadows) {
       ++counts.shadow;
-      // Shadow rays leave from the viewer's side of the geometric normal.
-      const Ray shadow = spawnRay(s.surface, s.Ng, ls.L);
-      if (accelerator_.occluded(shadow, 0.0, ls.distance < 0.0 ? kInfinity : ls.distance)) continue;
+      double tMax = 0.0;
+      const Ray shadow = shadowRay(s, ls, tMax);
+      if (accelerator_.occluded(shadow, 0.0, tMax)) continue;
     }
-    sum = brdf::ShadingEquation_AddLight(sum, s.point.material, frame, ls, normalized);
+    sum = addLight(sum, s, ls);
   }
   return sum;
 }
 
 Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
                                RayCounts& counts) const {
-  const MaterialDesc& material = scene_.materials[s.surface.materialId];
-  const brdf::MaterialPoint& m = s.point.material;
   // (7.28): E M + D T A (times the occlusion map) + the sum over the lights.
-  Color color = brdf::ShadingEquation_Unlit(m, scene_.ambient);
+  Color color = brdf::ShadingEquation_Unlit(s.point.material, scene_.ambient);
   color += directLight(s, counts);
+  addBounces(s, depth, weight, color, counts);
+  return color;
+}
 
-  if (depth <= 0) return color;
+void WhittedIntegrator::addBounces(const Shading& s, int depth, const Color& weight, Color& color,
+                                   RayCounts& counts) const {
+  if (depth <= 0) return;
+  const MaterialDesc& material = scene_.materials[s.surface.materialId];
   const Vec3& N = s.N;
   // The auxiliary rays bounce at their own points with their own normals (map-free).
   const auto reflectedDifferentials = [&]() {
@@ -267,7 +342,6 @@ Color WhittedIntegrator::shade(const Shading& s, int depth, const Color& weight,
       color += material.transmission * (F * reflectedLight + (1.0 - F) * refractedLight);
     }
   }
-  return color;
 }
 
 }  // namespace crossray

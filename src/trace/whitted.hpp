@@ -50,11 +50,19 @@ class WhittedIntegrator {
   // rays traced as a packet): `hit`, or nullptr when the ray missed.
   SampleResult shadePrimary(const Ray& ray, const RayDifferentials& differentials,
                             const SceneHit* hit, RayCounts& counts) const;
+  // shadePrimary for the first `count` lanes of a camera-ray packet (found[i]: hits[i] is lane
+  // i's hit), with each light's shadow rays traced as one packet (Accelerator::occludedPacket).
+  // Lane i's result is shadePrimary's: the same sums in the same order.
+  void shadePrimaryPacket(const Ray (&rays)[kPacketSize],
+                          const RayDifferentials (&differentials)[kPacketSize],
+                          const SceneHit (&hits)[kPacketSize], const bool (&found)[kPacketSize],
+                          int count, SampleResult (&results)[kPacketSize], RayCounts& counts) const;
 
  private:
   struct Shading;  // the hit with its footprint, maps applied
-  Shading shadingAt(const Ray& ray, const SceneHit& hit,
-                    const RayDifferentials& differentials) const;
+  // Fills every field of `s` for the hit (in place: a packet keeps eight).
+  void shadingAt(const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials,
+                 Shading& s) const;
   // `weight` is what the radiance is multiplied by on its way to the pixel (the product of the
   // mirror, transmission and Fresnel factors above it): a branch whose weight falls below
   // render.ray_weight_cutoff is not traced (docs/ray-tracer.md, "Bounded work").
@@ -62,9 +70,19 @@ class WhittedIntegrator {
                  const Color& weight, RayCounts& counts) const;
   Color escaped(const Ray& ray, const RayDifferentials& differentials) const;
   Color shade(const Shading& s, int depth, const Color& weight, RayCounts& counts) const;
+  // The primary-hit AOVs of a shaded hit (the radiance is the caller's).
+  void fillPrimaryAovs(const Ray& ray, const SceneHit& hit, const Shading& s,
+                       SampleResult& result) const;
+  // Adds the mirror and refracted rays' light (depth > 0) to `color`, term by term.
+  void addBounces(const Shading& s, int depth, const Color& weight, Color& color,
+                  RayCounts& counts) const;
   // Whether a branch of this weight is worth tracing.
   bool traced(const Color& weight) const;
   Color directLight(const Shading& s, RayCounts& counts) const;
+  // The shadow ray toward a light sample (from the viewer's side of the geometric normal) and
+  // its end, and the light's term of (7.28) added to `sum`.
+  Ray shadowRay(const Shading& s, const brdf::LightSample& ls, double& tMax) const;
+  Color addLight(const Color& sum, const Shading& s, const brdf::LightSample& ls) const;
   // A ray leaving the surface to the side of `side` (+N or -N), origin offset off the surface.
   Ray spawnRay(const SurfaceRecord& surface, const Vec3& side, const Vec3& direction) const;
 

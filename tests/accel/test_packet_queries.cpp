@@ -3,6 +3,7 @@
 // instanced twice, with random inactive lanes, with and without a mesh hit filter.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -130,6 +131,40 @@ TEST(PacketQueries, EmulatedPacketsOnSse2EqualSingleRays) {
   int hits = 0;
   expectPacketsEqualSingleRays(accelerator, 3, hits);
   EXPECT_GT(hits, 40000);
+}
+
+// Inactive lanes may hold anything (a shadow packet leaves the lanes without a shadow ray
+// unset): Embree never sees them. Debian's Embree asserts that the rays of a 4-wide half its
+// SSE kernels trace are valid, so before inactive lanes were given a harmless ray this aborted.
+TEST(PacketQueries, InactiveLanesMayHoldRaysEmbreeCannotTrace) {
+  SceneGeometry geometry;
+  geometry.shapes.push_back({std::make_shared<Sphere>(1.0), Transform(), 1, 0});
+  geometry.meshes.push_back(std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(4)));
+  geometry.meshNames.push_back("sphere");
+  geometry.meshInstances.push_back({0, Transform::translate(Vec3(0.0, 0.0, -3.0)), 2, 0});
+  for (const char* isa : {"isa=sse2", ""}) {
+    EmbreeOptions options;
+    options.isaConfig = isa;
+    const EmbreeAccelerator accelerator(SceneGeometry(geometry), options);
+    RayPacket packet;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i < kPacketSize; ++i) {
+      packet.active[i] = i % 3 == 0;  // lanes 0, 3, 6
+      packet.rays[i] = packet.active[i] ? Ray{Vec3(0.0, 0.0, 5.0), Vec3(0.0, 0.0, -1.0)}
+                                        : Ray{Vec3(nan, 1e30, -1e30), Vec3(nan, 0.0, 0.0)};
+      packet.tMin[i] = packet.active[i] ? 0.0 : nan;
+      packet.tMax[i] = packet.active[i] ? kInfinity : nan;
+    }
+    SceneHit hits[kPacketSize];
+    bool found[kPacketSize], blocked[kPacketSize];
+    accelerator.intersectPacket(packet, hits, found);
+    accelerator.occludedPacket(packet, blocked);
+    for (int i = 0; i < kPacketSize; ++i) {
+      EXPECT_EQ(found[i], packet.active[i]) << isa << " lane " << i;
+      EXPECT_EQ(blocked[i], packet.active[i]) << isa << " lane " << i;
+      if (packet.active[i]) { EXPECT_DOUBLE_EQ(hits[i].t, 4.0) << isa << " lane " << i; }
+    }
+  }
 }
 
 TEST(PacketQueries, TheDefaultPacketQueriesAskLaneByLane) {

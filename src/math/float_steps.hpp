@@ -1,0 +1,40 @@
+#pragma once
+// Neighbouring floats, and doubles rounded to the float on a chosen side: how the Embree
+// accelerator widens a double-precision interval or box so Embree's float tests lose nothing.
+// std::nextafter gives the same floats through a library call, which every ray of a packet
+// would pay two or more times; adjacent floats of one sign have adjacent bit patterns.
+#include <bit>
+#include <cstdint>
+#include <limits>
+
+namespace crossray {
+
+// std::nextafter(f, -infinity) for a non-NaN f.
+inline float nextFloatDown(float f) {
+  if (f == 0.0f) return -std::numeric_limits<float>::denorm_min();
+  if (f == -std::numeric_limits<float>::infinity()) return f;
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits - 1 : bits + 1);
+}
+
+// std::nextafter(f, +infinity) for a non-NaN f.
+inline float nextFloatUp(float f) {
+  if (f == 0.0f) return std::numeric_limits<float>::denorm_min();
+  if (f == std::numeric_limits<float>::infinity()) return f;
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0.0f ? bits + 1 : bits - 1);
+}
+
+// The largest float at or below x, and the smallest at or above it (x within the float range
+// or infinite: the callers check representable() first).
+inline float roundedDown(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? nextFloatDown(f) : f;
+}
+
+inline float roundedUp(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? nextFloatUp(f) : f;
+}
+
+}  // namespace crossray
