@@ -10,7 +10,6 @@
 #include "math/errors.hpp"
 #include "math/memory_budget.hpp"
 #include "scene/camera.hpp"
-#include "trace/primary_packet.hpp"
 #include "trace/tile_renderer.hpp"
 
 namespace crossray {
@@ -148,8 +147,8 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
           primary[i] =
               cameraRay(block.px[i], block.py[i], block.x[i], block.y[i], differentials[i]);
         }
-        tracePrimaryPacket(integrator, accelerator, primary, differentials, block.count, tMin, tMax,
-                           results, rays);
+        integrator.tracePrimaryPacket(primary, differentials, block.count, tMin, tMax, results,
+                                      rays);
       });
   result.renderSeconds = secondsSince(renderStart);
   result.rays = tileStats.rays;

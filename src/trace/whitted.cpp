@@ -109,35 +109,24 @@ void WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
   s.N = s.point.N;
 }
 
-SampleResult WhittedIntegrator::tracePrimary(const Ray& ray, const RayDifferentials& differentials,
-                                             double tMin, double tMax, RayCounts& counts) const {
-  SceneHit hit;
-  const bool found = accelerator_.intersect(ray, tMin, tMax, hit);
-  return shadePrimary(ray, differentials, found ? &hit : nullptr, counts);
-}
-
-SampleResult WhittedIntegrator::shadePrimary(const Ray& ray, const RayDifferentials& differentials,
-                                             const SceneHit* found, RayCounts& counts) const {
-  SampleResult result;
-  ++counts.primary;
-  if (!found) {
-    result.radiance = escaped(ray, differentials);
-    return result;
-  }
-  const SceneHit& hit = *found;
-  Shading s;
-  shadingAt(ray, hit, differentials, s);
-  fillPrimaryAovs(ray, hit, s, result);
-  result.radiance = shade(s, scene_.settings.maxDepth, Color(1.0), counts);
-  return result;
-}
-
-void WhittedIntegrator::shadePrimaryPacket(const Ray (&rays)[kPacketSize],
+void WhittedIntegrator::tracePrimaryPacket(const Ray (&rays)[kPacketSize],
                                            const RayDifferentials (&differentials)[kPacketSize],
-                                           const SceneHit (&hits)[kPacketSize],
-                                           const bool (&found)[kPacketSize], int count,
+                                           int count, double tMin, double tMax,
                                            SampleResult (&results)[kPacketSize],
                                            RayCounts& counts) const {
+  RayPacket packet;
+  for (int i = 0; i < count; ++i) {
+    packet.active[i] = true;
+    packet.rays[i] = rays[i];
+    packet.tMin[i] = tMin;
+    packet.tMax[i] = tMax;
+  }
+  SceneHit hits[kPacketSize];
+  bool found[kPacketSize];
+  accelerator_.intersectPacket(packet, hits, found);
+  for (int i = 0; i < count; ++i) {
+    if (found[i]) prefetchSurfaceRecord(accelerator_.geometry(), hits[i]);
+  }
   Shading shading[kPacketSize];
   bool lit[kPacketSize] = {};  // the lanes that hit: shaded, with direct light
   Color color[kPacketSize], sum[kPacketSize];

@@ -42,21 +42,18 @@ class WhittedIntegrator {
   WhittedIntegrator(const SceneDesc& scene, const Accelerator& accelerator,
                     const SceneTextures& textures);
 
-  // Radiance and primary-hit AOVs along a camera ray, clipped to [tMin, tMax] as the
-  // rasterizer's near and far planes clip. The depth AOV is the distance from the eye.
-  SampleResult tracePrimary(const Ray& ray, const RayDifferentials& differentials, double tMin,
-                            double tMax, RayCounts& counts) const;
-  // tracePrimary when the camera ray's nearest hit in [tMin, tMax] is already known (camera
-  // rays traced as a packet): `hit`, or nullptr when the ray missed.
-  SampleResult shadePrimary(const Ray& ray, const RayDifferentials& differentials,
-                            const SceneHit* hit, RayCounts& counts) const;
-  // shadePrimary for the first `count` lanes of a camera-ray packet (found[i]: hits[i] is lane
-  // i's hit), with each light's shadow rays traced as one packet (Accelerator::occludedPacket).
-  // Lane i's result is shadePrimary's: the same sums in the same order.
-  void shadePrimaryPacket(const Ray (&rays)[kPacketSize],
-                          const RayDifferentials (&differentials)[kPacketSize],
-                          const SceneHit (&hits)[kPacketSize], const bool (&found)[kPacketSize],
-                          int count, SampleResult (&results)[kPacketSize], RayCounts& counts) const;
+  // Radiance and primary-hit AOVs for the first `count` (<= kPacketSize) camera rays of a
+  // block of the tile renderer's pixels at one sample index, each clipped to [tMin, tMax] as
+  // the rasterizer's near and far planes clip. The depth AOV is the distance from the eye.
+  // The camera rays go to the accelerator as one packet query, and so do the shadow rays from
+  // their hits toward each light (Accelerator::intersectPacket, occludedPacket); the
+  // secondary rays, and the shadow rays at their hits, go one by one. A packet query answers
+  // every lane as the single-ray query would (up to rays through a triangle's edge,
+  // accel/accelerator.hpp), and each lane sums its lights in the lights' order.
+  void tracePrimaryPacket(const Ray (&rays)[kPacketSize],
+                          const RayDifferentials (&differentials)[kPacketSize], int count,
+                          double tMin, double tMax, SampleResult (&results)[kPacketSize],
+                          RayCounts& counts) const;
 
  private:
   struct Shading;  // the hit with its footprint, maps applied
