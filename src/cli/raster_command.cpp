@@ -118,6 +118,7 @@ int runRaster(int argc, char** argv) {
   write.precision = args.has("half") ? ExrPrecision::Half : ExrPrecision::Float;
   write.display = args.value("display").value_or("");
   write.view = args.value("view").value_or("");
+  write.threads = options.threads;
   write.metadata = commonMetadata("raster", argc, argv, scene, options.samples);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
   write.metadata.insert(

@@ -149,6 +149,7 @@ int runTrace(int argc, char** argv) {
   write.display = args.value("display").value_or("");
   write.view = args.value("view").value_or("");
   write.displayAlpha = args.has("png-alpha");
+  write.threads = options.threads;
   const auto& film = scene.film;
   write.metadata = commonMetadata("trace", argc, argv, scene, film.samplesPerPixel);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});

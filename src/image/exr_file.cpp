@@ -10,10 +10,12 @@
 #include <ImfPartType.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
+#include <ImfThreading.h>
 #include <half.h>
 
 #include <algorithm>
 #include <cstring>
+#include <thread>
 
 #include "math/errors.hpp"
 
@@ -50,11 +52,22 @@ void insertAttribute(Imf::Header& header, const Attribute& a) {
   }
 }
 
+// OpenEXR's count of worker threads for `threads` (0 compresses in the calling thread). A
+// file's workers come from OpenEXR's one global pool, which starts empty: it is grown to the
+// count asked for, and kept for later files.
+int compressionWorkers(int threads) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = threads <= 0 ? cores : threads;
+  if (workers <= 1) return 0;
+  if (Imf::globalThreadCount() < workers) Imf::setGlobalThreadCount(workers);
+  return workers;
+}
+
 }  // namespace
 
 std::vector<unsigned char> encodeExr(const Image& image, ExrCompression compression,
                                      const std::vector<std::string>& halfChannels,
-                                     const std::vector<Attribute>& attributes) {
+                                     const std::vector<Attribute>& attributes, int threads) {
   const std::vector<ImageChannel>& channels = image.channels();
   if (channels.empty()) throw InputError("cannot write an image without channels");
   const Imath::Box2i display(Imath::V2i(0, 0),
@@ -102,7 +115,7 @@ std::vector<unsigned char> encodeExr(const Image& image, ExrCompression compress
   std::vector<unsigned char> bytes;
   MemoryOutput stream(bytes);
   {
-    Imf::OutputFile file(stream, header);
+    Imf::OutputFile file(stream, header, compressionWorkers(threads));
     file.setFrameBuffer(frameBuffer);
     file.writePixels(image.height());
   }  // the destructor writes the line offsets

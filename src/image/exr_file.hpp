@@ -15,10 +15,12 @@ namespace crossray {
 enum class ExrCompression { Zip, Piz };
 
 // The file's bytes. The channels named in `halfChannels` are stored as 16-bit half, the
-// others as 32-bit float. Throws InputError for an image without channels, and lets what
-// OpenEXR throws (a std::exception) through.
+// others as 32-bit float. `threads` compress the line blocks (0: one per core; 1: the calling
+// thread alone); OpenEXR writes the blocks in order, so the bytes do not depend on it.
+// Throws InputError for an image without channels, and lets what OpenEXR throws (a
+// std::exception) through.
 std::vector<unsigned char> encodeExr(const Image& image, ExrCompression compression,
                                      const std::vector<std::string>& halfChannels,
-                                     const std::vector<Attribute>& attributes);
+                                     const std::vector<Attribute>& attributes, int threads = 1);
 
 }  // namespace crossray

@@ -96,7 +96,7 @@ std::vector<unsigned char> encodeExrFile(const std::string& path, const Image& i
   attributes.push_back({"crossray:colorSpace", std::string("lin_rec709")});
   try {
     return encodeExr(image, half ? ExrCompression::Piz : ExrCompression::Zip, halfChannels,
-                     attributes);
+                     attributes, options.threads);
   } catch (const InputError&) { throw; } catch (const std::bad_alloc&) {
     throw RenderError(path + ": cannot write the image: out of memory");
   } catch (const std::exception& e) {

@@ -38,6 +38,9 @@ struct WriteOptions {
   // PNG only: keep the alpha channel (colour un-premultiplied). Off by default: a display
   // image shows the render as rendered, background included; the EXR keeps the coverage.
   bool displayAlpha = false;
+  // EXR only: the threads OpenEXR compresses line blocks with (0: one per core, 1: the
+  // calling thread). The file's bytes are the same for any count.
+  int threads = 0;
 };
 
 // For the CLI to call before rendering: throws InputError unless the extension is one of

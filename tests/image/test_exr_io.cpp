@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "image/exr_file.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
@@ -193,6 +194,24 @@ TEST(ExrIo, MetadataIsWrittenWithItsTypes) {
   }
   // float[8] comes back as its text form: Rec.709 primaries and the D65 white point.
   expectString("chromaticities", "0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329");
+}
+
+// OpenEXR compresses line blocks on worker threads and writes them in order: the bytes are the
+// same for any thread count (ZIP blocks are 16 lines, PIZ blocks 32: 200 lines are 13 and 7).
+TEST(ExrIo, TheBytesDoNotDependOnTheWritingThreads) {
+  const Image image = makeRender(64, 200);
+  const std::vector<Attribute> attributes = {{"Software", std::string("test")}};
+  for (const ExrCompression compression : {ExrCompression::Zip, ExrCompression::Piz}) {
+    const std::vector<std::string> half = compression == ExrCompression::Piz
+                                              ? std::vector<std::string>{"R", "G", "B", "A"}
+                                              : std::vector<std::string>{};
+    const std::vector<unsigned char> alone = encodeExr(image, compression, half, attributes, 1);
+    EXPECT_GT(alone.size(), 64u * 200u);  // compressed random floats: most of their bytes
+    for (const int threads : {2, 3, 0}) {
+      EXPECT_EQ(encodeExr(image, compression, half, attributes, threads), alone)
+          << "threads " << threads;
+    }
+  }
 }
 
 TEST(ExrIo, HalfFilesUsePizCompression) {
