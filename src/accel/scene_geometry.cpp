@@ -81,13 +81,13 @@ SurfaceRecord shapeSurface(const SceneGeometry& geometry, const Ray& worldRay, c
   const ShapeInstance& instance = geometry.shapes[hit.instanceIndex];
   const Transform& toWorld = instance.objectToWorld;
   const SurfaceGeometry local =
-      instance.shape->surface(toObjectSpace(toWorld, worldRay), hit.shapeHit);
+      instance.shape->surface(toObjectSpace(toWorld, worldRay), hit.shapeHit, detail);
   SurfaceRecord record;
   record.point = toWorld.point(local.point);
   record.geometricNormal = normalizedOr(toWorld.normal(local.normal), local.normal);  // §4.5
   record.shadingNormal = record.geometricNormal;
-  record.uv = local.uv;
   if (detail == SurfaceDetail::Full) {
+    record.uv = local.uv;
     record.tangent = toWorld.vector(local.dpdu);
     record.dpds = toWorld.vector(local.dpds);
     record.dpdt = toWorld.vector(local.dpdt);
@@ -127,12 +127,12 @@ SurfaceRecord meshSurface(const SceneGeometry& geometry, const SceneHit& hit,
     record.shadingNormal = normalizedOr(identity ? interpolated : toWorld.normal(interpolated),
                                         record.geometricNormal);
   }
-  record.uv =
-      mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
   record.floatPrecision = true;
   record.objectId = instance.objectId;
   record.materialId = instance.materialId;
   if (detail == SurfaceDetail::Shading) return record;
+  record.uv =
+      mesh.uvs.empty() ? Vec2(w1, w2) : w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
   // Interpolated vertex tangents where the mesh has them (smooth meshes), else the
   // triangle's own s direction (7.36): the same rule as the raster path.
   const Vec3 objectTangent =

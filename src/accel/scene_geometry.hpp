@@ -111,18 +111,15 @@ struct SurfaceRecord {
   std::uint32_t materialId = 0;
 };
 
-// How much of the surface record a caller reads. Shading: point, normals, uv, precision and
-// ids, all an untextured isotropic material shades with. Full: also tangent, dpds, dpdt and
-// tangentSign (maps, anisotropic highlights, ray-differential footprints), which cost world
-// transforms and, on meshes, the triangle's uv derivatives. The fields Shading fills are the
-// same numbers Full gives; the others keep their defaults.
-enum class SurfaceDetail : std::uint8_t { Shading, Full };
-
 // The material of the instance `hit` lies on.
 std::uint32_t hitMaterialId(const SceneGeometry& geometry, const SceneHit& hit);
 
 // Completes the surface record of `hit`, which an accelerator built from `geometry` returned
-// for `worldRay`. Call it for the closest hit only.
+// for `worldRay`. Call it for the closest hit only. `detail` (geometry/shape.hpp): Shading
+// fills point, normals, precision and ids; Full also uv, tangent, dpds, dpdt and tangentSign,
+// which cost world transforms, the shapes' trigonometry and, on meshes, the triangle's uv
+// derivatives. The fields Shading fills are the same numbers Full gives; the others keep
+// their defaults.
 SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& worldRay,
                                     const SceneHit& hit,
                                     SurfaceDetail detail = SurfaceDetail::Full);

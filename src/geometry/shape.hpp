@@ -3,6 +3,7 @@
 // placed in the world by an instance transform. Intersection has two phases, as in pbrt:
 // intersect() is the cheap test run inside the accelerator (t, uv, part), surface() builds
 // the full record for the closest hit only.
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -34,6 +35,13 @@ struct SurfaceGeometry {
   Vec3 dpdt{0.0};
 };
 
+// How much of the surface a caller reads. Shading: the point and the normal, all an
+// untextured isotropic material shades with. Full: also uv and the derivatives (dpdu, dpds,
+// dpdt), for maps, anisotropic highlights and ray-differential footprints, which cost
+// trigonometry on curved shapes. The fields Shading fills are the same numbers Full gives; the
+// others keep their defaults.
+enum class SurfaceDetail : std::uint8_t { Shading, Full };
+
 class Shape {
  public:
   virtual ~Shape() = default;
@@ -50,7 +58,11 @@ class Shape {
     return intersect(ray, tMin, tMax, hit);
   }
 
-  virtual SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const = 0;
+  // The surface at a hit intersect() returned for `ray`.
+  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit,
+                          SurfaceDetail detail = SurfaceDetail::Full) const {
+    return surfaceAt(ray, hit, detail);
+  }
 
   virtual Bounds3 bounds() const = 0;
 
@@ -61,6 +73,11 @@ class Shape {
   // circle on the shape is cut into 4n segments, other parameters proportionally; flat
   // shapes (box, rectangle, triangle) ignore the level beyond 1.
   virtual TriangleMesh tessellate(int level) const = 0;
+
+ protected:
+  // surface(), each shape's own.
+  virtual SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                                    SurfaceDetail detail) const = 0;
 };
 
 using ShapePtr = std::shared_ptr<const Shape>;

@@ -7,6 +7,7 @@
 #include "accel/accel_test_support.hpp"
 #include "accel/brute_force_accelerator.hpp"
 #include "accel/embree_accelerator.hpp"
+#include "geometry/shape_catalog.hpp"
 #include "geometry/shapes/sphere.hpp"
 
 namespace crossray {
@@ -193,8 +194,8 @@ TEST(SurfaceRecord, TessellatedSphereShadingNormalsAreUnitUnderNonUniformScale) 
 }
 
 // SurfaceDetail::Shading fills what it promises with exactly the numbers Full gives, and leaves
-// the tangent frame at its defaults.
-TEST(SurfaceRecord, ShadingDetailIsFullRecordWithoutTheTangentFrame) {
+// uv and the tangent frame at their defaults.
+TEST(SurfaceRecord, ShadingDetailIsFullRecordWithoutUvAndTheTangentFrame) {
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mesh->normals = {{0, 0, 2}, {1, 0, 1}, {0, -1, 1}};
@@ -218,7 +219,8 @@ TEST(SurfaceRecord, ShadingDetailIsFullRecordWithoutTheTangentFrame) {
     EXPECT_EQ(shading.point, full.point);
     EXPECT_EQ(shading.geometricNormal, full.geometricNormal);
     EXPECT_EQ(shading.shadingNormal, full.shadingNormal);
-    EXPECT_EQ(shading.uv, full.uv);
+    EXPECT_NE(full.uv, Vec2(0.0));
+    EXPECT_EQ(shading.uv, Vec2(0.0));
     EXPECT_EQ(shading.floatPrecision, full.floatPrecision);
     EXPECT_EQ(shading.objectId, full.objectId);
     EXPECT_EQ(shading.materialId, full.materialId);
@@ -227,6 +229,31 @@ TEST(SurfaceRecord, ShadingDetailIsFullRecordWithoutTheTangentFrame) {
     EXPECT_EQ(shading.dpds, Vec3(0.0));
     EXPECT_EQ(shading.dpdt, Vec3(0.0));
     EXPECT_EQ(shading.tangentSign, 1.0);
+  }
+}
+
+// Every catalog shape at SurfaceDetail::Shading: the point and normal Full gives, bit for bit,
+// and no uv or derivatives (the trigonometry Shading skips), on every part of the shape.
+TEST(SurfaceRecord, EveryShapesShadingDetailIsItsFullPointAndNormal) {
+  std::mt19937_64 rng(31);
+  for (const CatalogExample& example : catalogExamples()) {
+    const std::vector<Bounds3> targets = {example.shape->bounds()};
+    int hits = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const QueryRay q = randomQueryRay(rng, targets);
+      ShapeHit hit;
+      if (!example.shape->intersect(q.ray, q.tMin, q.tMax, hit)) continue;
+      ++hits;
+      const SurfaceGeometry full = example.shape->surface(q.ray, hit);
+      const SurfaceGeometry shading = example.shape->surface(q.ray, hit, SurfaceDetail::Shading);
+      ASSERT_EQ(shading.point, full.point) << example.name;
+      ASSERT_EQ(shading.normal, full.normal) << example.name;
+      ASSERT_EQ(shading.uv, Vec2(0.0)) << example.name;
+      ASSERT_EQ(shading.dpdu, Vec3(0.0)) << example.name;
+      ASSERT_EQ(shading.dpds, Vec3(0.0)) << example.name;
+      ASSERT_EQ(shading.dpdt, Vec3(0.0)) << example.name;
+    }
+    EXPECT_GT(hits, 100) << example.name;
   }
 }
 

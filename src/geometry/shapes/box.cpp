@@ -74,7 +74,7 @@ bool Box::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) con
   return false;
 }
 
-SurfaceGeometry Box::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Box::surfaceAt(const Ray& ray, const ShapeHit& hit, SurfaceDetail detail) const {
   const int a = hit.part / 2;
   const bool upper = (hit.part % 2) == 1;
   const int b = (a + 1) % 3;
@@ -83,6 +83,7 @@ SurfaceGeometry Box::surface(const Ray& ray, const ShapeHit& hit) const {
   g.point = glm::clamp(ray.at(hit.t), Vec3(0.0), size_);
   g.point[a] = upper ? size_[a] : 0.0;  // re-projected onto the face's plane
   g.normal[a] = upper ? 1.0 : -1.0;
+  if (detail == SurfaceDetail::Shading) return g;
   g.uv = Vec2(g.point[b] / size_[b], g.point[c] / size_[c]);
   g.dpdu[b] = 1.0;
   g.dpds[b] = size_[b];

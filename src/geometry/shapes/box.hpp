@@ -17,13 +17,16 @@ class Box final : public Shape {
   static const ShapeSpec& spec();
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
-  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return true; }
   // 12 triangles, 4 vertices per face with the face normal; positions shared by value.
   TriangleMesh tessellate(int level) const override;
 
   const Vec3& size() const { return size_; }
+
+ protected:
+  SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                            SurfaceDetail detail) const override;
 
  private:
   Vec3 size_;

@@ -80,21 +80,23 @@ bool Cone::occluded(const Ray& ray, double tMin, double tMax) const {
   return firstHit<true>(ray, tMin, tMax, best) >= 0;
 }
 
-SurfaceGeometry Cone::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Cone::surfaceAt(const Ray& ray, const ShapeHit& hit, SurfaceDetail detail) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
   const double rho = std::sqrt(p.x * p.x + p.y * p.y);
-  g.dpdu = azimuthTangent(p.x, p.y);
+  const bool full = detail == SurfaceDetail::Full;
+  if (full) g.dpdu = azimuthTangent(p.x, p.y);
   if (hit.part == kBaseCap) {
     g.normal = Vec3(0.0, 0.0, -1.0);
     g.point = Vec3(p.x, p.y, 0.0);
+    if (!full) return g;
     g.uv = Vec2(azimuthU(p.x, p.y), std::min(rho / radius_, 1.0));
     g.dpds = azimuthDerivative(p.x, p.y);
     g.dpdt = radialDerivative(p.x, p.y, radius_);
     return g;
   }
   const double z = std::clamp(p.z, 0.0, height_);
-  g.uv = Vec2(azimuthU(p.x, p.y), z / height_);
+  if (full) g.uv = Vec2(azimuthU(p.x, p.y), z / height_);
   if (rho == 0.0) {  // the apex: the gradient vanishes, +z is the axis' outward direction
     g.normal = Vec3(0.0, 0.0, 1.0);
     g.point = Vec3(0.0, 0.0, height_);
@@ -109,6 +111,7 @@ SurfaceGeometry Cone::surface(const Ray& ray, const ShapeHit& hit) const {
   // Re-projected along the radial direction; max: k h may round above r next to the apex.
   const double radiusAtZ = std::max(radius_ - slope_ * z, 0.0);
   g.point = Vec3(radiusAtZ * cx, radiusAtZ * cy, z);
+  if (!full) return g;
   // P = ((r - k z) cos(2 pi u), (r - k z) sin(2 pi u), z) with z = h v.
   g.dpds = azimuthDerivative(g.point.x, g.point.y);
   g.dpdt = height_ * Vec3(-slope_ * cx, -slope_ * cy, 1.0);

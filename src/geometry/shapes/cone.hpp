@@ -21,7 +21,6 @@ class Cone final : public Shape {
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   // Stops at the first part hit in (tMin, tMax), nearest or not.
   bool occluded(const Ray& ray, double tMin, double tMax) const override;
-  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return capped_; }
   // Lateral: 4n segments around, n along the height; the cap: 4n around, n rings.
@@ -33,6 +32,10 @@ class Cone final : public Shape {
 
   static constexpr int kLateral = 0;
   static constexpr int kBaseCap = 1;
+
+ protected:
+  SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                            SurfaceDetail detail) const override;
 
  private:
   // The part hit (or -1) and its t: the nearest, or with kAnyHit the first one found.

@@ -94,20 +94,24 @@ bool Cylinder::occluded(const Ray& ray, double tMin, double tMax) const {
   return firstHit<true>(ray, tMin, tMax, best) >= 0;
 }
 
-SurfaceGeometry Cylinder::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Cylinder::surfaceAt(const Ray& ray, const ShapeHit& hit,
+                                    SurfaceDetail detail) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
   const double rho = std::sqrt(p.x * p.x + p.y * p.y);
+  const bool full = detail == SurfaceDetail::Full;
   if (hit.part == kLateral) {
     // N = <x, m^2 y, 0> normalized (§6.2.4) with m = 1; rho >= r - rounding > 0 on this part.
     g.normal = Vec3(p.x / rho, p.y / rho, 0.0);
     g.point = Vec3(radius_ * g.normal.x, radius_ * g.normal.y, std::clamp(p.z, 0.0, height_));
+    if (!full) return g;
     g.uv = Vec2(azimuthU(p.x, p.y), g.point.z / height_);
     g.dpdt = Vec3(0.0, 0.0, height_);
   } else {
     const bool top = hit.part == kTopCap;
     g.normal = Vec3(0.0, 0.0, top ? 1.0 : -1.0);
     g.point = Vec3(p.x, p.y, top ? height_ : 0.0);
+    if (!full) return g;
     g.uv = Vec2(azimuthU(p.x, p.y), std::min(rho / radius_, 1.0));
     g.dpdt = radialDerivative(p.x, p.y, radius_);
   }

@@ -26,11 +26,12 @@ bool Disk::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) co
   return true;
 }
 
-SurfaceGeometry Disk::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Disk::surfaceAt(const Ray& ray, const ShapeHit& hit, SurfaceDetail detail) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
   g.point = Vec3(p.x, p.y, 0.0);
   g.normal = Vec3(0.0, 0.0, 1.0);
+  if (detail == SurfaceDetail::Shading) return g;
   g.uv = Vec2(azimuthU(p.x, p.y), std::min(std::sqrt(p.x * p.x + p.y * p.y) / radius_, 1.0));
   g.dpdu = azimuthTangent(p.x, p.y);
   g.dpds = azimuthDerivative(p.x, p.y);

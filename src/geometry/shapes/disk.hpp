@@ -15,13 +15,16 @@ class Disk final : public Shape {
   static const ShapeSpec& spec();
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
-  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return false; }
   // 4n segments around, n rings.
   TriangleMesh tessellate(int level) const override;
 
   double radius() const { return radius_; }
+
+ protected:
+  SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                            SurfaceDetail detail) const override;
 
  private:
   double radius_;

@@ -28,12 +28,14 @@ bool Rectangle::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hi
   return true;
 }
 
-SurfaceGeometry Rectangle::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Rectangle::surfaceAt(const Ray& ray, const ShapeHit& hit,
+                                     SurfaceDetail detail) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
   g.point = Vec3(std::clamp(p.x, -0.5 * width_, 0.5 * width_),
                  std::clamp(p.y, -0.5 * height_, 0.5 * height_), 0.0);
   g.normal = Vec3(0.0, 0.0, 1.0);
+  if (detail == SurfaceDetail::Shading) return g;
   g.uv = Vec2(std::clamp(g.point.x / width_ + 0.5, 0.0, 1.0),
               std::clamp(g.point.y / height_ + 0.5, 0.0, 1.0));
   g.dpdu = Vec3(1.0, 0.0, 0.0);

@@ -37,11 +37,12 @@ bool Sphere::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) 
   return true;
 }
 
-SurfaceGeometry Sphere::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Sphere::surfaceAt(const Ray& ray, const ShapeHit& hit, SurfaceDetail detail) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
   g.normal = p / glm::length(p);  // N = P / r (6.87), normalized against rounding
   g.point = radius_ * g.normal;   // re-projected onto the sphere
+  if (detail == SurfaceDetail::Shading) return g;
   double u = std::atan2(g.normal.y, g.normal.x) / (2.0 * kPi);
   if (u < 0.0) u += 1.0;
   g.uv = Vec2(u, std::acos(std::clamp(g.normal.z, -1.0, 1.0)) / kPi);

@@ -13,12 +13,15 @@ class Sphere final : public Shape {
   static const ShapeSpec& spec();
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
-  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return true; }
   TriangleMesh tessellate(int level) const override;
 
   double radius() const { return radius_; }
+
+ protected:
+  SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                            SurfaceDetail detail) const override;
 
  private:
   double radius_;

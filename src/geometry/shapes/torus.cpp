@@ -344,7 +344,7 @@ bool Torus::occluded(const Ray& ray, double tMin, double tMax) const {
   return intersect(ray, tMin, tMax, hit);
 }
 
-SurfaceGeometry Torus::surface(const Ray& ray, const ShapeHit& hit) const {
+SurfaceGeometry Torus::surfaceAt(const Ray& ray, const ShapeHit& hit, SurfaceDetail detail) const {
   SurfaceGeometry g;
   const Vec3 p = ray.at(hit.t);
   // Gradient of (6.78) (§6.3): 4 (|P|^2 + r1^2 - r2^2) P - 8 r1^2 (x, y, 0).
@@ -357,6 +357,7 @@ SurfaceGeometry Torus::surface(const Ray& ray, const ShapeHit& hit) const {
   const Vec3 centre = (r1_ / rho) * Vec3(p.x, p.y, 0.0);
   const Vec3 radial = p - centre;
   g.point = centre + (r2_ / glm::length(radial)) * radial;
+  if (detail == SurfaceDetail::Shading) return g;
   constexpr double kInverseTwoPi = 0.5 / kPi;
   double u = std::atan2(g.point.y, g.point.x) * kInverseTwoPi;
   double v = std::atan2(g.point.z, glm::length(Vec2(g.point)) - r1_) * kInverseTwoPi;

@@ -34,7 +34,6 @@ class Torus final : public Shape {
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
   bool occluded(const Ray& ray, double tMin, double tMax) const override;
-  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return true; }
   // Level n: 4n segments around the ring and 4n around the tube.
@@ -43,6 +42,10 @@ class Torus final : public Shape {
   double majorRadius() const { return r1_; }
   double minorRadius() const { return r2_; }
   TorusRoots roots() const { return roots_; }
+
+ protected:
+  SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                            SurfaceDetail detail) const override;
 
  private:
   double r1_;

@@ -49,13 +49,15 @@ bool Triangle::intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit
   return true;
 }
 
-SurfaceGeometry Triangle::surface(const Ray& /*ray*/, const ShapeHit& hit) const {
+SurfaceGeometry Triangle::surfaceAt(const Ray& /*ray*/, const ShapeHit& hit,
+                                    SurfaceDetail detail) const {
   SurfaceGeometry g;
   const double w1 = hit.uv.x;
   const double w2 = hit.uv.y;
   // (6.61) interpolation of the positions: the point on the plane, not the ray's rounding.
   g.point = (1.0 - w1 - w2) * p_[0] + w1 * p_[1] + w2 * p_[2];
   g.normal = normal_;
+  if (detail == SurfaceDetail::Shading) return g;
   g.uv = hit.uv;
   g.dpdu = glm::normalize(p_[1] - p_[0]);
   // uv = (w1, w2): P = P0 + w1 (P1 - P0) + w2 (P2 - P0).

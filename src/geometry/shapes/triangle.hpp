@@ -24,7 +24,6 @@ class Triangle final : public Shape {
   static const ShapeSpec& spec();
   std::string_view typeName() const override { return spec().name; }
   bool intersect(const Ray& ray, double tMin, double tMax, ShapeHit& hit) const override;
-  SurfaceGeometry surface(const Ray& ray, const ShapeHit& hit) const override;
   Bounds3 bounds() const override;
   bool isClosed() const override { return false; }
   // The triangle itself, vertex normals all the face normal, uvs (0,0), (1,0), (0,1).
@@ -32,6 +31,10 @@ class Triangle final : public Shape {
 
   const Vec3& vertex(int i) const { return p_[i]; }
   const Vec3& normal() const { return normal_; }
+
+ protected:
+  SurfaceGeometry surfaceAt(const Ray& ray, const ShapeHit& hit,
+                            SurfaceDetail detail) const override;
 
  private:
   Vec3 p_[3];
