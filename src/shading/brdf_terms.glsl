@@ -181,6 +181,15 @@ CROSSRAY_SHARED real Fs_BlinnPhong(real NoL, real NoH, real m) {
   return pow(NoH, m);
 }
 
+// Phong's specular term max(R.L, 0)^m (N.L > 0) (7.7), R = 2 (N.V) N - V the reflection of V
+// about N (the mirror direction 6.90 with V for L); R.L equals V.R_L, R_L the reflection of L.
+// Clamped and written as the product rho (N.L) as Fs_BlinnPhong is; the early return keeps
+// pow off 0 as there.
+CROSSRAY_SHARED real Fs_Phong(real NoL, real RoL, real m) {
+  if (NoL <= 0.0 || RoL <= 0.0) return 0.0;
+  return pow(RoL, m);
+}
+
 // Cook-Torrance specular term rho_s (N.L) = F D G / (pi (N.V)) (7.54, 7.82) for a
 // distribution value Dm (D_Beckmann or D_BeckmannAnisotropic, book constant) and Fresnel
 // values F (F_Dielectric per channel). Zero unless N.L > 0 and N.V > 0 (7.82).
@@ -200,6 +209,19 @@ CROSSRAY_SHARED real3 BlinnPhong_PerLight(real3 N, real3 L, real3 V, real3 diffu
   // No specular colour, no lobe: skipping pow changes no value (S (N.H)^m = 0 for S = 0).
   if (specular.x + specular.y + specular.z > 0.0) {
     reflected = reflected + specular * Fs_BlinnPhong(NoL, dot(N, HalfVector(L, V)), m);
+  }
+  return reflected;
+}
+
+// The same bracket with Phong's lobe (7.7) in place of Blinn's: diffuse (N.L) +
+// specular (R.L)^m (N.L > 0), both dot products clamped.
+CROSSRAY_SHARED real3 Phong_PerLight(real3 N, real3 L, real3 V, real3 diffuse, real3 specular,
+                                     real m, bool normalizedLambert) {
+  real NoL = dot(N, L);
+  real3 reflected = diffuse * Fd_Lambert(NoL, normalizedLambert);
+  // As in BlinnPhong_PerLight: S = 0 has no lobe.
+  if (specular.x + specular.y + specular.z > 0.0) {
+    reflected = reflected + specular * Fs_Phong(NoL, dot(Reflect_Mirror(N, V), L), m);
   }
   return reflected;
 }

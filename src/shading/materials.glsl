@@ -7,6 +7,7 @@ const int kModelBlinnPhong = 0;               // (7.28)
 const int kModelCookTorrance = 1;             // isotropic Beckmann distribution (7.71, 7.81)
 const int kModelCookTorranceAnisotropic = 2;  // anisotropic one (7.72), m_x along the tangent
 const int kModelMetallicRoughness = 3;        // glTF's, mapped by MetallicRoughness_ToCookTorrance
+const int kModelPhong = 4;                    // (7.7) in place of Blinn's (7.8) in (7.28)
 
 // The x axis of the tangent frame (7.37): the tangent made orthogonal to the unit normal N by
 // Gram-Schmidt (7.38) and normalized; a fixed axis made orthogonal to N when the tangent is
@@ -109,8 +110,8 @@ struct MaterialFactors {
   int model;          // kModel*
   real3 emission;     // E (7.22)
   real3 diffuse;      // D (7.10); glTF: the base colour
-  real3 specular;     // Blinn-Phong: S (7.8); Cook-Torrance: the reflectance giving eta (7.70)
-  real shininess;     // Blinn-Phong exponent (7.8)
+  real3 specular;     // (Blinn-)Phong: S (7.7, 7.8); Cook-Torrance: reflectance giving eta (7.70)
+  real shininess;     // (Blinn-)Phong exponent (7.7, 7.8)
   real mx;            // Beckmann slopes (7.71, 7.72)
   real my;
   real k;             // diffuse fraction (7.53, 7.81)
@@ -130,11 +131,11 @@ struct MaterialTexels {
 // A material at one point with its maps applied: what Material_PerLight and the shading
 // equation take.
 struct MaterialPoint {
-  int model;         // kModelBlinnPhong, kModelCookTorrance or kModelCookTorranceAnisotropic
+  int model;         // kModelBlinnPhong, kModelPhong, kModelCookTorrance(Anisotropic)
   real3 emission;    // E M (7.22)
   real3 diffuse;     // D T (7.10)
-  real3 specular;    // Blinn-Phong: S G (7.11); Cook-Torrance: the reflectance giving eta (7.70)
-  real3 gloss;       // Cook-Torrance: G (7.81); Blinn-Phong: 1, G being in specular
+  real3 specular;    // (Blinn-)Phong: S G (7.11); Cook-Torrance: the reflectance giving eta (7.70)
+  real3 gloss;       // Cook-Torrance: G (7.81); (Blinn-)Phong: 1, G being in specular
   real shininess;
   real mx;
   real my;
@@ -172,9 +173,9 @@ CROSSRAY_SHARED CookTorranceParameters MetallicRoughness_ToCookTorrance(real3 ba
   return c;
 }
 
-// Applies the maps to a material: D T, E M, occlusion; Blinn-Phong's S G (7.11) with the gloss
-// factor 1; a Cook-Torrance roughness texel's .x times both slopes; glTF metallic-roughness
-// converted to isotropic Cook-Torrance by MetallicRoughness_ToCookTorrance.
+// Applies the maps to a material: D T, E M, occlusion; Blinn-Phong's and Phong's S G (7.11)
+// with the gloss factor 1; a Cook-Torrance roughness texel's .x times both slopes; glTF
+// metallic-roughness converted to isotropic Cook-Torrance by MetallicRoughness_ToCookTorrance.
 CROSSRAY_SHARED MaterialPoint Material_Apply(MaterialFactors f, MaterialTexels t) {
   MaterialPoint p;
   p.model = f.model;
@@ -187,7 +188,7 @@ CROSSRAY_SHARED MaterialPoint Material_Apply(MaterialFactors f, MaterialTexels t
   p.my = f.my;
   p.k = f.k;
   p.occlusion = t.occlusion;
-  if (f.model == kModelBlinnPhong) {
+  if (f.model == kModelBlinnPhong || f.model == kModelPhong) {
     p.specular = f.specular * t.gloss;
     p.gloss = real3(1.0);
   } else if (f.model == kModelMetallicRoughness) {
@@ -212,6 +213,9 @@ CROSSRAY_SHARED real3 Material_PerLight(MaterialPoint m, real3 N, real3 T, real3
                                         bool normalizedLambert) {
   if (m.model == kModelBlinnPhong) {
     return BlinnPhong_PerLight(N, L, V, m.diffuse, m.specular, m.shininess, normalizedLambert);
+  }
+  if (m.model == kModelPhong) {
+    return Phong_PerLight(N, L, V, m.diffuse, m.specular, m.shininess, normalizedLambert);
   }
   real3 eta = eta_FromSpecular(m.specular);
   if (m.model == kModelCookTorrance) {

@@ -17,7 +17,7 @@ namespace {
 // Per case: function, N, L, V, T, diffuse, specular, m (shininess or slope), my, k, flag.
 constexpr int kParams = 22;
 constexpr int kPerFunction = 200;
-constexpr int kFunctions = 4;
+constexpr int kFunctions = 5;
 
 const char* const kProbeBody = R"(
   int f = int(param(caseIndex, 0));
@@ -38,8 +38,10 @@ const char* const kProbeBody = R"(
   } else if (f == 2) {
     result = vec4(CookTorranceAnisotropic_PerLight(N, T, L, V, D, vec3(1.0), eta_FromSpecular(S),
                                                    m, my, k, normalized), 0.0);
-  } else {
+  } else if (f == 3) {
     result = vec4(F_Dielectric(m, my), 0.0, 0.0, 0.0);
+  } else {
+    result = vec4(Phong_PerLight(N, L, V, D, S, m, normalized), 0.0);
   }
 )";
 
@@ -73,8 +75,8 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
     const Vec3 D = f3(Vec3(u01(rng), u01(rng), u01(rng)));
     const Vec3 S = f3(Vec3(u01(rng), u01(rng), u01(rng)) * 0.9);
     double m = 0, my = 0;
-    if (f == 0)
-      m = f1(1.0 + 63.0 * u01(rng));  // Blinn exponent
+    if (f == 0 || f == 4)
+      m = f1(1.0 + 63.0 * u01(rng));  // Blinn's or Phong's exponent
     else if (f == 3)
       m = f1(u01(rng)), my = f1(0.5 + 2.5 * u01(rng));  // L.H, eta
     else
@@ -95,15 +97,18 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
     else if (f == 2)
       e = brdf::CookTorranceAnisotropic_PerLight(N, T, L, V, D, Vec3(1.0),
                                                  brdf::eta_FromSpecular(S), m, my, k, normalized);
-    else
+    else if (f == 3)
       e = Vec3(brdf::F_Dielectric(m, my), 0.0, 0.0);
+    else
+      e = brdf::Phong_PerLight(N, L, V, D, S, m, normalized);
     expected.push_back(e);
     // Condition number of the case: how much a relative error of the inputs is amplified.
-    // pow(N.H, m) turns d(N.H)/N.H into m times that; the Beckmann exponential
-    // exp(-(1 - (N.H)^2) / (m^2 (N.H)^2)) into 2 / (m^2 (N.H)^2) times that (7.71, 7.72).
+    // pow(N.H, m) and pow(R.L, m) turn d(N.H)/N.H and d(R.L)/R.L into m times that; the Beckmann
+    // exponential exp(-(1 - (N.H)^2) / (m^2 (N.H)^2)) into 2 / (m^2 (N.H)^2) times that
+    // (7.71, 7.72).
     const double NoH = std::max(glm::dot(N, brdf::HalfVector(L, V)), 1e-3);
     const double slope = std::min(m, my);
-    condition.push_back(f == 0 ? m : f == 3 ? 1.0 : 2.0 / (slope * slope * NoH * NoH));
+    condition.push_back(f == 0 || f == 4 ? m : f == 3 ? 1.0 : 2.0 / (slope * slope * NoH * NoH));
   }
   const std::vector<float> got = evaluateGlslProbe(kProbeBody, kParams, params, cases);
   ASSERT_EQ(got.size(), std::size_t(4 * cases));
@@ -199,7 +204,7 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
                                  N.x, N.y, N.z};
       for (int i = 0; i < 10; ++i) p[std::size_t(i)] = f1(values[i]);
     } else if (f >= 4) {
-      p[0] = double(c / kMapFunctions % 4);  // the four kModel* constants
+      p[0] = double(c / kMapFunctions % 5);  // the five kModel* constants
       p[10] = f1(1.0 + 60.0 * p[10]);        // shininess
     }
     std::vector<float> row = {float(f)};

@@ -101,6 +101,84 @@ TEST(BlinnPhong, ViewerOppositeTheLightLeavesOnlyTheDiffuseTerm) {
   EXPECT_EQ(got, Vec3(0.5 * 0.8));
 }
 
+// ------------------------------------------------------------------------------------ Phong
+
+TEST(Phong, HighlightInThePlaneOfIncidenceIsTheCosineOfTheAngleToTheMirrorDirection) {
+  // V 30 degrees from N on one side, L 60 degrees on the other, all in the xz plane: R, the
+  // reflection of V (7.7), is 30 degrees from N on L's side, so R.L = cos(30 deg) and
+  // (R.L)^8 = (3/4)^4 exactly. H is 15 degrees from N: Blinn's (N.H)^8 = cos^8(15 deg).
+  const Vec3 N(0.0, 0.0, 1.0);
+  const Vec3 V = spherical(kPi, degrees(30.0));
+  const Vec3 L = spherical(0.0, degrees(60.0));
+  const Vec3 diffuse(0.5, 0.25, 0.125);
+  const Vec3 specular(1.0, 0.5, 0.25);
+  const double m = 8.0;
+  const double RoL = glm::dot(brdf::Reflect_Mirror(N, V), L);
+  EXPECT_LT(relativeError(RoL, std::sqrt(3.0) / 2.0), kRelTol);
+  EXPECT_LT(relativeError(brdf::Fs_Phong(glm::dot(N, L), RoL, m), 81.0 / 256.0), kRelTol);
+  const Vec3 phong = brdf::Phong_PerLight(N, L, V, diffuse, specular, m, false);
+  const Vec3 blinn = brdf::BlinnPhong_PerLight(N, L, V, diffuse, specular, m, false);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(relativeError(phong[c], diffuse[c] * 0.5 + specular[c] * 81.0 / 256.0), kRelTol);
+    // The same light and viewer under Blinn-Phong: the lobe about H is wider for the same m.
+    const double blinnLobe = std::pow(std::cos(degrees(15.0)), m);
+    EXPECT_LT(relativeError(blinn[c], diffuse[c] * 0.5 + specular[c] * blinnLobe), kRelTol);
+    EXPECT_LT(relativeError(blinn[c] - phong[c], specular[c] * (blinnLobe - 81.0 / 256.0)), 1e-11);
+  }
+}
+
+TEST(Phong, OutOfPlaneHighlightIsViewerDotReflectedLight) {
+  // The other form of (7.7): R.L = V.R_L with R_L = 2 (N.L) N - L the reflection of L, here
+  // (-0.6, 0, 0.8), so R.L = 0.64 for V = (0, 0.6, 0.8).
+  const Vec3 N(0.0, 0.0, 1.0);
+  const Vec3 L(0.6, 0.0, 0.8);
+  const Vec3 V(0.0, 0.6, 0.8);
+  const Vec3 diffuse(0.5, 0.25, 0.125);
+  const Vec3 specular(1.0, 0.5, 0.25);
+  const Vec3 got = brdf::Phong_PerLight(N, L, V, diffuse, specular, 32.0, false);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(relativeError(got[c], diffuse[c] * 0.8 + specular[c] * std::pow(0.64, 32.0)), kRelTol)
+        << c;
+  }
+}
+
+TEST(Phong, LightMoreThanARightAngleFromTheMirrorDirectionLeavesOnlyTheDiffuseTerm) {
+  // R 30 degrees from N toward +x, L 70 degrees toward -x: 100 degrees apart, R.L < 0.
+  const Vec3 N(0.0, 0.0, 1.0);
+  const Vec3 V = spherical(kPi, degrees(30.0));
+  const Vec3 L = spherical(kPi, degrees(70.0));
+  ASSERT_LT(glm::dot(brdf::Reflect_Mirror(N, V), L), 0.0);
+  EXPECT_EQ(brdf::Fs_Phong(glm::dot(N, L), glm::dot(brdf::Reflect_Mirror(N, V), L), 4.0), 0.0);
+  const Vec3 diffuse(0.5, 0.25, 0.125);
+  const Vec3 got = brdf::Phong_PerLight(N, L, V, diffuse, Vec3(1.0), 4.0, false);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(relativeError(got[c], diffuse[c] * std::cos(degrees(70.0))), kRelTol) << c;
+  }
+}
+
+TEST(Phong, LightBehindTheSurfaceGivesNothingEvenWhenRdotLIsPositive) {
+  // L 95 degrees from N on R's side: 65 degrees from R, so (R.L)^4 alone would be about 0.03.
+  const Vec3 N(0.0, 0.0, 1.0);
+  const Vec3 V = spherical(kPi, degrees(30.0));
+  const Vec3 L = spherical(0.0, degrees(95.0));
+  const double RoL = glm::dot(brdf::Reflect_Mirror(N, V), L);
+  ASSERT_LT(glm::dot(N, L), 0.0);
+  ASSERT_GT(RoL, 0.4);
+  EXPECT_EQ(brdf::Fs_Phong(glm::dot(N, L), RoL, 4.0), 0.0);
+  EXPECT_EQ(brdf::Phong_PerLight(N, L, V, Vec3(1.0), Vec3(1.0), 4.0, false), Vec3(0.0));
+}
+
+TEST(Phong, NormalizedLambertAndNoSpecularColourLeaveTheDiffuseTermOverPi) {
+  const Vec3 N(0.0, 0.0, 1.0);
+  const Vec3 L(0.0, 0.6, 0.8);
+  const Vec3 diffuse(0.9, 0.5, 0.1);
+  // V the mirror image of L: R = L, the peak of the lobe; S = 0 has none.
+  const Vec3 V(0.0, -0.6, 0.8);
+  ASSERT_EQ(brdf::Reflect_Mirror(N, V), L);
+  const Vec3 got = brdf::Phong_PerLight(N, L, V, diffuse, Vec3(0.0), 10.0, true);
+  for (int c = 0; c < 3; ++c) EXPECT_LT(relativeError(got[c], diffuse[c] * 0.8 / kPi), kRelTol);
+}
+
 // ---------------------------------------------------------------------------------- Fresnel
 
 TEST(Fresnel, NormalIncidenceIsTheSquaredIndexRatio) {

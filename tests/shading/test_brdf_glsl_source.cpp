@@ -66,6 +66,7 @@ void main() {
   vec3 N = normalize(vN), L = normalize(vL), V = normalize(vV);
   vec3 eta = eta_FromSpecular(vec3(0.04));
   vec3 k = BlinnPhong_PerLight(N, L, V, vec3(0.5), vec3(1.0), 32.0, false)
+         + Phong_PerLight(N, L, V, vec3(0.5), vec3(1.0), 32.0, true)
          + CookTorrance_PerLight(N, L, V, vec3(0.5), vec3(1.0), eta, 0.3, 0.5, true)
          + CookTorranceAnisotropic_PerLight(N, vec3(1.0, 0.0, 0.0), L, V, vec3(0.5),
                                             vec3(1.0), eta, 0.2, 0.4, 0.5, false);
