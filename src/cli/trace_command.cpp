@@ -50,7 +50,7 @@ int runTrace(int argc, char** argv) {
   Args args(
       "trace", "crossray trace SCENE.yaml -o OUTPUT.{exr,png,jpg} [options]",
       "Renders a scene file with the Whitted ray tracer (analytic shapes, Embree meshes,\n"
-      "Blinn-Phong and Cook-Torrance, texture maps, environments, shadows, reflection,\n"
+      "Phong, Blinn-Phong and Cook-Torrance, texture maps, environments, shadows, reflection,\n"
       "refraction); a .gltf/.glb file renders directly (docs/gltf.md). EXR output is\n"
       "scene-linear Rec.709 with AOV layers; PNG/JPEG go through an OCIO display transform.",
       {

@@ -86,8 +86,8 @@ struct LightDesc {
 
 // MetallicRoughness is glTF 2.0's model; shading converts it per point (after its maps are
 // sampled) to Cook-Torrance parameters by the one documented mapping in shading/materials.glsl
-// (MetallicRoughness_ToCookTorrance, docs/gltf.md).
-enum class BrdfModel { BlinnPhong, CookTorrance, MetallicRoughness };
+// (MetallicRoughness_ToCookTorrance, docs/gltf.md). Phong (7.7) takes Blinn-Phong's parameters.
+enum class BrdfModel { BlinnPhong, Phong, CookTorrance, MetallicRoughness };
 
 enum class AlphaMode { Opaque, Mask };
 
@@ -96,10 +96,10 @@ struct MaterialDesc {
   BrdfModel model = BrdfModel::BlinnPhong;
   Color emission{0.0};  // E (7.22)
   Color diffuse{0.8};   // D
-  // Blinn-Phong: the specular colour S (7.8). Cook-Torrance: the normal-incidence
-  // reflectance from which eta is derived per channel (7.70).
+  // Blinn-Phong and Phong: the specular colour S (7.7, 7.8). Cook-Torrance: the
+  // normal-incidence reflectance from which eta is derived per channel (7.70).
   Color specular{0.0};
-  double shininess = 32.0;       // Blinn-Phong exponent m (7.8)
+  double shininess = 32.0;       // Blinn-Phong and Phong exponent m (7.7, 7.8)
   double roughnessX = 0.3;       // Beckmann RMS slope m, or m_x when anisotropic (7.71, 7.72)
   double roughnessY = 0.3;       // m_y; equal to roughnessX for the isotropic distribution
   double diffuseFraction = 0.5;  // k (7.53, 7.81), Cook-Torrance only

@@ -452,8 +452,9 @@ class Loader {
       m.name = name;
       m.where = where;
       if (auto x = f.get("model")) {
-        m.model = x->choice<BrdfModel>(
-            {{"blinn_phong", BrdfModel::BlinnPhong}, {"cook_torrance", BrdfModel::CookTorrance}});
+        m.model = x->choice<BrdfModel>({{"blinn_phong", BrdfModel::BlinnPhong},
+                                        {"phong", BrdfModel::Phong},
+                                        {"cook_torrance", BrdfModel::CookTorrance}});
       }
       m.diffuse = f.color("diffuse", m.diffuse, 1.0);
       m.specular = f.color("specular", m.specular, 1.0);
@@ -461,7 +462,9 @@ class Loader {
       m.mirror = f.color("mirror", m.mirror, 1.0);
       m.transmission = f.color("transmission", m.transmission, 1.0);
       m.ior = f.positive("ior", m.ior);
-      const bool phong = m.model == BrdfModel::BlinnPhong;
+      // Blinn-Phong and Phong share their parameters (7.7, 7.8).
+      const bool phong = m.model == BrdfModel::BlinnPhong || m.model == BrdfModel::Phong;
+      const std::string modelName = m.model == BrdfModel::Phong ? "phong" : "blinn_phong";
       if (phong) {
         m.shininess = f.nonNegative("shininess", m.shininess);
       } else {
@@ -495,14 +498,11 @@ class Loader {
       if (auto x = f.get("normal_scale")) m.normalScale = x->number();
       if (auto x = f.get("bump_scale")) m.bumpScale = x->number();  // a of (7.29)
       f.finish([&](const std::string& key) -> std::string {
-        if (phong && (key == "roughness" || key == "diffuse_fraction")) {
-          return "applies only to model cook_torrance (this material is blinn_phong)";
-        }
+        if (phong && (key == "roughness" || key == "diffuse_fraction" || key == "roughness_map"))
+          return "applies only to model cook_torrance (this material is " + modelName + ")";
         if (!phong && key == "shininess") {
-          return "applies only to model blinn_phong (this material is cook_torrance)";
+          return "applies only to model blinn_phong or phong (this material is cook_torrance)";
         }
-        if (phong && key == "roughness_map")
-          return "applies only to model cook_torrance (this material is blinn_phong)";
         return "";
       });
       materialIndex_.emplace(name, scene_.materials.size());

@@ -23,6 +23,7 @@ inline brdf::Light shadingLight(const LightDesc& light) {
 // Cook-Torrance is isotropic (7.71) when its two slopes are equal, else anisotropic (7.72).
 inline int shadingModel(const MaterialDesc& m) {
   if (m.model == BrdfModel::BlinnPhong) return brdf::kModelBlinnPhong;
+  if (m.model == BrdfModel::Phong) return brdf::kModelPhong;
   if (m.model == BrdfModel::MetallicRoughness) return brdf::kModelMetallicRoughness;
   if (m.roughnessX == m.roughnessY) return brdf::kModelCookTorrance;
   return brdf::kModelCookTorranceAnisotropic;

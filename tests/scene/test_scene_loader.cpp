@@ -13,6 +13,7 @@
 #include "geometry/shapes/torus.hpp"
 #include "math/errors.hpp"
 #include "scene/scene_loader.hpp"
+#include "scene/shading_inputs.hpp"
 
 namespace crossray {
 namespace {
@@ -276,6 +277,22 @@ TEST(SceneLoader, FileMaterialNamedDefaultIsUsedForObjectsWithout) {
   EXPECT_EQ(s.materials[1].diffuse, Color(0.25));
 }
 
+// Phong (7.7) takes Blinn-Phong's keys and reaches the shared source as its own model.
+TEST(SceneLoader, PhongTakesTheBlinnPhongKeys) {
+  const SceneDesc s = loadSceneFromString(
+      "materials:\n  shiny:\n    model: phong\n    diffuse: [0.2, 0.4, 0.6]\n"
+      "    specular: 0.5\n    shininess: 48\n",
+      "phong.yaml");
+  ASSERT_EQ(s.materials.size(), 1u);
+  const MaterialDesc& m = s.materials[0];
+  EXPECT_EQ(m.model, BrdfModel::Phong);
+  EXPECT_EQ(m.diffuse, Color(0.2, 0.4, 0.6));
+  EXPECT_EQ(m.specular, Color(0.5));
+  EXPECT_EQ(m.shininess, 48.0);
+  EXPECT_EQ(shadingFactors(m).model, brdf::kModelPhong);
+  EXPECT_EQ(shadingFactors(m).shininess, 48.0);
+}
+
 TEST(SceneLoader, OrthographicWidthIsHalvedIntoTheDescription) {
   const SceneDesc s =
       loadSceneFromString("camera:\n  projection: orthographic\n  ortho_width: 6\n", "o.yaml");
@@ -480,7 +497,16 @@ const Broken kBroken[] = {
      "'attenuation' must be [kc, kl, kq]"},
     {"ShininessOnCookTorrance",
      "materials:\n  metal:\n    model: cook_torrance\n    shininess: 20\n", "4:5",
-     "key 'shininess' applies only to model blinn_phong"},
+     "key 'shininess' applies only to model blinn_phong or phong (this material is cook_torrance)"},
+    {"RoughnessOnPhong", "materials:\n  shiny:\n    model: phong\n    roughness: 0.2\n", "4:5",
+     "key 'roughness' applies only to model cook_torrance (this material is phong)"},
+    {"DiffuseFractionOnPhong",
+     "materials:\n  shiny:\n    model: phong\n    shininess: 8\n    diffuse_fraction: 0.5\n", "5:5",
+     "key 'diffuse_fraction' applies only to model cook_torrance (this material is phong)"},
+    {"RoughnessOnBlinnPhong", "materials:\n  shiny:\n    roughness: 0.2\n", "3:5",
+     "key 'roughness' applies only to model cook_torrance (this material is blinn_phong)"},
+    {"UnknownModel", "materials:\n  shiny:\n    model: phong_blinn\n", "3:12",
+     "'model' must be one of blinn_phong, phong, cook_torrance"},
     {"DiffuseAboveOne", "materials:\n  hot:\n    diffuse: [0.5, 1.5, 0.5]\n", "3:14",
      "'diffuse' components must be in [0, 1], got 1.5"},
     {"ZeroRoughness", "materials:\n  m:\n    model: cook_torrance\n    roughness: [0.2, 0]\n",
