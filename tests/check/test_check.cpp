@@ -232,6 +232,33 @@ TEST(CheckScene, StageOnePassesOnShippedScenes) {
   }
 }
 
+// The shipped scene with its Blinn-Phong highlights made Phong's (7.7): both pipelines shade
+// the new model from the one source, so stage 1 passes as tightly, on an image that differs.
+TEST(CheckScene, StageOnePassesWithPhongMaterials) {
+  const SceneDesc blinn = shippedScene("three_spheres.yaml");
+  SceneDesc phong = blinn;
+  int switched = 0;
+  for (MaterialDesc& m : phong.materials) {
+    if (m.model == BrdfModel::BlinnPhong && m.specular != Color(0.0)) {
+      m.model = BrdfModel::Phong;
+      ++switched;
+    }
+  }
+  ASSERT_EQ(switched, 3);  // clay, mirror, glass
+  const Stage1Frames s = stage1(phong);
+  EXPECT_TRUE(s.result.pass);
+  EXPECT_LT(s.result.stage1.meanRelative, 1e-4);  // measured 1.6e-7
+  EXPECT_GE(s.result.stage1.withinPercent, 99.5);
+  // The highlights changed: the two models' traced images differ on the spheres (measured: 338
+  // of the 6912 pixels by more than 1e-3).
+  const Stage1Frames b = stage1(blinn);
+  int differing = 0;
+  for (std::size_t i = 0; i < s.trace.rgba.size(); ++i) {
+    differing += std::abs(s.trace.rgba[i].r - b.trace.rgba[i].r) > 1e-3f;
+  }
+  EXPECT_GT(differing, 100);
+}
+
 // A camera off by one pixel in one pipeline moves every edge and gradient: stage 1 fails.
 TEST(CheckScene, StageOneCatchesACameraShiftedByOnePixel) {
   Stage1Frames s = stage1(shippedScene("three_spheres.yaml"));

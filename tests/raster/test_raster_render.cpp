@@ -199,6 +199,121 @@ objects:
   std::printf("compared %d pixels, largest difference / tolerance %.3f\n", compared, worst);
 }
 
+// Phong's lobe (7.7) and Blinn's (7.8) on the same sphere, specular only, in both pipelines:
+// at the centre pixel N = V, so R = N and Phong's lobe is cos^m(a) where Blinn's is
+// cos^m(a/2) (H halfway between N and L); both peak at the pixel where R.L is largest
+// (R.L = 1 exactly where N = H), and the two pipelines agree pixel by pixel.
+TEST(RasterRender, PhongAndBlinnPhongHighlightsAgreeWithTheClosedFormAndTheRayTracer) {
+  const double a = 0.6, m = 10.0;  // L at angle a from the centre pixel's normal
+  const Vec3 light(std::sin(a), 0.0, std::cos(a));
+  const Vec3 S(0.9, 0.7, 0.5);
+  struct Renders {
+    TraceResult trace;
+    RasterResult raster;
+  };
+  const auto render = [&](const std::string& model) {
+    SceneDesc scene = loadSceneFromString(kHeader + R"(
+lights:
+  - type: directional
+    direction: [0, 0, -1]
+materials:
+  shiny: {model: )" + model + R"(, diffuse: 0, specular: [0.9, 0.7, 0.5], shininess: 10}
+objects:
+  - shape: sphere
+    material: shiny
+)",
+                                          model + ".yaml");
+    scene.lights[0].direction = -light;  // the exact unit vector the closed forms use
+    RasterOptions options;
+    options.tessellationLevel = 64;
+    return Renders{traceScene(scene, TraceOptions{}), rasterScene(scene, options)};
+  };
+  const Renders phongImages = render("phong");
+  const Renders blinnImages = render("blinn_phong");
+  const Frame& tracePhong = phongImages.trace.frame;
+  const Frame& rasterPhong = phongImages.raster.frame;
+  const Frame& traceBlinn = blinnImages.trace.frame;
+  const Frame& rasterBlinn = blinnImages.raster.frame;
+  const std::size_t c = centre(tracePhong);
+  ASSERT_EQ(tracePhong.objectId[c], 1u);
+  ASSERT_EQ(rasterPhong.objectId[c], 1u);
+  const double NoL = light.z;                       // N = V = +z at the centre pixel
+  const double NoH = std::sqrt((1.0 + NoL) / 2.0);  // cos(a/2)
+  for (int k = 0; k < 3; ++k) {
+    const double phong = S[k] * std::pow(NoL, m), blinn = S[k] * std::pow(NoH, m);
+    EXPECT_NEAR(tracePhong.rgba[c][k], phong, 1e-6 * phong) << k;
+    EXPECT_NEAR(traceBlinn.rgba[c][k], blinn, 1e-6 * blinn) << k;
+    // The narrower lobe: cos^10(0.6) = 0.147 against cos^10(0.3) = 0.633 (per unit S).
+    EXPECT_NEAR(traceBlinn.rgba[c][k] - tracePhong.rgba[c][k], blinn - phong, 2e-6 * blinn) << k;
+    // The raster normal errs by up to 1e-4 rad (DiffuseSphereCentrePixelIsDCNdotL), which the
+    // lobe amplifies by m tan(a) = 6.8 for Blinn and twice that for Phong (R turns by twice
+    // the normal's error): 2e-3 relative.
+    EXPECT_NEAR(rasterPhong.rgba[c][k], phong, 2e-3 * phong) << k;
+    EXPECT_NEAR(rasterBlinn.rgba[c][k], blinn, 2e-3 * blinn) << k;
+  }
+  // The peak: over the sphere's pixels, R.L from the tracer's normal (the unit sphere at the
+  // origin: the point is its normal) and V toward the eye (0, 0, 5).
+  const auto RoL = [&](std::size_t i) {
+    const Vec3 N(tracePhong.normal[i]);
+    const Vec3 V = glm::normalize(Vec3(0.0, 0.0, 5.0) - N);
+    return glm::dot(2.0 * glm::dot(N, V) * N - V, light);
+  };
+  const auto brightest = [](const Frame& f) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < f.rgba.size(); ++i) {
+      if (f.rgba[i].r > f.rgba[best].r) best = i;
+    }
+    return best;
+  };
+  std::size_t peak = c;
+  for (std::size_t i = 0; i < tracePhong.rgba.size(); ++i) {
+    if (tracePhong.objectId[i] == 1u && RoL(i) > RoL(peak)) peak = i;
+  }
+  // The peak is in the middle row (the plane of the eye, N and L); its pixels are about
+  // 0.04 rad of normal apart there, so R, turning twice as fast, is within 0.045 rad of L at
+  // the nearest pixel centre: R.L > 1 - 0.045^2 / 2.
+  EXPECT_GT(RoL(peak), 1.0 - 1e-3);
+  EXPECT_NE(peak, c);
+  EXPECT_EQ(brightest(tracePhong), peak);
+  EXPECT_EQ(brightest(rasterPhong), peak);
+  EXPECT_EQ(brightest(traceBlinn), peak);
+  EXPECT_EQ(brightest(rasterBlinn), peak);
+  for (int k = 0; k < 3; ++k) {
+    const double phong = S[k] * std::pow(RoL(peak), m);
+    EXPECT_NEAR(tracePhong.rgba[peak][k], phong, 1e-5 * phong) << k;
+  }
+  // Every pixel whose 3x3 neighbourhood is sphere in both images: as in
+  // DirectLightingAgreesWithTheRayTracer, 2e-2 relative to the pixel or 2e-3 absolute.
+  int compared = 0;
+  double worst = 0.0;
+  for (const Renders* images : {&phongImages, &blinnImages}) {
+    const Frame& t = images->trace.frame;
+    const Frame& r = images->raster.frame;
+    for (int y = 1; y < t.height() - 1; ++y) {
+      for (int x = 1; x < t.width() - 1; ++x) {
+        bool interior = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::size_t j = t.index(x + dx, y + dy);
+            interior = interior && t.objectId[j] == 1u && r.objectId[j] == 1u;
+          }
+        if (!interior) continue;
+        const std::size_t i = t.index(x, y);
+        for (int k = 0; k < 3; ++k) {
+          const double tv = t.rgba[i][k], rv = r.rgba[i][k];
+          const double diff = std::abs(tv - rv) / (2e-2 * std::max(tv, 0.1));
+          worst = std::max(worst, diff);
+          EXPECT_LE(diff, 1.0) << "pixel " << x << "," << y << " channel " << k << ": trace " << tv
+                               << " raster " << rv;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 2 * 1500);
+  std::printf("compared %d pixels, largest difference / tolerance %.3f\n", compared, worst);
+}
+
 // A sphere above a floor lit from straight above: the floor under it is in shadow (ambient
 // only), the floor beside it is lit, and switching shadows off lights it.
 void checkShadow(const std::string& light) {

@@ -83,6 +83,17 @@ TEST(Whitted, BlinnPhongHighlightFollowsTheHalfVector) {
   expectColorNear(centrePixel(scene), D * std::cos(a) + S * std::pow(std::cos(a / 2), 20.0));
 }
 
+TEST(Whitted, PhongHighlightFollowsTheMirrorDirection) {
+  SceneDesc scene = unitSphereScene();
+  scene.materials[0].model = BrdfModel::Phong;
+  scene.materials[0].specular = Color(0.5, 0.4, 0.3);
+  scene.materials[0].shininess = 20.0;
+  const double a = 0.8;  // L at angle a from N = V: R = N (7.7), so R.L = cos(a)
+  scene.lights.push_back(directional(-Vec3(std::sin(a), 0, std::cos(a)), Color(1.0)));
+  const Color D = scene.materials[0].diffuse, S = scene.materials[0].specular;
+  expectColorNear(centrePixel(scene), D * std::cos(a) + S * std::pow(std::cos(a), 20.0));
+}
+
 TEST(Whitted, NormalizedLambertDividesTheDiffuseTermByPi) {
   SceneDesc scene = unitSphereScene();
   scene.settings.lambert = LambertNormalization::Normalized;
