@@ -52,12 +52,13 @@ void insertAttribute(Imf::Header& header, const Attribute& a) {
   }
 }
 
-// OpenEXR's count of worker threads for `threads` (0 compresses in the calling thread). A
-// file's workers come from OpenEXR's one global pool, which starts empty: it is grown to the
-// count asked for, and kept for later files.
-int compressionWorkers(int threads) {
+// OpenEXR's count of worker threads for `threads` and a file of `blocks` line blocks (0
+// compresses in the calling thread: one block, or one thread). A file's workers come from
+// OpenEXR's one global pool, which starts empty: it is grown to the count asked for, and kept
+// for later files.
+int compressionWorkers(int threads, int blocks) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int workers = threads <= 0 ? cores : threads;
+  const int workers = std::min(threads <= 0 ? cores : threads, blocks);
   if (workers <= 1) return 0;
   if (Imf::globalThreadCount() < workers) Imf::setGlobalThreadCount(workers);
   return workers;
@@ -115,7 +116,10 @@ std::vector<unsigned char> encodeExr(const Image& image, ExrCompression compress
   std::vector<unsigned char> bytes;
   MemoryOutput stream(bytes);
   {
-    Imf::OutputFile file(stream, header, compressionWorkers(threads));
+    // ZIP compresses 16 scanlines a block, PIZ 32.
+    const int lines = compression == ExrCompression::Zip ? 16 : 32;
+    Imf::OutputFile file(stream, header,
+                         compressionWorkers(threads, (image.height() + lines - 1) / lines));
     file.setFrameBuffer(frameBuffer);
     file.writePixels(image.height());
   }  // the destructor writes the line offsets
