@@ -385,6 +385,17 @@ Resolved resolveHit(const EmbreeAccelerator::Impl& impl, const DoubleRayContext&
   return Resolved::Hit;
 }
 
+// Robust mode makes Embree's triangle test watertight (edge functions computed from each edge's
+// two vertices alone, the same in both triangles that share it), so a ray through a shared
+// edge hits one of them. The default test rounds the two sides differently and can pass
+// between them, showing what lies behind (docs/ray-tracer.md, "Watertight triangles").
+RTCScene newScene(RTCDevice device) {
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  return scene;
+}
+
 }  // namespace
 
 void EmbreeAccelerator::Impl::createDevice() {
@@ -521,8 +532,7 @@ void EmbreeAccelerator::Impl::buildMeshInstance(RTCScene target, unsigned geomet
     return;
   }
   if (!prepared.subScene) {
-    prepared.subScene = rtcNewScene(device);
-    rtcSetSceneBuildQuality(prepared.subScene, RTC_BUILD_QUALITY_HIGH);
+    prepared.subScene = newScene(device);
     RTCGeometry triangles = newTriangleGeometry(prepared, mesh);
     rtcAttachGeometryByID(prepared.subScene, triangles, 0);
     rtcReleaseGeometry(triangles);
@@ -549,8 +559,7 @@ void EmbreeAccelerator::Impl::build() {
   validateSceneGeometry(geometry);
   createDevice();
   prepareMeshes();
-  scene = rtcNewScene(device);
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  scene = newScene(device);
   buildShapes(scene, 0);
   stats.meshInstances = geometry.meshInstances.size();
   for (std::size_t i = 0; i < geometry.meshInstances.size(); ++i) {

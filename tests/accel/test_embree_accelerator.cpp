@@ -124,6 +124,31 @@ TriangleMesh meshWithBadVertices() {
   return mesh;
 }
 
+// A ray through an edge two triangles share hits one of them: the triangle test must be
+// watertight. Rays from a point on the axis of a tessellated sphere lie in the planes of its
+// meridian edges; in the plane x = y (the meridian at 45 degrees, whose vertices have x == y
+// in float) Embree's default test rejected a ray on both sides of such an edge, e.g.
+// (0.171875, 0.171875, -e) from z = 5, and it hit the far side of the sphere instead.
+TEST(EmbreeAccelerator, RaysThroughASharedEdgeDoNotSlipBetweenItsTriangles) {
+  SceneGeometry geometry;
+  geometry.meshes = {share(Sphere(1.0).tessellate(16))};
+  geometry.meshInstances = {{0, Transform(), 1, 0}};
+  const EmbreeAccelerator embree(geometry);
+  const double e = 1.0 / std::tan(kPi / 12.0);  // a 30-degree field of view (5.27)
+  // The 34 pixel centres of a 64-pixel image's diagonal inside the silhouette (radius 24.4
+  // pixels; the outermost is 1.0 pixel inside it, the facets sag by 0.03).
+  for (int k = -17; k < 17; ++k) {
+    const double d = (k + 0.5) / 32.0;
+    const Ray ray{Vec3(0, 0, 5), Vec3(d, d, -e)};
+    // The near side: before the point of the ray closest to the centre.
+    const double middle =
+        -glm::dot(ray.origin, ray.direction) / glm::dot(ray.direction, ray.direction);
+    SceneHit hit;
+    ASSERT_TRUE(embree.intersect(ray, 0.0, kInfinity, hit)) << "d = " << d;
+    EXPECT_LT(hit.t, middle) << "d = " << d;
+  }
+}
+
 TEST(EmbreeAccelerator, CountsAndReportsUnrepresentableTriangles) {
   for (const int placements : {1, 2}) {  // straight into the top-level scene, and instanced
     SCOPED_TRACE(placements);

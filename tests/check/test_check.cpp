@@ -259,6 +259,36 @@ TEST(CheckScene, StageOnePassesWithPhongMaterials) {
   EXPECT_GT(differing, 100);
 }
 
+// A sphere seen along its axis: the rays of the pixel centres on the image's diagonal lie in
+// the plane of a meridian's edges (x = y). The tracer must hit the triangles on either side
+// as GL fills them; a triangle test that is not watertight let 8 of those rays through to
+// the far side (max abs 0.66 at (37, 26)).
+TEST(CheckScene, StageOnePassesWherePixelCentresLieOnTriangleEdges) {
+  const SceneDesc scene = loadSceneFromString(R"(
+camera: {eye: [0, 0, 5], look_at: [0, 0, 0], up: [0, 1, 0], horizontal_fov: 30}
+film: {width: 64, height: 64, spp: 1}
+lights:
+  - {type: directional, direction: [-0.5, -0.3, -1]}
+materials:
+  shiny: {model: blinn_phong, diffuse: 0.3, specular: 0.6, shininess: 20}
+objects:
+  - {shape: sphere, material: shiny}
+)",
+                                              "axis_sphere.yaml");
+  const Stage1Frames s = stage1(scene);
+  const Stage1Result& r = s.result.stage1;
+  EXPECT_TRUE(s.result.pass);
+  EXPECT_EQ(r.withinPixels, r.interiorPixels);  // measured: max abs 2.6e-6
+  EXPECT_LT(r.interiorMaxAbs, 1e-3);
+  EXPECT_LT(r.meanRelative, 1e-4);
+  // Every pixel of the sphere shows the same side in both (the far side is 0.9 to 1.9 deeper).
+  for (std::size_t i = 0; i < s.trace.depth.size(); ++i) {
+    if (s.trace.objectId[i] == 1 && s.raster.objectId[i] == 1) {
+      EXPECT_NEAR(s.trace.depth[i], s.raster.depth[i], 1e-3f) << "pixel " << i;
+    }
+  }
+}
+
 // A camera off by one pixel in one pipeline moves every edge and gradient: stage 1 fails.
 TEST(CheckScene, StageOneCatchesACameraShiftedByOnePixel) {
   Stage1Frames s = stage1(shippedScene("three_spheres.yaml"));
