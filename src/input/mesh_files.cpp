@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <span>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "geometry/polygon.hpp"
 #include "input/file_read.hpp"
 #include "math/errors.hpp"
 
@@ -53,6 +55,28 @@ Vec3 unitNormal(const Vec3& n, const std::string& name, long line, long column) 
   const double len = glm::length(n);
   if (!(len > 0.0) || !std::isfinite(len)) fail(name, line, column, "normal has zero length");
   return n / len;
+}
+
+// Appends the triangles of one polygon (vertex indices into mesh.positions) by ear clipping
+// (geometry/polygon.hpp). A polygon it cannot clip is fan-triangulated, with a warning that
+// names `where` (the file and line, or the face): where() is only called then.
+template <typename Where>
+void addPolygon(TriangleMesh& mesh, std::span<const std::uint32_t> polygon, const Where& where,
+                std::vector<std::string>* warnings) {
+  if (polygon.size() == 3) {
+    mesh.triangles.push_back({polygon[0], polygon[1], polygon[2]});
+    return;
+  }
+  std::vector<Vec3> corners(polygon.size());
+  for (std::size_t k = 0; k < polygon.size(); ++k) corners[k] = mesh.positions[polygon[k]];
+  const PolygonTriangles split = triangulatePolygon(corners);
+  for (const auto& t : split.triangles) {
+    mesh.triangles.push_back({polygon[t[0]], polygon[t[1]], polygon[t[2]]});
+  }
+  if (split.problem && warnings) {
+    warnings->push_back(where() + ": polygon of " + std::to_string(polygon.size()) + " corners " +
+                        split.problem + "; fan-triangulated");
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -126,7 +150,8 @@ struct ObjCorner {
 
 class ObjParser {
  public:
-  ObjParser(std::string_view text, const std::string& name) : scanner_(text), name_(name) {}
+  ObjParser(std::string_view text, const std::string& name, std::vector<std::string>* warnings)
+      : scanner_(text), name_(name), warnings_(warnings) {}
 
   TriangleMesh parse() {
     std::vector<Token> tokens;
@@ -161,6 +186,7 @@ class ObjParser {
       }
       for (std::size_t k = 1; k < t.size(); ++k) corners_.push_back(corner(t[k]));
       faceSizes_.push_back(static_cast<std::uint32_t>(t.size() - 1));
+      faceLines_.push_back(t[0].line);
     } else if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" ||
                keyword == "mtllib" || keyword == "l" || keyword == "p" || keyword == "vp") {
       // Grouping, smoothing and material statements; points and lines have no surface.
@@ -268,11 +294,11 @@ class ObjParser {
       }
     }
     std::size_t first = 0;
-    for (const std::uint32_t n : faceSizes_) {
-      for (std::uint32_t k = 1; k + 1 < n; ++k) {  // fan (0, k, k+1)
-        mesh.triangles.push_back({vertexOf[first], vertexOf[first + k], vertexOf[first + k + 1]});
-      }
-      first += n;
+    for (std::size_t f = 0; f < faceSizes_.size(); ++f) {
+      const std::span<const std::uint32_t> polygon(vertexOf.data() + first, faceSizes_[f]);
+      addPolygon(
+          mesh, polygon, [&] { return name_ + ":" + std::to_string(faceLines_[f]); }, warnings_);
+      first += faceSizes_[f];
     }
     return mesh;
   }
@@ -283,6 +309,8 @@ class ObjParser {
   std::vector<Vec2> uvs_;
   std::vector<ObjCorner> corners_;
   std::vector<std::uint32_t> faceSizes_;
+  std::vector<long> faceLines_;
+  std::vector<std::string>* warnings_;
   bool hasUv_ = false, hasNormal_ = false;
 };
 
@@ -457,7 +485,8 @@ class PlyData {
 
 class PlyParser {
  public:
-  PlyParser(std::string_view bytes, const std::string& name) : s_(bytes), name_(name) {}
+  PlyParser(std::string_view bytes, const std::string& name, std::vector<std::string>* warnings)
+      : s_(bytes), name_(name), warnings_(warnings) {}
 
   TriangleMesh parse() {
     header();
@@ -478,12 +507,23 @@ class PlyParser {
       if (&e == vertex) {
         readVertices(data, e, mesh);
       } else if (&e == face) {
-        readFaces(data, e, vertex->count, mesh);
+        readFaces(data, e, vertex->count);
       } else {
         skip(data, e);
       }
     }
     data.expectEnd();
+    // After every element: the face element may come before the vertex element.
+    std::size_t first = 0;
+    for (std::size_t f = 0; f < faceSizes_.size(); ++f) {
+      const std::span<const std::uint32_t> polygon(faceCorners_.data() + first, faceSizes_[f]);
+      const auto where = [&] {
+        return name_ + (binary_ ? ": " : ":" + std::to_string(faceLines_[f]) + ": ") + "face " +
+               std::to_string(f);
+      };
+      addPolygon(mesh, polygon, where, warnings_);
+      first += faceSizes_[f];
+    }
     return mesh;
   }
 
@@ -693,9 +733,7 @@ class PlyParser {
     return n;
   }
 
-  void readFaces(PlyData& data, const PlyElement& e, std::uint64_t vertexCount,
-                 TriangleMesh& mesh) {
-    std::vector<std::uint32_t> polygon;
+  void readFaces(PlyData& data, const PlyElement& e, std::uint64_t vertexCount) {
     for (std::uint64_t k = 0; k < e.count; ++k) {
       for (std::size_t p = 0; p < e.properties.size(); ++p) {
         const PlyProperty& prop = e.properties[p];
@@ -711,7 +749,8 @@ class PlyParser {
                    " vertices; a face needs at least 3");
         }
         // The list's items must fit in the rest of the file (binary: checked per item below).
-        polygon.clear();
+        faceLines_.push_back(line);
+        faceSizes_.push_back(0);
         for (double j = 0; j < n; ++j) {
           const double index = data.read(prop.type, e, k);
           if (index < 0.0 || index >= double(vertexCount)) {
@@ -720,10 +759,8 @@ class PlyParser {
                      std::to_string(static_cast<long long>(index)) + ", out of range (" +
                      std::to_string(vertexCount) + " vertices)");
           }
-          polygon.push_back(static_cast<std::uint32_t>(index));
-        }
-        for (std::size_t j = 1; j + 1 < polygon.size(); ++j) {  // fan (0, j, j+1)
-          mesh.triangles.push_back({polygon[0], polygon[j], polygon[j + 1]});
+          faceCorners_.push_back(static_cast<std::uint32_t>(index));
+          ++faceSizes_.back();
         }
       }
     }
@@ -742,6 +779,10 @@ class PlyParser {
   long dataLine_ = 0;
   std::vector<PlyElement> elements_;
   int uIndex_ = -1, vIndex_ = -1, indicesIndex_ = -1;
+  // The faces as read: their corners one after the other, and each face's size and place.
+  std::vector<std::uint32_t> faceCorners_, faceSizes_;
+  std::vector<long> faceLines_;
+  std::vector<std::string>* warnings_;
 };
 
 std::string lowerExtension(const std::string& path) {
@@ -753,12 +794,14 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
-TriangleMesh parseObj(std::string_view text, const std::string& name) {
-  return ObjParser(text, name).parse();
+TriangleMesh parseObj(std::string_view text, const std::string& name,
+                      std::vector<std::string>* warnings) {
+  return ObjParser(text, name, warnings).parse();
 }
 
-TriangleMesh parsePly(std::string_view bytes, const std::string& name) {
-  return PlyParser(bytes, name).parse();
+TriangleMesh parsePly(std::string_view bytes, const std::string& name,
+                      std::vector<std::string>* warnings) {
+  return PlyParser(bytes, name, warnings).parse();
 }
 
 std::optional<MeshFileFormat> meshFileFormat(const std::string& path) {
@@ -768,8 +811,10 @@ std::optional<MeshFileFormat> meshFileFormat(const std::string& path) {
   return std::nullopt;
 }
 
-TriangleMesh parseMesh(MeshFileFormat format, std::string_view bytes, const std::string& name) {
-  return format == MeshFileFormat::Obj ? parseObj(bytes, name) : parsePly(bytes, name);
+TriangleMesh parseMesh(MeshFileFormat format, std::string_view bytes, const std::string& name,
+                       std::vector<std::string>* warnings) {
+  return format == MeshFileFormat::Obj ? parseObj(bytes, name, warnings)
+                                       : parsePly(bytes, name, warnings);
 }
 
 TriangleMesh readMeshFile(const std::string& path) {

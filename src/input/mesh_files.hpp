@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "geometry/mesh.hpp"
 
@@ -17,17 +18,23 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = 256ull << 20;  // 256 MiB
 
 // OBJ: v (x y z [w] or x y z r g b: the first three are used), vt (u [v [w]]), vn (x y z),
 // f with 3 or more corners v, v/vt, v//vn, v/vt/vn (1-based, negative = relative to the
-// vertices read so far), polygons fan-triangulated (0, i, i+1). o, g, s, usemtl, mtllib and
-// the point/line statements p, l are ignored; other statements are rejected. A corner with
+// vertices read so far). Polygons of 4 or more corners are triangulated by ear clipping
+// (geometry/polygon.hpp, section 9.6), so concave ones keep their shape; one that is
+// degenerate or not simple is fan-triangulated (0, i, i+1) and named in a warning
+// "file:line: polygon of n corners ...", appended to `warnings` when given. o, g, s, usemtl, mtllib
+// and the point/line statements p, l are ignored; other statements are rejected. A corner with
 // texture or normal indices forces every corner to have them (the mesh has per-vertex
 // attributes or none). Normals are normalized; a zero normal is an error.
-TriangleMesh parseObj(std::string_view text, const std::string& name);
+TriangleMesh parseObj(std::string_view text, const std::string& name,
+                      std::vector<std::string>* warnings = nullptr);
 
 // PLY 1.0, ascii or binary_little_endian. The vertex element needs x, y, z; nx, ny, nz and
 // u, v (or s, t, texture_u, texture_v) are used when present; the face element needs a list
-// property vertex_indices (or vertex_index) of polygons, fan-triangulated. Other elements
-// and properties are skipped. binary_big_endian is rejected.
-TriangleMesh parsePly(std::string_view bytes, const std::string& name);
+// property vertex_indices (or vertex_index) of polygons, triangulated as in parseObj (the
+// warning names "file:line: face k" in an ascii file, "file: face k" in a binary one). Other
+// elements and properties are skipped. binary_big_endian is rejected.
+TriangleMesh parsePly(std::string_view bytes, const std::string& name,
+                      std::vector<std::string>* warnings = nullptr);
 
 enum class MeshFileFormat { Obj, Ply };
 
@@ -35,7 +42,8 @@ enum class MeshFileFormat { Obj, Ply };
 std::optional<MeshFileFormat> meshFileFormat(const std::string& path);
 
 // parseObj or parsePly.
-TriangleMesh parseMesh(MeshFileFormat format, std::string_view bytes, const std::string& name);
+TriangleMesh parseMesh(MeshFileFormat format, std::string_view bytes, const std::string& name,
+                       std::vector<std::string>* warnings = nullptr);
 
 // Reads path (at most kMaxMeshFileBytes, input/file_read.hpp) and parses it by its extension.
 // Throws InputError "<path>: mesh file must end in .obj or .ply, got '<ext>'" for another name.

@@ -628,6 +628,8 @@ class Loader {
     scene_.sourceFile = path;
     scene_.inputFiles.insert(scene_.inputFiles.end(), meshes_.files().begin(),
                              meshes_.files().end());
+    scene_.warnings.insert(scene_.warnings.end(), meshes_.warnings().begin(),
+                           meshes_.warnings().end());
     if (ambient_.set) scene_.ambient = ambient_.value;
     if (width_.set) scene_.film.width = width_.value;
     if (height_.set) scene_.film.height = height_.value;

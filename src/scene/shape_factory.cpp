@@ -173,7 +173,7 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const Value& fileValue) {
   } catch (const InputError& e) { fileValue.fail(std::string("cannot be loaded: ") + e.what()); }
   std::shared_ptr<const TriangleMesh> mesh;
   try {
-    TriangleMesh parsed = parseMesh(*format, bytes, shown);
+    TriangleMesh parsed = parseMesh(*format, bytes, shown, &warnings_);
     addVertexTangents(parsed);  // the tangent frame both pipelines interpolate
     mesh = std::make_shared<const TriangleMesh>(std::move(parsed));
   } catch (const InputError& e) {

@@ -26,10 +26,13 @@ class MeshCache {
   std::shared_ptr<const TriangleMesh> load(const Value& fileValue);
   // The mesh files read, as opened, in the order they were first loaded.
   const std::vector<std::string>& files() const { return files_; }
+  // What the mesh readers accepted but changed (a polygon fan-triangulated), once per file.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   std::map<std::string, std::shared_ptr<const TriangleMesh>> meshes_;
   std::vector<std::string> files_;
+  std::vector<std::string> warnings_;
 };
 
 // Reads the parameters of the shape `type` names from `fields` (the caller finish()es them)

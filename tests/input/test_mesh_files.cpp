@@ -29,7 +29,7 @@ void expectError(const std::string& message, const std::string& prefix, const st
 
 using Tri = std::array<std::uint32_t, 3>;
 
-TEST(ObjReader, FanTriangulatesAndResolvesNegativeIndices) {
+TEST(ObjReader, TriangulatesAndResolvesNegativeIndices) {
   const TriangleMesh m = readMeshFile(kData + "features.obj");
   // Corners (v, vt, vn) are shared between the two faces, so four vertices remain.
   ASSERT_EQ(m.positions.size(), 4u);
@@ -39,9 +39,36 @@ TEST(ObjReader, FanTriangulatesAndResolvesNegativeIndices) {
   EXPECT_EQ(m.uvs[3], Vec2(0, 1));
   EXPECT_EQ(m.normals[0], Vec3(0, 0, 1));  // "vn 0 0 2" normalized
   ASSERT_EQ(m.triangles.size(), 3u);
-  EXPECT_EQ(m.triangles[0], (Tri{0, 1, 2}));  // the quad as the fan (0,1,2), (0,2,3)
+  EXPECT_EQ(m.triangles[0],
+            (Tri{0, 1, 2}));  // the convex quad ear-clipped: the fan (0,1,2), (0,2,3)
   EXPECT_EQ(m.triangles[1], (Tri{0, 2, 3}));
   EXPECT_EQ(m.triangles[2], (Tri{0, 2, 3}));  // -4, -2, -1 of four vertices, continued line
+}
+
+// An arrowhead quad (reflex corner 4) after a triangle: ear clipping cuts the ear at corner 3
+// first, so the notch between corners 1, 4 and 3 stays empty (the fan would fill it).
+constexpr const char* kDartObj = "v 0 0 0\nv 2 1 0\nv 0 2 0\nv 0.5 1 0\nf 1 2 3\nf 1 2 3 4\n";
+
+TEST(ObjReader, EarClipsConcavePolygons) {
+  std::vector<std::string> warnings;
+  const TriangleMesh m = parseObj(kDartObj, "a.obj", &warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(m.triangles, (std::vector<Tri>{{0, 1, 2}, {1, 2, 3}, {0, 1, 3}}));
+}
+
+TEST(ObjReader, WarnsAndFansAPolygonItCannotClip) {
+  std::vector<std::string> warnings;
+  const TriangleMesh m =
+      parseObj("v 0 0 0\nv 2 2 0\nv 2 0 0\nv 0 1 0\n# a bow tie\nf 1 2 3 4\n", "a.obj", &warnings);
+  EXPECT_EQ(m.triangles, (std::vector<Tri>{{0, 1, 2}, {0, 2, 3}}));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "a.obj:6: polygon of 4 corners is not simple (its edges meet); fan-triangulated");
+  warnings.clear();
+  parseObj("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n", "b.obj", &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "b.obj:5: polygon of 4 corners is degenerate (zero area); fan-triangulated");
 }
 
 TEST(ObjReader, PositionsOnlyKeepTheFileOrder) {
@@ -129,6 +156,25 @@ TEST(PlyReader, ReadsAsciiWithNormalsUvsAndSkippedElements) {
   EXPECT_EQ(m.uvs[1], Vec2(1, 0));         // s, t
   ASSERT_EQ(m.triangles.size(), 2u);
   EXPECT_EQ(m.triangles[1], (Tri{0, 2, 3}));
+}
+
+TEST(PlyReader, EarClipsConcavePolygonsAndNamesTheFaceItCannot) {
+  // The face element before the vertex element: polygons are triangulated once both are read.
+  std::vector<std::string> warnings;
+  const TriangleMesh m = parsePly(
+      "ply\nformat ascii 1.0\nelement face 2\nproperty list uchar int vertex_indices\n"
+      "element vertex 5\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+      "4 0 1 2 3\n4 0 4 1 2\n0 0 0\n2 1 0\n0 2 0\n0.5 1 0\n2 2 0\n",
+      "t.ply", &warnings);
+  ASSERT_EQ(m.triangles.size(), 4u);
+  EXPECT_EQ(m.triangles[0], (Tri{1, 2, 3}));  // the dart of EarClipsConcavePolygons
+  EXPECT_EQ(m.triangles[1], (Tri{0, 1, 3}));
+  EXPECT_EQ(m.triangles[2], (Tri{0, 4, 1}));  // a bow tie: the fan
+  EXPECT_EQ(m.triangles[3], (Tri{0, 1, 2}));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "t.ply:11: face 1: polygon of 4 corners is not simple (its edges meet); "
+            "fan-triangulated");
 }
 
 TEST(PlyReader, ReportsTruncationAndBadData) {

@@ -30,6 +30,8 @@ film:
   spp: 1
 )";
 
+std::size_t pixel(int i, int j) { return std::size_t(j) * 65 + std::size_t(i); }  // kHeader's
+
 std::size_t centre(const Frame& f) {
   return std::size_t(f.height() / 2) * std::size_t(f.width()) + std::size_t(f.width() / 2);
 }
@@ -77,6 +79,30 @@ objects:
   EXPECT_EQ(r.frame.objectId[0], 0u);  // corner: background
   EXPECT_EQ(r.frame.rgba[0].a, 0.0f);
   EXPECT_TRUE(std::isinf(r.frame.depth[0]));
+}
+
+// An OBJ arrowhead quad (tests/scene/data/meshes/dart.obj) facing the camera: ear clipping
+// leaves its notch empty in both pipelines, where a fan would fill the convex hull.
+TEST(RasterRender, ConcaveObjQuadKeepsItsNotchInBothPipelines) {
+  const SceneDesc scene =
+      loadSceneFromString(kHeader + R"(
+objects:
+  - {shape: mesh, file: meshes/dart.obj}
+)",
+                          std::string(CROSSRAY_SOURCE_DIR) + "/tests/scene/data/dart.yaml");
+  EXPECT_TRUE(scene.warnings.empty());
+  const RasterResult raster = rasterScene(scene, RasterOptions{});
+  const TraceResult trace = traceScene(scene, TraceOptions{});
+  // Pixel (i, j) sees the plane z = 0 at x = (i - 32) s, y = (32 - j) s with the pixel size
+  // s = 2 (5 tan 15 deg) / 65 = 0.0412. Column 11 is x = -0.866: in the notch for
+  // -0.73 < y < 0.73 (between the edges to the reflex corner (-0.5, 0)), in the dart below.
+  for (const Frame* f : {&raster.frame, &trace.frame}) {
+    EXPECT_EQ(f->objectId[pixel(32, 32)], 1u);  // (0, 0)
+    EXPECT_EQ(f->objectId[pixel(11, 32)], 0u);  // (-0.866, 0): inside the hull, not the dart
+    EXPECT_EQ(f->objectId[pixel(11, 27)], 0u);  // (-0.866, 0.206)
+    EXPECT_EQ(f->objectId[pixel(11, 52)], 1u);  // (-0.866, -0.825): the dart's lower barb
+    EXPECT_EQ(f->objectId[pixel(11, 12)], 1u);  // (-0.866, 0.825): the upper barb
+  }
 }
 
 // Small spheres at known positions: their pixel centroids (object id layer) in the raster

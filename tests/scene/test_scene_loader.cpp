@@ -225,6 +225,17 @@ TEST(SceneLoader, FullSceneParsesEveryKey) {
   EXPECT_EQ(inlineMesh.mesh->triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
 }
 
+TEST(SceneLoader, PassesOnTheMeshReadersWarningsOncePerFile) {
+  const SceneDesc s = loadSceneFromString(
+      "objects:\n  - {shape: mesh, file: meshes/bowtie.obj}\n"
+      "  - {shape: mesh, file: meshes/bowtie.obj}\n",
+      kData + "/bowtie.yaml");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0], kData +
+                               "/meshes/bowtie.obj:6: polygon of 4 corners is not simple "
+                               "(its edges meet); fan-triangulated");
+}
+
 TEST(SceneLoader, DefaultsFillEverythingNotGiven) {
   const SceneDesc s = loadSceneFromString("objects:\n  - shape: sphere\n", "minimal.yaml");
   const CameraDesc defaults;
