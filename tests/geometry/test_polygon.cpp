@@ -173,6 +173,15 @@ TEST(EarClipping, BoundsTheCornerCount) {
   EXPECT_EQ(split.triangles.size(), kMaxEarClippingCorners - 1);
   circle.pop_back();  // exactly the bound: clipped (a convex polygon: the fan, without problem)
   EXPECT_EQ(triangulatePolygon(circle).problem, nullptr);
+  // A comb of the largest size clipped: a bottom edge and a zigzag top of 510 corners, every
+  // other one reflex.
+  std::vector<Vec2> comb = {{0, 0}, {2.9, 0}};
+  for (std::size_t k = 0; k + 2 < kMaxEarClippingCorners; ++k) {
+    comb.emplace_back(2.9 - 2.9 * double(k) / double(kMaxEarClippingCorners - 3),
+                      k % 2 == 0 ? 2.5 : 1.0);
+  }
+  ASSERT_EQ(comb.size(), kMaxEarClippingCorners);
+  expectTiling(comb, triangulatePolygon(lift(comb)));
 }
 
 }  // namespace
