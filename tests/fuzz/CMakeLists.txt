@@ -7,6 +7,7 @@
 set(_fuzz_targets
   fuzz_scene_loader crossray_scene
   fuzz_gltf crossray_scene
+  fuzz_mesh_files crossray_input
   fuzz_texture crossray_texture
   fuzz_image_reader crossray_image)
 
