@@ -5,6 +5,7 @@
 #   math -> frame (the frame both renderers fill)
 #   input (every file crossray did not write) -> {texture, scene, image}
 #   {geometry, input, shading, texture} -> scene -> {trace, raster} -> check
+#   scene -> export (other renderers' formats) -> cli
 #   {accel, frame, shading, texture} -> trace       {frame, shading} -> raster
 #   {frame, input} -> image -> cli
 # and two run-time modules (shared libraries opened when first needed: math/modules.hpp):
@@ -104,6 +105,10 @@ crossray_library(crossray_check check)
 target_link_libraries(crossray_check PUBLIC crossray_frame crossray_scene crossray_texture crossray_trace
                       crossray_raster)
 
+# crossray export: scenes in other renderers' formats (export/export.hpp).
+crossray_library(crossray_export export)
+target_link_libraries(crossray_export PUBLIC crossray_scene)
+
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in ${_generated}/version.cpp @ONLY)
@@ -134,7 +139,7 @@ crossray_embed_text(crossray_image crossray
 file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(crossray ${_cli_sources})
 # report entries (cli/report_command.cpp) and check --json; found above for crossray_scene
-target_link_libraries(crossray PRIVATE crossray_accel crossray_image crossray_input
+target_link_libraries(crossray PRIVATE crossray_accel crossray_export crossray_image crossray_input
                       crossray_scene crossray_trace crossray_version
                       nlohmann_json::nlohmann_json)
 

@@ -12,5 +12,7 @@ int runDiff(int argc, char** argv);
 int runCheck(int argc, char** argv);
 // crossray report ENTRY.json|FOLDER... -o PAGE.html: the regression run's HTML page.
 int runReport(int argc, char** argv);
+// crossray export SCENE --to FORMAT -o OUT: the scene in another renderer's format.
+int runExport(int argc, char** argv);
 
 }  // namespace crossray::cli

@@ -29,6 +29,7 @@ const Subcommand kSubcommands[] = {
     {"check", "render a scene through both pipelines and compare them (diff's exit codes)",
      runCheck},
     {"report", "gather regression-test results into one self-contained HTML page", runReport},
+    {"export", "write a scene for POV-Ray, Mitsuba 3, pbrt-v4 or glTF viewers", runExport},
 };
 
 void printHelp() {

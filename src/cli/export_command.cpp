@@ -1,0 +1,107 @@
+// crossray export SCENE --to FORMAT -o OUT: the scene in another renderer's format
+// (docs/export.md). Every file is made in memory first; then the side files and last the main
+// file are written, each atomically, so a failed export writes nothing and a reader of the
+// main file finds its side files complete.
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_output.hpp"
+#include "export/export.hpp"
+#include "image/image_io.hpp"
+#include "math/errors.hpp"
+#include "scene/gltf_loader.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace crossray::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeExport(const fs::path& mainPath, const ExportResult& result) {
+  const fs::path folder = mainPath.parent_path();
+  // Side files first, the main file (files[0]) last.
+  for (std::size_t i = result.files.size(); i-- > 0;) {
+    const ExportedFile& file = result.files[i];
+    const fs::path path = i == 0 ? mainPath : folder / fs::path(file.name);
+    if (i > 0 && !path.parent_path().empty()) {
+      std::error_code ec;
+      fs::create_directories(path.parent_path(), ec);
+      if (ec) {
+        throw RenderError("cannot create folder " + path.parent_path().string() + ": " +
+                          ec.message());
+      }
+    }
+    writeFileAtomically(path.string(),
+                        std::vector<unsigned char>(file.bytes.begin(), file.bytes.end()));
+  }
+}
+
+}  // namespace
+
+int runExport(int argc, char** argv) {
+  Args args("export", "crossray export SCENE --to FORMAT -o OUT",
+            "Writes the scene in another renderer's format (docs/export.md): POV-Ray 3.7 (pov),\n"
+            "Mitsuba 3 XML (mitsuba), pbrt-v4 (pbrt), glTF 2.0 (gltf: .gltf + .bin; glb).\n"
+            "Shapes a target has no primitive for are tessellated; what a target cannot\n"
+            "express exactly is written as its closest equivalent, with one warning each.",
+            {
+                {"to", "FORMAT", "pov, mitsuba, pbrt, gltf or glb (default: from OUT's extension)"},
+                {"output", "OUT", "the main file; side files (meshes, buffers) go beside it"},
+                {"tessellation", "LEVEL",
+                 "tessellation level of shapes the target has no primitive for (default: each\n"
+                 "object's, else the scene's render.tessellation_level)"},
+                {"strict", "", "refuse to approximate: exit 2 at the first approximation"},
+                {"gltf-scene", "N", "for a glTF input, the index of its scene to export"},
+            });
+  if (!args.parse(argc, argv)) return kExitSuccess;
+  if (args.positionals().size() != 1) throw UsageError("export: give exactly one SCENE");
+  const std::string scenePath = args.positionals()[0];
+  const std::vector<std::string> outputs = args.values("output");
+  if (outputs.size() != 1 || outputs[0].empty()) throw UsageError("export: -o OUT is required");
+  const std::string& out = outputs[0];
+
+  std::optional<ExportFormat> format;
+  if (const auto name = args.value("to")) {
+    format = exportFormatFromName(*name);
+    if (!format) {
+      throw UsageError("export: --to must be " + exportFormatNames() + ", got '" + *name + "'");
+    }
+  } else {
+    format = exportFormatFromExtension(out);
+    if (!format) {
+      throw UsageError("export: give --to FORMAT (" + exportFormatNames() +
+                       "); OUT's extension names none");
+    }
+  }
+  ExportOptions options;
+  options.tessellationLevel = args.intValue("tessellation", 1, 1024);
+  options.strict = args.has("strict");
+  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
+  if (gltfScene && !isGltfPath(scenePath)) {
+    throw UsageError("export: --gltf-scene applies only to .gltf and .glb files");
+  }
+
+  const SceneDesc scene =
+      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  refuseOverwritingInputs(outputs, scene);
+  for (const std::string& warning : scene.warnings)
+    std::cerr << "crossray export: warning: " << warning << "\n";
+
+  const ExportResult result =
+      exportScene(scene, *format, fs::path(out).filename().string(), options);
+  for (const std::string& note : result.approximations)
+    std::cerr << "crossray export: warning: approximated: " << note << "\n";
+  writeExport(fs::path(out), result);
+  std::cout << "crossray export: wrote " << out;
+  if (result.files.size() > 1) std::cout << " and " << result.files.size() - 1 << " side files";
+  std::cout << " (" << exportFormatName(*format) << ", " << result.approximations.size()
+            << " approximations)\n";
+  return kExitSuccess;
+}
+
+}  // namespace crossray::cli

@@ -1,0 +1,12 @@
+// Placeholder until the mitsuba exporter lands on this branch: never merged to main as is.
+#include "export/export_formats.hpp"
+#include "math/errors.hpp"
+
+namespace crossray {
+
+std::vector<ExportedFile> exportMitsuba(const SceneDesc&, const std::string&, const ExportOptions&,
+                                    ExportApproximations&) {
+  throw InputError("export: mitsuba is not built yet");
+}
+
+}  // namespace crossray
