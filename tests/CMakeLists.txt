@@ -80,6 +80,11 @@ endif()
 # The EXR regression suite against reference/ (label "regression"; docs/references.md).
 add_subdirectory(regression)
 
+# Where tools/install-peers put the peers that are not Debian packages (tools/quickstart passes
+# the build folder's peers/ to it).
+set(CROSSRAY_PEERS_DIR ${CMAKE_BINARY_DIR}/peers CACHE PATH
+    "folder of the Mitsuba 3 virtual environment and the glTF validator (tools/install-peers)")
+
 # The POV-Ray benchmark's two scene files cover the same pixels (bench/peers/): its coverage
 # check at a small size (label "peers": tools/quickstart test installs the peers through
 # tools/install-peers; skipped without POV-Ray).
