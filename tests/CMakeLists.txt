@@ -92,3 +92,14 @@ add_test(NAME peers/analytic_coverage
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
 set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+
+# crossray against Mitsuba 3 (tests/peers/, label "peers"; the scripts run themselves in the
+# virtual environment tools/install-peers makes under CROSSRAY_PEERS_DIR, skipped without it).
+add_test(NAME peers/mitsuba_geometry
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_geometry.py
+                 --crossray $<TARGET_FILE:crossray> --peers-dir ${CROSSRAY_PEERS_DIR})
+add_test(NAME peers/mitsuba_direct
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_direct.py
+                 --crossray $<TARGET_FILE:crossray> --peers-dir ${CROSSRAY_PEERS_DIR})
+set_tests_properties(peers/mitsuba_geometry peers/mitsuba_direct
+                     PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
