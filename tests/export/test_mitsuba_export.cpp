@@ -194,6 +194,46 @@ objects:
       << xml;
 }
 
+TEST(MitsubaExport, CookTorranceIsABlendOfDiffuseAndABeckmannConductor) {
+  const ExportResult result = exportText(R"(
+materials:
+  copper: {model: cook_torrance, diffuse: [0.5, 0.2, 0.1], specular: 0.25, roughness: 0.2,
+           diffuse_fraction: 0.25}
+objects:
+  - {shape: sphere, material: copper}
+)");
+  // (7.53): weight 1 - k on the microfacet term; (7.70): eta = (1 + 0.5) / (1 - 0.5) = 3.
+  EXPECT_TRUE(contains(result.files[0].bytes,
+                       "    <bsdf type=\"blendbsdf\">\n"
+                       "      <float name=\"weight\" value=\"0.75\"/>\n"
+                       "      <bsdf type=\"diffuse\">\n"
+                       "        <rgb name=\"reflectance\" value=\"0.5, 0.2, 0.1\"/>\n"
+                       "      </bsdf>\n"
+                       "      <bsdf type=\"roughconductor\">\n"
+                       "        <string name=\"distribution\" value=\"beckmann\"/>\n"
+                       "        <float name=\"alpha\" value=\"0.2\"/>\n"
+                       "        <rgb name=\"eta\" value=\"3, 3, 3\"/>\n"
+                       "        <rgb name=\"k\" value=\"0, 0, 0\"/>\n"))
+      << result.files[0].bytes;
+  ASSERT_EQ(result.approximations.size(), 1u);
+  EXPECT_EQ(result.approximations[0],
+            "material 'copper': Cook-Torrance written as a blend of diffuse and roughconductor "
+            "(Beckmann, Smith's G instead of the V-groove G)");
+}
+
+TEST(MitsubaExport, PlaneIsItsPartUnderTheView) {
+  const ExportResult result = exportText(R"(
+objects:
+  - {shape: plane, transform: [{rotate: {axis: [1, 0, 0], angle: -90}}]}
+)");
+  ASSERT_EQ(result.files.size(), 2u);
+  EXPECT_EQ(result.files[1].name, "room_meshes/1_plane.ply");
+  ASSERT_EQ(result.approximations.size(), 1u);
+  EXPECT_EQ(result.approximations[0],
+            "object 1 (plane): the infinite plane written as its part under the camera's view "
+            "volume (to camera.far), tessellated");
+}
+
 TEST(MitsubaExport, SharedMeshIsWrittenOnce) {
   const ExportResult result = exportText(R"(
 definitions:
