@@ -53,8 +53,8 @@ int runExport(int argc, char** argv) {
                 {"to", "FORMAT", "pov, mitsuba, pbrt, gltf or glb (default: from OUT's extension)"},
                 {"output", "OUT", "the main file; side files (meshes, buffers) go beside it"},
                 {"tessellation", "LEVEL",
-                 "tessellation level of shapes the target has no primitive for (default: each\n"
-                 "object's, else the scene's render.tessellation_level)"},
+                 "tessellation level of shapes the target has no primitive for (default: each "
+                 "object's tessellation, else the scene's render.tessellation)"},
                 {"strict", "", "refuse to approximate: exit 2 at the first approximation"},
                 {"gltf-scene", "N", "for a glTF input, the index of its scene to export"},
             });
