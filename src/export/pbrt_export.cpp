@@ -277,80 +277,103 @@ class PbrtWriter {
 
   void writeMaterial(const MaterialDesc& m) {
     const std::string label = "material '" + m.name + "'";
-    out_ += "MakeNamedMaterial " + quoted(m.name) + "\n";
     if (m.hasMaps()) {
       approximations_.note(label +
                            ": texture maps dropped (the pbrt export writes constant "
                            "materials)");
     }
-    const bool hasSurface = maxComponent(m.diffuse) > 0.0 || maxComponent(m.specular) > 0.0;
+    const double surface = std::max(maxComponent(m.diffuse), maxComponent(m.specular));
+    const double mirror = maxComponent(m.mirror);
     if (maxComponent(m.transmission) > 0.0) {
-      out_ += "  \"string type\" [ \"dielectric\" ] \"float eta\" " + numbers({m.ior}) + "\n";
+      out_ += "MakeNamedMaterial " + quoted(m.name) + "\n  \"string type\" [ \"dielectric\" ] " +
+              "\"float eta\" " + numbers({m.ior}) + "\n";
       approximations_.note(label + ": transmission " + vec(m.transmission) + " and mirror " +
                            vec(m.mirror) + " written as pbrt's dielectric (eta " + num(m.ior) +
                            "), whose Fresnel terms alone weigh reflection and refraction" +
-                           (hasSurface ? "; its diffuse and highlight terms are dropped" : ""));
+                           (surface > 0.0 ? "; its diffuse and highlight terms are dropped" : ""));
       return;
     }
-    if (maxComponent(m.mirror) > 0.0) {
-      out_ += "  \"string type\" [ \"conductor\" ] \"rgb reflectance\" " + vec(m.mirror) +
+    if (mirror == 0.0) {
+      out_ += "MakeNamedMaterial " + quoted(m.name) + "\n" + surfaceBody(m, 1.0, label);
+      return;
+    }
+    const std::string conductor = "  \"string type\" [ \"conductor\" ] \"rgb reflectance\" ";
+    const std::string fresnel =
+        "smooth conductor (its Fresnel term brightens it towards grazing angles)";
+    if (surface == 0.0) {
+      out_ += "MakeNamedMaterial " + quoted(m.name) + "\n" + conductor + vec(m.mirror) +
               " \"float roughness\" [ 0 ]\n";
-      approximations_.note(label + ": mirror " + vec(m.mirror) +
-                           " written as pbrt's smooth conductor of that normal-incidence "
-                           "reflectance (its Fresnel term brightens it towards grazing angles)" +
-                           (hasSurface ? "; its diffuse and highlight terms are dropped" : ""));
+      approximations_.note(label + ": mirror " + vec(m.mirror) + " written as pbrt's " + fresnel +
+                           " of that normal-incidence reflectance");
       return;
     }
+    // crossray adds the surface terms and the mirror ray; pbrt's mix picks one of two materials
+    // per hit with probability 1 - amount and amount, so on average it is their weighted sum.
+    // Dividing each reflectance by its weight gives the sum, within 1 when the two maxima add
+    // up to at most 1.
+    const double amount = mirror / (surface + mirror);
+    const std::string surfaceName = m.name + " surface", mirrorName = m.name + " mirror";
+    out_ += "MakeNamedMaterial " + quoted(surfaceName) + "\n" +
+            surfaceBody(m, 1.0 / (1.0 - amount), label);
+    out_ += "MakeNamedMaterial " + quoted(mirrorName) + "\n" + conductor +
+            vec(glm::min(m.mirror / amount, Color(1.0))) + " \"float roughness\" [ 0 ]\n";
+    out_ += "MakeNamedMaterial " + quoted(m.name) +
+            "\n  \"string type\" [ \"mix\" ] \"string materials\" [ " + quoted(surfaceName) + " " +
+            quoted(mirrorName) + " ] \"float amount\" " + numbers({amount}) + "\n";
+    approximations_.note(label + ": its surface and mirror " + vec(m.mirror) +
+                         " written as pbrt's mix of the surface (weight " + num(1.0 - amount) +
+                         ") and a " + fresnel + " (weight " + num(amount) +
+                         "), each reflectance divided by its weight" +
+                         (surface + mirror > 1.0 ? ", clamped to 1" : ""));
+  }
+
+  // The "string type" line of a material without mirror or transmission; `scale` multiplies
+  // its reflectance (clamped to 1), for the surface part of a mix.
+  std::string surfaceBody(const MaterialDesc& m, double scale, const std::string& label) {
+    auto reflectance = [&](const Color& c) {
+      return " \"rgb reflectance\" " + vec(glm::min(c * scale, Color(1.0)));
+    };
     switch (m.model) {
       case BrdfModel::BlinnPhong:
-      case BrdfModel::Phong:
+      case BrdfModel::Phong: {
         if (maxComponent(m.specular) == 0.0) {
-          out_ += "  \"string type\" [ \"diffuse\" ] \"rgb reflectance\" " + vec(m.diffuse) + "\n";
-        } else {
-          // A Blinn-Phong exponent m and a Beckmann slope alpha give the same highlight width
-          // for m = 2 / alpha^2 - 2 (Walter et al. 2007); pbrt's Trowbridge-Reitz alpha is
-          // taken equal to that slope.
-          const double alpha = std::sqrt(2.0 / (m.shininess + 2.0));
-          out_ += "  \"string type\" [ \"coateddiffuse\" ] \"rgb reflectance\" " + vec(m.diffuse) +
-                  " \"float roughness\" " + numbers({alpha}) +
-                  " \"bool remaproughness\" [ false ]\n";
-          approximations_.note(label + ": the " +
-                               (m.model == BrdfModel::Phong ? "Phong" : "Blinn-Phong") +
-                               " highlight (specular " + vec(m.specular) + ", shininess " +
-                               num(m.shininess) + ") written as pbrt's coateddiffuse, roughness " +
-                               num(alpha) + " = sqrt(2 / (m + 2))");
+          return "  \"string type\" [ \"diffuse\" ]" + reflectance(m.diffuse) + "\n";
         }
-        return;
+        // A Blinn-Phong exponent m and a Beckmann slope alpha give the same highlight width
+        // for m = 2 / alpha^2 - 2 (Walter et al. 2007); pbrt's Trowbridge-Reitz alpha is
+        // taken equal to that slope.
+        const double alpha = std::sqrt(2.0 / (m.shininess + 2.0));
+        approximations_.note(
+            label + ": the " + (m.model == BrdfModel::Phong ? "Phong" : "Blinn-Phong") +
+            " highlight (specular " + vec(m.specular) + ", shininess " + num(m.shininess) +
+            ") written as pbrt's coateddiffuse, roughness " + num(alpha) + " = sqrt(2 / (m + 2))");
+        return "  \"string type\" [ \"coateddiffuse\" ]" + reflectance(m.diffuse) +
+               " \"float roughness\" " + numbers({alpha}) + " \"bool remaproughness\" [ false ]\n";
+      }
       case BrdfModel::CookTorrance: {
         // The Beckmann RMS slope m (7.71) taken as pbrt's Trowbridge-Reitz alpha.
-        const std::string roughness = " \"float uroughness\" " + numbers({m.roughnessX}) +
-                                      " \"float vroughness\" " + numbers({m.roughnessY}) +
-                                      " \"bool remaproughness\" [ false ]";
-        if (m.diffuseFraction == 0.0) {
-          out_ += "  \"string type\" [ \"conductor\" ] \"rgb reflectance\" " + vec(m.specular) +
-                  roughness + "\n";
-        } else {
-          out_ += "  \"string type\" [ \"coateddiffuse\" ] \"rgb reflectance\" " +
-                  vec(m.diffuse * m.diffuseFraction) + roughness + "\n";
-        }
+        const bool metal = m.diffuseFraction == 0.0;
         approximations_.note(label + ": Cook-Torrance (Beckmann roughness " + num(m.roughnessX) +
                              ", " + num(m.roughnessY) + ") written as pbrt's " +
-                             (m.diffuseFraction == 0.0 ? "conductor" : "coateddiffuse") +
+                             (metal ? "conductor" : "coateddiffuse") +
                              " with that Trowbridge-Reitz alpha");
-        return;
+        return std::string("  \"string type\" [ \"") + (metal ? "conductor" : "coateddiffuse") +
+               "\" ]" + reflectance(metal ? m.specular : m.diffuse * m.diffuseFraction) +
+               " \"float uroughness\" " + numbers({m.roughnessX}) + " \"float vroughness\" " +
+               numbers({m.roughnessY}) + " \"bool remaproughness\" [ false ]\n";
       }
       case BrdfModel::MetallicRoughness: {
         const double alpha = m.roughness * m.roughness;  // glTF's alpha = roughness^2
         const bool metal = m.metallic >= 0.5;
-        out_ += std::string("  \"string type\" [ \"") + (metal ? "conductor" : "coateddiffuse") +
-                "\" ] \"rgb reflectance\" " + vec(m.diffuse) + " \"float roughness\" " +
-                numbers({alpha}) + " \"bool remaproughness\" [ false ]\n";
         approximations_.note(label + ": glTF metallic-roughness (metallic " + num(m.metallic) +
                              ") written as pbrt's " + (metal ? "conductor" : "coateddiffuse") +
                              " with alpha roughness^2");
-        return;
+        return std::string("  \"string type\" [ \"") + (metal ? "conductor" : "coateddiffuse") +
+               "\" ]" + reflectance(m.diffuse) + " \"float roughness\" " + numbers({alpha}) +
+               " \"bool remaproughness\" [ false ]\n";
       }
     }
+    return {};
   }
 
   void writeObject(const ObjectDesc& object, std::size_t index) {

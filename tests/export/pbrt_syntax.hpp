@@ -6,6 +6,7 @@
 // its type and a count its type allows; AttributeBegin/End balance; scene-wide options come
 // before WorldBegin and the world after it; a trianglemesh's indices lie inside its P.
 // No pbrt-v4 binary is packaged for Debian 12, so this is what the export is checked against.
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <map>
@@ -118,6 +119,10 @@ inline Parsed parse(const std::string& text) {
       {"integer", 1}, {"float", 1},  {"point2", 2},  {"vector2", 2}, {"point3", 3},
       {"vector3", 3}, {"normal", 3}, {"normal3", 3}, {"rgb", 3},     {"blackbody", 1},
       {"bool", 1},    {"string", 1}, {"texture", 1}, {"spectrum", 1}};
+  std::vector<std::string> materials;  // MakeNamedMaterial names so far
+  auto defined = [&](const std::string& name) {
+    return std::find(materials.begin(), materials.end(), name) != materials.end();
+  };
   std::size_t i = 0;
   int depth = 0;
   bool world = false;
@@ -170,6 +175,10 @@ inline Parsed parse(const std::string& text) {
         error(t, t.text + " needs a quoted name");
       } else {
         s.name = tokens[i++].text;
+        const std::string bare = s.name.substr(1, s.name.size() - 2);
+        if (t.text == "NamedMaterial" && !defined(bare)) {
+          error(t, "material " + s.name + " is not defined");
+        }
       }
     } else if (named.count(t.text)) {
       const Place place = named.at(t.text);
@@ -225,6 +234,14 @@ inline Parsed parse(const std::string& text) {
                 "parameter " + declaration.text + " has " + std::to_string(values) + " values");
         }
         s.parameters.push_back(std::move(p));
+      }
+      if (s.directive == "MakeNamedMaterial") {
+        if (const Parameter* parts = s.find("materials")) {
+          for (const std::string& part : parts->strings) {
+            if (!defined(part)) error(t, "mix part \"" + part + "\" is not defined");
+          }
+        }
+        materials.push_back(s.name);
       }
       if (s.directive == "Shape" && s.name == "trianglemesh") {
         const Parameter* P = s.find("P");

@@ -256,6 +256,25 @@ TEST(PbrtExport, NormalizedLambertLightsAreNotScaled) {
       << pbrt;
 }
 
+TEST(PbrtExport, DiffuseMirrorIsAMixOfItsTwoParts) {
+  // crossray adds D (N.L) and the 0.6-weighted mirror ray; pbrt's mix picks the second material
+  // with probability amount = 0.6 / (0.2 + 0.6), so each reflectance is divided by its weight.
+  const ExportResult result = exportYaml(
+      "materials:\n  m: {diffuse: 0.2, mirror: 0.6}\nobjects:\n  - {shape: sphere, material: m}\n");
+  EXPECT_TRUE(contains(text(result),
+                       "MakeNamedMaterial \"m surface\"\n"
+                       "  \"string type\" [ \"diffuse\" ] \"rgb reflectance\" [ 0.8 0.8 0.8 ]\n"
+                       "MakeNamedMaterial \"m mirror\"\n"
+                       "  \"string type\" [ \"conductor\" ] \"rgb reflectance\" [ 0.8 0.8 0.8 ] "
+                       "\"float roughness\" [ 0 ]\n"
+                       "MakeNamedMaterial \"m\"\n"
+                       "  \"string type\" [ \"mix\" ] \"string materials\" [ \"m surface\" "
+                       "\"m mirror\" ] \"float amount\" [ 0.75 ]\n"))
+      << text(result);
+  const pbrt_syntax::Parsed parsed = pbrt_syntax::parse(text(result));
+  EXPECT_TRUE(parsed.errors.empty()) << parsed.errors.front();
+}
+
 TEST(PbrtExport, ApproximationsNameTheElements) {
   const ExportResult result = exportYaml(R"(
 ambient: 0.1
@@ -332,6 +351,8 @@ TEST(PbrtSyntaxChecker, RejectsMalformedFiles) {
                        "\"integer indices\" [ 0 1 3 ]\n"),
             "line 4: trianglemesh index 3.000000 outside its 3 P");
   EXPECT_EQ(firstError("Transform [ 1 0 0 ]\n"), "line 4: Transform needs 16 numbers");
+  EXPECT_EQ(firstError("NamedMaterial \"nowhere\"\n"),
+            "line 4: material \"nowhere\" is not defined");
   EXPECT_EQ(pbrt_syntax::parse("WorldBegin\nCamera \"perspective\"\n").errors.front(),
             "line 2: Camera after WorldBegin");
 }
