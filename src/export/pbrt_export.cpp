@@ -282,6 +282,12 @@ class PbrtWriter {
                            ": texture maps dropped (the pbrt export writes constant "
                            "materials)");
     }
+    if (m.alphaMode == AlphaMode::Mask || m.alpha < 1.0) {
+      approximations_.note(label + ": alpha dropped (written opaque)");
+    }
+    if (!m.doubleSided) {
+      approximations_.note(label + ": single-sided, but pbrt draws back faces too");
+    }
     const double surface = std::max(maxComponent(m.diffuse), maxComponent(m.specular));
     const double mirror = maxComponent(m.mirror);
     if (maxComponent(m.transmission) > 0.0) {

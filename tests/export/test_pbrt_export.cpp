@@ -314,6 +314,20 @@ objects:
   EXPECT_TRUE(parsed.errors.empty()) << parsed.errors.front();
 }
 
+TEST(PbrtExport, GltfAlphaAndSingleSidedMaterialsAreNoted) {
+  SceneDesc scene = loadSceneFromString(
+      "render: {max_depth: 0}\nmaterials:\n  leaf: {diffuse: 0.5}\n"
+      "objects:\n  - {shape: disk, material: leaf}\n",
+      "a.yaml");
+  scene.materials[0].alphaMode = AlphaMode::Mask;  // what the glTF importer sets
+  scene.materials[0].doubleSided = false;
+  const ExportResult result = exportScene(scene, ExportFormat::Pbrt, "a.pbrt", {});
+  EXPECT_EQ(result.approximations,
+            (std::vector<std::string>{"material 'leaf': alpha dropped (written opaque)",
+                                      "material 'leaf': single-sided, but pbrt draws back faces "
+                                      "too"}));
+}
+
 TEST(PbrtExport, StrictRefusesTheFirstApproximation) {
   EXPECT_NO_THROW(exportYaml(kExactScene, true));
   try {
