@@ -92,3 +92,11 @@ add_test(NAME peers/analytic_coverage
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
 set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+
+# POV-Ray 3.7 against crossray (label "peers", tests/peers/; docs/export.md, "Checking against
+# the peers"): the geometry of every scene (ids and depth), the direct lighting of a scene both
+# model alike, and --strict refusing what POV-Ray only approximates.
+add_test(NAME peers/povray_geometry
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/povray_geometry.py
+                 --crossray $<TARGET_FILE:crossray>)
+set_tests_properties(peers/povray_geometry PROPERTIES LABELS peers SKIP_RETURN_CODE 77)

@@ -57,6 +57,12 @@ int runExport(int argc, char** argv) {
                  "object's, else the scene's render.tessellation_level)"},
                 {"strict", "", "refuse to approximate: exit 2 at the first approximation"},
                 {"gltf-scene", "N", "for a glTF input, the index of its scene to export"},
+                {"width", "N", "the film width to export for (as trace's --width)"},
+                {"height", "N", "the film height to export for (as trace's --height)"},
+                {"variant", "NAME",
+                 "beauty (default), or ids (pov only): every object unlit, red its object id /\n"
+                 "255, green its distance from the eye / CrossrayDepthRange (render with -A\n"
+                 "+FN16 File_Gamma=1.0), for the geometry check against crossray's id and Z"},
             });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) throw UsageError("export: give exactly one SCENE");
@@ -81,13 +87,24 @@ int runExport(int argc, char** argv) {
   ExportOptions options;
   options.tessellationLevel = args.intValue("tessellation", 1, 1024);
   options.strict = args.has("strict");
+  if (const auto variant = args.value("variant")) {
+    if (*variant == "ids") {
+      if (*format != ExportFormat::PovRay) throw UsageError("export: --variant ids needs --to pov");
+      options.variant = ExportVariant::Ids;
+    } else if (*variant != "beauty") {
+      throw UsageError("export: --variant must be beauty or ids, got '" + *variant + "'");
+    }
+  }
   const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
   if (gltfScene && !isGltfPath(scenePath)) {
     throw UsageError("export: --gltf-scene applies only to .gltf and .glb files");
   }
 
-  const SceneDesc scene =
+  const FilmSizeRequest filmSize = args.filmSize();
+  SceneDesc scene =
       gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  if (const auto size = filmSize.over(scene.film.width, scene.film.height))
+    resizeFilm(scene, size->width, size->height);
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray export: warning: " << warning << "\n";

@@ -22,12 +22,18 @@ std::optional<ExportFormat> exportFormatFromExtension(const std::string& path);
 // "pov, mitsuba, pbrt, gltf or glb": for messages.
 std::string exportFormatNames();
 
+// What the export is for. Beauty: the scene as it looks. Ids (POV-Ray only, for the peer
+// tests' geometry check; docs/export.md): every object unlit, red its 1-based object id / 255,
+// green its distance from the eye over a range the file declares.
+enum class ExportVariant { Beauty, Ids };
+
 struct ExportOptions {
   // The level (Shape::tessellate) of shapes the target has no primitive for; nullopt: each
   // object's own tessellation level, else the scene's render.tessellation_level, as the
   // raster pipeline draws them.
   std::optional<int> tessellationLevel;
   bool strict = false;  // an approximation is an error
+  ExportVariant variant = ExportVariant::Beauty;
 };
 
 // What an exporter could not express exactly in its target. Each distinct note is kept once;
