@@ -100,3 +100,7 @@ add_test(NAME peers/povray_geometry
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/povray_geometry.py
                  --crossray $<TARGET_FILE:crossray>)
 set_tests_properties(peers/povray_geometry PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+add_test(NAME peers/povray_direct
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/povray_direct.py
+                 --crossray $<TARGET_FILE:crossray>)
+set_tests_properties(peers/povray_direct PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
