@@ -36,6 +36,13 @@ std::string num(double v) {
   return std::string(buffer.data(), result.ptr);
 }
 
+// Six significant digits, for messages.
+std::string shortNum(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 std::string vec(const Vec3& v) {
   std::string text = "<";
   text.append(num(v.x)).append(", ").append(num(v.y)).append(", ").append(num(v.z));
@@ -186,7 +193,7 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       phong = material.model == BrdfModel::Phong;
       if (!isGrey(material.specular)) {
         approximations.note(label + ": specular colour " + vec(material.specular) +
-                            " written as its mean " + num(specular) +
+                            " written as its mean " + shortNum(specular) +
                             " (POV-Ray's specular is one number)");
       }
       break;
@@ -196,7 +203,7 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       specular = (1.0 - material.diffuseFraction) * mean(material.specular);
       exponent = blinnExponentForBeckmann(0.5 * (material.roughnessX + material.roughnessY));
       approximations.note(label + ": Cook-Torrance written as Blinn's specular with exponent " +
-                          num(exponent) + " (POV-Ray has no microfacet model)");
+                          shortNum(exponent) + " (POV-Ray has no microfacet model)");
       break;
     case BrdfModel::MetallicRoughness: {
       pigment = material.diffuse * (1.0 - material.metallic);
@@ -206,7 +213,7 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       approximations.note(label +
                           ": glTF metallic-roughness written as Blinn's specular with "
                           "exponent " +
-                          num(exponent) + " (POV-Ray has no microfacet model)");
+                          shortNum(exponent) + " (POV-Ray has no microfacet model)");
       break;
     }
   }
