@@ -3,8 +3,9 @@
 
 tests/peers/povray_direct.yaml uses only what the two renderers compute alike (docs/export.md,
 "POV-Ray 3.7"): pigment x ambient x ambient_light = D A, diffuse 1 with brilliance 1 = D (N.L),
-specular S roughness 1/m = S (N.H)^m with S grey, a point light without attenuation and a
-parallel light, shadow rays, no recursion. Its export must need no approximation (--strict).
+specular S roughness 1/m = S (N.H)^m with S grey, a parallel light, a point light and spots
+whose attenuation and exponent POV-Ray's fade and tightness give exactly, shadow rays, no
+recursion. Its export must need no approximation (--strict).
 Both render one sample at each pixel centre; POV-Ray writes a 16-bit PNG with File_Gamma 1.0,
 i.e. round(65535 v) of its linear value v.
 
