@@ -128,15 +128,15 @@ def compare_ids(names, ours, peer, peer_title):
 
 
 def write_heat_map(path, width, height, differing, oiiotool="oiiotool"):
-    """White where the ids differ, black elsewhere, as an 8-bit PNG."""
-    marked = bytearray(width * height)
+    """White where the ids differ, black elsewhere, as an 8-bit RGB PNG."""
+    marked = bytearray(3 * width * height)
     for i in differing:
-        marked[i] = 255
-    pgm = path + ".pgm"
-    with open(pgm, "wb") as f:
-        f.write(f"P5\n{width} {height}\n255\n".encode() + bytes(marked))
-    run([oiiotool, pgm, "-o", path])
-    os.remove(pgm)
+        marked[3 * i:3 * i + 3] = b"\xff\xff\xff"
+    ppm = path + ".ppm"
+    with open(ppm, "wb") as f:
+        f.write(f"P6\n{width} {height}\n255\n".encode() + bytes(marked))
+    run([oiiotool, ppm, "-o", path])
+    os.remove(ppm)
 
 
 def object_names(pov_path):

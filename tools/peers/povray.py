@@ -69,3 +69,13 @@ def render_ids(crossray, scene, width, height, work, shown=False):
         images.append(("POV-Ray ids", shown_png, "display"))
     return (common.Ids(w, h, ids, depth, lambda d: scale + 1e-6 * d, images),
             common.object_names(pov))
+
+
+def render_beauty(crossray, scene, width, height, work):
+    """The scene as it looks in POV-Ray (anti-aliased as its film's samples say), as a linear
+    EXR for the report."""
+    pov = export(crossray, scene, width, height, work, "beauty")
+    png = render(pov, width, height, os.path.join(work, "povray.png"), ["+A0.0", "+AM1", "+R3"])
+    exr = os.path.join(work, "povray.exr")
+    common.run(["oiiotool", png, "-d", "float", "-o", exr])
+    return exr
