@@ -1,7 +1,8 @@
 # The analytic benchmark scene against POV-Ray 3.7 (bench/peers/analytic_vs_povray.py): every
 # analytic shape, a glass and a mirror sphere on a slab, two point lights, Blinn-Phong, 3 x 3
-# samples per pixel, camera ray + 5 bounces. bench/peers/analytic.pov is the same scene by hand
-# in POV-Ray's SDL (left-handed: z negated there); keep the two in step.
+# samples per pixel, camera ray + 5 bounces. The benchmark gives POV-Ray this scene through
+# `crossray export` (docs/export.md, "POV-Ray 3.7"): all of it exactly but the glass sphere's
+# shadow, which POV-Ray filters through the glass.
 camera:
   eye: [0, 3, 9.5]
   look_at: [0, 0.7, 0]
@@ -14,7 +15,7 @@ film:
 
 render:
   max_depth: 5
-  # POV-Ray's adc_bailout in analytic.pov: 1/255.
+  # POV-Ray's adc_bailout in the export: 1/255.
   ray_weight_cutoff: 0.00392156862745098
   # The faster way to the torus's first root (POV-Ray's own torus solver is not the book's
   # either); this scene's image is bit-identical to the closed forms'.
@@ -36,7 +37,7 @@ materials:
   mirror: {diffuse: 0.05, specular: 0.8, shininess: 200, mirror: 0.9}
   glass: {diffuse: 0, specular: 0.5, shininess: 400, transmission: 1, ior: 1.5}
 
-# Object ids count from 1 in this order; analytic.pov gives the same ids in its id pass.
+# Object ids count from 1 in this order; the export's id variant gives the same ids.
 objects:
   - {name: ground, shape: rectangle, width: 16, height: 12, material: ground,
      transform: [{rotate: {axis: [1, 0, 0], angle: -90}}]}

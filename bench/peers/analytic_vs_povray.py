@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""crossray against POV-Ray 3.7 on the analytic Whitted scene (bench/peers/analytic.{yaml,pov}).
+"""crossray against POV-Ray 3.7 on the analytic Whitted scene (bench/peers/analytic.yaml, in
+POV-Ray's SDL through `crossray export`, docs/export.md).
 
 First the coverage check: both render an object-id pass (crossray's id AOV at one sample per
-pixel, the pixel centre; POV-Ray with flat colours rgb <id/255, 0, 0>, no anti-aliasing, exact
-8-bit output) and the two id images are compared pixel by pixel. If more pixels differ than
---tolerance allows, nothing is timed: the two would not be rendering the same geometry.
+pixel, the pixel centre; POV-Ray the export's id variant, flat colours red = id/255, no
+anti-aliasing, exact 16-bit output; tools/peers/) and the two id images are compared pixel by
+pixel. If more pixels differ than --tolerance allows, nothing is timed: the two would not be
+rendering the same geometry.
 
 Then the timing: the beauty render (9 samples per pixel on a 3 x 3 grid, camera ray + 5
 bounces, weight cutoff 1/255 in both) by crossray and by POV-Ray, interleaved in one run, at 2
@@ -12,7 +14,8 @@ threads and at 1 thread, --runs times each; medians of wall and CPU (user + syst
 Prints crossray / POV-Ray ratios and each renderer's 2-thread over 1-thread speed-up.
 
 A benchmark: it measures, it never passes or fails on a time. With --coverage-only it is the
-coverage test (exit 1 if the id passes disagree). Exit 77 when POV-Ray is not installed.
+coverage test (exit 1 if the id passes disagree). Exit 77 when POV-Ray is not installed (1
+where CI=true).
 """
 import argparse
 import os
@@ -27,49 +30,11 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(REPO, "tools"))
+from peers import common, povray  # noqa: E402
 SCENE = os.path.join(HERE, "analytic.yaml")
-POV_SCENE = os.path.join(HERE, "analytic.pov")
 INSTALL_HINT = ("POV-Ray 3.7 not installed (tools/install-peers installs Debian's povray as root; "
                 "or pass --povray PATH)")
-
-
-def object_names(scene_path):
-    """The scene's object names in file order (object id = position + 1)."""
-    names = []
-    with open(scene_path, encoding="utf-8") as f:
-        for line in f:
-            m = re.match(r"\s*- \{name: ([^,]+),", line)
-            if m:
-                names.append(m.group(1).strip())
-    return names
-
-
-def read_pnm(path):
-    """(width, height, channels, bytes) of a binary 8-bit PGM (P5) or PPM (P6)."""
-    with open(path, "rb") as f:
-        data = f.read()
-    tokens = []
-    i = 0
-    while len(tokens) < 4:
-        while data[i:i + 1].isspace():
-            i += 1
-        if data[i:i + 1] == b"#":
-            while data[i:i + 1] not in (b"\n", b"\r"):
-                i += 1
-            continue
-        j = i
-        while not data[j:j + 1].isspace():
-            j += 1
-        tokens.append(data[i:j])
-        i = j
-    magic, width, height, maxval = tokens[0], int(tokens[1]), int(tokens[2]), int(tokens[3])
-    if magic not in (b"P5", b"P6") or maxval != 255:
-        raise SystemExit(f"{path}: expected an 8-bit binary PGM or PPM, got {magic} {maxval}")
-    channels = 1 if magic == b"P5" else 3
-    pixels = data[i + 1:i + 1 + width * height * channels]
-    if len(pixels) != width * height * channels:
-        raise SystemExit(f"{path}: truncated")
-    return width, height, channels, pixels
 
 
 def run(command, log):
@@ -92,48 +57,20 @@ def crossray_command(args, output, threads, extra=()):
             str(args.height), "--threads", str(threads), *extra]
 
 
-def povray_command(args, output, threads, extra=()):
-    return [args.povray, "+I" + POV_SCENE, "+O" + output, f"+W{args.width}", f"+H{args.height}",
+def povray_command(args, pov, output, threads, extra=()):
+    return [args.povray, "+I" + pov, "+O" + output, f"+W{args.width}", f"+H{args.height}",
             f"+WT{threads}", "-D", "-V", "-GR", *extra]
 
 
-def coverage(args, work, log):
-    """Compares the two object-id passes; returns the number of differing pixels."""
-    exr = os.path.join(work, "crossray_id.exr")
-    pgm = os.path.join(work, "crossray_id.pgm")
-    ppm = os.path.join(work, "povray_id.ppm")
-    run(crossray_command(args, exr, 2, ["--spp", "1", "--max-depth", "0", "--shadows", "off",
-                                        "--aov", "id", "--quiet"]), log)
-    # The id channel holds integer-valued floats: scaled by 1/255 they come out of an 8-bit
-    # file as the integers again (no colour transform on this path).
-    run([args.oiiotool, exr, "--ch", "id", "--mulc", repr(1.0 / 255.0), "-d", "uint8", "-o", pgm],
-        log)
-    run(povray_command(args, ppm, 2, ["-A", "Declare=IdPass=1", "File_Gamma=1.0", "+FP"]), log)
-    cw, ch, _, cross = read_pnm(pgm)
-    pw, ph, _, pov = read_pnm(ppm)
-    if (cw, ch) != (pw, ph):
-        raise SystemExit(f"id passes differ in size: crossray {cw}x{ch}, POV-Ray {pw}x{ph}")
-    names = ["background"] + object_names(SCENE)
-    count = len(names)
-    cross_pixels = [0] * count
-    pov_pixels = [0] * count
-    wrong = [0] * count  # pixels crossray gives to this object and POV-Ray does not
-    differing = 0
-    pov_ids = pov[0::3]
-    for a, b in zip(cross, pov_ids):
-        if a >= count or b >= count:
-            raise SystemExit(f"id pass holds id {max(a, b)}: the scene has {count - 1} objects")
-        cross_pixels[a] += 1
-        pov_pixels[b] += 1
-        if a != b:
-            differing += 1
-            wrong[a] += 1
-    total = cw * ch
-    print(f"coverage ({cw}x{ch}, one ray per pixel centre): {differing} of {total} pixels differ")
-    print(f"  {'id':>2}  {'object':<14} {'crossray':>9} {'POV-Ray':>9} {'differ':>7}")
-    for i, name in enumerate(names):
-        print(f"  {i:>2}  {name:<14} {cross_pixels[i]:>9} {pov_pixels[i]:>9} {wrong[i]:>7}")
-    return differing
+def coverage(args, work):
+    """Compares the two object-id passes (tools/peers/); returns the number of differing
+    pixels."""
+    ours = common.crossray_ids(args.crossray, SCENE, args.width, args.height, work,
+                               oiiotool=args.oiiotool)
+    theirs, names = povray.render_ids(args.crossray, SCENE, args.width, args.height, work)
+    result = common.compare_ids(names, ours, theirs, povray.TITLE)
+    print(result["text"])
+    return len(result["differing"])
 
 
 def rays_line(output):
@@ -169,8 +106,7 @@ def main():
     if args.quick:
         args.width, args.height = 480, 360
     if not args.povray or not shutil.which(args.povray):
-        print(INSTALL_HINT, file=sys.stderr)
-        return 77
+        return common.unavailable(INSTALL_HINT)
     if not args.oiiotool:
         raise SystemExit("oiiotool is not installed: run tools/install-deps")
     if not os.access(args.crossray, os.X_OK):
@@ -181,12 +117,13 @@ def main():
     os.makedirs(work, exist_ok=True)
     log = os.path.join(work, "log.txt")
     try:
-        differing = coverage(args, work, log)
+        differing = coverage(args, work)
         if differing > args.tolerance:
             raise SystemExit(f"refusing to time: {differing} id pixels differ (--tolerance "
                              f"{args.tolerance}); the two scenes do not cover the same pixels")
         if args.coverage_only:
             return 0
+        pov = povray.export(args.crossray, SCENE, args.width, args.height, work, "beauty")
         print(f"timing {args.width}x{args.height}, 9 spp, depth 5, cutoff 1/255, "
               f"{args.runs} runs each, interleaved")
         times = {}  # (renderer, threads) -> list of (wall, cpu)
@@ -197,7 +134,7 @@ def main():
                                      log)
                 times.setdefault(("crossray", t), []).append((wall, cpu))
                 rays = rays_line(out)
-                wall, cpu, out = run(povray_command(args, os.path.join(work, "povray.png"), t,
+                wall, cpu, out = run(povray_command(args, pov, os.path.join(work, "povray.png"), t,
                                                   ["+A0.0", "+AM1", "+R3", "+FN"]), log)
                 times.setdefault(("povray", t), []).append((wall, cpu))
                 pov_rays = povray_rays_line(out)

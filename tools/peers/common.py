@@ -115,9 +115,12 @@ def compare_ids(names, ours, peer, peer_title):
                 depth_outside += 1
     total = ours.width * ours.height
     out = []
-    out.append(f"coverage ({ours.width}x{ours.height}, one ray per pixel centre): {len(differing)} of "
-          f"{total} pixels differ; depth outside its tolerance at {depth_outside} pixels "
-          f"(worst {worst_depth:.3f} of the tolerance)")
+    line = (f"coverage ({ours.width}x{ours.height}, one ray per pixel centre): "
+            f"{len(differing)} of {total} pixels differ")
+    if peer.depth is not None:
+        line += (f"; depth outside its tolerance at {depth_outside} pixels (worst "
+                 f"{worst_depth:.3f} of the tolerance)")
+    out.append(line)
     out.append(f"  {'id':>3}  {'object':<24} {'crossray':>9} {peer_title:>9} {'differ':>7}")
     rows = []
     for i, name in enumerate(names):
