@@ -218,9 +218,17 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
     }
   }
   // The unlit terms E + D A: POV-Ray's pigment x (ambient x ambient_light + emission), with
-  // ambient 1 and ambient_light A, so emission = E / D per channel.
+  // ambient 1 and ambient_light A, so emission = E / D per channel. A black diffuse colour
+  // reflects nothing: the pigment is then E itself, with emission 1, ambient 0 and diffuse 0.
   Color emission(0.0);
-  for (int i = 0; i < 3; ++i) {
+  double ambient = 1.0;
+  if (pigment == Color(0.0) && material.emission != Color(0.0)) {
+    pigment = material.emission;
+    emission = Color(1.0);
+    ambient = 0.0;
+    diffuseFactor = 0.0;
+  }
+  for (int i = 0; i < 3 && ambient > 0.0; ++i) {
     if (material.emission[i] == 0.0) continue;
     if (pigment[i] > 0.0) {
       emission[i] = material.emission[i] / pigment[i];
@@ -250,7 +258,8 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
   } else {
     out << rgb(pigment);
   }
-  out << " }\n    finish {\n      ambient 1 diffuse " << num(diffuseFactor) << " brilliance 1";
+  out << " }\n    finish {\n      ambient " << num(ambient) << " diffuse " << num(diffuseFactor)
+      << " brilliance 1";
   if (emission != Color(0.0)) out << " emission " << rgb(emission);
   out << "\n";
   if (specular > 0.0) {

@@ -59,6 +59,19 @@ TEST(PovRayExport, BlinnPhongRoughnessIsOneOverTheExponent) {
       << text;
 }
 
+TEST(PovRayExport, EmissionOfABlackDiffuseIsThePigment) {
+  ExportOptions strict;
+  strict.strict = true;
+  const std::string text = exportText(
+      "materials: {lamp: {diffuse: 0, emission: [2, 1.5, 1]}}\n"
+      "objects: [{shape: sphere, material: lamp}]\n",
+      strict);
+  EXPECT_TRUE(contains(text,
+                       "    pigment { rgb <2, 1.5, 1> }\n    finish {\n"
+                       "      ambient 0 diffuse 0 brilliance 1 emission rgb <1, 1, 1>\n"))
+      << text;
+}
+
 TEST(PovRayExport, BoxCylinderConeTorusPrimitives) {
   const std::string text = exportText(
       "objects:\n"
