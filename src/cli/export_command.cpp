@@ -60,9 +60,8 @@ int runExport(int argc, char** argv) {
                 {"width", "N", "the film width to export for (as trace's --width)"},
                 {"height", "N", "the film height to export for (as trace's --height)"},
                 {"variant", "NAME",
-                 "beauty (default), or ids (pov only): every object unlit, red its object id /\n"
-                 "255, green its distance from the eye / CrossrayDepthRange (render with -A\n"
-                 "+FN16 File_Gamma=1.0), for the geometry check against crossray's id and Z"},
+                 "beauty (default), or ids (pov only): object ids and eye distances as flat\n"
+                 "colours, for the geometry check against the id and Z AOVs (docs/export.md)"},
             });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) throw UsageError("export: give exactly one SCENE");
