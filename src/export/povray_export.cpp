@@ -311,6 +311,15 @@ std::string idTexture(std::size_t index, const CameraDesc& camera, double depthR
   return out.str();
 }
 
+// crossray's primary rays end at the far plane (view depth `far`); POV-Ray's go on. The id
+// variant clips an unbounded object there, to the half-space axis . (P - eye) < far.
+std::string farClip(const CameraDesc& camera) {
+  const Vec3 eye = mirrored(camera.eye);
+  const Vec3 axis = mirrored(glm::normalize(camera.lookAt - camera.eye));
+  return "  clipped_by { plane { " + vec(axis) + ", " + num(camera.farPlane + glm::dot(axis, eye)) +
+         " } }\n";
+}
+
 // World bounds of the bounded objects (a directional light sits outside them; the depth
 // variant's range reaches their far corner).
 Bounds3 sceneBounds(const SceneDesc& scene) {
@@ -413,7 +422,7 @@ void writeCamera(std::ostringstream& out, const SceneDesc& scene) {
   out << "  look_at " << vec(mirrored(c.lookAt)) << "\n}\n\n";
 }
 
-// The largest distance from the eye to a bounded object: the depth variant's range.
+// The largest distance from the eye to an object: the id variant's depth range.
 double depthRange(const SceneDesc& scene) {
   const Bounds3 b = sceneBounds(scene);
   double range = 0.0;
@@ -422,6 +431,11 @@ double depthRange(const SceneDesc& scene) {
                  (corner & 4) ? b.upper.z : b.lower.z);
     range = std::max(range, glm::length(p - scene.camera.eye));
   }
+  // An unbounded object (the plane) is seen up to the far plane, where primary rays end.
+  const bool unbounded =
+      std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const ObjectDesc& o) { return o.shape && !o.shape->isBounded(); });
+  if (unbounded) range = std::max(range, scene.camera.farPlane);
   // A power of two above it, so the range itself is exact in the file.
   return std::exp2(std::ceil(std::log2(std::max(range, 1.0))));
 }
@@ -462,8 +476,9 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
           "render.background)");
     }
     const bool anyGlass =
-        std::any_of(scene.materials.begin(), scene.materials.end(),
-                    [](const MaterialDesc& m) { return m.transmission != Color(0.0); });
+        std::any_of(scene.objects.begin(), scene.objects.end(), [&](const ObjectDesc& o) {
+          return scene.materials[o.material].transmission != Color(0.0);
+        });
     if (anyGlass) {
       approximations.note(
           "shadows through transmissive objects are POV-Ray's, filtered by "
@@ -494,7 +509,9 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
     if (beauty) {
       out << "  " << textures[object.material] << "  " << povMatrix(m) << "\n}\n";
     } else {
-      out << "  " << povMatrix(m) << "\n  " << idTexture(i, scene.camera, range) << "}\n";
+      out << "  " << povMatrix(m) << "\n";
+      if (object.shape && !object.shape->isBounded()) out << farClip(scene.camera);
+      out << "  " << idTexture(i, scene.camera, range) << "}\n";
     }
   }
   return {ExportedFile{mainName, out.str()}};

@@ -14,6 +14,7 @@ texture maps, environments and materials, which POV-Ray's export approximates, p
 """
 import argparse
 import concurrent.futures
+import glob
 import os
 import sys
 import tempfile
@@ -21,14 +22,15 @@ import tempfile
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from peers import common, povray  # noqa: E402
 
-SCENES = ["bump_shapes", "checker_plane", "cook_torrance", "environment_mirror",
-          "gltf_normal_tiles", "instanced_gems", "mirror_corridor", "ortho_ellipsoids",
-          "shapes_gallery", "showcase", "spot_lights", "three_spheres", "underwater"]
+SCENES = sorted(glob.glob(os.path.join(common.REPO, "scenes", "*.yaml")))
+# And one with an infinite plane, which no scene of scenes/ has.
+EXTRA = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "povray_far_plane.yaml")]
 ALLOWED_FRACTION = 0.001  # silhouette pixels (the issue's 0.1 %)
 
 
 def check(args, name):
-    scene = os.path.join(common.REPO, "scenes", name + ".yaml")
+    scene = name if name.endswith(".yaml") else os.path.join(common.REPO, "scenes",
+                                                             name + ".yaml")
     with tempfile.TemporaryDirectory(prefix="crossray-pov-") as work:
         ours = common.crossray_ids(args.crossray, scene, args.width, args.height, work)
         peer, names = povray.render_ids(args.crossray, scene, args.width, args.height, work)
@@ -47,7 +49,8 @@ def main():
     parser.add_argument("--crossray", default=common.DEFAULT_CROSSRAY)
     parser.add_argument("--width", type=int, default=160)
     parser.add_argument("--height", type=int, default=120)
-    parser.add_argument("scenes", nargs="*", default=SCENES)
+    parser.add_argument("scenes", nargs="*", default=SCENES + EXTRA,
+                        help="names in scenes/ or paths of .yaml files (default: all)")
     args = parser.parse_args()
     if povray.missing():
         return common.unavailable(povray.missing())
@@ -56,7 +59,7 @@ def main():
         results = list(pool.map(lambda name: check(args, name), args.scenes))
     failed = []
     for name, text, ok in results:
-        print(f"== {name}\n{text}")
+        print(f"== {os.path.basename(name)}\n{text}")
         if not ok:
             failed.append(name)
     if failed:
