@@ -451,8 +451,16 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
   if (!beauty) out << ", object ids: rgb <id / 255, distance / CrossrayDepthRange, 0>";
   out << "\n// POV-Ray is left-handed: every z is negated (x and y kept).\n"
       << "// Render: povray +I" << commentText(mainName) << " +W" << scene.film.width << " +H"
-      << scene.film.height << (beauty ? " +A0.0 +AM1 +R" : " -A +FN16 File_Gamma=1.0");
-  if (beauty) out << int(std::lround(std::sqrt(double(scene.film.samplesPerPixel))));
+      << scene.film.height;
+  // n x n samples per pixel (+AM1 +Rn) for the film's n^2; one, at the pixel centre, is -A.
+  const long grid = std::lround(std::sqrt(double(scene.film.samplesPerPixel)));
+  if (!beauty) {
+    out << " -A +FN16 File_Gamma=1.0";
+  } else if (grid > 1) {
+    out << " +A0.0 +AM1 +R" << grid;
+  } else {
+    out << " -A";
+  }
   out << "\n#version 3.7;\n\n";
   const double range = depthRange(scene);
   if (!beauty) {
