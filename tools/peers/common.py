@@ -82,12 +82,13 @@ def crossray_ids(crossray, scene, width, height, work, shown=False, oiiotool="oi
         run([oiiotool, exr, "--ch", "id,id,id", "--mulc", repr(1.0 / 255.0), "-d", "uint8", "-o",
              png])
         images.append(("crossray ids", png, "display"))
-    return Ids(w, h, ids, depth, lambda d: 0.0, images)
+    return Ids(w, h, ids, depth, None, images)  # the reference: no tolerance of its own
 
 
 def compare_ids(names, ours, peer, peer_title):
-    """Counts the pixels whose ids differ and the depth errors where they agree; prints the
-    per-object coverage table (as "text"). Returns a dict of the results."""
+    """Counts the pixels whose ids differ and the depth errors where they agree. Returns a dict:
+    "text" (the summary and the per-object coverage table, to print), "total", "differing"
+    (their pixel indices), "depth_outside", "worst_depth" (of the tolerance) and "rows"."""
     if (ours.width, ours.height) != (peer.width, peer.height):
         raise SystemExit(f"id passes differ in size: crossray {ours.width}x{ours.height}, "
                          f"{peer_title} {peer.width}x{peer.height}")
@@ -124,10 +125,11 @@ def compare_ids(names, ours, peer, peer_title):
     out.append(f"  {'id':>3}  {'object':<24} {'crossray':>9} {peer_title:>9} {'differ':>7}")
     rows = []
     for i, name in enumerate(names):
-        out.append(f"  {i:>3}  {name[:24]:<24} {ours_pixels[i]:>9} {peer_pixels[i]:>9} {wrong[i]:>7}")
+        out.append(f"  {i:>3}  {name[:24]:<24} {ours_pixels[i]:>9} {peer_pixels[i]:>9} "
+                   f"{wrong[i]:>7}")
         rows.append((i, name, ours_pixels[i], peer_pixels[i], wrong[i]))
-    return {"text": "\n".join(out), "total": total, "differing": differing, "depth_outside": depth_outside,
-            "worst_depth": worst_depth, "rows": rows}
+    return {"text": "\n".join(out), "total": total, "differing": differing,
+            "depth_outside": depth_outside, "worst_depth": worst_depth, "rows": rows}
 
 
 def write_heat_map(path, width, height, differing, oiiotool="oiiotool"):
