@@ -108,6 +108,31 @@ TEST(PovRayExport, BookSpotIsTightnessWithoutCone) {
       << text;
 }
 
+TEST(PovRayExport, DirectionalLightIsParallelFromOutsideTheBounds) {
+  // Bounds [-1, 1]^3: the centre 0, half the diagonal sqrt(3), the light 2 sqrt(3) + 1 away.
+  const std::string text = exportText(
+      "lights: [{type: directional, direction: [0, -1, 0], color: 0.5}]\n"
+      "objects: [{shape: sphere}, {shape: box}]\n");
+  EXPECT_TRUE(contains(text,
+                       "  <0, 4.464101615137754, 0>, rgb <0.5, 0.5, 0.5>\n"
+                       "  parallel point_at <0, 0, 0>\n"))
+      << text;
+}
+
+TEST(PovRayExport, GlassIsFresnelReflectionAndInterior) {
+  const std::string text = exportText(
+      "materials: {g: {diffuse: 0, specular: 0.5, shininess: 100, transmission: 1, ior: 1.33},\n"
+      "            p: {model: phong, specular: 0.25, shininess: 10}}\n"
+      "objects: [{shape: sphere, material: g}, {shape: box, material: p}]\n");
+  EXPECT_TRUE(contains(text, "    pigment { rgbt <0, 0, 0, 1> }\n")) << text;
+  EXPECT_TRUE(contains(text,
+                       "      specular 0.5 roughness 0.01\n"
+                       "      reflection { 0, 1 fresnel on }\n      conserve_energy\n"
+                       "    }\n  }\n  interior { ior 1.33 }\n"))
+      << text;
+  EXPECT_TRUE(contains(text, "      phong 0.25 phong_size 10\n")) << text;
+}
+
 TEST(PovRayExport, StrictRefusesCookTorrance) {
   ExportOptions strict;
   strict.strict = true;
