@@ -93,6 +93,18 @@ add_test(NAME peers/analytic_coverage
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
 set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
 
+# POV-Ray 3.7 against crossray (label "peers", tests/peers/; docs/export.md, "Checking against
+# the peers"): the geometry of every scene (ids and depth), the direct lighting of a scene both
+# model alike, and --strict refusing what POV-Ray only approximates.
+add_test(NAME peers/povray_geometry
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/povray_geometry.py
+                 --crossray $<TARGET_FILE:crossray>)
+set_tests_properties(peers/povray_geometry PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+add_test(NAME peers/povray_direct
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/povray_direct.py
+                 --crossray $<TARGET_FILE:crossray>)
+set_tests_properties(peers/povray_direct PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+
 # crossray against Mitsuba 3 (tests/peers/, label "peers"; the scripts run themselves in the
 # virtual environment tools/install-peers makes under CROSSRAY_PEERS_DIR, skipped without it).
 add_test(NAME peers/mitsuba_geometry
