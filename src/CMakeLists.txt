@@ -107,7 +107,8 @@ target_link_libraries(crossray_check PUBLIC crossray_frame crossray_scene crossr
 
 # crossray export: scenes in other renderers' formats (export/export.hpp).
 crossray_library(crossray_export export)
-target_link_libraries(crossray_export PUBLIC crossray_scene)
+target_link_libraries(crossray_export PUBLIC crossray_scene
+                      PRIVATE crossray_input nlohmann_json::nlohmann_json)
 
 # Version and git commit, recorded in every image's metadata.
 set(_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
