@@ -92,3 +92,15 @@ add_test(NAME peers/analytic_coverage
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
 set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+
+# glTF exports: every scene's .gltf and .glb pass the Khronos validator (skipped without it),
+# and exports re-imported into crossray render as their scenes (docs/export.md).
+add_test(NAME peers/gltf_validator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peers/gltf_exports.sh $<TARGET_FILE:crossray>
+                 ${CROSSRAY_PEERS_DIR} ${PROJECT_SOURCE_DIR}/scenes
+                 ${CMAKE_BINARY_DIR}/test-output/peers/gltf_exports)
+set_tests_properties(peers/gltf_validator PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+add_test(NAME peers/gltf_reimport
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peers/gltf_reimport.sh $<TARGET_FILE:crossray>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/peers/gltf_reimport)
+set_tests_properties(peers/gltf_reimport PROPERTIES LABELS peers)
