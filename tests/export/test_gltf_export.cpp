@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -274,6 +275,49 @@ objects:
   const json& ortho = doc["cameras"][0]["orthographic"];
   EXPECT_EQ(ortho["xmag"], scene.camera.orthoHalfWidth);
   EXPECT_EQ(ortho["ymag"], scene.camera.orthoHalfWidth / 2.0);
+}
+
+// A PNG map is copied beside a .gltf and embedded in a .glb, its uv scale written as
+// KHR_texture_transform; an emission above 1 keeps its value through the emissive strength.
+TEST(GltfExport, MapsAreCopiedOrEmbeddedAndEmissionKeepsItsValue) {
+  const std::string checker = std::string(CROSSRAY_SOURCE_DIR) + "/scenes/textures/checker.png";
+  const SceneDesc scene = sceneFrom("maps", R"(
+materials:
+  lamp: {diffuse: 0.5, emission: [4, 2, 0.5],
+         diffuse_map: {file: )" + checker + R"(, uv_scale: 12}}
+objects:
+  - {name: ball, shape: sphere, material: lamp}
+)");
+  const ExportResult gltf = exportScene(scene, ExportFormat::Gltf, "m.gltf", {});
+  ASSERT_EQ(gltf.files.size(), 3u);
+  EXPECT_EQ(gltf.files[2].name, "m_image0.png");
+  std::ifstream in(checker, std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(gltf.files[2].bytes, png);
+  const json doc = mainJson(gltf);
+  EXPECT_EQ(doc["images"][0]["uri"], "m_image0.png");
+  const json& material = doc["materials"][0];
+  EXPECT_EQ(material["emissiveFactor"], json::array({1.0, 0.5, 0.125}));
+  EXPECT_EQ(material["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"], 4.0);
+  EXPECT_EQ(material["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+                    ["KHR_texture_transform"]["scale"],
+            json::array({12.0, 12.0}));
+  EXPECT_EQ(doc["extensionsUsed"],
+            json::array({"KHR_materials_emissive_strength", "KHR_texture_transform"}));
+
+  const ExportResult glb = exportScene(scene, ExportFormat::Glb, "m.glb", {});
+  ASSERT_EQ(glb.files.size(), 1u);
+  const fs::path dir = freshDir("maps_glb");
+  writeFile(dir / "m.glb", glb.files[0].bytes);
+  const SceneDesc back = loadGltfScene((dir / "m.glb").string());
+  ASSERT_EQ(back.materials.size(), 1u);
+  EXPECT_EQ(back.materials[0].emission, Color(4.0, 2.0, 0.5));
+  ASSERT_TRUE(back.materials[0].diffuseMap.has_value());
+  ASSERT_TRUE(back.materials[0].diffuseMap->source.bytes);
+  EXPECT_EQ(std::string(back.materials[0].diffuseMap->source.bytes->begin(),
+                        back.materials[0].diffuseMap->source.bytes->end()),
+            png);
+  EXPECT_EQ(back.materials[0].diffuseMap->scale, Vec2(12.0));
 }
 
 }  // namespace
