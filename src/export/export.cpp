@@ -94,8 +94,8 @@ ExportResult exportScene(const SceneDesc& scene, ExportFormat format, const std:
       break;
     case ExportFormat::Gltf:
     case ExportFormat::Glb:
-      result.files = exportGltf(scene, mainName, format == ExportFormat::Glb, options,
-                                approximations);
+      result.files =
+          exportGltf(scene, mainName, format == ExportFormat::Glb, options, approximations);
       break;
   }
   result.approximations = approximations.notes();
