@@ -124,7 +124,7 @@ class GltfWriter {
     sceneNotes();
     Json sceneNodes = Json::array();
     for (std::size_t i = 0; i < scene_.objects.size(); ++i)
-      sceneNodes.push_back(objectNode(scene_.objects[i]));
+      sceneNodes.push_back(objectNode(scene_.objects[i], i));
     sceneNodes.push_back(cameraNode());
     for (std::size_t i = 0; i < scene_.lights.size(); ++i)
       sceneNodes.push_back(lightNode(scene_.lights[i], i));
@@ -218,22 +218,24 @@ class GltfWriter {
 
   struct Geometry {
     Json attributes;
-    int indices = 0;
+    int indices = -1;  // -1: no triangles, nothing to draw
   };
 
   // The mesh an object is drawn with: its own, or its shape's tessellation. A bounded shape's
   // tessellation is the same for every object using the shape at that level (instances); an
   // unbounded one (the plane) is cut to the camera's view, so it is its object's own.
-  TriangleMesh objectMesh(const ObjectDesc& object, int level) {
+  TriangleMesh objectMesh(const ObjectDesc& object, const std::string& who, int level) {
     if (object.mesh) return *object.mesh;
     if (!object.shape->isBounded()) {
-      notes_.note("object '" + object.name + "': the unbounded plane is written as its part " +
-                  "under the camera's view (the raster pipeline's mesh)");
+      notes_.note(who + ": the unbounded plane is written as its part under the camera's view " +
+                  "(the raster pipeline's mesh)");
     }
     return rasterTessellation(scene_, object, level);
   }
 
-  int objectNode(const ObjectDesc& object) {
+  int objectNode(const ObjectDesc& object, std::size_t index) {
+    const std::string who =
+        object.name.empty() ? "object " + std::to_string(index) : "object '" + object.name + "'";
     const int level = exportTessellationLevel(scene_, object, options_);
     const Mat4& m = object.objectToWorld.matrix();
     const bool trs = isTrs(m);
@@ -244,15 +246,23 @@ class GltfWriter {
     if (trs && object.shape && object.shape->isBounded()) key = {object.shape.get(), level, 0};
     auto found = geometries_.find(key);
     if (found == geometries_.end()) {
-      TriangleMesh mesh = objectMesh(object, level);
+      TriangleMesh mesh = objectMesh(object, who, level);
       if (!trs) {
         for (Vec3& p : mesh.positions) p = object.objectToWorld.point(p);
         for (Vec3& n : mesh.normals) n = glm::normalize(object.objectToWorld.normal(n));
         for (Vec3& t : mesh.tangents) t = object.objectToWorld.vector(t);
       }
       Geometry g;
-      g.attributes = primitiveAttributes(mesh, g.indices);
+      if (!mesh.triangles.empty()) g.attributes = primitiveAttributes(mesh, g.indices);
       found = geometries_.emplace(key, std::move(g)).first;
+    }
+    Json node;
+    if (!object.name.empty()) node["name"] = object.name;
+    if (found->second.indices < 0) {
+      // glTF accessors hold at least one element: the object is written as an empty node.
+      notes_.note(who + ": it has no triangles, so its node has no mesh");
+      nodes_.push_back(std::move(node));
+      return int(nodes_.size() - 1);
     }
     // One glTF mesh per (geometry, material): a primitive names its material.
     const std::uint32_t materialIndex = materialFor(object.material);
@@ -269,8 +279,6 @@ class GltfWriter {
       meshJson_.push_back(std::move(entry));
       mesh = meshes_.emplace(meshKey, int(meshJson_.size() - 1)).first;
     }
-    Json node;
-    if (!object.name.empty()) node["name"] = object.name;
     node["mesh"] = mesh->second;
     if (trs && m != Mat4(1.0)) node["matrix"] = columnMajor(m);
     nodes_.push_back(std::move(node));
@@ -616,14 +624,15 @@ class GltfWriter {
       doc["bufferViews"] = bufferViews_;
       doc["accessors"] = accessors_;
     }
+    // glTF's JSON is UTF-8: a name that is not gets U+FFFD for its bad bytes.
     std::vector<ExportedFile> out;
     if (!binary_) {
-      out.push_back({mainName_, doc.dump(1) + "\n"});
+      out.push_back({mainName_, doc.dump(1, ' ', false, Json::error_handler_t::replace) + "\n"});
       if (!bin_.empty()) out.push_back({stem_ + ".bin", bin_});
       for (ExportedFile& f : sideFiles_) out.push_back(std::move(f));
       return out;
     }
-    out.push_back({mainName_, glb(doc.dump())});
+    out.push_back({mainName_, glb(doc.dump(-1, ' ', false, Json::error_handler_t::replace))});
     return out;
   }
 

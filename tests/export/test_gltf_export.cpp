@@ -320,5 +320,40 @@ objects:
   EXPECT_EQ(back.materials[0].diffuseMap->scale, Vec2(12.0));
 }
 
+// The approximate material mappings of docs/export.md's table.
+TEST(GltfExport, CookTorranceMirrorAndGlassMapToMetallicRoughness) {
+  const SceneDesc scene = sceneFrom("materials", R"(
+materials:
+  copper: {model: cook_torrance, diffuse: [0.4, 0.15, 0.08], specular: [0.95, 0.64, 0.54],
+           roughness: 0.25}
+  plastic: {model: cook_torrance, diffuse: [0.6, 0.1, 0.1], specular: 0.04, roughness: [0.1, 0.3]}
+  mirror: {diffuse: 0.02, mirror: [0.9, 0.9, 0.92]}
+  glass: {diffuse: 0, transmission: 1, ior: 1.33}
+objects:
+  - {shape: sphere, material: copper}
+  - {shape: sphere, material: plastic}
+  - {shape: sphere, material: mirror}
+  - {shape: sphere, material: glass}
+)");
+  const json doc = mainJson(exportScene(scene, ExportFormat::Gltf, "m.gltf", {}));
+  const json& m = doc["materials"];
+  ASSERT_EQ(m.size(), 4u);
+  // A metal (S brighter than D): its colour is S; roughness = sqrt(m).
+  EXPECT_EQ(m[0]["pbrMetallicRoughness"]["baseColorFactor"], json::array({0.95, 0.64, 0.54, 1.0}));
+  EXPECT_EQ(m[0]["pbrMetallicRoughness"]["metallicFactor"], 1.0);
+  EXPECT_DOUBLE_EQ(m[0]["pbrMetallicRoughness"]["roughnessFactor"].get<double>(), 0.5);
+  // A dielectric, anisotropic: the mean m = 0.2.
+  EXPECT_EQ(m[1]["pbrMetallicRoughness"]["metallicFactor"], 0.0);
+  EXPECT_DOUBLE_EQ(m[1]["pbrMetallicRoughness"]["roughnessFactor"].get<double>(), std::sqrt(0.2));
+  // The mirror outweighs the diffuse colour: a smooth metal of the mirror's colour.
+  EXPECT_EQ(m[2]["pbrMetallicRoughness"]["baseColorFactor"], json::array({0.9, 0.9, 0.92, 1.0}));
+  EXPECT_EQ(m[2]["pbrMetallicRoughness"]["metallicFactor"], 1.0);
+  EXPECT_EQ(m[2]["pbrMetallicRoughness"]["roughnessFactor"], 0.0);
+  EXPECT_EQ(m[3]["extensions"]["KHR_materials_transmission"]["transmissionFactor"], 1.0);
+  EXPECT_EQ(m[3]["extensions"]["KHR_materials_ior"]["ior"], 1.33);
+  EXPECT_EQ(doc["extensionsUsed"],
+            json::array({"KHR_materials_ior", "KHR_materials_transmission"}));
+}
+
 }  // namespace
 }  // namespace crossray
