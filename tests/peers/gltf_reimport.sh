@@ -24,14 +24,15 @@ same() {  # A.exr B.exr CHANNELS ABS REL: crossray diff, failing (and warning) o
 }
 
 # Level 64 cuts a full turn into 256 chords, whose sagitta r (1 - cos(pi/256)) is 7.5e-5 r: in
-# these scenes (curved objects of radius 0.8 or less, seen from 4 units or more, floors flat) a relative depth error
-# of at most 3e-5 / sin of the grazing angle, below 1e-3 but within 2 degrees of a silhouette.
-# Silhouettes move by at most 7.5e-5 r, a small fraction of a pixel at 160 pixels across:
-# only pixels whose centre falls in that sliver change object, far fewer than the 0.1 % of
-# the image allowed (the issue's allowance for silhouette pixels). instanced_gems is left
-# out: its floor is the top of a sphere of radius 100 seen at grazing angles, where the
-# chords' depth error over the sine of the angle exceeds 1e-3 on most of the floor (measured:
-# 63 % of the pixels at level 64, 0.3 % at level 256, all near its horizon).
+# these scenes (curved objects of radius 0.8 or less, seen from 4 units or more, floors flat)
+# at most 6e-5 along the normal, a relative depth error of at most 1.5e-5 / sin of the
+# grazing angle: below 1e-3 but within a degree of a silhouette. Silhouettes move by at most
+# 7.5e-5 r, a small fraction of a pixel at 160 pixels across: only pixels whose centre falls in
+# that sliver change object, far fewer than the 0.1 % of the image allowed (the issue's
+# allowance for silhouette pixels). instanced_gems is left out: its floor is the top of a
+# sphere of radius 100 seen at grazing angles, where the chords' depth error over the sine of
+# the angle exceeds 1e-3 on most of the floor (measured: 63 % of the pixels at level 64,
+# 0.3 % at level 256, all near its horizon).
 for name in three_spheres shapes_gallery ortho_ellipsoids checker_plane spot_lights \
   cook_torrance; do
   scene=$source_dir/scenes/$name.yaml
