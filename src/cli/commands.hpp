@@ -12,5 +12,8 @@ int runDiff(int argc, char** argv);
 int runCheck(int argc, char** argv);
 // crossray report ENTRY.json|FOLDER... -o PAGE.html: the regression run's HTML page.
 int runReport(int argc, char** argv);
+// crossray farm frame|suite: a frame's crops or a regression suite as a Slurm job array and a
+// dependent job that merges the tiles or writes the report (docs/farm.md).
+int runFarm(int argc, char** argv);
 
 }  // namespace crossray::cli

@@ -29,6 +29,7 @@ const Subcommand kSubcommands[] = {
     {"check", "render a scene through both pipelines and compare them (diff's exit codes)",
      runCheck},
     {"report", "gather regression-test results into one self-contained HTML page", runReport},
+    {"farm", "render a frame's tiles or a regression suite as a Slurm job array", runFarm},
 };
 
 void printHelp() {
