@@ -5,7 +5,6 @@
 // chromaticities, type "scanlineimage", and the given string, int, float and matrix
 // attributes: the header OpenImageIO wrote for the same image ("DateTime" is stored as
 // OpenEXR's capDate, as OIIO stores it and reads it back).
-#include <array>
 #include <string>
 #include <vector>
 
@@ -18,15 +17,6 @@ namespace crossray {
 // classifies by name as colour or luminance, R G B Y and any layer's .R .G .B .Y (so albedo,
 // and the normal's N.Y too), and lossless on every other channel (A, Z, id, N.X, N.Z).
 enum class ExrCompression { None, Zip, Piz, Dwaa };
-
-// A 4x4 matrix as OpenEXR's M44f (Imath) holds it: the row-vector convention, p' = p M, with
-// element [row][column] at index 4 row + column, so the translation is elements 12..14.
-// Written as a "m44f" attribute under its own name (OpenEXR's standard attributes such as
-// worldToCamera and worldToNDC, ImfStandardAttributes.h).
-struct MatrixAttribute {
-  std::string name;
-  std::array<float, 16> value;
-};
 
 // The file's bytes. The channels named in `halfChannels` are stored as 16-bit half, the
 // others as 32-bit float. `threads` compress the line blocks (0: one per core; 1: the calling

@@ -22,6 +22,7 @@
 //                                 to 2^24 exactly, far more objects than a scene has. "id"
 //                                 is OpenEXR's standard name for "a numerical identifier
 //                                 for the object represented by a sample".
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -42,6 +43,15 @@ using AttributeValue = std::variant<std::string, int, float>;
 struct Attribute {
   std::string name;
   AttributeValue value;
+};
+
+// A 4x4 matrix as OpenEXR's M44f (Imath) holds it: the row-vector convention, p' = p M, with
+// element [row][column] at index 4 row + column, so the translation is elements 12..14.
+// Written as a "m44f" attribute under its own name (OpenEXR's standard attributes such as
+// worldToCamera and worldToNDC, ImfStandardAttributes.h).
+struct MatrixAttribute {
+  std::string name;
+  std::array<float, 16> value;
 };
 
 enum class Aov { Depth, Normal, Albedo, ObjectId };
@@ -112,6 +122,11 @@ class Image {
   // their metadata separately, see image_io.hpp).
   std::vector<Attribute> attributes;
   const Attribute* findAttribute(std::string_view name) const;
+  // Read from an OpenEXR file (empty for other formats): each channel's stored type, "half",
+  // "float" or "uint", in channels()' order, and the M44f attributes exactly (`attributes`
+  // holds them as text).
+  std::vector<std::string> storedTypes;
+  std::vector<MatrixAttribute> matrices;
 
  private:
   // Channel indices of the beauty layer (0) and the AOV layers (1 + Aov), -1 if absent.

@@ -274,6 +274,8 @@ Image readPixels(const std::string& path, ImageDecoder& decoder) {
     for (std::size_t p = 0; p < pixels; ++p) channel.values[p] = pixelsRead[p * channels + c];
   }
   for (const auto& [name, value] : h.attributes) image.attributes.push_back({name, value});
+  image.storedTypes = h.channelTypes;
+  for (const auto& [name, value] : h.matrices) image.matrices.push_back({name, value});
   return image;
 }
 

@@ -18,6 +18,7 @@
 #include <ImfVecAttribute.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
@@ -195,6 +196,9 @@ void addAttributes(const Imf::Header& header, int parts, ImageHeader& out) {
     } else if (const auto* m = dynamic_cast<const Imf::M44fAttribute*>(&a)) {
       // Row by row (worldToCamera, worldToNDC): the 16 numbers iinfo prints.
       attributes.emplace_back(name, floatsText(m->value()[0], 16));
+      std::array<float, 16> exact;
+      std::copy(m->value()[0], m->value()[0] + 16, exact.begin());
+      out.matrices.emplace_back(name, exact);
     }
     // Other types (double matrices, timecodes, previews...) are not reported.
   }
@@ -263,7 +267,12 @@ class ExrImageReader : public ImageReader {
     header.fullY = display.min.y;
     header.fullWidth = static_cast<int>(std::int64_t{display.max.x} - display.min.x + 1);
     header.fullHeight = static_cast<int>(std::int64_t{display.max.y} - display.min.y + 1);
-    for (const ChannelOrder& c : channels_) header.channelNames.push_back(c.name);
+    for (const ChannelOrder& c : channels_) {
+      header.channelNames.push_back(c.name);
+      header.channelTypes.emplace_back(c.type == Imf::HALF   ? "half"
+                                       : c.type == Imf::UINT ? "uint"
+                                                             : "float");
+    }
     addAttributes(h, parts, header);
     width_ = header.width;
     height_ = header.height;

@@ -5,6 +5,7 @@
 // checkImageBytes has accepted, through the reader of the format those bytes are (never another
 // one), with every size OIIO reports held against the same ImageLimits before a pixel is decoded.
 // Textures (texture/texture_image.hpp) and readImage (image/image_io.hpp) both decode this way.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,6 +36,11 @@ struct ImageHeader {
   // The header's other attributes: strings, ints and floats as they are, any other type as
   // text.
   std::vector<std::pair<std::string, std::variant<std::string, int, float>>> attributes;
+  // OpenEXR files only (empty for other formats): each channel's stored type, "half", "float"
+  // or "uint", in channelNames' order, and the M44f attributes exactly (attributes holds them
+  // as text), their 16 numbers row by row.
+  std::vector<std::string> channelTypes;
+  std::vector<std::pair<std::string, std::array<float, 16>>> matrices;
 };
 
 // How the values of a file's channels are stored: UInt8, UInt16, another integer type, or
