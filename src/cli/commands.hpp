@@ -12,5 +12,7 @@ int runDiff(int argc, char** argv);
 int runCheck(int argc, char** argv);
 // crossray report ENTRY.json|FOLDER... -o PAGE.html: the regression run's HTML page.
 int runReport(int argc, char** argv);
+// crossray merge TILE.exr... -o FULL.exr: crop renders assembled into the full frame.
+int runMerge(int argc, char** argv);
 
 }  // namespace crossray::cli

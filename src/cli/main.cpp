@@ -29,6 +29,7 @@ const Subcommand kSubcommands[] = {
     {"check", "render a scene through both pipelines and compare them (diff's exit codes)",
      runCheck},
     {"report", "gather regression-test results into one self-contained HTML page", runReport},
+    {"merge", "assemble the EXR tiles of trace --crop renders into the full frame", runMerge},
 };
 
 void printHelp() {
