@@ -87,3 +87,11 @@ add_test(NAME peers/analytic_coverage
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
 set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+
+# crossray farm on a one-node Slurm cluster the test starts and stops itself (label "farm":
+# tools/quickstart test installs Slurm and MUNGE through tools/install-farm; skipped when not
+# root or without them, except with CI=true). docs/farm.md.
+add_test(NAME farm/slurm_cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_farm.sh $<TARGET_FILE:crossray>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-output/farm/slurm_cluster)
+set_tests_properties(farm/slurm_cluster PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -292,10 +292,10 @@ struct Submission {
 // Submits the array (one task per script line) and the job that assembles its results,
 // which runs once every task has ended, however it ended (afterany): a task that failed
 // for good leaves a gap the final job reports.
-Submission submitArrayAndFinal(const Args& args, const std::vector<std::string>& afterDashes,
-                               const fs::path& work, std::size_t tasks, const std::string& name,
+Submission submitArrayAndFinal(const std::string& sbatch, const Args& args,
+                               const std::vector<std::string>& afterDashes, const fs::path& work,
+                               std::size_t tasks, const std::string& name,
                                const std::string& finalName) {
-  const std::string sbatch = slurmCommand("sbatch");
   const std::vector<std::string> common = commonSbatchOptions(args, afterDashes);
   // --chdir makes the log paths relative: sbatch expands % patterns in --output, so a work
   // folder's own name must not be part of one.
@@ -397,7 +397,11 @@ int runFarmFrame(int argc, char** argv) {
   args.intValue("tile-size", 1, 4096);
   args.threads();
   parseAovs("farm frame", args.value("aov").value_or("all"));
-  parseCompression("farm frame", args.value("compression"));
+  if (parseCompression("farm frame", args.value("compression")) == ExrCompression::Dwaa) {
+    throw UsageError(
+        "farm frame: --compression dwaa is lossy: its tiles would not merge bit for "
+        "bit, and crossray merge refuses them");
+  }
   parseDepthMiss("farm frame", args.value("z-miss"));
   if (const auto s = args.value("shadows"); s && *s != "on" && *s != "off")
     throw UsageError("farm frame: --shadows must be on or off, got '" + *s + "'");
@@ -415,6 +419,7 @@ int runFarmFrame(int argc, char** argv) {
                      std::to_string(film.height) + " rows (each tile is a band of whole rows)");
   }
 
+  const std::string sbatch = slurmCommand("sbatch");  // before anything is written
   const fs::path work = full.string() + ".farm";
   makeFolder(work / "tiles");
   makeFolder(work / "logs");
@@ -476,8 +481,10 @@ int runFarmFrame(int argc, char** argv) {
                   "  if [ -f \"$tile\" ]; then\n"
                   "    tiles+=(\"$tile\")\n"
                   "  else\n"
-                  "    echo \"crossray farm: missing tile $tile: its task failed or was "
-                  "cancelled (logs/tiles-I.out)\" >&2\n"
+                  "    task=${tile##*/tile-}\n"
+                  "    task=$((10#${task%.exr}))\n"
+                  "    echo \"crossray farm: missing tile $tile: task $task failed or was "
+                  "cancelled (logs/tiles-$task.out)\" >&2\n"
                   "  fi\n"
                   "done\n"
                   "if [ ${#tiles[@]} -eq 0 ]; then\n"
@@ -489,7 +496,7 @@ int runFarmFrame(int argc, char** argv) {
                   shellQuote(full.string()) + "\n");
 
   const Submission s =
-      submitArrayAndFinal(args, sbatchOptions, work, std::size_t(*tiles), "tiles", "merge");
+      submitArrayAndFinal(sbatch, args, sbatchOptions, work, std::size_t(*tiles), "tiles", "merge");
   if (!args.has("wait")) return kExitSuccess;
   return waitForJob(s.finalId, "merge");
 }
@@ -564,6 +571,7 @@ int runFarmSuite(int argc, char** argv) {
         "give --python PATH)");
   }
 
+  const std::string sbatch = slurmCommand("sbatch");  // before anything is written
   const fs::path out = fs::absolute(*outText);
   makeFolder(out / "logs");
   const std::string crossray = crossrayOnNodes(args);
@@ -644,7 +652,8 @@ int runFarmSuite(int argc, char** argv) {
                   "if [ ${#failed[@]} -gt 0 ]; then exit 1; fi\n"
                   "exit 0\n");
 
-  const Submission s = submitArrayAndFinal(args, sbatchOptions, out, index, "tests", "report");
+  const Submission s =
+      submitArrayAndFinal(sbatch, args, sbatchOptions, out, index, "tests", "report");
   if (!args.has("wait")) return kExitSuccess;
   return waitForJob(s.finalId, "report");
 }
