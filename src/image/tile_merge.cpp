@@ -26,8 +26,14 @@ bool perTile(const std::string& name) {
 
 // What every crossray render records (cli/render_output.hpp): without these a file is not one.
 constexpr const char* kRequired[] = {
-    "crossray:pipeline", "crossray:sceneSha256", "crossray:inputsSha256", "crossray:seed",
-    "crossray:samples",  "crossray:resolution",  "crossray:gitCommit",    kCommandLine};
+    "crossray:sceneSha256", "crossray:inputsSha256", "crossray:resolution", "crossray:seed",
+    "crossray:samples",     "crossray:pipeline",     "crossray:gitCommit",  kCommandLine};
+
+// An attribute's place in kRequired, past its end for the others.
+std::size_t requiredRank(const std::string& name) {
+  return std::size_t(std::find(std::begin(kRequired), std::end(kRequired), name) -
+                     std::begin(kRequired));
+}
 
 // The attributes the EXR reader reports that encodeExr writes itself (exr_file.hpp), with the
 // values it writes; the reader's own (oiio:*) with the values it gives a one-part file. A
@@ -155,6 +161,10 @@ void TileMerge::start(const std::string& path, const Image& tile) {
     }
     if (!perTile(a.name)) shared_.push_back(a);
   }
+  // The identity of the render first, so a tile of another scene or seed is refused for that.
+  std::stable_sort(shared_.begin(), shared_.end(), [](const Attribute& a, const Attribute& b) {
+    return requiredRank(a.name) < requiredRank(b.name);
+  });
   const std::uint64_t values = std::uint64_t(tile.fullWidth()) * std::uint64_t(tile.fullHeight()) *
                                std::max<std::uint64_t>(tile.channels().size(), 4);
   if (values > maxValues_) {
@@ -308,7 +318,7 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
     int x0, x1, y0;
   };
   std::vector<Run> open;
-  std::vector<std::string> missing;
+  std::vector<Placed> missing;
   std::uint64_t missingPixels = 0;
   const int w = frame_.width(), h = frame_.height();
   for (int y = 0; y <= h; ++y) {
@@ -330,23 +340,28 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
       if (same != row.end()) {
         same->y0 = r.y0;
       } else {
-        missing.push_back(rectangle(r.x0, r.y0, r.x1, y));
+        missing.push_back({"", r.x0, r.y0, r.x1, y, 0.0f});
       }
     }
     open = std::move(row);
   }
   if (!missing.empty()) {
-    std::sort(missing.begin(), missing.end());
+    std::sort(missing.begin(), missing.end(), [](const Placed& a, const Placed& b) {
+      return a.y0 != b.y0 ? a.y0 < b.y0 : a.x0 < b.x0;
+    });
     std::string list;
     constexpr std::size_t kListed = 32;
-    for (std::size_t i = 0; i < missing.size() && i < kListed; ++i) list += "\n  " + missing[i];
+    for (std::size_t i = 0; i < missing.size() && i < kListed; ++i) {
+      const Placed& m = missing[i];
+      list += "\n  " + rectangle(m.x0, m.y0, m.x1, m.y1);
+    }
     if (missing.size() > kListed) {
       list += "\n  and " + std::to_string(missing.size() - kListed) + " more";
     }
     throw InputError(std::to_string(missingPixels) + " pixels of the " + std::to_string(w) + "x" +
                      std::to_string(h) + " frame are in no tile (" +
-                     std::to_string(placed_.size()) +
-                     " tiles given); missing, as x0,y0,x1,y1:" + list);
+                     std::to_string(placed_.size()) + (placed_.size() == 1 ? " tile" : " tiles") +
+                     " given); missing, as x0,y0,x1,y1:" + list);
   }
 
   MergedExr merged;
