@@ -87,3 +87,16 @@ add_test(NAME peers/analytic_coverage
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/bench/peers/analytic_vs_povray.py
                  --crossray $<TARGET_FILE:crossray> --coverage-only --width 320 --height 240)
 set_tests_properties(peers/analytic_coverage PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+
+# crossray merge against full renders of several scenes (label "farm"; docs/farm.md, "Merging
+# tiles"): one GoogleTest executable, outside the unit glob, run as one CTest test.
+add_executable(merge_farm_test ${CMAKE_CURRENT_SOURCE_DIR}/merge/merge_farm_test.cpp)
+target_link_libraries(merge_farm_test PRIVATE crossray_image OpenEXR::OpenEXR GTest::gtest_main)
+target_include_directories(merge_farm_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(merge_farm_test PRIVATE
+  CROSSRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CROSSRAY_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  CROSSRAY_EXECUTABLE="$<TARGET_FILE:crossray>")
+add_dependencies(merge_farm_test crossray)
+add_test(NAME farm/merge COMMAND merge_farm_test)
+set_tests_properties(farm/merge PROPERTIES LABELS farm)
