@@ -222,7 +222,7 @@ void TileMerge::checkHeader(const std::string& path, const Image& tile) const {
     const bool here = tile.findAttribute(name) != nullptr;
     const bool first = name == kRenderTime         ? hasRenderTime_
                        : name == kNonFiniteSamples ? hasNonFiniteSamples_
-                                                   : !latestDateTime_.empty();
+                                                   : hasDateTime_;
     if (here != first) {
       throw InputError(path + ": " + (here ? "has" : "has no") + " " + name + " attribute" +
                        against + (first ? "one" : "none") + why);
@@ -246,6 +246,7 @@ void TileMerge::add(const std::string& path, const Image& tile) {
     start(path, tile);
     hasRenderTime_ = tile.findAttribute(kRenderTime) != nullptr;
     hasNonFiniteSamples_ = tile.findAttribute(kNonFiniteSamples) != nullptr;
+    hasDateTime_ = tile.findAttribute(kDateTime) != nullptr;
   } else {
     checkHeader(path, tile);
   }
@@ -261,6 +262,7 @@ void TileMerge::add(const std::string& path, const Image& tile) {
                      std::to_string(frame_.width()) + "," + std::to_string(frame_.height()));
   }
   for (const Placed& q : placed_) {
+    if (q.path == path) throw InputError(path + " is given twice");
     const int x0 = std::max(p.x0, q.x0), y0 = std::max(p.y0, q.y0);
     const int x1 = std::min(p.x1, q.x1), y1 = std::min(p.y1, q.y1);
     if (x0 < x1 && y0 < y1) {
@@ -282,6 +284,23 @@ void TileMerge::add(const std::string& path, const Image& tile) {
       }
     }
   }
+  std::uint64_t nonFinite = 0;
+  if (hasNonFiniteSamples_) nonFinite = countAttribute(path, tile);
+  if (const Attribute* t = tile.findAttribute(kRenderTime)) {
+    const auto* seconds = std::get_if<float>(&t->value);
+    if (seconds == nullptr || !(*seconds >= 0.0f)) {
+      throw InputError(path + ": " + kRenderTime + " " + valueText(t->value) +
+                       " is not a number of seconds");
+    }
+    p.renderSeconds = *seconds;
+  }
+  std::string dateTime;
+  if (const Attribute* d = tile.findAttribute(kDateTime)) {
+    // "YYYY:MM:DD HH:MM:SS" sorts as text.
+    const auto* text = std::get_if<std::string>(&d->value);
+    if (text == nullptr) throw InputError(path + ": " + kDateTime + " is not text");
+    dateTime = *text;
+  }
   // Checked in full before any pixel is copied: a refused tile leaves the frame as it was.
   const std::size_t frameWidth = std::size_t(frame_.width());
   for (std::size_t c = 0; c < tile.channels().size(); ++c) {
@@ -297,16 +316,8 @@ void TileMerge::add(const std::string& path, const Image& tile) {
     std::fill_n(covered_.begin() + std::ptrdiff_t(std::size_t(y) * frameWidth + std::size_t(p.x0)),
                 width, std::uint8_t{1});
   }
-  if (const Attribute* t = tile.findAttribute(kRenderTime)) {
-    if (const auto* seconds = std::get_if<float>(&t->value)) p.renderSeconds = *seconds;
-  }
-  if (hasNonFiniteSamples_) nonFiniteSamples_ += countAttribute(path, tile);
-  if (const Attribute* d = tile.findAttribute(kDateTime)) {
-    // "YYYY:MM:DD HH:MM:SS" sorts as text.
-    if (const auto* text = std::get_if<std::string>(&d->value)) {
-      latestDateTime_ = std::max(latestDateTime_, *text);
-    }
-  }
+  nonFiniteSamples_ += nonFinite;
+  latestDateTime_ = std::max(latestDateTime_, dateTime);
   placed_.push_back(p);
 }
 
@@ -372,7 +383,7 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
   }
   merged.matrices = matrices_;
   merged.tiles = placed_.size();
-  if (!latestDateTime_.empty()) merged.attributes.push_back({kDateTime, latestDateTime_});
+  if (hasDateTime_) merged.attributes.push_back({kDateTime, latestDateTime_});
   for (const Attribute& a : shared_) {
     if (a.name == "Software" || a.name.rfind("crossray:", 0) == 0) merged.attributes.push_back(a);
   }

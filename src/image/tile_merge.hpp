@@ -77,6 +77,7 @@ class TileMerge {
   bool hasRenderTime_ = false;
   std::uint64_t nonFiniteSamples_ = 0;
   bool hasNonFiniteSamples_ = false;
+  bool hasDateTime_ = false;
   std::string latestDateTime_;
 };
 

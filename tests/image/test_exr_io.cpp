@@ -353,6 +353,33 @@ TEST(ExrIo, MatrixAttributesAreM44fInExrAndTextInPng) {
   EXPECT_FALSE(std::filesystem::exists(dir / "twice.exr"));
 }
 
+TEST(ExrIo, ReadingKeepsEachChannelsStoredTypeAndTheExactMatrices) {
+  const auto dir = test::freshOutputDir("ExrStoredTypes");
+  WriteOptions options;
+  options.precision = ExrPrecision::Half;
+  // 1/3 and 0.1 have no short %g text that reads back as the same float.
+  MatrixAttribute m{"worldToNDC", {}};
+  for (std::size_t i = 0; i < 16; ++i) m.value[i] = float(i) / 3.0f + 0.1f;
+  options.matrices = {m};
+  const std::string path = (dir / "half.exr").string();
+  writeImage(path, makeRender(4, 4), options);
+  const Image image = readImage(path);
+  ASSERT_EQ(image.storedTypes.size(), image.channels().size());
+  for (std::size_t c = 0; c < image.channels().size(); ++c) {
+    const std::string& name = image.channels()[c].name;
+    EXPECT_EQ(image.storedTypes[c], name == "Z" || name == "id" ? "float" : "half") << name;
+  }
+  ASSERT_EQ(image.matrices.size(), 1u);
+  EXPECT_EQ(image.matrices[0].name, "worldToNDC");
+  EXPECT_EQ(image.matrices[0].value, m.value);
+
+  // Other formats have neither.
+  const std::string png = (dir / "display.png").string();
+  writeImage(png, makeRender(4, 4), options);
+  EXPECT_TRUE(readImage(png).storedTypes.empty());
+  EXPECT_TRUE(readImage(png).matrices.empty());
+}
+
 TEST(ExrIo, CropKeepsItsPlaceInTheFullFrame) {
   const auto dir = test::freshOutputDir("ExrCrop");
   Image crop = makeRender(8, 4);

@@ -369,6 +369,10 @@ TEST_F(TileMergeTest, RefusesTilesOutsideTheFrameNaNsAndFramesOverTheBudget) {
               std::string::npos)
         << e.what();
   }
+  // The refused tiles left nothing behind: the three good ones still make the frame.
+  for (const std::string& path : paths) merge.add(path, readImage(path));
+  EXPECT_EQ(merge.finish("m").tiles, 3u);
+
   // 13 x 7 pixels x 12 channels = 1092 values.
   TileMerge small(1091);
   try {
@@ -381,6 +385,27 @@ TEST_F(TileMergeTest, RefusesTilesOutsideTheFrameNaNsAndFramesOverTheBudget) {
   }
   TileMerge fits(1092);
   EXPECT_NO_THROW(fits.add(paths[0], readImage(paths[0])));
+}
+
+TEST_F(TileMergeTest, RefusesATileGivenTwiceAndABadRenderTime) {
+  const std::vector<std::string> paths = writeTiles(kRows);
+  TileMerge merge(kMaxReadValues);
+  merge.add(paths[0], readImage(paths[0]));
+  try {
+    merge.add(paths[0], readImage(paths[0]));
+    ADD_FAILURE() << "a tile given twice accepted";
+  } catch (const InputError& e) { EXPECT_EQ(std::string(e.what()), paths[0] + " is given twice"); }
+  Image late = readImage(paths[1]);
+  for (Attribute& a : late.attributes) {
+    if (a.name == "crossray:renderTime") a.value = -1.0f;
+  }
+  try {
+    merge.add(paths[1], late);
+    ADD_FAILURE() << "a negative render time accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              paths[1] + ": crossray:renderTime -1 is not a number of seconds");
+  }
 }
 
 TEST_F(TileMergeTest, RefusesNoTiles) {
