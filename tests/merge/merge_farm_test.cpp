@@ -174,8 +174,11 @@ class MergeFarmTest : public ::testing::Test {
       EXPECT_EQ(attributeBytes(it.attribute()), attributeBytes(*other)) << full << ": " << name;
       ++compared;
     }
-    // The crossray:* metadata (some 25), the camera matrices and OpenEXR's own attributes.
-    EXPECT_GE(compared, 30);
+    // OpenEXR's 10 (channels, windows, compression, chromaticities...), capDate, Software, the
+    // two camera matrices and crossray's 22 metadata attributes (23 with a note): all but the
+    // three compared, each of them present.
+    EXPECT_GE(namesA.size(), 36u);
+    EXPECT_EQ(compared, int(namesA.size()) - 3);
     EXPECT_EQ(stringAttribute(hb, "crossray:commandLine"), "crossray " + args + " --quiet");
     float seconds = 0.0f;
     std::string latest;
