@@ -21,12 +21,13 @@ int runMerge(int argc, char** argv) {
       "Assembles the EXR tiles of 'crossray trace --crop' renders of one frame into the full\n"
       "frame: every channel, the tiles' compression and their metadata, bit for bit what\n"
       "'crossray trace' of the whole frame writes with the same settings and build, except\n"
-      "crossray:commandLine (this command's), crossray:renderTime and\n"
-      "crossray:nonFiniteSamples (the tiles' sums) and DateTime (the latest tile's).\n"
-      "Refused (exit 2, nothing written): tiles that overlap or leave pixels uncovered (the\n"
-      "missing rectangles are listed as x0,y0,x1,y1), tiles whose scene, inputs, settings,\n"
-      "build, channels or compression differ, files that are not crossray EXR renders, NaN\n"
-      "values. Tiles are read one at a time; the output is written atomically.",
+      "crossray:commandLine (this command's), crossray:renderTime (the tiles' sum) and\n"
+      "DateTime (the latest tile's); crossray:nonFiniteSamples is the tiles' sum, as a full\n"
+      "render counts it. Refused (exit 2, nothing written): tiles that overlap or leave\n"
+      "pixels uncovered (the missing rectangles are listed as x0,y0,x1,y1), tiles whose\n"
+      "scene, inputs, settings, build, channels or compression differ, files that are not\n"
+      "crossray EXR renders, lossy (dwaa) tiles, NaN values. Tiles are read one at a time;\n"
+      "the output is written atomically (docs/farm.md, \"Merging tiles\").",
       {
           {"output", "FILE.exr", "the merged frame (not one of the tiles)"},
           {"quiet", "", "no summary line"},

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
@@ -110,16 +109,21 @@ std::uint64_t countAttribute(const std::string& path, const Image& tile) {
   throw InputError(path + ": " + kNonFiniteSamples + " " + valueText(a->value) + " is not a count");
 }
 
-}  // namespace
-
-TileMerge::TileMerge(std::uint64_t maxValues) : maxValues_(maxValues) {}
-
-void TileMerge::start(const std::string& path, const Image& tile) {
+// readImage reports stored types for OpenEXR files only.
+void requireExr(const std::string& path, const Image& tile) {
   if (tile.storedTypes.size() != tile.channels().size()) {
     throw InputError(path +
                      ": not an OpenEXR file (crossray merge takes the EXR tiles of "
                      "crossray trace --crop)");
   }
+}
+
+}  // namespace
+
+TileMerge::TileMerge(std::uint64_t maxValues) : maxValues_(maxValues) {}
+
+void TileMerge::start(const std::string& path, const Image& tile) {
+  requireExr(path, tile);
   for (const char* name : kRequired) {
     if (tile.findAttribute(name) == nullptr) {
       throw InputError(path + ": not a crossray render: it has no " + name + " attribute");
@@ -188,10 +192,10 @@ void TileMerge::checkHeader(const std::string& path, const Image& tile) const {
                      std::to_string(tile.fullHeight()) + against + std::to_string(frame_.width()) +
                      "x" + std::to_string(frame_.height()) + why);
   }
+  requireExr(path, tile);
   std::string names, firstNames;
   for (std::size_t c = 0; c < tile.channels().size(); ++c) {
-    names += (c ? " " : "") + tile.channels()[c].name + ":" +
-             (c < tile.storedTypes.size() ? tile.storedTypes[c] : std::string("?"));
+    names += (c ? " " : "") + tile.channels()[c].name + ":" + tile.storedTypes[c];
   }
   for (std::size_t c = 0; c < frame_.channels().size(); ++c) {
     firstNames += (c ? " " : "") + frame_.channels()[c].name + ":" + storedTypes_[c];

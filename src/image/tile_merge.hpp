@@ -3,14 +3,15 @@
 // tiles"). A tile is an EXR file `crossray trace --crop` wrote: its data window is the crop,
 // inside a display window of the full frame, and its header records how it was rendered. The
 // merged frame holds every tile's pixels where the tile lies, every channel with the tiles'
-// names, order and stored types (half or float), the tiles' compression, and their header: a
-// full render of the same scene with the same settings and build has the same pixels and the
-// same attributes, except for the four that describe one render rather than the image:
+// names, order and stored types (half or float), the tiles' compression, and their header.
+// Four attributes are each tile's own; the merge sets them:
 //   crossray:commandLine        the merge's own command line
 //   crossray:renderTime         the sum of the tiles' (seconds spent rendering, all tiles)
-//   crossray:nonFiniteSamples   the sum of the tiles' (a full render counts the same samples)
+//   crossray:nonFiniteSamples   the sum of the tiles' (what a full render counts)
 //   DateTime                    the latest of the tiles' (when the last pixel was written)
-// so merging the same tiles with the same command line writes the same bytes.
+// so a full render of the same scene with the same settings and build has the same pixels
+// and the same attributes but commandLine, renderTime and DateTime, and merging the same
+// tiles with the same command line writes the same bytes.
 //
 // Every other attribute must be equal in every tile (scene and input digests, seed, samples,
 // resolution, build, pipeline, camera, Embree ISA, libm...), and so must the display window,

@@ -290,11 +290,18 @@ TEST_F(TileMergeTest, RefusesTilesWithOtherChannelsOrTypesOrMatrices) {
   Image floats = readImage(paths[1]);
   floats.storedTypes[0] = "float";
   EXPECT_NE(refusalOf(floats).find(": channels R:float G:half"), std::string::npos);
-  Image fewer = cropOf(full_, 0, 3, 13, 4);
-  fewer.attributes = floats.attributes;
-  fewer.storedTypes = first.storedTypes;
-  fewer.storedTypes.pop_back();
-  EXPECT_NE(refusalOf(fewer).find("channels"), std::string::npos);
+  Image beauty = Image::withoutChannels(kWidth, 1);  // row 3 without the AOV layers
+  beauty.setFrame(0, 3, kWidth, kHeight);
+  for (const char* name : {"R", "G", "B", "A"}) beauty.addChannel(name, 0.5f);
+  const std::string beautyPath = (dir_ / "beauty.exr").string();
+  writeImage(beautyPath, beauty, renderOptions("crossray trace --aov none", 1.0f, 0));
+  EXPECT_NE(refusalOf(readImage(beautyPath))
+                .find(": channels R:half G:half B:half A:half but " + paths[0] +
+                      " has R:half G:half B:half A:half Z:float id:float N.X:half"),
+            std::string::npos);
+  Image png = readImage(paths[1]);
+  png.storedTypes.clear();  // what readImage gives for any format but OpenEXR
+  EXPECT_NE(refusalOf(png).find(paths[1] + ": not an OpenEXR file"), std::string::npos);
   Image moved = readImage(paths[1]);
   moved.matrices[0].value[15] = 1.0f;  // the same %g text as 1.0000001
   EXPECT_NE(refusalOf(moved).find("camera matrices differ"), std::string::npos);
