@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
@@ -26,8 +25,14 @@ bool perTile(const std::string& name) {
 
 // What every crossray render records (cli/render_output.hpp): without these a file is not one.
 constexpr const char* kRequired[] = {
-    "crossray:pipeline", "crossray:sceneSha256", "crossray:inputsSha256", "crossray:seed",
-    "crossray:samples",  "crossray:resolution",  "crossray:gitCommit",    kCommandLine};
+    "crossray:sceneSha256", "crossray:inputsSha256", "crossray:resolution", "crossray:seed",
+    "crossray:samples",     "crossray:pipeline",     "crossray:gitCommit",  kCommandLine};
+
+// An attribute's place in kRequired, past its end for the others.
+std::size_t requiredRank(const std::string& name) {
+  return std::size_t(std::find(std::begin(kRequired), std::end(kRequired), name) -
+                     std::begin(kRequired));
+}
 
 // The attributes the EXR reader reports that encodeExr writes itself (exr_file.hpp), with the
 // values it writes; the reader's own (oiio:*) with the values it gives a one-part file. A
@@ -104,16 +109,21 @@ std::uint64_t countAttribute(const std::string& path, const Image& tile) {
   throw InputError(path + ": " + kNonFiniteSamples + " " + valueText(a->value) + " is not a count");
 }
 
-}  // namespace
-
-TileMerge::TileMerge(std::uint64_t maxValues) : maxValues_(maxValues) {}
-
-void TileMerge::start(const std::string& path, const Image& tile) {
+// readImage reports stored types for OpenEXR files only.
+void requireExr(const std::string& path, const Image& tile) {
   if (tile.storedTypes.size() != tile.channels().size()) {
     throw InputError(path +
                      ": not an OpenEXR file (crossray merge takes the EXR tiles of "
                      "crossray trace --crop)");
   }
+}
+
+}  // namespace
+
+TileMerge::TileMerge(std::uint64_t maxValues) : maxValues_(maxValues) {}
+
+void TileMerge::start(const std::string& path, const Image& tile) {
+  requireExr(path, tile);
   for (const char* name : kRequired) {
     if (tile.findAttribute(name) == nullptr) {
       throw InputError(path + ": not a crossray render: it has no " + name + " attribute");
@@ -155,6 +165,10 @@ void TileMerge::start(const std::string& path, const Image& tile) {
     }
     if (!perTile(a.name)) shared_.push_back(a);
   }
+  // The identity of the render first, so a tile of another scene or seed is refused for that.
+  std::stable_sort(shared_.begin(), shared_.end(), [](const Attribute& a, const Attribute& b) {
+    return requiredRank(a.name) < requiredRank(b.name);
+  });
   const std::uint64_t values = std::uint64_t(tile.fullWidth()) * std::uint64_t(tile.fullHeight()) *
                                std::max<std::uint64_t>(tile.channels().size(), 4);
   if (values > maxValues_) {
@@ -178,10 +192,10 @@ void TileMerge::checkHeader(const std::string& path, const Image& tile) const {
                      std::to_string(tile.fullHeight()) + against + std::to_string(frame_.width()) +
                      "x" + std::to_string(frame_.height()) + why);
   }
+  requireExr(path, tile);
   std::string names, firstNames;
   for (std::size_t c = 0; c < tile.channels().size(); ++c) {
-    names += (c ? " " : "") + tile.channels()[c].name + ":" +
-             (c < tile.storedTypes.size() ? tile.storedTypes[c] : std::string("?"));
+    names += (c ? " " : "") + tile.channels()[c].name + ":" + tile.storedTypes[c];
   }
   for (std::size_t c = 0; c < frame_.channels().size(); ++c) {
     firstNames += (c ? " " : "") + frame_.channels()[c].name + ":" + storedTypes_[c];
@@ -212,7 +226,7 @@ void TileMerge::checkHeader(const std::string& path, const Image& tile) const {
     const bool here = tile.findAttribute(name) != nullptr;
     const bool first = name == kRenderTime         ? hasRenderTime_
                        : name == kNonFiniteSamples ? hasNonFiniteSamples_
-                                                   : !latestDateTime_.empty();
+                                                   : hasDateTime_;
     if (here != first) {
       throw InputError(path + ": " + (here ? "has" : "has no") + " " + name + " attribute" +
                        against + (first ? "one" : "none") + why);
@@ -236,6 +250,7 @@ void TileMerge::add(const std::string& path, const Image& tile) {
     start(path, tile);
     hasRenderTime_ = tile.findAttribute(kRenderTime) != nullptr;
     hasNonFiniteSamples_ = tile.findAttribute(kNonFiniteSamples) != nullptr;
+    hasDateTime_ = tile.findAttribute(kDateTime) != nullptr;
   } else {
     checkHeader(path, tile);
   }
@@ -251,6 +266,7 @@ void TileMerge::add(const std::string& path, const Image& tile) {
                      std::to_string(frame_.width()) + "," + std::to_string(frame_.height()));
   }
   for (const Placed& q : placed_) {
+    if (q.path == path) throw InputError(path + " is given twice");
     const int x0 = std::max(p.x0, q.x0), y0 = std::max(p.y0, q.y0);
     const int x1 = std::min(p.x1, q.x1), y1 = std::min(p.y1, q.y1);
     if (x0 < x1 && y0 < y1) {
@@ -272,6 +288,23 @@ void TileMerge::add(const std::string& path, const Image& tile) {
       }
     }
   }
+  std::uint64_t nonFinite = 0;
+  if (hasNonFiniteSamples_) nonFinite = countAttribute(path, tile);
+  if (const Attribute* t = tile.findAttribute(kRenderTime)) {
+    const auto* seconds = std::get_if<float>(&t->value);
+    if (seconds == nullptr || !(*seconds >= 0.0f)) {
+      throw InputError(path + ": " + kRenderTime + " " + valueText(t->value) +
+                       " is not a number of seconds");
+    }
+    p.renderSeconds = *seconds;
+  }
+  std::string dateTime;
+  if (const Attribute* d = tile.findAttribute(kDateTime)) {
+    // "YYYY:MM:DD HH:MM:SS" sorts as text.
+    const auto* text = std::get_if<std::string>(&d->value);
+    if (text == nullptr) throw InputError(path + ": " + kDateTime + " is not text");
+    dateTime = *text;
+  }
   // Checked in full before any pixel is copied: a refused tile leaves the frame as it was.
   const std::size_t frameWidth = std::size_t(frame_.width());
   for (std::size_t c = 0; c < tile.channels().size(); ++c) {
@@ -287,16 +320,8 @@ void TileMerge::add(const std::string& path, const Image& tile) {
     std::fill_n(covered_.begin() + std::ptrdiff_t(std::size_t(y) * frameWidth + std::size_t(p.x0)),
                 width, std::uint8_t{1});
   }
-  if (const Attribute* t = tile.findAttribute(kRenderTime)) {
-    if (const auto* seconds = std::get_if<float>(&t->value)) p.renderSeconds = *seconds;
-  }
-  if (hasNonFiniteSamples_) nonFiniteSamples_ += countAttribute(path, tile);
-  if (const Attribute* d = tile.findAttribute(kDateTime)) {
-    // "YYYY:MM:DD HH:MM:SS" sorts as text.
-    if (const auto* text = std::get_if<std::string>(&d->value)) {
-      latestDateTime_ = std::max(latestDateTime_, *text);
-    }
-  }
+  nonFiniteSamples_ += nonFinite;
+  latestDateTime_ = std::max(latestDateTime_, dateTime);
   placed_.push_back(p);
 }
 
@@ -308,7 +333,7 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
     int x0, x1, y0;
   };
   std::vector<Run> open;
-  std::vector<std::string> missing;
+  std::vector<Placed> missing;
   std::uint64_t missingPixels = 0;
   const int w = frame_.width(), h = frame_.height();
   for (int y = 0; y <= h; ++y) {
@@ -330,23 +355,28 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
       if (same != row.end()) {
         same->y0 = r.y0;
       } else {
-        missing.push_back(rectangle(r.x0, r.y0, r.x1, y));
+        missing.push_back({"", r.x0, r.y0, r.x1, y, 0.0f});
       }
     }
     open = std::move(row);
   }
   if (!missing.empty()) {
-    std::sort(missing.begin(), missing.end());
+    std::sort(missing.begin(), missing.end(), [](const Placed& a, const Placed& b) {
+      return a.y0 != b.y0 ? a.y0 < b.y0 : a.x0 < b.x0;
+    });
     std::string list;
     constexpr std::size_t kListed = 32;
-    for (std::size_t i = 0; i < missing.size() && i < kListed; ++i) list += "\n  " + missing[i];
+    for (std::size_t i = 0; i < missing.size() && i < kListed; ++i) {
+      const Placed& m = missing[i];
+      list += "\n  " + rectangle(m.x0, m.y0, m.x1, m.y1);
+    }
     if (missing.size() > kListed) {
       list += "\n  and " + std::to_string(missing.size() - kListed) + " more";
     }
     throw InputError(std::to_string(missingPixels) + " pixels of the " + std::to_string(w) + "x" +
                      std::to_string(h) + " frame are in no tile (" +
-                     std::to_string(placed_.size()) +
-                     " tiles given); missing, as x0,y0,x1,y1:" + list);
+                     std::to_string(placed_.size()) + (placed_.size() == 1 ? " tile" : " tiles") +
+                     " given); missing, as x0,y0,x1,y1:" + list);
   }
 
   MergedExr merged;
@@ -357,7 +387,7 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
   }
   merged.matrices = matrices_;
   merged.tiles = placed_.size();
-  if (!latestDateTime_.empty()) merged.attributes.push_back({kDateTime, latestDateTime_});
+  if (hasDateTime_) merged.attributes.push_back({kDateTime, latestDateTime_});
   for (const Attribute& a : shared_) {
     if (a.name == "Software" || a.name.rfind("crossray:", 0) == 0) merged.attributes.push_back(a);
   }

@@ -290,11 +290,18 @@ TEST_F(TileMergeTest, RefusesTilesWithOtherChannelsOrTypesOrMatrices) {
   Image floats = readImage(paths[1]);
   floats.storedTypes[0] = "float";
   EXPECT_NE(refusalOf(floats).find(": channels R:float G:half"), std::string::npos);
-  Image fewer = cropOf(full_, 0, 3, 13, 4);
-  fewer.attributes = floats.attributes;
-  fewer.storedTypes = first.storedTypes;
-  fewer.storedTypes.pop_back();
-  EXPECT_NE(refusalOf(fewer).find("channels"), std::string::npos);
+  Image beauty = Image::withoutChannels(kWidth, 1);  // row 3 without the AOV layers
+  beauty.setFrame(0, 3, kWidth, kHeight);
+  for (const char* name : {"R", "G", "B", "A"}) beauty.addChannel(name, 0.5f);
+  const std::string beautyPath = (dir_ / "beauty.exr").string();
+  writeImage(beautyPath, beauty, renderOptions("crossray trace --aov none", 1.0f, 0));
+  EXPECT_NE(refusalOf(readImage(beautyPath))
+                .find(": channels R:half G:half B:half A:half but " + paths[0] +
+                      " has R:half G:half B:half A:half Z:float id:float N.X:half"),
+            std::string::npos);
+  Image png = readImage(paths[1]);
+  png.storedTypes.clear();  // what readImage gives for any format but OpenEXR
+  EXPECT_NE(refusalOf(png).find(paths[1] + ": not an OpenEXR file"), std::string::npos);
   Image moved = readImage(paths[1]);
   moved.matrices[0].value[15] = 1.0f;  // the same %g text as 1.0000001
   EXPECT_NE(refusalOf(moved).find("camera matrices differ"), std::string::npos);
@@ -369,6 +376,10 @@ TEST_F(TileMergeTest, RefusesTilesOutsideTheFrameNaNsAndFramesOverTheBudget) {
               std::string::npos)
         << e.what();
   }
+  // The refused tiles left nothing behind: the three good ones still make the frame.
+  for (const std::string& path : paths) merge.add(path, readImage(path));
+  EXPECT_EQ(merge.finish("m").tiles, 3u);
+
   // 13 x 7 pixels x 12 channels = 1092 values.
   TileMerge small(1091);
   try {
@@ -381,6 +392,27 @@ TEST_F(TileMergeTest, RefusesTilesOutsideTheFrameNaNsAndFramesOverTheBudget) {
   }
   TileMerge fits(1092);
   EXPECT_NO_THROW(fits.add(paths[0], readImage(paths[0])));
+}
+
+TEST_F(TileMergeTest, RefusesATileGivenTwiceAndABadRenderTime) {
+  const std::vector<std::string> paths = writeTiles(kRows);
+  TileMerge merge(kMaxReadValues);
+  merge.add(paths[0], readImage(paths[0]));
+  try {
+    merge.add(paths[0], readImage(paths[0]));
+    ADD_FAILURE() << "a tile given twice accepted";
+  } catch (const InputError& e) { EXPECT_EQ(std::string(e.what()), paths[0] + " is given twice"); }
+  Image late = readImage(paths[1]);
+  for (Attribute& a : late.attributes) {
+    if (a.name == "crossray:renderTime") a.value = -1.0f;
+  }
+  try {
+    merge.add(paths[1], late);
+    ADD_FAILURE() << "a negative render time accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              paths[1] + ": crossray:renderTime -1 is not a number of seconds");
+  }
 }
 
 TEST_F(TileMergeTest, RefusesNoTiles) {
