@@ -6,7 +6,8 @@
 # 2. a frame of 8 tiles through `farm frame --wait` is the local full render bit for bit
 #    (every channel at zero tolerance, and the header attributes that describe the image);
 # 3. a suite of three scenes through `farm suite --wait` passes and writes the report page,
-#    with the renders of the local regression run, bit for bit;
+#    with the renders of the local regression run, bit for bit; its report job exits 1 for a
+#    failed test and 2 for one without a result;
 # 4. with one array task cancelled (scancel JOB_INDEX) the merge names the missing tile and
 #    its pixels, exits 2, and writes no frame.
 # Starts munged, slurmctld and slurmd (tests/farm/slurm-cluster.sh) in a temporary folder and
@@ -127,6 +128,27 @@ python3 "$source_dir/tools/regression-test" --crossray "$crossray" --scene check
 "$crossray" diff "$out/local-regression/render.exr" "$out/suite/checker_plane/trace/render.exr" \
   --fail 0 --warn 0 --quiet >/dev/null || fail "the farm's regression render differs from the local one"
 echo "ok: a suite of 3 scenes x 2 pipelines through Slurm passes, report page written"
+
+# The report job's verdicts, by running its script again by hand (docs/farm.md, "The work
+# folder") over doctored results: a failed test is exit 1, a test without a result exit 2.
+report_again() {
+  set +e
+  (cd "$out/suite" && bash report.sbatch) >"$out/report-again.log" 2>&1
+  code=$?
+  set -e
+}
+echo 1 >"$out/suite/checker_plane/trace/exit-status"
+report_again
+[ "$code" -eq 1 ] || fail "with a failed test the report job exits $code, not 1"
+grep -q "failed: checker_plane / trace" "$out/report-again.log" || fail "$(cat "$out/report-again.log")"
+rm "$out/suite/ortho_ellipsoids/raster/exit-status"
+report_again
+[ "$code" -eq 2 ] || fail "with a test without a result the report job exits $code, not 2"
+grep -q "no result: ortho_ellipsoids / raster" "$out/report-again.log" ||
+  fail "$(cat "$out/report-again.log")"
+grep -q "4 passed, 1 failed, 1 without a result" "$out/report-again.log" ||
+  fail "$(cat "$out/report-again.log")"
+echo "ok: the report job exits 1 for a failed test, 2 for a test without a result"
 
 # 4. One task cancelled: the merge must report its tile missing and fail. The jobs are
 # submitted held (sbatch --hold, after --), so task 3 is cancelled before any task runs.
