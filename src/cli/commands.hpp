@@ -14,5 +14,10 @@ int runCheck(int argc, char** argv);
 int runReport(int argc, char** argv);
 // crossray export SCENE --to FORMAT -o OUT: the scene in another renderer's format.
 int runExport(int argc, char** argv);
+// crossray merge TILE.exr... -o FULL.exr: crop renders assembled into the full frame.
+int runMerge(int argc, char** argv);
+// crossray farm frame|suite: a frame's crops or a regression suite as a Slurm job array and a
+// dependent job that merges the tiles or writes the report (docs/farm.md).
+int runFarm(int argc, char** argv);
 
 }  // namespace crossray::cli

@@ -30,6 +30,8 @@ const Subcommand kSubcommands[] = {
      runCheck},
     {"report", "gather regression-test results into one self-contained HTML page", runReport},
     {"export", "write a scene for POV-Ray, Mitsuba 3, pbrt-v4 or glTF viewers", runExport},
+    {"merge", "assemble the EXR tiles of trace --crop renders into the full frame", runMerge},
+    {"farm", "render a frame's tiles or a regression suite as a Slurm job array", runFarm},
 };
 
 void printHelp() {
