@@ -11,9 +11,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <tuple>
 
+#include "export/export_common.hpp"
 #include "export/export_formats.hpp"
 #include "input/file_read.hpp"
 #include "math/errors.hpp"
@@ -40,22 +40,6 @@ constexpr double kSpotOuterLevel = 0.01;
 // A matrix is written as a node matrix when its 3x3 part is a rotation times a scale: columns
 // orthogonal to this relative tolerance (the validator decomposes node matrices into TRS).
 constexpr double kTrsTolerance = 1e-9;
-
-std::string number(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
-
-std::string triple(const Vec3& v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << '(' << v.x << ", " << v.y << ", " << v.z << ')';
-  return out.str();
-}
-
-double maxComponent(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
 
 // The smallest power of two s >= m (m > 0): c / s and (c / s) * s are exact, so a colour
 // written as factor x strength reads back as the very same number.
@@ -108,6 +92,15 @@ Vec3 unitForFloat(const Vec3& v) {
   const double length = glm::length(v);
   if (!(length > 0.0)) return Vec3(0.0, 0.0, 1.0);
   return std::abs(length - 1.0) > 1e-6 ? v / length : v;
+}
+
+// Every number of the document through finiteNumber: JSON has no NaN or infinity (nlohmann
+// would write null), so a value that overflowed is an error, not a broken file.
+void requireFinite(const Json& value) {
+  if (value.is_number_float()) finiteNumber(value.get<double>());
+  if (value.is_structured()) {
+    for (const Json& item : value) requireFinite(item);
+  }
 }
 
 class GltfWriter {
@@ -234,8 +227,7 @@ class GltfWriter {
   }
 
   int objectNode(const ObjectDesc& object, std::size_t index) {
-    const std::string who =
-        object.name.empty() ? "object " + std::to_string(index) : "object '" + object.name + "'";
+    const std::string who = objectLabel(scene_, index);
     const int level = exportTessellationLevel(scene_, object, options_);
     const Mat4& m = object.objectToWorld.matrix();
     const bool trs = isTrs(m);
@@ -323,8 +315,7 @@ class GltfWriter {
   // ---- lights ----
 
   int lightNode(const LightDesc& l, std::size_t index) {
-    const std::string who =
-        l.name.empty() ? "light " + std::to_string(index) : "light '" + l.name + "'";
+    const std::string who = lightLabel(scene_, index);
     Color c0 = l.color;
     Json light;
     Mat4 place(1.0);
@@ -332,18 +323,7 @@ class GltfWriter {
       light["type"] = "directional";
       place = lookFrame(Vec3(0.0), l.direction, Vec3(0.0, 1.0, 0.0));
     } else {
-      const Vec3 k = l.attenuation;
-      if (k.x == 0.0 && k.y == 0.0 && k.z > 0.0) {
-        c0 = c0 / k.z;  // C0 / (kq d^2) is (C0 / kq) / d^2: glTF's falloff exactly
-      } else {
-        // Matched at the point the camera looks at: the scene is lit as in crossray there.
-        double d = glm::length(scene_.camera.lookAt - l.position);
-        if (!(d > 0.0)) d = 1.0;
-        c0 = c0 * (d * d / (k.x + k.y * d + k.z * d * d));
-        notes_.note(who + ": attenuation " + triple(k) + " written as inverse-square, equal at " +
-                    "distance " + number(d) + " (the camera's look-at point; glTF lights have " +
-                    "no constant or linear term)");
-      }
+      c0 *= inverseSquareScale(scene_, l, who, "glTF lights", notes_);
       if (l.type == LightType::Point) {
         light["type"] = "point";
         place[3] = Vec4(l.position, 1.0);
@@ -354,10 +334,10 @@ class GltfWriter {
         if (l.spotFalloff == SpotFalloff::Exponent) {
           // cos^p (7.4) by the cone from where it falls to 0.9 to where it falls to 0.01.
           const double p = l.spotExponent;
-          inner = p > 0.0 ? std::acos(std::pow(kSpotInnerLevel, 1.0 / p)) : 0.0;
-          outer = p > 0.0 ? std::acos(std::pow(kSpotOuterLevel, 1.0 / p)) : kPi / 2.0;
-          notes_.note(who + ": the spot exponent " + number(p) + " (7.4) written as a cone " +
-                      number(inner * 180.0 / kPi) + " to " + number(outer * 180.0 / kPi) +
+          inner = p > 0.0 ? spotExponentAngle(p, kSpotInnerLevel) : 0.0;
+          outer = p > 0.0 ? spotExponentAngle(p, kSpotOuterLevel) : kPi / 2.0;
+          notes_.note(who + ": the spot exponent " + noteNumber(p) + " (7.4) written as a cone " +
+                      noteNumber(inner * 180.0 / kPi) + " to " + noteNumber(outer * 180.0 / kPi) +
                       " degrees (glTF spots have no exponent)");
         }
         light["spot"] = Json{{"innerConeAngle", inner}, {"outerConeAngle", outer}};
@@ -390,7 +370,7 @@ class GltfWriter {
   }
 
   Json material(const MaterialDesc& d) {
-    const std::string who = "material '" + d.name + "'";
+    const std::string who = materialLabel(d);
     Color base = d.diffuse;
     double metallic = 0.0, roughness = 1.0;
     switch (d.model) {
@@ -404,9 +384,10 @@ class GltfWriter {
         // crossray's metallic-roughness mapping takes m = roughness^2 (docs/gltf.md).
         roughness = std::pow(2.0 / (d.shininess + 2.0), 0.25);
         notes_.note(who + ": " + (d.model == BrdfModel::Phong ? "Phong" : "Blinn-Phong") +
-                    " written as metallic-roughness (metallic 0, roughness " + number(roughness) +
-                    " from shininess " + number(d.shininess) + ", the specular colour " +
-                    triple(d.specular) + " replaced by glTF's 0.04)");
+                    " written as metallic-roughness (metallic 0, roughness " +
+                    noteNumber(roughness) + " from shininess " + noteNumber(d.shininess) +
+                    ", the specular colour " + noteTriple(d.specular) +
+                    " replaced by glTF's 0.04)");
         break;
       case BrdfModel::CookTorrance: {
         // A metal's colour is its reflectance S; a dielectric's is D, with glTF's 0.04.
@@ -416,11 +397,11 @@ class GltfWriter {
         if (metal) base = d.specular;
         roughness = std::sqrt(0.5 * (d.roughnessX + d.roughnessY));  // m = roughness^2
         notes_.note(
-            who + ": Cook-Torrance written as metallic-roughness (metallic " + number(metallic) +
-            ", roughness " + number(roughness) +
-            " from Beckmann m = " + number(0.5 * (d.roughnessX + d.roughnessY)) +
+            who + ": Cook-Torrance written as metallic-roughness (metallic " +
+            noteNumber(metallic) + ", roughness " + noteNumber(roughness) +
+            " from Beckmann m = " + noteNumber(0.5 * (d.roughnessX + d.roughnessY)) +
             (d.roughnessX != d.roughnessY ? " (the mean of the anisotropic m_x, m_y)" : "") +
-            ", diffuse fraction " + number(d.diffuseFraction) + " dropped)");
+            ", diffuse fraction " + noteNumber(d.diffuseFraction) + " dropped)");
         break;
       }
     }
@@ -432,7 +413,7 @@ class GltfWriter {
         metallic = 1.0;
         roughness = 0.0;
       }
-      notes_.note(who + ": the mirror weight " + triple(d.mirror) +
+      notes_.note(who + ": the mirror weight " + noteTriple(d.mirror) +
                   " written as a smooth metal (metallic 1, roughness 0, base colour the mirror's)" +
                   " where it outweighs the base colour, else dropped");
     }
@@ -442,7 +423,7 @@ class GltfWriter {
       ext["KHR_materials_ior"] = Json{{"ior", d.ior}};
       roughness = 0.0;
       metallic = 0.0;
-      notes_.note(who + ": the transmission " + triple(d.transmission) +
+      notes_.note(who + ": the transmission " + noteTriple(d.transmission) +
                   " written as KHR_materials_transmission (its largest component) with " +
                   "KHR_materials_ior, roughness 0 (crossray's importer ignores both)");
     }
@@ -588,9 +569,9 @@ class GltfWriter {
 
   void sceneNotes() {
     if (maxComponent(scene_.ambient) > 0.0)
-      notes_.note("the ambient term " + triple(scene_.ambient) + " is dropped (glTF has none)");
+      notes_.note("the ambient term " + noteTriple(scene_.ambient) + " is dropped (glTF has none)");
     if (maxComponent(scene_.settings.background) > 0.0) {
-      notes_.note("the background " + triple(scene_.settings.background) +
+      notes_.note("the background " + noteTriple(scene_.settings.background) +
                   " is dropped (glTF has none)");
     }
     if (scene_.environment) notes_.note("the environment is dropped (glTF has none)");
@@ -624,6 +605,7 @@ class GltfWriter {
       doc["bufferViews"] = bufferViews_;
       doc["accessors"] = accessors_;
     }
+    requireFinite(doc);
     // glTF's JSON is UTF-8: a name that is not gets U+FFFD for its bad bytes.
     std::vector<ExportedFile> out;
     if (!binary_) {

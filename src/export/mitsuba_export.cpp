@@ -4,14 +4,13 @@
 // emitters and BSDFs; what is not exact is noted once per element.
 #include <algorithm>
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "export/export_common.hpp"
 #include "export/export_formats.hpp"
 #include "geometry/shapes/disk.hpp"
 #include "geometry/shapes/rectangle.hpp"
@@ -23,22 +22,25 @@ namespace crossray {
 
 namespace {
 
-// The shortest text that reads back as the same double: deterministic, and exact.
-std::string num(double value) {
-  if (value == 0.0) return "0";  // no "-0"
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, end);
+// Text in an XML attribute value: its markup characters as entities.
+std::string attributeText(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
 }
 
-// Four significant digits, for the approximation notes people read.
-std::string brief(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
+std::string triple(const Vec3& v) {
+  return exactNumber(v.x) + ", " + exactNumber(v.y) + ", " + exactNumber(v.z);
 }
-
-std::string triple(const Vec3& v) { return num(v.x) + ", " + num(v.y) + ", " + num(v.z); }
 
 // Mitsuba's <matrix value="..."/> is row-major; GLM stores columns.
 std::string matrixText(const Mat4& m) {
@@ -46,7 +48,7 @@ std::string matrixText(const Mat4& m) {
   for (int row = 0; row < 4; ++row) {
     for (int column = 0; column < 4; ++column) {
       if (!text.empty()) text += ' ';
-      text += num(m[column][row]);
+      text += exactNumber(m[column][row]);
     }
   }
   return text;
@@ -64,17 +66,6 @@ std::string commentText(const std::string& name) {
     }
   }
   return text;
-}
-
-std::string quoted(const std::string& what, const std::string& name) {
-  return name.empty() ? what : what + " '" + name + "'";
-}
-
-std::string objectLabel(const SceneDesc& scene, std::size_t index) {
-  const ObjectDesc& object = scene.objects[index];
-  const std::string kind = object.mesh ? "mesh" : std::string(object.shape->typeName());
-  return "object " + std::to_string(index + 1) + " (" +
-         (object.name.empty() ? kind : kind + " '" + object.name + "'") + ")";
 }
 
 void appendLittleEndian(std::string& out, std::uint32_t bits) {
@@ -125,7 +116,6 @@ double uniformScale(const Mat4& m) {
   return uniform ? std::sqrt(s2) : 0.0;
 }
 
-double maxComponent(const Color& c) { return std::max({c.x, c.y, c.z}); }
 bool isBlack(const Color& c) { return maxComponent(c) <= 0.0; }
 
 class MitsubaWriter {
@@ -135,9 +125,8 @@ class MitsubaWriter {
       : scene_(scene), mainName_(mainName), options_(options), notes_(approximations) {
     const std::size_t dot = mainName.rfind('.');
     meshFolder_ = (dot == std::string::npos ? mainName : mainName.substr(0, dot)) + "_meshes/";
-    // (7.6, 7.28) with lambert: book has no 1/pi, Mitsuba's diffuse BSDF is R/pi: every light
-    // carries the pi instead, which keeps diffuse shading exact (docs/export.md).
-    lightScale_ = scene.settings.lambert == LambertNormalization::Book ? kPi : 1.0;
+    // Mitsuba's diffuse BSDF is R/pi: under lambert: book every light carries the pi.
+    lightScale_ = lambertLightScale(scene);
   }
 
   std::vector<ExportedFile> write() {
@@ -150,7 +139,7 @@ class MitsubaWriter {
     integrator();
     sensor();
     environment();
-    for (const LightDesc& light : scene_.lights) emitter(light);
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) emitter(i);
     std::vector<bool> used(scene_.materials.size(), false);
     for (const ObjectDesc& object : scene_.objects) used[object.material] = true;
     for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
@@ -233,18 +222,19 @@ class MitsubaWriter {
       // The field of view the file gave is the one a new film size keeps, in both (resizeFilm).
       const bool vertical = c.verticalFov.has_value();
       const double fov = vertical ? *c.verticalFov : c.horizontalFov;
-      line("<float name=\"fov\" value=\"" + num(fov * 180.0 / kPi) + "\"/>");
+      line("<float name=\"fov\" value=\"" + exactNumber(fov * 180.0 / kPi) + "\"/>");
       line(std::string("<string name=\"fov_axis\" value=\"") + (vertical ? "y" : "x") + "\"/>");
     }
-    line("<float name=\"near_clip\" value=\"" + num(c.nearPlane) + "\"/>");
-    line("<float name=\"far_clip\" value=\"" + num(c.farPlane) + "\"/>");
+    line("<float name=\"near_clip\" value=\"" + exactNumber(c.nearPlane) + "\"/>");
+    line("<float name=\"far_clip\" value=\"" + exactNumber(c.farPlane) + "\"/>");
     // Mitsuba's camera looks down +z with +x to the image's left; lookat builds that frame
     // from the same eye, target and up as crossray's, so the images agree without a flip.
     open("<transform name=\"to_world\">");
     if (!perspective) {
       // Mitsuba's orthographic view is x in [-1, 1], y in [-h/w, h/w]: crossray's is that
       // times the half width (CameraDesc::orthoHalfWidth).
-      line("<scale value=\"" + num(c.orthoHalfWidth) + ", " + num(c.orthoHalfWidth) + ", 1\"/>");
+      line("<scale value=\"" + exactNumber(c.orthoHalfWidth) + ", " +
+           exactNumber(c.orthoHalfWidth) + ", 1\"/>");
     }
     line("<lookat origin=\"" + triple(c.eye) + "\" target=\"" + triple(c.lookAt) + "\" up=\"" +
          triple(c.up) + "\"/>");
@@ -273,7 +263,8 @@ class MitsubaWriter {
       notes_.note("environment left out (a Mitsuba envmap would also light the scene)");
     }
     if (!isBlack(scene_.ambient)) {
-      notes_.note("ambient " + triple(scene_.ambient) + " left out (Mitsuba has no ambient term)");
+      notes_.note("ambient " + noteTriple(scene_.ambient) +
+                  " left out (Mitsuba has no ambient term)");
     }
     if (!scene_.environment && !isBlack(scene_.settings.background)) {
       notes_.note("render.background written as a constant emitter, which also lights the scene");
@@ -283,23 +274,15 @@ class MitsubaWriter {
     }
   }
 
-  // C0 / (kc + kl d + kq d^2) (7.3) as Mitsuba's inverse-square intensity I / d^2: exact when
-  // kc = kl = 0 (I = C0 / kq); otherwise equal at the distance from the light to the camera's
-  // look_at point.
+  // (7.3) as Mitsuba's inverse-square intensity I / d^2.
   Color intensity(const LightDesc& light, const std::string& label) {
-    const Vec3& k = light.attenuation;
-    const Color c = light.color * lightScale_;
-    if (k.x == 0.0 && k.y == 0.0) return c / k.z;
-    double d = glm::length(scene_.camera.lookAt - light.position);
-    if (d <= 0.0) d = 1.0;
-    notes_.note(label + ": attenuation (" + triple(k) +
-                ") written as inverse-square, equal at distance " + brief(d) +
-                " (Mitsuba's point and spot lights have no constant or linear term)");
-    return c * (d * d / (k.x + k.y * d + k.z * d * d));
+    return light.color * lightScale_ *
+           inverseSquareScale(scene_, light, label, "Mitsuba's point and spot lights", notes_);
   }
 
-  void emitter(const LightDesc& light) {
-    const std::string label = quoted("light", light.name);
+  void emitter(std::size_t index) {
+    const LightDesc& light = scene_.lights[index];
+    const std::string label = lightLabel(scene_, index);
     switch (light.type) {
       case LightType::Directional:
         open("<emitter type=\"directional\">");
@@ -327,17 +310,17 @@ class MitsubaWriter {
           cutoff = beam = kPi / 2.0;
         } else {
           // cos^p (7.4) as the ramp from the axis with the same half-intensity angle.
-          const double half = std::acos(std::pow(0.5, 1.0 / light.spotExponent));
+          const double half = spotExponentAngle(light.spotExponent, 0.5);
           cutoff = std::min(2.0 * half, kPi / 2.0);
           beam = 0.0;
-          notes_.note(label + ": the book's cos^" + brief(light.spotExponent) +
+          notes_.note(label + ": the book's cos^" + noteNumber(light.spotExponent) +
                       " falloff (7.4) written as Mitsuba's linear ramp to cutoff_angle " +
-                      brief(cutoff * 180.0 / kPi) + " with the same half-intensity angle");
+                      noteNumber(cutoff * 180.0 / kPi) + " with the same half-intensity angle");
         }
         const Color i = intensity(light, label);
         open("<emitter type=\"spot\">");
-        line("<float name=\"cutoff_angle\" value=\"" + num(cutoff * 180.0 / kPi) + "\"/>");
-        line("<float name=\"beam_width\" value=\"" + num(beam * 180.0 / kPi) + "\"/>");
+        line("<float name=\"cutoff_angle\" value=\"" + exactNumber(cutoff * 180.0 / kPi) + "\"/>");
+        line("<float name=\"beam_width\" value=\"" + exactNumber(beam * 180.0 / kPi) + "\"/>");
         rgb("intensity", i);
         // The spot shines along its local +z.
         open("<transform name=\"to_world\">");
@@ -367,12 +350,12 @@ class MitsubaWriter {
           // al. 2007): alpha = sqrt(2 / (m + 2)).
           const double alpha = std::sqrt(2.0 / (m.shininess + 2.0));
           notes_.note(label + ": " + (m.model == BrdfModel::Phong ? "Phong" : "Blinn-Phong") +
-                      " written as roughplastic (Beckmann alpha " + brief(alpha) +
-                      " from shininess " + brief(m.shininess) +
+                      " written as roughplastic (Beckmann alpha " + noteNumber(alpha) +
+                      " from shininess " + noteNumber(m.shininess) +
                       ", a Fresnel-weighted highlight scaled by the specular colour)");
           openBsdf("roughplastic");
           line("<string name=\"distribution\" value=\"beckmann\"/>");
-          line("<float name=\"alpha\" value=\"" + num(alpha) + "\"/>");
+          line("<float name=\"alpha\" value=\"" + exactNumber(alpha) + "\"/>");
           rgb("diffuse_reflectance", m.diffuse);
           rgb("specular_reflectance", m.specular);
           close("</bsdf>");
@@ -394,7 +377,7 @@ class MitsubaWriter {
         const bool blend = k > 0.0 && k < 1.0;
         if (blend) {
           openBsdf("blendbsdf");
-          line("<float name=\"weight\" value=\"" + num(1.0 - k) + "\"/>");
+          line("<float name=\"weight\" value=\"" + exactNumber(1.0 - k) + "\"/>");
         }
         if (k > 0.0) {
           openBsdf("diffuse");
@@ -405,10 +388,10 @@ class MitsubaWriter {
           openBsdf("roughconductor");
           line("<string name=\"distribution\" value=\"beckmann\"/>");
           if (anisotropic) {
-            line("<float name=\"alpha_u\" value=\"" + num(m.roughnessX) + "\"/>");
-            line("<float name=\"alpha_v\" value=\"" + num(m.roughnessY) + "\"/>");
+            line("<float name=\"alpha_u\" value=\"" + exactNumber(m.roughnessX) + "\"/>");
+            line("<float name=\"alpha_v\" value=\"" + exactNumber(m.roughnessY) + "\"/>");
           } else {
-            line("<float name=\"alpha\" value=\"" + num(m.roughnessX) + "\"/>");
+            line("<float name=\"alpha\" value=\"" + exactNumber(m.roughnessX) + "\"/>");
           }
           rgb("eta", eta);
           rgb("k", Color(0.0));
@@ -421,8 +404,8 @@ class MitsubaWriter {
         notes_.note(label + ": glTF metallic-roughness written as Mitsuba's principled BSDF");
         openBsdf("principled");
         rgb("base_color", m.diffuse);
-        line("<float name=\"metallic\" value=\"" + num(m.metallic) + "\"/>");
-        line("<float name=\"roughness\" value=\"" + num(m.roughness) + "\"/>");
+        line("<float name=\"metallic\" value=\"" + exactNumber(m.metallic) + "\"/>");
+        line("<float name=\"roughness\" value=\"" + exactNumber(m.roughness) + "\"/>");
         close("</bsdf>");
         return;
     }
@@ -430,7 +413,7 @@ class MitsubaWriter {
 
   void material(std::size_t index) {
     const MaterialDesc& m = scene_.materials[index];
-    const std::string label = quoted("material", m.name);
+    const std::string label = materialLabel(m);
     if (m.hasMaps()) notes_.note(label + ": texture maps left out");
     if (m.alphaMode == AlphaMode::Mask) notes_.note(label + ": alpha mask left out");
     const std::string id = "material_" + std::to_string(index);
@@ -442,7 +425,7 @@ class MitsubaWriter {
                   "left out)");
       bsdfId_ = id;
       openBsdf("dielectric");
-      line("<float name=\"int_ior\" value=\"" + num(m.ior) + "\"/>");
+      line("<float name=\"int_ior\" value=\"" + exactNumber(m.ior) + "\"/>");
       line("<float name=\"ext_ior\" value=\"1\"/>");
       close("</bsdf>");
       return;
@@ -468,9 +451,9 @@ class MitsubaWriter {
       notes_.note(label +
                   ": the mirror term added to the surface's shading written as "
                   "blendbsdf weight " +
-                  brief(w) + " (the shading scaled by " + brief(1.0 - w) + ")");
+                  noteNumber(w) + " (the shading scaled by " + noteNumber(1.0 - w) + ")");
       openBsdf("blendbsdf");
-      line("<float name=\"weight\" value=\"" + num(w) + "\"/>");
+      line("<float name=\"weight\" value=\"" + exactNumber(w) + "\"/>");
       baseBsdf(m, label);
       conductor(m.mirror / w);
       close("</bsdf>");
@@ -505,7 +488,7 @@ class MitsubaWriter {
     if (sphere && scale > 0.0) {
       open("<shape type=\"sphere\" id=\"" + id + "\">");
       line("<point name=\"center\" value=\"" + triple(Vec3(m[3])) + "\"/>");
-      line("<float name=\"radius\" value=\"" + num(sphere->radius() * scale) + "\"/>");
+      line("<float name=\"radius\" value=\"" + exactNumber(sphere->radius() * scale) + "\"/>");
     } else if (const auto* disk = dynamic_cast<const Disk*>(shape)) {
       // Mitsuba's disk: the unit disk in z = 0, normal +z.
       open("<shape type=\"disk\" id=\"" + id + "\">");
@@ -544,14 +527,14 @@ class MitsubaWriter {
         file = meshFile(index, rasterTessellation(scene_, object, level), kind);
       }
       open("<shape type=\"ply\" id=\"" + id + "\">");
-      line("<string name=\"filename\" value=\"" + file + "\"/>");
+      line("<string name=\"filename\" value=\"" + attributeText(file) + "\"/>");
       // Without normals crossray shades each triangle flat; Mitsuba would smooth them.
       if (faceNormals) line("<boolean name=\"face_normals\" value=\"true\"/>");
       toWorld(m);
     }
     line("<ref id=\"material_" + std::to_string(object.material) + "\"/>");
     if (!isBlack(material.emission)) {
-      notes_.note(quoted("material", material.name) +
+      notes_.note(materialLabel(material) +
                   ": emission written as an area emitter, which also lights other objects");
       open("<emitter type=\"area\">");
       rgb("radiance", material.emission);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "export/export_common.hpp"
 #include "export/export_formats.hpp"
 #include "geometry/shapes/cone.hpp"
 #include "geometry/shapes/cylinder.hpp"
@@ -31,9 +32,10 @@ namespace {
 constexpr double kDegrees = 180.0 / kPi;
 
 // Nine significant digits: the text round-trips the 32-bit floats pbrt reads, and is the same
-// for the same scene on every machine. -0 is written as 0.
+// for the same scene on every machine (exactNumber's shortest double text would carry digits a
+// float drops). -0 is written as 0.
 std::string num(double v) {
-  if (v == 0.0) v = 0.0;
+  if (finiteNumber(v) == 0.0) v = 0.0;
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.9g", v);
   return buffer;
@@ -64,18 +66,6 @@ std::string numbers(std::initializer_list<double> values) {
 }
 
 std::string vec(const Vec3& v) { return numbers({v.x, v.y, v.z}); }
-
-double maxComponent(const Color& c) { return std::max({c.x, c.y, c.z}); }
-
-std::string objectLabel(const ObjectDesc& object, std::size_t index) {
-  return object.name.empty() ? "objects[" + std::to_string(index) + "]"
-                             : "object '" + object.name + "'";
-}
-
-std::string lightLabel(const LightDesc& light, std::size_t index) {
-  return light.name.empty() ? "lights[" + std::to_string(index) + "]"
-                            : "light '" + light.name + "'";
-}
 
 // The 16 numbers of `Transform [...]`: pbrt reads them column by column (its parser transposes
 // the row-major array it fills), which is GLM's storage order, m[column][row].
@@ -111,14 +101,12 @@ class PbrtWriter {
 
  private:
   // pi under the book's Lambert term (see the top of this file), 1 under the normalized one.
-  double lightScale() const {
-    return scene_.settings.lambert == LambertNormalization::Book ? kPi : 1.0;
-  }
+  double lightScale() const { return lambertLightScale(scene_); }
 
   void writeHeader(const std::string& mainName) {
     out_ += "# pbrt-v4 scene exported by crossray export";
-    if (!scene_.sourceFile.empty()) out_ += " from " + scene_.sourceFile;
-    out_ += " (docs/export.md).\n# Render it with: pbrt " + mainName + "\n\n";
+    if (!scene_.sourceFile.empty()) out_ += " from " + oneLine(scene_.sourceFile);
+    out_ += " (docs/export.md).\n# Render it with: pbrt " + oneLine(mainName) + "\n\n";
   }
 
   void writeCamera() {
@@ -193,32 +181,25 @@ class PbrtWriter {
       // Seen directly it is exact; pbrt's infinite light also lights the scene.
       out_ += "# render.background\nLightSource \"infinite\" \"rgb L\" " +
               vec(scene_.settings.background) + "\n";
-      approximations_.note("render.background " + vec(scene_.settings.background) +
+      approximations_.note("render.background " + noteTriple(scene_.settings.background) +
                            ": written as pbrt's infinite light, which also lights the scene "
                            "(crossray's background only shows behind it and in mirrors)");
     }
     if (maxComponent(scene_.ambient) > 0.0) {
-      approximations_.note("ambient " + vec(scene_.ambient) +
+      approximations_.note("ambient " + noteTriple(scene_.ambient) +
                            ": dropped (pbrt has no ambient term)");
     }
     for (std::size_t i = 0; i < scene_.lights.size(); ++i) writeLight(scene_.lights[i], i);
   }
 
-  // The factor that turns crossray's attenuation 1 / (kc + kl d + kq d^2) into pbrt's 1 / d^2:
-  // exact for kc = kl = 0, else matched at d = the light's distance to the camera's look_at.
+  // (7.3) as pbrt's inverse-square falloff, a factor on the light's scale.
   double attenuationScale(const LightDesc& light, const std::string& label) {
-    const Vec3& k = light.attenuation;
-    if (k.x == 0.0 && k.y == 0.0) return 1.0 / k.z;
-    const double d = glm::length(scene_.camera.lookAt - light.position);
-    const double reference = d > 0.0 ? d : 1.0;
-    approximations_.note(label + ": attenuation " + vec(k) +
-                         " written as pbrt's inverse-square falloff, equal at distance " +
-                         num(reference) + " (the light to camera.look_at)");
-    return reference * reference / (k.x + k.y * reference + k.z * reference * reference);
+    return inverseSquareScale(scene_, light, label, "pbrt's point and spot lights",
+                              approximations_);
   }
 
   void writeLight(const LightDesc& light, std::size_t index) {
-    const std::string label = lightLabel(light, index);
+    const std::string label = lightLabel(scene_, index);
     out_ += "# " + label + "\n";
     switch (light.type) {
       case LightType::Directional:
@@ -246,11 +227,11 @@ class PbrtWriter {
           outer = kPi / 2.0;  // cos^0: uniform over the half space, as pbrt's 90-degree cone
         } else {
           // cos^p falls to 1% at acos(0.01^(1/p)); the smoothstep runs from there to the axis.
-          outer = std::min(kPi / 2.0, std::acos(std::pow(0.01, 1.0 / light.spotExponent)));
+          outer = std::min(kPi / 2.0, spotExponentAngle(light.spotExponent, 0.01));
           delta = outer;
-          approximations_.note(label + ": spot_exponent " + num(light.spotExponent) +
+          approximations_.note(label + ": spot_exponent " + noteNumber(light.spotExponent) +
                                " (cos^p, the book's spot) written as pbrt's cone of " +
-                               num(outer * kDegrees) +
+                               noteNumber(outer * kDegrees) +
                                " degrees (where cos^p falls to 1%) with a smoothstep falloff");
         }
         out_ += "LightSource \"spot\" \"rgb I\" " + vec(light.color) + " \"point3 from\" " +
@@ -276,7 +257,7 @@ class PbrtWriter {
   }
 
   void writeMaterial(const MaterialDesc& m) {
-    const std::string label = "material '" + m.name + "'";
+    const std::string label = materialLabel(m);
     if (m.hasMaps()) {
       approximations_.note(label +
                            ": texture maps dropped (the pbrt export writes constant "
@@ -293,8 +274,9 @@ class PbrtWriter {
     if (maxComponent(m.transmission) > 0.0) {
       out_ += "MakeNamedMaterial " + quoted(m.name) + "\n  \"string type\" [ \"dielectric\" ] " +
               "\"float eta\" " + numbers({m.ior}) + "\n";
-      approximations_.note(label + ": transmission " + vec(m.transmission) + " and mirror " +
-                           vec(m.mirror) + " written as pbrt's dielectric (eta " + num(m.ior) +
+      approximations_.note(label + ": transmission " + noteTriple(m.transmission) + " and mirror " +
+                           noteTriple(m.mirror) + " written as pbrt's dielectric (eta " +
+                           noteNumber(m.ior) +
                            "), whose Fresnel terms alone weigh reflection and refraction" +
                            (surface > 0.0 ? "; its diffuse and highlight terms are dropped" : ""));
       return;
@@ -309,8 +291,8 @@ class PbrtWriter {
     if (surface == 0.0) {
       out_ += "MakeNamedMaterial " + quoted(m.name) + "\n" + conductor + vec(m.mirror) +
               " \"float roughness\" [ 0 ]\n";
-      approximations_.note(label + ": mirror " + vec(m.mirror) + " written as pbrt's " + fresnel +
-                           " of that normal-incidence reflectance");
+      approximations_.note(label + ": mirror " + noteTriple(m.mirror) + " written as pbrt's " +
+                           fresnel + " of that normal-incidence reflectance");
       return;
     }
     // crossray adds the surface terms and the mirror ray; pbrt's mix picks one of two materials
@@ -326,10 +308,10 @@ class PbrtWriter {
     out_ += "MakeNamedMaterial " + quoted(m.name) +
             "\n  \"string type\" [ \"mix\" ] \"string materials\" [ " + quoted(surfaceName) + " " +
             quoted(mirrorName) + " ] \"float amount\" " + numbers({amount}) + "\n";
-    approximations_.note(label + ": its surface and mirror " + vec(m.mirror) +
-                         " written as pbrt's mix of the surface (weight " + num(1.0 - amount) +
-                         ") and a " + fresnel + " (weight " + num(amount) +
-                         "), each reflectance divided by its weight" +
+    approximations_.note(label + ": its surface and mirror " + noteTriple(m.mirror) +
+                         " written as pbrt's mix of the surface (weight " +
+                         noteNumber(1.0 - amount) + ") and a " + fresnel + " (weight " +
+                         noteNumber(amount) + "), each reflectance divided by its weight" +
                          (surface + mirror > 1.0 ? ", clamped to 1" : ""));
   }
 
@@ -351,17 +333,18 @@ class PbrtWriter {
         const double alpha = std::sqrt(2.0 / (m.shininess + 2.0));
         approximations_.note(
             label + ": the " + (m.model == BrdfModel::Phong ? "Phong" : "Blinn-Phong") +
-            " highlight (specular " + vec(m.specular) + ", shininess " + num(m.shininess) +
-            ") written as pbrt's coateddiffuse, roughness " + num(alpha) + " = sqrt(2 / (m + 2))");
+            " highlight (specular " + noteTriple(m.specular) + ", shininess " +
+            noteNumber(m.shininess) + ") written as pbrt's coateddiffuse, roughness " +
+            noteNumber(alpha) + " = sqrt(2 / (m + 2))");
         return "  \"string type\" [ \"coateddiffuse\" ]" + reflectance(m.diffuse) +
                " \"float roughness\" " + numbers({alpha}) + " \"bool remaproughness\" [ false ]\n";
       }
       case BrdfModel::CookTorrance: {
         // The Beckmann RMS slope m (7.71) taken as pbrt's Trowbridge-Reitz alpha.
         const bool metal = m.diffuseFraction == 0.0;
-        approximations_.note(label + ": Cook-Torrance (Beckmann roughness " + num(m.roughnessX) +
-                             ", " + num(m.roughnessY) + ") written as pbrt's " +
-                             (metal ? "conductor" : "coateddiffuse") +
+        approximations_.note(label + ": Cook-Torrance (Beckmann roughness " +
+                             noteNumber(m.roughnessX) + ", " + noteNumber(m.roughnessY) +
+                             ") written as pbrt's " + (metal ? "conductor" : "coateddiffuse") +
                              " with that Trowbridge-Reitz alpha");
         return std::string("  \"string type\" [ \"") + (metal ? "conductor" : "coateddiffuse") +
                "\" ]" + reflectance(metal ? m.specular : m.diffuse * m.diffuseFraction) +
@@ -371,9 +354,9 @@ class PbrtWriter {
       case BrdfModel::MetallicRoughness: {
         const double alpha = m.roughness * m.roughness;  // glTF's alpha = roughness^2
         const bool metal = m.metallic >= 0.5;
-        approximations_.note(label + ": glTF metallic-roughness (metallic " + num(m.metallic) +
-                             ") written as pbrt's " + (metal ? "conductor" : "coateddiffuse") +
-                             " with alpha roughness^2");
+        approximations_.note(label + ": glTF metallic-roughness (metallic " +
+                             noteNumber(m.metallic) + ") written as pbrt's " +
+                             (metal ? "conductor" : "coateddiffuse") + " with alpha roughness^2");
         return std::string("  \"string type\" [ \"") + (metal ? "conductor" : "coateddiffuse") +
                "\" ]" + reflectance(m.diffuse) + " \"float roughness\" " + numbers({alpha}) +
                " \"bool remaproughness\" [ false ]\n";
@@ -383,7 +366,7 @@ class PbrtWriter {
   }
 
   void writeObject(const ObjectDesc& object, std::size_t index) {
-    const std::string label = objectLabel(object, index);
+    const std::string label = objectLabel(scene_, index);
     const MaterialDesc& material = scene_.materials[object.material];
     out_ += "\n# " + label + "\nAttributeBegin\n";
     out_ += "  " + transformDirective(object.objectToWorld.matrix()) + "\n";
@@ -391,7 +374,7 @@ class PbrtWriter {
     if (maxComponent(material.emission) > 0.0) {
       out_ += "  AreaLightSource \"diffuse\" \"rgb L\" " + vec(material.emission) +
               " \"bool twosided\" [ true ]\n";
-      approximations_.note(label + ": emission " + vec(material.emission) +
+      approximations_.note(label + ": emission " + noteTriple(material.emission) +
                            " written as pbrt's area light, which also lights other objects");
     }
     if (object.mesh) {
@@ -443,11 +426,11 @@ class PbrtWriter {
     double frobenius = 0.0;
     for (int c = 0; c < 3; ++c) frobenius += glm::dot(inverse[c], inverse[c]);
     const double half = scene_.camera.farPlane * std::sqrt(frobenius);
-    approximations_.note(label + ": the infinite plane written as a square of half-size " +
-                         num(half) +
-                         " around the camera (all that primary rays reach, "
-                         "camera.far " +
-                         num(scene_.camera.farPlane) + "); reflected and shadow rays end there");
+    approximations_.note(
+        label + ": the infinite plane written as a square of half-size " + noteNumber(half) +
+        " around the camera (all that primary rays reach, "
+        "camera.far " +
+        noteNumber(scene_.camera.farPlane) + "); reflected and shadow rays end there");
     TriangleMesh square;
     const double x0 = centre.x - half, x1 = centre.x + half;
     const double y0 = centre.y - half, y1 = centre.y + half;

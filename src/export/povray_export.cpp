@@ -5,13 +5,12 @@
 // matrix is F M (M its object-to-world transform), and the camera and lights are mirrored the
 // same way, so the image POV-Ray renders is crossray's, not its mirror image.
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "export/export_common.hpp"
 #include "export/export_formats.hpp"
 #include "geometry/shapes/box.hpp"
 #include "geometry/shapes/cone.hpp"
@@ -27,25 +26,13 @@ namespace crossray {
 
 namespace {
 
-// The shortest decimal that reads back as the same double (std::to_chars), so the text is
-// deterministic and loses nothing; -0 is written 0.
-std::string num(double v) {
-  if (v == 0.0) v = 0.0;
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return std::string(buffer.data(), result.ptr);
-}
-
-// Six significant digits, for messages.
-std::string shortNum(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 std::string vec(const Vec3& v) {
   std::string text = "<";
-  text.append(num(v.x)).append(", ").append(num(v.y)).append(", ").append(num(v.z));
+  text.append(exactNumber(v.x))
+      .append(", ")
+      .append(exactNumber(v.y))
+      .append(", ")
+      .append(exactNumber(v.z));
   return text.append(">");
 }
 
@@ -53,29 +40,6 @@ std::string rgb(const Vec3& c) { return "rgb " + vec(c); }
 
 // crossray's world to POV-Ray's (the mirror in z above).
 Vec3 mirrored(const Vec3& v) { return {v.x, v.y, -v.z}; }
-
-// A name in a line comment: control characters (a newline would end the comment) as spaces.
-std::string commentText(const std::string& name) {
-  std::string text = name;
-  for (char& c : text) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
-  }
-  return text;
-}
-
-std::string objectLabel(const ObjectDesc& object, std::size_t index) {
-  return "object " + std::to_string(index + 1) +
-         (object.name.empty() ? "" : " '" + commentText(object.name) + "'");
-}
-
-std::string lightLabel(const LightDesc& light, std::size_t index) {
-  return "light " + std::to_string(index + 1) +
-         (light.name.empty() ? "" : " '" + commentText(light.name) + "'");
-}
-
-std::string materialLabel(const MaterialDesc& material) {
-  return "material '" + commentText(material.name) + "'";
-}
 
 bool isGrey(const Color& c) { return c.x == c.y && c.y == c.z; }
 
@@ -89,7 +53,7 @@ std::string povMatrix(const Mat4& m) {
   std::string text = "matrix <";
   for (int column = 0; column < 4; ++column) {
     for (int row = 0; row < 3; ++row) {
-      text += num(a[column][row]);
+      text += exactNumber(a[column][row]);
       if (column < 3 || row < 2) text += ", ";
     }
   }
@@ -133,20 +97,21 @@ Mat4 writeGeometry(std::ostringstream& out, const SceneDesc& scene, const Object
   }
   const Shape& shape = *object.shape;
   if (const auto* s = dynamic_cast<const Sphere*>(&shape)) {
-    out << "sphere { <0, 0, 0>, " << num(s->radius()) << "\n";
+    out << "sphere { <0, 0, 0>, " << exactNumber(s->radius()) << "\n";
   } else if (const auto* b = dynamic_cast<const Box*>(&shape)) {
     out << "box { <0, 0, 0>, " << vec(b->size()) << "\n";  // corner at the origin (6.62)
   } else if (const auto* c = dynamic_cast<const Cylinder*>(&shape)) {
-    out << "cylinder { <0, 0, 0>, <0, 0, " << num(c->height()) << ">, " << num(c->radius())
-        << (c->capped() ? "" : " open") << "\n";
+    out << "cylinder { <0, 0, 0>, <0, 0, " << exactNumber(c->height()) << ">, "
+        << exactNumber(c->radius()) << (c->capped() ? "" : " open") << "\n";
   } else if (const auto* k = dynamic_cast<const Cone*>(&shape)) {
-    out << "cone { <0, 0, 0>, " << num(k->radius()) << ", <0, 0, " << num(k->height()) << ">, 0"
-        << (k->capped() ? "" : " open") << "\n";
+    out << "cone { <0, 0, 0>, " << exactNumber(k->radius()) << ", <0, 0, "
+        << exactNumber(k->height()) << ">, 0" << (k->capped() ? "" : " open") << "\n";
   } else if (const auto* t = dynamic_cast<const Torus*>(&shape)) {
-    out << "torus { " << num(t->majorRadius()) << ", " << num(t->minorRadius()) << "\n";
+    out << "torus { " << exactNumber(t->majorRadius()) << ", " << exactNumber(t->minorRadius())
+        << "\n";
     return torusFrame();
   } else if (const auto* d = dynamic_cast<const Disk*>(&shape)) {
-    out << "disc { <0, 0, 0>, <0, 0, 1>, " << num(d->radius()) << "\n";
+    out << "disc { <0, 0, 0>, <0, 0, 1>, " << exactNumber(d->radius()) << "\n";
   } else if (const auto* r = dynamic_cast<const Rectangle*>(&shape)) {
     const double x = r->width() / 2.0;
     const double y = r->height() / 2.0;
@@ -192,8 +157,8 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       exponent = material.shininess;
       phong = material.model == BrdfModel::Phong;
       if (!isGrey(material.specular)) {
-        approximations.note(label + ": specular colour " + vec(material.specular) +
-                            " written as its mean " + shortNum(specular) +
+        approximations.note(label + ": specular colour " + noteTriple(material.specular) +
+                            " written as its mean " + noteNumber(specular) +
                             " (POV-Ray's specular is one number)");
       }
       break;
@@ -203,7 +168,7 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       specular = (1.0 - material.diffuseFraction) * mean(material.specular);
       exponent = blinnExponentForBeckmann(0.5 * (material.roughnessX + material.roughnessY));
       approximations.note(label + ": Cook-Torrance written as Blinn's specular with exponent " +
-                          shortNum(exponent) + " (POV-Ray has no microfacet model)");
+                          noteNumber(exponent) + " (POV-Ray has no microfacet model)");
       break;
     case BrdfModel::MetallicRoughness: {
       pigment = material.diffuse * (1.0 - material.metallic);
@@ -213,7 +178,7 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       approximations.note(label +
                           ": glTF metallic-roughness written as Blinn's specular with "
                           "exponent " +
-                          shortNum(exponent) + " (POV-Ray has no microfacet model)");
+                          noteNumber(exponent) + " (POV-Ray has no microfacet model)");
       break;
     }
   }
@@ -254,26 +219,29 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
   if (glass) {
     // All the light that is not reflected goes through: transmit 1, so the pigment adds no
     // diffuse or ambient light, which matches crossray's glass only where D and E are 0.
-    out << "rgbt <" << num(pigment.x) << ", " << num(pigment.y) << ", " << num(pigment.z) << ", 1>";
+    out << "rgbt <" << exactNumber(pigment.x) << ", " << exactNumber(pigment.y) << ", "
+        << exactNumber(pigment.z) << ", 1>";
   } else {
     out << rgb(pigment);
   }
-  out << " }\n    finish {\n      ambient " << num(ambient) << " diffuse " << num(diffuseFactor)
-      << " brilliance 1";
+  out << " }\n    finish {\n      ambient " << exactNumber(ambient) << " diffuse "
+      << exactNumber(diffuseFactor) << " brilliance 1";
   if (emission != Color(0.0)) out << " emission " << rgb(emission);
   out << "\n";
   if (specular > 0.0) {
     if (phong) {
-      out << "      phong " << num(specular) << " phong_size " << num(exponent) << "\n";
+      out << "      phong " << exactNumber(specular) << " phong_size " << exactNumber(exponent)
+          << "\n";
     } else {
       // POV-Ray's specular is S (N.H)^(1 / roughness): roughness = 1 / m (7.8).
-      out << "      specular " << num(specular) << " roughness " << num(1.0 / exponent) << "\n";
+      out << "      specular " << exactNumber(specular) << " roughness "
+          << exactNumber(1.0 / exponent) << "\n";
     }
   }
   if (glass) {
     if (!isGrey(material.transmission) || material.transmission.x != 1.0 ||
         material.diffuse != Color(0.0) || material.mirror != Color(0.0)) {
-      approximations.note(label + ": transmission " + vec(material.transmission) +
+      approximations.note(label + ": transmission " + noteTriple(material.transmission) +
                           " with diffuse or mirror written as POV-Ray's transmit 1 with Fresnel "
                           "reflection (exact only for transmission 1, diffuse 0, mirror 0)");
     }
@@ -284,7 +252,7 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
     out << "      reflection { " << rgb(material.mirror) << " }\n";
   }
   out << "    }\n  }\n";
-  if (glass) out << "  interior { ior " << num(material.ior) << " }\n";
+  if (glass) out << "  interior { ior " << exactNumber(material.ior) << " }\n";
   return out.str();
 }
 
@@ -296,18 +264,19 @@ std::string idTexture(std::size_t index, const CameraDesc& camera, double depthR
   const Vec3 eye = mirrored(camera.eye);
   std::string distance;
   if (camera.projection == Projection::Perspective) {
-    distance = "sqrt(pow(x - (" + num(eye.x) + "), 2) + pow(y - (" + num(eye.y) +
-               "), 2) + pow(z - (" + num(eye.z) + "), 2))";
+    distance = "sqrt(pow(x - (" + exactNumber(eye.x) + "), 2) + pow(y - (" + exactNumber(eye.y) +
+               "), 2) + pow(z - (" + exactNumber(eye.z) + "), 2))";
   } else {
     const Vec3 axis = mirrored(glm::normalize(camera.lookAt - camera.eye));
-    distance = "(x - (" + num(eye.x) + ")) * " + num(axis.x) + " + (y - (" + num(eye.y) + ")) * " +
-               num(axis.y) + " + (z - (" + num(eye.z) + ")) * " + num(axis.z);
+    distance = "(x - (" + exactNumber(eye.x) + ")) * " + exactNumber(axis.x) + " + (y - (" +
+               exactNumber(eye.y) + ")) * " + exactNumber(axis.y) + " + (z - (" +
+               exactNumber(eye.z) + ")) * " + exactNumber(axis.z);
   }
   const std::string red = std::to_string(index + 1) + " / 255";
   std::ostringstream out;
-  out << "texture {\n    pigment {\n      function { (" << distance << ") / " << num(depthRange)
-      << " }\n      color_map { [0 rgb <" << red << ", 0, 0>] [1 rgb <" << red
-      << ", 1, 0>] }\n    }\n    finish { ambient 1 diffuse 0 }\n  }\n";
+  out << "texture {\n    pigment {\n      function { (" << distance << ") / "
+      << exactNumber(depthRange) << " }\n      color_map { [0 rgb <" << red << ", 0, 0>] [1 rgb <"
+      << red << ", 1, 0>] }\n    }\n    finish { ambient 1 diffuse 0 }\n  }\n";
   return out.str();
 }
 
@@ -316,8 +285,8 @@ std::string idTexture(std::size_t index, const CameraDesc& camera, double depthR
 std::string farClip(const CameraDesc& camera) {
   const Vec3 eye = mirrored(camera.eye);
   const Vec3 axis = mirrored(glm::normalize(camera.lookAt - camera.eye));
-  return "  clipped_by { plane { " + vec(axis) + ", " + num(camera.farPlane + glm::dot(axis, eye)) +
-         " } }\n";
+  return "  clipped_by { plane { " + vec(axis) + ", " +
+         exactNumber(camera.farPlane + glm::dot(axis, eye)) + " } }\n";
 }
 
 // World bounds of the bounded objects (a directional light sits outside them; the depth
@@ -353,14 +322,14 @@ std::string fading(const LightDesc& light, const std::string& label, Color& colo
   const int power = kq > 0.0 ? 2 : 1;
   const double kp = power == 2 ? kq : kl;
   if (kc == 0.0 || (kl > 0.0 && kq > 0.0)) {
-    approximations.note(label + ": attenuation " + vec(light.attenuation) +
+    approximations.note(label + ": attenuation " + noteTriple(light.attenuation) +
                         " written as POV-Ray's fade with power " + std::to_string(power) +
                         " (exact only for kc > 0 with one of kl, kq)");
   }
   // kc = 0: a fade distance of 1e-3 over the unit distance, the inverse power law beyond it.
   const double kcUsed = kc > 0.0 ? kc : kp * std::pow(1e-3, power);
   color /= 2.0 * kcUsed;
-  return "  fade_distance " + num(std::pow(kcUsed / kp, 1.0 / power)) + " fade_power " +
+  return "  fade_distance " + exactNumber(std::pow(kcUsed / kp, 1.0 / power)) + " fade_power " +
          std::to_string(power) + "\n";
 }
 
@@ -373,7 +342,7 @@ void writeLights(std::ostringstream& out, const SceneDesc& scene,
   const double radius = 0.5 * glm::length(bounds.upper - bounds.lower);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const LightDesc& light = scene.lights[i];
-    const std::string label = lightLabel(light, i);
+    const std::string label = lightLabel(scene, i);
     out << "// " << label << "\n";
     Color color = light.color;
     if (light.type == LightType::Directional) {
@@ -392,13 +361,13 @@ void writeLights(std::ostringstream& out, const SceneDesc& scene,
       // radius (1 inside radius). radius = falloff = 90 degrees leaves cos^p, (7.4) exactly.
       out << "  spotlight point_at " << vec(mirrored(light.position + light.direction)) << "\n";
       if (light.spotFalloff == SpotFalloff::Exponent) {
-        out << "  radius 90 falloff 90 tightness " << num(light.spotExponent) << "\n";
+        out << "  radius 90 falloff 90 tightness " << exactNumber(light.spotExponent) << "\n";
       } else {
         approximations.note(label +
                             ": the cone's t^2 falloff written as POV-Ray's spline "
                             "(3 - 2t) t^2 between the same angles");
-        out << "  radius " << num(light.innerConeAngle * 180.0 / kPi) << " falloff "
-            << num(light.outerConeAngle * 180.0 / kPi) << " tightness 0\n";
+        out << "  radius " << exactNumber(light.innerConeAngle * 180.0 / kPi) << " falloff "
+            << exactNumber(light.outerConeAngle * 180.0 / kPi) << " tightness 0\n";
       }
     }
     out << end;
@@ -411,13 +380,14 @@ void writeCamera(std::ostringstream& out, const SceneDesc& scene) {
   out << "camera {\n";
   if (c.projection == Projection::Perspective) {
     // `angle` is the horizontal field of view across `right`, crossray's horizontal_fov (5.27).
-    out << "  perspective\n  location " << vec(mirrored(c.eye)) << "\n  right x * " << num(aspect)
-        << "\n  up y\n  sky " << vec(mirrored(c.up)) << "\n  angle "
-        << num(c.horizontalFov * 180.0 / kPi) << "\n";
+    out << "  perspective\n  location " << vec(mirrored(c.eye)) << "\n  right x * "
+        << exactNumber(aspect) << "\n  up y\n  sky " << vec(mirrored(c.up)) << "\n  angle "
+        << exactNumber(c.horizontalFov * 180.0 / kPi) << "\n";
   } else {
     const double width = 2.0 * c.orthoHalfWidth;
-    out << "  orthographic\n  location " << vec(mirrored(c.eye)) << "\n  right x * " << num(width)
-        << "\n  up y * " << num(width / aspect) << "\n  sky " << vec(mirrored(c.up)) << "\n";
+    out << "  orthographic\n  location " << vec(mirrored(c.eye)) << "\n  right x * "
+        << exactNumber(width) << "\n  up y * " << exactNumber(width / aspect) << "\n  sky "
+        << vec(mirrored(c.up)) << "\n";
   }
   out << "  look_at " << vec(mirrored(c.lookAt)) << "\n}\n\n";
 }
@@ -447,10 +417,10 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
                                        ExportApproximations& approximations) {
   const bool beauty = options.variant == ExportVariant::Beauty;
   std::ostringstream out;
-  out << "// " << commentText(mainName) << ": a crossray scene in POV-Ray 3.7 (docs/export.md)";
+  out << "// " << oneLine(mainName) << ": a crossray scene in POV-Ray 3.7 (docs/export.md)";
   if (!beauty) out << ", object ids: rgb <id / 255, distance / CrossrayDepthRange, 0>";
   out << "\n// POV-Ray is left-handed: every z is negated (x and y kept).\n"
-      << "// Render: povray +I" << commentText(mainName) << " +W" << scene.film.width << " +H"
+      << "// Render: povray +I" << oneLine(mainName) << " +W" << scene.film.width << " +H"
       << scene.film.height;
   // n x n samples per pixel (+AM1 +Rn) for the film's n^2; one, at the pixel centre, is -A.
   const long grid = std::lround(std::sqrt(double(scene.film.samplesPerPixel)));
@@ -465,13 +435,13 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
   const double range = depthRange(scene);
   if (!beauty) {
     out << "// Green: the distance from the eye over CrossrayDepthRange (write 16 bits: +FN16).\n"
-        << "#declare CrossrayDepthRange = " << num(range) << ";\n\n";
+        << "#declare CrossrayDepthRange = " << exactNumber(range) << ";\n\n";
   }
   out << "global_settings {\n  assumed_gamma 1.0\n";
   if (beauty) {
     // The camera ray + max_depth bounces; adc_bailout is crossray's ray_weight_cutoff.
     out << "  max_trace_level " << scene.settings.maxDepth + 1 << "\n  adc_bailout "
-        << num(scene.settings.rayWeightCutoff) << "\n  ambient_light " << rgb(scene.ambient)
+        << exactNumber(scene.settings.rayWeightCutoff) << "\n  ambient_light " << rgb(scene.ambient)
         << "\n";
   } else {
     out << "  max_trace_level 1\n  ambient_light rgb 1\n";
@@ -510,7 +480,7 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& object = scene.objects[i];
-    const std::string label = objectLabel(object, i);
+    const std::string label = objectLabel(scene, i);
     out << "// " << label << "\n";
     const Mat4 frame = writeGeometry(out, scene, object, label, options, approximations);
     const Mat4 m = object.objectToWorld.matrix() * frame;

@@ -61,7 +61,7 @@ TEST(PbrtExportCli, ApproximationsArePrintedAsWarnings) {
   const fs::path scene = fs::path(CROSSRAY_SOURCE_DIR) / "scenes" / "shapes_gallery.yaml";
   const CommandResult r = runCrossray("export '" + scene.string() + "' -o gallery.pbrt", dir, dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.err.find("crossray export: warning: approximated: object 'torus': torus "
+  EXPECT_NE(r.err.find("crossray export: warning: approximated: object 8 (torus 'torus'): torus "
                        "tessellated at level"),
             std::string::npos)
       << r.err;

@@ -158,9 +158,10 @@ objects:
   // The attenuation twice (the spot's default is kc = 1), the exponent, the default material.
   ASSERT_EQ(result.approximations.size(), 4u);
   // Objects (and their materials) are written first, then the camera and the lights.
-  EXPECT_NE(result.approximations[1].find("light 'lamp': attenuation (1, 0, 0.25) written as "
-                                          "inverse-square, equal at distance 4"),
-            std::string::npos);
+  EXPECT_NE(
+      result.approximations[1].find("light 1 (point 'lamp'): attenuation (1, 0, 0.25) written as "
+                                    "inverse-square, equal at distance 4"),
+      std::string::npos);
 }
 
 TEST(GltfExport, InstancesShareOneMesh) {

@@ -166,8 +166,9 @@ lights: [{type: point, name: key, position: [0, 3, 4]}]
   const ExportResult result = exportText(yaml);
   ASSERT_EQ(result.approximations.size(), 1u);
   EXPECT_EQ(result.approximations[0],
-            "light 'key': attenuation (1, 0, 0) written as inverse-square, equal at distance 5 "
-            "(Mitsuba's point and spot lights have no constant or linear term)");
+            "light 1 (point 'key'): attenuation (1, 0, 0) written as inverse-square, equal at "
+            "distance 5 (the light to camera.look_at; Mitsuba's point and spot lights have no "
+            "constant or linear term)");
   // Equal at d = 5: I = C0 d^2.
   EXPECT_TRUE(contains(result.files[0].bytes, "<rgb name=\"intensity\" value=\"25, 25, 25\"/>"));
   EXPECT_THROW(exportText(yaml, true), InputError);
@@ -262,10 +263,11 @@ objects:
   EXPECT_EQ(a.files[2].name, "room_meshes/2_sphere.ply");
   EXPECT_EQ(a.approximations,
             (std::vector<std::string>{
-                "light: the book's cos^8 falloff (7.4) written as Mitsuba's linear ramp to "
-                "cutoff_angle 47.02 with the same half-intensity angle",
-                "light: attenuation (1, 0, 0) written as inverse-square, equal at distance 3 "
-                "(Mitsuba's point and spot lights have no constant or linear term)",
+                "light 1 (spot): the book's cos^8 falloff (7.4) written as Mitsuba's linear ramp "
+                "to cutoff_angle 47.0161 with the same half-intensity angle",
+                "light 1 (spot): attenuation (1, 0, 0) written as inverse-square, equal at "
+                "distance 3 (the light to camera.look_at; Mitsuba's point and spot lights have "
+                "no constant or linear term)",
                 "object 1 (torus): tessellated at level 16",
                 "object 2 (sphere): ellipsoid (a sphere under a non-uniform scale) tessellated at "
                 "level 16"}));

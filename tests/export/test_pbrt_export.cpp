@@ -212,7 +212,7 @@ TEST(PbrtExport, TorusIsATriangleMeshWithItsTessellation) {
             double(expected.positions.size() - 1));
   ASSERT_EQ(result.approximations.size(), 1u);
   EXPECT_EQ(result.approximations[0],
-            "object 'ring': torus tessellated at level 2 (pbrt-v4 has no torus)");
+            "object 1 (torus 'ring'): torus tessellated at level 2 (pbrt-v4 has no torus)");
 }
 
 TEST(PbrtExport, CappedCylinderIsATubeAndTwoDisks) {
@@ -243,7 +243,7 @@ TEST(PbrtExport, SpotConeAnglesAndBookLightScale) {
   EXPECT_NEAR(spot->find("scale")->numbers.at(0), kPi / 2.0, 1e-8);
   ASSERT_EQ(result.approximations.size(), 1u);
   EXPECT_EQ(result.approximations[0],
-            "light 'beam': the cone's t^2 falloff between its angles is written as pbrt's "
+            "light 1 (spot 'beam'): the cone's t^2 falloff between its angles is written as pbrt's "
             "smoothstep (the same angles)");
 }
 
@@ -295,20 +295,21 @@ objects:
                        [&](const std::string& n) { return n.rfind(start, 0) == 0; });
   };
   EXPECT_TRUE(has("render.max_depth 2: pbrt's path tracer adds"));
-  EXPECT_TRUE(has("render.background [ 0.1 0.2 0.3 ]: written as pbrt's infinite light"));
-  EXPECT_TRUE(has("ambient [ 0.1 0.1 0.1 ]: dropped"));
+  EXPECT_TRUE(has("render.background (0.1, 0.2, 0.3): written as pbrt's infinite light"));
+  EXPECT_TRUE(has("ambient (0.1, 0.1, 0.1): dropped"));
   EXPECT_TRUE(
-      has("lights[0]: attenuation [ 1 0 0 ] written as pbrt's inverse-square falloff, "
-          "equal at distance 5"));
-  EXPECT_TRUE(has("light 'old': spot_exponent 2 (cos^p, the book's spot) written as pbrt's cone"));
+      has("light 1 (point): attenuation (1, 0, 0) written as inverse-square, equal at "
+          "distance 5 (the light to camera.look_at; pbrt's point and spot lights"));
+  EXPECT_TRUE(
+      has("light 2 (spot 'old'): spot_exponent 2 (cos^p, the book's spot) written as pbrt's cone"));
   EXPECT_TRUE(has("material 'shiny': the Blinn-Phong highlight"));
   EXPECT_TRUE(has("material 'steel': Cook-Torrance (Beckmann roughness 0.2, 0.2)"));
-  EXPECT_TRUE(has("object 'cone': cone tessellated at level 16"));
-  EXPECT_TRUE(has("light 'old': attenuation [ 1 0 0 ]"));
+  EXPECT_TRUE(has("object 1 (cone 'cone'): cone tessellated at level 16"));
+  EXPECT_TRUE(has("light 2 (spot 'old'): attenuation (1, 0, 0)"));
   // Identity: far 1000 times the Frobenius norm sqrt(3) of the inverse.
   EXPECT_TRUE(
-      has("object 'ground': the infinite plane written as a square of half-size "
-          "1732.05081 around the camera"));
+      has("object 2 (plane 'ground'): the infinite plane written as a square of half-size "
+          "1732.05 around the camera"));
   EXPECT_EQ(notes.size(), 10u) << ::testing::PrintToString(notes);
   const pbrt_syntax::Parsed parsed = pbrt_syntax::parse(text(result));
   EXPECT_TRUE(parsed.errors.empty()) << parsed.errors.front();
@@ -334,9 +335,10 @@ TEST(PbrtExport, StrictRefusesTheFirstApproximation) {
     exportYaml("render: {max_depth: 0}\nobjects:\n  - {name: c, shape: cone}\n", true);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "object 'c': cone tessellated at level 16 (pbrt-v4 has no cone) (approximated; "
-              "--strict refuses approximations)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        "object 1 (cone 'c'): cone tessellated at level 16 (pbrt-v4 has no cone) (approximated; "
+        "--strict refuses approximations)");
   }
 }
 

@@ -1,0 +1,107 @@
+#include "export/export_common.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "math/errors.hpp"
+
+namespace crossray {
+
+namespace {
+
+std::string labelled(std::string_view what, std::size_t index, std::string_view kind,
+                     const std::string& name) {
+  std::string label(what);
+  label.append(" ").append(std::to_string(index + 1)).append(" (").append(kind);
+  if (!name.empty()) label.append(" '").append(oneLine(name)).append("'");
+  return label.append(")");
+}
+
+std::string_view lightTypeName(LightType type) {
+  switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+  }
+  return "light";
+}
+
+}  // namespace
+
+std::string oneLine(const std::string& name) {
+  std::string text = name;
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return text;
+}
+
+double finiteNumber(double value) {
+  if (!std::isfinite(value)) {
+    throw InputError("export: the scene gives a number that is not finite (" + noteNumber(value) +
+                     "), which no target can hold: are its values too large?");
+  }
+  return value;
+}
+
+std::string exactNumber(double value) {
+  if (finiteNumber(value) == 0.0) return "0";  // no "-0"
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string noteNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string noteTriple(const Vec3& v) {
+  std::string text = "(";
+  text.append(noteNumber(v.x)).append(", ").append(noteNumber(v.y)).append(", ");
+  return text.append(noteNumber(v.z)).append(")");
+}
+
+double maxComponent(const Vec3& v) { return std::max({v.x, v.y, v.z}); }
+
+std::string objectLabel(const SceneDesc& scene, std::size_t index) {
+  const ObjectDesc& object = scene.objects[index];
+  const std::string kind = object.mesh ? "mesh" : std::string(object.shape->typeName());
+  return labelled("object", index, kind, object.name);
+}
+
+std::string lightLabel(const SceneDesc& scene, std::size_t index) {
+  const LightDesc& light = scene.lights[index];
+  return labelled("light", index, lightTypeName(light.type), light.name);
+}
+
+std::string materialLabel(const MaterialDesc& material) {
+  return std::string("material '").append(oneLine(material.name)).append("'");
+}
+
+double lambertLightScale(const SceneDesc& scene) {
+  return scene.settings.lambert == LambertNormalization::Book ? kPi : 1.0;
+}
+
+double inverseSquareScale(const SceneDesc& scene, const LightDesc& light, const std::string& label,
+                          std::string_view lights, ExportApproximations& approximations) {
+  const Vec3& k = light.attenuation;
+  if (k.x == 0.0 && k.y == 0.0) return 1.0 / k.z;  // C0 / (kq d^2) = (C0 / kq) / d^2
+  double d = glm::length(scene.camera.lookAt - light.position);
+  if (!(d > 0.0)) d = 1.0;
+  approximations.note(label + ": attenuation " + noteTriple(k) +
+                      " written as inverse-square, equal at distance " + noteNumber(d) +
+                      " (the light to camera.look_at; " + std::string(lights) +
+                      " have no constant or linear term)");
+  return finiteNumber(d * d / (k.x + k.y * d + k.z * d * d));
+}
+
+double spotExponentAngle(double exponent, double level) {
+  return std::acos(std::pow(level, 1.0 / exponent));
+}
+
+}  // namespace crossray

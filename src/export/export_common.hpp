@@ -1,0 +1,56 @@
+#pragma once
+// What every exporter needs the same way (docs/export.md): the text of numbers, the labels
+// that name scene elements in approximation notes, and crossray's light terms restated for
+// targets that lack them: the book's Lambert term without 1/pi (7.6), the attenuation
+// (kc, kl, kq) of (7.3) and the spot exponent of (7.4).
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "export/export.hpp"
+
+namespace crossray {
+
+// `value`, or InputError for NaN or an infinity, which no target's format holds: every number
+// an exporter writes passes here (a derived value can overflow, e.g. a squared distance).
+double finiteNumber(double value);
+
+// The shortest decimal that reads back as the same double (std::to_chars): deterministic, and
+// it loses nothing. -0 is written "0". Not finite: InputError (finiteNumber).
+std::string exactNumber(double value);
+
+// Six significant digits, for notes people read.
+std::string noteNumber(double value);
+// "(x, y, z)" of noteNumber.
+std::string noteTriple(const Vec3& v);
+
+double maxComponent(const Vec3& v);
+
+// `name` with its control characters as spaces: one line, for a line comment.
+std::string oneLine(const std::string& name);
+
+// The names of scene elements in notes and in the files' comments: "object 3 (torus 'ring')"
+// (1 + its index, as crossray's id AOV; its shape, or "mesh"), "light 1 (spot 'key')",
+// "material 'clay'". Control characters of a name are shown as spaces, so a label is one line.
+std::string objectLabel(const SceneDesc& scene, std::size_t index);
+std::string lightLabel(const SceneDesc& scene, std::size_t index);
+std::string materialLabel(const MaterialDesc& material);
+
+// What a light's intensity is multiplied by for a target whose diffuse BSDF is R/pi: pi under
+// `lambert: book` (the book's D (N.L), 7.6, is (D/pi) (N.L) pi), 1 under `lambert: normalized`.
+double lambertLightScale(const SceneDesc& scene);
+
+// The factor s that writes a point or spot light's C0 / (kc + kl d + kq d^2) (7.3) as a
+// target's inverse-square I / d^2 with I = s C0: exactly 1 / kq when kc = kl = 0; otherwise the
+// two agree at d = the light's distance to camera.look_at (1 where that is 0), which is noted
+// for `label`, saying that `lights` (the target's, e.g. "glTF lights") have no constant or
+// linear term.
+double inverseSquareScale(const SceneDesc& scene, const LightDesc& light, const std::string& label,
+                          std::string_view lights, ExportApproximations& approximations);
+
+// The angle from a spot's axis at which the book's cos^p falloff (7.4) has fallen to `level`
+// (0 < level < 1, p > 0): acos(level^(1/p)). Each target approximates cos^p by its own cone
+// falloff, whose angles this gives.
+double spotExponentAngle(double exponent, double level);
+
+}  // namespace crossray
