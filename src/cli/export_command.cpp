@@ -13,6 +13,7 @@
 #include "export/export.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
+#include "math/input_files.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -22,12 +23,35 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void writeExport(const fs::path& mainPath, const ExportResult& result) {
-  const fs::path folder = mainPath.parent_path();
+// Where each file of the export goes: the main file (files[0]) at -o, side files beside it.
+std::vector<fs::path> exportPaths(const fs::path& mainPath, const ExportResult& result) {
+  std::vector<fs::path> paths;
+  for (std::size_t i = 0; i < result.files.size(); ++i)
+    paths.push_back(i == 0 ? mainPath : mainPath.parent_path() / fs::path(result.files[i].name));
+  return paths;
+}
+
+// An export never overwrites a file its scene was read from: not with its main file, nor with
+// a side file (a glTF scene's b.bin, exported with -o b.gltf, would be its buffer).
+void refuseExportOverInputs(const std::vector<fs::path>& paths, const SceneDesc& scene) {
+  const std::vector<std::string> inputs = sceneInputFiles(scene);
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (const std::string& input : inputs) {
+      if (!sameFile(paths[i].string(), input)) continue;
+      const std::string what =
+          i == 0 ? "-o " + paths[0].string()
+                 : "the side file " + paths[i].string() + " of -o " + paths[0].string();
+      throw InputError(what + " is the input file " + input +
+                       " (by device and inode): refusing to overwrite an input");
+    }
+  }
+}
+
+void writeExport(const std::vector<fs::path>& paths, const ExportResult& result) {
   // Side files first, the main file (files[0]) last.
   for (std::size_t i = result.files.size(); i-- > 0;) {
     const ExportedFile& file = result.files[i];
-    const fs::path path = i == 0 ? mainPath : folder / fs::path(file.name);
+    const fs::path& path = paths[i];
     if (i > 0 && !path.parent_path().empty()) {
       std::error_code ec;
       fs::create_directories(path.parent_path(), ec);
@@ -84,7 +108,7 @@ int runExport(int argc, char** argv) {
     }
   }
   ExportOptions options;
-  options.tessellationLevel = args.intValue("tessellation", 1, 1024);
+  options.tessellationLevel = args.intValue("tessellation", 1, kMaxTessellationLevel);
   options.strict = args.has("strict");
   if (const auto variant = args.value("variant")) {
     if (*variant == "ids") {
@@ -104,7 +128,6 @@ int runExport(int argc, char** argv) {
       gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
   if (const auto size = filmSize.over(scene.film.width, scene.film.height))
     resizeFilm(scene, size->width, size->height);
-  refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray export: warning: " << warning << "\n";
 
@@ -112,11 +135,16 @@ int runExport(int argc, char** argv) {
       exportScene(scene, *format, fs::path(out).filename().string(), options);
   for (const std::string& note : result.approximations)
     std::cerr << "crossray export: warning: approximated: " << note << "\n";
-  writeExport(fs::path(out), result);
+  const std::vector<fs::path> paths = exportPaths(fs::path(out), result);
+  refuseExportOverInputs(paths, scene);
+  writeExport(paths, result);
   std::cout << "crossray export: wrote " << out;
-  if (result.files.size() > 1) std::cout << " and " << result.files.size() - 1 << " side files";
-  std::cout << " (" << exportFormatName(*format) << ", " << result.approximations.size()
-            << " approximations)\n";
+  const std::size_t sideFiles = result.files.size() - 1;
+  if (sideFiles > 0)
+    std::cout << " and " << sideFiles << (sideFiles == 1 ? " side file" : " side files");
+  const std::size_t notes = result.approximations.size();
+  std::cout << " (" << exportFormatName(*format) << ", " << notes
+            << (notes == 1 ? " approximation)\n" : " approximations)\n");
   return kExitSuccess;
 }
 
