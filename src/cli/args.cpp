@@ -178,8 +178,14 @@ std::string Args::helpText() const {
       left.resize(28, ' ');
     else
       left += "  ";
-    out << left << o.help << (also.empty() ? "" : also + ")")
-        << (o.repeatable ? " (repeatable)" : "") << "\n";
+    // A description written on several lines keeps its column on each.
+    std::string help;
+    for (const char c : o.help) {
+      help += c;
+      if (c == '\n') help.append(left.size(), ' ');
+    }
+    out << left << help << (also.empty() ? "" : also + ")") << (o.repeatable ? " (repeatable)" : "")
+        << "\n";
   }
   return out.str();
 }

@@ -308,5 +308,29 @@ TEST(OptionsCli, CommonSpellingsOfTheOptions) {
   EXPECT_NE(diff.out.find("\n  -o, --output FILE "), std::string::npos);
 }
 
+// An option's description written on several lines keeps its column on each: every line of
+// "options:" is indented, a continuation line as far as the descriptions start (28 columns).
+TEST(OptionsCli, WrappedDescriptionsKeepTheirColumn) {
+  const fs::path dir = outputDir("wrapped-help");
+  for (const std::string command : {"trace", "raster", "diff", "check", "report", "export"}) {
+    const CommandResult help = crossray(command + " --help", dir);
+    ASSERT_EQ(help.exitCode, 0) << command;
+    const std::size_t options = help.out.find("\noptions:\n");
+    ASSERT_NE(options, std::string::npos) << command;
+    std::size_t start = options + 10;
+    while (start < help.out.size()) {
+      const std::size_t end = help.out.find('\n', start);
+      const std::string line = help.out.substr(start, end - start);
+      EXPECT_EQ(line.rfind("  ", 0), 0u) << command << ": '" << line << "'";
+      start = end + 1;
+    }
+  }
+  const CommandResult exportHelp = crossray("export --help", dir);
+  EXPECT_NE(exportHelp.out.find("object ids and eye distances as flat\n" + std::string(28, ' ') +
+                                "colours, for the geometry check"),
+            std::string::npos)
+      << exportHelp.out;
+}
+
 }  // namespace
 }  // namespace crossray
