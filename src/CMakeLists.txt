@@ -3,7 +3,7 @@
 # checks it) and it points one way:
 #   math -> geometry -> {input, accel}          shading (GLM only: the shared C++/GLSL source)
 #   math -> frame (the frame both renderers fill)
-#   input (every file crossray did not write) -> {texture, scene, image}
+#   input (every file crossray did not write) -> {texture, scene, export, image}
 #   {geometry, input, shading, texture} -> scene -> {trace, raster} -> check
 #   scene -> export (other renderers' formats) -> cli
 #   {accel, frame, shading, texture} -> trace       {frame, shading} -> raster
