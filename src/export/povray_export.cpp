@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "export/export_common.hpp"
@@ -40,6 +41,16 @@ std::string rgb(const Vec3& c) { return "rgb " + vec(c); }
 
 // crossray's world to POV-Ray's (the mirror in z above).
 Vec3 mirrored(const Vec3& v) { return {v.x, v.y, -v.z}; }
+
+// The comment line before each light and object: "object 3 'ring'" (1 + its index, its name
+// on one line). The peer tests name the id variant's objects from these lines
+// (tools/peers/common.py, object_names), so their form stays as it is.
+std::string commentLine(std::string_view what, std::size_t index, const std::string& name) {
+  std::string text = "// ";
+  text.append(what).append(" ").append(std::to_string(index + 1));
+  if (!name.empty()) text.append(" '").append(oneLine(name)).append("'");
+  return text.append("\n");
+}
 
 bool isGrey(const Color& c) { return c.x == c.y && c.y == c.z; }
 
@@ -343,7 +354,7 @@ void writeLights(std::ostringstream& out, const SceneDesc& scene,
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const LightDesc& light = scene.lights[i];
     const std::string label = lightLabel(scene, i);
-    out << "// " << label << "\n";
+    out << commentLine("light", i, light.name);
     Color color = light.color;
     if (light.type == LightType::Directional) {
       // Parallel light from outside every bounded object, so each can shadow.
@@ -481,7 +492,7 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& object = scene.objects[i];
     const std::string label = objectLabel(scene, i);
-    out << "// " << label << "\n";
+    out << commentLine("object", i, object.name);
     const Mat4 frame = writeGeometry(out, scene, object, label, options, approximations);
     const Mat4 m = object.objectToWorld.matrix() * frame;
     if (beauty) {

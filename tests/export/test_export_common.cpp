@@ -104,8 +104,8 @@ TEST(ExportCommon, MitsubaAttributesAndCommentsHoldAnyName) {
 
 TEST(ExportCommon, PovRayCommentsAreOneLine) {
   const std::string text = exportYaml(kNamedScene, ExportFormat::PovRay, "a.pov").files[0].bytes;
-  EXPECT_TRUE(contains(text, "\n// object 1 (torus 'ring AttributeEnd \"')\ntorus {")) << text;
-  EXPECT_TRUE(contains(text, "\n// light 1 (point 'k\"ey\\')\nlight_source {")) << text;
+  EXPECT_TRUE(contains(text, "\n// object 1 'ring AttributeEnd \"'\ntorus {")) << text;
+  EXPECT_TRUE(contains(text, "\n// light 1 'k\"ey\\'\nlight_source {")) << text;
 }
 
 TEST(ExportCommon, GltfNamesAreJsonStrings) {

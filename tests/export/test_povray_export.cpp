@@ -25,7 +25,7 @@ bool contains(const std::string& text, const std::string& line) {
 TEST(PovRayExport, TranslatedSphereIsMirroredInZ) {
   const std::string text = exportText(
       "objects: [{name: ball, shape: sphere, radius: 2, transform: [translate: [1, 2, 3]]}]");
-  EXPECT_TRUE(contains(text, "// object 1 (sphere 'ball')\nsphere { <0, 0, 0>, 2\n")) << text;
+  EXPECT_TRUE(contains(text, "// object 1 'ball'\nsphere { <0, 0, 0>, 2\n")) << text;
   // F M with F = diag(1, 1, -1): the z column and the z translation negated.
   EXPECT_TRUE(contains(text, "  matrix <1, 0, 0, 0, 1, 0, 0, 0, -1, 1, 2, -3>\n}\n")) << text;
 }
