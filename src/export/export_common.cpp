@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "math/errors.hpp"
+#include "math/memory_budget.hpp"
+#include "scene/raster_tessellation.hpp"
 
 namespace crossray {
 
@@ -98,6 +100,16 @@ double inverseSquareScale(const SceneDesc& scene, const LightDesc& light, const 
                       " (the light to camera.look_at; " + std::string(lights) +
                       " have no constant or linear term)");
   return finiteNumber(d * d / (k.x + k.y * d + k.z * d * d));
+}
+
+TriangleMesh ExportTessellations::tessellate(const SceneDesc& scene, const ObjectDesc& object,
+                                             int level, const std::string& label) {
+  TriangleMesh mesh = rasterTessellation(scene, object, level);
+  // Each mesh in double precision (positions, normals, tangents, uvs: 88 bytes a vertex, 12 a
+  // triangle) and its copy in the file: as text up to some 128 bytes a vertex and 40 a triangle.
+  bytes_ += 216.0 * double(mesh.positions.size()) + 52.0 * double(mesh.triangles.size());
+  checkMemoryBudget(bytes_, "the export's tessellated meshes up to " + label);
+  return mesh;
 }
 
 double spotExponentAngle(double exponent, double level) {

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "export/export.hpp"
+#include "geometry/mesh.hpp"
 
 namespace crossray {
 
@@ -52,5 +53,19 @@ double inverseSquareScale(const SceneDesc& scene, const LightDesc& light, const 
 // (0 < level < 1, p > 0): acos(level^(1/p)). Each target approximates cos^p by its own cone
 // falloff, whose angles this gives.
 double spotExponentAngle(double exponent, double level);
+
+// The tessellations of one export, held to the memory budget (math/memory_budget.hpp) as the
+// raster path holds its uploads: an export at a high level of many objects fails with a clear
+// input error (exit 2) instead of running out of memory.
+class ExportTessellations {
+ public:
+  // The object's shape at `level` (rasterTessellation: the raster path's mesh, the plane cut to
+  // the camera's view); its memory is added to the export's and checked, naming `label`.
+  TriangleMesh tessellate(const SceneDesc& scene, const ObjectDesc& object, int level,
+                          const std::string& label);
+
+ private:
+  double bytes_ = 0.0;
+};
 
 }  // namespace crossray

@@ -17,7 +17,6 @@
 #include "export/export_formats.hpp"
 #include "input/file_read.hpp"
 #include "math/errors.hpp"
-#include "scene/raster_tessellation.hpp"
 
 namespace crossray {
 
@@ -223,7 +222,7 @@ class GltfWriter {
       notes_.note(who + ": the unbounded plane is written as its part under the camera's view " +
                   "(the raster pipeline's mesh)");
     }
-    return rasterTessellation(scene_, object, level);
+    return tessellations_.tessellate(scene_, object, level, who);
   }
 
   int objectNode(const ObjectDesc& object, std::size_t index) {
@@ -663,6 +662,7 @@ class GltfWriter {
   std::map<std::pair<int, int>, int> textures_;
   std::vector<ExportedFile> sideFiles_;
   std::set<std::string> used_;
+  ExportTessellations tessellations_;
 };
 
 }  // namespace

@@ -16,7 +16,6 @@
 #include "geometry/shapes/rectangle.hpp"
 #include "geometry/shapes/sphere.hpp"
 #include "math/errors.hpp"
-#include "scene/raster_tessellation.hpp"
 
 namespace crossray {
 
@@ -524,7 +523,7 @@ class MitsubaWriter {
           // Flat shapes tessellate exactly; curved ones become chords.
           notes_.note(label + ": tessellated at level " + std::to_string(level));
         }
-        file = meshFile(index, rasterTessellation(scene_, object, level), kind);
+        file = meshFile(index, tessellations_.tessellate(scene_, object, level, label), kind);
       }
       open("<shape type=\"ply\" id=\"" + id + "\">");
       line("<string name=\"filename\" value=\"" + attributeText(file) + "\"/>");
@@ -554,6 +553,7 @@ class MitsubaWriter {
   std::string bsdfId_;  // the id the next openBsdf writes
   std::vector<ExportedFile> files_;
   std::map<const TriangleMesh*, std::string> meshFiles_;
+  ExportTessellations tessellations_;
 };
 
 }  // namespace

@@ -410,10 +410,10 @@ class PbrtWriter {
       approximations_.note(label + ": " + std::string(shape.typeName()) + " tessellated at level " +
                            std::to_string(level) + " (pbrt-v4 has no " +
                            std::string(shape.typeName()) + ")");
-      writeTriangleMesh(shape.tessellate(level));
+      writeTriangleMesh(tessellations_.tessellate(scene_, object, level, label));
     } else {
       // Box, rectangle, triangle: flat faces, so their tessellation is the shape itself.
-      writeTriangleMesh(shape.tessellate(1));
+      writeTriangleMesh(tessellations_.tessellate(scene_, object, 1, label));
     }
   }
 
@@ -470,6 +470,7 @@ class PbrtWriter {
   const SceneDesc& scene_;
   const ExportOptions& options_;
   ExportApproximations& approximations_;
+  ExportTessellations tessellations_;
   std::string imageName_;
   std::string out_;
 };

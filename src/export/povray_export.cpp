@@ -101,7 +101,7 @@ void writeMesh2(std::ostringstream& out, const TriangleMesh& mesh) {
 // Returns the object-space frame its primitive needs before the object's own transform.
 Mat4 writeGeometry(std::ostringstream& out, const SceneDesc& scene, const ObjectDesc& object,
                    const std::string& label, const ExportOptions& options,
-                   ExportApproximations& approximations) {
+                   ExportTessellations& tessellations, ExportApproximations& approximations) {
   if (object.mesh) {
     writeMesh2(out, *object.mesh);
     return Mat4(1.0);
@@ -138,7 +138,7 @@ Mat4 writeGeometry(std::ostringstream& out, const SceneDesc& scene, const Object
     approximations.note(label + ": shape '" + std::string(shape.typeName()) +
                         "' has no POV-Ray primitive; written as a mesh2 at tessellation level " +
                         std::to_string(level));
-    writeMesh2(out, shape.tessellate(level));
+    writeMesh2(out, tessellations.tessellate(scene, object, level, label));
   }
   return Mat4(1.0);
 }
@@ -489,11 +489,13 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
                                   [&](const ObjectDesc& o) { return o.material == i; });
     if (used) textures[i] = texture(scene, scene.materials[i], approximations);
   }
+  ExportTessellations tessellations;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& object = scene.objects[i];
     const std::string label = objectLabel(scene, i);
     out << commentLine("object", i, object.name);
-    const Mat4 frame = writeGeometry(out, scene, object, label, options, approximations);
+    const Mat4 frame =
+        writeGeometry(out, scene, object, label, options, tessellations, approximations);
     const Mat4 m = object.objectToWorld.matrix() * frame;
     if (beauty) {
       out << "  " << textures[object.material] << "  " << povMatrix(m) << "\n}\n";

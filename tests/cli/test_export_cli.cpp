@@ -2,6 +2,7 @@
 // main file or with a side file), its summary line, and its bound on --tessellation.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "cli/cli_test_support.hpp"
@@ -50,6 +51,29 @@ TEST(ExportCli, TessellationIsBoundedAsInSceneFiles) {
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("--tessellation"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "s.xml"));
+}
+
+TEST(ExportCli, TessellationsAreHeldToTheMemoryBudget) {
+  const fs::path dir = freshOutputDir("ExportCli", "MemoryBudget");
+  {
+    std::ofstream scene(dir / "ring.yaml");
+    scene << "objects: [{shape: torus, major_radius: 1, minor_radius: 0.25}]\n";
+  }
+  // Level 64: 257^2 vertices, some 14 MB planned (216 bytes a vertex, 52 a triangle).
+  const CommandResult small = runCrossray("export ring.yaml --tessellation 64 -o small.pbrt", dir,
+                                          dir, "CROSSRAY_MEMORY_LIMIT=64M");
+  EXPECT_EQ(small.exitCode, 0) << small.err;
+  // Level 256: 1025^2 vertices, some 330 MB: more than 64 MiB, refused before anything is
+  // written, by every format that tessellates a torus (POV-Ray has a torus primitive).
+  for (const std::string out : {"ring.xml", "ring.pbrt", "ring.gltf"}) {
+    const CommandResult r = runCrossray("export ring.yaml --tessellation 256 -o " + out, dir, dir,
+                                        "CROSSRAY_MEMORY_LIMIT=64M");
+    EXPECT_EQ(r.exitCode, 2) << out << ": " << r.err;
+    EXPECT_NE(r.err.find("the export's tessellated meshes up to object 1 (torus) needs "),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / out)) << out;
+  }
 }
 
 }  // namespace
