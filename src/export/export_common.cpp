@@ -85,6 +85,12 @@ std::string materialLabel(const MaterialDesc& material) {
   return std::string("material '").append(oneLine(material.name)).append("'");
 }
 
+std::vector<bool> usedMaterials(const SceneDesc& scene) {
+  std::vector<bool> used(scene.materials.size(), false);
+  for (const ObjectDesc& object : scene.objects) used[object.material] = true;
+  return used;
+}
+
 double lambertLightScale(const SceneDesc& scene) {
   return scene.settings.lambert == LambertNormalization::Book ? kPi : 1.0;
 }

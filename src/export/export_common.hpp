@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "export/export.hpp"
 #include "geometry/mesh.hpp"
@@ -36,6 +37,9 @@ std::string oneLine(const std::string& name);
 std::string objectLabel(const SceneDesc& scene, std::size_t index);
 std::string lightLabel(const SceneDesc& scene, std::size_t index);
 std::string materialLabel(const MaterialDesc& material);
+
+// For each material of the scene, whether an object uses it (only those are written).
+std::vector<bool> usedMaterials(const SceneDesc& scene);
 
 // What a light's intensity is multiplied by for a target whose diffuse BSDF is R/pi: pi under
 // `lambert: book` (the book's D (N.L), 7.6, is (D/pi) (N.L) pi), 1 under `lambert: normalized`.

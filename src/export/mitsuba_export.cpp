@@ -139,8 +139,7 @@ class MitsubaWriter {
     sensor();
     environment();
     for (std::size_t i = 0; i < scene_.lights.size(); ++i) emitter(i);
-    std::vector<bool> used(scene_.materials.size(), false);
-    for (const ObjectDesc& object : scene_.objects) used[object.material] = true;
+    const std::vector<bool> used = usedMaterials(scene_);
     for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
       if (used[i]) material(i);
     }

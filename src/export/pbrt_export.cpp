@@ -249,8 +249,7 @@ class PbrtWriter {
   }
 
   void writeMaterials() {
-    std::vector<bool> used(scene_.materials.size(), false);
-    for (const ObjectDesc& object : scene_.objects) used[object.material] = true;
+    const std::vector<bool> used = usedMaterials(scene_);
     for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
       if (used[i]) writeMaterial(scene_.materials[i]);
     }

@@ -484,10 +484,9 @@ std::vector<ExportedFile> exportPovRay(const SceneDesc& scene, const std::string
   }
 
   std::vector<std::string> textures(scene.materials.size());
+  const std::vector<bool> used = usedMaterials(scene);
   for (std::size_t i = 0; beauty && i < scene.materials.size(); ++i) {
-    const bool used = std::any_of(scene.objects.begin(), scene.objects.end(),
-                                  [&](const ObjectDesc& o) { return o.material == i; });
-    if (used) textures[i] = texture(scene, scene.materials[i], approximations);
+    if (used[i]) textures[i] = texture(scene, scene.materials[i], approximations);
   }
   ExportTessellations tessellations;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
