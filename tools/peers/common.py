@@ -1,6 +1,7 @@
 """What every peer comparison shares: running commands, reading images through oiiotool,
-crossray's own id and depth passes, the id comparison with its per-object coverage table, the
-heat map of differing pixels and the report page (crossray report, docs/references.md)."""
+crossray's own id and depth passes (and a peer's written alike), the pixels away from
+silhouettes, the id comparison with its per-object coverage table, the heat map of differing
+pixels and the report page (crossray report, docs/references.md)."""
 import json
 import re
 import os
@@ -32,9 +33,10 @@ def unavailable(message):
     return 1 if os.environ.get("CI") == "true" else 77
 
 
-def run(command):
-    """Runs a command; its output on failure."""
-    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+def run(command, cwd=None):
+    """Runs a command (in `cwd` if given); returns its output, stops with it on failure."""
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          cwd=cwd)
     if done.returncode != 0:
         raise SystemExit(f"failed ({done.returncode}): {' '.join(command)}\n{done.stdout[-3000:]}")
     return done.stdout
@@ -65,30 +67,52 @@ def read_pixels(path, oiiotool="oiiotool"):
 
 
 def crossray_ids(crossray, scene, width, height, work, shown=False, oiiotool="oiiotool"):
-    """crossray's id and depth AOVs at one sample per pixel centre (--spp 1); with `shown`, the
-    id pass as an image for the report too."""
+    """crossray's id and depth AOVs at one sample per pixel centre (--spp 1), height None for
+    the scene's aspect; with `shown`, the id pass as an image for the report too."""
     exr = os.path.join(work, "crossray_ids.exr")
-    run([crossray, "trace", scene, "-o", exr, "--width", str(width), "--height", str(height),
-         "--spp", "1", "--max-depth", "0", "--shadows", "off", "--aov", "depth,id", "--quiet",
-         "--z-miss", "0"])
+    size = ["--width", str(width)] + (["--height", str(height)] if height is not None else [])
+    run([crossray, "trace", scene, "-o", exr, *size, "--spp", "1", "--max-depth", "0",
+         "--shadows", "off", "--aov", "depth,id", "--quiet", "--z-miss", "0"])
+    # The reference: no tolerance of its own.
+    return read_ids(exr, "crossray ids", None, shown, oiiotool)
+
+
+def read_ids(exr, label, depth_tolerance, shown=False, oiiotool="oiiotool"):
+    """The Ids of an EXR with the channels "id" and "Z" (crossray's AOVs, or a peer's written
+    alike); with `shown`, the ids / 255 in an 8-bit file beside it, labelled `label`."""
     w, h, names, pixels = read_pixels(exr, oiiotool)
     i_id, i_z = names.index("id"), names.index("Z")
     ids = [int(p[i_id]) for p in pixels]
     depth = [p[i_z] if p[i_id] else None for p in pixels]
     images = []
     if shown:
-        # Ids / 255 in an 8-bit file, as the peers show theirs.
-        png = os.path.join(work, "crossray_ids.png")
+        png = os.path.splitext(exr)[0] + ".png"
         run([oiiotool, exr, "--ch", "id,id,id", "--mulc", repr(1.0 / 255.0), "-d", "uint8", "-o",
              png])
-        images.append(("crossray ids", png, "display"))
-    return Ids(w, h, ids, depth, None, images)  # the reference: no tolerance of its own
+        images.append((label, png, "display"))
+    return Ids(w, h, ids, depth, depth_tolerance, images)
 
 
-def compare_ids(names, ours, peer, peer_title):
-    """Counts the pixels whose ids differ and the depth errors where they agree. Returns a dict:
-    "text" (the summary and the per-object coverage table, to print), "total", "differing"
-    (their pixel indices), "depth_outside", "worst_depth" (of the tolerance) and "rows"."""
+def interior(ids, width, height):
+    """Per pixel (row by row from the top), whether its 3 x 3 neighbourhood (clamped at the
+    image border) holds one id: the pixels away from silhouettes."""
+    out = []
+    for y in range(height):
+        rows = [ids[r * width:(r + 1) * width] for r in (max(y - 1, 0), y, min(y + 1, height - 1))]
+        for x in range(width):
+            left, right = max(x - 1, 0), min(x + 1, width - 1)
+            centre = rows[1][x]
+            out.append(all(row[left] == centre and row[x] == centre and row[right] == centre
+                           for row in rows))
+    return out
+
+
+def compare_ids(names, ours, peer, peer_title, depth_mask=None):
+    """Counts the pixels whose ids differ and the depth errors where they agree (and where
+    depth_mask, one bool per pixel, is true, if given). Returns a dict: "text" (the summary and
+    the per-object coverage table, to print), "total", "differing" (their pixel indices),
+    "depth_compared", "depth_outside" (pixel counts), "worst_depth" (of the tolerance) and
+    "rows"."""
     if (ours.width, ours.height) != (peer.width, peer.height):
         raise SystemExit(f"id passes differ in size: crossray {ours.width}x{ours.height}, "
                          f"{peer_title} {peer.width}x{peer.height}")
@@ -97,7 +121,7 @@ def compare_ids(names, ours, peer, peer_title):
     peer_pixels = [0] * count
     wrong = [0] * count  # pixels crossray gives to this object and the peer does not
     differing = []
-    depth_outside = 0
+    depth_compared = depth_outside = 0
     worst_depth = 0.0  # the largest |error| / tolerance
     for i, (a, b) in enumerate(zip(ours.ids, peer.ids)):
         if a >= count or b >= count:
@@ -107,7 +131,8 @@ def compare_ids(names, ours, peer, peer_title):
         if a != b:
             differing.append(i)
             wrong[a] += 1
-        elif a and peer.depth is not None:
+        elif a and peer.depth is not None and (depth_mask is None or depth_mask[i]):
+            depth_compared += 1
             d0, d1 = ours.depth[i], peer.depth[i]
             tolerance = peer.depth_tolerance(d0)
             ratio = abs(d1 - d0) / tolerance
@@ -119,8 +144,8 @@ def compare_ids(names, ours, peer, peer_title):
     line = (f"coverage ({ours.width}x{ours.height}, one ray per pixel centre): "
             f"{len(differing)} of {total} pixels differ")
     if peer.depth is not None:
-        line += (f"; depth outside its tolerance at {depth_outside} pixels (worst "
-                 f"{worst_depth:.3f} of the tolerance)")
+        line += (f"; depth outside its tolerance at {depth_outside} of {depth_compared} pixels "
+                 f"(worst {worst_depth:.3f} of the tolerance)")
     out.append(line)
     out.append(f"  {'id':>3}  {'object':<24} {'crossray':>9} {peer_title:>9} {'differ':>7}")
     rows = []
@@ -129,7 +154,8 @@ def compare_ids(names, ours, peer, peer_title):
                    f"{wrong[i]:>7}")
         rows.append((i, name, ours_pixels[i], peer_pixels[i], wrong[i]))
     return {"text": "\n".join(out), "total": total, "differing": differing,
-            "depth_outside": depth_outside, "worst_depth": worst_depth, "rows": rows}
+            "depth_compared": depth_compared, "depth_outside": depth_outside,
+            "worst_depth": worst_depth, "rows": rows}
 
 
 def write_heat_map(path, width, height, differing, oiiotool="oiiotool"):
@@ -144,13 +170,17 @@ def write_heat_map(path, width, height, differing, oiiotool="oiiotool"):
     os.remove(ppm)
 
 
-def object_names(pov_path):
-    """'background' and the object names (id = position) of an export's
-    `// object N 'name'` lines (every exporter's id variant writes them)."""
+POV_OBJECT_LINE = r"// object ([0-9]+)(?: '(.*)')?$"
+
+
+def object_names(path, pattern=POV_OBJECT_LINE):
+    """'background' and the object names (id = position) of an export's lines that match
+    `pattern` (groups: the id, the name if any); by default the `// object N 'name'` lines
+    every POV-Ray export writes."""
     names = ["background"]
-    with open(pov_path, encoding="utf-8") as f:
+    with open(path, encoding="utf-8") as f:
         for line in f:
-            m = re.match(r"// object ([0-9]+)(?: '(.*)')?$", line.rstrip("\n"))
+            m = re.match(pattern, line.rstrip("\n"))
             if m:
                 names.append(m.group(2) or f"object {m.group(1)}")
     return names
