@@ -105,16 +105,17 @@ add_test(NAME peers/povray_direct
                  --crossray $<TARGET_FILE:crossray>)
 set_tests_properties(peers/povray_direct PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
 
-# crossray against Mitsuba 3 (tests/peers/, label "peers"; the scripts run themselves in the
-# virtual environment tools/install-peers makes under CROSSRAY_PEERS_DIR, skipped without it).
+# crossray against Mitsuba 3 (tests/peers/, label "peers"; Mitsuba runs in the virtual
+# environment tools/install-peers makes under CROSSRAY_PEERS_DIR, skipped without it).
 add_test(NAME peers/mitsuba_geometry
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_geometry.py
-                 --crossray $<TARGET_FILE:crossray> --peers-dir ${CROSSRAY_PEERS_DIR})
+                 --crossray $<TARGET_FILE:crossray>)
 add_test(NAME peers/mitsuba_direct
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_direct.py
-                 --crossray $<TARGET_FILE:crossray> --peers-dir ${CROSSRAY_PEERS_DIR})
+                 --crossray $<TARGET_FILE:crossray>)
 set_tests_properties(peers/mitsuba_geometry peers/mitsuba_direct
-                     PROPERTIES LABELS peers SKIP_RETURN_CODE 77)
+                     PROPERTIES LABELS peers SKIP_RETURN_CODE 77
+                     ENVIRONMENT CROSSRAY_PEERS_DIR=${CROSSRAY_PEERS_DIR})
 
 # glTF exports: every scene's .gltf and .glb pass the Khronos validator (skipped without it),
 # and exports re-imported into crossray render as their scenes (docs/export.md).

@@ -17,18 +17,18 @@ tracer, max_depth 2: direct illumination only).
    variance; |mean_R(crossray) - mean_R((a + b)/2)| must stay within 5 sigma_R plus 1e-5 of the
    region's mean (crossray's own grid error and float rounding).
 
-Run by any python3 (it re-runs itself in PEERS_DIR/mitsuba-venv, tools/install-peers; exit 77
-when that is missing, 1 when CI=true).
-  mitsuba_direct.py --crossray CROSSRAY --peers-dir PEERS_DIR
+Run by any python3: it runs itself again with the Python of PEERS_DIR/mitsuba-venv
+($CROSSRAY_PEERS_DIR, default build/peers; made by tools/install-peers), or exits 77 (1 when
+CI=true) when that is missing.
+  mitsuba_direct.py [--crossray CROSSRAY]
 """
 import argparse
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(REPO, "tools"))
-import peers_launch  # noqa: E402  (tests/peers/peers_launch.py)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+from peers import common, mitsuba  # noqa: E402
 
 SCENE = os.path.join(HERE, "mitsuba_direct.yaml")
 # Mitsuba's scalar_rgb computes in float32: a relative 1e-4 of the value (some 800 ulps, for
@@ -43,15 +43,10 @@ FLOOR = 1e-5
 
 
 def interior(ids):
-    """Pixels whose 3 x 3 neighbourhood (clamped at the border) has one id."""
+    """common.interior of an H x W id image, as an H x W bool array."""
     import numpy as np
-    padded = np.pad(ids, 1, mode="edge")
-    same = np.ones(ids.shape, dtype=bool)
     height, width = ids.shape
-    for dy in (0, 1, 2):
-        for dx in (0, 1, 2):
-            same &= padded[dy:dy + height, dx:dx + width] == ids
-    return same
+    return np.array(common.interior(ids.ravel().tolist(), width, height)).reshape(height, width)
 
 
 def rgb(channels):
@@ -61,13 +56,14 @@ def rgb(channels):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--crossray", required=True)
-    parser.add_argument("--peers-dir", required=True)
+    parser.add_argument("--crossray", default=common.DEFAULT_CROSSRAY)
     args = parser.parse_args()
-    peers_launch.run_in_mitsuba_venv(args.peers_dir)
+    why = mitsuba.run_in_venv()
+    if why:
+        return common.unavailable(why)
     import tempfile
     import numpy as np
-    from peers import mitsuba
+    from peers import mitsuba_render
 
     ok = True
     with tempfile.TemporaryDirectory(prefix="crossray-mitsuba-") as folder:
@@ -77,14 +73,14 @@ def main():
             print("the exporter approximated the direct-lighting scene:\n  " + "\n  ".join(warnings))
             return 1
         exr = os.path.join(folder, "crossray.exr")
-        centre = mitsuba.render_crossray(args.crossray, SCENE, exr, 96, "id", spp=1)
+        centre = mitsuba_render.render_crossray(args.crossray, SCENE, exr, 96, "id", spp=1)
         ids = np.rint(centre["id"]).astype(np.int64)
         height, width = ids.shape
         ours = rgb(centre)
 
         # 1. Pixel centres.
-        peer_ids, _ = mitsuba.render_ids_depth(xml, width, height)
-        theirs = mitsuba.render_centres(xml, width, height)
+        peer_ids, _ = mitsuba_render.render_ids_depth(xml, width, height)
+        theirs = mitsuba_render.render_centres(xml, width, height)
         # Away from silhouettes, and from shadow edges (where a pixel centre may lie within
         # rounding of the boundary): pixels whose 3 x 3 neighbours are all lit or all shadowed
         # alike in both images.
@@ -100,9 +96,9 @@ def main():
             ok = False
 
         # 2. Pixel areas, against Mitsuba's measured noise.
-        area = rgb(mitsuba.render_crossray(args.crossray, SCENE, exr, 96, "id", spp=64))
-        a = mitsuba.render_colour(xml, width, height, spp=SPP, seed=1)
-        b = mitsuba.render_colour(xml, width, height, spp=SPP, seed=2)
+        area = rgb(mitsuba_render.render_crossray(args.crossray, SCENE, exr, 96, "id", spp=64))
+        a = mitsuba_render.render_colour(xml, width, height, spp=SPP, seed=1)
+        b = mitsuba_render.render_colour(xml, width, height, spp=SPP, seed=2)
         mean = (a + b) / 2
         print(f"pixel areas: crossray 64 spp, Mitsuba 2 x {SPP} spp")
         print(f"  {'object':>6} {'pixels':>6} {'channel':>7} {'crossray':>10} {'mitsuba':>10} "

@@ -1,149 +1,112 @@
-"""Mitsuba 3 as a peer of crossray (docs/export.md, "Checking against the peers").
+"""Mitsuba 3 as a peer: the scene through `crossray export --to mitsuba` (docs/export.md,
+"Mitsuba 3"), rendered by Mitsuba's aov integrator (ids and depth at the pixel centres) and
+its path tracer (the beauty image).
 
-Run with the Python of the virtual environment tools/install-peers makes
-(PEERS_DIR/mitsuba-venv/bin/python): it imports mitsuba (scalar_rgb variant) and numpy.
-Import it as `peers.mitsuba` with tools/ on sys.path (this file's folder itself must not be on
-sys.path, or it would hide the mitsuba package).
-
-    export(crossray, scene, xml, tessellation=None) -> [warnings]
-        `crossray export SCENE --to mitsuba -o XML` (PLY files beside XML).
-    render_crossray(crossray, scene, exr, width, aovs, spp=None, height=None) -> {channel: array}
-        `crossray trace` to an EXR, read back: "id" and "Z" (distance along the primary ray).
-    render_ids_depth(xml, width, height) -> (ids, depth)
-        Mitsuba's aov integrator (shape_index, position) with one sample at each pixel centre
-        (the stratified sampler without jitter, a box filter): ids are crossray object ids (the
-        exporter names each shape "object_<id>"; 0 where nothing is hit) and depth is the
-        distance from the eye to the hit along the primary ray, crossray's Z (Mitsuba's own
-        depth AOV starts at the near-clip plane).
-    render_colour(xml, width, height, spp, seed=0, pixel_centres=False) -> H x W x 3 array
-        The exported integrator (path, max_depth from the scene) and sampler at spp samples, or
-        one sample at each pixel centre.
-    render_centres(xml, width, height) -> H x W x 3 array
-        The exported scene at the pixel centres, deterministic: Mitsuba's path tracer picks one
-        emitter at random per sample, so each top-level emitter is rendered alone (one sample at
-        each pixel centre) and the images are summed (lighting adds, 7.2).
-    read_exr(path) -> {channel: H x W array}
+Mitsuba lives in the virtual environment tools/install-peers makes, PEERS_DIR/mitsuba-venv
+(PEERS_DIR: $CROSSRAY_PEERS_DIR, default build/peers, where tools/install-peers and CMake's
+CROSSRAY_PEERS_DIR put it). This module runs under any python3: it runs its Mitsuba part,
+peers/mitsuba_render.py, with that environment's Python; a script that needs Mitsuba in its
+own process (numpy on Mitsuba's images) calls run_in_venv() first.
 """
+import functools
 import os
-import re
 import subprocess
+import sys
 
-import numpy as np
-import mitsuba as mi
+from . import common
 
-mi.set_variant("scalar_rgb")
+NAME = "mitsuba"
+TITLE = "Mitsuba 3"
+INSTALL_HINT = "Mitsuba 3 not installed (tools/install-peers installs it)"
+TOOLS = os.path.dirname(common.HERE)
 
-# What a Mitsuba render reads of an exported file that a comparison changes: its sampler
-# (pixel centres) and its integrator (AOVs). Written by src/export/mitsuba_export.cpp.
-_SAMPLER = re.compile(r'<sampler type="[a-z]+">')
-_INTEGRATOR = re.compile(r"<integrator .*?</integrator>", re.S)
-_EMITTER = re.compile(r"^  <emitter .*?^  </emitter>\n", re.S | re.M)
+# Level 64 cuts a circle into 256 chords: the largest gap between a chord and its arc is
+# r (1 - cos(pi/256)) = 7.5e-5 r. For the scenes' largest tessellated radius in view (some 60
+# pixels at 160 wide) that moves a silhouette by under 0.005 pixel, so tessellated silhouettes
+# flip only the rare pixel centre within that distance of the edge.
+TESSELLATION = 64
+# Relative depth, away from silhouettes (pixels whose 3 x 3 neighbourhood shows one object in
+# both images): Mitsuba intersects in float (some 1e-6 of the distance); the chord gap of the
+# tessellated shapes, 7.5e-5 r, seen at a glancing angle down to cos = 0.15 is 5e-4 r, and every
+# object is farther than its radius from the eye. Measured: 6e-5 at most (ortho_ellipsoids).
+DEPTH_TOLERANCE = 5e-4
+# The exporter's label of each shape: <!-- object N (kind 'name') -->.
+OBJECT_LINE = r"\s*<!-- object ([0-9]+) \([a-z_]+(?: '(.*)')?\) -->$"
+
+
+def peers_dir():
+    return os.environ.get("CROSSRAY_PEERS_DIR") or os.path.join(common.REPO, "build", "peers")
+
+
+def python():
+    """The virtual environment's Python."""
+    return os.path.join(os.path.abspath(peers_dir()), "mitsuba-venv", "bin", "python")
+
+
+@functools.lru_cache(maxsize=None)
+def _missing(python_path):
+    if not os.access(python_path, os.X_OK):
+        return f"{INSTALL_HINT}: no {python_path}"
+    done = subprocess.run([python_path, "-c", "import mitsuba, numpy"], capture_output=True,
+                          text=True)
+    if done.returncode != 0:
+        lines = done.stderr.strip().splitlines()
+        return f"{INSTALL_HINT}: {python_path} cannot import mitsuba: {lines[-1] if lines else ''}"
+    return None
+
+
+def missing():
+    return _missing(python())
+
+
+def in_venv():
+    """Whether this process is the virtual environment's Python."""
+    return os.path.realpath(sys.prefix) == os.path.realpath(os.path.dirname(
+        os.path.dirname(python())))
+
+
+def run_in_venv():
+    """Returns None when this process is the virtual environment's Python; otherwise replaces
+    the process by the same script run by it, or returns missing() when that cannot run."""
+    if in_venv():
+        return None
+    why = missing()
+    if why:
+        return why
+    sys.stdout.flush()
+    os.execv(python(), [python(), os.path.abspath(sys.argv[0])] + sys.argv[1:])
 
 
 def export(crossray, scene, xml, tessellation=None):
-    """Exports `scene` to `xml`; returns the exporter's warnings (one per approximation)."""
+    """Exports `scene` to `xml` (its meshes as PLY files beside it); returns the exporter's
+    warnings (one per approximation)."""
     command = [crossray, "export", scene, "--to", "mitsuba", "-o", xml]
     if tessellation is not None:
         command += ["--tessellation", str(tessellation)]
-    run = subprocess.run(command, capture_output=True, text=True)
-    if run.returncode != 0:
-        raise RuntimeError(f"{' '.join(command)} failed ({run.returncode}): {run.stderr.strip()}")
-    return [line for line in run.stderr.splitlines() if "warning" in line]
+    return [line for line in common.run(command).splitlines() if "warning" in line]
 
 
-def read_exr(path):
-    """Every channel of an EXR file as float arrays, by name."""
-    bitmap = mi.Bitmap(path)
-    data = np.array(bitmap, dtype=np.float64).reshape(bitmap.height(), bitmap.width(), -1)
-    return {field.name: data[..., i] for i, field in enumerate(bitmap.struct_())}
+def _render(what, xml, width, height, exr):
+    """peers/mitsuba_render.py's command `what` in the virtual environment, run from tools/ so
+    that `mitsuba` is Mitsuba's package, not this module."""
+    common.run([python(), "-m", "peers.mitsuba_render", what, os.path.abspath(xml), str(width),
+                str(height), os.path.abspath(exr)], cwd=TOOLS)
+    return exr
 
 
-def render_crossray(crossray, scene, exr, width, aovs, spp=None, height=None, extra=()):
-    """`crossray trace` at `width` (height from the scene's aspect unless given)."""
-    command = [crossray, "trace", scene, "-o", exr, "--width", str(width), "--aov", aovs]
-    if height is not None:
-        command += ["--height", str(height)]
-    if spp is not None:
-        command += ["--spp", str(spp)]
-    command += list(extra)
-    run = subprocess.run(command, capture_output=True, text=True)
-    if run.returncode != 0:
-        raise RuntimeError(f"{' '.join(command)} failed ({run.returncode}): {run.stderr.strip()}")
-    return read_exr(exr)
+def render_ids(crossray, scene, width, height, work, shown=False):
+    """Mitsuba's ids and depths at the pixel centres (tools/peers/__init__.py), the scene
+    exported at TESSELLATION, depth within DEPTH_TOLERANCE of crossray's."""
+    xml = os.path.join(work, "mitsuba_ids.xml")
+    export(crossray, scene, xml, TESSELLATION)
+    exr = _render("ids", xml, width, height, os.path.join(work, "mitsuba_ids.exr"))
+    ids = common.read_ids(exr, f"{TITLE} ids", lambda d: DEPTH_TOLERANCE * d, shown)
+    return ids, common.object_names(xml, OBJECT_LINE)
 
 
-def _load(xml, text, **params):
-    """The scene of `text`, written beside `xml` so its relative PLY names resolve."""
-    variant = os.path.splitext(xml)[0] + ".peer.xml"
-    with open(variant, "w", encoding="utf-8") as f:
-        f.write(text)
-    try:
-        # Unoptimized: Mitsuba would merge meshes of equal BSDFs into one shape.
-        return mi.load_file(variant, optimize=False, **{k: str(v) for k, v in params.items()})
-    finally:
-        os.remove(variant)
-
-
-def _pixel_centres(text):
-    """One sample at each pixel centre: the stratified sampler's one stratum, unjittered."""
-    return _SAMPLER.sub('<sampler type="stratified"><boolean name="jitter" value="false"/>',
-                        text, count=1)
-
-
-def render_ids_depth(xml, width, height):
-    """(ids, depth) at the pixel centres; see the module's documentation."""
-    with open(xml, encoding="utf-8") as f:
-        text = _pixel_centres(f.read())
-    text = _INTEGRATOR.sub('<integrator type="aov">'
-                           '<string name="aovs" value="id:shape_index,p:position"/>'
-                           '</integrator>', text, count=1)
-    scene = _load(xml, text, spp=1, width=width, height=height)
-    # shape_index k is scene.shapes()[k - 1]; 0 is a miss.
-    ids = [0]
-    for shape in scene.shapes():
-        match = re.fullmatch(r"object_(\d+)", shape.id())
-        if not match:
-            raise RuntimeError(f"{xml}: shape '{shape.id()}' is not named object_<id>")
-        ids.append(int(match.group(1)))
-    image = np.array(mi.render(scene, spp=1), dtype=np.float64)
-    index = np.rint(image[..., 0]).astype(np.int64)
-    object_ids = np.array(ids)[index]
-    sensor = scene.sensors()[0]
-    to_world = np.array(sensor.world_transform().matrix, dtype=np.float64)
-    eye = to_world[:3, 3]
-    offset = image[..., 1:4] - eye
-    if '<sensor type="orthographic">' in text:
-        # crossray's orthographic rays start on the eye's plane: Z is along the view axis.
-        forward = to_world[:3, 2] / np.linalg.norm(to_world[:3, 2])
-        depth = offset @ forward
-    else:
-        depth = np.linalg.norm(offset, axis=-1)
-    depth[object_ids == 0] = np.inf
-    return object_ids, depth
-
-
-def render_colour(xml, width, height, spp, seed=0, pixel_centres=False):
-    """The exported scene as Mitsuba renders it, H x W x 3 linear RGB; with pixel_centres (and
-    spp 1), its one sample at each pixel centre."""
-    with open(xml, encoding="utf-8") as f:
-        text = f.read()
-    if pixel_centres:
-        text = _pixel_centres(text)
-    scene = _load(xml, text, spp=spp, width=width, height=height)
-    return np.array(mi.render(scene, spp=spp, seed=seed), dtype=np.float64)[..., :3]
-
-
-def render_centres(xml, width, height):
-    """Each emitter alone at the pixel centres, summed; see the module's documentation."""
-    with open(xml, encoding="utf-8") as f:
-        text = _pixel_centres(f.read())
-    emitters = list(_EMITTER.finditer(text))
-    total = np.zeros((height, width, 3))
-    for keep in emitters:
-        alone = text
-        for other in reversed(emitters):
-            if other is not keep:
-                alone = alone[:other.start()] + alone[other.end():]
-        scene = _load(xml, alone, spp=1, width=width, height=height)
-        total += np.array(mi.render(scene, spp=1), dtype=np.float64)[..., :3]
-    return total
+def render_beauty(crossray, scene, width, height, work):
+    """The scene as Mitsuba's path tracer renders it with the exported sampler (the film's
+    samples per pixel), as a linear EXR for the report."""
+    xml = os.path.join(work, "mitsuba.xml")
+    export(crossray, scene, xml)
+    return _render("beauty", xml, width, height, os.path.join(work, "mitsuba.exr"))
