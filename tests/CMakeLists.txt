@@ -128,3 +128,11 @@ add_test(NAME peers/gltf_reimport
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/peers/gltf_reimport.sh $<TARGET_FILE:crossray>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/peers/gltf_reimport)
 set_tests_properties(peers/gltf_reimport PROPERTIES LABELS peers)
+
+# tools/compare-peer writes its report page with each peer (label "peers", skipped without one).
+add_test(NAME peers/compare_peer
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/peers/compare_peer.py
+                 --crossray $<TARGET_FILE:crossray>
+                 --output-dir ${CMAKE_BINARY_DIR}/test-output/peers/compare_peer)
+set_tests_properties(peers/compare_peer PROPERTIES LABELS peers SKIP_RETURN_CODE 77
+                     ENVIRONMENT CROSSRAY_PEERS_DIR=${CROSSRAY_PEERS_DIR})
