@@ -70,7 +70,8 @@ def main():
         xml = os.path.join(folder, "direct.xml")
         warnings = mitsuba.export(args.crossray, SCENE, xml)
         if warnings:
-            print("the exporter approximated the direct-lighting scene:\n  " + "\n  ".join(warnings))
+            print("the exporter approximated the direct-lighting scene:\n  "
+                  + "\n  ".join(warnings))
             return 1
         exr = os.path.join(folder, "crossray.exr")
         centre = mitsuba_render.render_crossray(args.crossray, SCENE, exr, 96, "id", spp=1)

@@ -12,7 +12,6 @@ tools/install-peers): exit 77 (1 when CI=true) when that is missing.
   mitsuba_geometry.py [--crossray CROSSRAY] [SCENE...]
 """
 import argparse
-import concurrent.futures
 import os
 import sys
 import tempfile
@@ -51,7 +50,7 @@ def compare(crossray, name):
         text += (f"\nFAIL {name}: {differing} ids differ ({MAX_ID_MISMATCH:.1%} of the pixels "
                  f"allowed), {result['depth_outside']} depths beyond "
                  f"{mitsuba.DEPTH_TOLERANCE:.0e} relative (none allowed)")
-    return name, text, ok
+    return text, ok
 
 
 def main():
@@ -63,18 +62,8 @@ def main():
     if mitsuba.missing():
         return common.unavailable(mitsuba.missing())
     # Each scene starts Mitsuba's Python once: two scenes at a time on the two cores.
-    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-        results = list(pool.map(lambda name: compare(args.crossray, name), args.scenes))
-    failed = []
-    for name, text, ok in results:
-        print(f"== {os.path.basename(name)}\n{text}")
-        if not ok:
-            failed.append(name)
-    if failed:
-        print(f"mitsuba geometry: {len(failed)} scenes disagree: {', '.join(failed)}")
-        return 1
-    print(f"mitsuba geometry: {len(args.scenes)} scenes agree")
-    return 0
+    return common.check_scenes(lambda name: compare(args.crossray, name), args.scenes, 2,
+                               "Mitsuba 3 geometry")
 
 
 if __name__ == "__main__":

@@ -13,7 +13,6 @@ Every scene is expressible: the id variant draws each object's geometry in a fla
 texture maps, environments and materials, which POV-Ray's export approximates, play no part.
 """
 import argparse
-import concurrent.futures
 import glob
 import os
 import sys
@@ -41,7 +40,7 @@ def check(args, name):
     if not ok:
         text += (f"\nFAIL {name}: {len(result['differing'])} ids and {result['depth_outside']} "
                  f"depths differ, {allowed} allowed")
-    return name, text, ok
+    return text, ok
 
 
 def main():
@@ -55,18 +54,7 @@ def main():
     if povray.missing():
         return common.unavailable(povray.missing())
     # The renders wait on process start-up far more than they compute: three scenes at a time.
-    with concurrent.futures.ThreadPoolExecutor(max_workers=3) as pool:
-        results = list(pool.map(lambda name: check(args, name), args.scenes))
-    failed = []
-    for name, text, ok in results:
-        print(f"== {os.path.basename(name)}\n{text}")
-        if not ok:
-            failed.append(name)
-    if failed:
-        print("failed: " + ", ".join(failed))
-        return 1
-    print(f"all {len(args.scenes)} scenes agree with POV-Ray")
-    return 0
+    return common.check_scenes(lambda name: check(args, name), args.scenes, 3, "POV-Ray geometry")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """What every peer comparison shares: running commands, reading images through oiiotool,
 crossray's own id and depth passes (and a peer's written alike), the pixels away from
-silhouettes, the id comparison with its per-object coverage table, the heat map of differing
-pixels and the report page (crossray report, docs/references.md)."""
+silhouettes, the id comparison with its per-object coverage table, a check run over many scenes,
+the heat map of differing pixels and the report page (crossray report, docs/references.md)."""
+import concurrent.futures
 import json
 import re
 import os
@@ -156,6 +157,23 @@ def compare_ids(names, ours, peer, peer_title, depth_mask=None):
     return {"text": "\n".join(out), "total": total, "differing": differing,
             "depth_compared": depth_compared, "depth_outside": depth_outside,
             "worst_depth": worst_depth, "rows": rows}
+
+
+def check_scenes(check, scenes, workers, what):
+    """Runs check(scene) -> (text, ok) for every scene, `workers` at a time, prints each
+    scene's text in order and the verdict; returns the exit code, 0 when every scene is ok."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+        results = list(pool.map(check, scenes))
+    failed = []
+    for scene, (text, ok) in zip(scenes, results):
+        print(f"== {os.path.basename(scene)}\n{text}")
+        if not ok:
+            failed.append(scene)
+    if failed:
+        print(f"{what}: {len(failed)} of {len(scenes)} scenes disagree: {', '.join(failed)}")
+        return 1
+    print(f"{what}: all {len(scenes)} scenes agree")
+    return 0
 
 
 def write_heat_map(path, width, height, differing, oiiotool="oiiotool"):
