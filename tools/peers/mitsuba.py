@@ -47,8 +47,9 @@ def python():
 def _missing(python_path):
     if not os.access(python_path, os.X_OK):
         return f"{INSTALL_HINT}: no {python_path}"
+    # From tools/, as _render runs: "" on sys.path must not be tools/peers/ with this file.
     done = subprocess.run([python_path, "-c", "import mitsuba, numpy"], capture_output=True,
-                          text=True)
+                          text=True, cwd=TOOLS)
     if done.returncode != 0:
         lines = done.stderr.strip().splitlines()
         return f"{INSTALL_HINT}: {python_path} cannot import mitsuba: {lines[-1] if lines else ''}"
