@@ -36,14 +36,16 @@ constexpr double kBoundsPadding = 1e-5;
 
 constexpr unsigned kInvalidId = RTC_INVALID_GEOMETRY_ID;
 
-bool representable(double x) {
-  // Test the double first: converting a double beyond the float range is undefined.
-  return std::abs(x) < static_cast<double>(kEmbreeLargestCoordinate) &&
-         std::abs(static_cast<float>(x)) < kEmbreeLargestCoordinate;
-}
+// |x| and its float rounding both below kEmbreeLargestCoordinate, in one double comparison
+// (no conversion: converting a double beyond the float range is undefined).
+constexpr double kEmbreeCoordinateBound = roundsToAtLeast(kEmbreeLargestCoordinate);
 
+bool representable(double x) { return std::abs(x) < kEmbreeCoordinateBound; }
+
+// Without short-circuits: every ray of a packet asks, and six comparisons cost less than the
+// branches between them.
 bool representable(const Vec3& p) {
-  return representable(p.x) && representable(p.y) && representable(p.z);
+  return representable(p.x) & representable(p.y) & representable(p.z);
 }
 
 bool representable(const Bounds3& b) {
@@ -54,7 +56,7 @@ bool representable(const Bounds3& b) {
 // direction within +-1.844e18 in float, no NaN interval. No scene value may reach that
 // assertion: a ray Embree cannot hold hits nothing.
 bool embreeCanTrace(const Ray& ray, double tMin, double tMax) {
-  return representable(ray.origin) && representable(ray.direction) && !std::isnan(tMin) &&
+  return representable(ray.origin) & representable(ray.direction) & !std::isnan(tMin) &
          !std::isnan(tMax);
 }
 

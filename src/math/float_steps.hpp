@@ -37,4 +37,18 @@ inline float roundedUp(double x) {
   return static_cast<double>(f) < x ? nextFloatUp(f) : f;
 }
 
+// The smallest double magnitude whose float rounding reaches `limit` (a positive finite float)
+// under round-to-nearest-even: |x| < limit and |float(x)| < limit hold together exactly when
+// |x| < roundsToAtLeast(limit), so one double comparison decides both (and fails for NaN).
+// Halfway between limit and the float below it, a tie rounds to the even one of the two: if
+// that is the one below, the midpoint itself still rounds below and the threshold is the next
+// double up.
+constexpr double roundsToAtLeast(float limit) {
+  const auto bits = std::bit_cast<std::uint32_t>(limit);
+  const double below = static_cast<double>(std::bit_cast<float>(bits - 1));
+  const double midpoint = (below + static_cast<double>(limit)) / 2.0;  // exact: 25 bits
+  if ((bits - 1) % 2 != 0) return midpoint;
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(midpoint) + 1);
+}
+
 }  // namespace crossray

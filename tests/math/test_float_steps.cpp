@@ -56,5 +56,34 @@ TEST(FloatSteps, RoundingBracketsTheDouble) {
             std::numeric_limits<float>::infinity());
 }
 
+// The two comparisons roundsToAtLeast replaces, |x| < limit and |float(x)| < limit, on every
+// double within 4096 steps of the threshold and of the limit, for limits whose float below is
+// even (a tie at the midpoint rounds down) and odd (it rounds up), and on NaN and infinity.
+TEST(FloatSteps, RoundsToAtLeastDecidesLikeTheFloatRounding) {
+  const auto reference = [](double x, float limit) {
+    return std::abs(x) < static_cast<double>(limit) && std::abs(static_cast<float>(x)) < limit;
+  };
+  const float limits[] = {1.844e18f, nextFloatUp(1.844e18f), 1.0f, nextFloatUp(1.0f), 1.5e-30f};
+  for (const float limit : limits) {
+    const double bound = roundsToAtLeast(limit);
+    EXPECT_TRUE(reference(std::nextafter(bound, 0.0), limit)) << limit;
+    EXPECT_FALSE(reference(bound, limit)) << limit;
+    for (const double centre : {bound, static_cast<double>(limit)}) {
+      double x = centre;
+      for (int step = 0; step < 4096; ++step) x = std::nextafter(x, 0.0);
+      for (int step = 0; step < 8192; ++step, x = std::nextafter(x, 2.0 * centre)) {
+        ASSERT_EQ(std::abs(x) < bound, reference(x, limit)) << x << " " << limit;
+        ASSERT_EQ(std::abs(-x) < bound, reference(-x, limit)) << -x << " " << limit;
+      }
+    }
+    EXPECT_FALSE(std::abs(std::numeric_limits<double>::quiet_NaN()) < bound);
+    EXPECT_FALSE(std::numeric_limits<double>::infinity() < bound);
+  }
+  // 1.0f's float below has an odd mantissa (0x3F7FFFFF): the midpoint 1 - 2^-25 rounds up to 1.
+  EXPECT_EQ(roundsToAtLeast(1.0f), 1.0 - 0x1p-25);
+  // Above 1.0f the float below, 1, is even: the midpoint 1 + 2^-24 rounds down to it.
+  EXPECT_EQ(roundsToAtLeast(nextFloatUp(1.0f)), 1.0 + 0x1p-24 + 0x1p-52);
+}
+
 }  // namespace
 }  // namespace crossray
