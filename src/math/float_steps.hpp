@@ -4,6 +4,7 @@
 // std::nextafter gives the same floats through a library call, which every ray of a packet
 // would pay two or more times; adjacent floats of one sign have adjacent bit patterns.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -27,14 +28,23 @@ inline float nextFloatUp(float f) {
 
 // The largest float at or below x, and the smallest at or above it (x within the float range
 // or infinite: the callers check representable() first).
+// Without branches (every lane of a ray packet rounds its interval): a step is one away from
+// the rounded f's bit pattern, towards zero for a step down from a positive f or up from a
+// negative one. Zero needs no case of its own: a step up only ever leaves +0 (x > 0 rounds
+// to +0, never -0) and a step down only -0, and one step from either is the signed smallest
+// denormal, as nextFloatUp and nextFloatDown give.
 inline float roundedDown(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? nextFloatDown(f) : f;
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  const std::uint32_t step = static_cast<double>(f) > x ? 1u : 0u;
+  return std::bit_cast<float>(std::signbit(f) ? bits + step : bits - step);
 }
 
 inline float roundedUp(double x) {
   const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? nextFloatUp(f) : f;
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  const std::uint32_t step = static_cast<double>(f) < x ? 1u : 0u;
+  return std::bit_cast<float>(std::signbit(f) ? bits - step : bits + step);
 }
 
 // The smallest double magnitude whose float rounding reaches `limit` (a positive finite float)

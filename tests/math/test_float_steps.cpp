@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "math/float_steps.hpp"
 
@@ -54,6 +55,51 @@ TEST(FloatSteps, RoundingBracketsTheDouble) {
   EXPECT_EQ(roundedDown(-third), -roundedUp(third));
   EXPECT_EQ(roundedUp(std::numeric_limits<double>::infinity()),
             std::numeric_limits<float>::infinity());
+}
+
+// Bit for bit the branching definition through std::nextafter, on the edges (zeros, the
+// smallest denormals, the float range's ends, infinities) and on a million random doubles
+// of every magnitude and sign within the float range (the callers' contract).
+TEST(FloatSteps, RoundingEqualsNextafterOnTheWrongSide) {
+  const auto down = [](double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity())
+                                      : f;
+  };
+  const auto up = [](double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity())
+                                      : f;
+  };
+  const double tiny = std::numeric_limits<float>::denorm_min();
+  const double largest = std::numeric_limits<float>::max();
+  std::vector<double> xs = {0.0,
+                            -0.0,
+                            tiny,
+                            -tiny,
+                            tiny / 4.0,
+                            -tiny / 4.0,
+                            1e-300,
+                            -1e-300,
+                            largest,
+                            -largest,
+                            largest * (1.0 + 0x1p-26),
+                            -largest * (1.0 + 0x1p-26),
+                            std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(),
+                            1.0 / 3.0,
+                            -1.0 / 3.0};
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::uniform_int_distribution<int> exponent(-160, 126);  // within the float range
+  for (int i = 0; i < 1000000; ++i) {
+    const double x = std::ldexp(mantissa(rng), exponent(rng));
+    xs.push_back(i % 2 ? x : -x);
+  }
+  for (const double x : xs) {
+    ASSERT_EQ(bitsOf(roundedDown(x)), bitsOf(down(x))) << x;
+    ASSERT_EQ(bitsOf(roundedUp(x)), bitsOf(up(x))) << x;
+  }
 }
 
 // The two comparisons roundsToAtLeast replaces, |x| < limit and |float(x)| < limit, on every
