@@ -77,14 +77,17 @@ Image heatMap(const Image& trace, const Image& raster) {
 
 // Keeps the images of one comparison: in the -o folder (EXRs and the heat map) and as the
 // report's thumbnails.
-void keepImages(const std::optional<std::filesystem::path>& dir, bool forReport,
-                const std::string& stem, const std::string& caption, const Image& trace,
-                const Image& raster, SceneReport& report) {
+void keepImages(const std::optional<std::filesystem::path>& dir,
+                std::optional<ExrCompression> compression, bool forReport, const std::string& stem,
+                const std::string& caption, const Image& trace, const Image& raster,
+                SceneReport& report) {
   if (!dir && !forReport) return;
   const Image heat = heatMap(trace, raster);
   if (dir) {
-    writeImage((*dir / (stem + "-trace.exr")).string(), trace);
-    writeImage((*dir / (stem + "-raster.exr")).string(), raster);
+    WriteOptions exr;
+    exr.compression = compression;
+    writeImage((*dir / (stem + "-trace.exr")).string(), trace, exr);
+    writeImage((*dir / (stem + "-raster.exr")).string(), raster, exr);
     WriteOptions write;
     write.view = "Raw";  // the heat map's colours are display values already
     writeImage((*dir / (stem + "-heat.png")).string(), heat, write);
@@ -102,13 +105,15 @@ const std::vector<Aov> kAovs = {Aov::ObjectId};
 // Keeps the compared frames: stage 1's (and, for the report, stage 2's finest level only
 // without stage 1).
 void keepFrames(const CheckFrames& f, const std::optional<std::filesystem::path>& dir,
+                std::optional<ExrCompression> compression,
                 const std::optional<std::string>& reportPath, const CheckOptions& options,
                 const std::string& stem, SceneReport& report) {
   const bool forReport =
       reportPath && (f.stage == 1 || (!options.stage1 && f.level == options.levels.back()));
   if (!dir && !forReport) return;
   const std::string level = std::to_string(f.level);
-  keepImages(dir, forReport, f.stage == 1 ? stem + "-stage1" : stem + "-stage2-level" + level,
+  keepImages(dir, compression, forReport,
+             f.stage == 1 ? stem + "-stage1" : stem + "-stage2-level" + level,
              f.stage == 1 ? "stage 1" : "stage 2 level " + level, toImage(f.trace, kAovs),
              toImage(f.raster, kAovs), report);
 }
@@ -391,6 +396,7 @@ int runCheck(int argc, char** argv) {
            "threads of both pipelines (default 0: every hardware thread); the images do "
            "not change"},
           {"output", "DIR", "keep the images and heat maps in this folder"},
+          compressionOption(),
           {"json", "", "print the results as JSON on stdout instead of the table"},
           {"report", "FILE.html",
            "write one self-contained HTML page: per scene the trace and "
@@ -415,6 +421,8 @@ int runCheck(int argc, char** argv) {
     shadows = *s == "on";
   }
   const bool json = args.has("json");
+  const std::optional<ExrCompression> compression =
+      parseCompression("check", args.value("compression"));
   const auto output = args.value("output");
   std::optional<std::filesystem::path> outDir;
   if (output) {
@@ -475,7 +483,7 @@ int runCheck(int argc, char** argv) {
     report.shadows = shadows;
     const std::string stem = std::filesystem::path(path).stem().string();
     options.onFrames = [&](const CheckFrames& f) {
-      keepFrames(f, outDir, reportPath, options, stem, report);
+      keepFrames(f, outDir, compression, reportPath, options, stem, report);
     };
     try {
       report.check = rasterModule().checkScene(scene, options);

@@ -46,9 +46,7 @@ int runRaster(int argc, char** argv) {
            "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
            "(default all)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
-          {"compression", "none|zip|piz|dwaa",
-           "EXR compression (default zip, piz with --half); none, zip and piz are "
-           "lossless, dwaa is LOSSY on R G B and albedo (other layers stay exact)"},
+          compressionOption(),
           {"z-miss", "inf|VALUE",
            "EXR Z where nothing was hit (default inf); a finite value keeps filters "
            "such as resizing free of NaNs"},

@@ -97,6 +97,12 @@ std::string inputListing(const SceneDesc& scene) {
   return listing;
 }
 
+OptionSpec compressionOption() {
+  return {"compression", "none|zip|piz|dwaa",
+          "EXR compression (default zip, piz for half floats); none, zip and piz are lossless, "
+          "dwaa is LOSSY on R G B and albedo (other layers stay exact)"};
+}
+
 std::optional<ExrCompression> parseCompression(const std::string& command,
                                                const std::optional<std::string>& text) {
   if (!text) return std::nullopt;

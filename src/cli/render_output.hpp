@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "scene/scene.hpp"
@@ -37,8 +38,10 @@ void refuseOverwritingInputs(const std::vector<std::string>& outputs, const Scen
 // Throws InputError naming a file that cannot be read.
 std::string inputListing(const SceneDesc& scene);
 
-// --compression none|zip|piz|dwaa (unset: the writer's default for the precision). Errors are
-// UsageError prefixed with `command`.
+// The --compression option of every command that writes EXRs, and its value: none|zip|piz|dwaa
+// (unset: the writer's default for the precision). Errors are UsageError prefixed with
+// `command`.
+OptionSpec compressionOption();
 std::optional<ExrCompression> parseCompression(const std::string& command,
                                                const std::optional<std::string>& text);
 

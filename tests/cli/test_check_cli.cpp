@@ -172,6 +172,29 @@ TEST(CheckCli, TableAndKeptImages) {
   EXPECT_EQ(kept.height(), 36);
 }
 
+// The kept EXRs take --compression as trace's and raster's do (zip without it); a bad value is
+// a usage error before anything is rendered or the folder made.
+TEST(CheckCli, KeptImagesTakeTheCompression) {
+  const fs::path dir = outputDir("Compression");
+  const std::string base = scene("three_spheres.yaml") + " --stage 1 --width 24 --height 18 ";
+  const CommandResult r = crossray(base + "--compression piz -o kept", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  for (const char* f : {"three_spheres-stage1-trace.exr", "three_spheres-stage1-raster.exr"}) {
+    const Image kept = readImage((dir / "kept" / f).string());
+    EXPECT_EQ(std::get<std::string>(kept.findAttribute("compression")->value), "piz") << f;
+  }
+  ASSERT_EQ(crossray(base + "-o default", dir).exitCode, 0);
+  const Image zip = readImage((dir / "default" / "three_spheres-stage1-trace.exr").string());
+  EXPECT_EQ(std::get<std::string>(zip.findAttribute("compression")->value), "zip");
+
+  const CommandResult bad = crossray(base + "--compression lzw -o refused", dir);
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("check: --compression must be none, zip, piz or dwaa, got 'lzw'"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "refused"));
+}
+
 TEST(CheckCli, ExitCodes) {
   const fs::path dir = outputDir("ExitCodes");
   const CommandResult missing = crossray("no_such_scene.yaml --stage 1", dir);
