@@ -95,6 +95,8 @@ int runRaster(int argc, char** argv) {
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray raster: warning: " << warning << "\n";
+  if (const auto unlit = unlitSceneWarning(scene))
+    std::cerr << "crossray raster: warning: " << *unlit << "\n";
   // The GL driver's limit on the size is checked when the frame is made.
   if (const auto size = filmSize.over(scene.film.width, scene.film.height))
     resizeFilm(scene, size->width, size->height);
@@ -145,6 +147,8 @@ int runRaster(int argc, char** argv) {
       });
   const Image image = toImage(result.frame, aovs, depthMiss);
   for (const std::string& output : outputs) writeImage(output, image, write);
+  if (const auto black = blackImageWarning(scene, result.frame))
+    std::cerr << "crossray raster: warning: " << *black << "\n";
   if (nonFinite > 0) {
     std::cerr << "crossray raster: warning: " << nonFinite << " pixels are NaN or Inf\n";
   }

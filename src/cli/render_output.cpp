@@ -1,5 +1,6 @@
 #include "cli/render_output.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -125,6 +126,30 @@ float parseDepthMiss(const std::string& command, const std::optional<std::string
     throw UsageError(command + ": --z-miss must be inf or a finite number, got '" + *text + "'");
   }
   return static_cast<float>(value);
+}
+
+std::optional<std::string> unlitSceneWarning(const SceneDesc& scene) {
+  const auto positive = [](const Color& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; };
+  const bool lit = std::any_of(scene.lights.begin(), scene.lights.end(),
+                               [&](const LightDesc& l) { return positive(l.color); });
+  const bool emissive = std::any_of(scene.objects.begin(), scene.objects.end(), [&](const auto& o) {
+    return positive(scene.materials[o.material].emission);
+  });
+  const bool environment = scene.environment && scene.environment->intensity > 0.0;
+  if (lit || emissive || environment) return std::nullopt;
+  return scene.sourceFile +
+         ": nothing lights the scene (no light, no emissive object, no environment): only the "
+         "ambient term and the background will show";
+}
+
+std::optional<std::string> blackImageWarning(const SceneDesc& scene, const Frame& frame) {
+  const bool black = std::all_of(frame.rgba.begin(), frame.rgba.end(), [](const Vec4f& c) {
+    return c.r == 0.0f && c.g == 0.0f && c.b == 0.0f;
+  });
+  if (!black) return std::nullopt;
+  return scene.sourceFile +
+         ": the rendered image is entirely black (R, G and B are 0 in every "
+         "pixel)";
 }
 
 std::vector<MatrixAttribute> cameraMatrices(const SceneDesc& scene) {

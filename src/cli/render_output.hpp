@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "frame/frame.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "scene/scene.hpp"
@@ -56,6 +57,13 @@ float parseDepthMiss(const std::string& command, const std::optional<std::string
 // multiplying the point as a row vector, p' = p M, and dividing by w (Imath's multVecMatrix);
 // NDC z is the GL depth range's [0, 1] from near to far.
 std::vector<MatrixAttribute> cameraMatrices(const SceneDesc& scene);
+
+// Warnings for renders that are almost certainly mistakes, one line naming the scene file; not
+// errors. unlitSceneWarning: nothing lights the scene (no light with a colour above 0, no object
+// with an emissive material, no environment of intensity above 0), so only the ambient term and
+// the background can show. blackImageWarning: R, G and B are 0 in every pixel of the frame.
+std::optional<std::string> unlitSceneWarning(const SceneDesc& scene);
+std::optional<std::string> blackImageWarning(const SceneDesc& scene, const Frame& frame);
 
 // version, gitCommit, commandLine, sceneFile, sceneSha256 (the scene file alone), inputs
 // (inputListing), inputsSha256 (the SHA-256 of that listing: one digest over every input),

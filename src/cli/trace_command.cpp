@@ -126,6 +126,8 @@ int runTrace(int argc, char** argv) {
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray trace: warning: " << warning << "\n";
+  if (const auto unlit = unlitSceneWarning(scene))
+    std::cerr << "crossray trace: warning: " << *unlit << "\n";
   if (const auto size = filmSize.over(scene.film.width, scene.film.height)) {
     if (std::uint64_t(size->width) * std::uint64_t(size->height) > (std::uint64_t{1} << 28)) {
       throw UsageError("trace: --width x --height is more than 2^28 pixels");
@@ -171,6 +173,8 @@ int runTrace(int argc, char** argv) {
   const Image image = toImage(result.frame, aovs, depthMiss);
   for (const std::string& output : outputs) writeImage(output, image, write);
 
+  if (const auto black = blackImageWarning(scene, result.frame))
+    std::cerr << "crossray trace: warning: " << *black << "\n";
   if (result.nonFiniteSamples > 0) {
     std::cerr << "crossray trace: warning: " << result.nonFiniteSamples
               << " samples were NaN or Inf and were left out of their pixels";

@@ -126,5 +126,23 @@ TEST(RasterCli, BadOptionsAreUsageErrors) {
   EXPECT_EQ(crossray("raster scenes/missing.yaml" + out, dir).exitCode, 2);
 }
 
+// The raster path warns of an unlit scene and a black image as trace does (tests/cli
+// test_trace_cli.cpp has the cases), one line each, with --quiet too; the render succeeds.
+TEST(RasterCli, WarnsOfAnUnlitSceneAndABlackImage) {
+  const fs::path dir = outputDir("Warnings");
+  const fs::path scene = dir / "dark.yaml";
+  std::ofstream(scene) << "camera:\n  eye: [0, 0, 5]\n  look_at: [0, 0, 0]\n"
+                          "film:\n  width: 8\n  height: 6\nobjects:\n  - shape: sphere\n";
+  const CommandResult r = crossray(
+      "raster '" + scene.string() + "' --quiet -o '" + (dir / "dark.exr").string() + "'", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string prefix = "crossray raster: warning: " + scene.string() + ": ";
+  EXPECT_EQ(r.err, prefix +
+                       "nothing lights the scene (no light, no emissive object, no environment): "
+                       "only the ambient term and the background will show\n" +
+                       prefix +
+                       "the rendered image is entirely black (R, G and B are 0 in every pixel)\n");
+}
+
 }  // namespace
 }  // namespace crossray

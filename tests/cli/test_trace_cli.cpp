@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "image/image.hpp"
 #include "image/image_io.hpp"
@@ -255,6 +257,51 @@ TEST(Cli, PngCarriesTheExrsProvenance) {
   }
   EXPECT_GE(fields, 15);
   EXPECT_EQ(stringAttribute(png, "crossray:samples"), "4");  // spp 4
+}
+
+// Renders that are almost certainly mistakes get one warning line each on stderr, with --quiet
+// too (as every warning), naming the scene file; the render still succeeds (exit 0).
+TEST(Cli, WarnsOfAnUnlitSceneAndABlackImage) {
+  const fs::path dir = outputDir("Warnings");
+  const std::string prefix = "crossray trace: warning: ";
+  const auto render = [&](const std::string& name, const std::string& yaml) {
+    const fs::path scene = dir / (name + ".yaml");
+    std::ofstream(scene) << "camera:\n  eye: [0, 0, 5]\n  look_at: " << yaml
+                         << "objects:\n  - shape: sphere\n    radius: 1\n    material: m\n";
+    const CommandResult r = crossray(
+        "trace '" + scene.string() + "' --quiet -o '" + (dir / (name + ".exr")).string() + "'",
+        dir);
+    EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    return std::make_pair(scene.string(), r.err);
+  };
+  const std::string film = "film:\n  width: 8\n  height: 6\n  spp: 1\n";
+  const std::string light = "lights:\n  - type: point\n    position: [0, 0, 5]\n";
+  const std::string grey = "materials:\n  m:\n    diffuse: 0.8\n";
+  const std::string unlit =
+      "nothing lights the scene (no light, no emissive object, no environment): only the "
+      "ambient term and the background will show\n";
+  const std::string black =
+      "the rendered image is entirely black (R, G and B are 0 in every pixel)\n";
+
+  // No light but an ambient term: the sphere shows (0.2 x 0.8), the image is not black.
+  auto [scene, err] = render("ambient", "[0, 0, 0]\n" + film + "ambient: 0.2\n" + grey);
+  EXPECT_EQ(err, prefix + scene + ": " + unlit);
+  // Nothing at all: both.
+  std::tie(scene, err) = render("dark", "[0, 0, 0]\n" + film + grey);
+  EXPECT_EQ(err, prefix + scene + ": " + unlit + prefix + scene + ": " + black);
+  // A light of colour 0 lights nothing.
+  std::tie(scene, err) =
+      render("zero_light", "[0, 0, 0]\n" + film + light + "    color: 0\n" + grey);
+  EXPECT_EQ(err, prefix + scene + ": " + unlit + prefix + scene + ": " + black);
+  // Lit, but looking away from the only object at a black background: black only.
+  std::tie(scene, err) = render("away", "[0, 0, 10]\n" + film + light + grey);
+  EXPECT_EQ(err, prefix + scene + ": " + black);
+  // Lit, or lit by its own emission: no warning.
+  std::tie(scene, err) = render("lit", "[0, 0, 0]\n" + film + light + grey);
+  EXPECT_EQ(err, "");
+  std::tie(scene, err) =
+      render("emissive", "[0, 0, 0]\n" + film + "materials:\n  m:\n    emission: 0.5\n");
+  EXPECT_EQ(err, "");
 }
 
 }  // namespace
