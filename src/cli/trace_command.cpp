@@ -1,6 +1,4 @@
 // crossray trace SCENE -o OUT.{exr,png,jpg}: the Whitted ray tracer.
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -84,7 +82,10 @@ int runTrace(int argc, char** argv) {
           {"strict", "",
            "a texture that cannot be used is an error (exit 2), not a "
            "warning and the magenta-black fallback"},
-          {"quiet", "", "no progress bar and no summary line"},
+          {"progress", "bar|plain|none",
+           "progress on stderr: a bar (the default on a terminal), one line per percent with "
+           "the elapsed time and an ETA (for logs), or none (the default otherwise)"},
+          {"quiet", "", "no progress and no summary line"},
       });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) {
@@ -112,6 +113,16 @@ int runTrace(int argc, char** argv) {
     if (*s != "on" && *s != "off")
       throw UsageError("trace: --shadows must be on or off, got '" + *s + "'");
     shadows = *s == "on";
+  }
+
+  ProgressStyle progress = quiet ? ProgressStyle::None : ProgressStyle::Bar;
+  if (const auto p = args.value("progress")) {
+    if (*p != "bar" && *p != "plain" && *p != "none")
+      throw UsageError("trace: --progress must be bar, plain or none, got '" + *p + "'");
+    if (!quiet)
+      progress = *p == "plain" ? ProgressStyle::Plain
+                 : *p == "bar" ? ProgressStyle::Bar
+                               : ProgressStyle::None;
   }
 
   std::optional<PixelWindow> crop;
@@ -142,7 +153,7 @@ int runTrace(int argc, char** argv) {
   TraceOptions options;
   options.threads = threads;
   options.tileSize = tileSize.value_or(32);
-  options.progress = !quiet && isatty(2);
+  options.progress = progress;
   options.crop = crop;
   options.strictTextures = args.has("strict");
   options.embreeIsaConfig = embreeIsaConfigFromEnvironment();

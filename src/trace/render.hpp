@@ -10,6 +10,7 @@
 #include "frame/frame.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_textures.hpp"
+#include "trace/tile_renderer.hpp"
 #include "trace/whitted.hpp"
 
 namespace crossray {
@@ -17,7 +18,7 @@ namespace crossray {
 struct TraceOptions {
   int threads = 0;  // 0 = all hardware threads
   int tileSize = 32;
-  bool progress = false;
+  ProgressStyle progress = ProgressStyle::None;
   std::optional<PixelWindow> crop;  // full-image pixel window; the whole image when unset
   // When traceScene loads the textures: a texture that cannot be used is an error
   // (InputError) instead of a warning and the visible fallback (texture/texture_library.hpp).

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -25,14 +26,25 @@ bool isFinite(const SampleResult& r) {
 
 class ProgressBar {
  public:
-  ProgressBar(bool enabled, std::size_t total) : enabled_(enabled && isatty(2)), total_(total) {}
+  ProgressBar(ProgressStyle style, std::size_t total)
+      : style_(style == ProgressStyle::Bar && !isatty(2) ? ProgressStyle::None : style),
+        total_(total) {}
   void advance() {
-    if (!enabled_) return;
+    if (style_ == ProgressStyle::None) return;
+    // Counted under the lock: the lines and the bar show the counts in order.
+    std::lock_guard<std::mutex> lock(mutex_);
     const std::size_t done = ++done_;
     const int percent = int(100 * done / total_);
-    std::lock_guard<std::mutex> lock(mutex_);
     if (percent == shown_ && done != total_) return;
     shown_ = percent;
+    if (style_ == ProgressStyle::Plain) {
+      // The time left if the remaining tiles take as long as the finished ones did on average.
+      const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+      std::fprintf(stderr, "crossray trace: %3d%% (%zu of %zu tiles), %.1f s elapsed, ETA %.1f s\n",
+                   percent, done, total_, elapsed, elapsed * double(total_ - done) / double(done));
+      std::fflush(stderr);
+      return;
+    }
     const int width = 40, filled = width * percent / 100;
     std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
                  width - filled, "", percent);
@@ -41,9 +53,11 @@ class ProgressBar {
   }
 
  private:
-  bool enabled_;
+  using Clock = std::chrono::steady_clock;
+  ProgressStyle style_;
   std::size_t total_;
-  std::atomic<std::size_t> done_{0};
+  Clock::time_point start_ = Clock::now();
+  std::size_t done_ = 0;  // guarded by mutex_
   std::mutex mutex_;
   int shown_ = -1;
 };

@@ -10,12 +10,17 @@
 
 namespace crossray {
 
+// How renderTiles shows its progress on stderr: not at all, as a bar redrawn in place (for a
+// terminal; none when stderr is not one), or as one line per percent done with the elapsed time
+// and an estimate of the time left (for logs).
+enum class ProgressStyle { None, Bar, Plain };
+
 struct TileSettings {
   int samplesPerPixel = 1;
   std::uint64_t seed = 0;
-  int threads = 0;        // 0 = all hardware threads
-  int tileSize = 32;      // pixels per tile side
-  bool progress = false;  // a progress bar on stderr
+  int threads = 0;    // 0 = all hardware threads
+  int tileSize = 32;  // pixels per tile side
+  ProgressStyle progress = ProgressStyle::None;
 };
 
 struct TileStats {

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -302,6 +303,38 @@ TEST(Cli, WarnsOfAnUnlitSceneAndABlackImage) {
   std::tie(scene, err) =
       render("emissive", "[0, 0, 0]\n" + film + "materials:\n  m:\n    emission: 0.5\n");
   EXPECT_EQ(err, "");
+}
+
+// --progress plain writes one line per percent done (here 50 tiles: 2 % each, 50 lines), in
+// order, ending at 100 %; --quiet and --progress none write none; a bad style is a usage error.
+TEST(Cli, PlainProgressIsOneLinePerPercent) {
+  const fs::path dir = outputDir("Progress");
+  const std::string base =
+      "trace scenes/three_spheres.yaml --width 10 --height 5 --spp 1 "
+      "--tile-size 1 -o '" +
+      (dir / "p.exr").string() + "' --progress ";
+  const CommandResult r = crossray(base + "plain", dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream lines(r.err);
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line) && line.rfind("crossray trace: ", 0) == 0 &&
+         line.find(" tiles), ") != std::string::npos) {
+    ++count;
+    char expected[64];
+    std::snprintf(expected, sizeof expected, "crossray trace: %3d%% (%d of 50 tiles), ", 2 * count,
+                  count);
+    EXPECT_EQ(line.rfind(expected, 0), 0u) << line;
+    EXPECT_NE(line.find(" s elapsed, ETA "), std::string::npos) << line;
+  }
+  EXPECT_EQ(count, 50) << r.err;
+  EXPECT_EQ(crossray(base + "plain --quiet", dir).err, "");
+  const CommandResult none = crossray(base + "none", dir);
+  EXPECT_EQ(none.err.find("tiles), "), std::string::npos) << none.err;
+  const CommandResult bad = crossray(base + "dots", dir);
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("--progress must be bar, plain or none, got 'dots'"), std::string::npos)
+      << bad.err;
 }
 
 }  // namespace
