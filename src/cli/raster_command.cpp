@@ -46,9 +46,7 @@ int runRaster(int argc, char** argv) {
            "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
            "(default all)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
-          {"compression", "none|zip|piz|dwaa",
-           "EXR compression (default zip, piz with --half); none, zip and piz are "
-           "lossless, dwaa is LOSSY on R G B and albedo (other layers stay exact)"},
+          compressionOption(),
           {"z-miss", "inf|VALUE",
            "EXR Z where nothing was hit (default inf); a finite value keeps filters "
            "such as resizing free of NaNs"},
@@ -97,6 +95,8 @@ int runRaster(int argc, char** argv) {
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray raster: warning: " << warning << "\n";
+  if (const auto unlit = unlitSceneWarning(scene))
+    std::cerr << "crossray raster: warning: " << *unlit << "\n";
   // The GL driver's limit on the size is checked when the frame is made.
   if (const auto size = filmSize.over(scene.film.width, scene.film.height))
     resizeFilm(scene, size->width, size->height);
@@ -147,6 +147,8 @@ int runRaster(int argc, char** argv) {
       });
   const Image image = toImage(result.frame, aovs, depthMiss);
   for (const std::string& output : outputs) writeImage(output, image, write);
+  if (const auto black = blackImageWarning(scene, result.frame))
+    std::cerr << "crossray raster: warning: " << *black << "\n";
   if (nonFinite > 0) {
     std::cerr << "crossray raster: warning: " << nonFinite << " pixels are NaN or Inf\n";
   }

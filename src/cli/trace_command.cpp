@@ -1,6 +1,4 @@
 // crossray trace SCENE -o OUT.{exr,png,jpg}: the Whitted ray tracer.
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -73,9 +71,7 @@ int runTrace(int argc, char** argv) {
            "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
            "(default all)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
-          {"compression", "none|zip|piz|dwaa",
-           "EXR compression (default zip, piz with --half); none, zip and piz are "
-           "lossless, dwaa is LOSSY on R G B and albedo (other layers stay exact)"},
+          compressionOption(),
           {"z-miss", "inf|VALUE",
            "EXR Z where nothing was hit (default inf); a finite value keeps filters "
            "such as resizing free of NaNs"},
@@ -86,7 +82,10 @@ int runTrace(int argc, char** argv) {
           {"strict", "",
            "a texture that cannot be used is an error (exit 2), not a "
            "warning and the magenta-black fallback"},
-          {"quiet", "", "no progress bar and no summary line"},
+          {"progress", "bar|plain|none",
+           "progress on stderr: a bar (the default on a terminal), one line per percent with "
+           "the elapsed time and an ETA (for logs), or none (the default otherwise)"},
+          {"quiet", "", "no progress and no summary line"},
       });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) {
@@ -116,6 +115,16 @@ int runTrace(int argc, char** argv) {
     shadows = *s == "on";
   }
 
+  ProgressStyle progress = quiet ? ProgressStyle::None : ProgressStyle::Bar;
+  if (const auto p = args.value("progress")) {
+    if (*p != "bar" && *p != "plain" && *p != "none")
+      throw UsageError("trace: --progress must be bar, plain or none, got '" + *p + "'");
+    if (!quiet)
+      progress = *p == "plain" ? ProgressStyle::Plain
+                 : *p == "bar" ? ProgressStyle::Bar
+                               : ProgressStyle::None;
+  }
+
   std::optional<PixelWindow> crop;
   if (const auto text = args.value("crop")) crop = parseCrop(*text);
 
@@ -128,6 +137,8 @@ int runTrace(int argc, char** argv) {
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray trace: warning: " << warning << "\n";
+  if (const auto unlit = unlitSceneWarning(scene))
+    std::cerr << "crossray trace: warning: " << *unlit << "\n";
   if (const auto size = filmSize.over(scene.film.width, scene.film.height)) {
     if (std::uint64_t(size->width) * std::uint64_t(size->height) > (std::uint64_t{1} << 28)) {
       throw UsageError("trace: --width x --height is more than 2^28 pixels");
@@ -142,7 +153,7 @@ int runTrace(int argc, char** argv) {
   TraceOptions options;
   options.threads = threads;
   options.tileSize = tileSize.value_or(32);
-  options.progress = !quiet && isatty(2);
+  options.progress = progress;
   options.crop = crop;
   options.strictTextures = args.has("strict");
   options.embreeIsaConfig = embreeIsaConfigFromEnvironment();
@@ -173,6 +184,8 @@ int runTrace(int argc, char** argv) {
   const Image image = toImage(result.frame, aovs, depthMiss);
   for (const std::string& output : outputs) writeImage(output, image, write);
 
+  if (const auto black = blackImageWarning(scene, result.frame))
+    std::cerr << "crossray trace: warning: " << *black << "\n";
   if (result.nonFiniteSamples > 0) {
     std::cerr << "crossray trace: warning: " << result.nonFiniteSamples
               << " samples were NaN or Inf and were left out of their pixels";
