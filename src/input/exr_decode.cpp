@@ -198,7 +198,7 @@ void addAttributes(const Imf::Header& header, int parts, ImageHeader& out) {
       attributes.emplace_back(name, floatsText(m->value()[0], 16));
       std::array<float, 16> exact;
       std::copy(m->value()[0], m->value()[0] + 16, exact.begin());
-      out.matrices.emplace_back(name, exact);
+      out.matrices.emplace_back(it.name(), exact);  // the file's own name, to write it back
     }
     // Other types (double matrices, timecodes, previews...) are not reported.
   }

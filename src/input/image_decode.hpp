@@ -37,8 +37,8 @@ struct ImageHeader {
   // text.
   std::vector<std::pair<std::string, std::variant<std::string, int, float>>> attributes;
   // OpenEXR files only (empty for other formats): each channel's stored type, "half", "float"
-  // or "uint", in channelNames' order, and the M44f attributes exactly (attributes holds them
-  // as text), their 16 numbers row by row.
+  // or "uint", in channelNames' order, and the M44f attributes exactly under the header's own
+  // names (attributes holds them as text, under OIIO's), their 16 numbers row by row.
   std::vector<std::string> channelTypes;
   std::vector<std::pair<std::string, std::array<float, 16>>> matrices;
 };
