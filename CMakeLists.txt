@@ -22,6 +22,7 @@ include(cmake/CrossrayFuzz.cmake)
 include(cmake/CrossrayDependencies.cmake)
 
 add_subdirectory(src)
+add_subdirectory(python)  # the Python module crossray (docs/python.md)
 
 if(CROSSRAY_BUILD_TESTS)
   enable_testing()
