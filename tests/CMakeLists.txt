@@ -156,3 +156,20 @@ add_test(NAME farm/slurm_cluster
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_farm.sh $<TARGET_FILE:crossray>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-output/farm/slurm_cluster)
 set_tests_properties(farm/slurm_cluster PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The Python module under pytest (label "python"; docs/python.md): one CTest test per
+# tests/python/test_*.py, run with the interpreter the module is built for (python/). Skipped
+# (exit 77) without pybind11, NumPy or pytest, except with CI=true.
+file(GLOB _python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+set(_python_module_dir "")
+if(TARGET crossray_python)
+  set(_python_module_dir $<TARGET_FILE_DIR:crossray_python>)
+endif()
+foreach(source IN LISTS _python_tests)
+  get_filename_component(name ${source} NAME_WE)
+  add_test(NAME python/${name}
+           COMMAND ${CROSSRAY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py
+                   --module-dir=${_python_module_dir} ${source})
+  set_tests_properties(python/${name} PROPERTIES LABELS python SKIP_RETURN_CODE 77
+    ENVIRONMENT "CROSSRAY_EXECUTABLE=$<TARGET_FILE:crossray>;CROSSRAY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()
