@@ -26,6 +26,7 @@ target_link_libraries(crossray_python PRIVATE crossray_options crossray_accel cr
 # raster() opens the raster module; read_image() and compare() open the OIIO module for
 # files other than EXR.
 add_dependencies(crossray_python crossray_raster_module crossray_oiio_module)
-# `cmake --install` puts it where Debian's python3 looks for modules under the prefix
-# (<prefix>/lib/python3/dist-packages: /usr/local/lib/python3/dist-packages by default).
-install(TARGETS crossray_python LIBRARY DESTINATION lib/python3/dist-packages)
+# `cmake --install` puts it where Debian's python3 looks for modules under the prefix:
+# <prefix>/lib/python3.X/dist-packages, on its path for /usr/local (the default) and /usr.
+install(TARGETS crossray_python LIBRARY
+        DESTINATION lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
