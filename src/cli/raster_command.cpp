@@ -53,6 +53,7 @@ int runRaster(int argc, char** argv) {
           {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
           {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
           {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+          exposureOption(),
           {"max-depth", "N",
            "0: mirrors do not reflect the environment (the tracer's "
            "direct-lighting image); default: the scene's render.max_depth"},
@@ -79,6 +80,7 @@ int runRaster(int argc, char** argv) {
   const std::optional<ExrCompression> compression =
       parseCompression("raster", args.value("compression"));
   const float depthMiss = parseDepthMiss("raster", args.value("z-miss"));
+  const float exposure = parseExposure("raster", args.value("exposure"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
     if (*s != "on" && *s != "off")
@@ -125,6 +127,7 @@ int runRaster(int argc, char** argv) {
   write.compression = compression;
   write.display = args.value("display").value_or("");
   write.view = args.value("view").value_or("");
+  write.exposure = exposure;
   write.threads = options.threads;
   write.metadata = commonMetadata("raster", argc, argv, scene, options.samples, depthMiss);
   write.matrices = cameraMatrices(scene);

@@ -114,6 +114,25 @@ std::optional<ExrCompression> parseCompression(const std::string& command,
   throw UsageError(command + ": --compression must be none, zip, piz or dwaa, got '" + *text + "'");
 }
 
+OptionSpec exposureOption() {
+  return {"exposure", "EV",
+          "PNG/JPEG only: multiply the scene-linear colour by 2^EV before the display transform "
+          "(default 0; recorded as crossray:exposure); EXR output stays unscaled"};
+}
+
+float parseExposure(const std::string& command, const std::optional<std::string>& text) {
+  if (!text) return 0.0f;
+  float value = 0.0f;
+  const char* end = text->data() + text->size();
+  const auto [stop, error] = std::from_chars(text->data(), end, value);
+  // 2^64 and 2^-64 are still normal floats, and no render needs more than 64 stops either way.
+  if (error != std::errc() || stop != end || text->empty() || !(std::abs(value) <= 64.0f)) {
+    throw UsageError(command + ": --exposure must be a number of stops in [-64, 64], got '" +
+                     *text + "'");
+  }
+  return value;
+}
+
 float parseDepthMiss(const std::string& command, const std::optional<std::string>& text) {
   constexpr float kInfinity = std::numeric_limits<float>::infinity();
   if (!text || *text == "inf") return kInfinity;

@@ -46,6 +46,11 @@ OptionSpec compressionOption();
 std::optional<ExrCompression> parseCompression(const std::string& command,
                                                const std::optional<std::string>& text);
 
+// The --exposure option of every command that writes display images, and its value in stops
+// (EV; unset: 0): a finite number in [-64, 64]. Errors are UsageError prefixed with `command`.
+OptionSpec exposureOption();
+float parseExposure(const std::string& command, const std::optional<std::string>& text);
+
 // --z-miss inf|VALUE: the Z of a pixel where nothing was hit, +infinity unless given a finite
 // number (a float). Errors are UsageError prefixed with `command`.
 float parseDepthMiss(const std::string& command, const std::optional<std::string>& text);

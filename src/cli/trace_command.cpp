@@ -78,6 +78,7 @@ int runTrace(int argc, char** argv) {
           {"note", "TEXT", "recorded in the image's metadata as crossray:note (why it was made)"},
           {"display", "NAME", "OCIO display for PNG/JPEG (default: the config's)"},
           {"view", "NAME", "OCIO view for PNG/JPEG (default: the display's)"},
+          exposureOption(),
           {"png-alpha", "", "keep the alpha channel in PNG output (default: opaque)"},
           {"strict", "",
            "a texture that cannot be used is an error (exit 2), not a "
@@ -108,6 +109,7 @@ int runTrace(int argc, char** argv) {
   const std::optional<ExrCompression> compression =
       parseCompression("trace", args.value("compression"));
   const float depthMiss = parseDepthMiss("trace", args.value("z-miss"));
+  const float exposure = parseExposure("trace", args.value("exposure"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
     if (*s != "on" && *s != "off")
@@ -167,6 +169,7 @@ int runTrace(int argc, char** argv) {
   write.compression = compression;
   write.display = args.value("display").value_or("");
   write.view = args.value("view").value_or("");
+  write.exposure = exposure;
   write.displayAlpha = args.has("png-alpha");
   write.threads = options.threads;
   const auto& film = scene.film;

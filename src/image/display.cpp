@@ -52,10 +52,14 @@ std::string displayColorSpace(const DisplayView& displayView) {
 }
 
 std::vector<std::uint8_t> toDisplay8(const Image& image, const DisplayView& displayView,
-                                     bool withAlpha) {
+                                     bool withAlpha, float exposure) {
   if (!image.hasBeauty()) {
     throw InputError("a display image needs the beauty channels R, G, B, A");
   }
+  if (!std::isfinite(exposure)) {
+    throw InputError("exposure must be a finite number of stops, got " + std::to_string(exposure));
+  }
+  const float scale = std::exp2(exposure);
   const std::size_t pixels =
       static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
   std::vector<float> rgba(4 * pixels);
@@ -65,6 +69,7 @@ std::vector<std::uint8_t> toDisplay8(const Image& image, const DisplayView& disp
       // Unassociate only where alpha is fractional: A = 0 keeps its (emissive) colour, and
       // A = 1 needs no division.
       if (withAlpha && c.a > 0.0f && c.a < 1.0f) c = Vec4f(Vec3f(c) / c.a, c.a);
+      if (exposure != 0.0f) c = Vec4f(Vec3f(c) * scale, c.a);
       const std::size_t i = 4 * (static_cast<std::size_t>(y) * image.width() + x);
       for (int k = 0; k < 4; ++k) rgba[i + static_cast<std::size_t>(k)] = c[k];
     }

@@ -35,9 +35,11 @@ std::string displayColorSpace(const DisplayView& displayView);
 // 8-bit display pixels of the beauty layer, interleaved, row 0 on top. With alpha (4
 // channels): colour is un-premultiplied before the transform, as PNG stores unassociated
 // alpha, and alpha is quantized linearly. Without (3 channels, for JPEG): the premultiplied
-// colour, i.e. the image composited over black. Quantization: clamp to [0, 1] (NaN -> 0),
-// then round(255 v) with halves rounding up. Throws InputError if the image has no beauty.
+// colour, i.e. the image composited over black. `exposure` (EV) scales the colour by
+// 2^exposure, a float multiply just before the transform (exact for whole EV: 2^1 doubles it),
+// alpha unchanged. Quantization: clamp to [0, 1] (NaN -> 0), then round(255 v) with halves
+// rounding up. Throws InputError if the image has no beauty or the exposure is not finite.
 std::vector<std::uint8_t> toDisplay8(const Image& image, const DisplayView& displayView,
-                                     bool withAlpha);
+                                     bool withAlpha, float exposure = 0.0f);
 
 }  // namespace crossray

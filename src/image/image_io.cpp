@@ -87,7 +87,7 @@ void checkMetadata(const WriteOptions& options) {
     if (!validMetadataName(name)) {
       throw InputError("metadata name '" + name + "' must be letters, digits and '_' only");
     }
-    if (name == "colorSpace" || name == "display" || name == "view") {
+    if (name == "colorSpace" || name == "display" || name == "view" || name == "exposure") {
       throw InputError("metadata name '" + name +
                        "' is reserved (the writer sets crossray:" + name + ")");
     }
@@ -141,9 +141,10 @@ DisplayPixels encodeDisplay(const Image& image, const WriteOptions& options, boo
   e.attributes.push_back({"oiio:ColorSpace", displayColorSpace(dv)});
   e.attributes.push_back({"crossray:display", dv.display});
   e.attributes.push_back({"crossray:view", dv.view});
+  e.attributes.push_back({"crossray:exposure", options.exposure});
   for (Attribute& a : commonAttributes(options)) e.attributes.push_back(std::move(a));
   for (const MatrixAttribute& m : options.matrices) e.attributes.push_back({m.name, matrixText(m)});
-  e.values = toDisplay8(image, dv, withAlpha);
+  e.values = toDisplay8(image, dv, withAlpha, options.exposure);
   return e;
 }
 

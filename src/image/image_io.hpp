@@ -31,7 +31,7 @@ enum class ExrPrecision {
 struct WriteOptions {
   ExrPrecision precision = ExrPrecision::Float;
   // Written as header attributes named "crossray:<name>" (names: letters, digits, '_';
-  // colorSpace, display and view are the writer's own).
+  // colorSpace, display, view and exposure are the writer's own).
   // The CLI records: version, gitCommit, commandLine, sceneFile, sceneSha256, resolution,
   // samples, seed, the camera's projection and field of view, zMiss, pipeline, renderTime
   // (seconds, float) and more (cli/render_output.hpp, docs/ray-tracer.md).
@@ -45,6 +45,9 @@ struct WriteOptions {
   // Display images only; empty = the OCIO config's default display / view.
   std::string display;
   std::string view;
+  // Display images only: the exposure in stops (EV), the colour times 2^exposure before the
+  // display transform (toDisplay8), recorded as crossray:exposure. EXR stays scene-linear.
+  float exposure = 0.0f;
   // PNG only: keep the alpha channel (colour un-premultiplied). Off by default: a display
   // image shows the render as rendered, background included; the EXR keeps the coverage.
   bool displayAlpha = false;
@@ -62,7 +65,8 @@ void validateOutputPath(const std::string& path);
 // gets Software = "crossray <version>" and DateTime (local time, "YYYY:MM:DD HH:MM:SS"); EXR
 // files also get chromaticities (Rec.709 primaries, D65) and crossray:colorSpace =
 // "lin_rec709" (as OIIO 2.4 wrote them, keeping oiio:ColorSpace out of EXR headers), display
-// files oiio:ColorSpace = the view's OCIO colour space, crossray:display and crossray:view (PNG
+// files oiio:ColorSpace = the view's OCIO colour space, crossray:display, crossray:view and
+// crossray:exposure (PNG
 // files hold every attribute, numbers included, as a text chunk, DateTime as tIME). Throws
 // InputError for a bad path, extension, display/view or metadata name, RenderError (with the
 // path and OpenEXR's, libpng's or OIIO's message) if writing fails or the module for display

@@ -159,6 +159,26 @@ TEST(Display, UnknownDisplayOrViewListsTheValidOnes) {
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
+TEST(Display, ExposureIsAMultiplyBeforeTheTransform) {
+  unsetenv("OCIO");
+  Image image(4, 1);
+  Image doubled(4, 1);
+  const float values[] = {0.05f, 0.18f, 0.6f, 3.0f};
+  for (int x = 0; x < 4; ++x) {
+    image.setBeauty(x, 0, Vec4f(values[x], 0.5f * values[x], 0.25f * values[x], 1.0f));
+    doubled.setBeauty(x, 0, Vec4f(2.0f * values[x], values[x], 0.5f * values[x], 1.0f));
+  }
+  for (const DisplayView& dv : {DisplayView{"sRGB", "Standard"}, DisplayView{"sRGB", "Raw"}}) {
+    // 2^1 is exact: +1 EV gives the very codes of the doubled image.
+    EXPECT_EQ(toDisplay8(image, dv, false, 1.0f), toDisplay8(doubled, dv, false)) << dv.view;
+    EXPECT_EQ(toDisplay8(doubled, dv, false, -1.0f), toDisplay8(image, dv, false)) << dv.view;
+    EXPECT_NE(toDisplay8(image, dv, false, 1.0f), toDisplay8(image, dv, false)) << dv.view;
+  }
+  // Raw shows the scaled linear values: 0.18 * 2^1.5 = 0.50912, code 130 (129.83).
+  EXPECT_EQ(toDisplay8(image, {"sRGB", "Raw"}, false, 1.5f)[3], 130);
+  EXPECT_THROW(toDisplay8(image, {"sRGB", "Standard"}, false, std::nanf("")), InputError);
+}
+
 TEST(Display, OcioEnvironmentVariableSelectsTheConfig) {
   const std::string shipped = std::string(CROSSRAY_SOURCE_DIR) + "/ocio/config.ocio";
   setenv("OCIO", shipped.c_str(), 1);
