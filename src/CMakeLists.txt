@@ -183,3 +183,7 @@ crossray_module(crossray_display_module display_module)
 target_link_libraries(crossray_display_module PRIVATE crossray_image OpenColorIO::OpenColorIO
                       PNG::PNG)
 add_dependencies(crossray crossray_display_module)
+# The LUT files of the shipped OCIO config, compiled in beside it (display_module/ocio_luts.cpp).
+crossray_embed_text(crossray_display_module crossray
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_ocio_luts.cpp
+  kShippedPbrNeutralLut ${PROJECT_SOURCE_DIR}/ocio/luts/khronos_pbr_neutral_srgb.cube)

@@ -77,6 +77,11 @@ else()
   message(STATUS "clang-format-14 not found (tools/install-deps installs it): no architecture/format test")
 endif()
 
+# The shipped OCIO config's LUT is what tools/make-ocio-luts writes from the tone mapper's formula.
+add_test(NAME image/ocio_luts_reproducible
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make-ocio-luts --check)
+set_tests_properties(image/ocio_luts_reproducible PROPERTIES LABELS unit)
+
 # The EXR regression suite against reference/ (label "regression"; docs/references.md).
 add_subdirectory(regression)
 

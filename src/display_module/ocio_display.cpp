@@ -1,5 +1,6 @@
 #include <OpenColorIO/OpenColorIO.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -36,6 +37,54 @@ OCIO::ConstConfigRcPtr loadConfig() {
   } catch (const OCIO::Exception& e) {
     throw RenderError(std::string("the built-in OCIO config is invalid: ") + e.what());
   }
+}
+
+bool hasFileTransform(const OCIO::ConstTransformRcPtr& transform) {
+  if (OCIO::DynamicPtrCast<const OCIO::FileTransform>(transform)) return true;
+  if (const auto group = OCIO::DynamicPtrCast<const OCIO::GroupTransform>(transform)) {
+    for (int i = 0; i < group->getNumTransforms(); ++i) {
+      if (hasFileTransform(group->getTransform(i))) return true;
+    }
+  }
+  return false;
+}
+
+// The config a display/view's processor comes from. For the built-in config and a view whose
+// colour space reads a LUT file, the built-in config with its LUT files compiled in
+// (withShippedLuts), so nothing is read from disk; it is built once per process, on the first
+// such view only, since parsing the LUT costs more than the rest of a small render.
+OCIO::ConstConfigRcPtr processorConfig(const OCIO::ConstConfigRcPtr& config,
+                                       const DisplayView& dv) {
+  const char* env = std::getenv("OCIO");
+  if (env != nullptr && *env != '\0') return config;
+  const OCIO::ConstColorSpaceRcPtr space = config->getColorSpace(
+      config->getDisplayViewColorSpaceName(dv.display.c_str(), dv.view.c_str()));
+  const auto directions = {OCIO::COLORSPACE_DIR_TO_REFERENCE, OCIO::COLORSPACE_DIR_FROM_REFERENCE};
+  if (space == nullptr || std::none_of(directions.begin(), directions.end(), [&](auto d) {
+        return space->getTransform(d) && hasFileTransform(space->getTransform(d));
+      })) {
+    return config;
+  }
+  static const OCIO::ConstConfigRcPtr withLuts = [&] {
+    try {
+      OCIO::ConfigRcPtr copy = config->createEditableCopy();
+      for (int i = 0; i < copy->getNumColorSpaces(); ++i) {
+        OCIO::ColorSpaceRcPtr cs =
+            copy->getColorSpace(copy->getColorSpaceNameByIndex(i))->createEditableCopy();
+        for (const auto d : directions) {
+          if (const OCIO::ConstTransformRcPtr t = cs->getTransform(d)) {
+            cs->setTransform(withShippedLuts(t), d);
+          }
+        }
+        copy->addColorSpace(cs);  // replaces the one of the same name
+      }
+      copy->validate();
+      return OCIO::ConstConfigRcPtr(copy);
+    } catch (const OCIO::Exception& e) {
+      throw RenderError(std::string("the built-in OCIO config is invalid: ") + e.what());
+    }
+  }();
+  return withLuts;
 }
 
 std::vector<std::string> displaysOf(const OCIO::ConstConfigRcPtr& config) {
@@ -109,8 +158,10 @@ void ocioModuleTransform(const DisplayView& displayView, float* rgba, int width,
   const OCIO::ConstConfigRcPtr config = loadConfig();
   const DisplayView dv = resolve(config, displayView.display, displayView.view);
   try {
-    OCIO::ConstProcessorRcPtr processor = config->getProcessor(
-        sceneLinearSpace(config), dv.display.c_str(), dv.view.c_str(), OCIO::TRANSFORM_DIR_FORWARD);
+    OCIO::ConstProcessorRcPtr processor =
+        processorConfig(config, dv)
+            ->getProcessor(sceneLinearSpace(config), dv.display.c_str(), dv.view.c_str(),
+                           OCIO::TRANSFORM_DIR_FORWARD);
     OCIO::PackedImageDesc desc(rgba, width, height, 4);
     processor->getDefaultCPUProcessor()->apply(desc);  // OCIO passes alpha through
   } catch (const OCIO::Exception& e) {

@@ -41,7 +41,8 @@ TEST(Display, ShippedConfigDefaultsToSrgbStandard) {
   EXPECT_EQ(dv.display, "sRGB");
   EXPECT_EQ(dv.view, "Standard");
   EXPECT_EQ(ocioDisplays(), std::vector<std::string>{"sRGB"});
-  EXPECT_EQ(ocioViews("sRGB"), (std::vector<std::string>{"Standard", "Raw"}));
+  EXPECT_EQ(ocioViews("sRGB"),
+            (std::vector<std::string>{"Standard", "Khronos PBR Neutral", "Raw"}));
   EXPECT_EQ(displayColorSpace(dv), "sRGB");
 }
 
@@ -155,7 +156,8 @@ TEST(Display, UnknownDisplayOrViewListsTheValidOnes) {
   EXPECT_NE(badDisplay.find("(valid: sRGB)"), std::string::npos) << badDisplay;
   const std::string badView = message("sRGB", "Filmic");
   EXPECT_NE(badView.find("unknown view 'Filmic'"), std::string::npos) << badView;
-  EXPECT_NE(badView.find("(valid: Standard, Raw)"), std::string::npos) << badView;
+  EXPECT_NE(badView.find("(valid: Standard, Khronos PBR Neutral, Raw)"), std::string::npos)
+      << badView;
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
