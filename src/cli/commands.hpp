@@ -16,6 +16,8 @@ int runReport(int argc, char** argv);
 int runExport(int argc, char** argv);
 // crossray merge TILE.exr... -o FULL.exr: crop renders assembled into the full frame.
 int runMerge(int argc, char** argv);
+// crossray convert IN.exr -o OUT.png|jpg: a render's display image, as trace would write it.
+int runConvert(int argc, char** argv);
 // crossray farm frame|suite: a frame's crops or a regression suite as a Slurm job array and a
 // dependent job that merges the tiles or writes the report (docs/farm.md).
 int runFarm(int argc, char** argv);

@@ -32,6 +32,7 @@ const Subcommand kSubcommands[] = {
     {"export", "write a scene for POV-Ray, Mitsuba 3, pbrt-v4 or glTF viewers", runExport},
     {"merge", "assemble the EXR tiles of trace --crop renders into the full frame", runMerge},
     {"farm", "render a frame's tiles or a regression suite as a Slurm job array", runFarm},
+    {"convert", "write the PNG/JPEG display image of an EXR render (as trace would)", runConvert},
 };
 
 void printHelp() {
