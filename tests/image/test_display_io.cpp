@@ -41,7 +41,8 @@ TEST(Display, ShippedConfigDefaultsToSrgbStandard) {
   EXPECT_EQ(dv.display, "sRGB");
   EXPECT_EQ(dv.view, "Standard");
   EXPECT_EQ(ocioDisplays(), std::vector<std::string>{"sRGB"});
-  EXPECT_EQ(ocioViews("sRGB"), (std::vector<std::string>{"Standard", "Raw"}));
+  EXPECT_EQ(ocioViews("sRGB"),
+            (std::vector<std::string>{"Standard", "Khronos PBR Neutral", "Raw"}));
   EXPECT_EQ(displayColorSpace(dv), "sRGB");
 }
 
@@ -155,8 +156,29 @@ TEST(Display, UnknownDisplayOrViewListsTheValidOnes) {
   EXPECT_NE(badDisplay.find("(valid: sRGB)"), std::string::npos) << badDisplay;
   const std::string badView = message("sRGB", "Filmic");
   EXPECT_NE(badView.find("unknown view 'Filmic'"), std::string::npos) << badView;
-  EXPECT_NE(badView.find("(valid: Standard, Raw)"), std::string::npos) << badView;
+  EXPECT_NE(badView.find("(valid: Standard, Khronos PBR Neutral, Raw)"), std::string::npos)
+      << badView;
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(Display, ExposureIsAMultiplyBeforeTheTransform) {
+  unsetenv("OCIO");
+  Image image(4, 1);
+  Image doubled(4, 1);
+  const float values[] = {0.05f, 0.18f, 0.6f, 3.0f};
+  for (int x = 0; x < 4; ++x) {
+    image.setBeauty(x, 0, Vec4f(values[x], 0.5f * values[x], 0.25f * values[x], 1.0f));
+    doubled.setBeauty(x, 0, Vec4f(2.0f * values[x], values[x], 0.5f * values[x], 1.0f));
+  }
+  for (const DisplayView& dv : {DisplayView{"sRGB", "Standard"}, DisplayView{"sRGB", "Raw"}}) {
+    // 2^1 is exact: +1 EV gives the very codes of the doubled image.
+    EXPECT_EQ(toDisplay8(image, dv, false, 1.0f), toDisplay8(doubled, dv, false)) << dv.view;
+    EXPECT_EQ(toDisplay8(doubled, dv, false, -1.0f), toDisplay8(image, dv, false)) << dv.view;
+    EXPECT_NE(toDisplay8(image, dv, false, 1.0f), toDisplay8(image, dv, false)) << dv.view;
+  }
+  // Raw shows the scaled linear values: 0.18 * 2^1.5 = 0.50912, code 130 (129.83).
+  EXPECT_EQ(toDisplay8(image, {"sRGB", "Raw"}, false, 1.5f)[3], 130);
+  EXPECT_THROW(toDisplay8(image, {"sRGB", "Standard"}, false, std::nanf("")), InputError);
 }
 
 TEST(Display, OcioEnvironmentVariableSelectsTheConfig) {
