@@ -37,6 +37,10 @@ Args::Args(std::string command, std::string usage, std::string description,
   options_.push_back({"help", "", "print this help and exit"});
 }
 
+void Args::addAlias(std::string spelling, std::string option) {
+  commandAliases_.emplace_back(std::move(spelling), std::move(option));
+}
+
 const OptionSpec* Args::find(const std::string& name) const {
   for (const OptionSpec& o : options_) {
     if (o.name == name) return &o;
@@ -60,6 +64,9 @@ bool Args::parse(int argc, char** argv) {
     const OptionSpec* spec = nullptr;
     for (const Alias& a : kAliases) {
       if (spelled == a.spelling) spec = find(a.option);
+    }
+    for (const auto& [spelling, option] : commandAliases_) {
+      if (spelled == spelling) spec = find(option);
     }
     if (!spec && isLong(spelled)) spec = find(spelled.substr(2));
     if (!spec) {
@@ -172,6 +179,9 @@ std::string Args::helpText() const {
         also += std::string(also.empty() ? " (also " : ", ") + a.spelling;
       else
         left += std::string(a.spelling) + ", ";
+    }
+    for (const auto& [spelling, option] : commandAliases_) {
+      if (option == o.name) also += std::string(also.empty() ? " (also " : ", ") + spelling;
     }
     left += "--" + o.name + (o.valueName.empty() ? "" : " " + o.valueName);
     if (left.size() < 28)

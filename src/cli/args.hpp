@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crossray::cli {
@@ -60,6 +61,10 @@ class Args {
   // given (the help text has then been printed to stdout).
   bool parse(int argc, char** argv);
 
+  // Another spelling of one of this command's options, for this command only (diff takes
+  // idiff's single-dash names: -fail, -od, -q). Call before parse(); help lists it.
+  void addAlias(std::string spelling, std::string option);
+
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   // The option's value (the first, for a repeatable option).
   std::optional<std::string> value(const std::string& name) const;
@@ -81,6 +86,7 @@ class Args {
   const OptionSpec* find(const std::string& name) const;
   std::string command_, usage_, description_;
   std::vector<OptionSpec> options_;
+  std::vector<std::pair<std::string, std::string>> commandAliases_;  // spelling, option
   std::map<std::string, std::vector<std::string>> values_;
   std::map<std::string, std::string> spelling_;  // how each option given was first spelled
   std::vector<std::string> positionals_;
