@@ -236,7 +236,8 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
   return r;
 }
 
-Image differenceImage(const Image& a, const Image& b, const std::vector<std::string>& channels) {
+Image differenceImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
+                      float scale) {
   Image d = Image::withoutChannels(a.width(), a.height());
   d.setFrame(a.originX(), a.originY(), a.fullWidth(), a.fullHeight());
   for (const std::string& name : channels) {
@@ -249,7 +250,143 @@ Image differenceImage(const Image& a, const Image& b, const std::vector<std::str
     for (std::size_t i = 0; i < out.values.size(); ++i) {
       out.values[i] = sameInfinity(ca->values[i], cb->values[i])
                           ? 0.0f
-                          : std::fabs(ca->values[i] - cb->values[i]);
+                          : std::fabs(ca->values[i] - cb->values[i]) * scale;
+    }
+  }
+  return d;
+}
+
+namespace {
+
+// The union of both data windows, and each image's values in it: 0 outside its own window and
+// in channels past its own count, as OIIO's black wrap mode and idiff's channel padding give.
+struct UnionWindow {
+  int x0 = 0, y0 = 0, width = 0, height = 0, channels = 0;
+
+  UnionWindow(const Image& a, const Image& b)
+      : x0(std::min(a.originX(), b.originX())),
+        y0(std::min(a.originY(), b.originY())),
+        width(std::max(a.originX() + a.width(), b.originX() + b.width()) - x0),
+        height(std::max(a.originY() + a.height(), b.originY() + b.height()) - y0),
+        channels(int(std::max(a.channels().size(), b.channels().size()))) {}
+
+  // (x, y) in data-window coordinates.
+  static float value(const Image& image, int x, int y, int c) {
+    const int ix = x - image.originX(), iy = y - image.originY();
+    if (std::size_t(c) >= image.channels().size() || ix < 0 || iy < 0 || ix >= image.width() ||
+        iy >= image.height()) {
+      return 0.0f;
+    }
+    return image.channels()[std::size_t(c)]
+        .values[std::size_t(iy) * std::size_t(image.width()) + std::size_t(ix)];
+  }
+};
+
+}  // namespace
+
+IdiffResult compareImagesIdiff(const Image& a, const Image& b, const CompareOptions& options) {
+  // idiff reads its thresholds as float.
+  const float failThresh = float(options.fail), warnThresh = float(options.warn);
+  const float failRelative = float(options.failRelative);
+  const float warnRelative = float(options.warnRelative);
+  const UnionWindow window(a, b);
+  IdiffResult r;
+  r.width = window.width;
+  r.height = window.height;
+  r.channels = window.channels;
+  r.pixels = std::max<std::uint64_t>(1, std::uint64_t(a.width()) * std::uint64_t(a.height()));
+
+  float maxValue = 1.0f;  // the PSNR's peak: 1, or the largest |value| met
+  double totalError = 0.0, totalSquared = 0.0;
+  // ImageBufAlgo::compare sums the errors in batches of 4096 pixels.
+  constexpr std::uint64_t kBatch = 4096;
+  double batchError = 0.0, batchSquared = 0.0;
+  std::uint64_t inBatch = 0;
+  for (int y = window.y0; y < window.y0 + window.height; ++y) {
+    for (int x = window.x0; x < window.x0 + window.width; ++x) {
+      bool failed = false, warned = false;
+      for (int c = 0; c < window.channels; ++c) {
+        const float va = UnionWindow::value(a, x, y, c), vb = UnionWindow::value(b, x, y, c);
+        if (!std::isfinite(va) || !std::isfinite(vb)) {
+          // NaN matches NaN and an infinity matches any infinity (of either sign).
+          if (std::isnan(va) == std::isnan(vb) && std::isinf(va) == std::isinf(vb)) continue;
+          if (std::isfinite(r.maxError)) {
+            // The first other non-finite pair makes the maximum inf and is not counted; the
+            // later ones go on to the tests below.
+            r.maxError = std::numeric_limits<float>::infinity();
+            r.maxX = x;
+            r.maxY = y;
+            r.maxChannel = c;
+            continue;
+          }
+        }
+        const float absA = std::fabs(va), absB = std::fabs(vb);
+        const float meanAbs = float(double(absA) * 0.5 + double(absB) * 0.5);
+        maxValue = std::max(maxValue, std::max(absA, absB));
+        const double d = std::fabs(va - vb);  // in float, as idiff
+        const double relative = meanAbs > 0.0f ? d / double(meanAbs) : 0.0;
+        batchError += d;
+        batchSquared += d * d;
+        // !(x <= t): a NaN is over every threshold.
+        if (!(d <= r.maxError)) {
+          r.maxError = d;
+          r.maxX = x;
+          r.maxY = y;
+          r.maxChannel = c;
+        }
+        if (!warned && !(d <= double(warnThresh)) && !(relative <= double(warnRelative))) {
+          ++r.warnPixels;
+          warned = true;
+        }
+        if (!failed && !(d <= double(failThresh)) && !(relative <= double(failRelative))) {
+          ++r.failPixels;
+          failed = true;
+        }
+      }
+      if (++inBatch == kBatch) {
+        totalError += batchError;
+        totalSquared += batchSquared;
+        batchError = batchSquared = 0.0;
+        inBatch = 0;
+      }
+    }
+  }
+  totalError += batchError;
+  totalSquared += batchSquared;
+  const double values = double(std::uint64_t(window.width) * std::uint64_t(window.height) *
+                               std::uint64_t(window.channels));
+  r.meanError = totalError / values;
+  r.rmsError = std::sqrt(totalSquared / values);
+  r.psnr = 20.0 * std::log10(double(maxValue) / r.rmsError);
+
+  // idiff's verdict, in its order: within -allowfailures passes outright (so no warning either).
+  const double pixels = double(r.pixels);
+  if (r.failPixels <= options.allowFailures) {
+    r.status = CompareStatus::Pass;
+  } else if (double(r.failPixels) > double(float(options.failPercent)) / 100.0 * pixels ||
+             r.maxError > double(float(options.hardFail))) {
+    r.status = CompareStatus::Failure;
+  } else if (double(r.warnPixels) > double(float(options.warnPercent)) / 100.0 * pixels ||
+             r.maxError > double(float(options.hardWarn))) {
+    r.status = CompareStatus::Warning;
+  }
+  return r;
+}
+
+Image idiffDifferenceImage(const Image& a, const Image& b, bool absolute, float scale) {
+  const UnionWindow window(a, b);
+  Image d = Image::withoutChannels(window.width, window.height);
+  d.setFrame(window.x0, window.y0, std::max(a.fullWidth(), b.fullWidth()),
+             std::max(a.fullHeight(), b.fullHeight()));
+  const Image& names = b.channels().size() > a.channels().size() ? b : a;
+  for (int c = 0; c < window.channels; ++c) {
+    ImageChannel& out = d.addChannel(names.channels()[std::size_t(c)].name);
+    std::size_t i = 0;
+    for (int y = window.y0; y < window.y0 + window.height; ++y) {
+      for (int x = window.x0; x < window.x0 + window.width; ++x, ++i) {
+        const float v = UnionWindow::value(a, x, y, c) - UnionWindow::value(b, x, y, c);
+        out.values[i] = (absolute ? std::fabs(v) : v) * scale;
+      }
     }
   }
   return d;

@@ -1,7 +1,8 @@
 #pragma once
 // Image comparison for `crossray diff` (docs/comparison.md): per-channel and overall error
-// metrics, idiff-style fail/warn thresholds, NaN/Inf detection, the absolute difference image
-// and a heat map. Works on any Image readImage returns, not only crossray's renders.
+// metrics, fail/warn thresholds named as OpenImageIO idiff's (with a verdict of crossray's own),
+// NaN/Inf detection, the absolute difference image and a heat map; and idiff 2.4's own verdict
+// reproduced exactly (compareImagesIdiff). Works on any Image readImage returns.
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -16,8 +17,8 @@ struct CompareOptions {
   // empty = every channel of A. Each must be in both images.
   std::vector<std::string> channels;
   // A channel value fails when |a - b| > fail AND |a - b| > failRelative * max(|a|, |b|)
-  // (idiff's rule: with failRelative 0 only the absolute threshold counts); a pixel fails
-  // when any compared channel does. The same for warn.
+  // (with failRelative 0 only the absolute threshold counts; idiff divides by the mean of |a|
+  // and |b| instead); a pixel fails when any compared channel does. The same for warn.
   double fail = 1e-6;
   double failRelative = 0.0;
   double warn = 1e-6;
@@ -68,8 +69,9 @@ struct CompareResult {
 // channel of either image is a Failure whatever the thresholds.
 CompareResult compareImages(const Image& a, const Image& b, const CompareOptions& options);
 
-// |A - B| for the compared channels (same names, same frame as A).
-Image differenceImage(const Image& a, const Image& b, const std::vector<std::string>& channels);
+// |A - B| times `scale` for the compared channels (same names, same frame as A).
+Image differenceImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
+                      float scale = 1.0f);
 
 // A heat map of the per-pixel maximum |A - B| over `channels`, 0 -> black through blue,
 // cyan, green, yellow to red at `scale` (the largest finite difference; 1 if that is 0);
@@ -78,6 +80,28 @@ Image differenceImage(const Image& a, const Image& b, const std::vector<std::str
 // (display-ready values in [0, 1], to be written without a view transform).
 Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
                    double scale);
+
+// OpenImageIO 2.4's idiff (ImageBufAlgo::compare and idiff's verdict), reproduced exactly
+// (docs/comparison.md, "--idiff-compatible"): the union of both data windows with black outside
+// either, channels by position (max of both counts, a missing channel 0), the differences in
+// float, a value over a threshold when |a - b| > t and |a - b| / mean(|a|, |b|) > relative; NaN
+// matches NaN and any infinity any infinity, the first other non-finite pair only sets the
+// maximum to inf; a pass whenever failPixels <= allowFailures. options.channels is not used.
+struct IdiffResult {
+  CompareStatus status = CompareStatus::Pass;  // never Mismatch
+  int width = 0, height = 0;                   // the compared window (the union)
+  int channels = 0;
+  std::uint64_t pixels = 0;  // A's pixel count (at least 1): the base of the percentages
+  std::uint64_t failPixels = 0, warnPixels = 0;
+  double meanError = 0.0, rmsError = 0.0, psnr = 0.0, maxError = 0.0;
+  int maxX = 0, maxY = 0, maxChannel = 0;  // data-window coordinates, channel index
+};
+IdiffResult compareImagesIdiff(const Image& a, const Image& b, const CompareOptions& options);
+
+// idiff's difference image: A - B (|A - B| with `absolute`) times `scale`, over the union of
+// the data windows and max(channel counts) channels by position (names from the image with
+// more), in float as idiff computes it.
+Image idiffDifferenceImage(const Image& a, const Image& b, bool absolute, float scale);
 
 // The result as a JSON object (see docs/comparison.md): each number the shortest decimal
 // that reads back as the same double, non-finite numbers null.
