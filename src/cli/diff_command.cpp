@@ -1,8 +1,10 @@
-// crossray diff A B: compares two images in linear HDR (docs/comparison.md). Exit codes are
+// crossray diff A B: compares two images in linear HDR (docs/comparison.md), taking idiff's
+// option spellings; --idiff-compatible gives idiff 2.4's verdict exactly. Exit codes are
 // idiff's, not the rest of crossray's: 0 pass, 1 warning, 2 failure, 3 size or channel
 // mismatch, 4 file error (a usage error is 1, as in idiff).
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -83,6 +85,79 @@ void printHuman(const CompareResult& r, const std::string& pathA, const std::str
             << formatNumber(r.warnPercent) << "%) over " << formatNumber(o.warn) << "\n";
 }
 
+// A float as idiff's fmt "{}" prints it: the shortest decimal that reads back as the float.
+std::string shortest(float v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char text[32];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+  return std::string(text, ec == std::errc() ? end : text);
+}
+
+// printf-style "%g" with idiff's spelling of nan and inf.
+std::string general(double v, const char* format = "%g") {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return "inf";
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+// Values of every channel of `image` at data-window pixel (x, y), 0 outside its window.
+std::string pixelValues(const Image& image, int x, int y) {
+  std::string text;
+  const int ix = x - image.originX(), iy = y - image.originY();
+  const bool inside = ix >= 0 && iy >= 0 && ix < image.width() && iy < image.height();
+  for (const ImageChannel& c : image.channels()) {
+    const float v =
+        inside ? c.values[std::size_t(iy) * std::size_t(image.width()) + std::size_t(ix)] : 0.0f;
+    text += (text.empty() ? "" : ", ") + shortest(v);
+  }
+  return text;
+}
+
+// idiff's report lines (idiff.cpp, after the comparison), on stdout.
+void printIdiffReport(const IdiffResult& r, const Image& a, const Image& b,
+                      const CompareOptions& o) {
+  std::cout << "  Mean error = " << general(r.meanError) << "\n";
+  std::cout << "  RMS error = " << general(r.rmsError) << "\n";
+  std::cout << "  Peak SNR = " << general(r.psnr) << "\n";
+  std::cout << "  Max error  = " << general(r.maxError);
+  if (r.maxError != 0.0) {
+    const auto c = std::size_t(r.maxChannel);
+    const std::string name = c < a.channels().size()   ? a.channels()[c].name
+                             : c < b.channels().size() ? b.channels()[c].name
+                                                       : "channel " + std::to_string(r.maxChannel);
+    std::cout << " @ (" << r.maxX << ", " << r.maxY << ", " << name << ")  values are "
+              << pixelValues(a, r.maxX, r.maxY) << " vs " << pixelValues(b, r.maxX, r.maxY);
+  }
+  std::cout << "\n";
+  const double pixels = double(r.pixels);
+  std::cout << "  " << r.warnPixels << " pixels ("
+            << general(100.0 * double(r.warnPixels) / pixels, "%1.3g") << "%) over "
+            << shortest(float(o.warn)) << "\n";
+  std::cout << "  " << r.failPixels << " pixels ("
+            << general(100.0 * double(r.failPixels) / pixels, "%1.3g") << "%) over "
+            << shortest(float(o.fail)) << "\n";
+}
+
+const char* verdictWord(CompareStatus status) {
+  return status == CompareStatus::Pass      ? "PASS"
+         : status == CompareStatus::Warning ? "WARNING"
+                                            : "FAILURE";
+}
+
+// Writes `image` to `path` (a .exr difference image); false, with the message, on failure.
+bool writeDifference(const std::string& path, const Image& image) {
+  try {
+    writeImage(path, image);
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "crossray diff: file error: writing " << path << ": " << e.what() << "\n";
+    return false;
+  }
+}
+
 }  // namespace
 
 int runDiff(int argc, char** argv) {
@@ -90,10 +165,27 @@ int runDiff(int argc, char** argv) {
       "diff", "crossray diff A B [options]",
       "Compares image B against image A (OpenEXR, PNG, JPEG, HDR, TIFF, BMP or TGA) channel by\n"
       "channel in linear values: mean absolute error, RMS, maximum with its pixel, PSNR\n"
-      "(peak 1.0), and the pixels over the fail and warn thresholds, as OpenImageIO's idiff.\n"
-      "A pixel fails when any compared channel's |A - B| exceeds --fail (and, with\n"
-      "--failrelative R, also exceeds R times the larger of |A| and |B|). A NaN or Inf in\n"
-      "either image is always a failure.\n\n"
+      "(peak 1.0), and the pixels over the fail and warn thresholds. Takes OpenImageIO idiff's\n"
+      "option spellings (-fail, -warn, -q, -o, -abs, ...); --idiff-compatible gives idiff\n"
+      "2.4's verdict exactly.\n\n"
+      "The default verdict is crossray's own and differs from idiff's (docs/comparison.md):\n"
+      "  - a NaN or Inf in either image is a failure (idiff 2.4: the first such pair only\n"
+      "    sets the max error to inf, later NaNs are never counted, later infinities are),\n"
+      "    except the same signed infinity at the same place in both (idiff: any infinity\n"
+      "    matches any, +inf matches -inf, and NaN matches NaN);\n"
+      "  - --failrelative/--warnrelative R divide by max(|A|, |B|) (idiff: by their mean);\n"
+      "  - it fails only if more than --allowfailures pixels AND more than --failpercent %\n"
+      "    fail, or over --hardfail; --hardfail and a warning still apply within\n"
+      "    --allowfailures (idiff passes outright whenever at most -allowfailures pixels\n"
+      "    fail, so it warns only when some pixel fails);\n"
+      "  - data windows must agree and channels are matched by name (exit 3 otherwise; idiff\n"
+      "    compares the union of the windows, black outside, and channels by position\n"
+      "    (the percentages: of A's pixels, so over 100% with a larger B);\n"
+      "  - |A - B| in double (idiff: in float), thresholds read as double (idiff: float;\n"
+      "    negative ones are refused in both modes), PSNR with peak 1 (idiff: the largest\n"
+      "    |value|, at least 1);\n"
+      "  - -o writes |A - B| (idiff: A - B unless -abs), and .png gives a heat map (with\n"
+      "    --idiff-compatible, .exr only); --json and --channels are crossray's only.\n\n"
       "Exit codes (idiff's, unlike the other crossray commands): 0 pass, 1 warning (or a\n"
       "usage error), 2 failure, 3 size or channel mismatch, 4 file error.",
       {
@@ -112,9 +204,38 @@ int runDiff(int argc, char** argv) {
           {"output", "FILE",
            "diff.exr = |A - B| per channel, diff.png = heat map of the "
            "per-pixel max with a legend"},
+          {"abs", "",
+           "with --idiff-compatible, -o writes |A - B|, not A - B (the default\n"
+           "mode always writes |A - B|)"},
+          {"scale", "F", "multiply the .exr difference image by F (default 1)"},
+          {"only-if-different", "",
+           "write -o only if some value differs (max error not 0), as idiff's -od"},
+          {"idiff-compatible", "",
+           "OpenImageIO 2.4 idiff's verdict, exit codes and report, exactly (docs/comparison.md)"},
           {"json", "", "print the metrics as JSON on stdout instead of the table"},
           {"quiet", "", "print only the verdict line (errors still go to stderr)"},
+          {"verbose", "",
+           "with --idiff-compatible, print the report on a pass too (the default mode always "
+           "does)"},
       });
+  for (const char* name : {"fail", "failrelative", "failpercent", "hardfail", "allowfailures",
+                           "warn", "warnrelative", "warnpercent", "hardwarn", "abs", "scale"}) {
+    args.addAlias(std::string("-") + name, name);
+  }
+  args.addAlias("-od", "only-if-different");
+  args.addAlias("-q", "quiet");
+  args.addAlias("-v", "verbose");
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-p") {
+      throw UsageError("diff: -p (idiff's perceptual comparison, Yee's metric) is not supported");
+    }
+    if (arg == "-a") {
+      throw UsageError(
+          "diff: -a (idiff: compare every subimage and MIP level) is not supported: "
+          "diff reads the first subimage's first level");
+    }
+  }
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 2) {
     throw UsageError("diff: expected two images A and B, got " +
@@ -131,12 +252,35 @@ int runDiff(int argc, char** argv) {
   options.hardWarn = doubleValue(args, "hardwarn", options.hardWarn);
   options.allowFailures = args.uint64Value("allowfailures").value_or(0);
   if (const auto list = args.value("channels")) options.channels = splitList(*list);
+  const bool idiff = args.has("idiff-compatible");
   const auto output = args.value("output");
-  if (output && !endsWith(*output, ".exr") && !endsWith(*output, ".png")) {
-    throw UsageError("diff: -o must name a .exr (difference) or .png (heat map) file, got '" +
-                     *output + "'");
+  if (output && !endsWith(*output, ".exr") && (idiff || !endsWith(*output, ".png"))) {
+    throw UsageError(idiff ? "diff: with --idiff-compatible, -o must name a .exr file (the "
+                             "difference values), got '" +
+                                 *output + "'"
+                           : "diff: -o must name a .exr (difference) or .png (heat map) file, "
+                             "got '" +
+                                 *output + "'");
+  }
+  float scale = 1.0f;
+  if (const auto text = args.value("scale")) {
+    const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), scale);
+    if (ec != std::errc() || end != text->data() + text->size() || !std::isfinite(scale)) {
+      throw UsageError("diff: --scale must be a finite number, got '" + *text + "'");
+    }
+    if (output && endsWith(*output, ".png")) {
+      throw UsageError(
+          "diff: --scale applies to a .exr difference image (the heat map scales "
+          "itself to the largest difference)");
+    }
   }
   const bool json = args.has("json"), quiet = args.has("quiet");
+  if (idiff && (json || !options.channels.empty())) {
+    throw UsageError(std::string("diff: --idiff-compatible compares every channel by position "
+                                 "and prints idiff's report: it takes no ") +
+                     (json ? "--json" : "--channels"));
+  }
+  const bool onlyIfDifferent = args.has("only-if-different");
   const std::string pathA = args.positionals()[0], pathB = args.positionals()[1];
 
   Image a, b;
@@ -157,6 +301,25 @@ int runDiff(int argc, char** argv) {
     return kExitFileError;
   }
 
+  if (idiff) {
+    if (!quiet) std::cout << "Comparing \"" << pathA << "\" and \"" << pathB << "\"\n";
+    const IdiffResult r = compareImagesIdiff(a, b, options);
+    if (args.has("verbose") || (r.status != CompareStatus::Pass && !quiet)) {
+      printIdiffReport(r, a, b, options);
+    }
+    if (output && (r.maxError != 0.0 || !onlyIfDifferent) &&
+        !writeDifference(*output, idiffDifferenceImage(a, b, args.has("abs"), scale))) {
+      return kExitFileError;
+    }
+    // idiff -q prints only a failure, on stderr.
+    if (!quiet) {
+      std::cout << verdictWord(r.status) << "\n";
+    } else if (r.status == CompareStatus::Failure) {
+      std::cerr << "FAILURE\n";
+    }
+    return int(r.status);
+  }
+
   const CompareResult r = compareImages(a, b, options);
   if (json) std::cout << compareJson(r, pathA, pathB);
   if (r.status == CompareStatus::Mismatch) {
@@ -169,11 +332,14 @@ int runDiff(int argc, char** argv) {
     if (n->count > 0) std::cerr << "crossray diff: failure: " << location(*n, name) << "\n";
   }
 
-  if (output) {
-    try {
-      if (endsWith(*output, ".exr")) {
-        writeImage(*output, differenceImage(a, b, r.channels));
-      } else {
+  const bool differs = r.overall.maxAbs != 0.0 || r.nonFiniteA.count > 0 || r.nonFiniteB.count > 0;
+  if (output && (differs || !onlyIfDifferent)) {
+    if (endsWith(*output, ".exr")) {
+      if (!writeDifference(*output, differenceImage(a, b, r.channels, scale))) {
+        return kExitFileError;
+      }
+    } else {
+      try {
         const Image map = heatMapImage(a, b, r.channels, r.overall.maxAbs);
         WriteOptions write;
         write.view = "Raw";  // the heat map's colours are display values already
@@ -186,19 +352,14 @@ int runDiff(int argc, char** argv) {
           write.view.clear();
           writeImage(*output, map, write);
         }
+      } catch (const std::exception& e) {
+        std::cerr << "crossray diff: file error: writing " << *output << ": " << e.what() << "\n";
+        return kExitFileError;
       }
-    } catch (const std::exception& e) {
-      std::cerr << "crossray diff: file error: writing " << *output << ": " << e.what() << "\n";
-      return kExitFileError;
     }
   }
 
-  if (!json) {
-    const char* verdict = r.status == CompareStatus::Pass      ? "PASS"
-                          : r.status == CompareStatus::Warning ? "WARNING"
-                                                               : "FAILURE";
-    std::cout << verdict << "\n";
-  }
+  if (!json) std::cout << verdictWord(r.status) << "\n";
   return int(r.status);
 }
 
