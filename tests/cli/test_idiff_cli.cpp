@@ -74,6 +74,16 @@ void writePairs(const fs::path& dir) {
   writeY(dir / "three2b.exr", 3, {1, 1, 5, 1, 1, 0});       // wider, 5 outside A
   writeY(dir / "shifted.exr", 2, {1, 1, 1, 1}, 1, 1);       // the same size one pixel down right
   writeYZ(dir / "yz.exr", 2, {1, 0, 1, 0, 1, 0, 1, 0.5f});  // Y as two2, Z 0.5 at (1, 1)
+  // An RGBA gradient and its 8-bit display encodings (RGB, sRGB): files of other formats, and
+  // other channel counts, read as idiff reads them.
+  Image gradient(4, 3);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x)
+      gradient.setBeauty(x, y, Vec4f(float(x) / 4, float(y) / 2, 0.5f, 1));
+  }
+  writeImage((dir / "g.exr").string(), gradient);
+  writeImage((dir / "g.png").string(), gradient);
+  writeImage((dir / "g.jpg").string(), gradient);
 }
 
 TEST(IdiffCli, SingleDashSpellingsAreTheLongOptions) {
@@ -229,6 +239,8 @@ TEST(IdiffCli, SameVerdictAndReportAsTheRealIdiff) {
       "two2.exr shifted.exr",
       "two2.exr yz.exr",
       "yz.exr two2.exr",
+      "g.exr g.png",
+      "g.png g.jpg -failrelative 0.02 -failpercent 50",
   };
   // Every run with -v (the whole report, pass or not); a pass, a warning and a failure also
   // without it and with -q (idiff starts in about a second: these are the test's time).
