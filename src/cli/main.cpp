@@ -25,7 +25,7 @@ struct Subcommand {
 const Subcommand kSubcommands[] = {
     {"trace", "render a scene with the Whitted ray tracer to EXR/PNG/JPEG", runTrace},
     {"raster", "render a scene's direct lighting through OpenGL 4.5 on OSMesa", runRaster},
-    {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
+    {"diff", "compare two images in linear HDR (idiff's options and exit codes)", runDiff},
     {"check", "render a scene through both pipelines and compare them (diff's exit codes)",
      runCheck},
     {"report", "gather regression-test results into one self-contained HTML page", runReport},
