@@ -378,14 +378,21 @@ Image idiffDifferenceImage(const Image& a, const Image& b, bool absolute, float 
   Image d = Image::withoutChannels(window.width, window.height);
   d.setFrame(window.x0, window.y0, std::max(a.fullWidth(), b.fullWidth()),
              std::max(a.fullHeight(), b.fullHeight()));
-  const Image& names = b.channels().size() > a.channels().size() ? b : a;
+  const Image& more = b.channels().size() > a.channels().size() ? b : a;
+  const int common = int(std::min(a.channels().size(), b.channels().size()));
   for (int c = 0; c < window.channels; ++c) {
-    ImageChannel& out = d.addChannel(names.channels()[std::size_t(c)].name);
+    ImageChannel& out = d.addChannel(more.channels()[std::size_t(c)].name);
     std::size_t i = 0;
     for (int y = window.y0; y < window.y0 + window.height; ++y) {
       for (int x = window.x0; x < window.x0 + window.width; ++x, ++i) {
-        const float v = UnionWindow::value(a, x, y, c) - UnionWindow::value(b, x, y, c);
-        out.values[i] = (absolute ? std::fabs(v) : v) * scale;
+        float v = 0.0f;
+        if (c < common) {
+          v = UnionWindow::value(a, x, y, c) - UnionWindow::value(b, x, y, c);
+          if (absolute) v = std::fabs(v);
+        } else if (!absolute) {
+          v = UnionWindow::value(more, x, y, c);  // ImageBufAlgo::sub copies it; absdiff: 0
+        }
+        out.values[i] = v * scale;
       }
     }
   }

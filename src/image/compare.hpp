@@ -99,8 +99,9 @@ struct IdiffResult {
 IdiffResult compareImagesIdiff(const Image& a, const Image& b, const CompareOptions& options);
 
 // idiff's difference image: A - B (|A - B| with `absolute`) times `scale`, over the union of
-// the data windows and max(channel counts) channels by position (names from the image with
-// more), in float as idiff computes it.
+// the data windows (0 outside either) and max(channel counts) channels by position (names from
+// the image with more), in float as idiff computes it. A channel only one image has is copied
+// from it (ImageBufAlgo::sub), or 0 with `absolute` (absdiff).
 Image idiffDifferenceImage(const Image& a, const Image& b, bool absolute, float scale);
 
 // The result as a JSON object (see docs/comparison.md): each number the shortest decimal

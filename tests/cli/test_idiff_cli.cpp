@@ -262,6 +262,25 @@ TEST(IdiffCli, SameVerdictAndReportAsTheRealIdiff) {
     EXPECT_EQ(ours.out, cli_test::slurp(out)) << flags;
     EXPECT_EQ(ours.err, cli_test::slurp(err)) << flags;
   }
+  // The difference images, value for value: windows, channel counts, -abs and -scale.
+  for (const char* flags : {"two2.exr shifted.exr -abs -scale 3", "g.png g.exr",
+                            "yz.exr two2.exr -abs", "two2.exr yz.exr -scale -2"}) {
+    const std::string command = "cd '" + dir.string() + "' && " + idiff + " -q " + flags +
+                                " -o idiff-diff.exr >/dev/null 2>&1 </dev/null";
+    ASSERT_NE(std::system(command.c_str()), -1);
+    crossray(std::string(flags) + " -q --idiff-compatible -o our-diff.exr", dir);
+    const Image theirs = readImage((dir / "idiff-diff.exr").string());
+    const Image ours = readImage((dir / "our-diff.exr").string());
+    ASSERT_EQ(ours.channels().size(), theirs.channels().size()) << flags;
+    EXPECT_EQ(ours.width(), theirs.width()) << flags;
+    EXPECT_EQ(ours.height(), theirs.height()) << flags;
+    EXPECT_EQ(ours.originX(), theirs.originX()) << flags;
+    for (std::size_t c = 0; c < ours.channels().size(); ++c) {
+      EXPECT_EQ(ours.channels()[c].name, theirs.channels()[c].name) << flags;
+      EXPECT_EQ(ours.channels()[c].values, theirs.channels()[c].values) << flags;
+    }
+    fs::remove(dir / "idiff-diff.exr");
+  }
 }
 
 }  // namespace

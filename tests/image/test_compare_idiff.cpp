@@ -96,8 +96,13 @@ TEST(CompareIdiff, DifferenceImage) {
   EXPECT_EQ(signedDiff.channels()[1].name, "G");  // from A, which has more channels
   EXPECT_EQ(signedDiff.channels()[0].values, (std::vector<float>{-1, -1}));
   EXPECT_EQ(signedDiff.channels()[1].values, (std::vector<float>{2, 0}));
-  EXPECT_EQ(idiffDifferenceImage(a, b, true, 1.0f).channels()[0].values,
-            (std::vector<float>{0.5f, 0.5f}));
+  // G is only in A: -abs gives 0 there (ImageBufAlgo::absdiff), A - B copies A's (sub).
+  const Image absDiff = idiffDifferenceImage(a, b, true, 1.0f);
+  EXPECT_EQ(absDiff.channels()[0].values, (std::vector<float>{0.5f, 0.5f}));
+  EXPECT_EQ(absDiff.channels()[1].values, (std::vector<float>{0, 0}));
+  // The same when B has the extra channel: copied, not negated.
+  EXPECT_EQ(idiffDifferenceImage(b, a, false, 1.0f).channels()[1].values,
+            (std::vector<float>{1, 0}));
 }
 
 }  // namespace
