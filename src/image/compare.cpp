@@ -55,7 +55,8 @@ bool finite(float v) { return std::isfinite(v); }
 // image only, stays a hard failure.
 bool sameInfinity(float a, float b) { return std::isinf(a) && a == b; }
 
-// A value pair over a threshold by idiff's rule (both the absolute and the relative test).
+// A value pair over a threshold: over both the absolute and the relative test (relative to
+// max(|a|, |b|), crossray's rule; compareImagesIdiff has idiff's).
 bool over(double d, double a, double b, double absolute, double relative) {
   return d > absolute && d > relative * std::max(std::fabs(a), std::fabs(b));
 }
@@ -204,7 +205,7 @@ CompareResult compareImages(const Image& a, const Image& b, const CompareOptions
         if (!finite(va)) noteNonFinite(r.nonFiniteA, x, y, r.channels[c]);
         if (!finite(vb)) noteNonFinite(r.nonFiniteB, x, y, r.channels[c]);
         if (!finite(va) || !finite(vb)) {
-          fails = warns = true;  // as idiff's !(d <= threshold): NaN is over every threshold
+          fails = warns = true;  // a NaN or Inf is over every threshold
           continue;
         }
         const double d = std::fabs(double(va) - double(vb));
