@@ -1,5 +1,6 @@
 #include "scene/scene_loader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -97,8 +98,44 @@ double fieldOfView(const Value& v) {
   return degrees;
 }
 
+std::string itemCount(std::size_t n) { return n == 1 ? "1 item" : std::to_string(n) + " items"; }
+
+// The item of `list` (reported as `shown`) a path step names: its index, or the one item
+// whose `name` is the step.
+std::size_t itemIndex(const YAML::Node& list, const std::string& step, const std::string& shown,
+                      const SourceLocation& where) {
+  const std::size_t n = list.size();
+  if (step.find_first_not_of("0123456789") == std::string::npos) {
+    std::size_t index = 0;
+    const auto [end, ec] = std::from_chars(step.data(), step.data() + step.size(), index);
+    if (ec != std::errc() || end != step.data() + step.size() || index >= n) {
+      fail(where, "'" + shown + "' has " + itemCount(n) + ", so there is no item " + step +
+                      (n ? " (indices 0 to " + std::to_string(n - 1) + ")" : ""));
+    }
+    return index;
+  }
+  std::vector<std::size_t> matches;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < n; ++i) {
+    const YAML::Node item = list[i];
+    if (!item.IsMap() || !item["name"] || !item["name"].IsScalar()) continue;
+    names.push_back(item["name"].Scalar());
+    if (names.back() == step) matches.push_back(i);
+  }
+  if (matches.size() == 1) return matches[0];
+  if (matches.size() > 1) {
+    fail(where, "items " + std::to_string(matches[0]) + " and " + std::to_string(matches[1]) +
+                    " of '" + shown + "' are both named '" + step + "'; give an index instead");
+  }
+  fail(where,
+       "no item of '" + shown + "' is named '" + step + "'" +
+           (names.empty() ? "; its items have no names, give an index" : didYouMean(step, names)));
+}
+
 class Loader {
  public:
+  explicit Loader(const std::vector<SceneOverride>& overrides) : overrides_(overrides) {}
+
   SceneDesc load(const std::string& path, const std::string& text) {
     stack_.push_back(path);
     stackKeys_.push_back(canonicalKey(path));
@@ -114,7 +151,7 @@ class Loader {
     budget_.limit =
         scene_detail::kBaseValueBudget + scene_detail::kValueBudgetPerByte * totalBytes_;
     files_.push_back({path, fs::path(path).parent_path(), &budget_});
-    const FileContext& file = files_.back();
+    FileContext& file = files_.back();
     YAML::Node document;
     try {
       checkOneDocument(text, file);
@@ -122,12 +159,72 @@ class Loader {
     } catch (const YAML::Exception& e) {
       fail(scene_detail::locate(file, e.mark), "YAML syntax error: " + e.msg);
     }
+    if (depth == 0 && !overrides_.empty()) {
+      file.overrides = &overrideNodes_;
+      applyOverrides(document, file);
+    }
     if (!document || document.IsNull()) return;  // an empty scene
     try {
       sections(Value(document, path, YAML::Mark(), file), depth);
     } catch (const YAML::Exception& e) {
       // Only the parser should throw these; if a node access ever does, it is still bad input.
       fail(scene_detail::locate(file, e.mark), "YAML error: " + e.msg);
+    }
+  }
+
+  // Each override in order, so a later one wins: the value replaces what the path names, and a
+  // missing map key (and any map on the way to it) is added.
+  void applyOverrides(YAML::Node& root, const FileContext& file) {
+    if (!root.IsDefined() || root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));
+    for (const SceneOverride& o : overrides_) {
+      files_.push_back({overrideLocation(o), file.dir, &budget_, &overrideNodes_, true});
+      const FileContext& at = files_.back();
+      const SourceLocation where{at.path, 0, 0};
+      if (!root.IsMap()) {
+        fail(where, "the scene file holds " +
+                        Value(root, file.path, YAML::Mark(), file).describe() +
+                        ", not a map of keys");
+      }
+      YAML::Node value;
+      try {
+        value = YAML::Load(o.value);
+      } catch (const YAML::Exception& e) {
+        fail(where, "YAML syntax error in the value: " + e.msg);
+      }
+      if (!value.IsDefined() || value.IsNull()) value.reset(YAML::Node(YAML::NodeType::Null));
+      // Handles are moved with reset(): assigning a YAML::Node replaces the node it refers to.
+      YAML::Node node;
+      node.reset(root);
+      std::string shown;  // the path so far, as messages name values: objects[2].radius
+      for (std::size_t i = 0; i < o.path.size(); ++i) {
+        const std::string& step = o.path[i];
+        const bool last = i + 1 == o.path.size();
+        const YAML::Node& view = node;  // const lookups add no keys
+        if (node.IsSequence()) {
+          const std::size_t index = itemIndex(view, step, shown, where);
+          shown += "[" + std::to_string(index) + "]";
+          if (last) {
+            node[index] = value;
+            break;
+          }
+          const YAML::Node child = view[index];
+          node.reset(child);
+        } else if (node.IsMap() || node.IsNull()) {
+          shown += (shown.empty() ? "" : ".") + step;
+          if (last) {
+            if (view[step]) node.remove(step);
+            node[step] = value;  // a fresh node: an alias of the old value keeps its own
+            break;
+          }
+          if (!view[step]) node[step] = YAML::Node(YAML::NodeType::Map);
+          const YAML::Node child = view[step];
+          node.reset(child);
+        } else {
+          fail(where, "'" + shown + "' is " + Value(node, shown, YAML::Mark(), file).describe() +
+                          ", which has no key or item '" + step + "'");
+        }
+      }
+      overrideNodes_.push_back({value, &at});
     }
   }
 
@@ -857,6 +954,8 @@ class Loader {
     }
   }
 
+  const std::vector<SceneOverride>& overrides_;
+  std::vector<scene_detail::OverrideNode> overrideNodes_;
   scene_detail::LoadBudget budget_;
   std::deque<FileContext> files_;  // Values point at these: a deque keeps them in place
   std::vector<std::string> stack_, stackKeys_;  // the include chain, shown and canonical
@@ -876,19 +975,74 @@ class Loader {
 
 }  // namespace
 
-SceneDesc loadScene(const std::string& path) {
-  if (isGltfPath(path)) return loadGltfScene(path);
-  // No location exists yet: the message is "path: scene file not found" and the like.
-  const std::string text = readFileLimited(path, kMaxSceneFileBytes, "scene file");
-  return Loader().load(path, text);
+SceneOverride parseSceneOverride(const std::string& text) {
+  SceneOverride o;
+  o.text = text;
+  const auto refuse = [&](const std::string& message) {
+    throw InputError(overrideLocation(o) + ": " + message);
+  };
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    refuse("an override is key.path=value, a value of the scene file (film.width=320)");
+  const std::string path = text.substr(0, eq);
+  o.value = text.substr(eq + 1);
+  if (path.empty()) refuse("the path before '=' is empty");
+  // objects[2].radius is objects.2.radius.
+  std::string dotted;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == ']') refuse("the path '" + path + "' has a ']' without '['");
+    if (path[i] != '[') {
+      dotted += path[i];
+      continue;
+    }
+    const std::size_t close = path.find(']', i);
+    if (close == std::string::npos) refuse("the path '" + path + "' has a '[' without ']'");
+    const std::string index = path.substr(i + 1, close - i - 1);
+    if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos)
+      refuse("'[" + index + "]' in the path '" + path + "' must be a list index (0, 1, ...)");
+    if (close + 1 < path.size() && path[close + 1] != '.' && path[close + 1] != '[')
+      refuse("the path '" + path + "' needs a '.' after ']'");
+    dotted += "." + index;
+    i = close;
+  }
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = dotted.find('.', start);
+    const std::string step = dotted.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (step.empty()) refuse("the path '" + path + "' has an empty step");
+    o.path.push_back(step);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return o;
 }
 
-SceneDesc loadSceneFromString(const std::string& text, const std::string& virtualName) {
+std::string overrideLocation(const SceneOverride& override) {
+  return "-D " + override.text + " (command line)";
+}
+
+SceneDesc loadScene(const std::string& path, const std::vector<SceneOverride>& overrides) {
+  if (isGltfPath(path)) {
+    if (!overrides.empty()) {
+      throw InputError(overrideLocation(overrides.front()) + ": " + path +
+                       " is a glTF file; overrides change the keys of YAML scene files (place "
+                       "the model in one, objects: [{gltf: " +
+                       fs::path(path).filename().string() + "}])");
+    }
+    return loadGltfScene(path);
+  }
+  // No location exists yet: the message is "path: scene file not found" and the like.
+  const std::string text = readFileLimited(path, kMaxSceneFileBytes, "scene file");
+  return Loader(overrides).load(path, text);
+}
+
+SceneDesc loadSceneFromString(const std::string& text, const std::string& virtualName,
+                              const std::vector<SceneOverride>& overrides) {
   if (text.size() > kMaxSceneFileBytes) {
     throw InputError(virtualName + ": scene text is " + std::to_string(text.size()) +
                      " bytes, more than the limit of " + std::to_string(kMaxSceneFileBytes));
   }
-  return Loader().load(virtualName, text);
+  return Loader(overrides).load(virtualName, text);
 }
 
 }  // namespace crossray

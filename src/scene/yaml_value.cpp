@@ -12,8 +12,16 @@
 namespace crossray::scene_detail {
 
 SourceLocation locate(const FileContext& file, const YAML::Mark& mark) {
-  if (mark.is_null()) return {file.path, 0, 0};
+  if (mark.is_null() || file.commandLine) return {file.path, 0, 0};
   return {file.path, mark.line + 1, mark.column + 1};  // yaml-cpp counts from 0
+}
+
+const FileContext& contextOf(const YAML::Node& node, const FileContext& inherited) {
+  if (!inherited.overrides) return inherited;
+  for (const OverrideNode& o : *inherited.overrides) {
+    if (node.is(o.node)) return *o.file;
+  }
+  return inherited;
 }
 
 void fail(const SourceLocation& where, const std::string& message) {
@@ -53,7 +61,10 @@ Value::Value(YAML::Node node, std::string name, const YAML::Mark& keyMark, const
 }
 
 Value::Value(const Value& parent, const YAML::Node& item, int index)
-    : node_(item), base_(parent.base_), keyMark_(parent.node_.Mark()), file_(parent.file_) {
+    : node_(item),
+      base_(parent.base_),
+      keyMark_(parent.node_.Mark()),
+      file_(&contextOf(item, *parent.file_)) {
   if (parent.index_[1] >= 0) {
     base_ = std::make_shared<const std::string>(parent.name());  // deeper: spell it out
   } else {
@@ -264,14 +275,15 @@ Fields::Fields(const Value& map, std::string what) : self_(map), what_(std::move
     // By value: the iterator hands out a temporary pair.
     const YAML::Node key = it->first;
     const YAML::Node value = it->second;
-    const SourceLocation keyAt = locate(map.file(), key.Mark());
+    const FileContext& file = contextOf(value, map.file());
+    const SourceLocation keyAt = locate(file, key.Mark());
     if (!key.IsScalar()) fail(keyAt, "keys in " + what_ + " must be plain names");
     const std::string name = key.Scalar();
     if (const Entry* previous = find(name)) {
       fail(keyAt, "duplicate key '" + name + "' in " + what_ + " (first given at " +
                       locate(map.file(), previous->keyNode.Mark()).str() + ")");
     }
-    entries_.push_back({name, key, value, false});
+    entries_.push_back({name, key, value, &file, false});
   }
 }
 
@@ -287,7 +299,7 @@ std::optional<Value> Fields::get(std::string_view key) {
   for (Entry& e : entries_) {
     if (e.key == key) {
       e.used = true;
-      return Value(e.value, e.key, e.keyNode.Mark(), self_.file());
+      return Value(e.value, e.key, e.keyNode.Mark(), *e.file);
     }
   }
   return std::nullopt;
@@ -302,7 +314,7 @@ bool Fields::has(std::string_view key) const { return find(key) != nullptr; }
 
 SourceLocation Fields::keyLocation(std::string_view key) const {
   const Entry* e = find(key);
-  return e ? locate(self_.file(), e->keyNode.Mark()) : location();
+  return e ? locate(*e->file, e->keyNode.Mark()) : location();
 }
 
 double Fields::number(std::string_view key, double fallback) {
@@ -333,7 +345,7 @@ Color Fields::color(std::string_view key, const Color& fallback, double maxCompo
 void Fields::finish(const std::function<std::string(const std::string&)>& misplaced) {
   for (const Entry& e : entries_) {
     if (e.used) continue;
-    const SourceLocation at = locate(self_.file(), e.keyNode.Mark());
+    const SourceLocation at = locate(*e.file, e.keyNode.Mark());
     const std::string explanation = misplaced ? misplaced(e.key) : std::string();
     if (!explanation.empty()) fail(at, "key '" + e.key + "' " + explanation);
     fail(at, "unknown key '" + shorten(e.key) + "' in " + what_ + didYouMean(e.key, asked_));

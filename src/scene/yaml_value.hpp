@@ -32,14 +32,32 @@ struct LoadBudget {
   std::uint64_t limit = kBaseValueBudget;  // raised by kValueBudgetPerByte per byte loaded
 };
 
+struct FileContext;
+
+// A value a command-line override put into the scene file's tree, and the context it is
+// reported under.
+struct OverrideNode {
+  YAML::Node node;
+  const FileContext* file;
+};
+
 // The file a value came from.
 struct FileContext {
   std::string path;           // as shown in messages
   std::filesystem::path dir;  // relative paths inside the file start here
   LoadBudget* budget = nullptr;
+  // The values overrides put into this file's tree (empty for most files); a value found
+  // here is reported under its override's context instead.
+  const std::vector<OverrideNode>* overrides = nullptr;
+  bool commandLine = false;  // an override: messages name it, with no line or column
 };
 
+// A command-line override's value has no place in a file: locations in it are the
+// override's text alone.
 SourceLocation locate(const FileContext& file, const YAML::Mark& mark);
+// The context `node` is reported under: an override's, if an override put it there, else
+// `inherited`.
+const FileContext& contextOf(const YAML::Node& node, const FileContext& inherited);
 [[noreturn]] void fail(const SourceLocation& where, const std::string& message);
 
 // Shortest round-trip text of a number, for messages.
@@ -138,6 +156,7 @@ class Fields {
     std::string key;
     YAML::Node keyNode;
     YAML::Node value;
+    const FileContext* file;  // the map's, or the override's that put the value there
     bool used = false;
   };
   const Entry* find(std::string_view key) const;
