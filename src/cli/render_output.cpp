@@ -129,6 +129,11 @@ float parseDepthMiss(const std::string& command, const std::optional<std::string
 }
 
 std::optional<std::string> unlitSceneWarning(const SceneDesc& scene) {
+  if (!scene.defaultLighting.empty()) {
+    return scene.sourceFile +
+           ": the file has no lights and no environment; crossray lights it with " +
+           scene.defaultLighting;
+  }
   const auto positive = [](const Color& c) { return c.r > 0.0 || c.g > 0.0 || c.b > 0.0; };
   const bool lit = std::any_of(scene.lights.begin(), scene.lights.end(),
                                [&](const LightDesc& l) { return positive(l.color); });

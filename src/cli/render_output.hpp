@@ -61,7 +61,9 @@ std::vector<MatrixAttribute> cameraMatrices(const SceneDesc& scene);
 // Warnings for renders that are almost certainly mistakes, one line naming the scene file; not
 // errors. unlitSceneWarning: nothing lights the scene (no light with a colour above 0, no object
 // with an emissive material, no environment of intensity above 0), so only the ambient term and
-// the background can show. blackImageWarning: R, G and B are 0 in every pixel of the frame.
+// the background can show; or the loader added lights to a file without any
+// (SceneDesc::defaultLighting), saying which. blackImageWarning: R, G and B are 0 in every pixel of
+// the frame.
 std::optional<std::string> unlitSceneWarning(const SceneDesc& scene);
 std::optional<std::string> blackImageWarning(const SceneDesc& scene, const Frame& frame);
 

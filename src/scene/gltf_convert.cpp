@@ -9,6 +9,7 @@
 #include "geometry/tangents.hpp"
 #include "geometry/vertex_normals.hpp"
 #include "math/errors.hpp"
+#include "math/suggestions.hpp"
 #include "scene/gltf_accessor.hpp"
 #include "scene/gltf_files.hpp"
 #include "scene/gltf_validate.hpp"
@@ -456,8 +457,7 @@ class Converter {
     std::vector<Pending> stack;
     const std::vector<int> r = roots();
     for (auto it = r.rbegin(); it != r.rend(); ++it) stack.push_back({*it, Mat4(1.0)});
-    int cameraNode = -1;
-    Mat4 cameraWorld(1.0);
+    std::map<int, Mat4> cameraNodes;  // the scene's nodes with a camera, by index
     while (!stack.empty()) {
       const Pending p = stack.back();
       stack.pop_back();
@@ -466,24 +466,74 @@ class Converter {
       const Mat4 world = p.parent * localMatrix(node);  // parent . child (column vectors)
       if (!finite(world)) fail(owner, "its world transform overflows");
       if (node.mesh >= 0) placeMesh(node, world, owner);
-      if (node.camera >= 0 && (cameraNode < 0 || p.node < cameraNode)) {
-        cameraNode = p.node;
-        cameraWorld = world;
-      }
+      if (node.camera >= 0) cameraNodes.emplace(p.node, world);
       if (const int light = nodeLight(node); light >= 0) placeLight(light, world, owner);
       for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
         stack.push_back({*it, world});
     }
-    if (cameraNode >= 0)
-      placeCamera(m_.nodes[std::size_t(cameraNode)].camera, cameraWorld, cameraNode);
+    const int cameraNode = chooseCameraNode(cameraNodes);
+    if (cameraNode >= 0) {
+      placeCamera(m_.nodes[std::size_t(cameraNode)].camera, cameraNodes.at(cameraNode), cameraNode);
+    }
     std::size_t cameras = 0;
     for (const tinygltf::Node& n : m_.nodes) cameras += n.camera >= 0;
-    if (cameras > 1) {
+    if (cameras > 1 && isAutoCamera()) {
       warn("", std::to_string(cameras) +
                    " nodes have cameras; the scene's camera node with the lowest "
                    "index is used (node " +
                    std::to_string(cameraNode) + ")");
     }
+  }
+
+  bool isAutoCamera() const { return options_.camera.empty() || options_.camera == "auto"; }
+
+  // "0 'front', 1 'side'": the file's cameras, for messages.
+  std::string cameraList() const {
+    if (m_.cameras.empty()) return "the file has no cameras";
+    std::string out = "the file's cameras are";
+    for (std::size_t i = 0; i < m_.cameras.size(); ++i) {
+      out += (i ? ", " : " ") + std::to_string(i);
+      if (!m_.cameras[i].name.empty()) out += " '" + m_.cameras[i].name + "'";
+    }
+    return out;
+  }
+
+  // The node whose camera is used (-1: none): GltfOptions::camera among the scene's nodes with
+  // a camera (by index).
+  int chooseCameraNode(const std::map<int, Mat4>& placed) const {
+    if (isAutoCamera()) return placed.empty() ? -1 : placed.begin()->first;
+    const std::string& wanted = options_.camera;
+    int camera = -1, node = -1;
+    if (wanted.find_first_not_of("0123456789") == std::string::npos) {
+      if (wanted.size() > 9 || std::stoul(wanted) >= m_.cameras.size())
+        fail("", "camera " + wanted + " does not exist; " + cameraList());
+      camera = int(std::stoul(wanted));
+    } else {
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < m_.cameras.size(); ++i) {
+        names.push_back(m_.cameras[i].name);
+        if (m_.cameras[i].name == wanted && camera < 0) camera = int(i);
+      }
+      for (std::size_t i = 0; i < m_.nodes.size() && camera < 0; ++i) {
+        if (m_.nodes[i].camera < 0) continue;
+        names.push_back(m_.nodes[i].name);
+        if (m_.nodes[i].name == wanted) node = int(i);
+      }
+      if (camera < 0 && node < 0) {
+        fail("", "there is no camera or camera node named '" + wanted + "'" +
+                     didYouMean(wanted, names) + "; " + cameraList());
+      }
+    }
+    for (const auto& [index, world] : placed) {
+      if (index == node || (node < 0 && m_.nodes[std::size_t(index)].camera == camera))
+        return index;
+    }
+    fail("", (node >= 0 ? "node " + std::to_string(node) + " '" + wanted + "'"
+                        : "camera " + std::to_string(camera) +
+                              (m_.cameras[std::size_t(camera)].name.empty()
+                                   ? ""
+                                   : " '" + m_.cameras[std::size_t(camera)].name + "'")) +
+                 " is not placed by any node of the scene; " + cameraList());
   }
 
   void placeMesh(const tinygltf::Node& node, const Mat4& world, const std::string& owner) {

@@ -15,6 +15,15 @@
 
 namespace crossray {
 
+// A view given instead of the file's cameras (docs/gltf.md, "Choosing the camera"): a
+// perspective camera at `eye` looking at `lookAt`.
+struct GltfView {
+  Vec3 eye{0.0};
+  Vec3 lookAt{0.0, 0.0, -1.0};
+  Vec3 up{0.0, 1.0, 0.0};
+  double verticalFov = 45.0 * kPi / 180.0;  // radians, the default camera's
+};
+
 struct GltfOptions {
   int scene = -1;  // -1: the file's `scene`, else scene 0 (or every root node if it has none)
   std::uintmax_t maxFileBytes = 256ull << 20;  // each file: the .gltf/.glb and each buffer
@@ -22,6 +31,12 @@ struct GltfOptions {
   // Primitives without NORMAL: by default flat, as glTF specifies; Smooth averages the face
   // normals (geometry/vertex_normals.hpp, each triangle a face).
   VertexNormalOptions normals = {};
+  // Which of the file's cameras: "" or "auto", the one of the scene's node with the lowest
+  // index; else a camera's index, its name, or the name of a node with a camera. A camera
+  // that does not exist, or that no node of the scene places, is an InputError.
+  std::string camera;
+  // loadGltfScene: this view instead of any camera (the film stays as the file sizes it).
+  std::optional<GltfView> view;
 };
 
 // The parts of a scene a glTF file gives. Objects' `material` indexes `materials`; the

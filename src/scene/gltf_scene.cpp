@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "math/errors.hpp"
@@ -18,6 +19,7 @@ constexpr double kDefaultVerticalFov = 45.0 * kPi / 180.0;
 constexpr double kDefaultAmbient = 0.1;
 const Vec3 kDefaultViewFrom(0.0, 0.5, 1.0);  // from the centre toward the default eye
 constexpr int kMaxFilmSide = 32768;          // the scene loader's kMaxImageSide
+constexpr double kViewNearPerRadius = 1e-4;  // a given view's nearest near plane
 
 // A camera in front of the bounding sphere (centre c, radius r) and above it, looking at its
 // centre along -kDefaultViewFrom (26.6 degrees down from -z: a model lying flat in the
@@ -52,6 +54,24 @@ LightDesc defaultLight(const std::string& path) {
   return l;
 }
 
+// The view asked for instead of the file's cameras, with near and far around the bounding
+// sphere as the default camera's; inside the sphere, near is a small part of its radius.
+CameraDesc viewCamera(const GltfView& view, const Bounds3& bounds) {
+  const Vec3 centre = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lower + bounds.upper);
+  double radius = bounds.empty() ? 0.0 : 0.5 * glm::length(bounds.upper - bounds.lower);
+  if (!(radius > 0.0) || !std::isfinite(radius)) radius = 1.0;
+  const double distance = glm::length(view.eye - centre);
+  CameraDesc c;
+  c.projection = Projection::Perspective;
+  c.eye = view.eye;
+  c.lookAt = view.lookAt;
+  c.up = view.up;
+  c.verticalFov = view.verticalFov;
+  c.nearPlane = std::max(0.5 * (distance - radius), kViewNearPerRadius * radius);
+  c.farPlane = 2.0 * (distance + radius);
+  return c;
+}
+
 }  // namespace
 
 bool isGltfPath(const std::string& path) {
@@ -78,6 +98,12 @@ SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options) {
   if (scene.lights.empty()) {
     scene.lights.push_back(defaultLight(path));
     scene.ambient = Color(kDefaultAmbient);
+    const Vec3 d = scene.lights.back().direction;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "one directional light travelling along (%.3g, %.3g, %.3g) and ambient %.3g", d.x,
+                  d.y, d.z, kDefaultAmbient);
+    scene.defaultLighting = text;
   }
   int height = scene.film.height;
   if (a.camera) {
@@ -89,6 +115,7 @@ SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options) {
   } else {
     scene.camera = framingCamera(loaded.bounds);
   }
+  if (options.view) scene.camera = viewCamera(*options.view, loaded.bounds);
   resizeFilm(scene, scene.film.width, height);  // the horizontal field of view for this film
   try {
     Camera(scene.camera, scene.film.width, scene.film.height);

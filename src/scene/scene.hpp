@@ -224,6 +224,9 @@ struct SceneDesc {
   std::vector<ObjectDesc> objects;
   std::optional<EnvironmentDesc> environment;
   std::vector<std::string> warnings;  // what the loaders accepted but will not render as given
+  // The lights a loader added because the file has none and no environment (a glTF file,
+  // docs/gltf.md "Defaults"), in words; empty when the file lights itself.
+  std::string defaultLighting;
   // The files the loaders read, as they opened them: scene files (the top one and its
   // includes), mesh files, glTF files and their buffers. Texture files are in the materials
   // and the environment; sceneInputFiles gathers both.

@@ -40,7 +40,11 @@ TEST(GltfCli, PrintsLoaderWarningsAndChoosesScenes) {
   const std::string size = " --width 8 --height 6 --quiet";
   CommandResult r = crossray("trace " + model + " -o first.exr" + size, dir);
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  // The only warning: the file has no lights, and what crossray adds instead (docs/gltf.md).
+  EXPECT_EQ(r.err, "crossray trace: warning: " + model +
+                       ": the file has no lights and no environment; crossray lights it with one "
+                       "directional light travelling along (0.408, -0.408, -0.816) and ambient "
+                       "0.1\n");
   EXPECT_TRUE(fs::exists(dir / "first.exr"));
   for (const char* command : {"trace", "raster"}) {
     r = crossray(std::string(command) + " " + model + " -o second.exr --gltf-scene 1" + size, dir);
