@@ -21,7 +21,7 @@ struct Alias {
 };
 constexpr Alias kAliases[] = {
     {"-h", "help"},       {"-o", "output"},          {"-t", "threads"},
-    {"--samples", "spp"}, {"--nthreads", "threads"},
+    {"--samples", "spp"}, {"--nthreads", "threads"}, {"-D", "define"},
 };
 
 bool isLong(const std::string& spelling) { return spelling.compare(0, 2, "--") == 0; }
@@ -36,6 +36,13 @@ Args::Args(std::string command, std::string usage, std::string description,
       options_(std::move(options)) {
   options_.push_back({"help", "", "print this help and exit"});
 }
+
+Args::Args(std::string command, std::string usage, std::string description,
+           std::vector<OptionSpec> options, const std::vector<OptionSpec>& more)
+    : Args(std::move(command), std::move(usage), std::move(description), [&] {
+        options.insert(options.end(), more.begin(), more.end());
+        return std::move(options);
+      }()) {}
 
 const OptionSpec* Args::find(const std::string& name) const {
   for (const OptionSpec& o : options_) {
@@ -56,6 +63,17 @@ bool Args::parse(int argc, char** argv) {
     if (const auto eq = arg.find('='); isLong(arg) && eq != std::string::npos) {
       inlineValue = arg.substr(eq + 1);
       spelled = arg.substr(0, eq);
+    }
+    // A short option's value may follow it directly: -Dfilm.width=320, -ofile.exr.
+    if (!isLong(arg) && arg.size() > 2) {
+      for (const Alias& a : kAliases) {
+        const OptionSpec* o = find(a.option);
+        if (o && !o->valueName.empty() && !isLong(a.spelling) &&
+            arg.compare(0, 2, a.spelling) == 0) {
+          inlineValue = arg.substr(2);
+          spelled = arg.substr(0, 2);
+        }
+      }
     }
     const OptionSpec* spec = nullptr;
     for (const Alias& a : kAliases) {

@@ -1,7 +1,8 @@
 #pragma once
 // A small command-line parser shared by every subcommand: --name value, --name=value,
 // boolean flags, positionals, the common other spellings of options (-o, -t, --samples,
-// --nthreads), generated --help text. Errors are UsageError (exit code 1).
+// --nthreads, -D), a short option's value attached (-Dkey=value), generated --help text. Errors are
+// UsageError (exit code 1).
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -54,6 +55,9 @@ class Args {
  public:
   Args(std::string command, std::string usage, std::string description,
        std::vector<OptionSpec> options);
+  // The options, then `more` (a group several commands share, such as sceneOptions()).
+  Args(std::string command, std::string usage, std::string description,
+       std::vector<OptionSpec> options, const std::vector<OptionSpec>& more);
 
   // Throws UsageError for unknown options (with the closest names as suggestions), missing
   // values and options that are not repeatable given twice. Returns false if --help was

@@ -20,6 +20,7 @@
 #include "cli/commands.hpp"
 #include "cli/modules.hpp"
 #include "cli/render_output.hpp"
+#include "cli/scene_options.hpp"
 #include "image/compare.hpp"
 #include "image/html_report.hpp"
 #include "image/image_io.hpp"
@@ -401,7 +402,8 @@ int runCheck(int argc, char** argv) {
           {"report", "FILE.html",
            "write one self-contained HTML page: per scene the trace and "
            "raster images, the heat map, the metrics, worst first"},
-      });
+      },
+      sceneOptions());
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().empty()) throw UsageError("check: expected at least one scene file");
   const std::string stage = args.value("stage").value_or("all");
@@ -457,16 +459,21 @@ int runCheck(int argc, char** argv) {
   options.raster.threads = threads;
   options.raster.shadowMapSize = shadowMapSize.value_or(2048);
 
+  std::vector<SceneRequest> requests;  // every scene's options checked before any load
+  for (const std::string& path : args.positionals())
+    requests.push_back(sceneRequest("check", args, path));
+
   std::vector<SceneReport> reports;
   int exitCode = 0;
-  for (const std::string& path : args.positionals()) {
+  for (const SceneRequest& request : requests) {
+    const std::string& path = request.path;
     SceneReport report;
     report.path = path;
     report.runStage1 = stage1;
     report.runStage2 = stage2;
     SceneDesc scene;
     try {
-      scene = loadScene(path);
+      scene = loadRequestedScene(request);
       if (const auto size = filmSize.over(scene.film.width, scene.film.height))
         resizeFilm(scene, size->width, size->height);
     } catch (const InputError& e) {

@@ -10,6 +10,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_output.hpp"
+#include "cli/scene_options.hpp"
 #include "export/export.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
@@ -80,13 +81,13 @@ int runExport(int argc, char** argv) {
                  "tessellation level of shapes the target has no primitive for (default: each "
                  "object's tessellation, else the scene's render.tessellation)"},
                 {"strict", "", "refuse to approximate: exit 2 at the first approximation"},
-                {"gltf-scene", "N", "for a glTF input, the index of its scene to export"},
                 {"width", "N", "the film width to export for (as trace's --width)"},
                 {"height", "N", "the film height to export for (as trace's --height)"},
                 {"variant", "NAME",
                  "beauty (default), or ids (pov only): object ids and eye distances as flat\n"
                  "colours, for the geometry check against the id and Z AOVs (docs/export.md)"},
-            });
+            },
+            sceneOptions());
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) throw UsageError("export: give exactly one SCENE");
   const std::string scenePath = args.positionals()[0];
@@ -118,14 +119,10 @@ int runExport(int argc, char** argv) {
       throw UsageError("export: --variant must be beauty or ids, got '" + *variant + "'");
     }
   }
-  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
-  if (gltfScene && !isGltfPath(scenePath)) {
-    throw UsageError("export: --gltf-scene applies only to .gltf and .glb files");
-  }
+  const SceneRequest request = sceneRequest("export", args, scenePath);
 
   const FilmSizeRequest filmSize = args.filmSize();
-  SceneDesc scene =
-      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  SceneDesc scene = loadRequestedScene(request);
   if (const auto size = filmSize.over(scene.film.width, scene.film.height))
     resizeFilm(scene, size->width, size->height);
   for (const std::string& warning : scene.warnings)

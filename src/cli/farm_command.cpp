@@ -24,6 +24,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_output.hpp"
+#include "cli/scene_options.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
 #include "scene/gltf_loader.hpp"
@@ -338,7 +339,6 @@ const std::vector<OptionSpec>& traceOptions() {
       {"seed", "N", "trace --seed"},
       {"max-depth", "N", "trace --max-depth"},
       {"shadows", "on|off", "trace --shadows"},
-      {"gltf-scene", "N", "trace --gltf-scene"},
       {"aov", "LIST", "trace --aov"},
       {"half", "", "trace --half"},
       {"compression", "none|zip|piz|dwaa", "trace --compression"},
@@ -353,6 +353,14 @@ const std::vector<OptionSpec>& traceOptions() {
   return options;
 }
 
+// The trace options and the scene options (-D, the glTF camera), as every task gets them.
+std::vector<OptionSpec> passedOptions() {
+  std::vector<OptionSpec> options = traceOptions();
+  const std::vector<OptionSpec> scene = sceneOptions();
+  options.insert(options.end(), scene.begin(), scene.end());
+  return options;
+}
+
 int runFarmFrame(int argc, char** argv) {
   std::vector<OptionSpec> options = {
       {"output", "FULL.exr",
@@ -362,7 +370,8 @@ int runFarmFrame(int argc, char** argv) {
   };
   const std::vector<OptionSpec> submit = submitOptions();
   options.insert(options.end(), submit.begin(), submit.end());
-  options.insert(options.end(), traceOptions().begin(), traceOptions().end());
+  const std::vector<OptionSpec> passedToTasks = passedOptions();
+  options.insert(options.end(), passedToTasks.begin(), passedToTasks.end());
   Args args(
       "farm frame", "crossray farm frame SCENE -o FULL.exr --tiles N [options] [-- sbatch options]",
       "Renders one frame on a Slurm cluster: N horizontal bands of (nearly) equal height, one\n"
@@ -406,12 +415,8 @@ int runFarmFrame(int argc, char** argv) {
   if (const auto s = args.value("shadows"); s && *s != "on" && *s != "off")
     throw UsageError("farm frame: --shadows must be on or off, got '" + *s + "'");
   const std::string scenePath = fs::absolute(args.positionals()[0]).string();
-  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
-  if (gltfScene && !isGltfPath(scenePath))
-    throw UsageError("farm frame: --gltf-scene applies only to .gltf and .glb files");
   // The film size decides the crops; loading the scene also proves the nodes will read it.
-  const SceneDesc scene =
-      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  const SceneDesc scene = loadRequestedScene(sceneRequest("farm frame", args, scenePath));
   const FilmSize film = filmSize.over(scene.film.width, scene.film.height)
                             .value_or(FilmSize{scene.film.width, scene.film.height});
   if (*tiles > film.height) {
@@ -425,10 +430,12 @@ int runFarmFrame(int argc, char** argv) {
   makeFolder(work / "logs");
   const std::string crossray = crossrayOnNodes(args);
   std::vector<std::string> passed;  // the trace options, as given, in spec order
-  for (const OptionSpec& o : traceOptions()) {
+  for (const OptionSpec& o : passedOptions()) {
     if (!args.has(o.name)) continue;
-    passed.push_back("--" + o.name);
-    if (!o.valueName.empty()) passed.push_back(*args.value(o.name));
+    if (o.valueName.empty()) passed.push_back("--" + o.name);
+    for (const std::string& value :
+         o.valueName.empty() ? std::vector<std::string>{} : args.values(o.name))
+      passed.insert(passed.end(), {"--" + o.name, value});
   }
   const std::string threads = args.has("threads") ? "" : " --threads \"${SLURM_CPUS_PER_TASK:-1}\"";
 

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/modules.hpp"
 #include "cli/render_output.hpp"
+#include "cli/scene_options.hpp"
 #include "image/image_io.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/scene_loader.hpp"
@@ -40,7 +41,6 @@ int runRaster(int argc, char** argv) {
            "tessellation level of every analytic shape (overrides "
            "the scene's render.tessellation and per-object levels)"},
           {"shadows", "on|off", "override the scene's shadow setting"},
-          {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
           {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
           {"aov", "LIST",
            "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
@@ -60,7 +60,8 @@ int runRaster(int argc, char** argv) {
            "a texture that cannot be used is an error (exit 2), not a "
            "warning and the magenta-black fallback"},
           {"quiet", "", "no summary line"},
-      });
+      },
+      sceneOptions());
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) {
     throw UsageError("raster: expected exactly one scene file, got " +
@@ -86,12 +87,8 @@ int runRaster(int argc, char** argv) {
     shadows = *s == "on";
   }
 
-  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
-  if (gltfScene && !isGltfPath(scenePath)) {
-    throw UsageError("raster: --gltf-scene applies only to .gltf and .glb files");
-  }
-  SceneDesc scene =
-      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  const SceneRequest request = sceneRequest("raster", args, scenePath);
+  SceneDesc scene = loadRequestedScene(request);
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray raster: warning: " << warning << "\n";
@@ -129,6 +126,7 @@ int runRaster(int argc, char** argv) {
   write.metadata = commonMetadata("raster", argc, argv, scene, options.samples, depthMiss);
   write.matrices = cameraMatrices(scene);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
+  if (const auto overrides = overridesAttribute(request)) write.metadata.push_back(*overrides);
   write.metadata.insert(
       write.metadata.end(),
       {

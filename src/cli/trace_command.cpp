@@ -8,6 +8,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_output.hpp"
+#include "cli/scene_options.hpp"
 #include "image/image.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
@@ -60,7 +61,6 @@ int runTrace(int argc, char** argv) {
           {"seed", "N", "override the sampling seed"},
           {"max-depth", "N", "override the reflection/refraction depth (0 = direct light)"},
           {"shadows", "on|off", "override the scene's shadow setting"},
-          {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
           {"threads", "N",
            "worker threads (default 0: every hardware thread); the image does not change"},
           {"tile-size", "N", "tile side in pixels (default 32); the image does not change"},
@@ -86,7 +86,8 @@ int runTrace(int argc, char** argv) {
            "progress on stderr: a bar (the default on a terminal), one line per percent with "
            "the elapsed time and an ETA (for logs), or none (the default otherwise)"},
           {"quiet", "", "no progress and no summary line"},
-      });
+      },
+      sceneOptions());
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().size() != 1) {
     throw UsageError("trace: expected exactly one scene file, got " +
@@ -128,12 +129,8 @@ int runTrace(int argc, char** argv) {
   std::optional<PixelWindow> crop;
   if (const auto text = args.value("crop")) crop = parseCrop(*text);
 
-  const auto gltfScene = args.intValue("gltf-scene", 0, 1 << 30);
-  if (gltfScene && !isGltfPath(scenePath)) {
-    throw UsageError("trace: --gltf-scene applies only to .gltf and .glb files");
-  }
-  SceneDesc scene =
-      gltfScene ? loadGltfScene(scenePath, GltfOptions{*gltfScene}) : loadScene(scenePath);
+  const SceneRequest request = sceneRequest("trace", args, scenePath);
+  SceneDesc scene = loadRequestedScene(request);
   refuseOverwritingInputs(outputs, scene);
   for (const std::string& warning : scene.warnings)
     std::cerr << "crossray trace: warning: " << warning << "\n";
@@ -173,6 +170,7 @@ int runTrace(int argc, char** argv) {
   write.metadata = commonMetadata("trace", argc, argv, scene, film.samplesPerPixel, depthMiss);
   write.matrices = cameraMatrices(scene);
   if (const auto note = args.value("note")) write.metadata.push_back({"note", *note});
+  if (const auto overrides = overridesAttribute(request)) write.metadata.push_back(*overrides);
   write.metadata.insert(write.metadata.end(),
                         {
                             {"embreeIsa", result.embreeIsa},
