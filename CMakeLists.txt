@@ -20,6 +20,8 @@ option(CROSSRAY_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 include(cmake/CrossrayWarnings.cmake)
 include(cmake/CrossrayFuzz.cmake)
 include(cmake/CrossrayDependencies.cmake)
+# Install folders (bin, lib, include, share/doc/crossray): cmake/CrossrayInstall.cmake.
+include(GNUInstallDirs)
 
 add_subdirectory(src)
 

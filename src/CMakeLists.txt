@@ -22,8 +22,22 @@ add_compile_options(-fno-semantic-interposition)
 function(crossray_library name dir)
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${_sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC crossray_options)
+  crossray_installable(${name})
+endfunction()
+# What a layer library (and crossray_version) gives the programs that link it, in the build
+# and from an install (cmake/CrossrayInstall.cmake): its headers by their layer/name.hpp paths,
+# C++20, and crossray::<layer> as its name in the exported package. The warning flags stay
+# in the build; -ffp-contract=off goes with the headers, so the inline maths a program compiles
+# from them (and may link in place of the library's copy) is rounded as crossray's is.
+function(crossray_installable name)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crossray>)
+  target_link_libraries(${name} PUBLIC $<BUILD_INTERFACE:crossray_options>)
+  target_compile_features(${name} PUBLIC cxx_std_20)
+  target_compile_options(${name} INTERFACE $<INSTALL_INTERFACE:-ffp-contract=off>)
+  string(REPLACE "crossray_" "" _export_name ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${_export_name})
+  set_property(GLOBAL APPEND PROPERTY CROSSRAY_INSTALLED_LIBRARIES ${name})
 endfunction()
 
 crossray_library(crossray_math math)
@@ -120,8 +134,7 @@ add_custom_target(crossray_git_commit
   COMMENT "Recording the git commit")
 add_library(crossray_version STATIC ${_generated}/version.cpp ${_generated}/git_commit.cpp)
 add_dependencies(crossray_version crossray_git_commit)
-target_include_directories(crossray_version PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(crossray_version PUBLIC crossray_options)
+crossray_installable(crossray_version)
 
 crossray_library(crossray_image image)
 # image reads files through input (the one pre-check and OIIO read of untrusted images),
@@ -183,3 +196,6 @@ crossray_module(crossray_display_module display_module)
 target_link_libraries(crossray_display_module PRIVATE crossray_image OpenColorIO::OpenColorIO
                       PNG::PNG)
 add_dependencies(crossray crossray_display_module)
+
+# cmake --install: the command, its modules, the libraries as a CMake and pkg-config package.
+include(${PROJECT_SOURCE_DIR}/cmake/CrossrayInstall.cmake)
