@@ -156,3 +156,15 @@ add_test(NAME farm/slurm_cluster
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_farm.sh $<TARGET_FILE:crossray>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-output/farm/slurm_cluster)
 set_tests_properties(farm/slurm_cluster PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# cmake --install into a temporary prefix, the installed command, and a program outside the
+# build linked against the install through find_package(crossray) and pkg-config (label
+# "install", tests/install/install_test.cmake; docs/install.md).
+find_program(CROSSRAY_PKG_CONFIG NAMES pkg-config REQUIRED)
+add_test(NAME install/package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/test-output/install/package
+                 -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DPKG_CONFIG=${CROSSRAY_PKG_CONFIG}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install/package PROPERTIES LABELS install TIMEOUT 300)
