@@ -107,7 +107,14 @@ run("configuring the consumer" _ ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_LIST_DIR}/c
 run("building the consumer" _ ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run("the consumer's render" _rendered ${WORK_DIR}/consumer/render_scene ${_scene}
     ${WORK_DIR}/trace.exr)
+string(STRIP "${_rendered}" _rendered)
 message(STATUS "find_package(crossray): ${_rendered}")
+# The comparison can fail: the raster pipeline's image of the scene is not the tracer's.
+execute_process(COMMAND ${WORK_DIR}/consumer/render_scene ${_scene} ${WORK_DIR}/raster.exr
+                RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_VARIABLE _err)
+if(NOT _rc EQUAL 1 OR NOT _err MATCHES "^pixel \\([0-9]+, [0-9]+\\) channel [0-3]: ")
+  fail("the consumer against raster.exr exited ${_rc} (expected 1, a differing pixel): ${_err}")
+endif()
 
 # ... and through pkg-config, from the compiler's command line.
 set(ENV{PKG_CONFIG_PATH} ${_libdir}/pkgconfig)
@@ -130,6 +137,7 @@ run("compiling the consumer with pkg-config's flags" _ ${LAUNCHER} ${CXX_COMPILE
     ${CMAKE_CURRENT_LIST_DIR}/consumer/render_scene.cpp -o ${WORK_DIR}/render_scene_pc ${_flags})
 run("the pkg-config consumer's render" _rendered ${WORK_DIR}/render_scene_pc ${_scene}
     ${WORK_DIR}/trace.exr)
+string(STRIP "${_rendered}" _rendered)
 message(STATUS "pkg-config crossray: ${_rendered}")
 
 file(REMOVE_RECURSE ${WORK_DIR})
