@@ -256,12 +256,19 @@ Image differenceImage(const Image& a, const Image& b, const std::vector<std::str
 }
 
 Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
-                   double scale) {
+                   double scale, HeatMapScale mapping) {
   if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
+  const bool log = mapping == HeatMapScale::Log;
+  const double bottom = log ? scale * std::pow(10.0, -kLogHeatMapDecades) : 0.0;
+  // Position on the ramp: linear in m, or in log10(m) from `bottom` to `scale`.
+  const auto position = [&](double m) {
+    return log ? (m > bottom ? std::log10(m / bottom) / kLogHeatMapDecades : 0.0) : m / scale;
+  };
   const std::string top = formatNumber(scale, 3);
   // The legend needs room for its labels whatever the image's width.
   constexpr int kLegendHeight = 5 * kFontScale + 14;
-  const int labelWidth = int(top.size()) * kGlyphAdvance;
+  const std::string low = log ? formatNumber(bottom, 3) : "0";
+  const int labelWidth = int(std::max(top.size(), low.size())) * kGlyphAdvance;
   const int width = std::max(a.width(), 2 * labelWidth + 3 * kGlyphAdvance);
   const int height = a.height() + kLegendHeight;
   Image map(width, height);
@@ -278,7 +285,7 @@ Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string
         else
           m = std::max(m, double(v));
       }
-      const Vec3f colour = bad ? Vec3f(1, 0, 1) : ramp(m / scale);
+      const Vec3f colour = bad ? Vec3f(1, 0, 1) : ramp(position(m));
       map.setBeauty(x, y, Vec4f(colour, 1.0f));
     }
   }
@@ -294,8 +301,8 @@ Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string
     }
   }
   const int textTop = barTop + barHeight + 2;
-  drawText(map, 1, textTop, "0");
-  drawText(map, width - labelWidth, textTop, top);
+  drawText(map, 1, textTop, low);
+  drawText(map, width - int(top.size()) * kGlyphAdvance, textTop, top);
   return map;
 }
 

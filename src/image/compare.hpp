@@ -76,8 +76,13 @@ Image differenceImage(const Image& a, const Image& b, const std::vector<std::str
 // magenta where either value is NaN or Inf. Below the image, a legend bar with "0" and the
 // scale written in a built-in 3x5 pixel font. The result's beauty layer holds the colours
 // (display-ready values in [0, 1], to be written without a view transform).
+// HeatMapScale::Log spreads the 6 decades below `scale` over the ramp instead (legend
+// "scale*1e-6" to "scale"), so differences a linear map shows as black are visible; a
+// difference under scale * 1e-6, or none, is black.
+enum class HeatMapScale { Linear, Log };
+inline constexpr double kLogHeatMapDecades = 6.0;
 Image heatMapImage(const Image& a, const Image& b, const std::vector<std::string>& channels,
-                   double scale);
+                   double scale, HeatMapScale mapping = HeatMapScale::Linear);
 
 // The result as a JSON object (see docs/comparison.md): each number the shortest decimal
 // that reads back as the same double, non-finite numbers null.

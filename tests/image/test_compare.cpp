@@ -158,6 +158,23 @@ TEST(Compare, DifferenceAndHeatMapImages) {
   EXPECT_EQ(map.beauty(1, 0), Vec4f(1, 0, 0, 1));
 }
 
+TEST(Compare, LogHeatMapShowsSmallDifferences) {
+  const Image a = twoByTwo({0, 0, 0, 0}, {0, 0, 0, 0});
+  const Image b = twoByTwo({0, 1e-7f, 1e-3f, 1}, {0, 0, 0, 0});
+  const Image map = heatMapImage(a, b, {"R", "G"}, 1.0, HeatMapScale::Log);
+  // None, and a difference under the bottom of the 6 decades (1e-6): black.
+  EXPECT_EQ(map.beauty(0, 0), Vec4f(0, 0, 0, 1));
+  EXPECT_EQ(map.beauty(1, 0), Vec4f(0, 0, 0, 1));
+  // 1e-3 is 3 of the 6 decades: half way along the ramp, between cyan and green (the float
+  // 1e-3 and the interpolation stay within 1e-6 of it), where a linear map shows 1e-3 black.
+  const Vec4f half = map.beauty(0, 1);
+  EXPECT_EQ(half.r, 0.0f);
+  EXPECT_EQ(half.g, 1.0f);
+  EXPECT_NEAR(half.b, 0.5f, 1e-6);
+  EXPECT_EQ(map.beauty(1, 1), Vec4f(1, 0, 0, 1));
+  EXPECT_LT(heatMapImage(a, b, {"R"}, 1.0).beauty(0, 1).b, 0.01f);
+}
+
 TEST(Compare, JsonEscapesStringsAndRoundTripsNumbers) {
   const Image a = twoByTwo({0, 0, 0, 0}, {1, 1, 1, 1});
   const Image b = twoByTwo({0.1f, 0, 0, 0}, {1, 1, 1, 1});
