@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -24,7 +25,9 @@
 #include "image/html_report.hpp"
 #include "image/image_io.hpp"
 #include "math/errors.hpp"
+#include "math/libm_variant.hpp"
 #include "scene/scene_loader.hpp"
+#include "version.hpp"
 
 namespace crossray::cli {
 
@@ -66,21 +69,24 @@ struct SceneReport {
   bool runStage1 = false, runStage2 = false;
   CheckResult check;
   int exitCode = 0;
-  std::vector<ReportImage> thumbnails;  // for --report: stage 1's images, else stage 2's finest
+  std::vector<ReportImage> images;  // for --report
 };
 
-Image heatMap(const Image& trace, const Image& raster) {
+Image heatMap(const Image& trace, const Image& raster,
+              HeatMapScale mapping = HeatMapScale::Linear) {
   const std::vector<std::string> rgb = {"R", "G", "B"};
+  if (mapping == HeatMapScale::Log) return heatMapImage(trace, raster, rgb, 1.0, mapping);
   const CompareResult c = compareImages(trace, raster, CompareOptions{rgb});
   return heatMapImage(trace, raster, rgb, c.overall.maxAbs);
 }
 
-// Keeps the images of one comparison: in the -o folder (EXRs and the heat map) and as the
-// report's thumbnails.
+// Keeps the images of one comparison: in the -o folder (EXRs and the heat map) and for the
+// report (stage 1's and stage 2's finest trace and raster as one view, each level's heat maps,
+// linear and log, as views a click steps through the levels of).
 void keepImages(const std::optional<std::filesystem::path>& dir,
-                std::optional<ExrCompression> compression, bool forReport, const std::string& stem,
-                const std::string& caption, const Image& trace, const Image& raster,
-                SceneReport& report) {
+                std::optional<ExrCompression> compression, bool forReport, bool finest,
+                const std::string& stem, const std::string& caption, const std::string& view,
+                const Image& trace, const Image& raster, SceneReport& report) {
   if (!dir && !forReport) return;
   const Image heat = heatMap(trace, raster);
   if (dir) {
@@ -92,29 +98,32 @@ void keepImages(const std::optional<std::filesystem::path>& dir,
     write.view = "Raw";  // the heat map's colours are display values already
     writeImage((*dir / (stem + "-heat.png")).string(), heat, write);
   }
-  if (forReport) {
-    report.thumbnails = {
-        renderThumbnail(trace, "trace, " + caption), renderThumbnail(raster, "raster, " + caption),
-        displayValuesThumbnail(heat, "|trace - raster| (max channel), " + caption)};
+  if (!forReport) return;
+  std::vector<ReportImage>& images = report.images;
+  if (finest) {
+    images.push_back({"trace, " + caption, trace, false, "", view});
+    images.push_back({"raster, " + caption, raster, false, "", view});
   }
+  images.push_back({"|trace - raster| (max channel), " + caption, heat, true, "", view + " heat"});
+  images.push_back({"|trace - raster|, log scale 1e-6 to 1, " + caption,
+                    heatMap(trace, raster, HeatMapScale::Log), true, "", view + " log heat"});
 }
 
 // The kept images hold the object ids beside the beauty layer.
 const std::vector<Aov> kAovs = {Aov::ObjectId};
 
-// Keeps the compared frames: stage 1's (and, for the report, stage 2's finest level only
-// without stage 1).
+// Keeps the compared frames: every frame in the -o folder and for the report.
 void keepFrames(const CheckFrames& f, const std::optional<std::filesystem::path>& dir,
                 std::optional<ExrCompression> compression,
                 const std::optional<std::string>& reportPath, const CheckOptions& options,
                 const std::string& stem, SceneReport& report) {
-  const bool forReport =
-      reportPath && (f.stage == 1 || (!options.stage1 && f.level == options.levels.back()));
+  const bool forReport = reportPath.has_value();
   if (!dir && !forReport) return;
   const std::string level = std::to_string(f.level);
-  keepImages(dir, compression, forReport,
+  keepImages(dir, compression, forReport, f.stage == 1 || f.level == options.levels.back(),
              f.stage == 1 ? stem + "-stage1" : stem + "-stage2-level" + level,
-             f.stage == 1 ? "stage 1" : "stage 2 level " + level, toImage(f.trace, kAovs),
+             f.stage == 1 ? "stage 1" : "stage 2 level " + level,
+             f.stage == 1 ? "stage 1" : "stage 2", toImage(f.trace, kAovs),
              toImage(f.raster, kAovs), report);
 }
 
@@ -297,7 +306,7 @@ nlohmann::ordered_json sceneJson(const SceneReport& s) {
 ReportEntry reportEntry(const SceneReport& s) {
   ReportEntry e;
   e.title = s.path;
-  e.images = s.thumbnails;
+  e.images = s.images;
   if (!s.loaded || !s.error.empty()) {
     e.status = ReportStatus::Error;
     e.message = s.error;
@@ -399,8 +408,9 @@ int runCheck(int argc, char** argv) {
           compressionOption(),
           {"json", "", "print the results as JSON on stdout instead of the table"},
           {"report", "FILE.html",
-           "write one self-contained HTML page: per scene the trace and "
-           "raster images, the heat map, the metrics, worst first"},
+           "write an HTML page (its images in FILE-files/): the run's metadata, per scene "
+           "the trace and raster images, the heat maps of stage 1 and of each stage 2 level, "
+           "the metrics, worst first"},
       });
   if (!args.parse(argc, argv)) return kExitSuccess;
   if (args.positionals().empty()) throw UsageError("check: expected at least one scene file");
@@ -514,7 +524,14 @@ int runCheck(int argc, char** argv) {
     std::vector<ReportEntry> entries;
     for (const SceneReport& r : reports) entries.push_back(reportEntry(r));
     try {
-      writeHtmlReport(*reportPath, "crossray check", std::move(entries));
+      std::vector<ReportField> metadata =
+          reportRunMetadata(kGitCommit, commandLine("check", argc, argv));
+      metadata.push_back(
+          {"threads used",
+           std::to_string(threads ? unsigned(threads) : std::thread::hardware_concurrency())});
+      metadata.push_back({"Embree ISA", effectiveEmbreeIsa(options.trace.embreeIsaConfig)});
+      metadata.push_back({"libm", libmVariant()});
+      writeHtmlReport(*reportPath, "crossray check", metadata, std::move(entries));
     } catch (const std::exception& e) {
       std::cerr << "crossray check: file error: " << e.what() << "\n";
       return kExitFileError;

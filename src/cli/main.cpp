@@ -28,7 +28,7 @@ const Subcommand kSubcommands[] = {
     {"diff", "compare two images in linear HDR (idiff-style thresholds and exit codes)", runDiff},
     {"check", "render a scene through both pipelines and compare them (diff's exit codes)",
      runCheck},
-    {"report", "gather regression-test results into one self-contained HTML page", runReport},
+    {"report", "gather regression-test results into one HTML page", runReport},
     {"export", "write a scene for POV-Ray, Mitsuba 3, pbrt-v4 or glTF viewers", runExport},
     {"merge", "assemble the EXR tiles of trace --crop renders into the full frame", runMerge},
     {"farm", "render a frame's tiles or a regression suite as a Slurm job array", runFarm},

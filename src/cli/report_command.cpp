@@ -1,21 +1,26 @@
 // crossray report ENTRY.json|DIR... -o PAGE.html: the regression run's HTML page. Each
 // regression test (tools/regression-test) leaves a report entry, report-entry.json, beside
-// its render; this command gathers them into the same self-contained page `check --report`
-// writes (image/html_report.hpp). Entry format: docs/references.md, "The report".
+// its render; this command gathers them into the page `check --report` writes
+// (image/html_report.hpp), with the run's metadata from the renders' headers. Entry format:
+// docs/references.md, "The report".
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/render_output.hpp"
+#include "image/compare.hpp"
 #include "image/html_report.hpp"
 #include "image/image_io.hpp"
 #include "input/file_read.hpp"
 #include "math/errors.hpp"
 #include "math/input_files.hpp"
+#include "version.hpp"
 
 namespace crossray::cli {
 
@@ -34,9 +39,42 @@ ReportStatus statusFromName(const std::string& name, const std::string& file) {
   throw InputError(file + ": status must be pass, warning, failure or error, got '" + name + "'");
 }
 
+// The text of a header attribute crossray writes as a string ("" when absent).
+std::string textAttribute(const Image& image, const char* name) {
+  const Attribute* a = image.findAttribute(name);
+  const std::string* text = a ? std::get_if<std::string>(&a->value) : nullptr;
+  return text ? *text : std::string();
+}
+
+// What the renders of the run record about it (their EXR headers): the values of each of
+// crossray:gitCommit, crossray:embreeIsa and crossray:libm, once each, in the order found.
+struct RunRecord {
+  std::vector<std::string> commits, embreeIsas, libms;
+  void add(const Image& render) {
+    const auto note = [](std::vector<std::string>& list, const std::string& value) {
+      if (!value.empty() && std::find(list.begin(), list.end(), value) == list.end())
+        list.push_back(value);
+    };
+    note(commits, textAttribute(render, "crossray:gitCommit"));
+    note(embreeIsas, textAttribute(render, "crossray:embreeIsa"));
+    note(libms, textAttribute(render, "crossray:libm"));
+  }
+};
+
+std::string joined(const std::vector<std::string>& values) {
+  std::string out;
+  for (const std::string& v : values) out += (out.empty() ? "" : ", ") + v;
+  return out;
+}
+
+fs::path entryPath(const fs::path& file, const nlohmann::json& path) {
+  fs::path p = path.get<std::string>();
+  return fs::absolute(p.is_relative() ? file.parent_path() / p : p);
+}
+
 // Reads one entry. A missing or unreadable image does not lose the entry: the page says
 // which image is missing and why.
-ReportEntry readEntry(const fs::path& file) {
+ReportEntry readEntry(const fs::path& file, RunRecord& record) {
   const std::string text = readFileLimited(file.string(), kMaxEntryBytes, "report entry");
   nlohmann::json j;
   try {
@@ -55,20 +93,44 @@ ReportEntry readEntry(const fs::path& file) {
                                m.value("bad", false)});
     }
     for (const auto& im : j.value("images", nlohmann::json::array())) {
-      const std::string label = im.at("label").get<std::string>();
+      ReportImage image;
+      image.label = im.at("label").get<std::string>();
+      image.flip = im.value("flip", std::string());
       const std::string kind = im.value("kind", std::string("render"));
-      if (kind != "render" && kind != "display") {
-        throw InputError(file.string() + ": image '" + label +
-                         "': kind must be render or display, got '" + kind + "'");
+      if (kind != "render" && kind != "display" && kind != "log-heat") {
+        throw InputError(file.string() + ": image '" + image.label +
+                         "': kind must be render, display or log-heat, got '" + kind + "'");
       }
-      fs::path path = im.at("path").get<std::string>();
-      if (path.is_relative()) path = file.parent_path() / path;
+      const nlohmann::json paths = kind == "log-heat" ? im.at("paths") : nlohmann::json();
+      if (kind == "log-heat" && (!paths.is_array() || paths.size() != 2)) {
+        throw InputError(file.string() + ": image '" + image.label +
+                         "': paths must name two images");
+      }
       try {
-        const Image image = readImage(path.string());
-        entry.images.push_back(kind == "render" ? renderThumbnail(image, label)
-                                                : displayValuesThumbnail(image, label));
+        if (kind == "log-heat") {
+          // |A - B| over the beauty layer, log scale over the 6 decades below 1.
+          const std::string a = entryPath(file, paths[0]).string();
+          const std::string b = entryPath(file, paths[1]).string();
+          const std::vector<std::string> rgb = {"R", "G", "B"};
+          const Image imageA = readImage(a), imageB = readImage(b);
+          const CompareResult c = compareImages(imageA, imageB, CompareOptions{rgb});
+          if (c.status == CompareStatus::Mismatch)
+            throw InputError(a + " and " + b + " differ in size or channels");
+          image.image = heatMapImage(imageA, imageB, rgb, 1.0, HeatMapScale::Log);
+          image.displayValues = true;
+        } else {
+          image.sourceFile = entryPath(file, im.at("path")).string();
+          image.image = readImage(image.sourceFile);
+          image.displayValues = kind == "display";
+          if (im.value("run", false)) {
+            record.add(image.image);
+            const std::string line = textAttribute(image.image, "crossray:commandLine");
+            if (!line.empty()) entry.metrics.push_back({"command line", line, false});
+          }
+        }
+        entry.images.push_back(std::move(image));
       } catch (const InputError& e) {
-        entry.message += (entry.message.empty() ? "" : "\n") + label + ": " + e.what();
+        entry.message += (entry.message.empty() ? "" : "\n") + image.label + ": " + e.what();
       }
     }
   } catch (const nlohmann::json::exception& e) {
@@ -109,10 +171,13 @@ std::vector<fs::path> entryFiles(const std::vector<std::string>& arguments) {
 int runReport(int argc, char** argv) {
   Args args("report", "crossray report ENTRY.json|FOLDER... -o PAGE.html [options]",
             "Gathers report entries (report-entry.json, which every regression test leaves\n"
-            "beside its render; folders are searched for them) into one self-contained HTML\n"
-            "page: per entry the images as PNG thumbnails through the display transform, the\n"
-            "metrics and the verdict, worst first. The page `check --report` writes is the same.\n"
-            "See docs/references.md.\n\n"
+            "beside its render; folders are searched for them) into one HTML page with its\n"
+            "images in PAGE-files/ beside it (relative links only: the folder can be moved):\n"
+            "the run's metadata (commit, Embree ISA and libm as the renders record them, date,\n"
+            "command line, CPU), then per entry its images (click to flip between render and\n"
+            "reference, wheel to zoom, links to the full-size PNGs and EXRs), heat maps, the\n"
+            "metrics and the verdict, worst first, with a failures-only filter. The page\n"
+            "`check --report` writes is the same. See docs/references.md.\n\n"
             "Exit codes: 0 written, 1 usage error, 2 a bad entry or no entries, 3 the page could\n"
             "not be written.",
             {
@@ -127,9 +192,19 @@ int runReport(int argc, char** argv) {
   if (files.empty())
     throw InputError("report: no " + std::string(kEntryName) + " in the folders given");
   std::vector<ReportEntry> entries;
-  for (const fs::path& f : files) entries.push_back(readEntry(f));
+  RunRecord record;
+  for (const fs::path& f : files) entries.push_back(readEntry(f, record));
+  // The renders' own record of the run first; this binary's commit only when none has one.
+  std::vector<ReportField> metadata = reportRunMetadata(
+      record.commits.empty() ? std::string(kGitCommit) + " (this crossray)"
+                             : joined(record.commits) + " (recorded in the renders)",
+      commandLine("report", argc, argv));
+  if (!record.embreeIsas.empty())
+    metadata.push_back({"Embree ISA (recorded in the renders)", joined(record.embreeIsas)});
+  if (!record.libms.empty())
+    metadata.push_back({"libm (recorded in the renders)", joined(record.libms)});
   const std::size_t count = entries.size();
-  writeHtmlReport(*output, args.value("title").value_or("crossray regression run"),
+  writeHtmlReport(*output, args.value("title").value_or("crossray regression run"), metadata,
                   std::move(entries));
   std::cout << "report: " << *output << " (" << count << " entries)\n";
   return kExitSuccess;

@@ -1,12 +1,22 @@
 #pragma once
-// One self-contained HTML page comparing renders: per entry (a scene, a scene's pipeline)
-// its images as PNG thumbnails embedded as data URIs, its metrics and its verdict, the worst
-// entries first. `crossray check --report` and `crossray report` (the regression run) write
-// it; nothing in the page refers to another file, so it can be mailed or archived alone.
+// The HTML page comparing renders: the run's metadata (commit, date, command line, machine),
+// then per entry (a scene, a scene's pipeline) its images, its metrics and its verdict, the
+// worst entries first. `crossray check --report` and `crossray report` (the regression run)
+// write it (docs/references.md, "The report").
 //
-// The page checks its own images when it loads: the <body> gets data-images-total,
-// data-images-loaded and data-images-failed, and a line under the title says how many
-// loaded (tests/regression/test_report_page.py reads them from headless Chromium).
+// PAGE.html comes with a folder PAGE-files/ beside it holding every image at full size: a
+// display PNG per image (what the page shows) and, for renders, the linear EXR. Every link in
+// the page is relative and stays inside the page's folder (a file named from outside it is
+// copied into PAGE-files/), so the folder can be moved, archived or served as it is. The page
+// needs nothing else: CSS and script are inline.
+//
+// In the page: images with the same flip key show as one view that a click flips to the next
+// (trace and raster, reference and render); the mouse wheel over an image, or the zoom
+// menu, enlarges it by whole factors with pixelated scaling (pixel-exact) and names the pixel
+// under the pointer; "failures only" hides the passing and warning entries. When it loads the
+// page checks its own images: <body> gets data-images-total, data-images-loaded and
+// data-images-failed, and a line under the title says how many loaded
+// (tests/regression/test_report_page.py reads them from headless Chromium).
 #include <string>
 #include <vector>
 
@@ -16,16 +26,17 @@ namespace crossray {
 
 struct ReportImage {
   std::string label;
-  std::vector<unsigned char> png;
-  int width = 0, height = 0;
+  Image image;
+  // Display values already (a heat map): shown through the Raw view and given no EXR.
+  // Otherwise a linear render, shown through the OCIO display's default view.
+  bool displayValues = false;
+  // The file the image was read from, linked as the original; empty: the page writes it
+  // (an EXR for a render).
+  std::string sourceFile;
+  // Images of an entry with the same non-empty key share one view, in order, a click
+  // showing the next.
+  std::string flip;
 };
-
-// The beauty layer of a render through the OCIO display's default view (the transform the
-// display PNGs get), box-filtered down to at most maxWidth pixels wide.
-ReportImage renderThumbnail(const Image& image, const std::string& label, int maxWidth = 320);
-// The same for an image whose values are display values already (a heat map): the Raw view.
-ReportImage displayValuesThumbnail(const Image& image, const std::string& label,
-                                   int maxWidth = 320);
 
 struct ReportMetric {
   std::string name;
@@ -54,13 +65,28 @@ struct ReportEntry {
   std::vector<ReportImage> images;
 };
 
-// The page's HTML: errors first, then failures, warnings and passes, each group by
-// decreasing severity, then by title.
-std::string htmlReport(const std::string& title, std::vector<ReportEntry> entries);
+// One row of the run's metadata table (the <table id="run-metadata">).
+struct ReportField {
+  std::string name;
+  std::string value;
+};
 
-// Writes htmlReport(...) atomically (image_io.hpp's writeFileAtomically). Throws InputError
-// for a path whose folder does not exist, RenderError if writing fails.
+// The metadata every page starts with: commit, date (now, UTC, ISO 8601), command line, the
+// CPU model (/proc/cpuinfo's first "model name", "unknown" without one) and its hardware
+// threads. Callers add what they know of the run (Embree's ISA, libm, threads used).
+std::vector<ReportField> reportRunMetadata(const std::string& commit,
+                                           const std::string& commandLine);
+
+// The folder of images beside a page: "DIR/NAME.html" -> "DIR/NAME-files".
+std::string reportFilesFolder(const std::string& pagePath);
+
+// Writes the page and its files folder. The folder is written first under a temporary name
+// and replaces an earlier one, the page last and atomically (image_io.hpp's
+// writeFileAtomically), so a failure leaves no half-written report. Entries are ordered
+// errors first, then failures, warnings and passes, each group by decreasing severity, then
+// by title. Throws InputError for a path whose folder does not exist or that is a folder,
+// RenderError if writing fails.
 void writeHtmlReport(const std::string& path, const std::string& title,
-                     std::vector<ReportEntry> entries);
+                     const std::vector<ReportField>& metadata, std::vector<ReportEntry> entries);
 
 }  // namespace crossray

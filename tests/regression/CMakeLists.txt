@@ -88,3 +88,5 @@ foreach(script refs_untouched regression_tool report_page)
       $<TARGET_FILE:crossray> ${PROJECT_BINARY_DIR}/test-output/regression/${script})
   set_tests_properties(regression/tools/${script} PROPERTIES LABELS regression)
 endforeach()
+# Without Chromium the report page test is skipped (a failure where CI=true).
+set_tests_properties(regression/tools/report_page PROPERTIES SKIP_RETURN_CODE 77)

@@ -50,8 +50,9 @@ for name in ("render.exr", "diff.exr", "diff.png"):
 entry = json.load(open(os.path.join(out, "report-entry.json"), encoding="utf-8"))
 check(entry["status"] == "failure" and entry["title"] == "spot_lights / trace",
       f"the failure's report entry says {entry['status']} / {entry['title']}")
-check([i["label"] for i in entry["images"]][0] == "rendered" and len(entry["images"]) == 3,
-      "the failure's report entry does not list the render, the reference and the heat map")
+check([i["label"] for i in entry["images"]][0] == "rendered" and len(entry["images"]) == 4
+      and entry["images"][3]["kind"] == "log-heat",
+      "the failure's report entry does not list the render, the reference and the two heat maps")
 
 # A matching tagged alternate makes it pass, and the failure artefacts of a passing run go.
 shutil.copy(os.path.join(root, "reference", "spot_lights-trace.exr"),
