@@ -315,13 +315,6 @@ void writeImage(const std::string& path, const Image& image, const WriteOptions&
   writeBytesAtomically(path, bytes, "image");
 }
 
-std::vector<unsigned char> encodeDisplayPng(const Image& image, const WriteOptions& options) {
-  checkMetadata(options);
-  // The name is only for messages: the bytes stay in memory.
-  return displayModule().encodePng("embedded.png",
-                                   encodeDisplay(image, options, options.displayAlpha));
-}
-
 void writeFileAtomically(const std::string& path, const std::vector<unsigned char>& bytes) {
   writeBytesAtomically(path, bytes, "file");
 }

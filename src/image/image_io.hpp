@@ -69,10 +69,6 @@ void validateOutputPath(const std::string& path);
 // files cannot be loaded.
 void writeImage(const std::string& path, const Image& image, const WriteOptions& options = {});
 
-// The display PNG writeImage would write for `image` (metadata, display/view and alpha as
-// in options), in memory: for pages that embed images (image/html_report.hpp).
-std::vector<unsigned char> encodeDisplayPng(const Image& image, const WriteOptions& options = {});
-
 // Writes `bytes` to `path` the way writeImage writes images: into a temporary file in the
 // same folder, flushed, then renamed over the target, so a failure never leaves a
 // half-written file. Throws RenderError naming the path.
