@@ -70,19 +70,35 @@ struct PyScene {
   std::string path;
 };
 
-PyScene loadScenePath(const std::string& path, std::optional<int> gltfScene) {
-  if (gltfScene) {
-    checkRange("gltf_scene", *gltfScene, 0, 1 << 30);
-    if (!isGltfPath(path)) throw py::value_error("gltf_scene applies only to .gltf and .glb files");
+PyScene loadScenePath(const std::string& path, std::optional<int> gltfScene,
+                      const std::optional<std::string>& camera,
+                      const std::vector<std::string>& defines) {
+  if (gltfScene) checkRange("gltf_scene", *gltfScene, 0, 1 << 30);
+  if (gltfScene && !isGltfPath(path)) {
+    throw py::value_error("gltf_scene applies only to .gltf and .glb files");
+  }
+  if (camera && !isGltfPath(path))
+    throw py::value_error("camera applies only to .gltf and .glb files");
+  if (!defines.empty() && isGltfPath(path)) {
+    throw py::value_error(
+        "defines apply to YAML scene files (docs/scene-format.md, \"Overrides\")");
   }
   py::gil_scoped_release release;
-  return {gltfScene ? loadGltfScene(path, GltfOptions{*gltfScene}) : loadScene(path), path};
+  if (isGltfPath(path)) {
+    GltfOptions options;
+    if (gltfScene) options.scene = *gltfScene;
+    if (camera) options.camera = *camera;
+    return {loadGltfScene(path, options), path};
+  }
+  std::vector<SceneOverride> overrides;
+  for (const std::string& text : defines) overrides.push_back(parseSceneOverride(text));
+  return {loadScene(path, overrides), path};
 }
 
 // The scene argument of the render calls: a loaded crossray.Scene or a path to load.
 PyScene sceneArgument(const py::handle& value) {
   if (py::isinstance<PyScene>(value)) return value.cast<const PyScene&>();
-  return loadScenePath(pathText(value, "scene"), std::nullopt);
+  return loadScenePath(pathText(value, "scene"), std::nullopt, std::nullopt, {});
 }
 
 // The overrides both pipelines take, applied to the scene's copy as the command applies its
@@ -548,11 +564,14 @@ PYBIND11_MODULE(crossray, m) {
 
   m.def(
       "load_scene",
-      [](const py::object& path, std::optional<int> gltfScene) {
-        return loadScenePath(pathText(path, "path"), gltfScene);
+      [](const py::object& path, std::optional<int> gltfScene, std::optional<std::string> camera,
+         const std::vector<std::string>& defines) {
+        return loadScenePath(pathText(path, "path"), gltfScene, camera, defines);
       },
-      "path"_a, py::kw_only(), "gltf_scene"_a = py::none(),
-      "Loads a YAML scene file or a .gltf/.glb file, as `crossray trace` does.");
+      "path"_a, py::kw_only(), "gltf_scene"_a = py::none(), "camera"_a = py::none(),
+      "defines"_a = std::vector<std::string>{},
+      "Loads a YAML scene file or a .gltf/.glb file, as `crossray trace` does; defines are "
+      "`-D key.path=value` overrides, camera is `--camera`.");
 
   m.def(
       "trace",

@@ -88,3 +88,15 @@ def test_bad_arguments(lit_plane, tmp_path):
         crossray.compare(good, good, fail=-1)
     with pytest.raises(ValueError, match="channels has an empty name"):
         crossray.compare(good, good, channels="R,,G")
+
+
+def test_defines_are_the_commands_overrides(source_dir):
+    scene = source_dir / "scenes" / "three_spheres.yaml"
+    loaded = crossray.load_scene(scene, defines=["film.width=40", "film.height=30"])
+    assert (loaded.width, loaded.height) == (40, 30)
+    with pytest.raises(crossray.InputError) as caught:
+        crossray.load_scene(scene, defines=["film.widht=3"])
+    assert str(caught.value) == ("-D film.widht=3 (command line): unknown key 'widht' in film; "
+                                 "did you mean 'width'?")
+    with pytest.raises(ValueError, match="camera applies only to .gltf and .glb files"):
+        crossray.load_scene(scene, camera="front")
