@@ -16,6 +16,17 @@ struct PixelWindow {
   int height() const { return y1 - y0; }
 };
 
+// One object's share of a pixel's samples: `id` as in Frame::objectId (0 for an empty rank) and
+// `coverage` the fraction of the pixel's samples whose primary ray hit it (Cryptomatte's
+// ranking, image/cryptomatte.hpp).
+struct IdCoverage {
+  std::uint32_t id = 0;
+  float coverage = 0.0f;
+};
+
+// The ranks a frame's coverage holds per pixel: Cryptomatte's suggested default of six.
+inline constexpr int kCoverageRanks = 6;
+
 struct Frame {
   PixelWindow window;  // the pixels held, in full-image coordinates
   int fullWidth = 0, fullHeight = 0;
@@ -24,6 +35,9 @@ struct Frame {
   std::vector<Vec3f> normal;            // world shading normal, toward the viewer
   std::vector<Vec3f> albedo;            // material diffuse colour
   std::vector<std::uint32_t> objectId;  // 1 + object index, 0 = background
+  // Empty unless the renderer was asked for it (the tracer only): kCoverageRanks per pixel, the
+  // objects its samples hit, most covered first (ties: the lower id first), unused ranks 0.
+  std::vector<IdCoverage> coverage;
 
   Frame() = default;
   // Every pixel a miss: black, transparent, infinitely far, background id.

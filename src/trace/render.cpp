@@ -70,8 +70,10 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
   }
   const Camera camera(scene.camera, width, height);
   // Per pixel: the frame (RGBA, Z, N, albedo, id: 48 bytes), the output image of the
-  // same layers and the writer's copy of it.
-  checkMemoryBudget(48.0 * 3.0 * double(window.width()) * double(window.height()),
+  // same layers and the writer's copy of it; with the coverage, its six ranks (48 bytes) and
+  // their twelve channels, twice.
+  const double pixelBytes = 48.0 * 3.0 + (options.idCoverage ? 48.0 * 3.0 : 0.0);
+  checkMemoryBudget(pixelBytes * double(window.width()) * double(window.height()),
                     "the " + std::to_string(window.width()) + "x" +
                         std::to_string(window.height()) +
                         " frame (buffers, AOVs and output image)");
@@ -116,6 +118,7 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
   tiles.threads = options.threads;
   tiles.tileSize = options.tileSize;
   tiles.progress = options.progress;
+  tiles.idCoverage = options.idCoverage;
 
   // The camera ray through raster position (x, y) of pixel (px, py), with its differentials.
   const auto cameraRay = [&](int px, int py, double x, double y, RayDifferentials& differentials) {

@@ -26,6 +26,8 @@ struct TraceOptions {
   // Embree's kernels: "" for Embree's own choice, or a checked "isa=NAME" / "max_isa=NAME"
   // (accel/embree_isa.hpp). The CLI passes the environment's CROSSRAY_EMBREE_CONFIG.
   std::string embreeIsaConfig;
+  // Each pixel's ranked object coverage in the frame (TileSettings::idCoverage): Cryptomatte.
+  bool idCoverage = false;
 };
 
 struct TraceResult {

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -62,6 +64,25 @@ class ProgressBar {
   int shown_ = -1;
 };
 
+// How many of a pixel's samples hit each object, in the order the objects were first hit.
+struct IdCount {
+  std::uint32_t id;
+  int samples;
+};
+
+// The pixel's ranks of Frame::coverage from its counts: most samples first, ties by the lower
+// id (the counts' order is the samples', so the ranking does not depend on it), each coverage
+// its count over all `spp` samples (a box filter: equal weights, as the beauty's).
+void writeCoverage(std::vector<IdCount> counts, int spp, IdCoverage* ranks) {
+  std::sort(counts.begin(), counts.end(), [](const IdCount& a, const IdCount& b) {
+    return a.samples != b.samples ? a.samples > b.samples : a.id < b.id;
+  });
+  const std::size_t n = std::min<std::size_t>(counts.size(), kCoverageRanks);
+  for (std::size_t k = 0; k < n; ++k) {
+    ranks[k] = {counts[k].id, float(double(counts[k].samples) / double(spp))};
+  }
+}
+
 // One pixel's samples, summed in sample order.
 struct PixelSums {
   Vec3 sum{0.0}, normalSum{0.0}, albedoSum{0.0};
@@ -69,6 +90,20 @@ struct PixelSums {
   int kept = 0;
   float depth = std::numeric_limits<float>::infinity();
   std::uint32_t id = 0;
+  std::vector<IdCount> idCounts;  // only when the frame records coverage
+
+  // Counts every sample's object, finite or not: which object a primary ray hit does not
+  // depend on the radiance it returned. Misses (id 0) are not ranked.
+  void count(const SampleResult& r) {
+    if (r.objectId == 0) return;
+    for (IdCount& c : idCounts) {
+      if (c.id == r.objectId) {
+        ++c.samples;
+        return;
+      }
+    }
+    idCounts.push_back({r.objectId, 1});
+  }
 
   // Whether the sample was kept (finite).
   bool add(const SampleResult& r, int s) {
@@ -109,6 +144,9 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
   const std::size_t tileCount = std::size_t(tilesX) * std::size_t(tilesY);
   const int spp = std::max(1, settings.samplesPerPixel);
   const StrataGrid grid(spp);
+  if (settings.idCoverage) {
+    frame.coverage.assign(frame.rgba.size() * std::size_t(kCoverageRanks), IdCoverage{});
+  }
   ProgressBar progress(settings.progress, std::max<std::size_t>(tileCount, 1));
   std::atomic<std::uint64_t> nonFinite{0}, empty{0};
   std::mutex raysMutex;
@@ -142,10 +180,16 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
           sample(block, results, tileRays);
           for (int i = 0; i < block.count; ++i) {
             if (!sums[i].add(results[i], s)) ++tileNonFinite;
+            if (settings.idCoverage) sums[i].count(results[i]);
           }
         }
         for (int i = 0; i < block.count; ++i) {
           if (!sums[i].write(frame, block.px[i], block.py[i])) ++tileEmpty;
+          if (settings.idCoverage) {
+            const std::size_t p = frame.index(block.px[i], block.py[i]);
+            writeCoverage(std::move(sums[i].idCounts), spp,
+                          &frame.coverage[p * std::size_t(kCoverageRanks)]);
+          }
         }
       }
     }

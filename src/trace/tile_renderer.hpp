@@ -21,6 +21,9 @@ struct TileSettings {
   int threads = 0;    // 0 = all hardware threads
   int tileSize = 32;  // pixels per tile side
   ProgressStyle progress = ProgressStyle::None;
+  // Whether the frame gets each pixel's ranked object coverage (Frame::coverage): for each
+  // object its primary rays hit, the number of samples that hit it over samplesPerPixel.
+  bool idCoverage = false;
 };
 
 struct TileStats {
