@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "image/cryptomatte.hpp"
 #include "image/display.hpp"
 #include "image/display_module.hpp"
 #include "image/exr_file.hpp"
@@ -115,11 +116,14 @@ std::vector<unsigned char> encodeExrFile(const std::string& path, const Image& i
   const bool half = options.precision == ExrPrecision::Half;
   std::vector<std::string> halfChannels;
   for (const ImageChannel& c : image.channels()) {
-    // Z and id stay float in half files (see ExrPrecision::Half).
-    if (half && c.name != "Z" && c.name != "id") halfChannels.push_back(c.name);
+    // Z, id and Cryptomatte stay float in half files (see ExrPrecision::Half).
+    if (half && c.name != "Z" && c.name != "id" && !isCryptomatteChannel(c.name)) {
+      halfChannels.push_back(c.name);
+    }
   }
   std::vector<Attribute> attributes = commonAttributes(options);
   attributes.push_back({"crossray:colorSpace", std::string("lin_rec709")});
+  attributes.insert(attributes.end(), options.exrAttributes.begin(), options.exrAttributes.end());
   const ExrCompression compression =
       options.compression.value_or(half ? ExrCompression::Piz : ExrCompression::Zip);
   try {

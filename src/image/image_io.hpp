@@ -22,9 +22,10 @@ namespace crossray {
 enum class ExrPrecision {
   Float,  // 32-bit float everywhere, "zip" compression (zlib over 16 scanlines, lossless)
   // 16-bit half for beauty, normal and albedo, "piz" compression (lossless wavelet + Huffman,
-  // the better ratio on the noisy halves renders produce). Z and id stay 32-bit float: half
-  // has an 11-bit significand, which holds integers exactly only up to 2048 (ids must be
-  // exact) and would quantize depth to 1/16 unit at t = 100.
+  // the better ratio on the noisy halves renders produce). Z, id and the Cryptomatte layers
+  // stay 32-bit float: half has an 11-bit significand, which holds integers exactly only up to
+  // 2048 (ids must be exact, and a Cryptomatte id is all 32 bits of its float) and would
+  // quantize depth to 1/16 unit at t = 100.
   Half,
 };
 
@@ -40,6 +41,9 @@ struct WriteOptions {
   // as text, the 16 numbers row by row separated by ", " (the CLI: OpenEXR's standard
   // worldToCamera and worldToNDC).
   std::vector<MatrixAttribute> matrices;
+  // EXR only, written under their own names: the attributes of the channels only an EXR holds
+  // (the CLI: crossray:idManifest and Cryptomatte's cryptomatte/<key>/*, image/cryptomatte.hpp).
+  std::vector<Attribute> exrAttributes;
   // EXR only: the compression; unset = the precision's (zip for float, piz for half).
   std::optional<ExrCompression> compression;
   // Display images only; empty = the OCIO config's default display / view.
