@@ -43,8 +43,8 @@ int runRaster(int argc, char** argv) {
           {"gltf-scene", "N", "for a .gltf/.glb file: render its scene N (default: the file's)"},
           {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
           {"aov", "LIST",
-           "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
-           "(default all)"},
+           "EXR layers besides RGBA: depth,normal,albedo,id,cryptomatte | all | none "
+           "(default all: every one but cryptomatte, the CryptoObject00-02 ID mattes)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
           compressionOption(),
           {"z-miss", "inf|VALUE",
@@ -75,9 +75,10 @@ int runRaster(int argc, char** argv) {
   const auto tessellation = args.intValue("tessellation", 1, 256);
   const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
   const auto maxDepth = args.intValue("max-depth", 0, 64);
-  const std::vector<Aov> aovs = parseAovs("raster", args.value("aov").value_or("all"));
+  const AovRequest aovs = parseAovs("raster", args.value("aov").value_or("all"));
   const std::optional<ExrCompression> compression =
       parseCompression("raster", args.value("compression"));
+  checkCryptomatteCompression("raster", aovs, compression);
   const float depthMiss = parseDepthMiss("raster", args.value("z-miss"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
@@ -145,7 +146,8 @@ int runRaster(int argc, char** argv) {
           {"msaaSamples", result.samples},
           {"glRenderer", result.renderer},
       });
-  const Image image = toImage(result.frame, aovs, depthMiss);
+  Image image = toImage(result.frame, aovs.layers, depthMiss);
+  addObjectIds(image, write, aovs, scene, result.frame);
   for (const std::string& output : outputs) writeImage(output, image, write);
   if (const auto black = blackImageWarning(scene, result.frame))
     std::cerr << "crossray raster: warning: " << *black << "\n";

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "cli/args.hpp"
+#include "export/export_common.hpp"
+#include "image/cryptomatte.hpp"
 #include "image/image_io.hpp"
 #include "image/sha256.hpp"
 #include "math/errors.hpp"
@@ -19,26 +21,60 @@
 
 namespace crossray::cli {
 
-std::vector<Aov> parseAovs(const std::string& command, const std::string& text) {
-  if (text == "all") return {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId};
+AovRequest parseAovs(const std::string& command, const std::string& text) {
+  if (text == "all") return {{Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId}};
   if (text == "none") return {};
-  std::vector<Aov> aovs;
+  AovRequest aovs;
   std::istringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
     if (name == "depth")
-      aovs.push_back(Aov::Depth);
+      aovs.layers.push_back(Aov::Depth);
     else if (name == "normal")
-      aovs.push_back(Aov::Normal);
+      aovs.layers.push_back(Aov::Normal);
     else if (name == "albedo")
-      aovs.push_back(Aov::Albedo);
+      aovs.layers.push_back(Aov::Albedo);
     else if (name == "id")
-      aovs.push_back(Aov::ObjectId);
+      aovs.layers.push_back(Aov::ObjectId);
+    else if (name == "cryptomatte")
+      aovs.cryptomatte = true;
     else
       throw UsageError(command + ": unknown AOV '" + name +
-                       "' (depth, normal, albedo, id, all, none)");
+                       "' (depth, normal, albedo, id, cryptomatte, all, none)");
   }
   return aovs;
+}
+
+void checkCryptomatteCompression(const std::string& command, const AovRequest& aovs,
+                                 const std::optional<ExrCompression>& compression) {
+  if (aovs.cryptomatte && compression == ExrCompression::Dwaa) {
+    throw UsageError(command +
+                     ": --compression dwaa is lossy on the CryptoObject R and B channels, which "
+                     "hold the Cryptomatte ids: use none, zip or piz with --aov cryptomatte");
+  }
+}
+
+std::vector<std::string> objectNames(const SceneDesc& scene) {
+  std::vector<std::string> names;
+  names.reserve(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const std::string& name = scene.objects[i].name;
+    names.push_back(name.empty() ? objectLabel(scene, i) : name);
+  }
+  return names;
+}
+
+void addObjectIds(Image& image, WriteOptions& write, const AovRequest& aovs, const SceneDesc& scene,
+                  const Frame& frame) {
+  const bool ids = image.hasAov(Aov::ObjectId);
+  if (!ids && !aovs.cryptomatte) return;
+  const std::vector<std::string> names = objectNames(scene);
+  if (ids) write.exrAttributes.push_back({"crossray:idManifest", idManifest(names)});
+  if (aovs.cryptomatte) {
+    addCryptomatteChannels(image, frame, names);
+    const std::vector<Attribute> header = cryptomatteAttributes(names);
+    write.exrAttributes.insert(write.exrAttributes.end(), header.begin(), header.end());
+  }
 }
 
 std::vector<std::string> outputPaths(const std::string& command,

@@ -13,9 +13,32 @@
 
 namespace crossray::cli {
 
-// --aov takes a comma-separated list of depth, normal, albedo, id, or all / none. Errors are
-// UsageError prefixed with `command`.
-std::vector<Aov> parseAovs(const std::string& command, const std::string& text);
+// What --aov asks for: the AOV layers, and whether the Cryptomatte layers too.
+struct AovRequest {
+  std::vector<Aov> layers;
+  bool cryptomatte = false;
+};
+
+// --aov takes a comma-separated list of depth, normal, albedo, id, cryptomatte, or all / none
+// (all: the four layers, without cryptomatte). Errors are UsageError prefixed with `command`.
+AovRequest parseAovs(const std::string& command, const std::string& text);
+
+// Throws UsageError prefixed with `command` for Cryptomatte layers written with dwaa, which
+// would round their ids (OpenEXR compresses R, G and B channels lossily).
+void checkCryptomatteCompression(const std::string& command, const AovRequest& aovs,
+                                 const std::optional<ExrCompression>& compression);
+
+// The name of each object of the scene by id (names[i] for id i + 1): the scene file's name, or
+// for an object without one its label in export notes (export/export_common.hpp: "object 3
+// (torus)", with its id: no two unnamed objects share one).
+std::vector<std::string> objectNames(const SceneDesc& scene);
+
+// What makes the ids of `image` (rendered from `frame`) usable without the scene file: with
+// the id layer, crossray:idManifest in the EXR header (image/cryptomatte.hpp's idManifest of
+// every object); with aovs.cryptomatte, the CryptoObject layers added to `image` and their
+// header (cryptomatte/<key>/*). EXR only: write.exrAttributes.
+void addObjectIds(Image& image, WriteOptions& write, const AovRequest& aovs, const SceneDesc& scene,
+                  const Frame& frame);
 
 // The -o files of one render (trace and raster write each from the same frame), every one
 // checked as validateOutputPath does before anything is rendered. Throws UsageError without

@@ -68,8 +68,8 @@ int runTrace(int argc, char** argv) {
            "render only these pixels (x1, y1 exclusive), exactly as "
            "the full render would"},
           {"aov", "LIST",
-           "EXR layers besides RGBA: depth,normal,albedo,id | all | none "
-           "(default all)"},
+           "EXR layers besides RGBA: depth,normal,albedo,id,cryptomatte | all | none "
+           "(default all: every one but cryptomatte, the CryptoObject00-02 ID mattes)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
           compressionOption(),
           {"z-miss", "inf|VALUE",
@@ -104,9 +104,10 @@ int runTrace(int argc, char** argv) {
   const int threads = args.threads();
   const auto tileSize = args.intValue("tile-size", 1, 4096);
   const auto seed = args.uint64Value("seed");
-  const std::vector<Aov> aovs = parseAovs("trace", args.value("aov").value_or("all"));
+  const AovRequest aovs = parseAovs("trace", args.value("aov").value_or("all"));
   const std::optional<ExrCompression> compression =
       parseCompression("trace", args.value("compression"));
+  checkCryptomatteCompression("trace", aovs, compression);
   const float depthMiss = parseDepthMiss("trace", args.value("z-miss"));
   std::optional<bool> shadows;
   if (const auto s = args.value("shadows")) {
@@ -157,6 +158,7 @@ int runTrace(int argc, char** argv) {
   options.crop = crop;
   options.strictTextures = args.has("strict");
   options.embreeIsaConfig = embreeIsaConfigFromEnvironment();
+  options.idCoverage = aovs.cryptomatte;
 
   const TraceResult result = traceScene(scene, options);
   for (const std::string& w : result.warnings)
@@ -181,7 +183,8 @@ int runTrace(int argc, char** argv) {
                             {"renderTime", float(result.renderSeconds)},
                             {"nonFiniteSamples", std::to_string(result.nonFiniteSamples)},
                         });
-  const Image image = toImage(result.frame, aovs, depthMiss);
+  Image image = toImage(result.frame, aovs.layers, depthMiss);
+  addObjectIds(image, write, aovs, scene, result.frame);
   for (const std::string& output : outputs) writeImage(output, image, write);
 
   if (const auto black = blackImageWarning(scene, result.frame))

@@ -23,6 +23,9 @@ bool perTile(const std::string& name) {
          name == kDateTime;
 }
 
+// Cryptomatte's header (image/cryptomatte.hpp): the same in every tile of a render.
+bool cryptomatte(const std::string& name) { return name.rfind("cryptomatte/", 0) == 0; }
+
 // What every crossray render records (cli/render_output.hpp): without these a file is not one.
 constexpr const char* kRequired[] = {
     "crossray:sceneSha256", "crossray:inputsSha256", "crossray:resolution", "crossray:seed",
@@ -156,7 +159,8 @@ void TileMerge::start(const std::string& path, const Image& tile) {
     const bool matrix = std::any_of(tile.matrices.begin(), tile.matrices.end(),
                                     [&](const MatrixAttribute& m) { return m.name == a.name; });
     const bool known = matrix || a.name == "Software" || a.name == "compression" ||
-                       a.name.rfind("crossray:", 0) == 0 || perTile(a.name) ||
+                       a.name.rfind("crossray:", 0) == 0 || cryptomatte(a.name) ||
+                       perTile(a.name) ||
                        std::any_of(fixedAttributes().begin(), fixedAttributes().end(),
                                    [&](const FixedAttribute& f) { return a.name == f.name; });
     if (!known) {
@@ -389,7 +393,9 @@ MergedExr TileMerge::finish(const std::string& commandLine) {
   merged.tiles = placed_.size();
   if (hasDateTime_) merged.attributes.push_back({kDateTime, latestDateTime_});
   for (const Attribute& a : shared_) {
-    if (a.name == "Software" || a.name.rfind("crossray:", 0) == 0) merged.attributes.push_back(a);
+    if (a.name == "Software" || a.name.rfind("crossray:", 0) == 0 || cryptomatte(a.name)) {
+      merged.attributes.push_back(a);
+    }
   }
   merged.attributes.push_back({kCommandLine, commandLine});
   if (hasRenderTime_) {

@@ -13,6 +13,9 @@
 // and the same attributes but commandLine, renderTime and DateTime, and merging the same
 // tiles with the same command line writes the same bytes.
 //
+// The Cryptomatte header (cryptomatte/<key>/*, image/cryptomatte.hpp) is kept with the
+// crossray:* attributes; its channels are merged as every other channel is.
+//
 // Every other attribute must be equal in every tile (scene and input digests, seed, samples,
 // resolution, build, pipeline, camera, Embree ISA, libm...), and so must the display window,
 // the channel list and types and the compression; tiles must not overlap and must cover the
@@ -31,7 +34,7 @@ struct MergedExr {
   Image image;  // the full frame, origin 0, 0
   ExrCompression compression = ExrCompression::Zip;
   std::vector<std::string> halfChannels;
-  std::vector<Attribute> attributes;  // Software, DateTime and the crossray:* attributes
+  std::vector<Attribute> attributes;  // Software, DateTime, crossray:* and cryptomatte/*
   std::vector<MatrixAttribute> matrices;
   std::size_t tiles = 0;
 };
