@@ -44,7 +44,8 @@ int runRaster(int argc, char** argv) {
           {"shadow-map-size", "N", "side of each shadow map in texels (default 2048)"},
           {"aov", "LIST",
            "EXR layers besides RGBA: depth,normal,albedo,id,cryptomatte | all | none "
-           "(default all: every one but cryptomatte, the CryptoObject00-02 ID mattes)"},
+           "(default all: every one but cryptomatte, the CryptoObject00-02 ID mattes; "
+           "all,cryptomatte for both)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
           compressionOption(),
           {"z-miss", "inf|VALUE",

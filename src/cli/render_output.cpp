@@ -22,13 +22,14 @@
 namespace crossray::cli {
 
 AovRequest parseAovs(const std::string& command, const std::string& text) {
-  if (text == "all") return {{Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId}};
   if (text == "none") return {};
   AovRequest aovs;
   std::istringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name == "depth")
+    if (name == "all")
+      aovs.layers.insert(aovs.layers.end(), {Aov::Depth, Aov::Normal, Aov::Albedo, Aov::ObjectId});
+    else if (name == "depth")
       aovs.layers.push_back(Aov::Depth);
     else if (name == "normal")
       aovs.layers.push_back(Aov::Normal);

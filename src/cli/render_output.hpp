@@ -19,8 +19,9 @@ struct AovRequest {
   bool cryptomatte = false;
 };
 
-// --aov takes a comma-separated list of depth, normal, albedo, id, cryptomatte, or all / none
-// (all: the four layers, without cryptomatte). Errors are UsageError prefixed with `command`.
+// --aov takes a comma-separated list of depth, normal, albedo, id, cryptomatte and all (the
+// four layers, not cryptomatte: all,cryptomatte adds it), or none. Errors are UsageError
+// prefixed with `command`.
 AovRequest parseAovs(const std::string& command, const std::string& text);
 
 // Throws UsageError prefixed with `command` for Cryptomatte layers written with dwaa, which

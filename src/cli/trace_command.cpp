@@ -69,7 +69,8 @@ int runTrace(int argc, char** argv) {
            "the full render would"},
           {"aov", "LIST",
            "EXR layers besides RGBA: depth,normal,albedo,id,cryptomatte | all | none "
-           "(default all: every one but cryptomatte, the CryptoObject00-02 ID mattes)"},
+           "(default all: every one but cryptomatte, the CryptoObject00-02 ID mattes; "
+           "all,cryptomatte for both)"},
           {"half", "", "write EXR beauty, normal and albedo as half floats"},
           compressionOption(),
           {"z-miss", "inf|VALUE",

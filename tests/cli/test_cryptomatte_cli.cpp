@@ -95,7 +95,9 @@ TEST_F(CryptomatteCliTest, UnnamedObjectsAreNamedByTheirExportLabel) {
 }
 
 TEST_F(CryptomatteCliTest, TraceWritesTheHeaderAndRanksWhoseCoverageAddsUpToAlpha) {
-  const Image image = render("trace scene.yaml --aov id,cryptomatte", "crypto.exr");
+  const Image image = render("trace scene.yaml --aov all,cryptomatte", "crypto.exr");
+  for (const char* layer : {"Z", "N.X", "albedo.R", "id"})
+    EXPECT_NE(image.findChannel(layer), nullptr);
   EXPECT_EQ(text(image, "cryptomatte/3ae39a5/name"), "CryptoObject");
   EXPECT_EQ(text(image, "cryptomatte/3ae39a5/hash"), "MurmurHash3_32");
   EXPECT_EQ(text(image, "cryptomatte/3ae39a5/conversion"), "uint32_to_float32");
