@@ -70,7 +70,7 @@ void addObjectIds(Image& image, WriteOptions& write, const AovRequest& aovs, con
   const bool ids = image.hasAov(Aov::ObjectId);
   if (!ids && !aovs.cryptomatte) return;
   const std::vector<std::string> names = objectNames(scene);
-  if (ids) write.exrAttributes.push_back({"crossray:idManifest", idManifest(names)});
+  if (ids) write.metadata.push_back({"idManifest", idManifest(names)});
   if (aovs.cryptomatte) {
     addCryptomatteChannels(image, frame, names);
     const std::vector<Attribute> header = cryptomatteAttributes(names);

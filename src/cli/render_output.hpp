@@ -35,9 +35,10 @@ void checkCryptomatteCompression(const std::string& command, const AovRequest& a
 std::vector<std::string> objectNames(const SceneDesc& scene);
 
 // What makes the ids of `image` (rendered from `frame`) usable without the scene file: with
-// the id layer, crossray:idManifest in the EXR header (image/cryptomatte.hpp's idManifest of
-// every object); with aovs.cryptomatte, the CryptoObject layers added to `image` and their
-// header (cryptomatte/<key>/*). EXR only: write.exrAttributes.
+// the id layer, the metadata idManifest (crossray:idManifest, image/cryptomatte.hpp's
+// idManifest of every object), in PNG files too as every crossray:* field; with
+// aovs.cryptomatte, the CryptoObject layers added to `image` and their header
+// (cryptomatte/<key>/*) in write.exrAttributes, EXR files only.
 void addObjectIds(Image& image, WriteOptions& write, const AovRequest& aovs, const SceneDesc& scene,
                   const Frame& frame);
 

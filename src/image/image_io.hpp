@@ -41,8 +41,8 @@ struct WriteOptions {
   // as text, the 16 numbers row by row separated by ", " (the CLI: OpenEXR's standard
   // worldToCamera and worldToNDC).
   std::vector<MatrixAttribute> matrices;
-  // EXR only, written under their own names: the attributes of the channels only an EXR holds
-  // (the CLI: crossray:idManifest and Cryptomatte's cryptomatte/<key>/*, image/cryptomatte.hpp).
+  // EXR only, written under their own names: the attributes of channels only an EXR holds
+  // (the CLI: Cryptomatte's cryptomatte/<key>/*, image/cryptomatte.hpp).
   std::vector<Attribute> exrAttributes;
   // EXR only: the compression; unset = the precision's (zip for float, piz for half).
   std::optional<ExrCompression> compression;
