@@ -39,11 +39,11 @@ namespace {
 static_assert(sizeof(Vec3f) == 3 * sizeof(float) && sizeof(Vec4f) == 4 * sizeof(float),
               "the frame's pixels are copied as packed floats");
 
-// The scene file's limits (docs/scene-format.md, "Film" and "Render settings"): an override
-// may ask for what a file may say.
-constexpr int kMaxFilmSide = 32768;
-constexpr std::int64_t kMaxFilmPixels = std::int64_t{1} << 28;
-constexpr int kMaxTraceSpp = 65536;
+// The scene file's limits (scene/scene_loader.hpp; docs/scene-format.md, "Film" and "Render
+// settings"): an override may ask for what a file may say.
+constexpr int kMaxFilmSide = kMaxImageSide;
+constexpr std::int64_t kMaxFilmPixels = kMaxImagePixels;
+constexpr int kMaxTraceSpp = kMaxSamplesPerPixel;
 constexpr int kMaxRasterSamples = 256;  // `crossray raster --spp`'s limit
 constexpr int kMaxDepth = 64;
 

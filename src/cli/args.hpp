@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "scene/scene_loader.hpp"
+
 namespace crossray::cli {
 
 // Exit codes of every crossray command.
@@ -22,7 +24,7 @@ enum ExitCode : int {
 };
 
 // The longest film side --width and --height accept (the scene loader's limit too).
-constexpr int kMaxFilmSide = 32768;
+constexpr int kMaxFilmSide = kMaxImageSide;
 
 class UsageError : public std::runtime_error {
  public:

@@ -85,8 +85,9 @@ int runTrace(int argc, char** argv) {
            "a texture that cannot be used is an error (exit 2), not a "
            "warning and the magenta-black fallback"},
           {"progress", "bar|plain|none",
-           "progress on stderr: a bar (the default on a terminal), one line per percent with "
-           "the elapsed time and an ETA (for logs), or none (the default otherwise)"},
+           "progress on stderr: a bar with the elapsed time and an ETA (the default on a "
+           "terminal), one "
+           "line per percent with both (for logs), or none (the default otherwise)"},
           {"quiet", "", "no progress and no summary line"},
       },
       sceneOptions());

@@ -10,6 +10,7 @@
 #include "scene/camera.hpp"
 #include "scene/gltf_convert.hpp"
 #include "scene/gltf_loader.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace crossray {
 
@@ -18,7 +19,6 @@ namespace {
 constexpr double kDefaultVerticalFov = 45.0 * kPi / 180.0;
 constexpr double kDefaultAmbient = 0.1;
 const Vec3 kDefaultViewFrom(0.0, 0.5, 1.0);  // from the centre toward the default eye
-constexpr int kMaxFilmSide = 32768;          // the scene loader's kMaxImageSide
 constexpr double kViewNearPerRadius = 1e-4;  // a given view's nearest near plane
 
 // A camera in front of the bounding sphere (centre c, radius r) and above it, looking at its
@@ -110,7 +110,7 @@ SceneDesc loadGltfScene(const std::string& path, const GltfOptions& options) {
     scene.camera = *a.camera;
     if (loaded.filmAspect) {
       const double h = std::round(double(scene.film.width) / *loaded.filmAspect);
-      height = int(std::clamp(h, 1.0, double(kMaxFilmSide)));
+      height = int(std::clamp(h, 1.0, double(kMaxImageSide)));
     }
   } else {
     scene.camera = framingCamera(loaded.bounds);

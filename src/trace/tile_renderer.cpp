@@ -39,18 +39,21 @@ class ProgressBar {
     const int percent = int(100 * done / total_);
     if (percent == shown_ && done != total_) return;
     shown_ = percent;
+    // The time left if the remaining tiles take as long as the finished ones did on average.
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double left = elapsed * double(total_ - done) / double(done);
     if (style_ == ProgressStyle::Plain) {
-      // The time left if the remaining tiles take as long as the finished ones did on average.
-      const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
       std::fprintf(stderr, "crossray trace: %3d%% (%zu of %zu tiles), %.1f s elapsed, ETA %.1f s\n",
-                   percent, done, total_, elapsed, elapsed * double(total_ - done) / double(done));
+                   percent, done, total_, elapsed, left);
       std::fflush(stderr);
       return;
     }
+    // Padded to a fixed width, so a shorter line overwrites all of the one before.
     const int width = 40, filled = width * percent / 100;
-    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", filled, "########################################",
-                 width - filled, "", percent);
-    if (done == total_) std::fprintf(stderr, "\r%*s\r", width + 8, "");
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%  %7.1f s elapsed, ETA %7.1f s", filled,
+                 "########################################", width - filled, "", percent, elapsed,
+                 left);
+    if (done == total_) std::fprintf(stderr, "\r%*s\r", width + 48, "");
     std::fflush(stderr);
   }
 
