@@ -66,6 +66,13 @@ bool hasCurvedSurface(const TriangleMesh& mesh) {
                      [&](const Vec3& n) { return n != mesh.normals.front(); });
 }
 
+// Whether the material's shading ignores the surface: Blinn-Phong or Phong with D = S = 0
+// leaves the emission E (7.22) and an ambient term A D = 0 (7.6).
+bool shadingIgnoresSurface(const MaterialDesc& m) {
+  const bool phong = m.model == BrdfModel::BlinnPhong || m.model == BrdfModel::Phong;
+  return phong && m.diffuse == Color(0.0) && m.specular == Color(0.0);
+}
+
 }  // namespace
 
 std::vector<bool> curvedObjects(const SceneDesc& scene) {
@@ -73,7 +80,8 @@ std::vector<bool> curvedObjects(const SceneDesc& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& o = scene.objects[i];
     const ShapePtr& shape = o.shape;
-    if (!shape || scene.materials[o.material].hasMaps()) continue;
+    const MaterialDesc& material = scene.materials[o.material];
+    if (!shape || material.hasMaps() || shadingIgnoresSurface(material)) continue;
     const TriangleMesh coarse = shape->tessellate(4);
     curved[i + 1] =
         shape->tessellate(2).triangleCount() != coarse.triangleCount() && hasCurvedSurface(coarse);
@@ -209,23 +217,65 @@ bool seriesPasses(const std::vector<Stage2Level>& levels) {
 
 }  // namespace
 
+namespace {
+
+// Why an object was not judged or failed: names the level and the numbers that decided it.
+void judgeObject(Stage2Object& object, double floor) {
+  const Stage2Level* fewest = nullptr;
+  for (const Stage2Level& row : object.levels) {
+    if (!fewest || row.pixels < fewest->pixels) fewest = &row;
+  }
+  object.fewestPixels = fewest ? fewest->pixels : 0;
+  object.judgeable = object.fewestPixels >= kStage2MinObjectPixels;
+  object.judgedSteps = judgeStage2Series(object.levels, floor, kStage2ObjectFinestSteps);
+  object.reason.clear();
+  if (!object.judgeable) {
+    object.verdict = Stage2Verdict::NotJudged;
+    object.reason = std::to_string(object.fewestPixels) + " compared pixels at level " +
+                    std::to_string(fewest ? fewest->level : 0) + ", fewer than " +
+                    std::to_string(kStage2MinObjectPixels) + " (a larger image helps)";
+  } else if (object.judgedSteps < kStage2MinJudgedSteps) {
+    object.verdict = Stage2Verdict::Failure;
+    // The first level whose error is at the floor: no step from it on is judged.
+    int atFloor = 0;
+    for (const Stage2Level& row : object.levels) {
+      if (row.meanAbs <= floor) {
+        atFloor = row.level;
+        break;
+      }
+    }
+    object.reason = "too few judged steps: " + std::to_string(object.judgedSteps) + " of " +
+                    std::to_string(kStage2MinJudgedSteps) +
+                    ", its error is at the floor from level " + std::to_string(atFloor) +
+                    " (finer steps start at the floor)";
+  } else if (!seriesPasses(object.levels)) {
+    object.verdict = Stage2Verdict::Failure;
+    object.reason = "too slow";
+  } else {
+    object.verdict = Stage2Verdict::Pass;
+  }
+  object.pass = object.verdict != Stage2Verdict::Failure;
+}
+
+}  // namespace
+
 void judgeStage2(Stage2Result& stage2) {
   judgeStage2Series(stage2.levels, stage2.floor, 1);
-  stage2.pass = stage2.nonFinite == 0 && seriesPasses(stage2.levels);
+  bool failed = stage2.nonFinite != 0 || !seriesPasses(stage2.levels);
   stage2.judgedAnObject = false;
+  stage2.judgedObjects = stage2.notJudgedObjects = 0;
   for (Stage2Object& object : stage2.objects) {
-    object.fewestPixels = object.levels.empty() ? 0 : object.levels.front().pixels;
-    for (const Stage2Level& row : object.levels) {
-      object.fewestPixels = std::min(object.fewestPixels, row.pixels);
-    }
-    object.judgeable = object.fewestPixels >= kStage2MinObjectPixels;
-    object.judgedSteps = judgeStage2Series(object.levels, stage2.floor, kStage2ObjectFinestSteps);
-    object.pass = !object.judgeable ||
-                  (object.judgedSteps >= kStage2MinJudgedSteps && seriesPasses(object.levels));
+    judgeObject(object, stage2.floor);
     stage2.judgedAnObject = stage2.judgedAnObject || object.judgeable;
-    stage2.pass = stage2.pass && object.pass;
+    if (object.judgeable) ++stage2.judgedObjects;
+    if (object.verdict == Stage2Verdict::NotJudged) ++stage2.notJudgedObjects;
+    failed = failed || object.verdict == Stage2Verdict::Failure;
   }
-  if (!stage2.judgedAnObject) stage2.pass = false;
+  stage2.verdict = failed ? Stage2Verdict::Failure
+                   : stage2.notJudgedObjects > 0 || !stage2.judgedAnObject
+                       ? Stage2Verdict::NotJudged
+                       : Stage2Verdict::Pass;
+  stage2.pass = stage2.verdict == Stage2Verdict::Pass;
 }
 
 }  // namespace crossray

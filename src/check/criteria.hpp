@@ -83,6 +83,21 @@ struct Stage2Level {
   bool judged = false, pass = true;
 };
 
+// A stage 2 verdict. NotJudged is not a pass: the object (or the scene) was not measured, e.g.
+// too few of its pixels were compared; `check` exits with diff's warning code for it.
+enum class Stage2Verdict { Pass, Failure, NotJudged };
+
+// "pass", "failure" or "not judged" (the JSON's and the table's word). Inline: the command line
+// reads the verdicts of the check library it loads as a module.
+inline const char* stage2VerdictName(Stage2Verdict verdict) {
+  switch (verdict) {
+    case Stage2Verdict::Pass: return "pass";
+    case Stage2Verdict::Failure: return "failure";
+    case Stage2Verdict::NotJudged: return "not judged";
+  }
+  return "";
+}
+
 // One curved object's own series of stage 2 (its pixels only).
 struct Stage2Object {
   std::uint32_t id = 0;  // object id (its position in the scene plus one)
@@ -92,6 +107,8 @@ struct Stage2Object {
   bool judgeable = false;          // fewestPixels >= kStage2MinObjectPixels
   int judgedSteps = 0;
   bool pass = true;  // not judgeable, or enough judged steps and every one passes
+  Stage2Verdict verdict = Stage2Verdict::Pass;
+  std::string reason;  // why it failed or was not judged; empty when it passed
 };
 
 struct Stage2Result {
@@ -101,8 +118,11 @@ struct Stage2Result {
   std::vector<Stage2Level> levels;    // every curved object's pixels together
   std::vector<Stage2Object> objects;  // each curved object in the image, by id
   bool judgedAnObject = false;        // at least one object was judgeable
+  int judgedObjects = 0, notJudgedObjects = 0;
   std::uint64_t nonFinite = 0;
-  bool pass = true;
+  // Failure when anything failed; else NotJudged when an object was not judged; else Pass.
+  Stage2Verdict verdict = Stage2Verdict::Pass;
+  bool pass = true;  // verdict == Pass
 };
 
 // A pixel is on a silhouette when its 3x3 neighbourhood (clipped at the image border) holds
@@ -114,7 +134,10 @@ double meanValue(const Frame& frame);
 
 // Objects whose tessellated surface depends on the level (meshes have no tessellation; flat
 // shapes refine only their outline, on silhouettes; rectangles and triangles ignore the level):
-// only their pixels measure the tessellation error. Textured ones are left out:
+// only their pixels measure the tessellation error. So are objects whose shading does not
+// depend on the surface (a Blinn-Phong or Phong material with no diffuse and no specular
+// colour: its emission alone, (7.22)): their error is the same at every level, as a disk's.
+// Textured ones are left out:
 // their error is dominated by texture filtering, which does not fall with the level
 // (llvmpipe's level-of-detail approximation, stage 1's textured allowance), so it would hide
 // the rate stage 2 judges (docs/comparison.md). Indexed by object id (0: the background).
@@ -142,9 +165,11 @@ Stage2Level compareStage2Level(const Frame& trace, const Frame& raster,
 int judgeStage2Series(std::vector<Stage2Level>& levels, double floor, int finestSteps);
 
 // The verdict on stage2.levels and on each of stage2.objects against stage2.floor
-// (judgeStage2Series, and each object's judgeable, judgedSteps and pass), and stage2.pass:
-// the pooled series passes, every judgeable object passes, at least one object is judgeable,
-// and no pixel was NaN or Inf.
+// (judgeStage2Series, and each object's judgeable, judgedSteps, verdict and reason). An object
+// with fewer than kStage2MinObjectPixels pixels at a level is not judged; a judgeable one with
+// fewer than kStage2MinJudgedSteps judged steps fails. stage2.verdict: Failure when the pooled
+// series fails, an object fails or a pixel was NaN or Inf; else NotJudged when an object (or
+// every object) was not judged; else Pass.
 void judgeStage2(Stage2Result& stage2);
 
 }  // namespace crossray

@@ -169,9 +169,15 @@ std::string objectRatios(const Stage2Object& o) {
 }
 
 std::string objectVerdict(const Stage2Object& o, const std::string& passed) {
-  if (!o.judgeable) return "too few pixels, not judged";
-  if (o.pass) return passed;
-  return o.judgedSteps < kStage2MinJudgedSteps ? "too few judged steps" : "too slow";
+  if (o.verdict == Stage2Verdict::Pass) return passed;
+  return std::string(o.verdict == Stage2Verdict::NotJudged ? "not judged: " : "") + o.reason;
+}
+
+// Stage 2's word for the table: PASS, FAILURE or NOT JUDGED (not a pass).
+const char* stage2Word(const Stage2Result& r) {
+  return r.verdict == Stage2Verdict::Pass      ? "PASS"
+         : r.verdict == Stage2Verdict::Failure ? "FAILURE"
+                                               : "NOT JUDGED";
 }
 
 void printStage2(const SceneReport& s) {
@@ -186,7 +192,7 @@ void printStage2(const SceneReport& s) {
       "over %s: %s of the image mean %s or 3x stage 1's mean difference there): %s\n",
       formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(),
       formatNumber(r.floor).c_str(), formatNumber(kStage2Floor).c_str(),
-      formatNumber(r.imageMean).c_str(), r.pass ? "PASS" : "FAILURE");
+      formatNumber(r.imageMean).c_str(), stage2Word(r));
   std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs",
               "max abs", "ratio");
   for (const Stage2Level& row : r.levels) {
@@ -208,6 +214,7 @@ void printStage2(const SceneReport& s) {
                 objectRatios(o).c_str(), verdict.empty() ? "" : "  <- ", verdict.c_str());
   }
   if (r.objects.size() > 0) std::printf("    (* at the floor: not judged)\n");
+  std::printf("    %d of %zu objects judged\n", r.judgedObjects, r.objects.size());
   if (!r.judgedAnObject)
     std::printf(
         "    no curved object covers %llu pixels: nothing to judge (a larger image helps)\n",
@@ -281,10 +288,13 @@ nlohmann::ordered_json sceneJson(const SceneReport& s) {
                          {"fewestPixels", object.fewestPixels},
                          {"judgeable", object.judgeable},
                          {"judgedSteps", object.judgedSteps},
-                         {"pass", object.pass},
+                         {"pass", object.verdict == Stage2Verdict::Pass},
+                         {"verdict", stage2VerdictName(object.verdict)},
+                         {"reason", object.reason},
                          {"levels", stage2RowsJson(object.levels, false)}});
     }
     o["stage2"] = {{"pass", r.pass},
+                   {"verdict", r.skipped ? "skipped" : stage2VerdictName(r.verdict)},
                    {"skipped", r.skipped},
                    {"imageMean", r.imageMean},
                    {"minRatio", kStage2MinRatio},
@@ -296,6 +306,8 @@ nlohmann::ordered_json sceneJson(const SceneReport& s) {
                    {"minJudgedSteps", kStage2MinJudgedSteps},
                    {"minObjectPixels", kStage2MinObjectPixels},
                    {"judgedAnObject", r.judgedAnObject},
+                   {"judgedObjects", r.judgedObjects},
+                   {"notJudgedObjects", r.notJudgedObjects},
                    {"objects", std::move(objects)}};
   }
   o["exitCode"] = s.exitCode;
@@ -313,7 +325,9 @@ ReportEntry reportEntry(const SceneReport& s) {
     e.message = s.error;
     return e;
   }
-  e.status = s.exitCode == 0 ? ReportStatus::Pass : ReportStatus::Failure;
+  e.status = s.exitCode == 0                             ? ReportStatus::Pass
+             : s.exitCode == int(CompareStatus::Warning) ? ReportStatus::Warning
+                                                         : ReportStatus::Failure;
   e.metrics.push_back({"size", std::to_string(s.width) + " x " + std::to_string(s.height), false});
   e.metrics.push_back({"shadows", s.shadows ? "on" : "off", false});
   if (s.runStage1) {
@@ -340,7 +354,7 @@ ReportEntry reportEntry(const SceneReport& s) {
     const Stage2Result& r = s.check.stage2;
     e.metrics.push_back({"stage 2",
                          r.skipped ? "skipped (no untextured curved analytic shape)"
-                                   : (r.pass ? "pass" : "FAILURE"),
+                                   : (r.pass ? "pass" : stage2Word(r)),
                          !r.pass});
     if (!r.skipped) {
       ReportTable t{"stage 2: analytic shapes against the tessellation",
@@ -384,10 +398,12 @@ int runCheck(int argc, char** argv) {
       "the image's mean and 99.5% of the pixels off silhouettes within 1e-3. Stage 2\n"
       "(analytic agreement): the exact shapes against the rasterizer's tessellation at\n"
       "increasing levels; the error on curved shapes must fall at the second-order\n"
-      "rate, over all of them and on each curved object (at least 2 judged steps).\n"
+      "rate, over all of them and on each curved object (at least 2 judged steps);\n"
+      "an object under 64 compared pixels is not judged, which is not a pass.\n"
       "See docs/comparison.md.\n\n"
-      "Exit codes (diff's): 0 pass, 1 warning (or a usage error), 2 failure, 3 mismatch,\n"
-      "4 file error (a scene that cannot be read or is invalid, an unwritable -o).",
+      "Exit codes (diff's): 0 pass, 1 warning: stage 2 not judged (or a usage error),\n"
+      "2 failure, 3 mismatch, 4 file error (a scene that cannot be read or is invalid,\n"
+      "an unwritable -o).",
       {
           {"stage", "1|2|all", "which stages to run (default all)"},
           {"tessellation", "N",
@@ -515,14 +531,19 @@ int runCheck(int argc, char** argv) {
       continue;
     }
     const bool failed = !report.check.pass;
-    report.exitCode = failed ? int(CompareStatus::Failure) : 0;
+    // A stage 2 that judged too little is not a pass but no failure either: diff's warning.
+    const bool notJudged = stage2 && report.check.stage2.verdict == Stage2Verdict::NotJudged &&
+                           (!stage1 || report.check.stage1.pass);
+    report.exitCode = !failed     ? 0
+                      : notJudged ? int(CompareStatus::Warning)
+                                  : int(CompareStatus::Failure);
     exitCode = std::max(exitCode, report.exitCode);
     if (!json) {
       std::printf("crossray check: %s: %dx%d, shadows %s\n", path.c_str(), report.width,
                   report.height, shadows ? "on" : "off");
       if (stage1) printStage1(report);
       if (stage2) printStage2(report);
-      std::printf("  %s\n", failed ? "FAILURE" : "PASS");
+      std::printf("  %s\n", !failed ? "PASS" : notJudged ? "NOT JUDGED" : "FAILURE");
       std::fflush(stdout);
     }
     reports.push_back(report);
@@ -546,16 +567,21 @@ int runCheck(int argc, char** argv) {
     if (!json) std::printf("report: %s\n", reportPath->c_str());
   }
   if (json) {
-    nlohmann::ordered_json out = {{"status", exitCode == 0                ? "pass"
-                                             : exitCode == kExitFileError ? "error"
-                                                                          : "failure"},
-                                  {"exitCode", exitCode},
-                                  {"scenes", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json out = {
+        {"status", exitCode == 0                             ? "pass"
+                   : exitCode == kExitFileError              ? "error"
+                   : exitCode == int(CompareStatus::Warning) ? "not judged"
+                                                             : "failure"},
+        {"exitCode", exitCode},
+        {"scenes", nlohmann::ordered_json::array()}};
     for (const SceneReport& r : reports) out["scenes"].push_back(sceneJson(r));
     // A path that is not UTF-8 gets U+FFFD for its invalid bytes: JSON text is UTF-8.
     std::cout << out.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   } else {
-    std::printf("%s\n", exitCode == 0 ? "PASS" : exitCode == kExitFileError ? "ERROR" : "FAILURE");
+    std::printf("%s\n", exitCode == 0                             ? "PASS"
+                        : exitCode == kExitFileError              ? "ERROR"
+                        : exitCode == int(CompareStatus::Warning) ? "NOT JUDGED"
+                                                                  : "FAILURE");
   }
   return exitCode;
 }

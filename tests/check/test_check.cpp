@@ -145,6 +145,10 @@ std::vector<Stage2Level> seriesOf(const std::vector<double>& errors, std::uint64
   return levels;
 }
 
+bool everyStepPasses(const std::vector<Stage2Level>& levels) {
+  return std::all_of(levels.begin(), levels.end(), [](const Stage2Level& row) { return row.pass; });
+}
+
 Stage2Object objectOf(std::uint32_t id, const std::vector<double>& errors,
                       std::uint64_t pixels = 100) {
   Stage2Object o;
@@ -222,7 +226,30 @@ TEST(Criteria, StageTwoFailsAnObjectWithFewerThanTwoJudgedSteps) {
   EXPECT_EQ(s.objects[1].judgedSteps, 1);
   EXPECT_TRUE(s.objects[1].levels[1].pass);  // its one judged step falls 4x ...
   EXPECT_FALSE(s.objects[1].pass);           // ... but one is not enough
+  EXPECT_EQ(s.objects[1].verdict, Stage2Verdict::Failure);
+  // Levels 4, 8, 16: 5e-5 at level 8 is under the floor 1e-4, so the step 8 -> 16 is not judged.
+  EXPECT_EQ(s.objects[1].reason,
+            "too few judged steps: 1 of 2, its error is at the floor from level 8 (finer steps "
+            "start at the floor)");
+  EXPECT_EQ(s.objects[0].verdict, Stage2Verdict::Pass);
+  EXPECT_EQ(s.objects[0].reason, "");
+  EXPECT_EQ(s.verdict, Stage2Verdict::Failure);
   EXPECT_FALSE(s.pass);
+  EXPECT_EQ(s.judgedObjects, 2);
+  EXPECT_EQ(s.notJudgedObjects, 0);
+}
+
+// An object at the floor from the first level has no judged step at all.
+TEST(Criteria, StageTwoFailsAnObjectAtTheFloorFromTheFirstLevel) {
+  Stage2Result s = stage2Of({0.16, 0.04, 0.01}, 1e-4);
+  s.objects.push_back(objectOf(2, {5e-5, 5e-5, 5e-5}));
+  judgeStage2(s);
+  EXPECT_EQ(s.objects[1].judgedSteps, 0);
+  EXPECT_EQ(s.objects[1].verdict, Stage2Verdict::Failure);
+  EXPECT_EQ(s.objects[1].reason,
+            "too few judged steps: 0 of 2, its error is at the floor from level 4 (finer steps "
+            "start at the floor)");
+  EXPECT_EQ(s.verdict, Stage2Verdict::Failure);
 }
 
 // The pooled error can fall at the second-order rate while one object's falls at first order
@@ -240,22 +267,47 @@ TEST(Criteria, StageTwoJudgesEachObjectOnItsOwn) {
   EXPECT_FALSE(s.pass);
 }
 
-// An object with fewer than kStage2MinObjectPixels pixels at some level is listed but not
-// judged; a scene where no object is large enough fails instead of passing with nothing judged.
+// An object with fewer than kStage2MinObjectPixels pixels at some level is listed as not judged,
+// which is not a pass (neither a failure: a larger image can judge it); a scene where no object
+// is large enough is not judged either instead of passing with nothing judged.
 TEST(Criteria, StageTwoNeedsAnObjectLargeEnoughToJudge) {
   Stage2Result s = stage2Of({0.16, 0.04, 0.01}, 1e-4);
-  s.objects.push_back(objectOf(2, {0.08, 0.08, 0.08}, kStage2MinObjectPixels - 1));
+  Stage2Object small = objectOf(2, {0.08, 0.08, 0.08}, 100);
+  small.levels[1].pixels = kStage2MinObjectPixels - 1;  // level 8
+  s.objects.push_back(small);
   judgeStage2(s);
   EXPECT_FALSE(s.objects[1].judgeable);
   EXPECT_EQ(s.objects[1].fewestPixels, kStage2MinObjectPixels - 1);
-  EXPECT_TRUE(s.objects[1].pass);
-  EXPECT_TRUE(s.pass);
+  EXPECT_EQ(s.objects[1].verdict, Stage2Verdict::NotJudged);
+  EXPECT_EQ(s.objects[1].reason,
+            "63 compared pixels at level 8, fewer than 64 (a larger image "
+            "helps)");
+  EXPECT_TRUE(s.objects[1].pass);  // not failed ...
+  EXPECT_EQ(s.verdict, Stage2Verdict::NotJudged);
+  EXPECT_FALSE(s.pass);  // ... but not passed: its rate (1 per step) went unseen
+  EXPECT_EQ(s.judgedObjects, 1);
+  EXPECT_EQ(s.notJudgedObjects, 1);
 
   s.objects.erase(s.objects.begin());
   judgeStage2(s);
   EXPECT_FALSE(s.judgedAnObject);
   EXPECT_TRUE(s.levels[2].pass);  // the pooled series alone would pass
+  EXPECT_EQ(s.verdict, Stage2Verdict::NotJudged);
   EXPECT_FALSE(s.pass);
+  EXPECT_EQ(s.judgedObjects, 0);
+
+  // A failing object makes the verdict a failure whatever else was not judged.
+  s.objects.push_back(objectOf(3, {0.08, 0.04, 0.02}));
+  judgeStage2(s);
+  EXPECT_EQ(s.objects[1].verdict, Stage2Verdict::Failure);
+  EXPECT_EQ(s.objects[1].reason, "too slow");
+  EXPECT_EQ(s.verdict, Stage2Verdict::Failure);
+}
+
+TEST(Criteria, StageTwoVerdictNames) {
+  EXPECT_STREQ(stage2VerdictName(Stage2Verdict::Pass), "pass");
+  EXPECT_STREQ(stage2VerdictName(Stage2Verdict::Failure), "failure");
+  EXPECT_STREQ(stage2VerdictName(Stage2Verdict::NotJudged), "not judged");
 }
 
 // The shipped scene at a small size: stage 1's statistics are per pixel, so the size does not
@@ -424,10 +476,14 @@ TEST(CheckScene, StageTwoErrorFallsAtTheSecondOrderRate) {
   // Each of the three spheres is judged on its own pixels, every step of the four.
   ASSERT_EQ(r.objects.size(), 3u);
   std::uint64_t objectPixels = 0;
+  EXPECT_EQ(r.verdict, Stage2Verdict::Pass);
+  EXPECT_EQ(r.judgedObjects, 3);
+  EXPECT_EQ(r.notJudgedObjects, 0);
   for (const Stage2Object& o : r.objects) {
     EXPECT_TRUE(o.judgeable) << o.name;
     EXPECT_EQ(o.judgedSteps, 3) << o.name;
     EXPECT_TRUE(o.pass) << o.name;
+    EXPECT_EQ(o.verdict, Stage2Verdict::Pass) << o.name;
     objectPixels += o.levels[3].pixels;
   }
   EXPECT_EQ(objectPixels, r.levels[3].pixels);  // the objects' pixels are the pooled ones
@@ -446,6 +502,52 @@ TEST(CheckScene, OnlyCurvedSurfacesAreStageTwosObjects) {
   }
   EXPECT_EQ(names, (std::vector<std::string>{"sphere", "ellipsoid", "cylinder", "open cylinder",
                                              "cone", "torus", "standing torus"}));
+}
+
+// A sphere that only emits (no diffuse, no specular colour: E alone, (7.22)) has the same
+// colour at every level, so it would have no judged step by construction: it is not one of
+// stage 2's objects, as a disk is not.
+TEST(CheckScene, AnEmitterIsNotAStageTwoObject) {
+  const SceneDesc scene = shippedScene("ortho_ellipsoids.yaml");
+  const std::vector<bool> curved = curvedObjects(scene);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (curved[i + 1]) names.push_back(scene.objects[i].name);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"flat ellipsoid"}));  // not "lamp"
+  SceneDesc lit = scene;
+  for (ObjectDesc& o : lit.objects) {
+    if (o.name == "lamp") lit.materials[o.material].diffuse = Color(0.5);
+  }
+  EXPECT_TRUE(curvedObjects(lit)[2 + 1]);  // lit, the lamp sphere is one (object 3)
+}
+
+// At 40 x 30 two of the three spheres cover fewer than 64 compared pixels at level 4 (measured:
+// 61 and 56; the mirror ball 86): stage 2 is not judged, which is not a pass, and says why.
+TEST(CheckScene, StageTwoIsNotJudgedWhereObjectsCoverTooFewPixels) {
+  SceneDesc scene = shippedScene("three_spheres.yaml");
+  resizeFilm(scene, 40, 30);
+  CheckOptions options;
+  options.stage1 = false;
+  options.levels = {4, 8, 16};
+  const CheckResult c = checkScene(scene, options);
+  EXPECT_FALSE(c.pass);
+  const Stage2Result& r = c.stage2;
+  EXPECT_EQ(r.verdict, Stage2Verdict::NotJudged);
+  EXPECT_TRUE(everyStepPasses(r.levels));  // the pooled series alone would pass
+  EXPECT_EQ(r.judgedObjects, 1);
+  EXPECT_EQ(r.notJudgedObjects, 2);
+  ASSERT_EQ(r.objects.size(), 3u);
+  EXPECT_EQ(r.objects[0].name, "clay ball");
+  EXPECT_EQ(r.objects[0].verdict, Stage2Verdict::NotJudged);
+  EXPECT_EQ(r.objects[0].reason,
+            "61 compared pixels at level 4, fewer than 64 (a larger image helps)");
+  EXPECT_EQ(r.objects[1].name, "mirror ball");
+  EXPECT_EQ(r.objects[1].verdict, Stage2Verdict::Pass);
+  EXPECT_EQ(r.objects[1].judgedSteps, 2);
+  EXPECT_EQ(r.objects[2].name, "glass ball");
+  EXPECT_EQ(r.objects[2].reason,
+            "56 compared pixels at level 4, fewer than 64 (a larger image helps)");
 }
 
 // Comparison mode compares shadows through glass as opaque, the only kind the raster path

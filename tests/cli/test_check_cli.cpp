@@ -112,10 +112,14 @@ TEST(CheckCli, StageTwoJson) {
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto json = nlohmann::ordered_json::parse(r.out);
   const auto& stage2 = json["scenes"][0]["stage2"];
-  EXPECT_EQ(keys(stage2), (std::vector<std::string>{
-                              "pass", "skipped", "imageMean", "minRatio", "minFall", "floor",
-                              "floorRelative", "nonFinite", "levels", "minJudgedSteps",
-                              "minObjectPixels", "judgedAnObject", "objects"}));
+  EXPECT_EQ(keys(stage2),
+            (std::vector<std::string>{"pass", "verdict", "skipped", "imageMean", "minRatio",
+                                      "minFall", "floor", "floorRelative", "nonFinite", "levels",
+                                      "minJudgedSteps", "minObjectPixels", "judgedAnObject",
+                                      "judgedObjects", "notJudgedObjects", "objects"}));
+  EXPECT_EQ(stage2["verdict"], "pass");
+  EXPECT_EQ(stage2["judgedObjects"], 3);
+  EXPECT_EQ(stage2["notJudgedObjects"], 0);
   ASSERT_EQ(stage2["levels"].size(), 3u);
   EXPECT_EQ(keys(stage2["levels"][0]),
             (std::vector<std::string>{"level", "triangles", "pixels", "meanAbsError", "maxAbsError",
@@ -131,8 +135,11 @@ TEST(CheckCli, StageTwoJson) {
   EXPECT_TRUE(stage2["judgedAnObject"].get<bool>());
   ASSERT_EQ(stage2["objects"].size(), 3u);
   const auto& ball = stage2["objects"][0];
-  EXPECT_EQ(keys(ball), (std::vector<std::string>{"id", "name", "fewestPixels", "judgeable",
-                                                  "judgedSteps", "pass", "levels"}));
+  EXPECT_EQ(keys(ball),
+            (std::vector<std::string>{"id", "name", "fewestPixels", "judgeable", "judgedSteps",
+                                      "pass", "verdict", "reason", "levels"}));
+  EXPECT_EQ(ball["verdict"], "pass");
+  EXPECT_EQ(ball["reason"], "");
   EXPECT_EQ(ball["id"], 2);
   EXPECT_EQ(ball["name"], "clay ball");
   EXPECT_EQ(ball["judgedSteps"], 2);
@@ -141,6 +148,40 @@ TEST(CheckCli, StageTwoJson) {
   EXPECT_EQ(keys(ball["levels"][1]),
             (std::vector<std::string>{"level", "pixels", "meanAbsError", "maxAbsError", "ratio",
                                       "judged", "pass"}));
+}
+
+// At 40 x 30 two spheres cover fewer than 64 compared pixels: stage 2 is not judged, which is
+// diff's warning (exit 1), not a pass; the JSON and the table say which objects and why.
+TEST(CheckCli, StageTwoNotJudgedIsAWarning) {
+  const fs::path dir = outputDir("StageTwoNotJudged");
+  const std::string args =
+      scene("three_spheres.yaml") + " --width 40 --height 30 --stage 2 --levels 4,8,16";
+  const CommandResult r = crossray(args + " --json", dir);
+  ASSERT_EQ(r.exitCode, 1) << r.out << r.err;
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  EXPECT_EQ(json["status"], "not judged");
+  EXPECT_EQ(json["exitCode"], 1);
+  const auto& stage2 = json["scenes"][0]["stage2"];
+  EXPECT_FALSE(stage2["pass"].get<bool>());
+  EXPECT_EQ(stage2["verdict"], "not judged");
+  EXPECT_EQ(stage2["judgedObjects"], 1);
+  EXPECT_EQ(stage2["notJudgedObjects"], 2);
+  ASSERT_EQ(stage2["objects"].size(), 3u);
+  EXPECT_EQ(stage2["objects"][0]["verdict"], "not judged");
+  EXPECT_EQ(stage2["objects"][0]["fewestPixels"], 61);
+  EXPECT_EQ(stage2["objects"][0]["reason"],
+            "61 compared pixels at level 4, fewer than 64 (a larger image helps)");
+  EXPECT_EQ(stage2["objects"][1]["verdict"], "pass");
+  EXPECT_EQ(stage2["objects"][2]["verdict"], "not judged");
+  const CommandResult table = crossray(args, dir);
+  EXPECT_EQ(table.exitCode, 1);
+  EXPECT_NE(table.out.find("clay ball                   61       2 3.47 4.23  <- not judged: 61 "
+                           "compared pixels at level 4, fewer than 64 (a larger image helps)"),
+            std::string::npos)
+      << table.out;
+  EXPECT_NE(table.out.find("    1 of 3 objects judged\n  NOT JUDGED\nNOT JUDGED\n"),
+            std::string::npos)
+      << table.out;
 }
 
 // Stage 2 judges kStage2MinJudgedSteps steps per object: two levels cannot.
