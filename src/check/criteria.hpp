@@ -106,7 +106,7 @@ struct Stage2Object {
   std::uint64_t fewestPixels = 0;  // the fewest compared pixels over the levels
   bool judgeable = false;          // fewestPixels >= kStage2MinObjectPixels
   int judgedSteps = 0;
-  bool pass = true;  // not judgeable, or enough judged steps and every one passes
+  bool pass = true;  // not failed: verdict Pass or NotJudged (the JSON's pass: verdict Pass)
   Stage2Verdict verdict = Stage2Verdict::Pass;
   std::string reason;  // why it failed or was not judged; empty when it passed
 };
