@@ -455,6 +455,7 @@ class GltfWriter {
     }
     if (d.occlusionMap) {
       Json info = textureInfo(*d.occlusionMap, who, "occlusion map", false);
+      if (!info.is_null() && d.occlusionStrength != 1.0) info["strength"] = d.occlusionStrength;
       if (!info.is_null()) m["occlusionTexture"] = std::move(info);
     }
     if (d.emissionMap) {

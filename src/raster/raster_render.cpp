@@ -61,6 +61,7 @@ struct ObjectUniforms {
         diffuseFraction(u.at("uMaterial.k")),
         metallic(u.at("uMaterial.metallic")),
         roughness(u.at("uMaterial.roughness")),
+        occlusionStrength(u.at("uMaterial.occlusionStrength")),
         normalScale(u.at("uNormalScale")),
         bumpScale(u.at("uBumpScale")),
         mirror(u.at("uMirror")),
@@ -76,7 +77,7 @@ struct ObjectUniforms {
   }
   GLint model, modelViewProjection, normalMatrix, handedness, objectId;
   GLint brdfModel, emission, diffuse, specular, shininess, mx, my, diffuseFraction, metallic,
-      roughness;
+      roughness, occlusionStrength;
   GLint normalScale, bumpScale, mirror, alphaMask, alpha, alphaCutoff;
   GLint hasMap[kMapCount], mapOffset[kMapCount], mapRotation[kMapCount], mapScale[kMapCount];
 };
@@ -367,6 +368,7 @@ class ScenePasses {
     u.f(ou.diffuseFraction, factors.k);
     u.f(ou.metallic, factors.metallic);
     u.f(ou.roughness, factors.roughness);
+    u.f(ou.occlusionStrength, factors.occlusionStrength);
     u.f(ou.normalScale, m.normalScale);
     u.f(ou.bumpScale, m.bumpScale);
     u.v3(ou.mirror, m.mirror);

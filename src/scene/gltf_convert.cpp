@@ -248,10 +248,7 @@ class Converter {
       d.occlusionMap = binding(mat.occlusionTexture.index, mat.occlusionTexture.texCoord,
                                mat.occlusionTexture.extensions, TextureEncoding::Linear,
                                owner + " occlusionTexture");
-      if (d.occlusionMap && mat.occlusionTexture.strength != 1.0) {
-        warn(owner, "occlusionTexture strength " + number(mat.occlusionTexture.strength) +
-                        " is not supported; the map is applied at strength 1");
-      }
+      if (d.occlusionMap) d.occlusionStrength = mat.occlusionTexture.strength;
       d.emissionMap = binding(mat.emissiveTexture.index, mat.emissiveTexture.texCoord,
                               mat.emissiveTexture.extensions, TextureEncoding::SRGB,
                               owner + " emissiveTexture");

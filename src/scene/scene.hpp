@@ -130,6 +130,7 @@ struct MaterialDesc {
   // glTF's metallicRoughnessTexture (G = roughness, B = metallic, multiplying the factors).
   std::optional<TextureBinding> roughnessMap;
   std::optional<TextureBinding> occlusionMap;  // glTF: R multiplies the ambient term D T A
+  double occlusionStrength = 1.0;              // glTF occlusionTexture.strength: 1 + s (R - 1)
   // Tangent-space normal map, stored with (7.16); §7.8.4. normalScale scales its x and y (glTF).
   std::optional<TextureBinding> normalMap;
   double normalScale = 1.0;

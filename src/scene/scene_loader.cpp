@@ -639,6 +639,7 @@ class Loader {
       m.emissionMap = textureMap(f, "emission_map", TextureEncoding::SRGB);
       m.roughnessMap = textureMap(f, "roughness_map", TextureEncoding::Linear);
       m.occlusionMap = textureMap(f, "occlusion_map", TextureEncoding::Linear);
+      if (auto x = f.get("occlusion_strength")) m.occlusionStrength = x->inRange(0.0, 1.0);
       m.normalMap = textureMap(f, "normal_map", TextureEncoding::Linear);
       m.heightMap = textureMap(f, "height_map", TextureEncoding::Linear);
       if (m.normalMap && m.heightMap) {

@@ -46,6 +46,7 @@ inline brdf::MaterialFactors shadingFactors(const MaterialDesc& m) {
   f.k = m.diffuseFraction;
   f.metallic = m.metallic;
   f.roughness = m.roughness;
+  f.occlusionStrength = m.occlusionStrength;
   return f;
 }
 

@@ -117,6 +117,7 @@ struct MaterialFactors {
   real k;             // diffuse fraction (7.53, 7.81)
   real metallic;      // glTF metallic-roughness factors
   real roughness;
+  real occlusionStrength;  // glTF occlusionTexture.strength
 };
 
 // The texels of a material's maps at one point; 1 for an absent map.
@@ -187,7 +188,8 @@ CROSSRAY_SHARED MaterialPoint Material_Apply(MaterialFactors f, MaterialTexels t
   p.mx = f.mx;
   p.my = f.my;
   p.k = f.k;
-  p.occlusion = t.occlusion;
+  // glTF's occlusion 1 + strength (R - 1), as s R + (1 - s): exactly R at strength 1.
+  p.occlusion = f.occlusionStrength * t.occlusion + (1.0 - f.occlusionStrength);
   if (f.model == kModelBlinnPhong || f.model == kModelPhong) {
     p.specular = f.specular * t.gloss;
     p.gloss = real3(1.0);

@@ -168,6 +168,7 @@ const char* const kMapProbeBody = R"(
     factors.k = p[13];
     factors.metallic = p[14];
     factors.roughness = p[15];
+    factors.occlusionStrength = 0.5;
     MaterialTexels texels;
     texels.diffuse = vec3(p[16], p[17], p[18]);
     texels.gloss = vec3(p[19], p[20], p[21]);
@@ -234,6 +235,7 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
       factors.k = p[13];
       factors.metallic = p[14];
       factors.roughness = p[15];
+      factors.occlusionStrength = 0.5;
       brdf::MaterialTexels texels;
       texels.diffuse = Vec3(p[16], p[17], p[18]);
       texels.gloss = Vec3(p[19], p[20], p[21]);

@@ -494,7 +494,8 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
             "baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
                 {"offset": [0.1, 0.2], "rotation": 0.3, "scale": [2, 3]}}},
             "metallicRoughnessTexture": {"index": 1}},
-        "normalTexture": {"index": 1, "scale": 0.7}, "occlusionTexture": {"index": 2},
+        "normalTexture": {"index": 1, "scale": 0.7},
+        "occlusionTexture": {"index": 2, "strength": 0.25},
         "emissiveTexture": {"index": 0, "texCoord": 1}, "emissiveFactor": [1, 0.5, 0],
         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2}},
         "alphaMode": "MASK", "alphaCutoff": 0.3, "doubleSided": true},
@@ -561,7 +562,10 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   ASSERT_TRUE(d.occlusionMap);
   EXPECT_EQ(d.occlusionMap->source.path,
             fs::weakly_canonical(dir / "tex file.png").string());  // %20 decoded
-  EXPECT_FALSE(d.emissionMap);                                     // TEXCOORD_1 is not read
+  EXPECT_EQ(d.occlusionStrength, 0.25);  // 1 + strength (R - 1) on the ambient term
+  EXPECT_EQ(shadingFactors(d).occlusionStrength, 0.25);
+  EXPECT_EQ(a.materials[1].occlusionStrength, 1.0);  // no occlusionTexture
+  EXPECT_FALSE(d.emissionMap);                       // TEXCOORD_1 is not read
   EXPECT_TRUE(said(
       a,
       "material 0 emissiveTexture: uses TEXCOORD_1; only TEXCOORD_0 is read, the map is dropped"));
