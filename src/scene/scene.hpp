@@ -101,6 +101,12 @@ struct LightDesc {
 // (MetallicRoughness_ToCookTorrance, docs/gltf.md). Phong (7.7) takes Blinn-Phong's parameters.
 enum class BrdfModel { BlinnPhong, Phong, CookTorrance, MetallicRoughness };
 
+// Which BRDF a MetallicRoughness material is shaded with (docs/gltf.md, "Materials").
+enum class MetallicRoughnessBrdf {
+  Book,  // mapped to the book's Cook-Torrance (MetallicRoughness_ToCookTorrance), the default
+  Gltf,  // the glTF specification's own BRDF (its Appendix B: GGX, Smith, Schlick)
+};
+
 enum class AlphaMode { Opaque, Mask };
 
 struct MaterialDesc {
@@ -121,6 +127,7 @@ struct MaterialDesc {
   // glTF metallic-roughness factors (model MetallicRoughness); `diffuse` is the base colour.
   double metallic = 1.0;
   double roughness = 1.0;  // glTF's perceptual roughness, in [0, 1]
+  MetallicRoughnessBrdf metallicRoughnessBrdf = MetallicRoughnessBrdf::Book;
 
   // Maps (all optional). Colour maps multiply their factor componentwise (7.2).
   std::optional<TextureBinding> diffuseMap;   // T (7.10), multiplies D; glTF baseColorTexture

@@ -29,7 +29,11 @@ inline brdf::Light shadingLight(const LightDesc& light) {
 inline int shadingModel(const MaterialDesc& m) {
   if (m.model == BrdfModel::BlinnPhong) return brdf::kModelBlinnPhong;
   if (m.model == BrdfModel::Phong) return brdf::kModelPhong;
-  if (m.model == BrdfModel::MetallicRoughness) return brdf::kModelMetallicRoughness;
+  if (m.model == BrdfModel::MetallicRoughness) {
+    return m.metallicRoughnessBrdf == MetallicRoughnessBrdf::Gltf
+               ? brdf::kModelGltfMetallicRoughness
+               : brdf::kModelMetallicRoughness;
+  }
   if (m.roughnessX == m.roughnessY) return brdf::kModelCookTorrance;
   return brdf::kModelCookTorranceAnisotropic;
 }

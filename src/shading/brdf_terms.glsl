@@ -198,6 +198,64 @@ CROSSRAY_SHARED real3 Fs_CookTorrance(real NoL, real NoV, real NoH, real LoH, re
   return F * (Dm * G_CookTorrance(NoL, NoV, NoH, LoH) / (kBrdfPi * NoV));
 }
 
+// glTF 2.0's metallic-roughness BRDF (the glTF specification, Appendix B) -----------------
+// Beyond the book: the model glTF files are authored for, as the Khronos glTF Sample Viewer
+// evaluates it (docs/gltf.md, "The glTF BRDF"). alpha = roughness^2.
+
+// glTF's dielectric normal-incidence reflectance: F0 = ((1.5 - 1) / (1.5 + 1))^2 = 0.04 for the
+// index 1.5 (7.69).
+const real kDielectricReflectance = 0.04;
+
+// Trowbridge-Reitz (GGX) distribution, normalized (Appendix B.3.3):
+// D = alpha^2 chi+(N.H) / (pi ((N.H)^2 (alpha^2 - 1) + 1)^2).
+CROSSRAY_SHARED real D_GGX(real NoH, real alpha) {
+  if (NoH <= 0.0) return 0.0;
+  real a2 = alpha * alpha;
+  real f = NoH * NoH * (a2 - 1.0) + 1.0;
+  return a2 / (kBrdfPi * f * f);
+}
+
+// Smith's joint height-correlated visibility V = G / (4 |N.L| |N.V|) of the Sample Viewer:
+// V = 0.5 / (N.L sqrt((N.V)^2 (1 - alpha^2) + alpha^2) + N.V sqrt((N.L)^2 (1 - alpha^2) +
+// alpha^2)); 0 when the denominator vanishes (N.L = N.V = 0).
+CROSSRAY_SHARED real V_GGX(real NoL, real NoV, real alpha) {
+  real a2 = alpha * alpha;
+  real ggxV = NoL * sqrt(NoV * NoV * (1.0 - a2) + a2);
+  real ggxL = NoV * sqrt(NoL * NoL * (1.0 - a2) + a2);
+  real ggx = ggxV + ggxL;
+  return ggx > 0.0 ? 0.5 / ggx : 0.0;
+}
+
+// Schlick's Fresnel weight (1 - |V.H|)^5 (Appendix B.3.4): F = F0 + (1 - F0) weight.
+CROSSRAY_SHARED real Schlick_Weight(real VoH) {
+  real w = 1.0 - min(abs(VoH), 1.0);
+  real w2 = w * w;
+  return w2 * w2 * w;
+}
+
+// One light's radiance without C_i (the CONVENTION above) under the glTF BRDF, f (N.L) with
+//   f = mix(dielectric, metal, metallic),
+//   dielectric = fresnel_mix(ior 1.5: F = 0.04 + 0.96 weight, base = baseColor / pi,
+//                            layer = D V) = (1 - F) baseColor / pi + F D V,
+//   metal = conductor_fresnel(f0 = baseColor: baseColor + (1 - baseColor) weight) D V,
+// the dot products clamped to [0, 1] as the Sample Viewer clamps them. The diffuse term is
+// always Lambert over pi (the spec's), whatever the scene's `lambert`.
+CROSSRAY_SHARED real3 GltfMetallicRoughness_PerLight(real3 N, real3 L, real3 V, real3 baseColor,
+                                                     real metallic, real alpha) {
+  real NoL = clamp(dot(N, L), 0.0, 1.0);
+  if (NoL <= 0.0) return real3(0.0);
+  real NoV = clamp(dot(N, V), 0.0, 1.0);
+  real3 H = HalfVector(L, V);
+  real NoH = clamp(dot(N, H), 0.0, 1.0);
+  real VoH = clamp(dot(V, H), 0.0, 1.0);
+  real layer = D_GGX(NoH, alpha) * V_GGX(NoL, NoV, alpha);
+  real weight = Schlick_Weight(VoH);
+  real dielectricF = kDielectricReflectance + (1.0 - kDielectricReflectance) * weight;
+  real3 dielectric = (1.0 - dielectricF) * baseColor / kBrdfPi + real3(dielectricF * layer);
+  real3 metal = (baseColor + (real3(1.0) - baseColor) * weight) * layer;
+  return ((1.0 - metallic) * dielectric + metallic * metal) * NoL;
+}
+
 // Per-light functions (the CONVENTION above) -----------------------------------------------
 
 // One light's bracket of the standard shading equation (7.28), without C_i:

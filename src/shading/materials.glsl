@@ -2,12 +2,14 @@
 // of each material model. The rules of the shared source are at the top of brdf_terms.glsl.
 
 // Material models: the per-light term Material_PerLight evaluates. kModelMetallicRoughness
-// (glTF 2.0) exists only before Material_Apply, which converts it to kModelCookTorrance.
+// (glTF 2.0) exists only before Material_Apply, which converts it to kModelCookTorrance;
+// kModelGltfMetallicRoughness is glTF's own BRDF for the same parameters.
 const int kModelBlinnPhong = 0;               // (7.28)
 const int kModelCookTorrance = 1;             // isotropic Beckmann distribution (7.71, 7.81)
 const int kModelCookTorranceAnisotropic = 2;  // anisotropic one (7.72), m_x along the tangent
 const int kModelMetallicRoughness = 3;        // glTF's, mapped by MetallicRoughness_ToCookTorrance
 const int kModelPhong = 4;                    // (7.7) in place of Blinn's (7.8) in (7.28)
+const int kModelGltfMetallicRoughness = 5;    // the glTF spec's BRDF (its Appendix B)
 
 // The x axis of the tangent frame (7.37): the tangent made orthogonal to the unit normal N by
 // Gram-Schmidt (7.38) and normalized; a fixed axis made orthogonal to N when the tangent is
@@ -131,7 +133,7 @@ struct MaterialTexels {
 // A material at one point with its maps applied: what Material_PerLight and the shading
 // equation take.
 struct MaterialPoint {
-  int model;         // kModelBlinnPhong, kModelPhong, kModelCookTorrance(Anisotropic)
+  int model;         // any kModel* but kModelMetallicRoughness
   real3 emission;    // E M (7.22)
   real3 diffuse;     // D T (7.10)
   real3 specular;    // (Blinn-)Phong: S G (7.11); Cook-Torrance: the reflectance giving eta (7.70)
@@ -141,6 +143,8 @@ struct MaterialPoint {
   real my;
   real k;
   real occlusion;    // multiplies the ambient term; 1 without an occlusion map
+  real metallic;     // kModelGltfMetallicRoughness: metallic in [0, 1]
+  real alpha;        // kModelGltfMetallicRoughness: GGX alpha = roughness^2
 };
 
 // A roughness texel of 0 would make the Beckmann D divide by 0: glTF's roughness gives a
@@ -148,8 +152,9 @@ struct MaterialPoint {
 // kMinRoughnessFactor.
 const real kMinMappedSlope = 0.01;
 const real kMinRoughnessFactor = 0.01;
-// glTF's dielectric normal-incidence reflectance (F0 = 0.04, index 1.5).
-const real kDielectricReflectance = 0.04;
+// glTF's roughness gives a GGX alpha of at least kMinGgxAlpha (roughness 0.032): below it the
+// highlight of a point light is narrower than a pixel and D overflows float.
+const real kMinGgxAlpha = 0.001;
 
 // Cook-Torrance parameters from glTF metallic-roughness ones.
 struct CookTorranceParameters {
@@ -158,7 +163,7 @@ struct CookTorranceParameters {
   real k;          // the diffuse fraction (7.81)
 };
 
-// The metallic-roughness mapping (docs/gltf.md), the only one crossray has: metallic and
+// The book mapping of metallic-roughness (docs/gltf.md), the default: metallic and
 // roughness (factor times texel) clamped to [0, 1]; S = mix(0.04, base colour, metallic),
 // m = max(roughness^2, 0.01), k = (1 - metallic) / 2; the base colour is D.
 CROSSRAY_SHARED CookTorranceParameters MetallicRoughness_ToCookTorrance(real3 baseColor,
@@ -175,7 +180,8 @@ CROSSRAY_SHARED CookTorranceParameters MetallicRoughness_ToCookTorrance(real3 ba
 
 // Applies the maps to a material: D T, E M, occlusion; Blinn-Phong's and Phong's S G (7.11)
 // with the gloss factor 1; a Cook-Torrance roughness texel's .x times both slopes; glTF
-// metallic-roughness converted to isotropic Cook-Torrance by MetallicRoughness_ToCookTorrance.
+// metallic-roughness converted to isotropic Cook-Torrance by MetallicRoughness_ToCookTorrance,
+// or kept for the glTF BRDF with its texel-times-factor metallic and alpha = roughness^2.
 CROSSRAY_SHARED MaterialPoint Material_Apply(MaterialFactors f, MaterialTexels t) {
   MaterialPoint p;
   p.model = f.model;
@@ -188,6 +194,8 @@ CROSSRAY_SHARED MaterialPoint Material_Apply(MaterialFactors f, MaterialTexels t
   p.my = f.my;
   p.k = f.k;
   p.occlusion = t.occlusion;
+  p.metallic = 0.0;
+  p.alpha = 1.0;
   if (f.model == kModelBlinnPhong || f.model == kModelPhong) {
     p.specular = f.specular * t.gloss;
     p.gloss = real3(1.0);
@@ -199,6 +207,10 @@ CROSSRAY_SHARED MaterialPoint Material_Apply(MaterialFactors f, MaterialTexels t
     p.mx = c.m;
     p.my = c.m;
     p.k = c.k;
+  } else if (f.model == kModelGltfMetallicRoughness) {
+    real rough = clamp(f.roughness * t.roughness.y, 0.0, 1.0);
+    p.metallic = clamp(f.metallic * t.roughness.z, 0.0, 1.0);
+    p.alpha = max(rough * rough, kMinGgxAlpha);
   } else {
     real factor = max(t.roughness.x, kMinRoughnessFactor);
     p.mx = f.mx * factor;
@@ -216,6 +228,9 @@ CROSSRAY_SHARED real3 Material_PerLight(MaterialPoint m, real3 N, real3 T, real3
   }
   if (m.model == kModelPhong) {
     return Phong_PerLight(N, L, V, m.diffuse, m.specular, m.shininess, normalizedLambert);
+  }
+  if (m.model == kModelGltfMetallicRoughness) {
+    return GltfMetallicRoughness_PerLight(N, L, V, m.diffuse, m.metallic, m.alpha);
   }
   real3 eta = eta_FromSpecular(m.specular);
   if (m.model == kModelCookTorrance) {
