@@ -96,9 +96,10 @@ struct LightDesc {
   SourceLocation where;  // of its entry in the scene file
 };
 
-// MetallicRoughness is glTF 2.0's model; shading converts it per point (after its maps are
-// sampled) to Cook-Torrance parameters by the one documented mapping in shading/materials.glsl
-// (MetallicRoughness_ToCookTorrance, docs/gltf.md). Phong (7.7) takes Blinn-Phong's parameters.
+// MetallicRoughness is glTF 2.0's model; by default shading converts it per point (after its
+// maps are sampled) to Cook-Torrance parameters by the one documented mapping in
+// shading/materials.glsl (MetallicRoughness_ToCookTorrance, docs/gltf.md), or shades it with the
+// glTF BRDF (MetallicRoughnessBrdf). Phong (7.7) takes Blinn-Phong's parameters.
 enum class BrdfModel { BlinnPhong, Phong, CookTorrance, MetallicRoughness };
 
 // Which BRDF a MetallicRoughness material is shaded with (docs/gltf.md, "Materials").
