@@ -96,10 +96,17 @@ struct LightDesc {
   SourceLocation where;  // of its entry in the scene file
 };
 
-// MetallicRoughness is glTF 2.0's model; shading converts it per point (after its maps are
-// sampled) to Cook-Torrance parameters by the one documented mapping in shading/materials.glsl
-// (MetallicRoughness_ToCookTorrance, docs/gltf.md). Phong (7.7) takes Blinn-Phong's parameters.
+// MetallicRoughness is glTF 2.0's model; by default shading converts it per point (after its
+// maps are sampled) to Cook-Torrance parameters by the one documented mapping in
+// shading/materials.glsl (MetallicRoughness_ToCookTorrance, docs/gltf.md), or shades it with the
+// glTF BRDF (MetallicRoughnessBrdf). Phong (7.7) takes Blinn-Phong's parameters.
 enum class BrdfModel { BlinnPhong, Phong, CookTorrance, MetallicRoughness };
+
+// Which BRDF a MetallicRoughness material is shaded with (docs/gltf.md, "Materials").
+enum class MetallicRoughnessBrdf {
+  Book,  // mapped to the book's Cook-Torrance (MetallicRoughness_ToCookTorrance), the default
+  Gltf,  // the glTF specification's own BRDF (its Appendix B: GGX, Smith, Schlick)
+};
 
 enum class AlphaMode { Opaque, Mask };
 
@@ -121,6 +128,7 @@ struct MaterialDesc {
   // glTF metallic-roughness factors (model MetallicRoughness); `diffuse` is the base colour.
   double metallic = 1.0;
   double roughness = 1.0;  // glTF's perceptual roughness, in [0, 1]
+  MetallicRoughnessBrdf metallicRoughnessBrdf = MetallicRoughnessBrdf::Book;
 
   // Maps (all optional). Colour maps multiply their factor componentwise (7.2).
   std::optional<TextureBinding> diffuseMap;   // T (7.10), multiplies D; glTF baseColorTexture
