@@ -46,12 +46,14 @@ void writeY(const fs::path& path, int width, const std::vector<float>& values, i
 void writeYZ(const fs::path& path, int width, const std::vector<float>& yz) {
   const std::size_t n = yz.size() / 2;
   Image image = Image::withoutChannels(width, int(n) / width);
-  ImageChannel& y = image.addChannel("Y");
-  ImageChannel& z = image.addChannel("Z");
+  // Filled before they are added: adding a channel may move the ones before it.
+  std::vector<float> y(n), z(n);
   for (std::size_t i = 0; i < n; ++i) {
-    y.values[i] = yz[2 * i];
-    z.values[i] = yz[2 * i + 1];
+    y[i] = yz[2 * i];
+    z[i] = yz[2 * i + 1];
   }
+  image.addChannel("Y").values = y;
+  image.addChannel("Z").values = z;
   writeImage(path.string(), image);
 }
 
