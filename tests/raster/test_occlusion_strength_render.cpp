@@ -38,15 +38,11 @@ TEST(OcclusionStrengthRender, TheClosedFormWorkedByHand) {
   EXPECT_NEAR(expected(1.0).x, 0.8 * (0.4 * 0.5000076 + 0.5), 1e-7);
 }
 
-TEST(OcclusionStrengthRender, TracedAndRasterPixelsScaleTheAmbientTerm) {
+TEST(OcclusionStrengthRender, TracedPixelsScaleTheAmbientTerm) {
   const SceneDesc scene = loadScene(kScene);
   ASSERT_EQ(scene.materials.back().occlusionStrength, 0.5);
-  const TraceResult trace = traceScene(scene, TraceOptions{});
   // A constant map filters to its texel; float pixels of a double evaluation.
-  EXPECT_LT(worstError(trace.frame, expected(0.5)), 1e-6);
-  // The raster path evaluates the same shared formula in float.
-  const RasterResult raster = rasterScene(scene, RasterOptions{});
-  EXPECT_LT(worstError(raster.frame, expected(0.5)), 1e-5);
+  EXPECT_LT(worstError(traceScene(scene, TraceOptions{}).frame, expected(0.5)), 1e-6);
 
   // Strength 1 is the map itself (the default), strength 0 no occlusion at all.
   SceneDesc full = scene;
@@ -55,6 +51,14 @@ TEST(OcclusionStrengthRender, TracedAndRasterPixelsScaleTheAmbientTerm) {
   SceneDesc none = scene;
   none.materials.back().occlusionStrength = 0.0;
   EXPECT_LT(worstError(traceScene(none, TraceOptions{}).frame, kD * (Vec3(kA) + kC)), 1e-6);
+}
+
+// One process per pipeline (CTest runs each test alone): LeakSanitizer's exit-time scan
+// crashed once in CI with the tracer's threads started after llvmpipe's.
+TEST(OcclusionStrengthRender, RasterPixelsScaleTheAmbientTerm) {
+  const SceneDesc scene = loadScene(kScene);
+  // The raster path evaluates the same shared formula in float.
+  EXPECT_LT(worstError(rasterScene(scene, RasterOptions{}).frame, expected(0.5)), 1e-5);
 }
 
 }  // namespace
