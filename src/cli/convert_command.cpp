@@ -2,7 +2,6 @@
 // same display transform (image/display.hpp) as trace's and raster's PNG/JPEG output.
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -18,12 +17,6 @@
 namespace crossray::cli {
 
 namespace {
-
-bool isDisplayOutput(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
-}
 
 // The render's provenance (the EXR's crossray:* attributes, less the ones the writer sets for
 // the display image itself and names a writer would refuse) and where the pixels came from.
@@ -73,7 +66,7 @@ int runConvert(int argc, char** argv) {
   }
   const std::string input = args.positionals()[0];
   const std::string output = outputPaths("convert", args.values("output")).front();
-  if (!isDisplayOutput(output)) {
+  if (!isDisplayImagePath(output)) {
     throw UsageError("convert: -o " + output +
                      ": convert writes display images (.png, .jpg, .jpeg); an EXR is "
                      "scene-linear already");

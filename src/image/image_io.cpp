@@ -286,6 +286,11 @@ Image readPixels(const std::string& path, ImageDecoder& decoder) {
 
 }  // namespace
 
+bool isDisplayImagePath(const std::string& path) {
+  const OutputKind kind = outputKind(path);
+  return kind == OutputKind::Png || kind == OutputKind::Jpeg;
+}
+
 void validateOutputPath(const std::string& path) {
   if (path.empty()) throw InputError("output path is empty");
   if (outputKind(path) == OutputKind::Unknown) {

@@ -65,6 +65,10 @@ struct WriteOptions {
 // writable.
 void validateOutputPath(const std::string& path);
 
+// Whether PATH names a display image (.png, .jpg, .jpeg, any case): what writeImage writes
+// through the display transform rather than as scene-linear OpenEXR.
+bool isDisplayImagePath(const std::string& path);
+
 // Writes `image` to `path` (see the top of this file). Besides options.metadata every file
 // gets Software = "crossray <version>" and DateTime (local time, "YYYY:MM:DD HH:MM:SS"); EXR
 // files also get chromaticities (Rec.709 primaries, D65) and crossray:colorSpace =
