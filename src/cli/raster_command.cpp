@@ -135,8 +135,8 @@ int runRaster(int argc, char** argv) {
   write.metadata.insert(
       write.metadata.end(),
       {
-          // The raster path does not recurse; with max depth > 0 mirrors reflect the environment.
-          {"maxDepth", scene.settings.maxDepth > 0 && scene.environment ? 1 : 0},
+          // One bounce at most: planar mirrors reflect the scene, others the environment.
+          {"maxDepth", result.maxDepth},
           {"shadows", std::string(scene.settings.shadows ? "on" : "off")},
           {"renderTime", float(result.renderSeconds)},
           {"nonFiniteSamples", std::to_string(nonFinite)},

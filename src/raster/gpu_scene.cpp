@@ -222,14 +222,15 @@ void bindMap(const gl::Functions& gl, GLuint texture, const TextureBinding& bind
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(binding.wrapT));
 }
 
-void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld) {
+void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld,
+               bool reflected) {
   if (m.doubleSided) {
     gl.Disable(GL_CULL_FACE);
     return;
   }
   gl.Enable(GL_CULL_FACE);
   gl.CullFace(GL_BACK);
-  gl.FrontFace(toWorld.flipsHandedness() ? GL_CW : GL_CCW);
+  gl.FrontFace(toWorld.flipsHandedness() != reflected ? GL_CW : GL_CCW);
 }
 
 }  // namespace crossray

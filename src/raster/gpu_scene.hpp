@@ -25,6 +25,7 @@ constexpr GLint kCubeShadowUnit = 1;
 constexpr GLint kFirstMapUnit = 2;
 constexpr int kMapCount = 7;
 constexpr GLint kEnvironmentUnit = kFirstMapUnit + kMapCount;
+constexpr GLint kReflectionUnit = kEnvironmentUnit + 1;  // a planar mirror's reflected image
 
 struct GpuMesh {
   gl::Object vao, vertexBuffer, indexBuffer;
@@ -76,7 +77,9 @@ class GpuTextures {
 void bindMap(const gl::Functions& gl, GLuint texture, const TextureBinding& binding);
 
 // Single-sided materials (glTF doubleSided false) lose their back faces: front faces are
-// counter-clockwise (7.23), clockwise in window space under a mirroring model matrix.
-void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld);
+// counter-clockwise (7.23), clockwise in window space under a mirroring model matrix or in a
+// view `reflected` in a planar mirror (5.6); both together cancel.
+void cullFaces(const gl::Functions& gl, const MaterialDesc& m, const Transform& toWorld,
+               bool reflected = false);
 
 }  // namespace crossray

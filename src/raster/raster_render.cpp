@@ -13,6 +13,7 @@
 #include "raster/gl_handles.hpp"
 #include "raster/gl_uniforms.hpp"
 #include "raster/gpu_scene.hpp"
+#include "raster/planar_mirrors.hpp"
 #include "raster/raster_session.hpp"
 #include "raster/raster_shaders.hpp"
 #include "raster/raster_testing.hpp"
@@ -65,6 +66,7 @@ struct ObjectUniforms {
         normalScale(u.at("uNormalScale")),
         bumpScale(u.at("uBumpScale")),
         mirror(u.at("uMirror")),
+        hasReflection(u.at("uHasReflection")),
         alphaMask(u.at("uAlphaMask")),
         alpha(u.at("uAlpha")),
         alphaCutoff(u.at("uAlphaCutoff")) {
@@ -78,9 +80,20 @@ struct ObjectUniforms {
   GLint model, modelViewProjection, normalMatrix, handedness, objectId;
   GLint brdfModel, emission, diffuse, specular, shininess, mx, my, diffuseFraction, metallic,
       roughness, occlusionStrength;
-  GLint normalScale, bumpScale, mirror, alphaMask, alpha, alphaCutoff;
+  GLint normalScale, bumpScale, mirror, hasReflection, alphaMask, alpha, alphaCutoff;
   GLint hasMap[kMapCount], mapOffset[kMapCount], mapRotation[kMapCount], mapScale[kMapCount];
 };
+
+// The objects (by id) the raster path reflects the scene in: the planar mirrors, when the
+// scene's recursion is on (max depth 0 is the direct-lighting image, as the tracer's).
+std::vector<std::uint32_t> planarMirrorIds(const SceneDesc& scene) {
+  std::vector<std::uint32_t> ids;
+  if (scene.settings.maxDepth <= 0) return ids;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    if (planarMirrorPlane(scene, scene.objects[o])) ids.push_back(std::uint32_t(o + 1));
+  }
+  return ids;
+}
 
 // The options a render can be refused for before a GL context exists.
 void checkOptions(const SceneDesc& scene, const RasterOptions& options) {
@@ -100,7 +113,8 @@ void checkOptions(const SceneDesc& scene, const RasterOptions& options) {
 
 // The driver's limits (OSMesa draws nothing, without an error, into buffers larger than
 // them) and the memory budget of the frame.
-void checkLimits(const GlLimits& limits, int width, int height, const RasterOptions& options) {
+void checkLimits(const GlLimits& limits, int width, int height, const RasterOptions& options,
+                 std::size_t mirrors) {
   const int maxSide = limits.maxImageSide();
   if (width > maxSide || height > maxSide) {
     throw InputError("image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -122,10 +136,12 @@ void checkLimits(const GlLimits& limits, int width, int height, const RasterOpti
                      " exceeds the driver's GL_MAX_SAMPLES " + std::to_string(limits.maxSamples));
   }
   // Per pixel and sample: the colour, depth and AOV attachments (56 bytes); per pixel the
-  // resolved copy, the read-back frame, the output image and the writer's copy (48 each).
-  checkMemoryBudget((56.0 * samples + 4.0 * 48.0) * double(width) * double(height),
-                    "the " + std::to_string(width) + "x" + std::to_string(height) + " frame at " +
-                        std::to_string(samples) + " samples (GL buffers, AOVs, output image)");
+  // resolved copy, the read-back frame, the output image and the writer's copy (48 each); per
+  // planar mirror its reflected image and depth (20).
+  checkMemoryBudget(
+      (56.0 * samples + 4.0 * 48.0 + 20.0 * double(mirrors)) * double(width) * double(height),
+      "the " + std::to_string(width) + "x" + std::to_string(height) + " frame at " +
+          std::to_string(samples) + " samples (GL buffers, AOVs, output image)");
 }
 
 // What the scene's materials, lights and environment use, as GLSL constants before the main
@@ -151,6 +167,7 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
     (light.type == LightType::Directional ? directionalShadows : cubeShadows) = shadows;
   }
   const bool reflectsEnvironment = textures.environment() && scene.settings.maxDepth > 0;
+  const bool planarMirrors = !planarMirrorIds(scene).empty();
   const auto text = [](bool b) { return b ? "true" : "false"; };
   std::string constants = "const bool kSceneHasMap[" + std::to_string(kMapCount) + "] = bool[](";
   for (int k = 0; k < kMapCount; ++k) constants += std::string(k ? ", " : "") + text(hasMap[k]);
@@ -161,6 +178,7 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
   constants += std::string("const bool kSceneCubeShadows = ") + text(cubeShadows) + ";\n";
   constants +=
       std::string("const bool kSceneReflectsEnvironment = ") + text(reflectsEnvironment) + ";\n";
+  constants += std::string("const bool kScenePlanarMirrors = ") + text(planarMirrors) + ";\n";
   return constants;
 }
 
@@ -223,6 +241,43 @@ FrameTargets makeFrameTargets(const GlContext& context, int width, int height) {
   return targets;
 }
 
+// A planar mirror's reflected image (section 5.6): an RGBA32F texture the main pass reads at
+// each of the mirror's pixels, and its own depth buffer.
+struct MirrorTarget {
+  std::uint32_t id = 0;  // the mirror's object id
+  Vec4 plane{0.0};       // world space
+  gl::Object texture, depth, fbo;
+};
+
+std::vector<MirrorTarget> makeMirrorTargets(const GlContext& context, const SceneDesc& scene,
+                                            int width, int height) {
+  const gl::Functions& gl = context.gl();
+  std::vector<MirrorTarget> mirrors;
+  for (std::uint32_t id : planarMirrorIds(scene)) {
+    MirrorTarget& m = mirrors.emplace_back();
+    m.id = id;
+    m.plane = *planarMirrorPlane(scene, scene.objects[id - 1]);
+    m.texture = gl::Object(gl, gl::ObjectKind::Texture);
+    gl.BindTexture(GL_TEXTURE_2D, m.texture.id());
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    m.depth = gl::Object(gl, gl::ObjectKind::Renderbuffer);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, m.depth.id());
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    m.fbo = gl::Object(gl, gl::ObjectKind::Framebuffer);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.id());
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.texture.id(), 0);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.depth.id());
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("planar mirror framebuffer is incomplete");
+    }
+  }
+  context.check("planar mirror setup");
+  return mirrors;
+}
+
 // The draws of a frame with the main and background programs, set up once (lights, camera,
 // shadow maps and environment on their units) for the pixel-centre pass and the multisampled
 // one.
@@ -272,32 +327,52 @@ class ScenePasses {
       gl.Uniform2f(u.at(name("uLightNearFar")), float(shadows.lightNearFar[l].x),
                    float(shadows.lightNearFar[l].y));
     }
-    u.v3("uEye", scene.camera.eye);
     u.i("uOrthographic", scene.camera.projection == Projection::Orthographic ? 1 : 0);
-    u.v3("uCameraBack", camera.back());
     u.v3("uAmbient", scene.ambient);
     u.i("uNormalizedLambert", scene.settings.lambert == LambertNormalization::Normalized ? 1 : 0);
     for (int k = 0; k < kMapCount; ++k) u.i(kMapSamplers[k], kFirstMapUnit + k);
     u.i("uEnvironment", kEnvironmentUnit);
     gl.ActiveTexture(GLenum(GL_TEXTURE0 + kEnvironmentUnit));
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, gpuTextures.environment());
-    // Mirrors see the environment when the scene has one and recursion is on (max depth 0 is
-    // the direct-lighting image, as the tracer's).
-    u.i("uReflectEnvironment", environment && scene.settings.maxDepth > 0 ? 1 : 0);
+    u.i("uReflection", kReflectionUnit);
     if (environment) {
       u.m3("uWorldToEnvironment", Mat3(scene.environment->worldToEnvironment.matrix()));
       u.f("uEnvironmentIntensity", scene.environment->intensity);
     }
     context.check("lighting uniforms");
 
-    viewProjection_ = camera.projectionMatrix() * camera.viewMatrix();
+    cameraView(camera);
     // The full-screen triangle has no attributes.
     backgroundVao_ = gl::Object(gl, gl::ObjectKind::VertexArray);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.Disable(GL_CULL_FACE);  // two-sided shading, as the ray tracer (cullFaces per material)
     gl.Viewport(0, 0, scene.film.width, scene.film.height);
-    inverseViewProjection_ = glm::inverse(viewProjection_);
+  }
+
+  // The camera's own view, for the main and multisampled passes; each planar mirror's
+  // reflected image (`reflections`) is read at its pixels.
+  void cameraView(const Camera& camera, const std::vector<MirrorTarget>* reflections = nullptr) {
+    const Mat4 viewProjection = camera.projectionMatrix() * camera.viewMatrix();
+    setView(viewProjection, glm::inverse(viewProjection), scene_.camera.eye, camera.back(), 0);
+    reflections_.assign(scene_.objects.size() + 1, 0);
+    if (reflections) {
+      for (const MirrorTarget& m : *reflections) reflections_[m.id] = m.texture.id();
+    }
+  }
+
+  // The scene reflected in planar mirror `id` (section 5.6) into its target (bound): the
+  // background along the reflected directions and every other object, shaded as at max depth
+  // 0 (mirrors in the mirror add nothing: one level of recursion).
+  void mirrorPass(const MirrorView& view, std::uint32_t id) {
+    setView(view.viewProjection, view.inverseViewProjection, view.eye, view.back, id);
+    reflections_.assign(scene_.objects.size() + 1, 0);
+    gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kReflectionUnit));
+    gl_.BindTexture(GL_TEXTURE_2D, 0);  // no mirror's image is read while one is drawn
+    gl_.DrawBuffers(1, kAttachments);
+    clear(1);
+    background();
+    if (view.objectsInView) objects();
   }
 
   // The first `buffers` draw buffers to the background colour (beauty) and the AOVs' empty
@@ -334,9 +409,10 @@ class ScenePasses {
     gl_.UseProgram(programs_.main.id());
   }
 
-  // Every object with its transform and material.
+  // Every object with its transform and material (but the mirror a reflected view is of).
   void objects() const {
     for (const DrawItem& item : geometry_.items) {
+      if (item.id == mirror_) continue;
       const MaterialDesc& m = scene_.materials[item.object->material];
       const Transform& toWorld = item.object->objectToWorld;
       u_.m4(ou_.model, toWorld.matrix());
@@ -344,7 +420,13 @@ class ScenePasses {
       u_.m3(ou_.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (section 4.5), in double
       u_.f(ou_.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
       bindMaterial(m, textures_.material(item.object->material));
-      cullFaces(gl_, m, toWorld);
+      cullFaces(gl_, m, toWorld, mirror_ != 0);  // a reflected view flips the winding (5.6)
+      const GLuint reflection = reflections_[item.id];
+      u_.i(ou_.hasReflection, reflection != 0 ? 1 : 0);
+      if (reflection != 0) {
+        gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kReflectionUnit));
+        gl_.BindTexture(GL_TEXTURE_2D, reflection);
+      }
       u_.f(ou_.objectId, double(item.id));  // exact in float up to 2^24
       gl_.BindVertexArray(item.mesh->vao.id());
       gl_.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
@@ -353,6 +435,21 @@ class ScenePasses {
   }
 
  private:
+  // The view the draws use: the camera's (mirror 0) or its reflection in mirror `mirror`.
+  void setView(const Mat4& viewProjection, const Mat4& inverseViewProjection, const Vec3& eye,
+               const Vec3& back, std::uint32_t mirror) {
+    viewProjection_ = viewProjection;
+    inverseViewProjection_ = inverseViewProjection;
+    mirror_ = mirror;
+    gl_.UseProgram(programs_.main.id());
+    u_.v3("uEye", eye);
+    u_.v3("uCameraBack", back);
+    // Mirrors see the environment when the scene has one and recursion is on (max depth 0 is
+    // the direct-lighting image, as the tracer's); in a reflected view they are at depth 0.
+    u_.i("uReflectEnvironment",
+         textures_.environment() && scene_.settings.maxDepth > 0 && mirror == 0 ? 1 : 0);
+  }
+
   // A material's factors (the shared source's MaterialFactors) and maps on their units.
   void bindMaterial(const MaterialDesc& m, const MaterialTextures& t) const {
     const Uniforms& u = u_;
@@ -406,6 +503,8 @@ class ScenePasses {
   const ObjectUniforms ou_{u_};
   gl::Object backgroundVao_;
   Mat4 viewProjection_{1.0}, inverseViewProjection_{1.0};
+  std::uint32_t mirror_ = 0;         // the mirror of a reflected view; 0: the camera's
+  std::vector<GLuint> reflections_;  // by object id: its reflected image, or 0
 };
 
 // Every layer at pixel centres into the frame targets (bound).
@@ -520,6 +619,8 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
   RasterResult result;
   result.renderer = session.renderer();
   result.triangles = session.triangles();
+  result.maxDepth =
+      scene.settings.maxDepth > 0 && (scene.environment || !planarMirrorIds(scene).empty()) ? 1 : 0;
   session.drawShadowMaps();
   result.samples = session.drawMain();
   result.frame = session.readBack();
@@ -564,6 +665,7 @@ struct RasterSession::State {
   GpuGeometry geometry;
   ShadowMaps shadows;
   FrameTargets targets;
+  std::vector<MirrorTarget> mirrors;
   SetupSeconds setup;
 };
 
@@ -575,7 +677,7 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   State& s = *state_;
   auto start = std::chrono::steady_clock::now();
   const GlContext& context = s.context.emplace(options.threads);
-  checkLimits(context.limits(), width, height, options);
+  checkLimits(context.limits(), width, height, options, planarMirrorIds(scene).size());
   s.setup.context = secondsSince(start);
   s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures), mainFragment,
                                    textures.environment() != nullptr));
@@ -586,6 +688,7 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   context.check("geometry upload");
   s.shadows = allocateShadowMaps(context, scene, s.geometry, options.shadowMapSize);
   s.targets = makeFrameTargets(context, width, height);
+  s.mirrors = makeMirrorTargets(context, scene, width, height);
   s.setup.upload = secondsSince(start);
 }
 
@@ -606,9 +709,22 @@ int RasterSession::drawMain() {
   const State& s = *state_;
   const GlContext& context = *s.context;
   const int width = s.scene.film.width, height = s.scene.film.height;
+  ScenePasses passes(context, *s.programs, s.scene, s.textures, *s.gpuTextures, s.geometry,
+                     s.shadows, s.camera);
+  // Each planar mirror's reflected image first (a mirror seen edge-on has no pixels).
+  for (const MirrorTarget& m : s.mirrors) {
+    const std::optional<MirrorView> view = mirrorView(s.camera, m.plane);
+    context.gl().BindFramebuffer(GL_FRAMEBUFFER, m.fbo.id());
+    if (view) {
+      passes.mirrorPass(*view, m.id);
+    } else {
+      context.gl().DrawBuffers(1, kAttachments);
+      passes.clear(1);
+    }
+    context.check("planar mirror pass");
+  }
+  passes.cameraView(s.camera, &s.mirrors);
   context.gl().BindFramebuffer(GL_FRAMEBUFFER, s.targets.fbo.id());
-  const ScenePasses passes(context, *s.programs, s.scene, s.textures, *s.gpuTextures, s.geometry,
-                           s.shadows, s.camera);
   mainPass(context, passes);
   if (s.options.samples == 1) return 1;
   return multisamplePass(context, passes, s.targets, s.options.samples, width, height);

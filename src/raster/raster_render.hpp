@@ -1,7 +1,9 @@
 #pragma once
 // crossray raster: the scene description drawn through OpenGL 4.5 core on OSMesa. The image
 // is the direct-lighting image (the ray tracer with maxDepth 0): per-pixel shading with the
-// shared shading source (shading/brdf.hpp), shadow maps instead of shadow rays (docs/pipelines.md).
+// shared shading source (shading/brdf.hpp), shadow maps instead of shadow rays
+// (docs/pipelines.md); with maxDepth > 0, one bounce in planar mirrors (planar_mirrors.hpp)
+// and the environment in the others.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -36,6 +38,9 @@ struct RasterResult {
   std::size_t triangles = 0;  // drawn per pass
   double renderSeconds = 0.0;
   std::string renderer;  // GL_RENDERER
+  // The recursion the image shows: 1 when mirrors reflect (the environment, or the scene in
+  // planar mirrors) with the scene's max depth above 0, else 0.
+  int maxDepth = 0;
   // When rasterScene loads the textures: those replaced by the fallback, NaN texels.
   std::vector<std::string> warnings;
 };

@@ -86,6 +86,10 @@ uniform samplerCube uEnvironment;
 uniform mat3 uWorldToEnvironment;
 uniform float uEnvironmentIntensity;
 uniform vec3 uMirror;
+// A planar mirror's reflected image (section 5.6), drawn before this pass with the same
+// viewport: its texel at this pixel is what the mirror's one bounce sees.
+uniform bool uHasReflection;
+uniform sampler2D uReflection;
 
 in vec3 vWorld;
 in vec3 vNormal;
@@ -170,9 +174,11 @@ void main() {
     if (shadowVisibility(i, P) <= 0.0) continue;
     color = ShadingEquation_AddLight(color, m, frame, s, uNormalizedLambert);
   }
-  // One bounce off mirrors into the environment only (docs/pipelines.md): the raster path
-  // does not see other objects in a mirror.
-  if (kSceneReflectsEnvironment && uReflectEnvironment && uMirror != vec3(0.0)) {
+  // One bounce: a planar mirror shows its reflected image; another mirror the environment
+  // only (docs/pipelines.md): the raster path does not see other objects in a curved mirror.
+  if (kScenePlanarMirrors && uHasReflection) {
+    color += uMirror * texelFetch(uReflection, ivec2(gl_FragCoord.xy), 0).rgb;
+  } else if (kSceneReflectsEnvironment && uReflectEnvironment && uMirror != vec3(0.0)) {
     vec3 R = Reflect_Mirror(N, V);  // (6.90)
     color += uMirror * uEnvironmentIntensity * texture(uEnvironment, uWorldToEnvironment * R).rgb;
   }
