@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "raster/planar_mirrors.hpp"
 #include "scene/scene_textures.hpp"
 #include "texture/texture_library.hpp"
 #include "trace/tessellated_scene.hpp"
@@ -79,9 +80,10 @@ void runStage2(const SceneDesc& scene, const SceneTextures& textures,
 }  // namespace
 
 CheckResult checkScene(const SceneDesc& original, const CheckOptions& options) {
-  // Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md).
+  // Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md), and one
+  // bounce when every mirror is planar (and nothing refracts): the raster path draws that.
   SceneDesc scene = original;
-  scene.settings.maxDepth = 0;
+  scene.settings.maxDepth = mirrorsAllPlanar(original) ? 1 : 0;
   scene.settings.shadows = options.shadows;
   // Shadows through glass are tracer-only transport, as the secondary rays are.
   scene.settings.transmissiveShadows = TransmissiveShadows::Opaque;

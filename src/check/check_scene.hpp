@@ -1,6 +1,7 @@
 #pragma once
 // crossray check on one scene: renders it through both pipelines in comparison mode (max
-// depth 0, 1 sample at pixel centres, the same shadow setting; docs/pipelines.md) and judges
+// depth 0, or 1 when every mirror is planar; 1 sample at pixel centres, the same shadow
+// setting; docs/pipelines.md) and judges
 // the frames by the criteria of check/criteria.hpp. The scene's textures are loaded once and
 // shared by every render.
 #include <functional>

@@ -392,7 +392,8 @@ int runCheck(int argc, char** argv) {
   Args args(
       "check", "crossray check SCENE.yaml... [options]",
       "Renders each scene through the ray tracer and the rasterizer in comparison mode\n"
-      "(max depth 0, 1 sample at pixel centres, shadows off unless --shadows on) and\n"
+      "(max depth 0, or 1 when every mirror is planar and nothing is transmissive;\n"
+      "1 sample at pixel centres; shadows off unless --shadows on) and\n"
       "compares them. Stage 1 (pipeline agreement): the tracer traces the very\n"
       "tessellation the rasterizer draws; the mean absolute error must be below 1e-4 of\n"
       "the image's mean and 99.5% of the pixels off silhouettes within 1e-3. Stage 2\n"

@@ -352,6 +352,27 @@ TEST(CheckScene, StageOnePassesOnShippedScenes) {
   }
 }
 
+// A scene whose mirrors are all flat is compared at max depth 1: the raster path draws one
+// bounce in planar mirrors (oblique near-plane clipping, section 5.6), and stage 1 passes on
+// images whose mirrors show the reflected scene.
+TEST(CheckScene, StageOneComparesOneBounceInPlanarMirrors) {
+  const SceneDesc scene = shippedScene("mirror_corridor.yaml");
+  const Stage1Frames s = stage1(scene);
+  EXPECT_TRUE(s.result.pass);
+  EXPECT_LT(s.result.stage1.meanRelative, 1e-4);
+  SceneDesc direct = scene;
+  direct.settings.maxDepth = 0;
+  TraceOptions options;
+  const TraceResult t = traceScene(direct, options);
+  // What the mirrors reflect adds 0.85 of the reflected shading (measured: 1320 of the 6912
+  // pixels brighter by over 0.01 in red than the direct-lighting image).
+  int reflecting = 0;
+  for (std::size_t p = 0; p < s.trace.rgba.size(); ++p) {
+    if (s.trace.rgba[p].x - t.frame.rgba[p].x > 0.01f) ++reflecting;
+  }
+  EXPECT_GT(reflecting, 1000);
+}
+
 // The shipped scene with its Blinn-Phong highlights made Phong's (7.7): both pipelines shade
 // the new model from the one source, so stage 1 passes as tightly, on an image that differs.
 TEST(CheckScene, StageOnePassesWithPhongMaterials) {
