@@ -45,6 +45,9 @@ std::vector<OptionSpec> sceneOptions() {
       {"look-at", "X,Y,Z", "with --eye: the point looked at"},
       {"up", "X,Y,Z", "with --eye: which way is up (default 0,1,0)"},
       {"fov", "DEG", "with --eye: the vertical field of view in degrees (default 45)"},
+      {"gltf-brdf", "gltf|book",
+       "for a .gltf/.glb file: the BRDF of its materials: gltf (the default), the glTF\n"
+       "specification's as glTF viewers show it; book, mapped to the book's Cook-Torrance"},
   };
 }
 
@@ -59,6 +62,11 @@ SceneRequest sceneRequest(const std::string& command, const Args& args, const st
                        "camera.eye=[x, y, z] and the like)");
     }
   }
+  if (args.has("gltf-brdf") && !gltf) {
+    throw UsageError(command +
+                     ": --gltf-brdf applies only to .gltf and .glb files (in a YAML scene the "
+                     "gltf object's metallic_roughness_brdf key chooses)");
+  }
   if (args.has("camera") && args.has("eye"))
     throw UsageError(command + ": give either --camera or --eye, not both");
   if (args.has("eye") != args.has("look-at"))
@@ -67,8 +75,16 @@ SceneRequest sceneRequest(const std::string& command, const Args& args, const st
     if (args.has(name) && !args.has("eye"))
       throw UsageError(command + ": --" + name + " needs --eye and --look-at");
   }
-  if (gltf && (args.has("gltf-scene") || args.has("camera") || args.has("eye"))) {
+  if (gltf &&
+      (args.has("gltf-scene") || args.has("camera") || args.has("eye") || args.has("gltf-brdf"))) {
     GltfOptions o;
+    if (const auto brdf = args.value("gltf-brdf")) {
+      if (*brdf == "book") {
+        o.metallicRoughnessBrdf = MetallicRoughnessBrdf::Book;
+      } else if (*brdf != "gltf") {
+        throw UsageError(command + ": --gltf-brdf must be gltf or book, got '" + *brdf + "'");
+      }
+    }
     o.scene = args.intValue("gltf-scene", 0, 1 << 30).value_or(-1);
     o.camera = args.value("camera").value_or("");
     if (args.has("eye")) {

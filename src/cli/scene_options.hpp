@@ -1,7 +1,7 @@
 #pragma once
 // The options of every command that loads a scene: -D overrides of the scene file's values
-// (docs/scene-format.md, "Overrides") and, for .gltf/.glb files, the scene and the camera
-// (docs/gltf.md, "Choosing the camera").
+// (docs/scene-format.md, "Overrides") and, for .gltf/.glb files, the scene, the camera
+// (docs/gltf.md, "Choosing the camera") and the BRDF of the materials.
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@
 
 namespace crossray::cli {
 
-// --define (-D), --gltf-scene, --camera, --eye, --look-at, --up, --fov.
+// --define (-D), --gltf-scene, --camera, --eye, --look-at, --up, --fov, --gltf-brdf.
 std::vector<OptionSpec> sceneOptions();
 
 // What those options ask of the load of one scene file.

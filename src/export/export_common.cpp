@@ -91,8 +91,35 @@ std::vector<bool> usedMaterials(const SceneDesc& scene) {
   return used;
 }
 
+bool usesGltfBrdf(const MaterialDesc& material) {
+  return material.model == BrdfModel::MetallicRoughness &&
+         material.metallicRoughnessBrdf == MetallicRoughnessBrdf::Gltf;
+}
+
 double lambertLightScale(const SceneDesc& scene) {
-  return scene.settings.lambert == LambertNormalization::Book ? kPi : 1.0;
+  if (scene.settings.lambert != LambertNormalization::Book) return 1.0;
+  const std::vector<bool> used = usedMaterials(scene);
+  bool anyUsed = false;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (!used[i]) continue;
+    if (!usesGltfBrdf(scene.materials[i])) return kPi;
+    anyUsed = true;
+  }
+  return anyUsed ? 1.0 : kPi;
+}
+
+void noteMetallicRoughness(const SceneDesc& scene, const MaterialDesc& material,
+                           const std::string& how, ExportApproximations& approximations) {
+  const bool gltf = usesGltfBrdf(material);
+  std::string note = materialLabel(material) + ": glTF metallic-roughness (" +
+                     (gltf ? "the glTF BRDF" : "the book's Cook-Torrance mapping") +
+                     ") written as " + how;
+  if (gltf && lambertLightScale(scene) != 1.0) {
+    note +=
+        "; the lights carry pi for the other materials' book Lambert term, so its diffuse "
+        "is pi times brighter than crossray's";
+  }
+  approximations.note(note);
 }
 
 double inverseSquareScale(const SceneDesc& scene, const LightDesc& light, const std::string& label,

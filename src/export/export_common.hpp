@@ -41,9 +41,21 @@ std::string materialLabel(const MaterialDesc& material);
 // For each material of the scene, whether an object uses it (only those are written).
 std::vector<bool> usedMaterials(const SceneDesc& scene);
 
+// Whether shading gives the material the glTF BRDF (docs/gltf.md, "Materials"), whose diffuse
+// term is Lambert over pi whatever `lambert`.
+bool usesGltfBrdf(const MaterialDesc& material);
+
 // What a light's intensity is multiplied by for a target whose diffuse BSDF is R/pi: pi under
-// `lambert: book` (the book's D (N.L), 7.6, is (D/pi) (N.L) pi), 1 under `lambert: normalized`.
+// `lambert: book` (the book's D (N.L), 7.6, is (D/pi) (N.L) pi), 1 under `lambert: normalized`
+// and when every material an object uses has the glTF BRDF (its diffuse is R/pi already).
 double lambertLightScale(const SceneDesc& scene);
+
+// The note every target makes of a metallic-roughness material, naming which of crossray's
+// two BRDFs shades it: "material 'x': glTF metallic-roughness (the glTF BRDF) written as
+// `how`"; a glTF-BRDF material under lights that lambertLightScale scales by pi (for the
+// other materials' book Lambert term) is added as pi times brighter in the target.
+void noteMetallicRoughness(const SceneDesc& scene, const MaterialDesc& material,
+                           const std::string& how, ExportApproximations& approximations);
 
 // The factor s that writes a point or spot light's C0 / (kc + kl d + kq d^2) (7.3) as a
 // target's inverse-square I / d^2 with I = s C0: exactly 1 / kq when kc = kl = 0; otherwise the

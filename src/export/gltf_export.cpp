@@ -376,6 +376,12 @@ class GltfWriter {
       case BrdfModel::MetallicRoughness:
         metallic = d.metallic;
         roughness = d.roughness;
+        // Exact for the glTF BRDF; glTF viewers shade a book-mapped material with it too.
+        if (!usesGltfBrdf(d)) {
+          noteMetallicRoughness(scene_, d,
+                                "glTF's own material, which glTF viewers shade with the glTF BRDF",
+                                notes_);
+        }
         break;
       case BrdfModel::BlinnPhong:
       case BrdfModel::Phong:

@@ -399,7 +399,7 @@ class MitsubaWriter {
         return;
       }
       case BrdfModel::MetallicRoughness:
-        notes_.note(label + ": glTF metallic-roughness written as Mitsuba's principled BSDF");
+        noteMetallicRoughness(scene_, m, "Mitsuba's principled BSDF", notes_);
         openBsdf("principled");
         rgb("base_color", m.diffuse);
         line("<float name=\"metallic\" value=\"" + exactNumber(m.metallic) + "\"/>");

@@ -353,9 +353,11 @@ class PbrtWriter {
       case BrdfModel::MetallicRoughness: {
         const double alpha = m.roughness * m.roughness;  // glTF's alpha = roughness^2
         const bool metal = m.metallic >= 0.5;
-        approximations_.note(label + ": glTF metallic-roughness (metallic " +
-                             noteNumber(m.metallic) + ") written as pbrt's " +
-                             (metal ? "conductor" : "coateddiffuse") + " with alpha roughness^2");
+        noteMetallicRoughness(scene_, m,
+                              std::string("pbrt's ") + (metal ? "conductor" : "coateddiffuse") +
+                                  " with alpha roughness^2 (metallic " + noteNumber(m.metallic) +
+                                  ")",
+                              approximations_);
         return std::string("  \"string type\" [ \"") + (metal ? "conductor" : "coateddiffuse") +
                "\" ]" + reflectance(m.diffuse) + " \"float roughness\" " + numbers({alpha}) +
                " \"bool remaproughness\" [ false ]\n";

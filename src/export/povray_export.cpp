@@ -186,10 +186,12 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
       specular = 0.04 * (1.0 - material.metallic) + mean(material.diffuse) * material.metallic;
       const double alpha = std::max(0.01, material.roughness * material.roughness);
       exponent = blinnExponentForBeckmann(alpha);
-      approximations.note(label +
-                          ": glTF metallic-roughness written as Blinn's specular with "
-                          "exponent " +
-                          noteNumber(exponent) + " (POV-Ray has no microfacet model)");
+      // The glTF BRDF's diffuse is Lambert over pi whatever `lambert`.
+      if (usesGltfBrdf(material)) diffuseFactor = 1.0 / kPi;
+      noteMetallicRoughness(scene, material,
+                            "Blinn's specular with exponent " + noteNumber(exponent) +
+                                " (POV-Ray has no microfacet model)",
+                            approximations);
       break;
     }
   }

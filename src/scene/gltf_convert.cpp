@@ -217,6 +217,7 @@ class Converter {
       d.name = mat.name.empty() ? owner : mat.name;
       d.where = SourceLocation{shown_, 0, 0};
       d.model = BrdfModel::MetallicRoughness;
+      d.metallicRoughnessBrdf = options_.metallicRoughnessBrdf;
       d.diffuse = Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
       d.metallic = pbr.metallicFactor;
       d.roughness = pbr.roughnessFactor;
@@ -274,6 +275,7 @@ class Converter {
       d.name = "default";
       d.where = SourceLocation{shown_, 0, 0};
       d.model = BrdfModel::MetallicRoughness;
+      d.metallicRoughnessBrdf = options_.metallicRoughnessBrdf;
       d.diffuse = Color(1.0);
       d.metallic = 1.0;
       d.roughness = 1.0;

@@ -31,6 +31,10 @@ struct GltfOptions {
   // Primitives without NORMAL: by default flat, as glTF specifies; Smooth averages the face
   // normals (geometry/vertex_normals.hpp, each triangle a face).
   VertexNormalOptions normals = {};
+  // The BRDF of the file's metallic-roughness materials: by default the glTF specification's
+  // own (its Appendix B), as glTF viewers show the model; Book maps them to the book's
+  // Cook-Torrance (docs/gltf.md, "Materials").
+  MetallicRoughnessBrdf metallicRoughnessBrdf = MetallicRoughnessBrdf::Gltf;
   // Which of the file's cameras: "" or "auto", the one of the scene's node with the lowest
   // index; else a camera's index, its name, or the name of a node with a camera. A camera
   // that does not exist, or that no node of the scene places, is an InputError.

@@ -102,9 +102,10 @@ struct LightDesc {
 // glTF BRDF (MetallicRoughnessBrdf). Phong (7.7) takes Blinn-Phong's parameters.
 enum class BrdfModel { BlinnPhong, Phong, CookTorrance, MetallicRoughness };
 
-// Which BRDF a MetallicRoughness material is shaded with (docs/gltf.md, "Materials").
+// Which BRDF a MetallicRoughness material is shaded with (docs/gltf.md, "Materials"). The glTF
+// loader chooses Gltf unless asked for Book (GltfOptions::metallicRoughnessBrdf).
 enum class MetallicRoughnessBrdf {
-  Book,  // mapped to the book's Cook-Torrance (MetallicRoughness_ToCookTorrance), the default
+  Book,  // mapped to the book's Cook-Torrance (MetallicRoughness_ToCookTorrance)
   Gltf,  // the glTF specification's own BRDF (its Appendix B: GGX, Smith, Schlick)
 };
 

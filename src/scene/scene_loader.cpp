@@ -742,9 +742,8 @@ class Loader {
     Transform placement;
     if (auto x = f.get("transform")) placement = scene_detail::readTransform(*x);
     options.normals = scene_detail::vertexNormalOptions(f);
-    MetallicRoughnessBrdf brdf = MetallicRoughnessBrdf::Book;
     if (auto x = f.get("metallic_roughness_brdf")) {
-      brdf = x->choice<MetallicRoughnessBrdf>(
+      options.metallicRoughnessBrdf = x->choice<MetallicRoughnessBrdf>(
           {{"book", MetallicRoughnessBrdf::Book}, {"gltf", MetallicRoughnessBrdf::Gltf}});
     }
     std::string name;
@@ -759,7 +758,6 @@ class Loader {
     try {
       asset = loadGltf(target.lexically_normal().string(), options);
     } catch (const InputError& e) { file.fail(std::string("cannot be loaded: ") + e.what()); }
-    for (MaterialDesc& m : asset.materials) m.metallicRoughnessBrdf = brdf;
     const auto base = static_cast<std::uint32_t>(scene_.materials.size());
     scene_.materials.insert(scene_.materials.end(), asset.materials.begin(), asset.materials.end());
     for (ObjectDesc& object : asset.objects) {

@@ -1,4 +1,4 @@
-// glTF files on the command line: the loader's warnings on stderr, --gltf-scene.
+// glTF files on the command line: the loader's warnings on stderr, --gltf-scene, --gltf-brdf.
 #include <gtest/gtest.h>
 
 #include "cli/cli_test_support.hpp"
@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "image/image.hpp"
+#include "image/image_io.hpp"
 #include "scene/gltf_test_support.hpp"
 
 namespace crossray {
@@ -64,6 +66,50 @@ TEST(GltfCli, PrintsLoaderWarningsAndChoosesScenes) {
   EXPECT_NE(r.err.find("--gltf-scene applies only to .gltf and .glb files"), std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "third.exr"));
+}
+
+// The beauty's red channel of an EXR file.
+std::vector<float> red(const fs::path& path) {
+  const Image image = readImage(path.string());
+  for (const ImageChannel& c : image.channels()) {
+    if (c.name == "R") return c.values;
+  }
+  return {};
+}
+
+// --gltf-brdf: the glTF BRDF by default, the book's mapping on request, in both pipelines.
+TEST(GltfCli, GltfBrdfChoosesTheBrdfOfTheFilesMaterials) {
+  const fs::path dir = cli_test::freshOutputDir("gltf-cli", "brdf");
+  const std::string model = std::string(CROSSRAY_SOURCE_DIR) + "/scenes/models/normal_tiles.gltf";
+  const std::string size = " --width 16 --height 12 --spp 1 --quiet";
+  for (const std::string command : {"trace", "raster"}) {
+    for (const std::string brdf : {"", "gltf", "book"}) {
+      const std::string option = brdf.empty() ? "" : " --gltf-brdf " + brdf;
+      const CommandResult r =
+          crossray(command + " " + model + " -o " + command + "-" +
+                       (brdf.empty() ? "default" : brdf) + ".exr" + option + size,
+                   dir);
+      EXPECT_EQ(r.exitCode, 0) << r.err;
+    }
+    const std::vector<float> byDefault = red(dir / (command + "-default.exr"));
+    ASSERT_EQ(byDefault.size(), 16u * 12u);
+    EXPECT_EQ(byDefault, red(dir / (command + "-gltf.exr"))) << command;
+    EXPECT_NE(byDefault, red(dir / (command + "-book.exr"))) << command;
+  }
+  CommandResult r = crossray("trace " + model + " -o bad.exr --gltf-brdf viewer" + size, dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--gltf-brdf must be gltf or book, got 'viewer'"), std::string::npos)
+      << r.err;
+  gltf_test::writeFile(dir / "scene.yaml", "objects: []\n");
+  r = crossray("trace scene.yaml -o yaml.exr --gltf-brdf book" + size, dir);
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("--gltf-brdf applies only to .gltf and .glb files"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("metallic_roughness_brdf"), std::string::npos) << r.err;
+  for (const char* command : {"trace", "raster", "check", "export"}) {
+    r = crossray(std::string(command) + " --help", dir);
+    EXPECT_NE(r.out.find("--gltf-brdf gltf|book"), std::string::npos) << command << r.out;
+  }
 }
 
 }  // namespace

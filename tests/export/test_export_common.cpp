@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "export/export.hpp"
 #include "export/export_common.hpp"
@@ -113,6 +114,65 @@ TEST(ExportCommon, GltfNamesAreJsonStrings) {
   const nlohmann::json doc = nlohmann::json::parse(text);
   EXPECT_EQ(doc["nodes"][0]["name"], "ring\nAttributeEnd \"");
   EXPECT_EQ(doc["materials"][0]["name"], "gl\u00e4s \"x\"\nWorldEnd");
+}
+
+// A glTF model's metallic-roughness materials: every target names the BRDF crossray shades them
+// with; the glTF BRDF's diffuse is R/pi already, so lights carry no pi for a scene of such
+// materials only, and a material that is then pi times too bright says so.
+std::string gltfScene(const std::string& brdf, bool withSphere) {
+  std::string yaml = R"(
+camera: {eye: [0, 3, 3], look_at: [0, 0, 0], up: [0, 1, 0]}
+lights:
+  - {type: point, name: key, position: [1, 2, 1], color: 3, attenuation: [0, 0, 1]}
+objects:
+  - gltf: )" + std::string(CROSSRAY_SOURCE_DIR) +
+                     "/scenes/models/normal_tiles.gltf\n";
+  if (!brdf.empty()) yaml += "    metallic_roughness_brdf: " + brdf + "\n";
+  if (withSphere) yaml += "  - {shape: sphere, radius: 0.5}\n";
+  return yaml;
+}
+
+std::string notesOf(const std::string& yaml, ExportFormat format, const std::string& name) {
+  std::string all;
+  for (const std::string& note : exportYaml(yaml, format, name).approximations) all += note + "\n";
+  return all;
+}
+
+TEST(ExportCommon, MetallicRoughnessNotesNameTheBrdfAndTheLightScale) {
+  const std::string only = gltfScene("", false);
+  EXPECT_EQ(lambertLightScale(loadSceneFromString(only, "test.yaml")), 1.0);
+  EXPECT_EQ(lambertLightScale(loadSceneFromString(gltfScene("", true), "test.yaml")), kPi);
+  EXPECT_EQ(lambertLightScale(loadSceneFromString(gltfScene("book", false), "test.yaml")), kPi);
+  const std::pair<ExportFormat, const char*> targets[] = {
+      {ExportFormat::Mitsuba, "Mitsuba's principled BSDF"},
+      {ExportFormat::Pbrt, "pbrt's coateddiffuse with alpha roughness^2 (metallic 0)"},
+      {ExportFormat::PovRay, "Blinn's specular with exponent"}};
+  for (const auto& [format, how] : targets) {
+    const std::string name = format == ExportFormat::Mitsuba ? "a.xml"
+                             : format == ExportFormat::Pbrt  ? "a.pbrt"
+                                                             : "a.pov";
+    std::string notes = notesOf(only, format, name);
+    EXPECT_TRUE(
+        contains(notes, "glTF metallic-roughness (the glTF BRDF) written as " + std::string(how)))
+        << notes;
+    EXPECT_FALSE(contains(notes, "pi times brighter")) << notes;
+    notes = notesOf(gltfScene("", true), format, name);
+    EXPECT_TRUE(contains(notes,
+                         "the lights carry pi for the other materials' book Lambert term, "
+                         "so its diffuse is pi times brighter than crossray's"))
+        << notes;
+    notes = notesOf(gltfScene("book", false), format, name);
+    EXPECT_TRUE(contains(notes,
+                         "glTF metallic-roughness (the book's Cook-Torrance mapping) "
+                         "written as " +
+                             std::string(how)))
+        << notes;
+  }
+  // glTF's own material is exact for the glTF BRDF; the book mapping is what viewers lack.
+  EXPECT_FALSE(contains(notesOf(only, ExportFormat::Gltf, "a.gltf"), "metallic-roughness"));
+  EXPECT_TRUE(contains(notesOf(gltfScene("book", false), ExportFormat::Gltf, "a.gltf"),
+                       "glTF metallic-roughness (the book's Cook-Torrance mapping) written as "
+                       "glTF's own"));
 }
 
 }  // namespace

@@ -14,10 +14,11 @@
 namespace crossray {
 namespace {
 
-// Per case: function, N, L, V, T, diffuse, specular, m (shininess or slope), my, k, flag.
+// Per case: function, N, L, V, T, diffuse, specular, m (shininess, slope or GGX alpha), my,
+// k (or metallic), flag.
 constexpr int kParams = 22;
 constexpr int kPerFunction = 200;
-constexpr int kFunctions = 5;
+constexpr int kFunctions = 6;
 
 const char* const kProbeBody = R"(
   int f = int(param(caseIndex, 0));
@@ -40,8 +41,10 @@ const char* const kProbeBody = R"(
                                                    m, my, k, normalized), 0.0);
   } else if (f == 3) {
     result = vec4(F_Dielectric(m, my), 0.0, 0.0, 0.0);
-  } else {
+  } else if (f == 4) {
     result = vec4(Phong_PerLight(N, L, V, D, S, m, normalized), 0.0);
+  } else {
+    result = vec4(GltfMetallicRoughness_PerLight(N, L, V, D, k, m), 0.0);
   }
 )";
 
@@ -79,6 +82,8 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
       m = f1(1.0 + 63.0 * u01(rng));  // Blinn's or Phong's exponent
     else if (f == 3)
       m = f1(u01(rng)), my = f1(0.5 + 2.5 * u01(rng));  // L.H, eta
+    else if (f == 5)
+      m = f1(0.05 + 0.95 * u01(rng));  // GGX alpha (k is the metallic factor)
     else
       m = f1(0.05 + 0.6 * u01(rng)), my = f1(0.05 + 0.6 * u01(rng));  // Beckmann slopes
     const double k = f1(u01(rng));
@@ -99,16 +104,23 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
                                                  brdf::eta_FromSpecular(S), m, my, k, normalized);
     else if (f == 3)
       e = Vec3(brdf::F_Dielectric(m, my), 0.0, 0.0);
-    else
+    else if (f == 4)
       e = brdf::Phong_PerLight(N, L, V, D, S, m, normalized);
+    else
+      e = brdf::GltfMetallicRoughness_PerLight(N, L, V, D, k, m);
     expected.push_back(e);
     // Condition number of the case: how much a relative error of the inputs is amplified.
     // pow(N.H, m) and pow(R.L, m) turn d(N.H)/N.H and d(R.L)/R.L into m times that; the Beckmann
     // exponential exp(-(1 - (N.H)^2) / (m^2 (N.H)^2)) into 2 / (m^2 (N.H)^2) times that
-    // (7.71, 7.72).
+    // (7.71, 7.72); GGX's D = a^2 / (pi (NoH^2 (a^2 - 1) + 1)^2) (glTF Appendix B) into
+    // 4 NoH^2 |a^2 - 1| / (NoH^2 (a^2 - 1) + 1) times that.
     const double NoH = std::max(glm::dot(N, brdf::HalfVector(L, V)), 1e-3);
     const double slope = std::min(m, my);
-    condition.push_back(f == 0 || f == 4 ? m : f == 3 ? 1.0 : 2.0 / (slope * slope * NoH * NoH));
+    const double ggx = NoH * NoH * (m * m - 1.0) + 1.0;
+    condition.push_back(f == 0 || f == 4 ? m
+                        : f == 3         ? 1.0
+                        : f == 5         ? 1.0 + 4.0 * NoH * NoH * std::abs(m * m - 1.0) / ggx
+                                         : 2.0 / (slope * slope * NoH * NoH));
   }
   const std::vector<float> got = evaluateGlslProbe(kProbeBody, kParams, params, cases);
   ASSERT_EQ(got.size(), std::size_t(4 * cases));
@@ -141,7 +153,7 @@ TEST(GlslBrdf, MatchesTheCppEvaluation) {
 // The texture-map functions of the shared source (TexCoord_Transform, NormalMap_Decode,
 // BumpMap_Normal, TangentSpace_ToWorld, Material_Apply), GLSL against C++.
 constexpr int kMapParams = 28;
-constexpr int kMapFunctions = 6;
+constexpr int kMapFunctions = 7;
 
 const char* const kMapProbeBody = R"(
   int f = int(param(caseIndex, 0));
@@ -176,8 +188,9 @@ const char* const kMapProbeBody = R"(
     texels.roughness = vec3(p[25], p[26], 0.5);
     texels.occlusion = 0.75;
     MaterialPoint m = Material_Apply(factors, texels);
-    result = f == 4 ? vec4(m.diffuse * m.occlusion + m.emission, m.mx)
-                    : vec4(m.specular * m.gloss, m.k + float(m.model));
+    result = f == 4   ? vec4(m.diffuse * m.occlusion + m.emission, m.mx)
+             : f == 5 ? vec4(m.specular * m.gloss, m.k + float(m.model))
+                      : vec4(m.metallic, m.alpha, m.occlusion, float(m.model));
   }
 )";
 
@@ -205,7 +218,7 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
                                  N.x, N.y, N.z};
       for (int i = 0; i < 10; ++i) p[std::size_t(i)] = f1(values[i]);
     } else if (f >= 4) {
-      p[0] = double(c / kMapFunctions % 5);  // the five kModel* constants
+      p[0] = double(c / kMapFunctions % 6);  // the six kModel* constants
       p[10] = f1(1.0 + 60.0 * p[10]);        // shininess
     }
     std::vector<float> row = {float(f)};
@@ -243,8 +256,9 @@ TEST(GlslMaps, MatchTheCppEvaluation) {
       texels.roughness = Vec3(p[25], p[26], 0.5);
       texels.occlusion = 0.75;
       const brdf::MaterialPoint m = brdf::Material_Apply(factors, texels);
-      e = f == 4 ? Vec4(m.diffuse * m.occlusion + m.emission, m.mx)
-                 : Vec4(m.specular * m.gloss, m.k + m.model);
+      e = f == 4   ? Vec4(m.diffuse * m.occlusion + m.emission, m.mx)
+          : f == 5 ? Vec4(m.specular * m.gloss, m.k + m.model)
+                   : Vec4(m.metallic, m.alpha, m.occlusion, double(m.model));
     }
     expected.push_back(e);
   }

@@ -523,10 +523,18 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   EXPECT_EQ(d.alphaMode, AlphaMode::Mask);
   EXPECT_EQ(d.alphaCutoff, 0.3);
   EXPECT_TRUE(d.doubleSided);
-  // The factors reach shading as they are, where the one metallic-roughness mapping
-  // (docs/gltf.md) gives m = max(r^2, 0.01), S = mix(0.04, D, metallic), k = 0.5 (1 - metallic).
-  // One or two roundings each.
-  const brdf::MaterialPoint shaded = unmapped(d);
+  // The factors reach shading as they are: the glTF BRDF by default, with metallic and
+  // alpha = r^2 (docs/gltf.md, "Materials")...
+  EXPECT_EQ(d.metallicRoughnessBrdf, MetallicRoughnessBrdf::Gltf);
+  const brdf::MaterialPoint gltf = unmapped(d);
+  EXPECT_EQ(gltf.model, brdf::kModelGltfMetallicRoughness);
+  EXPECT_NEAR(gltf.metallic, 0.3, kTol);
+  EXPECT_NEAR(gltf.alpha, 0.36, kTol);
+  // ... or the book mapping, which gives m = max(r^2, 0.01), S = mix(0.04, D, metallic),
+  // k = 0.5 (1 - metallic). One or two roundings each.
+  MaterialDesc book = d;
+  book.metallicRoughnessBrdf = MetallicRoughnessBrdf::Book;
+  const brdf::MaterialPoint shaded = unmapped(book);
   EXPECT_EQ(shaded.model, brdf::kModelCookTorrance);
   EXPECT_NEAR(shaded.mx, 0.36, kTol);
   EXPECT_EQ(shaded.my, shaded.mx);
@@ -583,8 +591,13 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
   EXPECT_EQ(fallback.diffuse, Color(1.0));
   EXPECT_EQ(fallback.metallic, 1.0);
   EXPECT_EQ(fallback.roughness, 1.0);
-  EXPECT_EQ(unmapped(fallback).mx, 1.0);
-  EXPECT_EQ(unmapped(fallback).k, 0.0);
+  EXPECT_EQ(fallback.metallicRoughnessBrdf, MetallicRoughnessBrdf::Gltf);
+  EXPECT_EQ(unmapped(fallback).metallic, 1.0);
+  EXPECT_EQ(unmapped(fallback).alpha, 1.0);
+  MaterialDesc bookFallback = fallback;
+  bookFallback.metallicRoughnessBrdf = MetallicRoughnessBrdf::Book;
+  EXPECT_EQ(unmapped(bookFallback).mx, 1.0);
+  EXPECT_EQ(unmapped(bookFallback).k, 0.0);
 }
 
 // ---- whole scenes ----
