@@ -579,7 +579,9 @@ class Converter {
     d.name = l.name.empty() ? "light " + std::to_string(index) : l.name;
     d.where = SourceLocation{shown_, 0, 0};
     const Color color = l.color.empty() ? Color(1.0) : Color(l.color[0], l.color[1], l.color[2]);
-    d.color = color * l.intensity;  // C0 (7.3-7.5); photometric units are not converted
+    // C0 (7.3-7.5): candela (point, spot) and lux (directional) taken as the radiometric scale
+    // of the colour, as the glTF Sample Viewer takes them (docs/gltf.md, "Lights").
+    d.color = color * l.intensity;
     for (int k = 0; k < 3; ++k) {
       if (!(d.color[k] >= 0.0 && d.color[k] <= kMaxRadiance)) {
         fail(owner, "light " + std::to_string(index) +
