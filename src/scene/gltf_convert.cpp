@@ -217,6 +217,7 @@ class Converter {
       d.name = mat.name.empty() ? owner : mat.name;
       d.where = SourceLocation{shown_, 0, 0};
       d.model = BrdfModel::MetallicRoughness;
+      d.metallicRoughnessBrdf = options_.metallicRoughnessBrdf;
       d.diffuse = Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
       d.metallic = pbr.metallicFactor;
       d.roughness = pbr.roughnessFactor;
@@ -274,6 +275,7 @@ class Converter {
       d.name = "default";
       d.where = SourceLocation{shown_, 0, 0};
       d.model = BrdfModel::MetallicRoughness;
+      d.metallicRoughnessBrdf = options_.metallicRoughnessBrdf;
       d.diffuse = Color(1.0);
       d.metallic = 1.0;
       d.roughness = 1.0;
@@ -577,7 +579,9 @@ class Converter {
     d.name = l.name.empty() ? "light " + std::to_string(index) : l.name;
     d.where = SourceLocation{shown_, 0, 0};
     const Color color = l.color.empty() ? Color(1.0) : Color(l.color[0], l.color[1], l.color[2]);
-    d.color = color * l.intensity;  // C0 (7.3-7.5); photometric units are not converted
+    // C0 (7.3-7.5): candela (point, spot) and lux (directional) taken as the radiometric scale
+    // of the colour, as the glTF Sample Viewer takes them (docs/gltf.md, "Lights").
+    d.color = color * l.intensity;
     for (int k = 0; k < 3; ++k) {
       if (!(d.color[k] >= 0.0 && d.color[k] <= kMaxRadiance)) {
         fail(owner, "light " + std::to_string(index) +
