@@ -159,6 +159,8 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
   constants +=
       std::string("const bool kSceneDirectionalShadows = ") + text(directionalShadows) + ";\n";
   constants += std::string("const bool kSceneCubeShadows = ") + text(cubeShadows) + ";\n";
+  constants += "const int kShadowPcfKernel = " + std::to_string(kShadowPcfKernel) + ";\n";
+  constants += "const float kShadowTexelBias = " + std::to_string(kShadowTexelBias) + ";\n";
   constants +=
       std::string("const bool kSceneReflectsEnvironment = ") + text(reflectsEnvironment) + ";\n";
   return constants;
@@ -523,6 +525,7 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
   session.drawShadowMaps();
   result.samples = session.drawMain();
   result.frame = session.readBack();
+  result.shadowTexelWidth = session.shadowTexelWidth();
   // The shadow maps hold one depth per texel: a shadow stops at the first surface.
   const bool transmissive =
       std::any_of(scene.materials.begin(), scene.materials.end(),
@@ -594,6 +597,9 @@ RasterSession::~RasterSession() = default;
 const RasterSession::SetupSeconds& RasterSession::setupSeconds() const { return state_->setup; }
 std::size_t RasterSession::triangles() const { return state_->geometry.triangles; }
 std::size_t RasterSession::shadowPasses() const { return state_->shadows.passes.size(); }
+const std::vector<double>& RasterSession::shadowTexelWidth() const {
+  return state_->shadows.texelWidth;
+}
 std::string RasterSession::renderer() const { return state_->context->renderer(); }
 
 void RasterSession::drawShadowMaps() {

@@ -36,6 +36,9 @@ struct RasterResult {
   std::size_t triangles = 0;  // drawn per pass
   double renderSeconds = 0.0;
   std::string renderer;  // GL_RENDERER
+  // Per light: its shadow map's texel width across the light (world units for directional
+  // lights, per unit distance for point and spot lights; 0 without shadows: shadow_maps.hpp).
+  std::vector<double> shadowTexelWidth;
   // When rasterScene loads the textures: those replaced by the fallback, NaN texels.
   std::vector<std::string> warnings;
 };

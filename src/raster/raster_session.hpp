@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "raster/raster_render.hpp"
 
@@ -29,6 +30,8 @@ class RasterSession {
   std::size_t triangles() const;     // drawn per pass
   std::size_t shadowPasses() const;  // depth passes per frame (one per map layer)
   std::string renderer() const;      // GL_RENDERER
+  // Per light: its shadow map's texel width (ShadowMaps::texelWidth).
+  const std::vector<double>& shadowTexelWidth() const;
 
   // A frame is these three steps, in this order. drawMain returns the MSAA samples used.
   void drawShadowMaps();

@@ -98,24 +98,61 @@ layout(location = 2) out vec4 oNormal;
 layout(location = 3) out vec4 oAlbedo;
 layout(location = 4) out float oId;
 
-// 1 where the light reaches P, 0 in shadow (section 10.2.2: shadowed iff p > stored depth).
+// The fraction of light i that reaches P: 1 lit, 0 in shadow (section 10.2.2: shadowed iff
+// p > stored depth), between them in the penumbra of percentage-closer filtering: the mean of
+// a kShadowPcfKernel^2 grid of bilinear comparisons one texel apart (raster/shadow_filter.hpp).
 float shadowVisibility(int i, vec3 P) {
   int layer = uLightShadowLayer[i];
   if (layer < 0) return 1.0;
+  float centre = 0.5 * float(kShadowPcfKernel - 1);
+  float taps = float(kShadowPcfKernel * kShadowPcfKernel);
   if (uLights[i].type == kLightDirectional) {
     if (!kSceneDirectionalShadows) return 1.0;
     vec4 s = uLightMatrix[i] * vec4(P, 1.0);  // q = 1 for the orthographic map
     if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
-    return texture(uDirectionalShadows, vec4(s.xy, float(layer), s.z));
+    float texel = 1.0 / float(textureSize(uDirectionalShadows, 0).x);
+    // One texel's width nearer the light (the box is as deep as it is wide): a curved
+    // receiver's taps where its slope, and so the polygon offset, vanishes.
+    float depth = s.z - kShadowTexelBias * texel;
+    float lit = 0.0;
+    for (int v = 0; v < kShadowPcfKernel; ++v) {
+      for (int u = 0; u < kShadowPcfKernel; ++u) {
+        vec2 st = s.xy + (vec2(u, v) - centre) * texel;
+        lit += texture(uDirectionalShadows, vec4(st, float(layer), depth));
+      }
+    }
+    return lit / taps;
   }
   if (!kSceneCubeShadows) return 1.0;
   vec3 d = P - uLights[i].position;
-  float m = max(abs(d.x), max(abs(d.y), abs(d.z)));  // view depth in the face GL selects
+  vec3 a = abs(d);
+  float m = max(a.x, max(a.y, a.z));  // view depth in the face GL selects
   float n = uLightNearFar[i].x;
   float f = uLightNearFar[i].y;
-  float z = (f + n) / (f - n) - 2.0 * f * n / ((f - n) * m);  // (5.52) clip z / w
+  float size = float(textureSize(uCubeShadows, 0).x);
+  // One texel's width (2 m / size) nearer the light, as for directional lights.
+  float mb = m * (1.0 - kShadowTexelBias * 2.0 / size);
+  float z = (f + n) / (f - n) - 2.0 * f * n / ((f - n) * mb);  // (5.52) clip z / w
   if (z > 1.0) return 1.0;  // beyond the map's far plane (only an unbounded shape reaches it)
-  return texture(uCubeShadows, vec4(d, float(layer)), 0.5 * z + 0.5);  // (10.2) viewport
+  // The taps step one texel (2 m / size on the face's plane at depth m) along the face's two
+  // axes and stay on P's face (clamped to its border texels' centres): there the receiver's
+  // slope is the one the face's polygon offset covers, and every tap has P's depth.
+  bool xMajor = a.x == m;
+  bool zMajor = !xMajor && a.z == m;
+  vec3 e1 = xMajor ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  vec3 e2 = zMajor ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0);
+  float step = 2.0 * m / size;
+  float inside = m - 0.5 * step;
+  vec3 major = d - dot(d, e1) * e1 - dot(d, e2) * e2;
+  float lit = 0.0;
+  for (int v = 0; v < kShadowPcfKernel; ++v) {
+    for (int u = 0; u < kShadowPcfKernel; ++u) {
+      float c1 = clamp(dot(d, e1) + (float(u) - centre) * step, -inside, inside);
+      float c2 = clamp(dot(d, e2) + (float(v) - centre) * step, -inside, inside);
+      lit += texture(uCubeShadows, vec4(major + c1 * e1 + c2 * e2, float(layer)), 0.5 * z + 0.5);
+    }
+  }
+  return lit / taps;
 }
 
 // Map k at the fragment's uv moved by `texels` level-0 texels; 1 without the map. The
@@ -167,7 +204,9 @@ void main() {
   for (int i = 0; i < uLightCount; ++i) {
     LightSample s = Light_At(uLights[i], P);
     if (Light_Skipped(N, s)) continue;
-    if (shadowVisibility(i, P) <= 0.0) continue;
+    float visible = shadowVisibility(i, P);
+    if (visible <= 0.0) continue;
+    s.color *= visible;  // the filtered shadow scales C_i (7.28)
     color = ShadingEquation_AddLight(color, m, frame, s, uNormalizedLambert);
   }
   // One bounce off mirrors into the environment only (docs/pipelines.md): the raster path

@@ -30,8 +30,9 @@ void setupDepthTexture(const gl::Functions& gl, GLenum target, GLuint texture, i
   gl.BindTexture(target, texture);
   gl.TexImage3D(target, 0, GL_DEPTH_COMPONENT32F, size, size, layers, 0, GL_DEPTH_COMPONENT,
                 GL_FLOAT, nullptr);
-  gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // one exact comparison
-  gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  // Bilinear percentage-closer filtering: four comparisons weighted (shadow_maps.hpp).
+  gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl.TexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);  // §10.2.2
@@ -93,6 +94,7 @@ ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
   maps.layer.assign(scene.lights.size(), -1);
   maps.lightMatrix.assign(scene.lights.size(), Mat4(1.0));
   maps.lightNearFar.assign(scene.lights.size(), Vec2(0.0));
+  maps.texelWidth.assign(scene.lights.size(), 0.0);
   int directionalCount = 0, cubeCount = 0;
   if (shadows) {
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
@@ -126,12 +128,14 @@ ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
       const Mat4 projection = glm::ortho(-radius, radius, -radius, radius, radius, 3.0 * radius);
       const Mat4 viewport = glm::translate(Mat4(1.0), Vec3(0.5)) * glm::scale(Mat4(1.0), Vec3(0.5));
       maps.lightMatrix[l] = viewport * projection * view;  // (10.2)
+      maps.texelWidth[l] = 2.0 * radius / double(mapSize);
       maps.passes.push_back({maps.directional.id(), maps.layer[l], projection * view});
     } else {
       const double farthest = glm::length(glm::abs(light.position - center)) + radius;
       const double nearPlane = std::max(1e-4 * farthest, 1e-6);
       const double farPlane = farthest * 1.01;
       maps.lightNearFar[l] = Vec2(nearPlane, farPlane);
+      maps.texelWidth[l] = 2.0 / double(mapSize);
       const Mat4 projection = glm::perspective(0.5 * kPi, 1.0, nearPlane, farPlane);  // (5.52)
       for (int face = 0; face < 6; ++face) {
         const Mat4 view =
@@ -161,7 +165,7 @@ void renderShadowMaps(const GlContext& context, GLuint program, const SceneDesc&
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
   gl.Enable(GL_POLYGON_OFFSET_FILL);
-  gl.PolygonOffset(1.0f, 1.0f);  // §10.2.3
+  gl.PolygonOffset(kShadowOffsetFactor, 1.0f);  // §10.2.3
   const ShadowPass pass{gl, u, scene, textures, gpuTextures, geometry};
   for (const ShadowMaps::Pass& p : maps.passes)
     pass.renderLayer(p.texture, p.layer, p.lightProjection);

@@ -2,12 +2,14 @@
 // Shadow maps (§10.2.1): directional lights in layers of a 2D depth array, point and spot lights
 // in a cube-map depth array (a spot light has no cone cutoff in (7.4): it lights a hemisphere;
 // spots with a cone share that path).
-// The main fragment shader compares against them (§10.2.2) instead of tracing shadow rays.
+// The main fragment shader compares against them (§10.2.2) instead of tracing shadow rays,
+// filtered as raster/shadow_filter.hpp says.
 #include <vector>
 
 #include "raster/gl_context.hpp"
 #include "raster/gl_handles.hpp"
 #include "raster/gpu_scene.hpp"
+#include "raster/shadow_filter.hpp"
 
 namespace crossray {
 
@@ -18,6 +20,11 @@ struct ShadowMaps {
   std::vector<int> layer;          // per light: its layer (cube) in its array; -1 without shadows
   std::vector<Mat4> lightMatrix;   // per directional light: world to shadow-map coordinates
   std::vector<Vec2> lightNearFar;  // per point and spot light: its cube's near and far planes
+  // Per light: a texel's width across the light's direction; directional lights in world
+  // units (the box's side over mapSize), point and spot lights per unit distance from the
+  // light (a face spans 90 degrees: 2 / mapSize at the face's centre, less off it); 0 without
+  // shadows.
+  std::vector<double> texelWidth;
   // The depth passes of a frame: one per directional light, six per point and spot light.
   struct Pass {
     GLuint texture;

@@ -437,14 +437,21 @@ objects:
   ASSERT_EQ(on.frame.objectId[c], 1u);
   EXPECT_NEAR(on.frame.rgba[c].r, 0.05, 1e-6);
   EXPECT_GT(off.frame.rgba[c].r, 0.2f);
-  // Every floor pixel lit with shadows on equals the same pixel with shadows off.
-  int lit = 0;
+  // Every floor pixel lies between its shadowed value (ambient only) and its value with
+  // shadows off; the filtered penumbra (raster/shadow_filter.hpp) is a thin band at the
+  // shadow's edge, and every lit pixel (visibility 1) equals the pixel with shadows off.
+  int lit = 0, penumbra = 0;
   for (std::size_t i = 0; i < on.frame.rgba.size(); ++i) {
-    if (on.frame.objectId[i] != 1u || on.frame.rgba[i].r <= 0.06f) continue;
-    EXPECT_EQ(on.frame.rgba[i].r, off.frame.rgba[i].r) << i;
-    ++lit;
+    if (on.frame.objectId[i] != 1u) continue;
+    EXPECT_GE(on.frame.rgba[i].r, 0.05f - 1e-6f) << i;
+    EXPECT_LE(on.frame.rgba[i].r, off.frame.rgba[i].r) << i;
+    if (on.frame.rgba[i].r == off.frame.rgba[i].r)
+      ++lit;
+    else if (on.frame.rgba[i].r > 0.0501f)
+      ++penumbra;
   }
   EXPECT_GT(lit, 1000);
+  EXPECT_LT(penumbra, 60);
 }
 
 // The raster path has no shadows through glass: render.transmissive_shadows: filtered draws
