@@ -23,8 +23,22 @@ void runStage1(const SceneDesc& scene, const SceneTextures& textures,
   RasterOptions ro = options.raster;
   ro.tessellationLevel = override;
   const RasterResult r = rasterScene(scene, textures, ro);
-  result.stage1 = compareStage1(t.frame, r.frame, sceneSamplesTextures(scene), curved);
+  // With shadows, the allowance at shadow edges (check/criteria.hpp): the same tessellation
+  // traced without shadows tells what each edge takes away.
+  std::vector<Vec3> shadowAllowance;
+  int maxShadowRadius = 0;
+  if (scene.settings.shadows) {
+    SceneDesc unshadowedMeshes = meshes;
+    unshadowedMeshes.settings.shadows = false;
+    const TraceResult unshadowed = traceScene(unshadowedMeshes, textures, options.trace);
+    const std::vector<int> radius = shadowEdgeRadius(scene, t.frame, r.shadowTexelWidth);
+    maxShadowRadius = radius.empty() ? 0 : *std::max_element(radius.begin(), radius.end());
+    shadowAllowance = shadowEdgeAllowance(t.frame, unshadowed.frame, radius);
+  }
+  result.stage1 =
+      compareStage1(t.frame, r.frame, sceneSamplesTextures(scene), curved, shadowAllowance);
   result.stage1.triangles = r.triangles;
+  result.stage1.maxShadowRadius = maxShadowRadius;
   if (options.onFrames) options.onFrames({1, result.stage1Level, t.frame, r.frame});
 }
 
@@ -91,7 +105,14 @@ CheckResult checkScene(const SceneDesc& original, const CheckOptions& options) {
   const std::vector<bool> curved = curvedObjects(scene);
   CheckResult result;
   if (options.stage1) runStage1(scene, textures, curved, options, result);
-  if (options.stage2) runStage2(scene, textures, curved, options, result);
+  // Stage 2 judges how the shading error falls with the level; a shadow edge's error does not
+  // fall so (the filtered penumbra keeps its width, the occluder's outline moves by whole
+  // pixels), so stage 2 compares without shadows, which stage 1 has compared.
+  if (options.stage2) {
+    SceneDesc unshadowed = scene;
+    unshadowed.settings.shadows = false;
+    runStage2(unshadowed, textures, curved, options, result);
+  }
   result.pass = (!options.stage1 || result.stage1.pass) && (!options.stage2 || result.stage2.pass);
   return result;
 }

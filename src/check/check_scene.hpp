@@ -27,7 +27,7 @@ struct CheckOptions {
   bool stage1 = true, stage2 = true;
   std::optional<int> tessellation;  // stage 1: every analytic shape's level; else the scene's
   std::vector<int> levels{4, 8, 16, 32, 64};  // stage 2: at least two, increasing
-  bool shadows = false;                       // both pipelines' shadow setting
+  bool shadows = true;                        // stage 1: both pipelines' shadow setting
   TraceOptions trace;
   RasterOptions raster;  // tessellationLevel is set per render; samples 1: pixel centres
   // Called with every compared pair (to keep the images), after its comparison.

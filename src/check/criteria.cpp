@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raster/shadow_filter.hpp"
+#include "scene/camera.hpp"
+
 namespace crossray {
 
 namespace {
@@ -89,10 +92,75 @@ std::vector<bool> curvedObjects(const SceneDesc& scene) {
   return curved;
 }
 
+std::vector<int> shadowEdgeRadius(const SceneDesc& scene, const Frame& trace,
+                                  const std::vector<double>& texelWidth) {
+  const int width = trace.width(), height = trace.height();
+  const Camera camera(scene.camera, width, height);
+  const Mat4 m = camera.projectionMatrix() * camera.viewMatrix();
+  const auto row = [&](int r) { return Vec3(m[0][r], m[1][r], m[2][r]); };
+  const int largest = std::max(width, height);
+  std::vector<int> radius(trace.rgba.size(), 0);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      if (trace.objectId[i] == 0 || !std::isfinite(trace.depth[i])) continue;
+      const Ray ray = camera.generateRay(x + 0.5, y + 0.5);
+      const Vec3 p = ray.origin + double(trace.depth[i]) * glm::normalize(ray.direction);
+      // |J|: pixel = ((ndc.x + 1) w / 2, (1 - ndc.y) h / 2), ndc = clip.xy / clip.w.
+      const Vec4 clip = m * Vec4(p, 1.0);
+      const Vec3 dx = (row(0) - (clip.x / clip.w) * row(3)) * (0.5 * width / clip.w);
+      const Vec3 dy = (row(1) - (clip.y / clip.w) * row(3)) * (0.5 * height / clip.w);
+      const double jacobian = std::sqrt(glm::dot(dx, dx) + glm::dot(dy, dy));
+      const Vec3 n = glm::normalize(Vec3(trace.normal[i]));
+      double rho = 0.0;
+      for (std::size_t l = 0; l < scene.lights.size() && l < texelWidth.size(); ++l) {
+        const LightDesc& light = scene.lights[l];
+        const bool directional = light.type == LightType::Directional;
+        const Vec3 toLight = directional ? -light.direction : light.position - p;
+        const double cosine = glm::dot(n, glm::normalize(toLight));
+        if (cosine <= 0.0 || texelWidth[l] <= 0.0) continue;
+        const double tau = directional ? texelWidth[l] : texelWidth[l] * glm::length(toLight);
+        rho = std::max(rho, kShadowPenumbraTexels * tau * jacobian / cosine);
+      }
+      radius[i] = int(std::clamp(std::ceil(rho), 1.0, double(largest)));
+    }
+  }
+  return radius;
+}
+
+std::vector<Vec3> shadowEdgeAllowance(const Frame& shadowed, const Frame& unshadowed,
+                                      const std::vector<int>& radius) {
+  const int width = shadowed.width(), height = shadowed.height();
+  std::vector<Vec3> taken(shadowed.rgba.size());
+  for (std::size_t i = 0; i < taken.size(); ++i) {
+    taken[i] = Vec3(unshadowed.rgba[i]) - Vec3(shadowed.rgba[i]);
+  }
+  std::vector<Vec3> allowance(taken.size(), Vec3(0.0));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
+      const int r = radius[i];
+      if (r == 0) continue;
+      Vec3 lo(kInfinity), hi(-kInfinity);
+      for (int ny = std::max(y - r, 0); ny <= std::min(y + r, height - 1); ++ny) {
+        for (int nx = std::max(x - r, 0); nx <= std::min(x + r, width - 1); ++nx) {
+          const Vec3& v = taken[std::size_t(ny) * std::size_t(width) + std::size_t(nx)];
+          lo = glm::min(lo, v);
+          hi = glm::max(hi, v);
+        }
+      }
+      allowance[i] = hi - lo;
+    }
+  }
+  return allowance;
+}
+
 Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured,
-                           const std::vector<bool>& curved) {
+                           const std::vector<bool>& curved,
+                           const std::vector<Vec3>& shadowAllowance) {
   Stage1Result s;
   s.textured = textured;
+  s.shadows = !shadowAllowance.empty();
   s.pixels = t.rgba.size();
   s.imageMean = meanValue(t);
   const std::size_t width = std::size_t(t.width());
@@ -105,15 +173,22 @@ Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured,
       ++s.nonFinite;
       continue;
     }
-    const Vec3 allowed =
+    Vec3 allowed =
         textured ? kTextureDetail * localDetail(t, int(i % width), int(i / width)) : Vec3(0.0);
+    if (s.shadows) {
+      allowed += shadowAllowance[i];
+      if (shadowAllowance[i] != Vec3(0.0)) ++s.shadowEdgePixels;
+    }
     const Vec3 difference = glm::abs(Vec3(a) - Vec3(b));
     const Vec3 excess = glm::max(difference - allowed, Vec3(0.0));
     const double e = excess.x + excess.y + excess.z;
     sumDifference += difference.x + difference.y + difference.z;
     const std::uint32_t id = t.objectId[i];
     if (!silhouette[i] && id == r.objectId[i] && id < curved.size() && curved[id]) {
-      sumCurved += difference.x + difference.y + difference.z;
+      // Stage 2 compares without shadows: its floor leaves the shadow edges out.
+      const Vec3 unshadowed =
+          s.shadows ? glm::max(difference - shadowAllowance[i], Vec3(0.0)) : difference;
+      sumCurved += unshadowed.x + unshadowed.y + unshadowed.z;
       ++curvedPixels;
     }
     const double d = std::max({excess.x, excess.y, excess.z});

@@ -33,6 +33,13 @@ inline constexpr double kStage1WithinPercent = 99.5;
 // to what exceeds it. A pixel shifted by a pixel (a broken camera) differs by the whole local
 // detail and still fails (docs/comparison.md).
 inline constexpr double kTextureDetail = 0.25;
+// Shadows (on by default): the tracer's shadow rays are exact, the raster path filters its
+// shadow maps (raster/shadow_filter.hpp), so near a shadow edge a pixel's raster visibility
+// of a light may lie anywhere between lit and shadowed. Within a pixel's shadow-edge radius
+// (shadowEdgeRadius) each channel may therefore also differ by the range of the traced
+// shadowed amount (the unshadowed minus the shadowed trace of the same tessellation) over the
+// pixels within that radius: the light that edge takes away; elsewhere nothing is allowed.
+
 // Stage 2: a second-order approximation's error falls 4x per doubling of the level once the
 // facets are small against the scene's distances. Every judged step must fall by at least
 // kStage2MinFall, and the finest judged step (the asymptotic rate) by kStage2MinRatio.
@@ -61,7 +68,8 @@ struct Stage1Result {
   double meanAbs = 0.0, meanRelative = 0.0;        // off silhouettes: the criterion
   double meanAbsAll = 0.0, meanRelativeAll = 0.0;  // every pixel: for information
   double meanDifferenceAll = 0.0;                  // every pixel, without the textured allowance
-  // The same on stage 2's pixels (curved objects off silhouettes): stage 2's floor.
+  // The same on stage 2's pixels (curved objects off silhouettes), less the shadow-edge
+  // allowance (stage 2 compares without shadows): stage 2's floor.
   double meanDifferenceCurved = 0.0;
   std::uint64_t pixels = 0, silhouettePixels = 0, interiorPixels = 0, withinPixels = 0;
   std::uint64_t silhouetteOver = 0;  // silhouette pixels over the tolerance (information)
@@ -70,7 +78,10 @@ struct Stage1Result {
   int maxX = 0, maxY = 0;
   std::uint64_t nonFinite = 0;
   std::size_t triangles = 0;
-  bool textured = false;  // the textured criteria (kTextureDetail) applied
+  bool textured = false;               // the textured criteria (kTextureDetail) applied
+  bool shadows = false;                // the shadow-edge allowance applied (shadowEdgeAllowance)
+  int maxShadowRadius = 0;             // the largest shadow-edge radius, in pixels
+  std::uint64_t shadowEdgePixels = 0;  // pixels given a shadow-edge allowance
   bool meanOk = false, pixelsOk = false, pass = false;
 };
 
@@ -143,11 +154,38 @@ double meanValue(const Frame& frame);
 // the rate stage 2 judges (docs/comparison.md). Indexed by object id (0: the background).
 std::vector<bool> curvedObjects(const SceneDesc& scene);
 
+// Per pixel of `trace`, the radius in pixels of the window around it that holds every traced
+// shadow edge its raster visibility may be filtered across: a closed-form bound of the
+// penumbra that percentage-closer filtering creates, projected to the image. A point's
+// filtered visibility of light i differs from the exact one only within h =
+// kShadowPenumbraTexels texels of the occluder's edge in the map (raster/shadow_filter.hpp).
+// A texel is tau_i wide across the light (`texelWidth[i]`, RasterResult::shadowTexelWidth:
+// world units for a directional light, times the distance to the light for point and spot
+// lights); on the receiver, whose unit normal N meets the direction L to the light at N.L, a
+// width tau across the light spans at most tau / N.L along the surface; and a length s on the
+// surface at P spans at most s |J| pixels, |J| the Frobenius norm of the Jacobian of P's pixel
+// coordinates (5.52 or 5.58, then the viewport), which bounds its largest stretch. So the
+// edge lies within rho = max_i h tau_i |J| / N.L pixels of the pixel (lights with N.L <= 0 add
+// nothing to it in either pipeline and are left out), and the radius is max(1, ceil(rho)): the
+// traced edge is only seen between two pixel centres, so it is at least the pixel's own
+// neighbours. P is the traced hit (depth along the primary ray), N the traced normal; the
+// radius is at most the image's larger side. 0 for background pixels.
+std::vector<int> shadowEdgeRadius(const SceneDesc& scene, const Frame& trace,
+                                  const std::vector<double>& texelWidth);
+
+// Per pixel and channel, the shadow-edge allowance: the range (largest less smallest) of
+// unshadowed - shadowed over the pixels within radius[i] (a square window, clipped at the
+// border). Both frames trace the same tessellation, the second with shadows off.
+std::vector<Vec3> shadowEdgeAllowance(const Frame& shadowed, const Frame& unshadowed,
+                                      const std::vector<int>& radius);
+
 // Stage 1 on the traced tessellation and the raster frame. textured: allow kTextureDetail
 // times the local detail per channel (above). curved: curvedObjects, for the mean difference
-// on their pixels. Leaves `triangles` 0.
+// on their pixels. shadowAllowance (empty without shadows): shadowEdgeAllowance, added to
+// what each channel may differ by. Leaves `triangles` and maxShadowRadius 0.
 Stage1Result compareStage1(const Frame& trace, const Frame& raster, bool textured,
-                           const std::vector<bool>& curved);
+                           const std::vector<bool>& curved,
+                           const std::vector<Vec3>& shadowAllowance = {});
 
 // One level of stage 2: the exact shapes' frame against the raster frame at that level, over
 // the pixels of the same curved object in both, off silhouettes. Counts the pixels skipped

@@ -153,6 +153,12 @@ void printStage1(const SceneReport& s) {
     std::printf("    (textured: differences counted beyond %s x each channel's local detail)\n",
                 formatNumber(kTextureDetail).c_str());
   }
+  if (r.shadows) {
+    std::printf(
+        "    (shadows: %llu pixels near shadow edges allowed the light the edge takes away, "
+        "within up to %d pixels)\n",
+        static_cast<unsigned long long>(r.shadowEdgePixels), r.maxShadowRadius);
+  }
   if (r.nonFinite)
     std::printf("    %llu pixels NaN or Inf\n", static_cast<unsigned long long>(r.nonFinite));
 }
@@ -277,6 +283,8 @@ nlohmann::ordered_json sceneJson(const SceneReport& s) {
                    {"maxY", r.maxY},
                    {"textured", r.textured},
                    {"textureDetailAllowance", r.textured ? kTextureDetail : 0.0},
+                   {"shadowEdgePixels", r.shadowEdgePixels},
+                   {"maxShadowEdgeRadius", r.maxShadowRadius},
                    {"nonFinite", r.nonFinite}};
   }
   if (s.runStage2) {
@@ -392,7 +400,7 @@ int runCheck(int argc, char** argv) {
   Args args(
       "check", "crossray check SCENE.yaml... [options]",
       "Renders each scene through the ray tracer and the rasterizer in comparison mode\n"
-      "(max depth 0, 1 sample at pixel centres, shadows off unless --shadows on) and\n"
+      "(max depth 0, 1 sample at pixel centres, shadows on unless --shadows off) and\n"
       "compares them. Stage 1 (pipeline agreement): the tracer traces the very\n"
       "tessellation the rasterizer draws; the mean absolute error must be below 1e-4 of\n"
       "the image's mean and 99.5% of the pixels off silhouettes within 1e-3. Stage 2\n"
@@ -415,9 +423,10 @@ int runCheck(int argc, char** argv) {
            "each scene's aspect ratio (rounded, halves up)"},
           {"height", "N", "override the film height; alone, the width keeps the aspect ratio"},
           {"shadows", "on|off",
-           "shadow setting of both pipelines (default off: shadow "
-           "maps and shadow rays differ at shadow edges)"},
-          {"shadow-map-size", "N", "raster shadow-map side with --shadows on (default 2048)"},
+           "stage 1's shadow setting of both pipelines (default on: it allows the filtered "
+           "shadow maps' penumbra at shadow edges, derived from the map size); stage 2 "
+           "compares without shadows"},
+          {"shadow-map-size", "N", "raster shadow-map side with shadows on (default 2048)"},
           {"threads", "N",
            "threads of both pipelines (default 0: every hardware thread); the images do "
            "not change"},
@@ -442,7 +451,7 @@ int runCheck(int argc, char** argv) {
   const FilmSizeRequest filmSize = args.filmSize();
   const int threads = args.threads();
   const auto shadowMapSize = args.intValue("shadow-map-size", 1, 65536);
-  bool shadows = false;
+  bool shadows = true;
   if (const auto s = args.value("shadows")) {
     if (*s != "on" && *s != "off")
       throw UsageError("check: --shadows must be on or off, got '" + *s + "'");

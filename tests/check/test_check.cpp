@@ -13,6 +13,7 @@
 
 #include "check/check_scene.hpp"
 #include "check/criteria.hpp"
+#include "raster/shadow_filter.hpp"
 #include "scene/scene_loader.hpp"
 #include "trace/render.hpp"
 
@@ -115,6 +116,94 @@ TEST(Criteria, TexturedScenesAllowAQuarterOfTheLocalDetail) {
   const Stage1Result plain = compareStage1(trace, raster, false, {false, false});
   EXPECT_FALSE(plain.pass);
   EXPECT_NEAR(plain.meanAbs, 0.04, 1e-6);
+}
+
+// An orthographic camera looking straight down on a floor (100 x 100 pixels over 2 x 2 world
+// units: 50 pixels a unit along each image axis, so |J| = 50 sqrt(2)), every pixel a floor
+// point at depth 1 with normal +y.
+SceneDesc topDownScene(const std::string& light) {
+  return loadSceneFromString(R"(
+camera:
+  projection: orthographic
+  ortho_width: 2
+  eye: [0, 1, 0]
+  look_at: [0, 0, 0]
+  up: [0, 0, -1]
+film: {width: 100, height: 100}
+lights:
+)" + light + R"(
+objects:
+  - {shape: rectangle, width: 2, height: 2, transform: [rotate: {axis: [1, 0, 0], angle: -90}]}
+)",
+                             "top_down.yaml");
+}
+
+Frame floorFrame() {
+  Frame f = uniformFrame(100, 100, Vec3f(0.5f), 1);
+  for (std::size_t i = 0; i < f.rgba.size(); ++i) {
+    f.depth[i] = 1.0f;
+    f.normal[i] = Vec3f(0.0f, 1.0f, 0.0f);
+  }
+  return f;
+}
+
+TEST(Criteria, ShadowEdgeRadiusIsThePenumbraProjectedToPixels) {
+  const Frame f = floorFrame();
+  // Directional light straight down, texels 0.1 wide: rho = h tau |J| / N.L with h = 2 texels
+  // (kShadowPenumbraTexels: 3 texels of ramp, half a texel of rasterization): 2 x 0.1 x 50
+  // sqrt(2) = 14.1, so 15 pixels.
+  EXPECT_EQ(kShadowPenumbraTexels, 2.0);
+  const SceneDesc down = topDownScene("  - {type: directional, direction: [0, -1, 0]}\n");
+  std::vector<int> radius = shadowEdgeRadius(down, f, {0.1});
+  EXPECT_EQ(radius[f.index(50, 50)], 15);
+  EXPECT_EQ(radius[f.index(0, 99)], 15);
+  // From the map's size: a 2048-texel map over a box of side 2 has texels 2 / 2048 wide,
+  // rho = 0.14: the pixel's neighbours (1); a 64-texel map, 4.4: 5 pixels.
+  EXPECT_EQ(shadowEdgeRadius(down, f, {2.0 / 2048.0})[f.index(50, 50)], 1);
+  EXPECT_EQ(shadowEdgeRadius(down, f, {2.0 / 64.0})[f.index(50, 50)], 5);
+  // At 60 degrees from the normal (N.L = 1/2) the penumbra is twice as long on the floor: 29.
+  const SceneDesc slanted =
+      topDownScene("  - {type: directional, direction: [0, -0.5, -0.8660254037844386]}\n");
+  EXPECT_EQ(shadowEdgeRadius(slanted, f, {0.1})[f.index(50, 50)], 29);
+  // A light from below reaches nothing: only the pixel's neighbours.
+  const SceneDesc below = topDownScene("  - {type: directional, direction: [0, 1, 0]}\n");
+  EXPECT_EQ(shadowEdgeRadius(below, f, {0.1})[f.index(50, 50)], 1);
+  // A point light 4 above the floor point under it: tau = 0.01 x 4, rho = 5.66, so 6.
+  const SceneDesc point = topDownScene("  - {type: point, position: [0, 4, 0]}\n");
+  EXPECT_EQ(shadowEdgeRadius(point, f, {0.01})[f.index(50, 50)], 6);
+  // The background has no radius.
+  Frame empty = f;
+  empty.objectId[empty.index(3, 3)] = 0;
+  EXPECT_EQ(shadowEdgeRadius(down, empty, {0.1})[empty.index(3, 3)], 0);
+}
+
+TEST(Criteria, ShadowEdgeAllowanceIsWhatTheEdgeTakesAwayWithinTheRadius) {
+  // Unshadowed 0.5 everywhere; shadowed 0.1 left of column 4 (the edge takes 0.4 away).
+  const Frame unshadowed = uniformFrame(10, 3, Vec3f(0.5f), 1);
+  Frame shadowed = unshadowed;
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 4; ++x) shadowed.rgba[shadowed.index(x, y)] = Vec4f(Vec3f(0.1f), 1.0f);
+  }
+  const std::vector<int> radius(30, 2);
+  const std::vector<Vec3> a = shadowEdgeAllowance(shadowed, unshadowed, radius);
+  for (int x = 0; x < 10; ++x) {
+    // Columns 2 to 5 see both sides of the edge within 2 pixels.
+    const double expected = x >= 2 && x <= 5 ? 0.5 - 0.1 : 0.0;
+    EXPECT_NEAR(a[std::size_t(10 + x)].g, expected, 1e-6) << x;
+  }
+  // A raster that filters the edge: column 3 half lit, column 4 a quarter shadowed. Allowed
+  // with the allowance, a failure without it.
+  Frame raster = shadowed;
+  for (int y = 0; y < 3; ++y) {
+    raster.rgba[raster.index(3, y)] = Vec4f(Vec3f(0.3f), 1.0f);
+    raster.rgba[raster.index(4, y)] = Vec4f(Vec3f(0.4f), 1.0f);
+  }
+  const Stage1Result with = compareStage1(shadowed, raster, false, {false, false}, a);
+  EXPECT_TRUE(with.shadows);
+  EXPECT_TRUE(with.pass);
+  EXPECT_EQ(with.meanAbs, 0.0);
+  EXPECT_EQ(with.shadowEdgePixels, 12u);
+  EXPECT_FALSE(compareStage1(shadowed, raster, false, {false, false}).pass);
 }
 
 TEST(Criteria, StageTwoLevelComparesOnlyCurvedObjectsOffSilhouettes) {
@@ -323,9 +412,10 @@ struct Stage1Frames {
   Frame trace, raster;
 };
 
-Stage1Frames stage1(const SceneDesc& scene) {
+Stage1Frames stage1(const SceneDesc& scene, bool shadows = true) {
   CheckOptions options;
   options.stage2 = false;
+  options.shadows = shadows;
   Stage1Frames out;
   options.onFrames = [&](const CheckFrames& f) {
     out.trace = f.trace;
@@ -350,6 +440,50 @@ TEST(CheckScene, StageOnePassesOnShippedScenes) {
     EXPECT_EQ(s.trace.width(), 96) << name;
     EXPECT_TRUE(s.result.stage2.levels.empty()) << name;  // stage 1 only
   }
+}
+
+// check compares shadows by default: a sphere's shadow on a floor, filtered in the raster
+// path, passes stage 1 with the shadow-edge allowance, whose radius comes from the map's size.
+TEST(CheckScene, ComparesShadowsByDefaultWithinTheFilteredPenumbra) {
+  EXPECT_TRUE(CheckOptions{}.shadows);
+  const SceneDesc scene = loadSceneFromString(R"(
+camera: {eye: [0, 6, 6], look_at: [0, 0, 0], up: [0, 1, 0], horizontal_fov: 50}
+film: {width: 96, height: 72}
+ambient: 0.1
+lights:
+  - {type: directional, direction: [0, -1, 0]}
+  - {type: point, position: [2, 5, 1], color: 0.5}
+materials:
+  matte: {diffuse: 0.5, specular: 0}
+objects:
+  - {shape: rectangle, width: 10, height: 10, material: matte,
+     transform: [rotate: {axis: [1, 0, 0], angle: -90}]}
+  - {shape: sphere, radius: 1, material: matte, transform: [translate: [0, 2, 0]]}
+)",
+                                              "shadowed.yaml");
+  CheckOptions options;
+  options.stage2 = false;
+  Frame trace, raster;
+  options.onFrames = [&](const CheckFrames& f) {
+    trace = f.trace;
+    raster = f.raster;
+  };
+  const CheckResult fine = checkScene(scene, options);
+  EXPECT_TRUE(fine.pass);
+  EXPECT_TRUE(fine.stage1.shadows);
+  EXPECT_GT(fine.stage1.shadowEdgePixels, 20u);
+  // The pipelines do differ at the shadow edges: without the allowance stage 1 fails.
+  EXPECT_FALSE(compareStage1(trace, raster, false, curvedObjects(scene)).pass);
+  // A coarser map widens the penumbra, and the band allowed with it (the largest radius is
+  // the image's side in both: the sphere's terminator, where N.L reaches 0).
+  options.raster.shadowMapSize = 128;
+  const CheckResult coarse = checkScene(scene, options);
+  EXPECT_TRUE(coarse.pass);
+  EXPECT_GT(coarse.stage1.shadowEdgePixels, fine.stage1.shadowEdgePixels + 200);
+  options.shadows = false;
+  const CheckResult off = checkScene(scene, options);
+  EXPECT_FALSE(off.stage1.shadows);
+  EXPECT_EQ(off.stage1.shadowEdgePixels, 0u);
 }
 
 // The shipped scene with its Blinn-Phong highlights made Phong's (7.7): both pipelines shade
@@ -395,7 +529,9 @@ objects:
   - {shape: sphere, material: shiny}
 )",
                                               "axis_sphere.yaml");
-  const Stage1Frames s = stage1(scene);
+  // Without shadows: the sphere's own outline in the shadow map filters its terminator, which
+  // the traced image has no shadow edge for (measured: 3 pixels up to 1.9e-3 there).
+  const Stage1Frames s = stage1(scene, false);
   const Stage1Result& r = s.result.stage1;
   EXPECT_TRUE(s.result.pass);
   EXPECT_EQ(r.withinPixels, r.interiorPixels);  // measured: max abs 2.6e-6

@@ -93,7 +93,10 @@ TEST(CheckCli, StageOneJsonOnShippedScenes) {
                                                       "maxY",
                                                       "textured",
                                                       "textureDetailAllowance",
+                                                      "shadowEdgePixels",
+                                                      "maxShadowEdgeRadius",
                                                       "nonFinite"}));
+    EXPECT_EQ(scene["shadows"], true);  // the default
     EXPECT_EQ(stage1["pass"], true);
     EXPECT_EQ(stage1["meanRelativeLimit"].get<double>(), 1e-4);
     EXPECT_EQ(stage1["pixels"], 96 * 72);
