@@ -41,6 +41,9 @@ struct RasterResult {
   // The recursion the image shows: 1 when mirrors reflect (the environment, or the scene in
   // planar mirrors) with the scene's max depth above 0, else 0.
   int maxDepth = 0;
+  // Per light: its shadow map's texel width across the light (world units for directional
+  // lights, per unit distance for point and spot lights; 0 without shadows: shadow_maps.hpp).
+  std::vector<double> shadowTexelWidth;
   // When rasterScene loads the textures: those replaced by the fallback, NaN texels.
   std::vector<std::string> warnings;
 };
