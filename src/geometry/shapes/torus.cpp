@@ -69,11 +69,15 @@ struct Piece {
 };
 
 Piece bernstein(const Quartic& q, double u0, double w) {
-  // Taylor coefficients at u0, scaled by w^k.
-  const double a0 = q.value(u0);
-  const double a1 = (((4.0 * u0 + 3.0 * q.b) * u0 + 2.0 * q.c) * u0 + q.d) * w;
-  const double a2 = ((6.0 * u0 + 3.0 * q.b) * u0 + q.c) * w * w;
-  const double a3 = (4.0 * u0 + q.b) * w * w * w;
+  // Taylor coefficients at u0, scaled by w^k. At u0 = 0, where every ray's search begins,
+  // they are q's own: the same values without Horner's chain of dependent operations.
+  double a0 = q.e, a1 = q.d * w, a2 = q.c * w * w, a3 = q.b * w * w * w;
+  if (u0 != 0.0) {
+    a0 = q.value(u0);
+    a1 = (((4.0 * u0 + 3.0 * q.b) * u0 + 2.0 * q.c) * u0 + q.d) * w;
+    a2 = ((6.0 * u0 + 3.0 * q.b) * u0 + q.c) * w * w;
+    a3 = (4.0 * u0 + q.b) * w * w * w;
+  }
   const double a4 = w * w * w * w;
   return {{a0, a0 + 0.25 * a1, a0 + 0.5 * a1 + a2 / 6.0, a0 + 0.75 * a1 + 0.5 * a2 + 0.25 * a3,
            a0 + a1 + a2 + a3 + a4},
@@ -96,10 +100,13 @@ void split(const Piece p, Piece& left, Piece& right) {  // p by value: left may 
 
 // Where the first root of q lies: in [lo, hi], q having the sign of the ray's start
 // (`outside`: q > 0 there) at lo and the other at hi; or, for a touch (a double root within
-// rounding), exactly at lo = hi.
+// rounding), exactly at lo = hi. `isolated`: [lo, hi] is a piece with one sign change, whose
+// control values are `beta`.
 struct Bracket {
   double lo, hi;
   bool outside;
+  bool isolated;
+  double beta[5];
 };
 
 // The first root of q in [u0, u0 + w] (q's roots are the ray's crossings of the torus in
@@ -138,11 +145,11 @@ bool firstRoot(const Quartic& q, double u0, double w, Bracket& bracket) {
     if (same == 5) {
       next = true;
     } else if (same + other == 5 && changes == 1) {
-      bracket = {lo, hi, outside};
+      bracket = {lo, hi, outside, true, {beta[0], beta[1], beta[2], beta[3], beta[4]}};
       return true;
     } else if (piece.w <= smallest || depth == 64) {
       if (sign * beta[4] < -tolerance) {  // crossed by the end of the piece
-        bracket = {lo, hi, outside};
+        bracket = {lo, hi, outside, false, {}};
         return true;
       }
       // Newton on q' toward the extremum, from the middle of the piece.
@@ -158,11 +165,11 @@ bool firstRoot(const Quartic& q, double u0, double w, Bracket& bracket) {
       const double extremum = value - 0.5 * d1 * d1 / d2;
       if (vertex >= lo - 0.5 * piece.w && vertex <= hi + 0.5 * piece.w) {
         if (std::abs(extremum) <= q.roundingBound(vertex)) {
-          bracket = {vertex, vertex, outside};
+          bracket = {vertex, vertex, outside, false, {}};
           return true;
         }
         if (sign * extremum < 0.0) {  // dips through zero: the first of the two roots
-          bracket = {lo, std::max(lo, std::min(vertex, hi)), outside};
+          bracket = {lo, std::max(lo, std::min(vertex, hi)), outside, false, {}};
           return true;
         }
       }
@@ -178,24 +185,43 @@ bool firstRoot(const Quartic& q, double u0, double w, Bracket& bracket) {
   }
 }
 
-// The root in a bracket: Newton (6.35) from the secant's root, kept inside the bracket by
-// bisecting where a step would leave it, until a step is below 1e-13 of the torus's size.
+// The root in a bracket: Halley's method (Newton's (6.35) with q'' added, cubic convergence)
+// from the control polygon's crossing, kept inside the bracket by bisecting where a step would
+// leave it. Newton's error after a step h is about |q'' / (2 q')| h^2 (Halley's is smaller), so
+// it stops once that is below 2e-13 of the torus's size, without the extra step that would
+// only confirm it.
 double solveInBracket(const Quartic& q, const Bracket& bracket, double scale) {
   if (bracket.lo == bracket.hi) return bracket.lo;
   double lo = bracket.lo, hi = bracket.hi;
-  const double qLo = q.value(lo), qHi = q.value(hi);
-  double u = lo - qLo * (hi - lo) / (qHi - qLo);
-  if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);  // also NaN
+  double u = 0.5 * (lo + hi);
+  if (bracket.isolated) {
+    // The control polygon's crossing of zero, which subdivision brings to q's root
+    // quadratically: closer than the chord's.
+    const double* beta = bracket.beta;
+    for (int i = 0; i < 4; ++i) {
+      if ((beta[i] > 0.0) != (beta[i + 1] > 0.0)) {
+        u = lo + 0.25 * (i + beta[i] / (beta[i] - beta[i + 1])) * (hi - lo);
+        break;
+      }
+    }
+    if (!(u > lo && u < hi)) u = 0.5 * (lo + hi);  // also NaN
+  }
+  const double tolerance = 2e-13 * scale;
   for (int i = 0; i < 100; ++i) {
     const double value = q.value(u);
     if (value == 0.0) return u;
     ((value > 0.0) == bracket.outside ? lo : hi) = u;
     const double slope = ((4.0 * u + 3.0 * q.b) * u + 2.0 * q.c) * u + q.d;
-    double next = u - value / slope;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const double step = next - u;
+    const double curvature = (12.0 * u + 6.0 * q.b) * u + 2.0 * q.c;
+    const double step = 2.0 * value * slope / (2.0 * slope * slope - value * curvature);  // Halley
+    const double next = u - step;
+    if (!(next > lo && next < hi)) {
+      u = 0.5 * (lo + hi);
+      if (!(lo < u && u < hi)) break;
+      continue;
+    }
     u = next;
-    if (std::abs(step) <= 1e-13 * scale || !(lo < u && u < hi)) break;
+    if (std::abs(curvature) * step * step <= tolerance * std::abs(slope)) break;
   }
   return u;
 }
