@@ -221,7 +221,14 @@ double solveInBracket(const Quartic& q, const Bracket& bracket, double scale) {
       continue;
     }
     u = next;
-    if (std::abs(curvature) * step * step <= tolerance * std::abs(slope)) break;
+    // Halley's error after a step h is about (K^2 + |q'''/(6 q')|) |h|^3, K = |q''/(2 q')|:
+    // times 4 q'^2, without a division.
+    const double third = 24.0 * u + 6.0 * q.b;
+    const double h = std::abs(step);
+    if (h * h * h * (curvature * curvature + (2.0 / 3.0) * std::abs(third * slope)) <=
+        4.0 * tolerance * slope * slope) {
+      break;
+    }
   }
   return u;
 }
