@@ -187,9 +187,8 @@ bool firstRoot(const Quartic& q, double u0, double w, Bracket& bracket) {
 
 // The root in a bracket: Halley's method (Newton's (6.35) with q'' added, cubic convergence)
 // from the control polygon's crossing, kept inside the bracket by bisecting where a step would
-// leave it. Newton's error after a step h is about |q'' / (2 q')| h^2 (Halley's is smaller), so
-// it stops once that is below 2e-13 of the torus's size, without the extra step that would
-// only confirm it.
+// leave it. It stops once the error its last step leaves (estimated below) is under 2e-13 of
+// the torus's size, without the extra step that would only confirm it.
 double solveInBracket(const Quartic& q, const Bracket& bracket, double scale) {
   if (bracket.lo == bracket.hi) return bracket.lo;
   double lo = bracket.lo, hi = bracket.hi;
