@@ -28,20 +28,52 @@ void runStage1(const SceneDesc& scene, const SceneTextures& textures,
   if (options.onFrames) options.onFrames({1, result.stage1Level, t.frame, r.frame});
 }
 
-// Stage 2: the exact shapes against the rasterizer's tessellation at each level.
-void runStage2(const SceneDesc& scene, const SceneTextures& textures,
-               const std::vector<bool>& curved, const CheckOptions& options, CheckResult& result) {
-  Stage2Result& stage2 = result.stage2;
+// The scene with its film k times the size along x and y: k x k samples per pixel on a regular
+// grid once box-filtered (boxDownsample). The camera keeps its field of view.
+SceneDesc supersampled(const SceneDesc& scene, int k) {
+  SceneDesc fine = scene;
+  fine.film.width *= k;
+  fine.film.height *= k;
+  return fine;
+}
+
+Frame filtered(Frame frame, int k) { return k == 1 ? frame : boxDownsample(frame, k); }
+
+// The scenes of one stage 2 series: `trace` through the tracer, `raster` (the same scene, but
+// for a deliberate difference in a test) through the rasterizer, each with its textures.
+struct SeriesScenes {
+  const SceneDesc& trace;
+  const SceneTextures& traceTextures;
+  const SceneDesc& raster;
+  const SceneTextures& rasterTextures;
+};
+
+// One series of stage 2 on the objects `curved`: the exact shapes against the rasterizer's
+// tessellation at each level, both at stage2.supersampling samples per pixel. The floor is
+// kStage2Stage1Margin times `difference` (the untextured series: stage 1's mean difference on
+// its pixels); the textured series measures the difference itself and judges steps over
+// kStage2TexturedMargin times it. Either floor is at least kStage2Floor of the image mean.
+void runSeries(const SeriesScenes& scenes, const std::vector<bool>& curved,
+               const CheckOptions& options, bool textured, double difference,
+               Stage2Result& stage2) {
+  const SceneDesc& scene = scenes.trace;
+  const SceneTextures& textures = scenes.traceTextures;
   stage2.skipped = std::find(curved.begin(), curved.end(), true) == curved.end();
   if (stage2.skipped) return;
-  const TraceResult t = traceScene(scene, textures, options.trace);
-  stage2.imageMean = meanValue(t.frame);
-  // Below the pipelines' own disagreement on one tessellation (stage 1's mean difference on
-  // the same pixels, times kStage2Stage1Margin: a textured scene's residual does not fall
-  // with the level) the rate is not judged.
-  stage2.floor =
-      std::max(kStage2Floor * stage2.imageMean,
-               options.stage1 ? kStage2Stage1Margin * result.stage1.meanDifferenceCurved : 0.0);
+  const int k = stage2.supersampling;
+  const SceneDesc fine = supersampled(scene, k);
+  const Frame trace = filtered(traceScene(fine, textures, options.trace).frame, k);
+  stage2.imageMean = meanValue(trace);
+  // The textured series measures the pipelines' difference itself: the tracer on the finest
+  // tessellation against the rasterizer's finest frame, at the same samples.
+  std::optional<Frame> tessellated;
+  if (textured) {
+    const SceneDesc meshes =
+        tessellateAnalyticShapes(fine, [&](const SceneDesc& s, const ObjectDesc& o) {
+          return tessellationLevelFor(s, o, options.levels.back());
+        });
+    tessellated = filtered(traceScene(meshes, textures, options.trace).frame, k);
+  }
   for (std::uint32_t id = 1; id < curved.size(); ++id) {
     if (!curved[id]) continue;
     Stage2Object object;
@@ -52,9 +84,10 @@ void runStage2(const SceneDesc& scene, const SceneTextures& textures,
   for (int level : options.levels) {
     RasterOptions ro = options.raster;
     ro.tessellationLevel = level;
-    const RasterResult r = rasterScene(scene, textures, ro);
+    const RasterResult r = rasterScene(supersampled(scenes.raster, k), scenes.rasterTextures, ro);
+    const Frame raster = filtered(r.frame, k);
     std::vector<Stage2Level> byObject;
-    Stage2Level row = compareStage2Level(t.frame, r.frame, curved, stage2.nonFinite, &byObject);
+    Stage2Level row = compareStage2Level(trace, raster, curved, stage2.nonFinite, &byObject);
     row.level = level;
     row.triangles = r.triangles;
     stage2.levels.push_back(row);
@@ -63,8 +96,15 @@ void runStage2(const SceneDesc& scene, const SceneTextures& textures,
       own.level = level;
       object.levels.push_back(own);
     }
-    if (options.onFrames) options.onFrames({2, level, t.frame, r.frame});
+    if (tessellated && level == options.levels.back()) {
+      std::uint64_t nonFinite = 0;  // counted by the series' own comparison
+      difference = compareStage2Level(*tessellated, raster, curved, nonFinite).meanAbs;
+    }
+    if (options.onFrames) options.onFrames({2, level, trace, raster, textured});
   }
+  stage2.filterDifference = difference;
+  stage2.floor = std::max(kStage2Floor * stage2.imageMean,
+                          (textured ? kStage2TexturedMargin : kStage2Stage1Margin) * difference);
   // Objects out of view (no pixel at any level) say nothing: they are not listed.
   stage2.objects.erase(std::remove_if(stage2.objects.begin(), stage2.objects.end(),
                                       [](const Stage2Object& o) {
@@ -76,24 +116,56 @@ void runStage2(const SceneDesc& scene, const SceneTextures& textures,
   judgeStage2(stage2);
 }
 
-}  // namespace
+// Stage 2: the untextured curved objects at one sample per pixel, below the pipelines' own
+// disagreement on one tessellation (stage 1's mean difference on the same pixels); the
+// textured ones supersampled (kStage2Supersampling), below the same disagreement measured at
+// those samples.
+void runStage2(const SceneDesc& scene, const SceneTextures& textures,
+               const std::vector<bool>& curved, const CheckOptions& options, CheckResult& result) {
+  const SeriesScenes scenes{scene, textures, scene, textures};
+  runSeries(scenes, curved, options, false,
+            options.stage1 ? result.stage1.meanDifferenceCurved : 0.0, result.stage2);
+  result.stage2Textured.supersampling = kStage2Supersampling;
+  runSeries(scenes, curvedObjects(scene, true), options, true, 0.0, result.stage2Textured);
+}
 
-CheckResult checkScene(const SceneDesc& original, const CheckOptions& options) {
-  // Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md).
+// Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md).
+SceneDesc comparisonScene(const SceneDesc& original, const CheckOptions& options) {
   SceneDesc scene = original;
   scene.settings.maxDepth = 0;
   scene.settings.shadows = options.shadows;
   // Shadows through glass are tracer-only transport, as the secondary rays are.
   scene.settings.transmissiveShadows = TransmissiveShadows::Opaque;
   scene.film.samplesPerPixel = 1;  // the tracer's; the raster path's is options.raster.samples
+  return scene;
+}
+
+}  // namespace
+
+CheckResult checkScene(const SceneDesc& original, const CheckOptions& options) {
+  const SceneDesc scene = comparisonScene(original, options);
   TextureLibrary library;
   const SceneTextures textures(scene, library);
   const std::vector<bool> curved = curvedObjects(scene);
   CheckResult result;
   if (options.stage1) runStage1(scene, textures, curved, options, result);
   if (options.stage2) runStage2(scene, textures, curved, options, result);
-  result.pass = (!options.stage1 || result.stage1.pass) && (!options.stage2 || result.stage2.pass);
+  result.pass = (!options.stage1 || result.stage1.pass) &&
+                (!options.stage2 || (result.stage2.pass && result.stage2Textured.pass));
   return result;
+}
+
+Stage2Result checkTexturedSeries(const SceneDesc& traced, const SceneDesc& rastered,
+                                 const CheckOptions& options) {
+  const SceneDesc trace = comparisonScene(traced, options);
+  const SceneDesc raster = comparisonScene(rastered, options);
+  TextureLibrary library;
+  const SceneTextures traceTextures(trace, library), rasterTextures(raster, library);
+  Stage2Result stage2;
+  stage2.supersampling = kStage2Supersampling;
+  runSeries({trace, traceTextures, raster, rasterTextures}, curvedObjects(trace, true), options,
+            true, 0.0, stage2);
+  return stage2;
 }
 
 }  // namespace crossray

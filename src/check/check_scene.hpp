@@ -21,6 +21,7 @@ struct CheckFrames {
   int level = 0;
   const Frame& trace;
   const Frame& raster;
+  bool textured = false;  // stage 2's textured series (supersampled, box-filtered)
 };
 
 struct CheckOptions {
@@ -35,14 +36,22 @@ struct CheckOptions {
 };
 
 struct CheckResult {
-  int stage1Level = 0;  // the level of stage 1 (per-object levels may differ)
-  Stage1Result stage1;  // when options.stage1
-  Stage2Result stage2;  // when options.stage2
-  bool pass = false;    // every stage run passed
+  int stage1Level = 0;          // the level of stage 1 (per-object levels may differ)
+  Stage1Result stage1;          // when options.stage1
+  Stage2Result stage2;          // when options.stage2: the untextured curved objects
+  Stage2Result stage2Textured;  // when options.stage2: the textured ones (supersampled)
+  bool pass = false;            // every stage run passed
 };
 
 // Throws InputError for a scene these pipelines cannot render (too many lights for the
 // raster path, a bad level) and whatever onFrames throws.
 CheckResult checkScene(const SceneDesc& scene, const CheckOptions& options);
+
+// Stage 2's textured series alone (checkScene's stage2Textured), with `traced` through the ray
+// tracer and `rastered` through the rasterizer: checkScene passes one scene as both; a test
+// passes two that differ on purpose (the same objects and materials, a map moved in one) to
+// show that the series fails.
+Stage2Result checkTexturedSeries(const SceneDesc& traced, const SceneDesc& rastered,
+                                 const CheckOptions& options);
 
 }  // namespace crossray

@@ -75,18 +75,41 @@ bool shadingIgnoresSurface(const MaterialDesc& m) {
 
 }  // namespace
 
-std::vector<bool> curvedObjects(const SceneDesc& scene) {
+std::vector<bool> curvedObjects(const SceneDesc& scene, bool textured) {
   std::vector<bool> curved(scene.objects.size() + 1, false);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDesc& o = scene.objects[i];
     const ShapePtr& shape = o.shape;
     const MaterialDesc& material = scene.materials[o.material];
-    if (!shape || material.hasMaps() || shadingIgnoresSurface(material)) continue;
+    if (!shape || material.hasMaps() != textured || shadingIgnoresSurface(material)) continue;
     const TriangleMesh coarse = shape->tessellate(4);
     curved[i + 1] =
         shape->tessellate(2).triangleCount() != coarse.triangleCount() && hasCurvedSurface(coarse);
   }
   return curved;
+}
+
+Frame boxDownsample(const Frame& fine, int k) {
+  const int width = fine.width() / k, height = fine.height() / k;
+  Frame frame(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      Vec4 sum(0.0);
+      const std::uint32_t first = fine.objectId[fine.index(x * k, y * k)];
+      std::uint32_t id = first;
+      for (int sy = 0; sy < k; ++sy) {
+        for (int sx = 0; sx < k; ++sx) {
+          const std::size_t j = fine.index(x * k + sx, y * k + sy);
+          sum += Vec4(fine.rgba[j]);
+          if (fine.objectId[j] != first) id = kMixedObjectId;
+        }
+      }
+      const std::size_t i = frame.index(x, y);
+      frame.rgba[i] = Vec4f(sum / double(k * k));
+      frame.objectId[i] = id;
+    }
+  }
+  return frame;
 }
 
 Stage1Result compareStage1(const Frame& t, const Frame& r, bool textured,

@@ -55,6 +55,25 @@ inline constexpr double kStage2Stage1Margin = 3.0;
 inline constexpr int kStage2MinJudgedSteps = 2;
 inline constexpr int kStage2ObjectFinestSteps = 2;
 inline constexpr std::uint64_t kStage2MinObjectPixels = 64;
+// Textured curved objects (stage 2's textured series): a 1-sample image of a textured surface
+// differs between the pipelines by texture filtering (llvmpipe's level-of-detail approximation,
+// kTextureDetail), which does not fall with the level and is far over the tessellation error
+// at pixel scale. Both pipelines therefore render the textured series at kStage2Supersampling x
+// kStage2Supersampling samples per pixel (the film that many times larger: each sample's
+// footprint, and the MIP level it selects, shrinks with it, so the box-filtered pixel tends to
+// the texture's integral over the pixel) on the same regular grid, box-filtered to the check's
+// size. Filtering differences then cover only the fraction of a pixel near the texture's
+// detail (about 1 / kStage2Supersampling of it), while the tessellation error (the uv and the
+// normal moved by O(h^2)) stays as it is, and the series is judged as the untextured one.
+inline constexpr int kStage2Supersampling = 4;
+// The textured series' floor: its steps are judged while the previous level's error E is over
+// kStage2TexturedMargin times the pipelines' own mean difference d on one tessellation (the
+// finest level, at those samples). That difference adds to the tessellation error instead of
+// falling with it, so a second-order step from E falls to at most E / 4 + d: with E >= 12 d,
+// that is E / 3 at most, and a judged step that misses kStage2MinRatio is the tessellation's
+// own. (Measured at 160 x 120: d = 4.4e-5 on checker_plane.yaml's ball, whose step from
+// level 32, 2.3e-4 = 5.3 d, falls only 2.4x.)
+inline constexpr double kStage2TexturedMargin = 12.0;
 
 struct Stage1Result {
   double imageMean = 0.0;
@@ -112,7 +131,12 @@ struct Stage2Object {
 };
 
 struct Stage2Result {
-  bool skipped = false;  // no untextured curved analytic shape in the scene
+  bool skipped = false;  // no curved analytic shape of this series in the scene
+  // Samples per pixel along x and y of both pipelines' frames (1, or kStage2Supersampling for
+  // the textured series), and the pipelines' own mean difference on one tessellation (the
+  // finest level) on the series' pixels, which sets the floor.
+  int supersampling = 1;
+  double filterDifference = 0.0;
   double imageMean = 0.0;
   double floor = 0.0;                 // previous errors at or below it are not judged
   std::vector<Stage2Level> levels;    // every curved object's pixels together
@@ -137,11 +161,20 @@ double meanValue(const Frame& frame);
 // only their pixels measure the tessellation error. So are objects whose shading does not
 // depend on the surface (a Blinn-Phong or Phong material with no diffuse and no specular
 // colour: its emission alone, (7.22)): their error is the same at every level, as a disk's.
-// Textured ones are left out:
-// their error is dominated by texture filtering, which does not fall with the level
-// (llvmpipe's level-of-detail approximation, stage 1's textured allowance), so it would hide
-// the rate stage 2 judges (docs/comparison.md). Indexed by object id (0: the background).
-std::vector<bool> curvedObjects(const SceneDesc& scene);
+// `textured` selects the objects whose material has maps (stage 2's supersampled series,
+// kStage2Supersampling) or those without (the 1-sample series): a textured object's 1-sample
+// error is dominated by texture filtering, which would hide the rate stage 2 judges
+// (docs/comparison.md). Indexed by object id (0: the background).
+std::vector<bool> curvedObjects(const SceneDesc& scene, bool textured = false);
+
+// The object id of a box-filtered pixel whose samples hit different objects: no object's, so
+// the pixel and its neighbours are on a silhouette.
+inline constexpr std::uint32_t kMixedObjectId = 0xffffffffu;
+
+// `fine` (its film `k` times the size along x and y) box-filtered to k x k samples per pixel:
+// the mean RGBA of each pixel's samples, their object id when they all agree, else
+// kMixedObjectId. The other layers are left as a missed pixel's.
+Frame boxDownsample(const Frame& fine, int k);
 
 // Stage 1 on the traced tessellation and the raster frame. textured: allow kTextureDetail
 // times the local detail per channel (above). curved: curvedObjects, for the mean difference

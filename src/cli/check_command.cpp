@@ -121,11 +121,12 @@ void keepFrames(const CheckFrames& f, const std::optional<std::filesystem::path>
   const bool forReport = reportPath.has_value();
   if (!dir && !forReport) return;
   const std::string level = std::to_string(f.level);
+  const std::string series = f.textured ? "stage2-textured" : "stage2";
+  const std::string name = f.textured ? "stage 2 textured" : "stage 2";
   keepImages(dir, compression, forReport, f.stage == 1 || f.level == options.levels.back(),
-             f.stage == 1 ? stem + "-stage1" : stem + "-stage2-level" + level,
-             f.stage == 1 ? "stage 1" : "stage 2 level " + level,
-             f.stage == 1 ? "stage 1" : "stage 2", toImage(f.trace, kAovs),
-             toImage(f.raster, kAovs), report);
+             f.stage == 1 ? stem + "-stage1" : stem + "-" + series + "-level" + level,
+             f.stage == 1 ? "stage 1" : name + " level " + level, f.stage == 1 ? "stage 1" : name,
+             toImage(f.trace, kAovs), toImage(f.raster, kAovs), report);
 }
 
 void printStage1(const SceneReport& s) {
@@ -180,19 +181,26 @@ const char* stage2Word(const Stage2Result& r) {
                                                : "NOT JUDGED";
 }
 
-void printStage2(const SceneReport& s) {
-  const Stage2Result& r = s.check.stage2;
+// Stage 2's two series: the untextured curved objects at one sample per pixel and the textured
+// ones supersampled.
+void printStage2(const Stage2Result& r, bool textured) {
+  const char* kind = textured ? "textured" : "untextured";
   if (r.skipped) {
-    std::printf("  stage 2 (analytic agreement): skipped, no untextured curved analytic shape\n");
+    std::printf("  stage 2 (analytic agreement, %s): skipped, no %s curved analytic shape\n", kind,
+                kind);
     return;
   }
+  const std::string samples = std::to_string(r.supersampling) + " x " +
+                              std::to_string(r.supersampling) + " samples per pixel";
   std::printf(
-      "  stage 2 (analytic agreement: every step falls >= %sx, the finest >= %sx, while the error "
-      "is "
-      "over %s: %s of the image mean %s or 3x stage 1's mean difference there): %s\n",
-      formatNumber(kStage2MinFall).c_str(), formatNumber(kStage2MinRatio).c_str(),
-      formatNumber(r.floor).c_str(), formatNumber(kStage2Floor).c_str(),
-      formatNumber(r.imageMean).c_str(), stage2Word(r));
+      "  stage 2 (analytic agreement, %s, %s: every step falls >= %sx, the finest >= %sx, while "
+      "the error is over %s: %s of the image mean %s or %sx %s mean difference %s there): %s\n",
+      kind, samples.c_str(), formatNumber(kStage2MinFall).c_str(),
+      formatNumber(kStage2MinRatio).c_str(), formatNumber(r.floor).c_str(),
+      formatNumber(kStage2Floor).c_str(), formatNumber(r.imageMean).c_str(),
+      formatNumber(textured ? kStage2TexturedMargin : kStage2Stage1Margin).c_str(),
+      textured ? "the finest level's" : "stage 1's", formatNumber(r.filterDifference).c_str(),
+      stage2Word(r));
   std::printf("    %6s %10s %9s %13s %13s %8s\n", "level", "triangles", "pixels", "mean abs",
               "max abs", "ratio");
   for (const Stage2Level& row : r.levels) {
@@ -241,6 +249,38 @@ nlohmann::ordered_json stage2RowsJson(const std::vector<Stage2Level>& levels, bo
   return rows;
 }
 
+// One stage 2 series as JSON.
+nlohmann::ordered_json stage2Json(const Stage2Result& r) {
+  nlohmann::ordered_json objects = nlohmann::ordered_json::array();
+  for (const Stage2Object& object : r.objects) {
+    objects.push_back({{"id", object.id},
+                       {"name", object.name},
+                       {"fewestPixels", object.fewestPixels},
+                       {"judgeable", object.judgeable},
+                       {"judgedSteps", object.judgedSteps},
+                       {"pass", object.verdict == Stage2Verdict::Pass},
+                       {"verdict", stage2VerdictName(object.verdict)},
+                       {"reason", object.reason},
+                       {"levels", stage2RowsJson(object.levels, false)}});
+  }
+  return {{"pass", r.pass},
+          {"verdict", r.skipped ? "skipped" : stage2VerdictName(r.verdict)},
+          {"skipped", r.skipped},
+          {"imageMean", r.imageMean},
+          {"minRatio", kStage2MinRatio},
+          {"minFall", kStage2MinFall},
+          {"floor", r.floor},
+          {"floorRelative", kStage2Floor},
+          {"nonFinite", r.nonFinite},
+          {"levels", stage2RowsJson(r.levels, true)},
+          {"minJudgedSteps", kStage2MinJudgedSteps},
+          {"minObjectPixels", kStage2MinObjectPixels},
+          {"judgedAnObject", r.judgedAnObject},
+          {"judgedObjects", r.judgedObjects},
+          {"notJudgedObjects", r.notJudgedObjects},
+          {"objects", std::move(objects)}};
+}
+
 // Numbers go in as doubles: nlohmann-json writes the shortest decimal that reads back as the
 // same double, and NaN or an infinity as null.
 nlohmann::ordered_json sceneJson(const SceneReport& s) {
@@ -280,35 +320,12 @@ nlohmann::ordered_json sceneJson(const SceneReport& s) {
                    {"nonFinite", r.nonFinite}};
   }
   if (s.runStage2) {
-    const Stage2Result& r = s.check.stage2;
-    nlohmann::ordered_json objects = nlohmann::ordered_json::array();
-    for (const Stage2Object& object : r.objects) {
-      objects.push_back({{"id", object.id},
-                         {"name", object.name},
-                         {"fewestPixels", object.fewestPixels},
-                         {"judgeable", object.judgeable},
-                         {"judgedSteps", object.judgedSteps},
-                         {"pass", object.verdict == Stage2Verdict::Pass},
-                         {"verdict", stage2VerdictName(object.verdict)},
-                         {"reason", object.reason},
-                         {"levels", stage2RowsJson(object.levels, false)}});
-    }
-    o["stage2"] = {{"pass", r.pass},
-                   {"verdict", r.skipped ? "skipped" : stage2VerdictName(r.verdict)},
-                   {"skipped", r.skipped},
-                   {"imageMean", r.imageMean},
-                   {"minRatio", kStage2MinRatio},
-                   {"minFall", kStage2MinFall},
-                   {"floor", r.floor},
-                   {"floorRelative", kStage2Floor},
-                   {"nonFinite", r.nonFinite},
-                   {"levels", stage2RowsJson(r.levels, true)},
-                   {"minJudgedSteps", kStage2MinJudgedSteps},
-                   {"minObjectPixels", kStage2MinObjectPixels},
-                   {"judgedAnObject", r.judgedAnObject},
-                   {"judgedObjects", r.judgedObjects},
-                   {"notJudgedObjects", r.notJudgedObjects},
-                   {"objects", std::move(objects)}};
+    o["stage2"] = stage2Json(s.check.stage2);
+    // The textured series: the same fields, at its samples per pixel.
+    nlohmann::ordered_json textured = stage2Json(s.check.stage2Textured);
+    textured["supersampling"] = s.check.stage2Textured.supersampling;
+    textured["filterDifference"] = s.check.stage2Textured.filterDifference;
+    o["stage2"]["textured"] = std::move(textured);
   }
   o["exitCode"] = s.exitCode;
   return o;
@@ -350,14 +367,19 @@ ReportEntry reportEntry(const SceneReport& s) {
     e.severity = std::max({e.severity, r.meanRelative / kStage1MeanRelative,
                            (100.0 - r.withinPercent) / (100.0 - kStage1WithinPercent)});
   }
-  if (s.runStage2) {
-    const Stage2Result& r = s.check.stage2;
-    e.metrics.push_back({"stage 2",
-                         r.skipped ? "skipped (no untextured curved analytic shape)"
+  for (const bool textured : {false, true}) {
+    if (!s.runStage2) break;
+    const Stage2Result& r = textured ? s.check.stage2Textured : s.check.stage2;
+    const std::string kind = textured ? "textured" : "untextured";
+    const std::string name = textured ? "stage 2 textured" : "stage 2";
+    e.metrics.push_back({name,
+                         r.skipped ? "skipped (no " + kind + " curved analytic shape)"
                                    : (r.pass ? "pass" : stage2Word(r)),
                          !r.pass});
     if (!r.skipped) {
-      ReportTable t{"stage 2: analytic shapes against the tessellation",
+      ReportTable t{name + ": analytic shapes against the tessellation (" +
+                        std::to_string(r.supersampling) + " x " + std::to_string(r.supersampling) +
+                        " samples per pixel)",
                     {"level", "triangles", "pixels", "mean abs", "max abs", "ratio", ""},
                     {}};
       for (const Stage2Level& row : r.levels) {
@@ -371,7 +393,7 @@ ReportEntry reportEntry(const SceneReport& s) {
           e.severity = std::max(e.severity, kStage2MinFall / row.ratio);
       }
       e.tables.push_back(std::move(t));
-      ReportTable objects{"stage 2 per object (at least " + std::to_string(kStage2MinJudgedSteps) +
+      ReportTable objects{name + " per object (at least " + std::to_string(kStage2MinJudgedSteps) +
                               " judged steps each)",
                           {"id", "object", "pixels", "judged steps", "ratios", ""},
                           {}};
@@ -532,8 +554,12 @@ int runCheck(int argc, char** argv) {
     }
     const bool failed = !report.check.pass;
     // A stage 2 that judged too little is not a pass but no failure either: diff's warning.
-    const bool notJudged = stage2 && report.check.stage2.verdict == Stage2Verdict::NotJudged &&
-                           (!stage1 || report.check.stage1.pass);
+    const Stage2Verdict plain = report.check.stage2.verdict;
+    const Stage2Verdict textured = report.check.stage2Textured.verdict;
+    const bool notJudged =
+        stage2 && plain != Stage2Verdict::Failure && textured != Stage2Verdict::Failure &&
+        (plain == Stage2Verdict::NotJudged || textured == Stage2Verdict::NotJudged) &&
+        (!stage1 || report.check.stage1.pass);
     report.exitCode = !failed     ? 0
                       : notJudged ? int(CompareStatus::Warning)
                                   : int(CompareStatus::Failure);
@@ -542,7 +568,10 @@ int runCheck(int argc, char** argv) {
       std::printf("crossray check: %s: %dx%d, shadows %s\n", path.c_str(), report.width,
                   report.height, shadows ? "on" : "off");
       if (stage1) printStage1(report);
-      if (stage2) printStage2(report);
+      if (stage2) {
+        printStage2(report.check.stage2, false);
+        printStage2(report.check.stage2Textured, true);
+      }
       std::printf("  %s\n", !failed ? "PASS" : notJudged ? "NOT JUDGED" : "FAILURE");
       std::fflush(stdout);
     }

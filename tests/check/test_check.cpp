@@ -604,6 +604,91 @@ TEST(CheckScene, StageTwoIsSkippedWithoutCurvedShapes) {
   EXPECT_TRUE(c.pass);
 }
 
+// A 2 x 2 frame box-filtered to one pixel: the mean RGBA, and an id only where the samples agree.
+TEST(Criteria, BoxDownsampleAveragesEachPixelsSamples) {
+  Frame fine = uniformFrame(4, 2, Vec3f(0.0f), 2);
+  fine.rgba[fine.index(0, 0)] = Vec4f(1.0f, 0.0f, 0.0f, 1.0f);
+  fine.rgba[fine.index(1, 1)] = Vec4f(0.0f, 0.5f, 0.0f, 0.0f);
+  fine.objectId[fine.index(3, 1)] = 5;
+  const Frame coarse = boxDownsample(fine, 2);
+  ASSERT_EQ(coarse.width(), 2);
+  ASSERT_EQ(coarse.height(), 1);
+  EXPECT_EQ(coarse.rgba[0], Vec4f(0.25f, 0.125f, 0.0f, 0.75f));
+  EXPECT_EQ(coarse.objectId[0], 2u);
+  EXPECT_EQ(coarse.rgba[1], Vec4f(0.0f, 0.0f, 0.0f, 1.0f));
+  EXPECT_EQ(coarse.objectId[1], kMixedObjectId);  // ids 2 and 5: a silhouette
+}
+
+// checker_plane.yaml's ball is a textured curved object, its floor a rectangle: the textured
+// series has the ball alone, the untextured one nothing.
+TEST(CheckScene, TexturedCurvedObjectsAreTheTexturedSeriesObjects) {
+  const SceneDesc scene = shippedScene("checker_plane.yaml");
+  EXPECT_EQ(curvedObjects(scene, true), (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(curvedObjects(scene), (std::vector<bool>{false, false, false}));
+}
+
+CheckOptions texturedSeriesOptions() {
+  CheckOptions options;
+  options.stage1 = false;
+  options.levels = {4, 8, 16, 32};
+  return options;
+}
+
+// Supersampled (4 x 4 samples per pixel in both pipelines), the checkered ball's error falls at
+// the second order, as an untextured sphere's (measured at 96 x 72: 3.9, 3.8, 3.4), over the
+// floor of the pipelines' own difference at those samples.
+TEST(CheckScene, TexturedSeriesFallsAtTheSecondOrderRate) {
+  const SceneDesc scene = shippedScene("checker_plane.yaml");
+  const CheckResult c = checkScene(scene, texturedSeriesOptions());
+  EXPECT_TRUE(c.stage2.skipped);
+  const Stage2Result& r = c.stage2Textured;
+  EXPECT_FALSE(r.skipped);
+  EXPECT_EQ(r.supersampling, 4);
+  EXPECT_EQ(r.verdict, Stage2Verdict::Pass);
+  EXPECT_TRUE(c.pass);
+  EXPECT_GT(r.filterDifference, 0.0);
+  EXPECT_DOUBLE_EQ(
+      r.floor, std::max(kStage2Floor * r.imageMean, kStage2TexturedMargin * r.filterDifference));
+  ASSERT_EQ(r.objects.size(), 1u);
+  const Stage2Object& ball = r.objects[0];
+  EXPECT_EQ(ball.name, "ball");
+  EXPECT_GE(ball.judgedSteps, kStage2MinJudgedSteps);
+  for (std::size_t i = 1; i < ball.levels.size(); ++i) {
+    if (!ball.levels[i].judged) continue;
+    EXPECT_GT(ball.levels[i].ratio, 3.0) << i;
+    EXPECT_LT(ball.levels[i].ratio, 5.5) << i;
+  }
+}
+
+// The rasterizer maps the ball's checker with t flipped (t' = 1 - t: the 8 x 8 board's squares
+// change colour): the error is a large part of the checker's contrast at every level and does
+// not fall. The pipelines' own difference on the finest tessellation is as large, so its floor
+// leaves no step to judge, and the ball fails for too few judged steps.
+TEST(CheckScene, TexturedSeriesFailsATextureFlippedInOnePipeline) {
+  const SceneDesc scene = shippedScene("checker_plane.yaml");
+  SceneDesc flipped = scene;
+  for (const ObjectDesc& o : flipped.objects) {
+    if (o.name != "ball") continue;
+    TextureBinding& map = *flipped.materials[o.material].diffuseMap;
+    map.scale.y = -map.scale.y;
+    map.offset.y = 1.0;
+  }
+  const CheckOptions options = texturedSeriesOptions();
+  const Stage2Result same = checkTexturedSeries(scene, scene, options);
+  EXPECT_EQ(same.verdict, Stage2Verdict::Pass);
+  const Stage2Result r = checkTexturedSeries(scene, flipped, options);
+  EXPECT_EQ(r.verdict, Stage2Verdict::Failure);
+  EXPECT_FALSE(r.pass);
+  ASSERT_EQ(r.objects.size(), 1u);
+  EXPECT_EQ(r.objects[0].verdict, Stage2Verdict::Failure);
+  EXPECT_EQ(r.objects[0].judgedSteps, 0);
+  EXPECT_EQ(r.objects[0].reason.rfind("too few judged steps: 0 of 2", 0), 0u)
+      << r.objects[0].reason;
+  EXPECT_GT(r.levels.back().meanAbs, 0.05);  // a large part of the checker's contrast
+  EXPECT_GT(r.filterDifference, 0.05);
+  for (std::size_t i = 1; i < r.levels.size(); ++i) EXPECT_LT(r.levels[i].ratio, 1.5) << i;
+}
+
 // The infinite plane: a ground seen by a level camera at height 1.5 whose far plane is 20
 // away. Through row y of 72 the ray meets the ground at depth 1.5 e / (a |y_ndc|)
 // (e = sqrt 3, a = 0.75, y_ndc = 1 - (2 y + 1) / 72): beyond 20 for the rows 36 to 41 under

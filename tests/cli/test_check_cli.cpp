@@ -116,8 +116,13 @@ TEST(CheckCli, StageTwoJson) {
             (std::vector<std::string>{"pass", "verdict", "skipped", "imageMean", "minRatio",
                                       "minFall", "floor", "floorRelative", "nonFinite", "levels",
                                       "minJudgedSteps", "minObjectPixels", "judgedAnObject",
-                                      "judgedObjects", "notJudgedObjects", "objects"}));
+                                      "judgedObjects", "notJudgedObjects", "objects", "textured"}));
   EXPECT_EQ(stage2["verdict"], "pass");
+  // No textured curved shape here: the textured series is skipped, with the same fields and its
+  // samples per pixel.
+  EXPECT_EQ(stage2["textured"]["verdict"], "skipped");
+  EXPECT_TRUE(stage2["textured"]["pass"].get<bool>());
+  EXPECT_EQ(stage2["textured"]["supersampling"], 4);
   EXPECT_EQ(stage2["judgedObjects"], 3);
   EXPECT_EQ(stage2["notJudgedObjects"], 0);
   ASSERT_EQ(stage2["levels"].size(), 3u);
