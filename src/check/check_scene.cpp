@@ -81,10 +81,11 @@ void runSeries(const SeriesScenes& scenes, const std::vector<bool>& curved,
     object.name = scene.objects[id - 1].name;
     stage2.objects.push_back(std::move(object));
   }
+  const SceneDesc fineRaster = supersampled(scenes.raster, k);
   for (int level : options.levels) {
     RasterOptions ro = options.raster;
     ro.tessellationLevel = level;
-    const RasterResult r = rasterScene(supersampled(scenes.raster, k), scenes.rasterTextures, ro);
+    const RasterResult r = rasterScene(fineRaster, scenes.rasterTextures, ro);
     const Frame raster = filtered(r.frame, k);
     std::vector<Stage2Level> byObject;
     Stage2Level row = compareStage2Level(trace, raster, curved, stage2.nonFinite, &byObject);

@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -102,6 +103,37 @@ TEST(CheckCli, StageOneJsonOnShippedScenes) {
     EXPECT_LT(stage1["meanRelative"].get<double>(), 1e-4);
     EXPECT_GE(stage1["withinPercent"].get<double>(), 99.5);
   }
+}
+
+// checker_plane.yaml's only curved object is the textured ball: the untextured series is
+// skipped, the textured one judges it at 4 x 4 samples per pixel and keeps its box-filtered frames
+// (at the check's size) under their own names.
+TEST(CheckCli, TexturedSeriesJsonAndFrames) {
+  const fs::path dir = outputDir("TexturedSeries");
+  const CommandResult r = crossray(scene("checker_plane.yaml") +
+                                       " --width 96 --height 72 --stage 2 --levels 4,8,16 "
+                                       "--json -o kept",
+                                   dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  const auto& stage2 = json["scenes"][0]["stage2"];
+  EXPECT_EQ(stage2["verdict"], "skipped");
+  const auto& textured = stage2["textured"];
+  EXPECT_EQ(textured["verdict"], "pass");
+  EXPECT_EQ(textured["supersampling"], 4);
+  EXPECT_GT(textured["filterDifference"].get<double>(), 0.0);
+  EXPECT_EQ(textured["floor"].get<double>(),
+            std::max(1e-4 * textured["imageMean"].get<double>(),
+                     12.0 * textured["filterDifference"].get<double>()));
+  EXPECT_EQ(textured["judgedObjects"], 1);
+  ASSERT_EQ(textured["objects"].size(), 1u);
+  EXPECT_EQ(textured["objects"][0]["name"], "ball");
+  EXPECT_EQ(textured["objects"][0]["judgedSteps"], 2);
+  const Image kept =
+      readImage((dir / "kept" / "checker_plane-stage2-textured-level16-raster.exr").string());
+  EXPECT_EQ(kept.width(), 96);
+  EXPECT_EQ(kept.height(), 72);
+  EXPECT_TRUE(fs::is_regular_file(dir / "kept" / "checker_plane-stage2-textured-level4-heat.png"));
 }
 
 TEST(CheckCli, StageTwoJson) {
