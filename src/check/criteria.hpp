@@ -168,8 +168,10 @@ double meanValue(const Frame& frame);
 std::vector<bool> curvedObjects(const SceneDesc& scene, bool textured = false);
 
 // The object id of a box-filtered pixel whose samples hit different objects: no object's, so
-// the pixel and its neighbours are on a silhouette.
-inline constexpr std::uint32_t kMixedObjectId = 0xffffffffu;
+// the pixel and its neighbours are on a silhouette. The largest id a float id layer holds
+// exactly (2^24 - 1), so that the kept frames can be written; a scene with that many objects
+// cannot be rendered into one.
+inline constexpr std::uint32_t kMixedObjectId = (1u << 24) - 1;
 
 // `fine` (its film `k` times the size along x and y) box-filtered to k x k samples per pixel:
 // the mean RGBA of each pixel's samples, their object id when they all agree, else

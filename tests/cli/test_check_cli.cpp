@@ -216,8 +216,10 @@ TEST(CheckCli, StageTwoNotJudgedIsAWarning) {
                            "compared pixels at level 4, fewer than 64 (a larger image helps)"),
             std::string::npos)
       << table.out;
-  EXPECT_NE(table.out.find("    1 of 3 objects judged\n  NOT JUDGED\nNOT JUDGED\n"),
-            std::string::npos)
+  EXPECT_NE(
+      table.out.find("    1 of 3 objects judged\n  stage 2 (analytic agreement, textured): "
+                     "skipped, no textured curved analytic shape\n  NOT JUDGED\nNOT JUDGED\n"),
+      std::string::npos)
       << table.out;
 }
 
