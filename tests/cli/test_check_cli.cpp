@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -107,6 +108,37 @@ TEST(CheckCli, StageOneJsonOnShippedScenes) {
   }
 }
 
+// checker_plane.yaml's only curved object is the textured ball: the untextured series is
+// skipped, the textured one judges it at 4 x 4 samples per pixel and keeps its box-filtered frames
+// (at the check's size) under their own names.
+TEST(CheckCli, TexturedSeriesJsonAndFrames) {
+  const fs::path dir = outputDir("TexturedSeries");
+  const CommandResult r = crossray(scene("checker_plane.yaml") +
+                                       " --width 96 --height 72 --stage 2 --levels 4,8,16 "
+                                       "--json -o kept",
+                                   dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto json = nlohmann::ordered_json::parse(r.out);
+  const auto& stage2 = json["scenes"][0]["stage2"];
+  EXPECT_EQ(stage2["verdict"], "skipped");
+  const auto& textured = stage2["textured"];
+  EXPECT_EQ(textured["verdict"], "pass");
+  EXPECT_EQ(textured["supersampling"], 4);
+  EXPECT_GT(textured["filterDifference"].get<double>(), 0.0);
+  EXPECT_EQ(textured["floor"].get<double>(),
+            std::max(1e-4 * textured["imageMean"].get<double>(),
+                     12.0 * textured["filterDifference"].get<double>()));
+  EXPECT_EQ(textured["judgedObjects"], 1);
+  ASSERT_EQ(textured["objects"].size(), 1u);
+  EXPECT_EQ(textured["objects"][0]["name"], "ball");
+  EXPECT_EQ(textured["objects"][0]["judgedSteps"], 2);
+  const Image kept =
+      readImage((dir / "kept" / "checker_plane-stage2-textured-level16-raster.exr").string());
+  EXPECT_EQ(kept.width(), 96);
+  EXPECT_EQ(kept.height(), 72);
+  EXPECT_TRUE(fs::is_regular_file(dir / "kept" / "checker_plane-stage2-textured-level4-heat.png"));
+}
+
 TEST(CheckCli, StageTwoJson) {
   const fs::path dir = outputDir("StageTwo");
   const CommandResult r = crossray(
@@ -119,8 +151,13 @@ TEST(CheckCli, StageTwoJson) {
             (std::vector<std::string>{"pass", "verdict", "skipped", "imageMean", "minRatio",
                                       "minFall", "floor", "floorRelative", "nonFinite", "levels",
                                       "minJudgedSteps", "minObjectPixels", "judgedAnObject",
-                                      "judgedObjects", "notJudgedObjects", "objects"}));
+                                      "judgedObjects", "notJudgedObjects", "objects", "textured"}));
   EXPECT_EQ(stage2["verdict"], "pass");
+  // No textured curved shape here: the textured series is skipped, with the same fields and its
+  // samples per pixel.
+  EXPECT_EQ(stage2["textured"]["verdict"], "skipped");
+  EXPECT_TRUE(stage2["textured"]["pass"].get<bool>());
+  EXPECT_EQ(stage2["textured"]["supersampling"], 4);
   EXPECT_EQ(stage2["judgedObjects"], 3);
   EXPECT_EQ(stage2["notJudgedObjects"], 0);
   ASSERT_EQ(stage2["levels"].size(), 3u);
@@ -182,8 +219,10 @@ TEST(CheckCli, StageTwoNotJudgedIsAWarning) {
                            "compared pixels at level 4, fewer than 64 (a larger image helps)"),
             std::string::npos)
       << table.out;
-  EXPECT_NE(table.out.find("    1 of 3 objects judged\n  NOT JUDGED\nNOT JUDGED\n"),
-            std::string::npos)
+  EXPECT_NE(
+      table.out.find("    1 of 3 objects judged\n  stage 2 (analytic agreement, textured): "
+                     "skipped, no textured curved analytic shape\n  NOT JUDGED\nNOT JUDGED\n"),
+      std::string::npos)
       << table.out;
 }
 
