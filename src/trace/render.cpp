@@ -120,24 +120,25 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
   tiles.progress = options.progress;
   tiles.idCoverage = options.idCoverage;
 
-  // The camera ray through raster position (x, y) of pixel (px, py), with its differentials.
-  const auto cameraRay = [&](int px, int py, double x, double y, RayDifferentials& differentials) {
-    if (footprints) {
-      // GL's fine derivatives as llvmpipe takes them (docs/textures.md): differences across
-      // the pixel's 2 x 2 quad, along its own row and its own column; quads pair the
-      // columns (2k, 2k + 1) and the rows (2k, 2k + 1) of GL's bottom-up window y.
-      // Measured: the tracer's dFdx and dFdy of a texture coordinate then equal llvmpipe's
-      // to 1e-5 texels, for even and odd image heights. The sample's place in its pixel
-      // moves all four alike.
-      const double fx = x - px, fy = y - py;
-      const int x0 = px - (px & 1);
-      const int glY = height - 1 - py;
-      const int y0 = height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
-      differentials = {camera.generateRay(x0 + fx, y), camera.generateRay(x0 + 1 + fx, y),
-                       camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy), true};
-    }
-    return camera.generateRay(x, y);
+  // The differentials of the camera ray through raster position (x, y) of pixel (px, py).
+  const auto cameraDifferentials = [&](int px, int py, double x, double y,
+                                       RayDifferentials& differentials) {
+    // GL's fine derivatives as llvmpipe takes them (docs/textures.md): differences across
+    // the pixel's 2 x 2 quad, along its own row and its own column; quads pair the
+    // columns (2k, 2k + 1) and the rows (2k, 2k + 1) of GL's bottom-up window y.
+    // Measured: the tracer's dFdx and dFdy of a texture coordinate then equal llvmpipe's
+    // to 1e-5 texels, for even and odd image heights. The sample's place in its pixel
+    // moves all four alike.
+    const double fx = x - px, fy = y - py;
+    const int x0 = px - (px & 1);
+    const int glY = height - 1 - py;
+    const int y0 = height - 1 - (glY | 1);  // the upper row of the pair (2k, 2k + 1) in GL's y
+    differentials = {camera.generateRay(x0 + fx, y), camera.generateRay(x0 + 1 + fx, y),
+                     camera.generateRay(x, y0 + fy), camera.generateRay(x, y0 + 1 + fy), true};
   };
+  // Without footprints every ray's differentials are these (not valid), built once rather than
+  // per block and sample.
+  const RayDifferentials noDifferentials[kPacketSize] = {};
 
   static_assert(kBlockSize == kPacketSize, "a block's camera rays are one packet");
   const auto renderStart = std::chrono::steady_clock::now();
@@ -145,10 +146,16 @@ TraceResult traceScene(const SceneDesc& scene, const SceneTextures& textures,
       result.frame, tiles,
       [&](const SampleBlock& block, SampleResult(&results)[kBlockSize], RayCounts& rays) {
         Ray primary[kPacketSize];
+        for (int i = 0; i < block.count; ++i)
+          primary[i] = camera.generateRay(block.x[i], block.y[i]);
+        if (!footprints) {
+          integrator.tracePrimaryPacket(primary, noDifferentials, block.count, tMin, tMax, results,
+                                        rays);
+          return;
+        }
         RayDifferentials differentials[kPacketSize];
         for (int i = 0; i < block.count; ++i) {
-          primary[i] =
-              cameraRay(block.px[i], block.py[i], block.x[i], block.y[i], differentials[i]);
+          cameraDifferentials(block.px[i], block.py[i], block.x[i], block.y[i], differentials[i]);
         }
         integrator.tracePrimaryPacket(primary, differentials, block.count, tMin, tMax, results,
                                       rays);

@@ -172,6 +172,8 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
           ++block.count;
         }
         PixelSums sums[kBlockSize];
+        // Constructed once per block: `sample` writes every result it returns.
+        SampleResult results[kBlockSize];
         for (int s = 0; s < spp; ++s) {
           block.s = s;
           for (int i = 0; i < block.count; ++i) {
@@ -179,7 +181,6 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
             block.x[i] = p.x;
             block.y[i] = p.y;
           }
-          SampleResult results[kBlockSize];
           sample(block, results, tileRays);
           for (int i = 0; i < block.count; ++i) {
             if (!sums[i].add(results[i], s)) ++tileNonFinite;

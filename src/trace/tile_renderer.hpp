@@ -45,7 +45,8 @@ struct SampleBlock {
   double x[kBlockSize] = {}, y[kBlockSize] = {};
 };
 
-// Computes the samples of a block (results[i] for pixel i < count), counting their rays into
+// Computes the samples of a block (writes all of results[i] for pixel i < count: the array is
+// the previous sample's), counting their rays into
 // the tile's own counters (no shared state on the hot path).
 using BlockFunction = std::function<void(const SampleBlock& block,
                                          SampleResult (&results)[kBlockSize], RayCounts& rays)>;

@@ -51,16 +51,18 @@ Vec3 facing(const Vec3& n, const Vec3& V) { return glm::dot(n, V) < 0.0 ? -n : n
 
 }  // namespace
 
+// Left uninitialized but for the surface record's and the point's defaults: shadingAt fills
+// every field (a packet keeps eight, and most lanes hit).
 struct WhittedIntegrator::Shading {
   SurfaceRecord surface;
-  Vec3 V{0.0};           // unit, toward where the ray came from
-  bool entering = true;  // by the sign of N.V on the geometric normal
-  Vec3 Ng{0.0};          // geometric normal on the viewer's side
-  Vec3 N{0.0};           // shading normal on the viewer's side after the normal or height map
+  Vec3 V;         // unit, toward where the ray came from
+  bool entering;  // by the sign of N.V on the geometric normal
+  Vec3 Ng;        // geometric normal on the viewer's side
+  Vec3 N;         // shading normal on the viewer's side after the normal or height map
   ShadedPoint point;
   // The auxiliary rays' points, normals (viewer's side) and view vectors, for the bounces,
   // in RayDifferentials' order.
-  bool differentials = false;
+  bool differentials;
   AuxiliaryPoint aux[RayDifferentials::kRays];
   Vec3 auxV[RayDifferentials::kRays];
 };
@@ -220,8 +222,9 @@ bool WhittedIntegrator::traced(const Color& weight) const {
   return std::max({weight.r, weight.g, weight.b}) >= scene_.settings.rayWeightCutoff;
 }
 
-Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
-                                const Vec3& direction) const {
+// Inline: it is on every shadow and secondary ray's path.
+inline Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
+                                       const Vec3& direction) const {
   // The offset scales with the hit's magnitude: the rounding of P grows with |P|.
   // Mesh hits come from Embree's float arithmetic, so their offset is at least a few float
   // ulps (2^-17 relative: 16 ulps of float's 2^-24 relative precision).
@@ -232,8 +235,8 @@ Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
   return {p + (epsilon * magnitude) * side, direction};
 }
 
-Ray WhittedIntegrator::shadowRay(const Shading& s, const brdf::LightSample& ls,
-                                 double& tMax) const {
+inline Ray WhittedIntegrator::shadowRay(const Shading& s, const brdf::LightSample& ls,
+                                        double& tMax) const {
   tMax = ls.distance < 0.0 ? kInfinity : ls.distance;
   // Shadow rays leave from the viewer's side of the geometric normal.
   return spawnRay(s.surface, s.Ng, ls.L);
