@@ -67,7 +67,8 @@ std::vector<std::string> objectNames(const SceneDesc& scene) {
 
 void addObjectIds(Image& image, WriteOptions& write, const AovRequest& aovs, const SceneDesc& scene,
                   const Frame& frame) {
-  const bool ids = image.hasAov(Aov::ObjectId);
+  const bool ids =
+      std::find(aovs.layers.begin(), aovs.layers.end(), Aov::ObjectId) != aovs.layers.end();
   if (!ids && !aovs.cryptomatte) return;
   const std::vector<std::string> names = objectNames(scene);
   if (ids) write.metadata.push_back({"idManifest", idManifest(names)});

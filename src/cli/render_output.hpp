@@ -35,7 +35,8 @@ void checkCryptomatteCompression(const std::string& command, const AovRequest& a
 std::vector<std::string> objectNames(const SceneDesc& scene);
 
 // What makes the ids of `image` (rendered from `frame`) usable without the scene file: with
-// the id layer, the metadata idManifest (crossray:idManifest, image/cryptomatte.hpp's
+// the id layer in aovs.layers (`image` need not hold it: a display image drops it), the
+// metadata idManifest (crossray:idManifest, image/cryptomatte.hpp's
 // idManifest of every object), in PNG files too as every crossray:* field; with
 // aovs.cryptomatte, the CryptoObject layers added to `image` and their header
 // (cryptomatte/<key>/*) in write.exrAttributes, EXR files only.

@@ -1,4 +1,5 @@
 // crossray trace SCENE -o OUT.{exr,png,jpg}: the Whitted ray tracer.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -102,6 +103,9 @@ int runTrace(int argc, char** argv) {
   // Everything that can be checked before rendering is checked first: a bad output path
   // must not cost a render, and no file is touched until the image is complete.
   const std::vector<std::string> outputs = outputPaths("trace", args.values("output"));
+  // Display images hold the beauty only: without an EXR among the outputs the AOV and
+  // Cryptomatte layers they would drop are not built (the id manifest is still written).
+  const bool exr = !std::all_of(outputs.begin(), outputs.end(), isDisplayImagePath);
   const auto spp = args.intValue("spp", 1, 65536);
   const auto maxDepth = args.intValue("max-depth", 0, 64);
   const FilmSizeRequest filmSize = args.filmSize();
@@ -159,7 +163,7 @@ int runTrace(int argc, char** argv) {
   options.crop = crop;
   options.strictTextures = args.has("strict");
   options.embreeIsaConfig = embreeIsaConfigFromEnvironment();
-  options.idCoverage = aovs.cryptomatte;
+  options.idCoverage = exr && aovs.cryptomatte;
 
   const TraceResult result = traceScene(scene, options);
   for (const std::string& w : result.warnings)
@@ -186,8 +190,8 @@ int runTrace(int argc, char** argv) {
                             {"renderTime", float(result.renderSeconds)},
                             {"nonFiniteSamples", std::to_string(result.nonFiniteSamples)},
                         });
-  Image image = toImage(result.frame, aovs.layers, depthMiss);
-  addObjectIds(image, write, aovs, scene, result.frame);
+  Image image = toImage(result.frame, exr ? aovs.layers : std::vector<Aov>{}, depthMiss);
+  addObjectIds(image, write, {aovs.layers, exr && aovs.cryptomatte}, scene, result.frame);
   for (const std::string& output : outputs) writeImage(output, image, write);
 
   if (const auto black = blackImageWarning(scene, result.frame))

@@ -94,6 +94,23 @@ TEST_F(CryptomatteCliTest, UnnamedObjectsAreNamedByTheirExportLabel) {
   EXPECT_EQ(image.findChannel("CryptoObject00.R"), nullptr);
 }
 
+TEST_F(CryptomatteCliTest, APngAloneIsThePngBesideAnExrItsManifestIncluded) {
+  // With display images only, the layers they drop are not built; the manifest stays.
+  const Image alone = render("trace scene.yaml --aov all,cryptomatte", "alone.png");
+  const CommandResult r =
+      crossray("trace scene.yaml --aov all,cryptomatte --quiet -o beside.png -o beside.exr");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const Image beside = readImage((dir_ / "beside.png").string());
+  const Image exr = readImage((dir_ / "beside.exr").string());
+  const char* manifest = R"j({"1":"object 1 (sphere)","2":"box"})j";
+  EXPECT_EQ(text(alone, "crossray:idManifest"), manifest);
+  EXPECT_EQ(text(beside, "crossray:idManifest"), manifest);
+  ASSERT_EQ(alone.channels().size(), beside.channels().size());
+  for (const ImageChannel& c : alone.channels()) EXPECT_EQ(c.values, values(beside, c.name));
+  for (const char* layer : {"Z", "N.X", "albedo.R", "id", "CryptoObject00.R"})
+    EXPECT_NE(exr.findChannel(layer), nullptr) << layer;
+}
+
 TEST_F(CryptomatteCliTest, TraceWritesTheHeaderAndRanksWhoseCoverageAddsUpToAlpha) {
   const Image image = render("trace scene.yaml --aov all,cryptomatte", "crypto.exr");
   for (const char* layer : {"Z", "N.X", "albedo.R", "id"})
