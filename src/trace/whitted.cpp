@@ -166,7 +166,7 @@ void WhittedIntegrator::tracePrimaryPacket(const Ray (&rays)[kPacketSize],
       adds[i] = true;
       if (!scene_.settings.shadows) continue;
       ++counts.shadow;
-      shadow.rays[i] = shadowRay(shading[i], ls[i], shadow.tMax[i]);
+      shadowRay(shading[i], ls[i], shadow.rays[i], shadow.tMax[i]);
       shadow.active[i] = anyShadowRay = true;
     }
     bool blocked[kPacketSize] = {};
@@ -223,8 +223,7 @@ bool WhittedIntegrator::traced(const Color& weight) const {
 }
 
 // Inline: it is on every shadow and secondary ray's path.
-inline Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
-                                       const Vec3& direction) const {
+inline Vec3 WhittedIntegrator::spawnOrigin(const SurfaceRecord& surface, const Vec3& side) const {
   // The offset scales with the hit's magnitude: the rounding of P grows with |P|.
   // Mesh hits come from Embree's float arithmetic, so their offset is at least a few float
   // ulps (2^-17 relative: 16 ulps of float's 2^-24 relative precision).
@@ -232,14 +231,21 @@ inline Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3&
   const double magnitude = std::max({1.0, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   const double epsilon = surface.floatPrecision ? std::max(scene_.settings.rayEpsilon, 0x1.0p-17)
                                                 : scene_.settings.rayEpsilon;
-  return {p + (epsilon * magnitude) * side, direction};
+  return p + (epsilon * magnitude) * side;
 }
 
-inline Ray WhittedIntegrator::shadowRay(const Shading& s, const brdf::LightSample& ls,
-                                        double& tMax) const {
+inline Ray WhittedIntegrator::spawnRay(const SurfaceRecord& surface, const Vec3& side,
+                                       const Vec3& direction) const {
+  return {spawnOrigin(surface, side), direction};
+}
+
+inline void WhittedIntegrator::shadowRay(const Shading& s, const brdf::LightSample& ls, Ray& ray,
+                                         double& tMax) const {
   tMax = ls.distance < 0.0 ? kInfinity : ls.distance;
-  // Shadow rays leave from the viewer's side of the geometric normal.
-  return spawnRay(s.surface, s.Ng, ls.L);
+  // Shadow rays leave from the viewer's side of the geometric normal. Written field by field
+  // into the caller's ray (a packet's lane): no temporary ray to copy.
+  ray.origin = spawnOrigin(s.surface, s.Ng);
+  ray.direction = ls.L;
 }
 
 bool WhittedIntegrator::passesTransmissive(const Ray& shadow, double tMax, brdf::LightSample& ls,
@@ -296,7 +302,8 @@ Color WhittedIntegrator::directLight(const Shading& s, RayCounts& counts) const 
     if (scene_.settings.shadows) {
       ++counts.shadow;
       double tMax = 0.0;
-      const Ray shadow = shadowRay(s, ls, tMax);
+      Ray shadow;
+      shadowRay(s, ls, shadow, tMax);
       // Filtered, the walk along the ray is the whole test (its first query is occluded's).
       if (filteredShadows_ ? !passesTransmissive(shadow, tMax, ls, counts)
                            : accelerator_.occluded(shadow, 0.0, tMax))

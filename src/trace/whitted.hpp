@@ -81,7 +81,7 @@ class WhittedIntegrator {
   Color directLight(const Shading& s, RayCounts& counts) const;
   // The shadow ray toward a light sample (from the viewer's side of the geometric normal) and
   // its end, and the light's term of (7.28) added to `sum`.
-  Ray shadowRay(const Shading& s, const brdf::LightSample& ls, double& tMax) const;
+  void shadowRay(const Shading& s, const brdf::LightSample& ls, Ray& ray, double& tMax) const;
   // With filteredShadows_: the light's colour in `ls` times what passes the transmissive
   // surfaces along the shadow ray, and true, unless an opaque surface (or total internal
   // reflection) stops it all. Without: false (the caller asks it only about shadow rays
@@ -91,6 +91,7 @@ class WhittedIntegrator {
   Color addLight(const Color& sum, const Shading& s, const brdf::LightSample& ls) const;
   // A ray leaving the surface to the side of `side` (+N or -N), origin offset off the surface.
   Ray spawnRay(const SurfaceRecord& surface, const Vec3& side, const Vec3& direction) const;
+  Vec3 spawnOrigin(const SurfaceRecord& surface, const Vec3& side) const;  // spawnRay's origin
 
   const SceneDesc& scene_;
   const Accelerator& accelerator_;
