@@ -289,13 +289,15 @@ void runBare8(const SceneDesc& scene, const BareEmbree& embree, int threads,
 }
 
 // crossray's EmbreeAccelerator on the same rays as the bare loops, without shading: separates
-// the accelerator wrapper's cost from the integrator's.
+// the accelerator wrapper's cost from the integrator's. Each hit's record is completed at the
+// detail the renderer asks for the bench's material (no maps, isotropic): Shading.
 PixelRecord accelRecord(const Accelerator& accelerator, const Ray& ray, bool found,
                         const SceneHit& hit, const BenchRays& bench, Ray& shadowRay) {
   PixelRecord record;
   if (!found) return record;
   record = {hit.triangleIndex, hit.instanceIndex, hit.t, hit.barycentric.x, hit.barycentric.y, 0};
-  const SurfaceRecord s = completeSurfaceRecord(accelerator.geometry(), ray, hit);
+  const SurfaceRecord s =
+      completeSurfaceRecord(accelerator.geometry(), ray, hit, SurfaceDetail::Shading);
   if (bench.shadow(ray, s.point, s.geometricNormal, shadowRay)) record.shadow = 1;
   return record;
 }
