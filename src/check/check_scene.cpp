@@ -147,12 +147,12 @@ void runStage2(const SceneDesc& scene, const SceneTextures& textures,
 
 // Comparison mode: the direct-lighting image at pixel centres (docs/pipelines.md), and one
 // bounce when every mirror is planar (and nothing refracts): the raster path draws that.
+// The scene's transmissive shadows stay: both pipelines draw filtered ones (the raster path
+// with transmission maps).
 SceneDesc comparisonScene(const SceneDesc& original, const CheckOptions& options) {
   SceneDesc scene = original;
   scene.settings.maxDepth = mirrorsAllPlanar(original) ? 1 : 0;
   scene.settings.shadows = options.shadows;
-  // Shadows through glass are tracer-only transport, as the secondary rays are.
-  scene.settings.transmissiveShadows = TransmissiveShadows::Opaque;
   scene.film.samplesPerPixel = 1;  // the tracer's; the raster path's is options.raster.samples
   return scene;
 }

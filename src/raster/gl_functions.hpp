@@ -14,6 +14,9 @@ namespace crossray::gl {
   X(PFNGLDISABLEPROC, Disable)                                               \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                   \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
+  X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)                   \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
   X(PFNGLVIEWPORTPROC, Viewport)                                             \
   X(PFNGLFINISHPROC, Finish)                                                 \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \

@@ -5,6 +5,7 @@
 
 #include "math/types.hpp"
 #include "raster/gl_functions.hpp"
+#include "shading/brdf.hpp"
 
 namespace crossray {
 
@@ -29,6 +30,23 @@ struct Uniforms {
   void v3(const std::string& n, const Vec3& v) const { v3(at(n), v); }
   void m4(const std::string& n, const Mat4& m) const { m4(at(n), m); }
   void m3(const std::string& n, const Mat3& m) const { m3(at(n), m); }
+  // The members of the shared source's Light struct (shading/lights.glsl) named `n`.
+  void light(const std::string& n, const brdf::Light& l) const {
+    const auto member = [&n](const char* name) {
+      std::string full = n;
+      full += name;
+      return full;
+    };
+    i(member(".type"), l.type);
+    v3(member(".position"), l.position);
+    v3(member(".direction"), l.direction);
+    v3(member(".color"), l.color);
+    v3(member(".attenuation"), l.attenuation);
+    f(member(".spotExponent"), l.spotExponent);
+    i(member(".spotFalloff"), l.spotFalloff);
+    f(member(".cosInner"), l.cosInner);
+    f(member(".cosOuter"), l.cosOuter);
+  }
 };
 
 }  // namespace crossray

@@ -17,7 +17,8 @@
 
 namespace crossray {
 
-// Texture units: 0 and 1 the shadow maps, then the seven material maps, then the environment.
+// Texture units: 0 and 1 the shadow maps, then the seven material maps, then the environment,
+// a planar mirror's reflected image and the two kinds of transmission map.
 // Every sampler has its own unit at all times (GL refuses two sampler types on one unit),
 // with a 1 x 1 placeholder bound where a material has no map.
 constexpr GLint kDirectionalShadowUnit = 0;
@@ -26,6 +27,8 @@ constexpr GLint kFirstMapUnit = 2;
 constexpr int kMapCount = 7;
 constexpr GLint kEnvironmentUnit = kFirstMapUnit + kMapCount;
 constexpr GLint kReflectionUnit = kEnvironmentUnit + 1;  // a planar mirror's reflected image
+constexpr GLint kDirectionalTransmissionUnit = kReflectionUnit + 1;
+constexpr GLint kCubeTransmissionUnit = kReflectionUnit + 2;
 
 struct GpuMesh {
   gl::Object vao, vertexBuffer, indexBuffer;

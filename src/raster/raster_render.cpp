@@ -178,19 +178,23 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
   constants += std::string("const bool kSceneCubeShadows = ") + text(cubeShadows) + ";\n";
   constants += "const int kShadowPcfKernel = " + std::to_string(kShadowPcfKernel) + ";\n";
   constants += "const float kShadowTexelBias = " + std::to_string(kShadowTexelBias) + ";\n";
+  constants += "const float kShadowOffsetFactor = " + std::to_string(kShadowOffsetFactor) + ";\n";
+  constants += std::string("const bool kSceneTransmissionMaps = ") +
+               text(drawsTransmissionMaps(scene)) + ";\n";
   constants +=
       std::string("const bool kSceneReflectsEnvironment = ") + text(reflectsEnvironment) + ";\n";
   constants += std::string("const bool kScenePlanarMirrors = ") + text(planarMirrors) + ";\n";
   return constants;
 }
 
-// The programs of the passes; the background's only with an environment.
+// The programs of the passes; the background's only with an environment, the transmission
+// maps' only with them.
 struct Programs {
-  gl::Object main, shadow, background;
+  gl::Object main, shadow, transmission, background;
 };
 
 Programs buildPrograms(const GlContext& context, const std::string& constants,
-                       const std::string& mainFragment, bool environment) {
+                       const std::string& mainFragment, bool environment, bool transmission) {
   const auto program = [&](const std::string& name, const char* vertex,
                            const std::string& fragment) {
     return gl::Object::adopt(context.gl(), gl::ObjectKind::Program,
@@ -200,6 +204,10 @@ Programs buildPrograms(const GlContext& context, const std::string& constants,
   programs.main = program("raster_main", raster_shaders::kMainVertex, constants + mainFragment);
   programs.shadow = program("raster_shadow", raster_shaders::kShadowVertex,
                             constants + raster_shaders::kShadowFragment);
+  if (transmission) {
+    programs.transmission = program("raster_transmission", raster_shaders::kTransmissionVertex,
+                                    constants + raster_shaders::kTransmissionFragment);
+  }
   if (environment) {
     programs.background = program("raster_background", raster_shaders::kProbeVertex,
                                   raster_shaders::kBackgroundFragment);
@@ -305,6 +313,12 @@ class ScenePasses {
     gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadows.directional.id());
     gl.ActiveTexture(GLenum(GL_TEXTURE0 + kCubeShadowUnit));
     gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadows.cube.id());
+    u.i("uDirectionalTransmission", kDirectionalTransmissionUnit);
+    u.i("uCubeTransmission", kCubeTransmissionUnit);
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + kDirectionalTransmissionUnit));
+    gl.BindTexture(GL_TEXTURE_2D_ARRAY, shadows.directionalTransmission.id());
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + kCubeTransmissionUnit));
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, shadows.cubeTransmission.id());
     u.i("uLightCount", int(scene.lights.size()));
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
       const LightDesc& light = scene.lights[l];
@@ -314,16 +328,7 @@ class ScenePasses {
         std::snprintf(text, sizeof text, "%s[%zu]%s", base, l, member);
         return std::string(text);
       };
-      const brdf::Light shaded = shadingLight(light);
-      u.i(name("uLights", ".type"), shaded.type);
-      u.v3(name("uLights", ".position"), shaded.position);
-      u.v3(name("uLights", ".direction"), shaded.direction);
-      u.v3(name("uLights", ".color"), shaded.color);
-      u.v3(name("uLights", ".attenuation"), shaded.attenuation);
-      u.f(name("uLights", ".spotExponent"), shaded.spotExponent);
-      u.i(name("uLights", ".spotFalloff"), shaded.spotFalloff);
-      u.f(name("uLights", ".cosInner"), shaded.cosInner);
-      u.f(name("uLights", ".cosOuter"), shaded.cosOuter);
+      u.light(name("uLights"), shadingLight(light));
       u.i(name("uLightShadowLayer"), shadows.layer[l]);
       u.m4(name("uLightMatrix"), shadows.lightMatrix[l]);
       gl.Uniform2f(u.at(name("uLightNearFar")), float(shadows.lightNearFar[l].x),
@@ -627,16 +632,6 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
   result.samples = session.drawMain();
   result.frame = session.readBack();
   result.shadowTexelWidth = session.shadowTexelWidth();
-  // The shadow maps hold one depth per texel: a shadow stops at the first surface.
-  const bool transmissive =
-      std::any_of(scene.materials.begin(), scene.materials.end(),
-                  [](const MaterialDesc& m) { return m.transmission != Color(0.0); });
-  if (scene.settings.shadows && transmissive &&
-      scene.settings.transmissiveShadows == TransmissiveShadows::Filtered) {
-    result.warnings.push_back(
-        "render.transmissive_shadows: filtered is drawn as opaque: the raster path's shadow "
-        "maps stop at every surface (docs/pipelines.md)");
-  }
   const RasterSession::SetupSeconds& setup = session.setupSeconds();
   result.renderSeconds =
       setup.programs + setup.upload +
@@ -683,7 +678,8 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   checkLimits(context.limits(), width, height, options, planarMirrorIds(scene).size());
   s.setup.context = secondsSince(start);
   s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures), mainFragment,
-                                   textures.environment() != nullptr));
+                                   textures.environment() != nullptr,
+                                   drawsTransmissionMaps(scene)));
   s.setup.programs = secondsSince(start);
   s.gpuTextures.emplace(context.gl(), scene, textures);
   context.check("texture upload");
@@ -707,8 +703,8 @@ std::string RasterSession::renderer() const { return state_->context->renderer()
 
 void RasterSession::drawShadowMaps() {
   const State& s = *state_;
-  renderShadowMaps(*s.context, s.programs->shadow.id(), s.scene, s.textures, *s.gpuTextures,
-                   s.geometry, s.shadows);
+  renderShadowMaps(*s.context, s.programs->shadow.id(), s.programs->transmission.id(), s.scene,
+                   s.textures, *s.gpuTextures, s.geometry, s.shadows);
 }
 
 int RasterSession::drawMain() {

@@ -42,6 +42,9 @@ uniform mat4 uLightMatrix[kMaxLights];      // directional: world -> <s, t, p> (
 uniform vec2 uLightNearFar[kMaxLights];     // point/spot: the cube faces' frustum
 uniform sampler2DArrayShadow uDirectionalShadows;
 uniform samplerCubeArrayShadow uCubeShadows;
+// The transmission maps beside them (kSceneTransmissionMaps: filtered transmissive shadows).
+uniform sampler2DArray uDirectionalTransmission;
+uniform samplerCubeArray uCubeTransmission;
 
 uniform vec3 uEye;
 uniform bool uOrthographic;
@@ -102,18 +105,83 @@ layout(location = 2) out vec4 oNormal;
 layout(location = 3) out vec4 oAlbedo;
 layout(location = 4) out float oId;
 
+// Filtered transmissive shadows (raster/shadow_maps.hpp): the kShadowPcfKernel^2 taps of the
+// depth filter, each a bilinear blend of its four nearest transmission texels' values (the
+// texel's rgb where the receiver's biased depth lies beyond the texel's nearest transmissive
+// depth, else 1), as each depth tap blends four comparisons. Along one axis, with the point
+// at q texel centres from the first and the taps one texel apart, clamped to [lo, hi]: the
+// weights of the kShadowPcfKernel + 1 texels from `first` on, summed over the taps.
+void transmissionAxis(float q, float lo, float hi, out float first, out float w[kShadowPcfKernel + 1]) {
+  float centre = 0.5 * float(kShadowPcfKernel - 1);
+  first = floor(q - centre);
+  for (int j = 0; j <= kShadowPcfKernel; ++j) w[j] = 0.0;
+  for (int k = 0; k < kShadowPcfKernel; ++k) {
+    float p = clamp(q + float(k) - centre, lo, hi);  // a tap carried inward stays in reach
+    float i = floor(p);
+    int j = clamp(int(i - first), 0, kShadowPcfKernel - 1);
+    w[j] += 1.0 - (p - i);
+    w[j + 1] += p - i;
+  }
+}
+
+// What a texel takes away from the light: 1 - its rgb where the receiver's biased depth lies
+// beyond its nearest transmissive depth, else nothing. The filters sum the losses, so a point
+// no transmissive caster covers gets exactly 1 (the opaque mode's image there, bit for bit).
+vec3 texelLoss(vec4 texel, float depth) { return depth > texel.a ? vec3(1.0) - texel.rgb : vec3(0.0); }
+
+// Directional: P at `st` in layer `layer`, its biased depth `depth` (the depth taps').
+vec3 directionalTransmission(int layer, vec2 st, float depth) {
+  int size = textureSize(uDirectionalTransmission, 0).x;
+  vec2 q = st * float(size) - 0.5;
+  float firstU, firstV, wu[kShadowPcfKernel + 1], wv[kShadowPcfKernel + 1];
+  // Unclamped: the depth taps' GL_CLAMP_TO_EDGE is the clamp of the texel index below.
+  transmissionAxis(q.x, -1e30, 1e30, firstU, wu);
+  transmissionAxis(q.y, -1e30, 1e30, firstV, wv);
+  vec3 sum = vec3(0.0);
+  for (int b = 0; b <= kShadowPcfKernel; ++b) {
+    for (int a = 0; a <= kShadowPcfKernel; ++a) {
+      ivec2 at = clamp(ivec2(int(firstU) + a, int(firstV) + b), ivec2(0), ivec2(size - 1));
+      sum += wu[a] * wv[b] * texelLoss(texelFetch(uDirectionalTransmission, ivec3(at, layer), 0), depth);
+    }
+  }
+  return vec3(1.0) - sum / float(kShadowPcfKernel * kShadowPcfKernel);
+}
+
+// Cube: d = P - the light, on the face with axes e1, e2 at depth m (`major` its component
+// along the face's axis), `depth` the taps' biased window depth. The taps stay on the face as
+// the depth taps do (clamped to its border texels' centres); each texel is read at its centre.
+vec3 cubeTransmission(int layer, vec3 d, vec3 major, vec3 e1, vec3 e2, float m, float depth) {
+  int size = textureSize(uCubeTransmission, 0).x;
+  float step = 2.0 * m / float(size);
+  float last = float(size - 1);
+  float firstU, firstV, wu[kShadowPcfKernel + 1], wv[kShadowPcfKernel + 1];
+  transmissionAxis((dot(d, e1) + m) / step - 0.5, 0.0, last, firstU, wu);
+  transmissionAxis((dot(d, e2) + m) / step - 0.5, 0.0, last, firstV, wv);
+  vec3 sum = vec3(0.0);
+  for (int b = 0; b <= kShadowPcfKernel; ++b) {
+    for (int a = 0; a <= kShadowPcfKernel; ++a) {
+      float c1 = (clamp(firstU + float(a), 0.0, last) + 0.5) * step - m;
+      float c2 = (clamp(firstV + float(b), 0.0, last) + 0.5) * step - m;
+      vec4 texel = texture(uCubeTransmission, vec4(major + c1 * e1 + c2 * e2, float(layer)));
+      sum += wu[a] * wv[b] * texelLoss(texel, depth);
+    }
+  }
+  return vec3(1.0) - sum / float(kShadowPcfKernel * kShadowPcfKernel);
+}
+
 // The fraction of light i that reaches P: 1 lit, 0 in shadow (section 10.2.2: shadowed iff
 // p > stored depth), between them in the penumbra of percentage-closer filtering: the mean of
-// a kShadowPcfKernel^2 grid of bilinear comparisons one texel apart (raster/shadow_filter.hpp).
-float shadowVisibility(int i, vec3 P) {
+// a kShadowPcfKernel^2 grid of bilinear comparisons one texel apart (raster/shadow_filter.hpp);
+// with transmission maps times what the transmissive casters let through, per channel.
+vec3 shadowVisibility(int i, vec3 P) {
   int layer = uLightShadowLayer[i];
-  if (layer < 0) return 1.0;
+  if (layer < 0) return vec3(1.0);
   float centre = 0.5 * float(kShadowPcfKernel - 1);
   float taps = float(kShadowPcfKernel * kShadowPcfKernel);
   if (uLights[i].type == kLightDirectional) {
-    if (!kSceneDirectionalShadows) return 1.0;
+    if (!kSceneDirectionalShadows) return vec3(1.0);
     vec4 s = uLightMatrix[i] * vec4(P, 1.0);  // q = 1 for the orthographic map
-    if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
+    if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return vec3(1.0);
     float texel = 1.0 / float(textureSize(uDirectionalShadows, 0).x);
     // One texel's width nearer the light (the box is as deep as it is wide): a curved
     // receiver's taps where its slope, and so the polygon offset, vanishes.
@@ -125,9 +193,10 @@ float shadowVisibility(int i, vec3 P) {
         lit += texture(uDirectionalShadows, vec4(st, float(layer), depth));
       }
     }
-    return lit / taps;
+    if (kSceneTransmissionMaps) return lit / taps * directionalTransmission(layer, s.xy, depth);
+    return vec3(lit / taps);
   }
-  if (!kSceneCubeShadows) return 1.0;
+  if (!kSceneCubeShadows) return vec3(1.0);
   vec3 d = P - uLights[i].position;
   vec3 a = abs(d);
   float m = max(a.x, max(a.y, a.z));  // view depth in the face GL selects
@@ -137,7 +206,7 @@ float shadowVisibility(int i, vec3 P) {
   // One texel's width (2 m / size) nearer the light, as for directional lights.
   float mb = m * (1.0 - kShadowTexelBias * 2.0 / size);
   float z = (f + n) / (f - n) - 2.0 * f * n / ((f - n) * mb);  // (5.52) clip z / w
-  if (z > 1.0) return 1.0;  // beyond the map's far plane (only an unbounded shape reaches it)
+  if (z > 1.0) return vec3(1.0);  // beyond the map's far plane (only an unbounded shape reaches it)
   // The taps step one texel (2 m / size on the face's plane at depth m) along the face's two
   // axes and stay on P's face (clamped to its border texels' centres): there the receiver's
   // slope is the one the face's polygon offset covers, and every tap has P's depth.
@@ -156,7 +225,10 @@ float shadowVisibility(int i, vec3 P) {
       lit += texture(uCubeShadows, vec4(major + c1 * e1 + c2 * e2, float(layer)), 0.5 * z + 0.5);
     }
   }
-  return lit / taps;
+  if (kSceneTransmissionMaps) {
+    return lit / taps * cubeTransmission(layer, d, major, e1, e2, m, 0.5 * z + 0.5);
+  }
+  return vec3(lit / taps);
 }
 
 // Map k at the fragment's uv moved by `texels` level-0 texels; 1 without the map. The
@@ -208,8 +280,8 @@ void main() {
   for (int i = 0; i < uLightCount; ++i) {
     LightSample s = Light_At(uLights[i], P);
     if (Light_Skipped(N, s)) continue;
-    float visible = shadowVisibility(i, P);
-    if (visible <= 0.0) continue;
+    vec3 visible = shadowVisibility(i, P);
+    if (all(lessThanEqual(visible, vec3(0.0)))) continue;
     s.color *= visible;  // the filtered shadow scales C_i (7.28)
     color = ShadingEquation_AddLight(color, m, frame, s, uNormalizedLambert);
   }
@@ -285,6 +357,75 @@ void main() {
                                        uAlphaCutoff)) {
     discard;
   }
+}
+)";
+
+// The transmission pass (raster/shadow_maps.hpp): the transmissive casters of one layer with
+// their world position and normal, and their clip z and w (both affine in the position, so
+// interpolated exactly: their ratio is the fragment's depth in the map's own metric).
+const char* const kTransmissionVertex = R"(#version 450 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 3) in vec2 aTexCoord;
+uniform mat4 uModelLightProjection;
+uniform mat4 uModel;
+uniform mat3 uNormalMatrix;
+out vec3 vWorld;
+out vec3 vNormal;
+out vec2 vTexCoord;
+out vec2 vClipZW;
+void main() {
+  vWorld = (uModel * vec4(aPosition, 1.0)).xyz;
+  vNormal = uNormalMatrix * aNormal;
+  vTexCoord = aTexCoord;
+  gl_Position = uModelLightProjection * vec4(aPosition, 1.0);
+  vClipZW = gl_Position.zw;
+}
+)";
+
+// What one transmissive surface lets through toward the receivers, as the tracer's
+// passesTransmissive: transmission x (1 - F), F = F_Dielectric(N.V, etaT / etaL) (7.68, 7.61),
+// V the light's direction of travel (from the light's side toward the receivers), N the
+// interpolated normal turned to V, the indices by the side the outward normal is on (air
+// outside): where the light sees the back face the shadow ray enters the object. Alpha is
+// the fragment's depth in the depth map's metric (window z: (5.52) for the cube faces) plus
+// the depth pass's slope-scaled offset (kShadowOffsetFactor x the depth's slope per texel,
+// the GL formula of section 10.2.3 without its units term, a float ulp), so a receiver
+// compares with it as with the depth map.
+const char* const kTransmissionFragment = R"(
+uniform Light uLight;
+uniform vec3 uTransmission;
+uniform float uIor;
+uniform bool uAlphaMask;
+uniform float uAlpha;
+uniform float uAlphaCutoff;
+uniform bool uHasDiffuseMap;
+uniform vec2 uMapOffset;
+uniform float uMapRotation;
+uniform vec2 uMapScale;
+uniform sampler2D uDiffuseMap;
+in vec3 vWorld;
+in vec3 vNormal;
+in vec2 vTexCoord;
+in vec2 vClipZW;
+layout(location = 0) out vec4 oTransmission;
+void main() {
+  // Derivatives before the discard (they need the whole quad).
+  float depth = 0.5 * vClipZW.x / vClipZW.y + 0.5;
+  float slope = length(vec2(dFdx(depth), dFdy(depth)));
+  if (kSceneAlphaMask && uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
+                                                               uMapRotation, uMapScale),
+                                       uAlphaCutoff)) {
+    discard;
+  }
+  vec3 V = -Light_At(uLight, vWorld).L;
+  bool entering = !gl_FrontFacing;
+  float etaL = entering ? 1.0 : uIor;
+  float etaT = entering ? uIor : 1.0;
+  vec3 N = normalize(vNormal);
+  if (dot(N, V) < 0.0) N = -N;
+  float F = F_Dielectric(dot(N, V), etaT / etaL);
+  oTransmission = vec4(uTransmission * (1.0 - F), depth + kShadowOffsetFactor * slope);
 }
 )";
 

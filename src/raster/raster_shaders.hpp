@@ -11,6 +11,8 @@ extern const char* const kMainFragment;        // placed after the shared BRDF a
 extern const char* const kBackgroundFragment;  // after the shared BRDF, with kProbeVertex
 extern const char* const kShadowVertex;
 extern const char* const kShadowFragment;  // after the shared BRDF (its uv transform)
+extern const char* const kTransmissionVertex;
+extern const char* const kTransmissionFragment;  // after the shared BRDF (Fresnel, lights)
 extern const char* const kProbeVertex;
 
 }  // namespace crossray::raster_shaders

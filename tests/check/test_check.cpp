@@ -707,37 +707,32 @@ TEST(CheckScene, StageTwoIsNotJudgedWhereObjectsCoverTooFewPixels) {
             "56 compared pixels at level 4, fewer than 64 (a larger image helps)");
 }
 
-// Comparison mode compares shadows through glass as opaque, the only kind the raster path
-// draws: a scene asking for filtered ones is checked as the same scene with opaque ones.
-TEST(CheckScene, ComparesTransmissiveShadowsAsOpaque) {
+// Comparison mode keeps the scene's transmissive shadows: both pipelines draw filtered ones
+// (the raster path with transmission maps), and stage 1 passes on the shipped scene with its
+// glass sphere's shadow filtered, with the existing criteria. The traced frame is the
+// filtered one: its glass shadow on the floor is lighter than the opaque one.
+TEST(CheckScene, ComparesFilteredTransmissiveShadows) {
   SceneDesc filtered = shippedScene("three_spheres.yaml");  // its glass sphere: 0.9
   filtered.settings.transmissiveShadows = TransmissiveShadows::Filtered;
   SceneDesc opaque = filtered;
   opaque.settings.transmissiveShadows = TransmissiveShadows::Opaque;
-  const auto traced = [](const SceneDesc& scene) {
+  const auto checked = [](const SceneDesc& scene, Frame& trace) {
     CheckOptions options;
     options.stage2 = false;
     options.shadows = true;
-    Frame trace;
     options.onFrames = [&](const CheckFrames& f) { trace = f.trace; };
-    checkScene(scene, options);
-    return trace;
+    return checkScene(scene, options);
   };
-  const Frame a = traced(filtered), b = traced(opaque);
+  Frame a, b;
+  const CheckResult r = checked(filtered, a);
+  checked(opaque, b);
+  EXPECT_TRUE(r.pass);
+  EXPECT_LT(r.stage1.meanRelative, 1e-4);
   ASSERT_EQ(a.rgba.size(), 96u * 72u);
-  EXPECT_TRUE(std::equal(a.rgba.begin(), a.rgba.end(), b.rgba.begin()));
-  // Traced as the scene asks, the glass sphere's shadow on the floor is lighter: the two
-  // settings give different images, so the equality above is check's doing.
-  const auto direct = [](SceneDesc scene) {
-    scene.settings.maxDepth = 0;
-    scene.film.samplesPerPixel = 1;
-    return traceScene(scene, TraceOptions{}).frame;
-  };
-  const Frame c = direct(filtered), d = direct(opaque);
   int lighter = 0;
-  for (std::size_t i = 0; i < c.rgba.size(); ++i) {
-    EXPECT_GE(c.rgba[i].g, d.rgba[i].g) << i;
-    lighter += c.rgba[i].g > d.rgba[i].g;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    EXPECT_GE(a.rgba[i].g, b.rgba[i].g) << i;
+    lighter += a.rgba[i].g > b.rgba[i].g;
   }
   EXPECT_GT(lighter, 50);
 }

@@ -454,37 +454,6 @@ objects:
   EXPECT_LT(penumbra, 60);
 }
 
-// The raster path has no shadows through glass: render.transmissive_shadows: filtered draws
-// the opaque image and says so; opaque, or a scene without transmissive materials, says
-// nothing.
-TEST(RasterRender, FilteredTransmissiveShadowsAreDrawnOpaqueWithAWarning) {
-  const auto scene = [](const std::string& mode, const std::string& transmission) {
-    return loadSceneFromString(kHeader + "render:\n  transmissive_shadows: " + mode + R"(
-lights:
-  - type: point
-    position: [0, 0, 9]
-materials:
-  glass: {diffuse: 0, transmission: )" +
-                                   transmission + R"(}
-  matte: {diffuse: 0.5, specular: 0}
-objects:
-  - {shape: sphere, radius: 0.5, material: glass, transform: [{translate: [0, 0, 2]}]}
-  - {shape: rectangle, width: 10, height: 10, material: matte}
-)",
-                               "glass_shadow.yaml");
-  };
-  const RasterResult filtered = rasterScene(scene("filtered", "0.9"), RasterOptions{});
-  const RasterResult opaque = rasterScene(scene("opaque", "0.9"), RasterOptions{});
-  ASSERT_EQ(filtered.warnings.size(), 1u);
-  EXPECT_NE(filtered.warnings[0].find("render.transmissive_shadows: filtered is drawn as opaque"),
-            std::string::npos);
-  EXPECT_TRUE(opaque.warnings.empty());
-  EXPECT_TRUE(rasterScene(scene("filtered", "0"), RasterOptions{}).warnings.empty());
-  ASSERT_EQ(filtered.frame.rgba.size(), opaque.frame.rgba.size());
-  EXPECT_TRUE(std::equal(filtered.frame.rgba.begin(), filtered.frame.rgba.end(),
-                         opaque.frame.rgba.begin()));
-}
-
 TEST(RasterRender, DirectionalShadowMap) {
   checkShadow("  - type: directional\n    direction: [0, -1, 0]\n");
 }
