@@ -69,7 +69,9 @@ struct LayerDraws {
 
   // Binds the framebuffer's attachments for `layer` (no colour: GL_NONE).
   void attach(GLuint color, GLuint depth, int layer) const {
-    if (color != 0) gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, color, 0, layer);
+    if (color != 0) {
+      gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, color, 0, layer);
+    }
     gl.FramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, depth, 0, layer);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw RenderError(color != 0 ? "transmission-map framebuffer is incomplete"
@@ -114,9 +116,8 @@ struct LayerDraws {
 bool drawsTransmissionMaps(const SceneDesc& scene) {
   return scene.settings.shadows &&
          scene.settings.transmissiveShadows == TransmissiveShadows::Filtered &&
-         std::any_of(scene.objects.begin(), scene.objects.end(), [&](const ObjectDesc& o) {
-           return transmits(scene.materials[o.material]);
-         });
+         std::any_of(scene.objects.begin(), scene.objects.end(),
+                     [&](const ObjectDesc& o) { return transmits(scene.materials[o.material]); });
 }
 
 ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
@@ -139,7 +140,8 @@ ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
   maps.transmission = shadows && drawsTransmissionMaps(scene);
   if (maps.transmission) {
     // The transmission maps are four times the depth maps (RGBA32F against DEPTH32F).
-    const double texels = double(mapSize) * double(mapSize) * double(directionalCount + 6 * cubeCount);
+    const double texels =
+        double(mapSize) * double(mapSize) * double(directionalCount + 6 * cubeCount);
     checkMemoryBudget((4.0 + 16.0) * texels,
                       "the shadow and transmission maps (" + std::to_string(directionalCount) +
                           " directional, " + std::to_string(cubeCount) + " cube, " +
@@ -193,8 +195,8 @@ ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
         const Mat4 view =
             glm::lookAt(light.position, light.position + kCubeFaces[std::size_t(face)].first,
                         kCubeFaces[std::size_t(face)].second);
-        maps.passes.push_back({maps.cube.id(), maps.cubeTransmission.id(),
-                               6 * maps.layer[l] + face, l, projection * view});
+        maps.passes.push_back({maps.cube.id(), maps.cubeTransmission.id(), 6 * maps.layer[l] + face,
+                               l, projection * view});
       }
     }
   }

@@ -30,7 +30,8 @@ ambient: 0.1
 render: {transmissive_shadows: )" +
          mode + R"(}
 lights:
-)" + light + R"(
+)" + light +
+         R"(
 materials:
   floor: {diffuse: [0.8, 0.5, 0.2], specular: 0}
   glass: {diffuse: 0, specular: 0, transmission: [0.9, 0.6, 0.3], ior: 1.5}
@@ -84,9 +85,7 @@ void checkGlassBox(const std::string& light) {
   }
   // x = +-2.46, 1.46 from the shadow's edge (the filter reaches 2 texels of 0.007): the
   // transmission maps multiply by exactly 1 there.
-  for (const int i : {5, 55}) {
-    EXPECT_EQ(at(raster.frame, i, 30), at(off.frame, i, 30)) << i;
-  }
+  for (const int i : {5, 55}) { EXPECT_EQ(at(raster.frame, i, 30), at(off.frame, i, 30)) << i; }
   const TraceResult trace = traceScene(scene, TraceOptions{});
   expectColorNear(at(trace.frame, 30, 30), litThrough(crossing * crossing));
 }
