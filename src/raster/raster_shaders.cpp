@@ -110,17 +110,17 @@ layout(location = 4) out float oId;
 // texel's rgb where the receiver's biased depth lies beyond the texel's nearest transmissive
 // depth, else 1), as each depth tap blends four comparisons. Along one axis, with the point
 // at q texel centres from the first and the taps one texel apart, clamped to [lo, hi]: the
-// weights of the kShadowPcfKernel + 1 texels from `first` on, summed over the taps.
+// weights of the kShadowPcfKernel + 1 texels from `first` on, summed over the taps (a tap's
+// bilinear weight of a texel is the tent max(0, 1 - |tap - texel|); constant indices only).
 void transmissionAxis(float q, float lo, float hi, out float first, out float w[kShadowPcfKernel + 1]) {
   float centre = 0.5 * float(kShadowPcfKernel - 1);
-  first = floor(q - centre);
-  for (int j = 0; j <= kShadowPcfKernel; ++j) w[j] = 0.0;
-  for (int k = 0; k < kShadowPcfKernel; ++k) {
-    float p = clamp(q + float(k) - centre, lo, hi);  // a tap carried inward stays in reach
-    float i = floor(p);
-    int j = clamp(int(i - first), 0, kShadowPcfKernel - 1);
-    w[j] += 1.0 - (p - i);
-    w[j + 1] += p - i;
+  first = floor(q - centre);  // a tap carried inward by the clamp stays within these texels
+  for (int j = 0; j <= kShadowPcfKernel; ++j) {
+    w[j] = 0.0;
+    for (int k = 0; k < kShadowPcfKernel; ++k) {
+      float tap = clamp(q + float(k) - centre, lo, hi);
+      w[j] += max(0.0, 1.0 - abs(tap - (first + float(j))));
+    }
   }
 }
 
