@@ -42,11 +42,13 @@ void setupDepthTexture(const gl::Functions& gl, GLenum target, GLuint texture, i
 }
 
 // Transmission maps: 16 bytes a texel, the texels unfiltered (the receiver weighs them itself,
-// raster_shaders.cpp).
+// raster_shaders.cpp). A placeholder (`placeholder`: 1 x 1) holds what a cleared map does.
 void setupTransmissionTexture(const gl::Functions& gl, GLenum target, GLuint texture, int layers,
-                              int size) {
+                              int size, bool placeholder) {
   gl.BindTexture(target, texture);
-  gl.TexImage3D(target, 0, GL_RGBA32F, size, size, layers, 0, GL_RGBA, GL_FLOAT, nullptr);
+  const std::vector<float> cleared(placeholder ? 4 * std::size_t(layers) : 0, 1.0f);
+  gl.TexImage3D(target, 0, GL_RGBA32F, size, size, layers, 0, GL_RGBA, GL_FLOAT,
+                placeholder ? cleared.data() : nullptr);
   gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -158,9 +160,10 @@ ShadowMaps allocateShadowMaps(const GlContext& context, const SceneDesc& scene,
   const bool directionalMaps = maps.transmission && directionalCount > 0;
   const bool cubeMaps = maps.transmission && cubeCount > 0;
   setupTransmissionTexture(gl, GL_TEXTURE_2D_ARRAY, maps.directionalTransmission.id(),
-                           directionalMaps ? directionalCount : 1, directionalMaps ? mapSize : 1);
+                           directionalMaps ? directionalCount : 1, directionalMaps ? mapSize : 1,
+                           !directionalMaps);
   setupTransmissionTexture(gl, GL_TEXTURE_CUBE_MAP_ARRAY, maps.cubeTransmission.id(),
-                           6 * (cubeMaps ? cubeCount : 1), cubeMaps ? mapSize : 1);
+                           6 * (cubeMaps ? cubeCount : 1), cubeMaps ? mapSize : 1, !cubeMaps);
   context.check("shadow-map allocation");
   if (directionalCount + cubeCount == 0) return maps;
 
