@@ -482,6 +482,8 @@ class GltfWriter {
     if (d.alphaMode == AlphaMode::Mask) {
       m["alphaMode"] = "MASK";
       m["alphaCutoff"] = d.alphaCutoff;
+    } else if (d.alphaMode == AlphaMode::Blend) {
+      m["alphaMode"] = "BLEND";  // alpha is baseColorFactor's, as for MASK
     }
     if (d.doubleSided) m["doubleSided"] = true;
     if (!ext.empty()) {

@@ -416,21 +416,36 @@ class MitsubaWriter {
     if (m.alphaMode == AlphaMode::Mask) notes_.note(label + ": alpha mask left out");
     const std::string id = "material_" + std::to_string(index);
     line("<!-- material " + commentText(m.name) + " -->");
+    // alphaMode blend: Mitsuba's mask BSDF is alpha x the BSDF's light + (1 - alpha) x the
+    // light straight through, crossray's over-compositing. Its shadows pass 1 - alpha of the
+    // light where crossray's blended casters stop it (alpha >= 0.5) or pass it all.
+    const bool masked = m.alphaMode == AlphaMode::Blend;
+    if (masked) {
+      bsdfId_ = id;
+      openBsdf("mask");
+      line("<float name=\"opacity\" value=\"" + exactNumber(m.alpha) + "\"/>");
+      notes_.note(label + ": alphaMode blend written as Mitsuba's mask BSDF (opacity " +
+                  noteNumber(m.alpha) +
+                  "); its shadows are partial where crossray's are all or nothing at alpha 0.5" +
+                  (m.diffuseMap ? "; the diffuse map's alpha left out" : ""));
+    }
+    const std::string innerId = masked ? "" : id;
     if (!isBlack(m.transmission)) {
       notes_.note(label +
                   ": written as Mitsuba's dielectric (Fresnel-weighted reflection and "
                   "refraction; its diffuse, specular, mirror and transmission colours "
                   "left out)");
-      bsdfId_ = id;
+      bsdfId_ = innerId;
       openBsdf("dielectric");
       line("<float name=\"int_ior\" value=\"" + exactNumber(m.ior) + "\"/>");
       line("<float name=\"ext_ior\" value=\"1\"/>");
       close("</bsdf>");
+      if (masked) close("</bsdf>");
       return;
     }
     // crossray's surfaces shade both sides (unless glTF culls back faces); Mitsuba's opaque
     // BSDFs are black from behind without twosided.
-    bsdfId_ = id;
+    bsdfId_ = innerId;
     if (m.doubleSided) {
       openBsdf("twosided");
     } else {
@@ -457,6 +472,7 @@ class MitsubaWriter {
       close("</bsdf>");
     }
     if (m.doubleSided) close("</bsdf>");
+    if (masked) close("</bsdf>");
   }
 
   void conductor(const Color& reflectance) {

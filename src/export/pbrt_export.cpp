@@ -262,7 +262,11 @@ class PbrtWriter {
                            ": texture maps dropped (the pbrt export writes constant "
                            "materials)");
     }
-    if (m.alphaMode == AlphaMode::Mask || m.alpha < 1.0) {
+    if (m.alphaMode == AlphaMode::Blend) {
+      // pbrt-v4's "alpha" parameter is a stochastic cut-out test per ray, not a composite.
+      approximations_.note(label + ": alphaMode blend dropped (written opaque; pbrt's alpha is a "
+                                   "cut-out test, not over-compositing)");
+    } else if (m.alphaMode == AlphaMode::Mask || m.alpha < 1.0) {
       approximations_.note(label + ": alpha dropped (written opaque)");
     }
     if (!m.doubleSided) {

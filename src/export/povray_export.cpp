@@ -219,14 +219,23 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
   if (material.hasMaps()) {
     approximations.note(label + ": texture maps are not exported (flat colours)");
   }
-  if (material.alphaMode == AlphaMode::Mask || material.alpha < 1.0) {
+  const bool glass = material.transmission != Color(0.0);
+  // alphaMode blend: POV-Ray's transmit T lets T of the light behind through and scales the
+  // pigment's own light by 1 - T, over-compositing with T = 1 - alpha.
+  const bool blended = material.alphaMode == AlphaMode::Blend && !glass;
+  if (blended) {
+    approximations.note(label + ": alphaMode blend written as transmit " +
+                        exactNumber(1.0 - material.alpha) +
+                        "; POV-Ray's shadows pass that much light where crossray's are all or "
+                        "nothing at alpha 0.5, and its highlights and reflection are not scaled "
+                        "by alpha");
+  } else if (material.alphaMode != AlphaMode::Opaque || material.alpha < 1.0) {
     approximations.note(label + ": alpha is not exported (opaque)");
   }
   if (!material.doubleSided) {
     approximations.note(label + ": single-sided; POV-Ray draws both sides");
   }
 
-  const bool glass = material.transmission != Color(0.0);
   std::ostringstream out;
   out << "texture {\n    pigment { ";
   if (glass) {
@@ -234,6 +243,9 @@ std::string texture(const SceneDesc& scene, const MaterialDesc& material,
     // diffuse or ambient light, which matches crossray's glass only where D and E are 0.
     out << "rgbt <" << exactNumber(pigment.x) << ", " << exactNumber(pigment.y) << ", "
         << exactNumber(pigment.z) << ", 1>";
+  } else if (blended) {
+    out << "rgbt <" << exactNumber(pigment.x) << ", " << exactNumber(pigment.y) << ", "
+        << exactNumber(pigment.z) << ", " << exactNumber(1.0 - material.alpha) << ">";
   } else {
     out << rgb(pigment);
   }

@@ -13,6 +13,8 @@ namespace crossray::gl {
   X(PFNGLENABLEPROC, Enable)                                                 \
   X(PFNGLDISABLEPROC, Disable)                                               \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                   \
   X(PFNGLVIEWPORTPROC, Viewport)                                             \
   X(PFNGLFINISHPROC, Finish)                                                 \

@@ -69,7 +69,8 @@ struct ObjectUniforms {
         hasReflection(u.at("uHasReflection")),
         alphaMask(u.at("uAlphaMask")),
         alpha(u.at("uAlpha")),
-        alphaCutoff(u.at("uAlphaCutoff")) {
+        alphaCutoff(u.at("uAlphaCutoff")),
+        blendPass(u.at("uBlendPass")) {
     for (int map = 0; map < kMapCount; ++map) {
       hasMap[map] = u.at(indexed("uHasMap", map));
       mapOffset[map] = u.at(indexed("uMapOffset", map));
@@ -80,7 +81,7 @@ struct ObjectUniforms {
   GLint model, modelViewProjection, normalMatrix, handedness, objectId;
   GLint brdfModel, emission, diffuse, specular, shininess, mx, my, diffuseFraction, metallic,
       roughness, occlusionStrength;
-  GLint normalScale, bumpScale, mirror, hasReflection, alphaMask, alpha, alphaCutoff;
+  GLint normalScale, bumpScale, mirror, hasReflection, alphaMask, alpha, alphaCutoff, blendPass;
   GLint hasMap[kMapCount], mapOffset[kMapCount], mapRotation[kMapCount], mapScale[kMapCount];
 };
 
@@ -157,7 +158,7 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
     const std::shared_ptr<const MipChain>* chains[kMapCount] = {
         &t.diffuse, &t.gloss, &t.emission, &t.roughness, &t.occlusion, &t.normal, &t.height};
     for (int k = 0; k < kMapCount; ++k) hasMap[k] = hasMap[k] || bool(*chains[k]);
-    alphaMask = alphaMask || scene.materials[m].alphaMode == AlphaMode::Mask;
+    alphaMask = alphaMask || scene.materials[m].alphaMode != AlphaMode::Opaque;
   }
   // As renderShadowMaps assigns the layers: every light when shadows are on and there are
   // objects.
@@ -173,6 +174,7 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
   for (int k = 0; k < kMapCount; ++k) constants += std::string(k ? ", " : "") + text(hasMap[k]);
   constants += ");\n";
   constants += std::string("const bool kSceneAlphaMask = ") + text(alphaMask) + ";\n";
+  constants += "const float kBlendSolidAlpha = " + std::to_string(kBlendSolidAlpha) + ";\n";
   constants +=
       std::string("const bool kSceneDirectionalShadows = ") + text(directionalShadows) + ";\n";
   constants += std::string("const bool kSceneCubeShadows = ") + text(cubeShadows) + ";\n";
@@ -411,35 +413,96 @@ class ScenePasses {
     gl_.UseProgram(programs_.main.id());
   }
 
-  // Every object with its transform and material (but the mirror a reflected view is of).
-  void objects() const {
+  // Every object with its transform and material (but the mirror a reflected view is of):
+  // the opaque and masked ones, then the blended ones back to front (docs/pipelines.md,
+  // "Blended surfaces"), over the beauty only; with `aovs` (the draw buffers are the five
+  // layers) the blended points of alpha >= kBlendSolidAlpha then write the AOVs.
+  void objects(bool aovs = false) const {
+    std::vector<const DrawItem*> blended;
     for (const DrawItem& item : geometry_.items) {
       if (item.id == mirror_) continue;
-      const MaterialDesc& m = scene_.materials[item.object->material];
-      const Transform& toWorld = item.object->objectToWorld;
-      u_.m4(ou_.model, toWorld.matrix());
-      u_.m4(ou_.modelViewProjection, viewProjection_ * toWorld.matrix());
-      u_.m3(ou_.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (section 4.5), in double
-      u_.f(ou_.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
-      bindMaterial(m, textures_.material(item.object->material));
-      cullFaces(gl_, m, toWorld, mirror_ != 0);  // a reflected view flips the winding (5.6)
-      const GLuint reflection = reflections_[item.id];
-      u_.i(ou_.hasReflection, reflection != 0 ? 1 : 0);
-      if (reflection != 0) {
-        gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kReflectionUnit));
-        gl_.BindTexture(GL_TEXTURE_2D, reflection);
+      if (scene_.materials[item.object->material].alphaMode == AlphaMode::Blend) {
+        blended.push_back(&item);
+        continue;
       }
-      u_.f(ou_.objectId, double(item.id));  // exact in float up to 2^24
-      gl_.BindVertexArray(item.mesh->vao.id());
-      gl_.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+      draw(item, 0);
+    }
+    gl_.Disable(GL_CULL_FACE);
+    if (blended.empty()) return;
+    // Back to front by the distance from the eye to the centre of each object's world bounds
+    // (along the view direction for an orthographic camera); ties by object index.
+    std::vector<std::pair<double, const DrawItem*>> order;
+    for (const DrawItem* item : blended) {
+      const Bounds3 b = item->mesh->bounds.transformed(item->object->objectToWorld);
+      const Vec3 centre = 0.5 * (b.lower + b.upper);
+      const double distance = scene_.camera.projection == Projection::Orthographic
+                                  ? glm::dot(eye_ - centre, back_)
+                                  : glm::length(centre - eye_);
+      order.emplace_back(distance, item);
+    }
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+      return x.first != y.first ? x.first > y.first : x.second->id < y.second->id;
+    });
+    // The beauty: depth-tested against the opaque surfaces, not writing depth, each object's
+    // back faces then its front faces (a convex object composites as the tracer's rays cross
+    // it: far side first).
+    if (aovs) gl_.DrawBuffers(1, kAttachments);
+    gl_.Enable(GL_BLEND);
+    gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl_.DepthMask(GL_FALSE);
+    for (const auto& [distance, item] : order) {
+      const bool doubleSided = scene_.materials[item->object->material].doubleSided;
+      if (doubleSided) draw(*item, 1, GL_FRONT);  // culls the front faces: the back ones
+      draw(*item, 1, GL_BACK);
+    }
+    gl_.DepthMask(GL_TRUE);
+    gl_.Disable(GL_BLEND);
+    if (aovs) {
+      // The AOVs of the nearest blended point of alpha >= kBlendSolidAlpha in front of the
+      // opaque surfaces, by the depth test: the tracer's rule (SampleResult).
+      const GLenum layers[kLayerCount] = {GL_NONE, kAttachments[1], kAttachments[2],
+                                          kAttachments[3], kAttachments[4]};
+      gl_.DrawBuffers(kLayerCount, layers);
+      for (const auto& [distance, item] : order) draw(*item, 2);
+      gl_.DrawBuffers(kLayerCount, kAttachments);
     }
     gl_.Disable(GL_CULL_FACE);
   }
 
  private:
+  // One object's draw: `blendPass` as the shader's uBlendPass; `cull` GL_FRONT or GL_BACK culls
+  // those faces (the object's own winding), GL_NONE as its material says (cullFaces).
+  void draw(const DrawItem& item, int blendPass, GLenum cull = GL_NONE) const {
+    const MaterialDesc& m = scene_.materials[item.object->material];
+    const Transform& toWorld = item.object->objectToWorld;
+    u_.m4(ou_.model, toWorld.matrix());
+    u_.m4(ou_.modelViewProjection, viewProjection_ * toWorld.matrix());
+    u_.m3(ou_.normalMatrix, glm::transpose(Mat3(toWorld.inverse())));  // (section 4.5), in double
+    u_.f(ou_.handedness, toWorld.flipsHandedness() ? -1.0 : 1.0);
+    bindMaterial(m, textures_.material(item.object->material));
+    u_.i(ou_.blendPass, blendPass);
+    cullFaces(gl_, m, toWorld, mirror_ != 0);  // a reflected view flips the winding (5.6)
+    if (cull != GL_NONE) {
+      gl_.Enable(GL_CULL_FACE);
+      gl_.CullFace(cull);
+      gl_.FrontFace(toWorld.flipsHandedness() != (mirror_ != 0) ? GL_CW : GL_CCW);  // as cullFaces
+    }
+    const GLuint reflection = reflections_[item.id];
+    u_.i(ou_.hasReflection, reflection != 0 ? 1 : 0);
+    if (reflection != 0) {
+      gl_.ActiveTexture(GLenum(GL_TEXTURE0 + kReflectionUnit));
+      gl_.BindTexture(GL_TEXTURE_2D, reflection);
+    }
+    u_.f(ou_.objectId, double(item.id));  // exact in float up to 2^24
+    gl_.BindVertexArray(item.mesh->vao.id());
+    gl_.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+
   // The view the draws use: the camera's (mirror 0) or its reflection in mirror `mirror`.
   void setView(const Mat4& viewProjection, const Mat4& inverseViewProjection, const Vec3& eye,
                const Vec3& back, std::uint32_t mirror) {
+    eye_ = eye;
+    back_ = back;
     viewProjection_ = viewProjection;
     inverseViewProjection_ = inverseViewProjection;
     mirror_ = mirror;
@@ -505,6 +568,7 @@ class ScenePasses {
   const ObjectUniforms ou_{u_};
   gl::Object backgroundVao_;
   Mat4 viewProjection_{1.0}, inverseViewProjection_{1.0};
+  Vec3 eye_{0.0}, back_{0.0, 0.0, 1.0};  // the view's eye and its unit backward direction
   std::uint32_t mirror_ = 0;         // the mirror of a reflected view; 0: the camera's
   std::vector<GLuint> reflections_;  // by object id: its reflected image, or 0
 };
@@ -514,7 +578,7 @@ void mainPass(const GlContext& context, const ScenePasses& passes) {
   context.gl().DrawBuffers(kLayerCount, kAttachments);
   passes.clear(kLayerCount);
   passes.background();
-  passes.objects();
+  passes.objects(true);
   context.check("main pass");
 }
 

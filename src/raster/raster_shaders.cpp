@@ -79,6 +79,10 @@ uniform float uBumpScale;
 uniform bool uAlphaMask;
 uniform float uAlpha;
 uniform float uAlphaCutoff;
+// alphaMode BLEND (docs/pipelines.md, "Blended surfaces"): 0 not blended; 1 the beauty pass
+// (oColor's alpha is the point's alpha, blended SRC_ALPHA / ONE_MINUS_SRC_ALPHA); 2 the AOV pass
+// (points of alpha below kBlendSolidAlpha are not drawn).
+uniform int uBlendPass;
 
 // The environment (Table 7.1) as mirrors see it, when the scene has one and reflections are on.
 uniform bool uReflectEnvironment;
@@ -168,11 +172,13 @@ vec4 mapTexel(int k, sampler2D map, vec2 texels) {
 }
 
 void main() {
-  if (kSceneAlphaMask && uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasMap[kMapDiffuse], uDiffuseMap, vTexCoord,
-                                                               uMapOffset[kMapDiffuse], uMapRotation[kMapDiffuse],
-                                                               uMapScale[kMapDiffuse]),
-                                       uAlphaCutoff)) {
-    discard;
+  float alpha = 1.0;
+  if (kSceneAlphaMask && (uAlphaMask || uBlendPass != 0)) {
+    alpha = uAlpha * maskTexelAlpha(uHasMap[kMapDiffuse], uDiffuseMap, vTexCoord,
+                                    uMapOffset[kMapDiffuse], uMapRotation[kMapDiffuse],
+                                    uMapScale[kMapDiffuse]);
+    if (uAlphaMask && !AlphaMask_Admits(alpha, 1.0, uAlphaCutoff)) discard;
+    if (uBlendPass == 2 && !AlphaMask_Admits(alpha, 1.0, kBlendSolidAlpha)) discard;
   }
   vec3 P = vWorld;
   vec3 V = uOrthographic ? uCameraBack : normalize(uEye - P);
@@ -221,7 +227,7 @@ void main() {
     vec3 R = Reflect_Mirror(N, V);  // (6.90)
     color += uMirror * uEnvironmentIntensity * texture(uEnvironment, uWorldToEnvironment * R).rgb;
   }
-  oColor = vec4(color, 1.0);
+  oColor = vec4(color, uBlendPass == 1 ? clamp(alpha, 0.0, 1.0) : 1.0);
   oDepth = uOrthographic ? dot(uEye - P, uCameraBack) : length(P - uEye);
   oNormal = vec4(N, 0.0);
   oAlbedo = vec4(m.diffuse, 0.0);
@@ -268,7 +274,7 @@ void main() {
 )";
 
 // Masked points cast no shadow (the main pass's alpha test; the tracer filters its shadow rays
-// alike).
+// alike); nor do blended points of alpha below kBlendSolidAlpha (uAlphaCutoff is that for them).
 const char* const kShadowFragment = R"(
 uniform bool uAlphaMask;
 uniform float uAlpha;

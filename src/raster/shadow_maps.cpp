@@ -62,9 +62,11 @@ struct ShadowPass {
       cullFaces(gl, m, item.object->objectToWorld);
       const std::shared_ptr<const MipChain>& diffuse =
           textures.material(item.object->material).diffuse;
-      u.i("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
+      // Blended casters stop light where their alpha reaches kBlendSolidAlpha, as the tracer's
+      // shadow rays (alphaAdmits).
+      u.i("uAlphaMask", m.alphaMode != AlphaMode::Opaque ? 1 : 0);
       u.f("uAlpha", m.alpha);
-      u.f("uAlphaCutoff", m.alphaCutoff);
+      u.f("uAlphaCutoff", m.alphaMode == AlphaMode::Blend ? kBlendSolidAlpha : m.alphaCutoff);
       u.i("uHasDiffuseMap", diffuse ? 1 : 0);
       gl.ActiveTexture(GLenum(GL_TEXTURE0 + kFirstMapUnit));
       if (diffuse) {

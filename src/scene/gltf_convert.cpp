@@ -257,10 +257,7 @@ class Converter {
         d.alphaMode = AlphaMode::Mask;
         d.alphaCutoff = mat.alphaCutoff;
       } else if (mat.alphaMode == "BLEND") {
-        d.alphaMode = AlphaMode::Mask;
-        d.alphaCutoff = 0.5;
-        warn(owner,
-             "alphaMode BLEND is rendered as MASK with alphaCutoff 0.5 (crossray does not blend)");
+        d.alphaMode = AlphaMode::Blend;
       }
       d.alpha = pbr.baseColorFactor[3];
       d.doubleSided = mat.doubleSided;

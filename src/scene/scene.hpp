@@ -109,7 +109,13 @@ enum class MetallicRoughnessBrdf {
   Gltf,  // the glTF specification's own BRDF (its Appendix B: GGX, Smith, Schlick)
 };
 
-enum class AlphaMode { Opaque, Mask };
+// glTF's alphaMode (docs/gltf.md, "Alpha"). A point's alpha is `alpha` times the diffuse map's
+// texel alpha there (level 0, bilinear; 1 without a map). Mask: points below the cutoff are not
+// there. Blend: the surface is over-composited on what lies straight behind it, alpha x its
+// shading + (1 - alpha) x the radiance through it; it casts shadows, and gives the AOVs, where
+// alpha >= 0.5 (kBlendSolidAlpha), the shadow maps' binary rule.
+enum class AlphaMode { Opaque, Mask, Blend };
+constexpr double kBlendSolidAlpha = 0.5;
 
 struct MaterialDesc {
   std::string name;
@@ -150,6 +156,7 @@ struct MaterialDesc {
   AlphaMode alphaMode = AlphaMode::Opaque;
   double alpha = 1.0;        // glTF baseColorFactor's alpha: times the diffuse map's alpha
   double alphaCutoff = 0.5;  // Mask: points whose alpha (factor x map) is below it are not there
+  // Mask and Blend read the point's alpha; Blend uses alphaCutoff for nothing.
   bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
   SourceLocation where;      // of its name in the scene file; empty for the built-in default
 

@@ -648,7 +648,22 @@ class Loader {
       }
       if (auto x = f.get("normal_scale")) m.normalScale = x->number();
       if (auto x = f.get("bump_scale")) m.bumpScale = x->number();  // a of (7.29)
+      // glTF's alphaMode (docs/scene-format.md, "Alpha"): alpha times the diffuse map's alpha.
+      if (auto x = f.get("alpha_mode")) {
+        m.alphaMode = x->choice<AlphaMode>(
+            {{"opaque", AlphaMode::Opaque}, {"mask", AlphaMode::Mask}, {"blend", AlphaMode::Blend}});
+      }
+      if (m.alphaMode != AlphaMode::Opaque) {
+        if (auto x = f.get("alpha")) m.alpha = x->inRange(0.0, 1.0);
+      }
+      if (m.alphaMode == AlphaMode::Mask) {
+        if (auto x = f.get("alpha_cutoff")) m.alphaCutoff = x->nonNegative();
+      }
       f.finish([&](const std::string& key) -> std::string {
+        if (key == "alpha" && m.alphaMode == AlphaMode::Opaque)
+          return "applies only to alpha_mode mask or blend (this material is opaque)";
+        if (key == "alpha_cutoff" && m.alphaMode != AlphaMode::Mask)
+          return "applies only to alpha_mode mask";
         if (phong && (key == "roughness" || key == "diffuse_fraction" || key == "roughness_map"))
           return "applies only to model cook_torrance (this material is " + modelName + ")";
         if (!phong && key == "shininess") {
@@ -910,6 +925,14 @@ class Loader {
         scene_.materials.push_back(fallback);
       }
       o.desc.material = static_cast<std::uint32_t>(it->second);
+      // The tracer reads alpha on mesh hits only (SceneGeometry::meshHitFilter).
+      const MaterialDesc& m = scene_.materials[it->second];
+      if (o.desc.shape && m.alphaMode != AlphaMode::Opaque) {
+        fail(o.material.name.empty() ? o.desc.where : o.material.where,
+             "material '" + material + "' has alpha_mode " +
+                 (m.alphaMode == AlphaMode::Mask ? "mask" : "blend") +
+                 ", which applies only to mesh geometry (shape: mesh), not to an analytic shape");
+      }
       scene_.objects.push_back(std::move(o.desc));
     }
   }

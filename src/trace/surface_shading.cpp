@@ -75,8 +75,8 @@ ShadedPoint shadePoint(const MaterialDesc& m, const PreparedMaterial& prepared,
   return p;
 }
 
-bool alphaAdmits(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv) {
-  if (m.alphaMode != AlphaMode::Mask) return true;
+double pointAlpha(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv) {
+  if (m.alphaMode == AlphaMode::Opaque) return 1.0;
   double texelAlpha = 1.0;
   if (maps.diffuse) {
     const TextureBinding& b = *m.diffuseMap;
@@ -85,20 +85,30 @@ bool alphaAdmits(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv) {
                                 b.wrapS, b.wrapT)
                      .w;
   }
-  return brdf::AlphaMask_Admits(m.alpha, texelAlpha, m.alphaCutoff);
+  return m.alpha * texelAlpha;
+}
+
+bool alphaAdmits(const MaterialDesc& m, const MaterialTextures& maps, Vec2 uv, bool occlusion) {
+  if (m.alphaMode == AlphaMode::Opaque) return true;
+  const double a = pointAlpha(m, maps, uv);
+  // AlphaMask_Admits(alpha, texel, cutoff) tests alpha x texel, the product `a` already is.
+  if (m.alphaMode == AlphaMode::Mask) return brdf::AlphaMask_Admits(a, 1.0, m.alphaCutoff);
+  // Blend: shadow rays stop where the alpha reaches 0.5, as the shadow maps' alpha test; other
+  // rays skip only points of alpha 0, which add nothing over what lies behind them.
+  return occlusion ? brdf::AlphaMask_Admits(a, 1.0, kBlendSolidAlpha) : a > 0.0;
 }
 
 std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> makeMeshHitFilter(
     const SceneDesc& scene, const SceneTextures& textures) {
   const bool needed = std::any_of(
       scene.materials.begin(), scene.materials.end(),
-      [](const MaterialDesc& m) { return m.alphaMode == AlphaMode::Mask || !m.doubleSided; });
+      [](const MaterialDesc& m) { return m.alphaMode != AlphaMode::Opaque || !m.doubleSided; });
   if (!needed) return {};
   return [&scene, &textures](const SceneGeometry& geometry, const SceneHit& hit,
                              const Ray& worldRay, bool occlusion) {
     const MeshInstance& instance = geometry.meshInstances[hit.instanceIndex];
     const MaterialDesc& m = scene.materials[instance.materialId];
-    if (m.doubleSided && m.alphaMode != AlphaMode::Mask) return true;
+    if (m.doubleSided && m.alphaMode == AlphaMode::Opaque) return true;
     const TriangleMesh& mesh = *geometry.meshes[instance.meshIndex];
     const auto& [i0, i1, i2] = mesh.triangles[hit.triangleIndex];
     if (!m.doubleSided) {
@@ -110,12 +120,12 @@ std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> mak
       const double facing = glm::dot(instance.objectToWorld.normal(n), worldRay.direction);
       if (occlusion ? facing < 0.0 : facing > 0.0) return false;
     }
-    if (m.alphaMode != AlphaMode::Mask) return true;
+    if (m.alphaMode == AlphaMode::Opaque) return true;
     const double w1 = hit.barycentric.x, w2 = hit.barycentric.y;
     const Vec2 uv = mesh.uvs.empty()
                         ? Vec2(w1, w2)
                         : (1.0 - w1 - w2) * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
-    return alphaAdmits(m, textures.material(instance.materialId), uv);
+    return alphaAdmits(m, textures.material(instance.materialId), uv, occlusion);
   };
 }
 

@@ -52,13 +52,19 @@ ShadedPoint shadePoint(const MaterialDesc& material, const PreparedMaterial& pre
                        const MaterialTextures& textures, const SurfaceRecord& surface,
                        const Vec3& N, const UvFootprint& footprint);
 
-// Whether a point of a material is there: an alpha-masked material's alpha (its `alpha` times
-// the diffuse map's alpha at level 0, bilinear: the raster path's alpha test reads the same
-// texel with textureLod 0) is at least the cutoff. Opaque materials: always.
-bool alphaAdmits(const MaterialDesc& material, const MaterialTextures& textures, Vec2 uv);
+// A point's alpha for alphaMode Mask and Blend: the material's `alpha` times the diffuse map's
+// alpha at level 0, bilinear (the raster path reads the same texel with textureLod 0); 1 for
+// opaque materials.
+double pointAlpha(const MaterialDesc& material, const MaterialTextures& textures, Vec2 uv);
+
+// Whether a ray meets a point of a material: masked, where its alpha reaches the cutoff; blended,
+// for a shadow ray (`occlusion`) where its alpha reaches kBlendSolidAlpha (the shadow maps'
+// rule), for others where it is not 0 (the integrator composites the rest). Opaque: always.
+bool alphaAdmits(const MaterialDesc& material, const MaterialTextures& textures, Vec2 uv,
+                 bool occlusion);
 
 // The mesh hit filter the tracer's accelerator gets (SceneGeometry::meshHitFilter) when some
-// material is alpha-masked or single-sided: masked points and the back faces of single-sided
+// material is alpha-masked, blended or single-sided: masked points (and blended ones as alphaAdmits says) and the back faces of single-sided
 // materials (glTF doubleSided false; front = counter-clockwise, 7.23) are not hit by camera and
 // secondary rays; a shadow ray is stopped only by faces the light sees from the front, as the
 // raster path's shadow maps (back faces culled from the light) see them. Empty when no

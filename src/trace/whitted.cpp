@@ -180,7 +180,17 @@ void WhittedIntegrator::tracePrimaryPacket(const Ray (&rays)[kPacketSize],
   for (int i = 0; i < count; ++i) {
     if (!lit[i]) continue;
     color[i] += sum[i];
-    addBounces(shading[i], cameraMedia_, scene_.settings.maxDepth, Color(1.0), color[i], counts);
+    const double a = blendAlpha(shading[i], 0);
+    addBounces(shading[i], cameraMedia_, scene_.settings.maxDepth, Color(a), color[i], counts);
+    if (a != 1.0) {
+      // A blended surface: over-composited on what lies behind it, as radiance() does.
+      SampleResult behind;
+      const Color behindLight =
+          through(rays[i], hits[i], shading[i], cameraMedia_, differentials[i],
+                  scene_.settings.maxDepth, Color(1.0), counts, tMax, 0, &behind);
+      color[i] = a * color[i] + (1.0 - a) * behindLight;
+      compositeAovs(a, behind, results[i]);
+    }
     results[i].radiance = color[i];
   }
 }
@@ -210,12 +220,70 @@ Color WhittedIntegrator::escaped(const Ray& ray, const RayDifferentials& differe
 
 Color WhittedIntegrator::radiance(const Ray& ray, const MediumStack& media,
                                   const RayDifferentials& differentials, int depth,
-                                  const Color& weight, RayCounts& counts) const {
+                                  const Color& weight, RayCounts& counts, double tMax,
+                                  int crossings, SampleResult* aovs) const {
   SceneHit hit;
-  if (!accelerator_.intersect(ray, 0.0, kInfinity, hit)) { return escaped(ray, differentials); }
+  if (!accelerator_.intersect(ray, 0.0, tMax, hit)) { return escaped(ray, differentials); }
   Shading s;
   shadingAt(ray, hit, differentials, s);
-  return shade(s, media, depth, weight, counts);
+  const double a = blendAlpha(s, crossings);
+  if (aovs) fillPrimaryAovs(ray, hit, s, *aovs);
+  if (a == 1.0) return shade(s, media, depth, weight, counts);
+  // Over-compositing: a x the surface's shading (its bounces weighted by a) + (1 - a) x what
+  // lies behind it.
+  Color color(0.0);
+  if (a > 0.0) color = a * shade(s, media, depth, weight * a, counts);
+  SampleResult behind;
+  color += (1.0 - a) * through(ray, hit, s, media, differentials, depth, weight, counts, tMax,
+                               crossings, aovs ? &behind : nullptr);
+  if (aovs) compositeAovs(a, behind, *aovs);
+  return color;
+}
+
+double WhittedIntegrator::blendAlpha(const Shading& s, int crossings) const {
+  // A ray that has crossed this many blended surfaces stops at the next (bounded work).
+  constexpr int kMaxBlendCrossings = 64;
+  const MaterialDesc& m = scene_.materials[s.surface.materialId];
+  if (m.alphaMode != AlphaMode::Blend || crossings >= kMaxBlendCrossings) return 1.0;
+  return std::clamp(pointAlpha(m, textures_.material(s.surface.materialId), s.surface.uv), 0.0,
+                    1.0);
+}
+
+Color WhittedIntegrator::through(const Ray& ray, const SceneHit& hit, const Shading& s,
+                                 const MediumStack& media, const RayDifferentials& differentials,
+                                 int depth, const Color& weight, RayCounts& counts, double tMax,
+                                 int crossings, SampleResult* aovs) const {
+  const double a = blendAlpha(s, crossings);
+  const Color behindWeight = weight * (1.0 - a);
+  if (!traced(behindWeight)) return Color(0.0);
+  // Counted with the refracted rays: both carry light through a surface.
+  ++counts.refraction;
+  // The auxiliary rays go on from their own points on the surface, unbent.
+  RayDifferentials d;
+  if (s.differentials) {
+    d.valid = true;
+    for (int k = 0; k < RayDifferentials::kRays; ++k) {
+      d.ray(k) = {s.aux[k].point, differentials.ray(k).direction};
+    }
+  }
+  // The ray's parameter runs on from the hit (same direction), so the rest of it is tMax - t.
+  const Ray on = spawnRay(s.surface, -s.Ng, ray.direction);
+  const Color behind =
+      radiance(on, media, d, depth, behindWeight, counts, tMax - hit.t, crossings + 1, aovs);
+  // The depth behind from the ray's origin: plus where the continued ray starts, along the
+  // direction (which counts the origin's offset off the surface back in).
+  if (aovs) aovs->depth += glm::dot(on.origin - ray.origin, glm::normalize(ray.direction));
+  return behind;
+}
+
+void WhittedIntegrator::compositeAovs(double a, const SampleResult& behind, SampleResult& result) {
+  if (a < kBlendSolidAlpha) {
+    result.depth = behind.depth;
+    result.normal = behind.normal;
+    result.albedo = behind.albedo;
+    result.objectId = behind.objectId;
+  }
+  result.alpha = a + (1.0 - a) * behind.alpha;
 }
 
 bool WhittedIntegrator::traced(const Color& weight) const {

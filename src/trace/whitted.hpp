@@ -65,8 +65,24 @@ class WhittedIntegrator {
   // mirror, transmission and Fresnel factors above it): a branch whose weight falls below
   // render.ray_weight_cutoff is not traced (docs/ray-tracer.md, "Bounded work"). `media` are
   // the transmissive objects the ray is inside (camera rays: the camera's medium).
+  // `tMax` bounds the ray (a camera ray continued past a blended surface keeps the far plane);
+  // `crossings` counts the blended surfaces it has gone through. With `aovs`, the hit's AOVs
+  // and coverage (the primary-hit rule, fillPrimaryAovs, through blended surfaces) go there.
   Color radiance(const Ray& ray, const MediumStack& media, const RayDifferentials& differentials,
-                 int depth, const Color& weight, RayCounts& counts) const;
+                 int depth, const Color& weight, RayCounts& counts, double tMax = kInfinity,
+                 int crossings = 0, SampleResult* aovs = nullptr) const;
+  // alphaMode Blend: the alpha of the shaded point (1 for other materials, and past
+  // kMaxBlendCrossings blended surfaces, where the ray stops as at an opaque one).
+  double blendAlpha(const Shading& s, int crossings) const;
+  // The radiance straight through the blended surface of `s` (hit at `hit`): the ray from just
+  // past it, same direction, not a bounce (same depth), weight times 1 - a. With `aovs`,
+  // what lies behind it for the AOVs, its depth counted from the ray's origin.
+  Color through(const Ray& ray, const SceneHit& hit, const Shading& s, const MediumStack& media,
+                const RayDifferentials& differentials, int depth, const Color& weight,
+                RayCounts& counts, double tMax, int crossings, SampleResult* aovs) const;
+  // Over-compositing of the AOVs (docs/ray-tracer.md, "Blended surfaces"): coverage a + (1 - a)
+  // x behind's; the other AOVs the surface's where a >= kBlendSolidAlpha, else behind's.
+  static void compositeAovs(double a, const SampleResult& behind, SampleResult& result);
   Color escaped(const Ray& ray, const RayDifferentials& differentials) const;
   Color shade(const Shading& s, const MediumStack& media, int depth, const Color& weight,
               RayCounts& counts) const;
