@@ -264,8 +264,9 @@ class PbrtWriter {
     }
     if (m.alphaMode == AlphaMode::Blend) {
       // pbrt-v4's "alpha" parameter is a stochastic cut-out test per ray, not a composite.
-      approximations_.note(label + ": alphaMode blend dropped (written opaque; pbrt's alpha is a "
-                                   "cut-out test, not over-compositing)");
+      approximations_.note(label +
+                           ": alphaMode blend dropped (written opaque; pbrt's alpha is a "
+                           "cut-out test, not over-compositing)");
     } else if (m.alphaMode == AlphaMode::Mask || m.alpha < 1.0) {
       approximations_.note(label + ": alpha dropped (written opaque)");
     }

@@ -569,8 +569,8 @@ class ScenePasses {
   gl::Object backgroundVao_;
   Mat4 viewProjection_{1.0}, inverseViewProjection_{1.0};
   Vec3 eye_{0.0}, back_{0.0, 0.0, 1.0};  // the view's eye and its unit backward direction
-  std::uint32_t mirror_ = 0;         // the mirror of a reflected view; 0: the camera's
-  std::vector<GLuint> reflections_;  // by object id: its reflected image, or 0
+  std::uint32_t mirror_ = 0;             // the mirror of a reflected view; 0: the camera's
+  std::vector<GLuint> reflections_;      // by object id: its reflected image, or 0
 };
 
 // Every layer at pixel centres into the frame targets (bound).

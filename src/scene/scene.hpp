@@ -157,8 +157,8 @@ struct MaterialDesc {
   double alpha = 1.0;        // glTF baseColorFactor's alpha: times the diffuse map's alpha
   double alphaCutoff = 0.5;  // Mask: points whose alpha (factor x map) is below it are not there
   // Mask and Blend read the point's alpha; Blend uses alphaCutoff for nothing.
-  bool doubleSided = true;   // false: back faces are culled (glTF doubleSided = false)
-  SourceLocation where;      // of its name in the scene file; empty for the built-in default
+  bool doubleSided = true;  // false: back faces are culled (glTF doubleSided = false)
+  SourceLocation where;     // of its name in the scene file; empty for the built-in default
 
   // Every map slot, for code that treats them alike.
   std::array<const std::optional<TextureBinding>*, 7> mapSlots() const {

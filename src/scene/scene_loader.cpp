@@ -650,8 +650,9 @@ class Loader {
       if (auto x = f.get("bump_scale")) m.bumpScale = x->number();  // a of (7.29)
       // glTF's alphaMode (docs/scene-format.md, "Alpha"): alpha times the diffuse map's alpha.
       if (auto x = f.get("alpha_mode")) {
-        m.alphaMode = x->choice<AlphaMode>(
-            {{"opaque", AlphaMode::Opaque}, {"mask", AlphaMode::Mask}, {"blend", AlphaMode::Blend}});
+        m.alphaMode = x->choice<AlphaMode>({{"opaque", AlphaMode::Opaque},
+                                            {"mask", AlphaMode::Mask},
+                                            {"blend", AlphaMode::Blend}});
       }
       if (m.alphaMode != AlphaMode::Opaque) {
         if (auto x = f.get("alpha")) m.alpha = x->inRange(0.0, 1.0);

@@ -64,11 +64,12 @@ bool alphaAdmits(const MaterialDesc& material, const MaterialTextures& textures,
                  bool occlusion);
 
 // The mesh hit filter the tracer's accelerator gets (SceneGeometry::meshHitFilter) when some
-// material is alpha-masked, blended or single-sided: masked points (and blended ones as alphaAdmits says) and the back faces of single-sided
-// materials (glTF doubleSided false; front = counter-clockwise, 7.23) are not hit by camera and
-// secondary rays; a shadow ray is stopped only by faces the light sees from the front, as the
-// raster path's shadow maps (back faces culled from the light) see them. Empty when no
-// material needs it. The scene and textures must outlive the filter.
+// material is alpha-masked, blended or single-sided: masked points (and blended ones as alphaAdmits
+// says) and the back faces of single-sided materials (glTF doubleSided false; front =
+// counter-clockwise, 7.23) are not hit by camera and secondary rays; a shadow ray is stopped only
+// by faces the light sees from the front, as the raster path's shadow maps (back faces culled from
+// the light) see them. Empty when no material needs it. The scene and textures must outlive the
+// filter.
 std::function<bool(const SceneGeometry&, const SceneHit&, const Ray&, bool)> makeMeshHitFilter(
     const SceneDesc& scene, const SceneTextures& textures);
 

@@ -78,10 +78,8 @@ TEST(Blend, TracedPixelsAreOverComposited) {
   EXPECT_NEAR(solid.frame.depth[centre], 4.0, 1e-6);
 
   // Alpha 0 and 1: exactly what lies behind, exactly the quad.
-  EXPECT_LT(worstError(traceScene(overScene(0.0), TraceOptions{}).frame, kBehind),
-            kTraceTolerance);
-  EXPECT_LT(worstError(traceScene(overScene(1.0), TraceOptions{}).frame, kFront),
-            kTraceTolerance);
+  EXPECT_LT(worstError(traceScene(overScene(0.0), TraceOptions{}).frame, kBehind), kTraceTolerance);
+  EXPECT_LT(worstError(traceScene(overScene(1.0), TraceOptions{}).frame, kFront), kTraceTolerance);
 }
 
 TEST(Blend, TracedLayersCompositeInDepthOrderWithoutUsingMaxDepth) {
@@ -185,9 +183,12 @@ std::string loadError(const std::string& material, const std::string& shape = "m
   const std::string text =
       "camera: {eye: [0, 0, 5], look_at: [0, 0, 0]}\n"
       "materials:\n"
-      "  m: " + material + "\n"
+      "  m: " +
+      material +
+      "\n"
       "objects:\n"
-      "  - {shape: " + shape +
+      "  - {shape: " +
+      shape +
       (shape == "mesh" ? ", positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], indices: [0, 1, 2]" : "") +
       ", material: m}\n";
   try {

@@ -579,9 +579,9 @@ TEST(GltfMaterials, FactorsModesAndMaps) {
       "material 0 emissiveTexture: uses TEXCOORD_1; only TEXCOORD_0 is read, the map is dropped"));
 
   const MaterialDesc& blend = a.materials[1];
-  EXPECT_EQ(blend.alphaMode, AlphaMode::Blend);  // kept: both pipelines blend it
-  EXPECT_EQ(blend.alpha, 1.0);                   // baseColorFactor's default alpha
-  EXPECT_FALSE(blend.doubleSided);               // glTF's default
+  EXPECT_EQ(blend.alphaMode, AlphaMode::Blend);    // kept: both pipelines blend it
+  EXPECT_EQ(blend.alpha, 1.0);                     // baseColorFactor's default alpha
+  EXPECT_FALSE(blend.doubleSided);                 // glTF's default
   EXPECT_FALSE(said(a, "material 1: alphaMode"));  // no warning any more
 
   // glTF's default material (3.9.6) for the primitive without one.
