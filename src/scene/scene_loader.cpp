@@ -648,7 +648,7 @@ class Loader {
       }
       if (auto x = f.get("normal_scale")) m.normalScale = x->number();
       if (auto x = f.get("bump_scale")) m.bumpScale = x->number();  // a of (7.29)
-      // glTF's alphaMode (docs/scene-format.md, "Alpha"): alpha times the diffuse map's alpha.
+      // glTF's alphaMode (docs/scene-format.md, "Materials"): alpha times the diffuse map's alpha.
       if (auto x = f.get("alpha_mode")) {
         m.alphaMode = x->choice<AlphaMode>({{"opaque", AlphaMode::Opaque},
                                             {"mask", AlphaMode::Mask},
