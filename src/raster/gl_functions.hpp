@@ -16,9 +16,7 @@ namespace crossray::gl {
   X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
   X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                   \
-  X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
   X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)                   \
-  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
   X(PFNGLVIEWPORTPROC, Viewport)                                             \
   X(PFNGLFINISHPROC, Finish)                                                 \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                       \

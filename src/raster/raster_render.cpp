@@ -453,6 +453,7 @@ class ScenePasses {
     // it: far side first).
     if (aovs) gl_.DrawBuffers(1, kAttachments);
     gl_.Enable(GL_BLEND);
+    gl_.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);  // the over operator's sum
     gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     gl_.DepthMask(GL_FALSE);
     for (const auto& [distance, item] : order) {

@@ -273,6 +273,7 @@ void renderShadowMaps(const GlContext& context, GLuint program, GLuint transmiss
       });
     }
     gl.FrontFace(GL_CCW);
+    gl.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);  // GL's default, for the later passes
     gl.Disable(GL_BLEND);
     gl.DepthMask(GL_TRUE);
     context.check("transmission-map pass");
