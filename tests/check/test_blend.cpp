@@ -142,6 +142,35 @@ TEST(BlendRaster, RasterLayersAreSortedBackToFront) {
   EXPECT_EQ(b.frame.objectId[b.frame.index(8, 8)], 0u);
 }
 
+// With filtered transmissive shadows the transmission maps are drawn first, blending alpha
+// with GL_MIN: the blended pass after them must still composite coverage by over (0.25 over
+// the background, not min(0.25, 0) = 0), and the colour as without them. The glass box, lit
+// by a light that changes nothing here (diffuse and specular 0), lies outside the view.
+TEST(BlendRaster, CoverageAfterTheTransmissionMapsIsStillOver) {
+  SceneDesc scene = loadSceneFromString(R"(
+camera: {projection: orthographic, eye: [0, 0, 5], look_at: [0, 0, 0], up: [0, 1, 0],
+         ortho_width: 2}
+film: {width: 16, height: 16, spp: 1}
+render: {max_depth: 0, transmissive_shadows: filtered, background: [0, 0, 0]}
+ambient: 0
+lights: [{type: directional, direction: [0, 0, -1]}]
+materials:
+  front: {diffuse: 0, specular: 0, emission: [1.0, 0.5, 0.25], alpha_mode: blend, alpha: 0.25}
+  glass: {diffuse: 0, specular: 0, transmission: [0.9, 0.6, 0.3], ior: 1.5}
+objects:
+  - name: veil
+    shape: mesh
+    positions: [-1.5, -1.5, 1,  1.5, -1.5, 1,  1.5, 1.5, 1,  -1.5, 1.5, 1]
+    indices: [0, 1, 2,  0, 2, 3]
+    material: front
+  - {shape: box, size: [1, 1, 1], material: glass, transform: [{translate: [10, 0, 0]}]}
+)",
+                                        "blend_after_transmission.yaml");
+  const RasterResult r = rasterScene(scene, RasterOptions{});
+  EXPECT_NEAR(r.frame.rgba[r.frame.index(8, 8)].w, 0.25, 1e-7);
+  EXPECT_LT(worstError(r.frame, 0.25 * kFront), kRasterTolerance);
+}
+
 // The centre pixel of blend_shadow.yaml: lit D C (N.L) = 0.8 cos 45 degrees, or shadowed 0.
 double shadowCentre(const Frame& f) { return f.rgba[f.index(16, 16)].x; }
 
