@@ -150,7 +150,8 @@ void checkLimits(const GlLimits& limits, int width, int height, const RasterOpti
 // masked, so every fragment would pay the texture lookups of map kinds no material has, the
 // alpha test no material asks for and shadow maps no light has; with these constants the
 // compiler drops the branches that are false for every object, and only those.
-std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures) {
+std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures,
+                           bool planarMirrors) {
   bool hasMap[kMapCount] = {};
   bool alphaMask = false;
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
@@ -168,7 +169,6 @@ std::string sceneConstants(const SceneDesc& scene, const SceneTextures& textures
     (light.type == LightType::Directional ? directionalShadows : cubeShadows) = shadows;
   }
   const bool reflectsEnvironment = textures.environment() && scene.settings.maxDepth > 0;
-  const bool planarMirrors = !planarMirrorIds(scene).empty();
   const auto text = [](bool b) { return b ? "true" : "false"; };
   std::string constants = "const bool kSceneHasMap[" + std::to_string(kMapCount) + "] = bool[](";
   for (int k = 0; k < kMapCount; ++k) constants += std::string(k ? ", " : "") + text(hasMap[k]);
@@ -262,10 +262,11 @@ struct MirrorTarget {
 };
 
 std::vector<MirrorTarget> makeMirrorTargets(const GlContext& context, const SceneDesc& scene,
+                                            const std::vector<std::uint32_t>& mirrorIds,
                                             int width, int height) {
   const gl::Functions& gl = context.gl();
   std::vector<MirrorTarget> mirrors;
-  for (std::uint32_t id : planarMirrorIds(scene)) {
+  for (std::uint32_t id : mirrorIds) {
     MirrorTarget& m = mirrors.emplace_back();
     m.id = id;
     m.plane = *planarMirrorPlane(scene, scene.objects[id - 1]);
@@ -692,7 +693,7 @@ RasterResult raster_testing::rasterSceneWithMainFragment(const SceneDesc& scene,
   result.renderer = session.renderer();
   result.triangles = session.triangles();
   result.maxDepth =
-      scene.settings.maxDepth > 0 && (scene.environment || !planarMirrorIds(scene).empty()) ? 1 : 0;
+      scene.settings.maxDepth > 0 && (scene.environment || session.reflectsPlanarMirrors()) ? 1 : 0;
   session.drawShadowMaps();
   result.samples = session.drawMain();
   result.frame = session.readBack();
@@ -717,7 +718,11 @@ double secondsSince(std::chrono::steady_clock::time_point& start) {
 
 struct RasterSession::State {
   State(const SceneDesc& s, const SceneTextures& t, const RasterOptions& o)
-      : scene(s), textures(t), options(o), camera(s.camera, s.film.width, s.film.height) {}
+      : scene(s),
+        textures(t),
+        options(o),
+        camera(s.camera, s.film.width, s.film.height),
+        mirrorIds(planarMirrorIds(s)) {}
   const SceneDesc& scene;
   const SceneTextures& textures;
   const RasterOptions options;
@@ -727,6 +732,9 @@ struct RasterSession::State {
   std::optional<GpuTextures> gpuTextures;
   GpuGeometry geometry;
   ShadowMaps shadows;
+  // The planar mirrors, found once: the shader constants, the limits, the targets and the
+  // result's depth all follow from them.
+  const std::vector<std::uint32_t> mirrorIds;
   FrameTargets targets;
   std::vector<MirrorTarget> mirrors;
   SetupSeconds setup;
@@ -740,9 +748,9 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   State& s = *state_;
   auto start = std::chrono::steady_clock::now();
   const GlContext& context = s.context.emplace(options.threads);
-  checkLimits(context.limits(), width, height, options, planarMirrorIds(scene).size());
+  checkLimits(context.limits(), width, height, options, s.mirrorIds.size());
   s.setup.context = secondsSince(start);
-  s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures), mainFragment,
+  s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures, !s.mirrorIds.empty()), mainFragment,
                                    textures.environment() != nullptr,
                                    drawsTransmissionMaps(scene)));
   s.setup.programs = secondsSince(start);
@@ -752,7 +760,7 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   context.check("geometry upload");
   s.shadows = allocateShadowMaps(context, scene, s.geometry, options.shadowMapSize);
   s.targets = makeFrameTargets(context, width, height);
-  s.mirrors = makeMirrorTargets(context, scene, width, height);
+  s.mirrors = makeMirrorTargets(context, scene, s.mirrorIds, width, height);
   s.setup.upload = secondsSince(start);
 }
 
@@ -765,6 +773,7 @@ const std::vector<double>& RasterSession::shadowTexelWidth() const {
   return state_->shadows.texelWidth;
 }
 std::string RasterSession::renderer() const { return state_->context->renderer(); }
+bool RasterSession::reflectsPlanarMirrors() const { return !state_->mirrorIds.empty(); }
 
 void RasterSession::drawShadowMaps() {
   const State& s = *state_;

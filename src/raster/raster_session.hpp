@@ -30,6 +30,8 @@ class RasterSession {
   std::size_t triangles() const;     // drawn per pass
   std::size_t shadowPasses() const;  // depth passes per frame (one per map layer)
   std::string renderer() const;      // GL_RENDERER
+  // Whether the frame reflects the scene in planar mirrors (max depth above 0 and a mirror).
+  bool reflectsPlanarMirrors() const;
   // Per light: its shadow map's texel width (ShadowMaps::texelWidth).
   const std::vector<double>& shadowTexelWidth() const;
 
