@@ -13,8 +13,11 @@
 // speed-up, and the rays whose packet answer differs from the single-ray one (hit for hit:
 // triangle, t, barycentrics, occlusion).
 //
-// usage: bench_render [width height [repetitions [part]]]   (default 1024 768 3)
-//   part: renderer | bare1 | bare8 | accel1 | accel8 runs only that one (for perf record)
+// usage: bench_render [width height [repetitions [part [level]]]]   (default 1024 768 3)
+//   part: renderer | bare1 | bare8 | accel1 | accel8 runs only that one (for perf record), or
+//         all for every one
+//   level: the sphere's tessellation level (default bench::kSphereLevel, a million triangles);
+//         a smaller one builds faster, for instruction counts under callgrind
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -375,9 +378,9 @@ int main(int argc, char** argv) {
   const int width = argc > 2 ? std::atoi(argv[1]) : 1024;
   const int height = argc > 2 ? std::atoi(argv[2]) : 768;
   const int repetitions = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
-  const std::string only = argc > 4 ? argv[4] : "";
-  const auto mesh =
-      std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(bench::kSphereLevel));
+  const std::string only = argc > 4 && std::string(argv[4]) != "all" ? argv[4] : "";
+  const int level = argc > 5 ? std::max(1, std::atoi(argv[5])) : bench::kSphereLevel;
+  const auto mesh = std::make_shared<const TriangleMesh>(Sphere(1.0).tessellate(level));
   const SceneDesc scene = benchScene(width, height, mesh);
   std::printf("bench_render: %dx%d, %zu triangles, primary + shadow rays, median of %d\n", width,
               height, mesh->triangleCount(), repetitions);
