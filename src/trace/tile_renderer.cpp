@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
-#include <utility>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -76,7 +75,7 @@ struct IdCount {
 // The pixel's ranks of Frame::coverage from its counts: most samples first, ties by the lower
 // id (the counts' order is the samples', so the ranking does not depend on it), each coverage
 // its count over all `spp` samples (a box filter: equal weights, as the beauty's).
-void writeCoverage(std::vector<IdCount> counts, int spp, IdCoverage* ranks) {
+void writeCoverage(std::vector<IdCount>& counts, int spp, IdCoverage* ranks) {
   std::sort(counts.begin(), counts.end(), [](const IdCount& a, const IdCount& b) {
     return a.samples != b.samples ? a.samples > b.samples : a.id < b.id;
   });
@@ -86,27 +85,27 @@ void writeCoverage(std::vector<IdCount> counts, int spp, IdCoverage* ranks) {
   }
 }
 
-// One pixel's samples, summed in sample order.
+// Counts every sample's object, finite or not: which object a primary ray hit does not
+// depend on the radiance it returned. Misses (id 0) are not ranked.
+void countId(std::vector<IdCount>& idCounts, const SampleResult& r) {
+  if (r.objectId == 0) return;
+  for (IdCount& c : idCounts) {
+    if (c.id == r.objectId) {
+      ++c.samples;
+      return;
+    }
+  }
+  idCounts.push_back({r.objectId, 1});
+}
+
+// One pixel's samples, summed in sample order. No vector of its own (the coverage counts are
+// the tile's, kept only when the frame records coverage): eight of these are made per block.
 struct PixelSums {
   Vec3 sum{0.0}, normalSum{0.0}, albedoSum{0.0};
   double alphaSum = 0.0;
   int kept = 0;
   float depth = std::numeric_limits<float>::infinity();
   std::uint32_t id = 0;
-  std::vector<IdCount> idCounts;  // only when the frame records coverage
-
-  // Counts every sample's object, finite or not: which object a primary ray hit does not
-  // depend on the radiance it returned. Misses (id 0) are not ranked.
-  void count(const SampleResult& r) {
-    if (r.objectId == 0) return;
-    for (IdCount& c : idCounts) {
-      if (c.id == r.objectId) {
-        ++c.samples;
-        return;
-      }
-    }
-    idCounts.push_back({r.objectId, 1});
-  }
 
   // Whether the sample was kept (finite).
   bool add(const SampleResult& r, int s) {
@@ -161,9 +160,15 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
     const int x1 = std::min(x0 + tile, w.x1), y1 = std::min(y0 + tile, w.y1);
     std::uint64_t tileNonFinite = 0, tileEmpty = 0;
     RayCounts tileRays;
+    // Made once per tile, not per block: each block sets the entries it uses (count pixels),
+    // and `sample` writes every result it returns.
+    SampleBlock block;
+    SampleResult results[kBlockSize];
+    // The coverage counts of a block's pixels, emptied after each block (keeping their storage).
+    std::vector<IdCount> idCounts[kBlockSize];
     for (int by = y0; by < y1; by += kBlockHeight) {
       for (int bx = x0; bx < x1; bx += kBlockWidth) {
-        SampleBlock block;
+        block.count = 0;
         for (int k = 0; k < kBlockSize; ++k) {
           const int px = bx + k % kBlockWidth, py = by + k / kBlockWidth;
           if (px >= x1 || py >= y1) continue;
@@ -172,8 +177,6 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
           ++block.count;
         }
         PixelSums sums[kBlockSize];
-        // Constructed once per block: `sample` writes every result it returns.
-        SampleResult results[kBlockSize];
         for (int s = 0; s < spp; ++s) {
           block.s = s;
           for (int i = 0; i < block.count; ++i) {
@@ -184,15 +187,15 @@ TileStats renderTiles(Frame& frame, const TileSettings& settings, const BlockFun
           sample(block, results, tileRays);
           for (int i = 0; i < block.count; ++i) {
             if (!sums[i].add(results[i], s)) ++tileNonFinite;
-            if (settings.idCoverage) sums[i].count(results[i]);
+            if (settings.idCoverage) countId(idCounts[i], results[i]);
           }
         }
         for (int i = 0; i < block.count; ++i) {
           if (!sums[i].write(frame, block.px[i], block.py[i])) ++tileEmpty;
           if (settings.idCoverage) {
             const std::size_t p = frame.index(block.px[i], block.py[i]);
-            writeCoverage(std::move(sums[i].idCounts), spp,
-                          &frame.coverage[p * std::size_t(kCoverageRanks)]);
+            writeCoverage(idCounts[i], spp, &frame.coverage[p * std::size_t(kCoverageRanks)]);
+            idCounts[i].clear();
           }
         }
       }
