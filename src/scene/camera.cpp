@@ -100,18 +100,6 @@ Camera::Camera(const CameraDesc& desc, int width, int height)
   }
 }
 
-Ray Camera::generateRay(double x, double y) const {
-  const double xNdc = 2.0 * x / width_ - 1.0;
-  const double yNdc = 1.0 - 2.0 * y / height_;  // raster y runs down, NDC y up
-  if (desc_.projection == Projection::Perspective) {
-    const Vec3 d = xNdc * u_ + (a_ * yNdc) * v_ - e_ * w_;  // <x, a y, -e> (from 5.38)
-    return {desc_.eye, d};
-  }
-  const double h = desc_.orthoHalfWidth;
-  const Vec3 origin = desc_.eye + (xNdc * h) * u_ + (a_ * yNdc * h) * v_;
-  return {origin, -w_};
-}
-
 std::array<Vec3, 8> Camera::frustumCorners() const {
   std::array<Vec3, 8> corners;
   int k = 0;

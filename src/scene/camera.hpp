@@ -20,6 +20,7 @@ class Camera {
   // Primary ray through raster position (x, y) in [0, width] x [0, height]; (0, 0) is the
   // top-left corner of the image, the centre of pixel (i, j) is (i + 0.5, j + 0.5).
   // Perspective: direction <x_ndc, a y_ndc, -e> in camera space (from 5.38), not normalized.
+  // Inline (below): every camera ray and ray differential calls it.
   Ray generateRay(double x, double y) const;
 
   // World to camera (the book's M_camera^-1), for the raster path.
@@ -46,5 +47,17 @@ class Camera {
   double e_ = 1.0, a_ = 1.0;
   Vec3 u_{1, 0, 0}, v_{0, 1, 0}, w_{0, 0, 1};
 };
+
+inline Ray Camera::generateRay(double x, double y) const {
+  const double xNdc = 2.0 * x / width_ - 1.0;
+  const double yNdc = 1.0 - 2.0 * y / height_;  // raster y runs down, NDC y up
+  if (desc_.projection == Projection::Perspective) {
+    const Vec3 d = xNdc * u_ + (a_ * yNdc) * v_ - e_ * w_;  // <x, a y, -e> (from 5.38)
+    return {desc_.eye, d};
+  }
+  const double h = desc_.orthoHalfWidth;
+  const Vec3 origin = desc_.eye + (xNdc * h) * u_ + (a_ * yNdc * h) * v_;
+  return {origin, -w_};
+}
 
 }  // namespace crossray
