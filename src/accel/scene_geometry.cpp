@@ -195,7 +195,8 @@ std::uint32_t hitMaterialId(const SceneGeometry& geometry, const SceneHit& hit) 
                                     : geometry.meshInstances[hit.instanceIndex].materialId;
 }
 
-void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit) {
+void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit,
+                           SurfaceDetail detail) {
   if (hit.kind != HitKind::Mesh) return;
   const TriangleMesh& mesh = *geometry.meshes[geometry.meshInstances[hit.instanceIndex].meshIndex];
   const auto prefetch = [](const auto& attribute, std::uint32_t vertex) {
@@ -204,6 +205,7 @@ void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit) {
   for (const std::uint32_t vertex : mesh.triangles[hit.triangleIndex]) {
     prefetch(mesh.positions, vertex);
     prefetch(mesh.normals, vertex);
+    if (detail == SurfaceDetail::Shading) continue;
     prefetch(mesh.uvs, vertex);
     prefetch(mesh.tangents, vertex);
     prefetch(mesh.tangentSigns, vertex);

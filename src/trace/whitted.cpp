@@ -87,12 +87,18 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
   }
 }
 
+SurfaceDetail WhittedIntegrator::surfaceDetail(const SceneHit& hit,
+                                             const RayDifferentials& differentials) const {
+  // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
+  if (differentials.valid) return SurfaceDetail::Full;
+  return materials_[hitMaterialId(accelerator_.geometry(), hit)].detail;
+}
+
 void WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
                                   const RayDifferentials& differentials, Shading& s) const {
   const PreparedMaterial& prepared = materials_[hitMaterialId(accelerator_.geometry(), hit)];
-  // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
   s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit,
-                                    differentials.valid ? SurfaceDetail::Full : prepared.detail);
+                                    surfaceDetail(hit, differentials));
   s.V = -glm::normalize(ray.direction);
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
   s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
@@ -135,7 +141,8 @@ void WhittedIntegrator::tracePrimaryPacket(const Ray (&rays)[kPacketSize],
   bool found[kPacketSize];
   accelerator_.intersectPacket(packet, hits, found);
   for (int i = 0; i < count; ++i) {
-    if (found[i]) prefetchSurfaceRecord(accelerator_.geometry(), hits[i]);
+    if (found[i])
+      prefetchSurfaceRecord(accelerator_.geometry(), hits[i], surfaceDetail(hits[i], differentials[i]));
   }
   Shading shading[kPacketSize];
   bool lit[kPacketSize] = {};  // the lanes that hit: shaded, with direct light
