@@ -74,7 +74,7 @@ std::string describe(const Mat4& m) {
 
 }  // namespace
 
-Transform::Transform(const Mat4& m) : m_(m), identity_(m == Mat4(1.0)) {
+Transform::Transform(const Mat4& m) : m_(m) {
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {
       if (!std::isfinite(m[c][r])) {
@@ -146,6 +146,8 @@ Transform Transform::operator*(const Transform& rhs) const {
 }
 
 Transform Transform::inverted() const { return Transform(inv_, m_); }
+
+bool Transform::isIdentity() const { return m_ == Mat4(1.0); }
 
 bool Transform::flipsHandedness() const { return glm::determinant(Mat3(m_)) < 0.0; }
 

@@ -42,16 +42,14 @@ class Transform {
   Vec3 inversePoint(const Vec3& p) const { return Vec3(inv_ * Vec4(p, 1.0)); }
   Vec3 inverseVector(const Vec3& v) const { return Mat3(inv_) * v; }
 
-  // Decided once at construction: the hit path asks it of every mesh hit.
-  bool isIdentity() const { return identity_; }
+  bool isIdentity() const;
   // det(M) < 0: the transform mirrors, so triangle winding flips (§4.1.2, §5.6).
   bool flipsHandedness() const;
 
  private:
-  Transform(const Mat4& m, const Mat4& inv) : m_(m), inv_(inv), identity_(m == Mat4(1.0)) {}
+  Transform(const Mat4& m, const Mat4& inv) : m_(m), inv_(inv) {}
   Mat4 m_{1.0};
   Mat4 inv_{1.0};
-  bool identity_ = true;  // m_ == the identity
 };
 
 }  // namespace crossray
