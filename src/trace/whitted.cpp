@@ -88,7 +88,7 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
 }
 
 SurfaceDetail WhittedIntegrator::surfaceDetail(const SceneHit& hit,
-                                             const RayDifferentials& differentials) const {
+                                               const RayDifferentials& differentials) const {
   // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
   if (differentials.valid) return SurfaceDetail::Full;
   return materials_[hitMaterialId(accelerator_.geometry(), hit)].detail;
@@ -97,8 +97,8 @@ SurfaceDetail WhittedIntegrator::surfaceDetail(const SceneHit& hit,
 void WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
                                   const RayDifferentials& differentials, Shading& s) const {
   const PreparedMaterial& prepared = materials_[hitMaterialId(accelerator_.geometry(), hit)];
-  s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit,
-                                    surfaceDetail(hit, differentials));
+  s.surface =
+      completeSurfaceRecord(accelerator_.geometry(), ray, hit, surfaceDetail(hit, differentials));
   s.V = -glm::normalize(ray.direction);
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
   s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
@@ -142,7 +142,8 @@ void WhittedIntegrator::tracePrimaryPacket(const Ray (&rays)[kPacketSize],
   accelerator_.intersectPacket(packet, hits, found);
   for (int i = 0; i < count; ++i) {
     if (found[i])
-      prefetchSurfaceRecord(accelerator_.geometry(), hits[i], surfaceDetail(hits[i], differentials[i]));
+      prefetchSurfaceRecord(accelerator_.geometry(), hits[i],
+                            surfaceDetail(hits[i], differentials[i]));
   }
   Shading shading[kPacketSize];
   bool lit[kPacketSize] = {};  // the lanes that hit: shaded, with direct light
