@@ -262,8 +262,8 @@ struct MirrorTarget {
 };
 
 std::vector<MirrorTarget> makeMirrorTargets(const GlContext& context, const SceneDesc& scene,
-                                            const std::vector<std::uint32_t>& mirrorIds,
-                                            int width, int height) {
+                                            const std::vector<std::uint32_t>& mirrorIds, int width,
+                                            int height) {
   const gl::Functions& gl = context.gl();
   std::vector<MirrorTarget> mirrors;
   for (std::uint32_t id : mirrorIds) {
@@ -750,8 +750,8 @@ RasterSession::RasterSession(const SceneDesc& scene, const SceneTextures& textur
   const GlContext& context = s.context.emplace(options.threads);
   checkLimits(context.limits(), width, height, options, s.mirrorIds.size());
   s.setup.context = secondsSince(start);
-  s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures, !s.mirrorIds.empty()), mainFragment,
-                                   textures.environment() != nullptr,
+  s.programs.emplace(buildPrograms(context, sceneConstants(scene, textures, !s.mirrorIds.empty()),
+                                   mainFragment, textures.environment() != nullptr,
                                    drawsTransmissionMaps(scene)));
   s.setup.programs = secondsSince(start);
   s.gpuTextures.emplace(context.gl(), scene, textures);
