@@ -204,11 +204,13 @@ Programs buildPrograms(const GlContext& context, const std::string& constants,
   };
   Programs programs;
   programs.main = program("raster_main", raster_shaders::kMainVertex, constants + mainFragment);
-  programs.shadow = program("raster_shadow", raster_shaders::kShadowVertex,
-                            constants + raster_shaders::kShadowFragment);
+  programs.shadow =
+      program("raster_shadow", raster_shaders::kShadowVertex,
+              constants + raster_shaders::kCasterAlphaTest + raster_shaders::kShadowFragment);
   if (transmission) {
-    programs.transmission = program("raster_transmission", raster_shaders::kTransmissionVertex,
-                                    constants + raster_shaders::kTransmissionFragment);
+    programs.transmission = program(
+        "raster_transmission", raster_shaders::kTransmissionVertex,
+        constants + raster_shaders::kCasterAlphaTest + raster_shaders::kTransmissionFragment);
   }
   if (environment) {
     programs.background = program("raster_background", raster_shaders::kProbeVertex,

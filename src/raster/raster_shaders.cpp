@@ -345,9 +345,10 @@ void main() {
 }
 )";
 
-// Masked points cast no shadow (the main pass's alpha test; the tracer filters its shadow rays
-// alike); nor do blended points of alpha below kBlendSolidAlpha (uAlphaCutoff is that for them).
-const char* const kShadowFragment = R"(
+// The casters' alpha test, one for the depth and the transmission passes: whether the
+// fragment's point casts no shadow (masked below its cutoff, blended below kBlendSolidAlpha:
+// uAlphaCutoff is that for them).
+const char* const kCasterAlphaTest = R"(
 uniform bool uAlphaMask;
 uniform float uAlpha;
 uniform float uAlphaCutoff;
@@ -357,12 +358,19 @@ uniform float uMapRotation;
 uniform vec2 uMapScale;
 uniform sampler2D uDiffuseMap;
 in vec2 vTexCoord;
+bool casterMaskedOut() {
+  return kSceneAlphaMask && uAlphaMask &&
+         !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
+                                                  uMapRotation, uMapScale),
+                           uAlphaCutoff);
+}
+)";
+
+// Masked points cast no shadow (the main pass's alpha test; the tracer filters its shadow rays
+// alike); nor do blended points of alpha below kBlendSolidAlpha (uAlphaCutoff is that for them).
+const char* const kShadowFragment = R"(
 void main() {
-  if (kSceneAlphaMask && uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
-                                                               uMapRotation, uMapScale),
-                                       uAlphaCutoff)) {
-    discard;
-  }
+  if (casterMaskedOut()) discard;
 }
 )";
 
@@ -402,28 +410,15 @@ const char* const kTransmissionFragment = R"(
 uniform Light uLight;
 uniform vec3 uTransmission;
 uniform float uIor;
-uniform bool uAlphaMask;
-uniform float uAlpha;
-uniform float uAlphaCutoff;
-uniform bool uHasDiffuseMap;
-uniform vec2 uMapOffset;
-uniform float uMapRotation;
-uniform vec2 uMapScale;
-uniform sampler2D uDiffuseMap;
 in vec3 vWorld;
 in vec3 vNormal;
-in vec2 vTexCoord;
 in vec2 vClipZW;
 layout(location = 0) out vec4 oTransmission;
 void main() {
   // Derivatives before the discard (they need the whole quad).
   float depth = 0.5 * vClipZW.x / vClipZW.y + 0.5;
   float slope = length(vec2(dFdx(depth), dFdy(depth)));
-  if (kSceneAlphaMask && uAlphaMask && !AlphaMask_Admits(uAlpha, maskTexelAlpha(uHasDiffuseMap, uDiffuseMap, vTexCoord, uMapOffset,
-                                                               uMapRotation, uMapScale),
-                                       uAlphaCutoff)) {
-    discard;
-  }
+  if (casterMaskedOut()) discard;
   vec3 V = -Light_At(uLight, vWorld).L;
   bool entering = !gl_FrontFacing;
   float etaL = entering ? 1.0 : uIor;

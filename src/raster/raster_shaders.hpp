@@ -10,6 +10,8 @@ extern const char* const kFragmentCommon;
 extern const char* const kMainFragment;        // placed after the shared BRDF and kFragmentCommon
 extern const char* const kBackgroundFragment;  // after the shared BRDF, with kProbeVertex
 extern const char* const kShadowVertex;
+// The casters' alpha test (casterMaskedOut), before kShadowFragment and kTransmissionFragment.
+extern const char* const kCasterAlphaTest;
 extern const char* const kShadowFragment;  // after the shared BRDF (its uv transform)
 extern const char* const kTransmissionVertex;
 extern const char* const kTransmissionFragment;  // after the shared BRDF (Fresnel, lights)
