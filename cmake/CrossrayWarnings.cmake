@@ -13,3 +13,9 @@ if(CROSSRAY_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(crossray_options INTERFACE -fsanitize=address,undefined)
 endif()
+# The sanitizer runtime's default options, in every executable of a sanitized build (the
+# command, the tests, the fuzz targets): cmake/sanitizer_defaults.cpp says which and why.
+if(CROSSRAY_SANITIZE OR CROSSRAY_FUZZ)
+  target_sources(crossray_options INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_CURRENT_LIST_DIR}/sanitizer_defaults.cpp>)
+endif()

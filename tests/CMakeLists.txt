@@ -60,6 +60,13 @@ foreach(layer IN LISTS _layers)
   endforeach()
 endforeach()
 
+# OpenEXR answers a few damaged headers (e.g. a 16777216-pixel-wide data window) by attempting a
+# huge allocation and throwing std::bad_alloc, which readImage turns into an InputError; under
+# AddressSanitizer the image reader's tests need that allocation to fail as it does without it,
+# not to abort (the sanitizer defaults: cmake/sanitizer_defaults.cpp).
+target_compile_definitions(test_image_reader PRIVATE
+                           CROSSRAY_EXTRA_ASAN_OPTIONS=":allocator_may_return_null=1")
+
 # The layer links in src/CMakeLists.txt against the includes (docs/architecture.md).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME architecture/layers

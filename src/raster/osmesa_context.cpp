@@ -53,16 +53,3 @@ void destroy(Context* c) {
 void* procAddress(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
 
 }  // namespace crossray::osmesa
-
-// Mesa 22.3's OSMesa allocates a framebuffer in OSMesaMakeCurrent that OSMesaDestroyContext
-// never frees (about 500 bytes per context; releasing the context first does not help).
-// LeakSanitizer would fail every sanitizer run of the raster path, the crossray executable
-// included, on memory that is not ours: suppress leaks whose stack is inside libOSMesa only.
-// The hook is LSan's documented default-suppressions callback (the crossray command, which
-// opens this layer as a module, declares its own: cli/modules.cpp); without a sanitizer it is an
-// unused function.
-extern "C" const char* __lsan_default_suppressions();
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
-// ... and without the "Suppressions used" report on stderr, which the CLI's users would see.
-extern "C" const char* __lsan_default_options();
-extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }

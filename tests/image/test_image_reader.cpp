@@ -17,11 +17,6 @@
 #include "output_dir.hpp"
 #include "test_data.hpp"
 
-// OpenEXR answers a few damaged headers (e.g. a 16777216-pixel-wide data window) by
-// attempting a huge allocation and throwing std::bad_alloc, which readImage turns into an
-// InputError. AddressSanitizer would abort on such a request instead of returning null.
-extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
-
 namespace crossray {
 namespace fs = std::filesystem;
 namespace {
