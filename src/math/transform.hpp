@@ -47,6 +47,11 @@ class Transform {
   bool flipsHandedness() const;
 
  private:
+  // Two matrices and nothing else. A cached flag (a bool after them, to skip isIdentity's
+  // comparison) gave the class tail padding, and at -O2 the placed mesh instances of
+  // tests/accel/test_accelerator_agreement.cpp then held all-zero matrices: correct at -O1, with
+  // -fno-tree-sra or -fno-inline, nothing under valgrind. GCC 12.2's scalar replacement of
+  // aggregates miscompiling the copy, or undefined behaviour not found yet: do not add members.
   Transform(const Mat4& m, const Mat4& inv) : m_(m), inv_(inv) {}
   Mat4 m_{1.0};
   Mat4 inv_{1.0};
