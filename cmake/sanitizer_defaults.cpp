@@ -12,8 +12,8 @@
 // LLVM 14) takes a dynamic TLS block that happens to start 16 bytes into a page for glibc 2.19's
 // header and records the two words before it as the block's range. At exit LeakSanitizer scans
 // that range and its tracer faults ("Tracer caught signal 11 ... LeakSanitizer has encountered
-// a fatal error") after the program itself succeeded: measured on `crossray check` (Mesa's
-// driver, opened at run time, has dynamic TLS), 8 runs of 30 died, 0 of 40 with this setting.
+// a fatal error") after the program itself succeeded: measured on `crossray check` (which opens
+// Mesa at run time, the likely owner of the block), 8 runs of 30 died, 0 of 40 with this setting.
 // Leak checking stays on; blocks of dynamic TLS are no longer scanned for pointers.
 extern "C" const char* __asan_default_options();
 extern "C" const char* __asan_default_options() {

@@ -195,8 +195,7 @@ std::uint32_t hitMaterialId(const SceneGeometry& geometry, const SceneHit& hit) 
                                     : geometry.meshInstances[hit.instanceIndex].materialId;
 }
 
-void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit,
-                           SurfaceDetail detail) {
+void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit) {
   if (hit.kind != HitKind::Mesh) return;
   const TriangleMesh& mesh = *geometry.meshes[geometry.meshInstances[hit.instanceIndex].meshIndex];
   const auto prefetch = [](const auto& attribute, std::uint32_t vertex) {
@@ -205,7 +204,6 @@ void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit,
   for (const std::uint32_t vertex : mesh.triangles[hit.triangleIndex]) {
     prefetch(mesh.positions, vertex);
     prefetch(mesh.normals, vertex);
-    if (detail == SurfaceDetail::Shading) continue;
     prefetch(mesh.uvs, vertex);
     prefetch(mesh.tangents, vertex);
     prefetch(mesh.tangentSigns, vertex);

@@ -127,10 +127,7 @@ SurfaceRecord completeSurfaceRecord(const SceneGeometry& geometry, const Ray& wo
 // Asks the CPU to fetch what completeSurfaceRecord will read for a mesh hit (the triangle's
 // vertex attributes); nothing for a shape hit. Called for every hit of a packet before the
 // first record is completed, the packet's cache misses overlap instead of following each other.
-// Only the attributes `detail` reads (Shading: positions and normals): the others would cost
-// memory bandwidth for lines nobody reads.
-void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit,
-                           SurfaceDetail detail = SurfaceDetail::Full);
+void prefetchSurfaceRecord(const SceneGeometry& geometry, const SceneHit& hit);
 
 // Where an auxiliary ray of a ray differential (the ray through the neighbouring pixel, or
 // its reflection) meets the surface `hit` lies on, for texture footprints (7.20): the same

@@ -87,18 +87,12 @@ WhittedIntegrator::WhittedIntegrator(const SceneDesc& scene, const Accelerator& 
   }
 }
 
-SurfaceDetail WhittedIntegrator::surfaceDetail(const SceneHit& hit,
-                                               const RayDifferentials& differentials) const {
-  // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
-  if (differentials.valid) return SurfaceDetail::Full;
-  return materials_[hitMaterialId(accelerator_.geometry(), hit)].detail;
-}
-
 void WhittedIntegrator::shadingAt(const Ray& ray, const SceneHit& hit,
                                   const RayDifferentials& differentials, Shading& s) const {
   const PreparedMaterial& prepared = materials_[hitMaterialId(accelerator_.geometry(), hit)];
-  s.surface =
-      completeSurfaceRecord(accelerator_.geometry(), ray, hit, surfaceDetail(hit, differentials));
+  // Footprints need the whole record (auxiliaryPoint); otherwise what the material reads.
+  s.surface = completeSurfaceRecord(accelerator_.geometry(), ray, hit,
+                                    differentials.valid ? SurfaceDetail::Full : prepared.detail);
   s.V = -glm::normalize(ray.direction);
   s.entering = glm::dot(s.surface.geometricNormal, s.V) >= 0.0;
   s.Ng = s.entering ? s.surface.geometricNormal : -s.surface.geometricNormal;
@@ -141,9 +135,7 @@ void WhittedIntegrator::tracePrimaryPacket(const Ray (&rays)[kPacketSize],
   bool found[kPacketSize];
   accelerator_.intersectPacket(packet, hits, found);
   for (int i = 0; i < count; ++i) {
-    if (found[i])
-      prefetchSurfaceRecord(accelerator_.geometry(), hits[i],
-                            surfaceDetail(hits[i], differentials[i]));
+    if (found[i]) prefetchSurfaceRecord(accelerator_.geometry(), hits[i]);
   }
   Shading shading[kPacketSize];
   bool lit[kPacketSize] = {};  // the lanes that hit: shaded, with direct light

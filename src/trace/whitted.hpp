@@ -58,8 +58,6 @@ class WhittedIntegrator {
 
  private:
   struct Shading;  // the hit with its footprint, maps applied
-  // The surface record's detail shadingAt asks for the hit (and prefetches for).
-  SurfaceDetail surfaceDetail(const SceneHit& hit, const RayDifferentials& differentials) const;
   // Fills every field of `s` for the hit (in place: a packet keeps eight).
   void shadingAt(const Ray& ray, const SceneHit& hit, const RayDifferentials& differentials,
                  Shading& s) const;
